@@ -1,0 +1,125 @@
+// Real-time factor of the Bullet simulation with a controller in the loop (issue 3): simulated seconds per
+// wall second for the quadruped standing and hopping, the closed-chain recursive operational-space algorithm
+// (oscClosedRecursive, feet in contact pinned) evaluated every control step. Argument: solver iterations.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "gaittune/control/stand_controller.hpp"
+#include "gaittune/dynamics/kinematics.hpp"
+#include "gaittune/dynamics/osc_recursive.hpp"
+#include "gaittune/model/urdf.hpp"
+#include "gaittune/model/urdf_collision.hpp"
+#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/simulate.hpp"
+
+namespace gaittune {
+namespace {
+
+struct Quadruped {
+  Model model;
+  RobotConfig config;
+  Quadruped() {
+    const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
+    model = loadUrdf(urdf);
+    attachUrdfCollisions(model, urdf);
+    config = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
+  }
+};
+const Quadruped& quadruped() {
+  static const Quadruped q;
+  return q;
+}
+
+// Stand (or hop: the knee set-points swing at 2 Hz, the robot bouncing on and off the ground) plus the
+// closed-chain operational-space quantities of the feet in contact, as the trot's stance controller will need.
+class LoadedController final : public Controller {
+ public:
+  LoadedController(const Model& m, const RobotConfig& c, bool hop)
+      : model_(m), config_(c), stand_(m, c), ws_(m), os_(m.nv), hop_(hop), groundMass_(groundMassHeuristic(m)) {
+    frames_.reserve(c.feet.size());
+  }
+  std::string name() const override { return hop_ ? "hop+osc" : "stand+osc"; }
+  void reset(const RobotState& x, double t) override { stand_.reset(x, t); }
+  void compute(double t, const RobotState& x, const ContactReadings& cr, Commands& out) override {
+    stand_.compute(t, x, cr, out);
+    if (hop_)
+      for (int k = 0; k < out.kneeDelta.size(); ++k) out.kneeDelta[k] += 0.35 * std::sin(2 * M_PI * 2.0 * t);
+    frames_.clear();
+    for (size_t k = 0; k < cr.feet.size(); ++k)
+      if (cr.feet[k].inContact) frames_.push_back(config_.feet[k]);
+    oscClosedRecursive(model_, ws_, x.q, x.nu, frames_, groundMass_, os_);
+    benchmark::DoNotOptimize(os_.b);
+  }
+
+ private:
+  const Model& model_;
+  const RobotConfig& config_;
+  StandController stand_;
+  DynamicsWorkspace ws_;
+  OperationalSpace os_;
+  bool hop_;
+  double groundMass_;
+  std::vector<int> frames_;
+};
+
+void run(benchmark::State& state, bool hop) {
+  const Quadruped& q = quadruped();
+  sim::SimOptions opt;
+  opt.solverIterations = static_cast<int>(state.range(0));
+  double simulated = 0, wall = 0, bullet = 0, ctrl = 0, drift = 0, grf = 0, pen = 0;
+  for (auto _ : state) {
+    sim::Simulation sim(q.model, q.config, opt);
+    LoadedController ctl(q.model, sim.config(), hop);
+    RobotState x = sim.state();
+    DynamicsWorkspace ws(q.model);
+    forwardKinematics(q.model, ws, x.q);
+    x.q[2] += q.config.footRadius - framePositionWorld(q.model, ws, q.config.feet[0]).z();
+    sim.setState(x);
+    Commands c;
+    c.resize(q.model, sim.config());
+    ctl.compute(0, x, sim.contacts(), c);
+    sim.setKneeDelta(c.kneeDelta);
+    sim::SimulateOptions so;
+    so.duration = 5;
+    so.record = false;
+    const auto s = sim::simulate(sim, ctl, so, nullptr);
+    simulated += s.survivedSeconds;
+    wall += s.wallSeconds;
+    bullet += s.bulletSeconds;
+    ctrl += s.controllerSeconds;
+    drift = s.footDriftMax;
+    grf = s.grfZOverMg;
+    pen = s.maxPenetration;
+    if (s.fell) state.SkipWithError("fell");
+  }
+  state.counters["rtf"] = simulated / wall;
+  state.counters["bullet_us"] = 1e6 * bullet / (simulated * 1000);
+  state.counters["ctrl_us"] = 1e6 * ctrl / (simulated * 1000);
+  state.counters["drift_mm"] = drift * 1e3;
+  state.counters["grf_mg"] = grf;
+  state.counters["pen_mm"] = pen * 1e3;
+}
+
+void BM_RealTimeFactorStanding(benchmark::State& s) { run(s, false); }
+void BM_RealTimeFactorHopping(benchmark::State& s) { run(s, true); }
+BENCHMARK(BM_RealTimeFactorStanding)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(30)
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK(BM_RealTimeFactorHopping)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(30)
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
+}  // namespace
+}  // namespace gaittune

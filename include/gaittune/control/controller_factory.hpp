@@ -1,0 +1,27 @@
+// Controllers by name for the command line and the tuner. New controllers add a row to the table in
+// src/control/controller_factory.cpp (an explicit table: static self-registration is dropped by the linker
+// from a static library).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gaittune/model/robot_io.hpp"
+
+namespace gaittune {
+
+// Everything a controller may be built from. The referenced objects must outlive the controller.
+struct ControllerContext {
+  const Model& model;
+  const RobotConfig& config;
+  double controlRate = 1000;  // Hz
+  std::string paramsFile;     // --params (controllers that take a parameter set)
+  double speed = 0;           // --speed, commanded forward speed (m/s)
+};
+
+std::vector<std::string> controllerNames();
+// Throws InputError("", "--controller", "one of ...") for an unknown name.
+std::unique_ptr<Controller> makeController(const std::string& name, const ControllerContext& context);
+
+}  // namespace gaittune

@@ -1,0 +1,26 @@
+// Recursive operational-space dynamics of a floating-base tree, O(n d): paper Table 1 (open chain, measured
+// contact forces) and Table 2 (closed chain, feet pinned by the big-ground-inertia approximation).
+//
+// Legend: IA articulated inertia (ends as Lambda_t), betaA articulated bias force (ends in b_t via Eq. 41),
+// B[i] the torque-force couplings B_ik of Eq. 32 (the last row of B[0] is J-bar^T's joint columns),
+// D_i = (Phi^T IA Phi)^-1, K_i = Phi D Phi^T, L_i^T = 1 - IA K (Eq. 37), zeta_i = v_i x Phi_i qd_i.
+// Correction to the printed paper (see shared/seed/README.md): the contact force enters as
+// f_i^e = +^{c_i}X_i^T f^e_{c_i}.
+#pragma once
+
+#include "gaittune/dynamics/operational_space.hpp"
+#include "gaittune/dynamics/workspace.hpp"
+
+namespace gaittune {
+
+// Table 1: Lambda_t, J-bar_t^T, b_t given the measured contact forces in contacts.forcesWorld.
+void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts,
+                      OperationalSpace& out);
+
+// Tables 1+2: Lambda~_t, J~_t^T, b~_t with each contact frame pinned through a ground point mass groundMass.
+void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
+                        double groundMass, OperationalSpace& out);
+
+}  // namespace gaittune

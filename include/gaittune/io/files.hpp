@@ -1,0 +1,46 @@
+// Output files that are never half-written: content goes to a temporary beside the target and is renamed
+// into place, so a crash or a bad input never corrupts what a previous run wrote.
+#pragma once
+
+#include <fstream>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace gaittune::io {
+
+// Writes content to path atomically (temporary file + rename). Creates parent directories.
+void writeFileAtomic(const std::string& path, const std::string& content);
+// Reads a whole file; throws InputError(path, "", "cannot read file") when it cannot.
+std::string readFile(const std::string& path);
+void ensureDirectory(const std::string& dir);
+
+// A CSV with a header row (units in the column names, e.g. "time_s", "roll_deg"); rows are doubles printed with
+// 17 significant digits (bit-exact round trip). Written to path.tmp and renamed on close().
+class CsvWriter {
+ public:
+  CsvWriter(std::string path, std::vector<std::string> header);
+  ~CsvWriter();  // closes (renames) if not yet closed
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  void row(std::span<const double> values);
+  void row(std::initializer_list<double> values) { row(std::span<const double>(values.begin(), values.size())); }
+  void close();
+  const std::vector<std::string>& header() const { return header_; }
+
+ private:
+  std::string path_, tmp_;
+  std::vector<std::string> header_;
+  std::ofstream out_;
+  bool closed_ = false;
+};
+
+// Reads a numeric CSV written by CsvWriter: header and rows.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const;  // -1 if absent
+};
+CsvTable readCsv(const std::string& path);
+
+}  // namespace gaittune::io

@@ -1,0 +1,92 @@
+// What a controller sees and returns each control step (contact readings in, joint torques and knee spring
+// set-points out), and the robot's actuation layout (feet, knee series springs, stand pose). No Bullet here:
+// the simulator fills these types, the controller reads them, neither sees the other.
+//
+// Legend:
+//   feet[k]          frame index of foot k (a point foot, sphere centre); ContactReadings are in this order
+//   knees[k]         body index of knee k (its joint carries the series spring); Commands::kneeDelta in this order
+//   KneeSpring       tau_knee = k (theta0 + delta - theta) - c thetadot, delta moved by the actuator at
+//                    |d delta/dt| <= deltaRateMax toward its command
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "gaittune/model/model.hpp"
+#include "gaittune/model/state.hpp"
+
+namespace gaittune {
+
+// One foot's contact this step. Forces are world-frame forces of the ground ON the robot (N), summed over the
+// foot's contact points; the force is the solver's impulse over the step divided by dt.
+struct ContactReading {
+  bool inContact = false;
+  Vec3 force_W = Vec3::Zero();  // ground reaction force on the robot, world frame (N)
+  Vec3 point_W = Vec3::Zero();  // contact point (on the ground side), world frame (m); the foot centre if none
+  double slipSpeed = 0;         // tangential speed of the foot's contact point relative to the ground (m/s)
+};
+
+struct ContactReadings {
+  std::vector<ContactReading> feet;  // one per RobotConfig::feet, same order
+  bool bodyContact = false;          // any non-foot collider touches the ground (a fall)
+  Vec3 totalForce_W() const {
+    Vec3 f = Vec3::Zero();
+    for (const auto& c : feet) f += c.force_W;
+    return f;
+  }
+};
+
+struct KneeSpring {
+  double stiffness = 0;     // k, N*m/rad
+  double damping = 0;       // c, N*m*s/rad
+  double restAngle = 0;     // theta0, rad (joint coordinate of the knee at zero spring torque, delta = 0)
+  double deltaRateMax = 0;  // actuator speed limit on delta, rad/s
+  double deltaMin = -1e300, deltaMax = 1e300;  // actuator travel, rad
+  double torque(double theta, double thetaDot, double delta) const {
+    return stiffness * (restAngle + delta - theta) - damping * thetaDot;
+  }
+  // Elastic energy stored in the spring (J).
+  double energy(double theta, double delta) const {
+    const double e = restAngle + delta - theta;
+    return 0.5 * stiffness * e * e;
+  }
+};
+
+// The robot's actuation layout, loaded from the model-side YAML next to the URDF (sim/robot_config.hpp).
+struct RobotConfig {
+  std::string sourceFile;
+  std::vector<int> feet;      // frame indices
+  std::vector<int> knees;     // body indices of spring-loaded knee joints
+  KneeSpring spring;          // the same spring on every knee
+  Eigen::VectorXd standPose;  // joint positions (nv - 6, body order) of the standing posture
+  double footRadius = 0.025;  // m, sphere collider at each foot frame
+  bool hasSpring() const { return !knees.empty() && spring.stiffness > 0; }
+};
+
+// What the controller returns. tau: one torque per joint (body order, nv - 6 entries; N*m or N). On a knee
+// the spring torque is added to tau's entry (the paper's controllers leave that entry at 0, the knee then
+// being driven through its spring only). kneeDelta: the commanded spring set-point delta per knee
+// (RobotConfig::knees order); the actuator follows it at its speed limit.
+struct Commands {
+  Eigen::VectorXd tau;
+  Eigen::VectorXd kneeDelta;
+  void resize(const Model& model, const RobotConfig& config) {
+    tau = Eigen::VectorXd::Zero(model.numJoints());
+    kneeDelta = Eigen::VectorXd::Zero(static_cast<int>(config.knees.size()));
+  }
+};
+
+// A controller called at a fixed rate (default 1 kHz). It must not allocate in compute() and must be
+// deterministic: the same sequence of inputs after reset() gives the same outputs.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string name() const = 0;
+  // Called once before the first step of a run, with the initial state.
+  virtual void reset(const RobotState& initial, double time) = 0;
+  // state: q, nu in the project convention; contacts: this step's readings; out: pre-sized by the caller.
+  virtual void compute(double time, const RobotState& state, const ContactReadings& contacts, Commands& out) = 0;
+};
+
+}  // namespace gaittune

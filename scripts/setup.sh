@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs every Debian package gaittune needs (idempotent: quick when all is present) and builds it.
+# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libeigen3-dev
+  libbullet-dev libbullet-extras-dev
+  libnlopt-cxx-dev
+  libceres-dev
+  liburdfdom-dev
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
+  libsqlitecpp-dev libsqlite3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libtbb-dev
+  gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+build=1 build_dir=build sanitize=OFF
+while (($#)); do
+  case "$1" in
+    --no-build) build=0 ;;
+    --build-dir) build_dir="$2"; shift ;;
+    --sanitize) sanitize=ON ;;
+    *) echo "setup: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+((build)) || exit 0
+
+build_type=Release
+[ "$sanitize" = ON ] && build_type=RelWithDebInfo
+if [ ! -f "$build_dir/build.ninja" ]; then
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" >/dev/null
+fi
+cmake --build "$build_dir" -j"$(nproc)"

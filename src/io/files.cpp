@@ -1,0 +1,105 @@
+#include "gaittune/io/files.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "gaittune/common/error.hpp"
+
+namespace gaittune::io {
+
+namespace fs = std::filesystem;
+
+void ensureDirectory(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create directory " + dir + ": " + ec.message());
+}
+
+void writeFileAtomic(const std::string& path, const std::string& content) {
+  ensureDirectory(fs::path(path).parent_path().string());
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("write failed: " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot read file (missing or unreadable)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CsvWriter::CsvWriter(std::string path, std::vector<std::string> header)
+    : path_(std::move(path)), tmp_(path_ + ".tmp"), header_(std::move(header)) {
+  ensureDirectory(fs::path(path_).parent_path().string());
+  out_.open(tmp_, std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot write " + tmp_);
+  for (size_t i = 0; i < header_.size(); ++i) out_ << (i ? "," : "") << header_[i];
+  out_ << '\n';
+  out_ << std::setprecision(17);
+}
+
+CsvWriter::~CsvWriter() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void CsvWriter::row(std::span<const double> values) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) out_ << ',';
+    out_ << values[i];
+  }
+  out_ << '\n';
+}
+
+void CsvWriter::close() {
+  if (closed_) return;
+  closed_ = true;
+  out_.close();
+  fs::rename(tmp_, path_);
+}
+
+int CsvTable::column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+CsvTable readCsv(const std::string& path) {
+  std::istringstream in(readFile(path));
+  CsvTable t;
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path, "header", "a CSV header row");
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) t.header.push_back(cell);
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) {
+      try {
+        row.push_back(std::stod(cell));
+      } catch (...) {
+        throw InputError(path, "line " + std::to_string(lineNo), "numbers, got '" + cell + "'");
+      }
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace gaittune::io

@@ -1,0 +1,85 @@
+#include "gaittune/io/plot.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "gaittune/io/files.hpp"
+
+namespace gaittune::io {
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// gnuplot addresses CSV columns by number; look them up from the header so plots follow the data.
+int columnOf(const std::string& csv, const std::string& name) {
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  std::stringstream hs(header);
+  int i = 1;
+  for (std::string cell; std::getline(hs, cell, ','); ++i)
+    if (cell == name) return i;
+  return -1;
+}
+}  // namespace
+
+bool renderPlot(const std::string& pngPath, const std::vector<PlotPanel>& panels, int width, int height, int columns) {
+  if (panels.empty()) return false;
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  if (height <= 0) height = std::max(360, 260 * rows);
+  std::ostringstream g;
+  g << "set terminal pngcairo size " << width << "," << height << " font 'Sans,9'\n";
+  g << "set output " << quote(pngPath) << "\n";
+  g << "set datafile separator ','\nset key top right font ',8'\nset grid\n";
+  g << "set multiplot layout " << rows << "," << columns << "\n";
+  for (const auto& p : panels) {
+    g << "unset logscale\nunset arrow\nunset label\n";
+    g << "set title " << quote(p.title) << "\nset xlabel " << quote(p.xlabel) << "\nset ylabel " << quote(p.ylabel)
+      << "\n";
+    g << (p.logx ? "set logscale x\nset format x '10^{%L}'\n" : "set format x '%g'\n");
+    g << (p.logy ? "set logscale y\nset format y '10^{%L}'\n" : "set format y '%g'\n");
+    g << "set xrange " << (p.xrange.empty() ? "[*:*]" : p.xrange) << "\n";
+    g << "set yrange " << (p.yrange.empty() ? "[*:*]" : p.yrange) << "\n";
+    for (size_t k = 0; k < p.verticalLines.size(); ++k) {
+      g << "set arrow from " << p.verticalLines[k] << ", graph 0 to " << p.verticalLines[k]
+        << ", graph 1 nohead dt 2 lc rgb '#555555'\n";
+      if (k < p.verticalLabels.size())
+        g << "set label " << quote(p.verticalLabels[k]) << " at " << p.verticalLines[k]
+          << ", graph 0.95 offset 0.5,0 font ',8'\n";
+    }
+    g << p.raw << "\n";
+    g << "plot ";
+    bool first = true;
+    for (const auto& s : p.series) {
+      const int cx = columnOf(s.csvPath, s.xColumn), cy = columnOf(s.csvPath, s.yColumn);
+      if (cx < 0 || cy < 0) {
+        std::cerr << "plot: " << s.csvPath << " has no column " << (cx < 0 ? s.xColumn : s.yColumn) << "\n";
+        continue;
+      }
+      g << (first ? "" : ", ") << quote(s.csvPath) << " using " << cx << ":" << cy << " skip 1 with " << s.style
+        << " title " << quote(s.title) << " " << s.extra;
+      first = false;
+    }
+    if (first) g << "NaN notitle";
+    g << "\n";
+  }
+  g << "unset multiplot\n";
+  const std::string script = pngPath + ".gnuplot";
+  writeFileAtomic(script, g.str());
+  const std::string cmd = "gnuplot " + quote(script) + " 2>" + quote(pngPath + ".log");
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::cerr << "plot: gnuplot failed for " << pngPath << " (see " << pngPath << ".log)\n";
+    return false;
+  }
+  std::filesystem::remove(pngPath + ".log");
+  return true;
+}
+
+}  // namespace gaittune::io

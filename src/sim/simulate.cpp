@@ -1,0 +1,184 @@
+#include "gaittune/sim/simulate.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/dynamics/kinematics.hpp"
+#include "gaittune/dynamics/workspace.hpp"
+
+namespace gaittune::sim {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+}  // namespace
+
+int Trajectory::column(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+Vec3 rollPitchYaw(const Quat& q) {
+  const Mat3 R = q.normalized().toRotationMatrix();
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+}
+
+SimulateSummary simulate(Simulation& sim, Controller& controller, const SimulateOptions& opt, Trajectory* record) {
+  const Model& model = sim.model();
+  const RobotConfig& cfg = sim.config();
+  if (!(opt.duration >= 0) || !std::isfinite(opt.duration)) throw InputError("", "--duration", "a duration >= 0 s");
+  if (!(opt.controlRate > 0)) throw InputError("", "control rate", "a positive rate (Hz)");
+  const double ratio = 1.0 / (opt.controlRate * sim.dt());
+  const int substeps = static_cast<int>(std::lround(ratio));
+  if (substeps < 1 || std::abs(ratio - substeps) > 1e-9)
+    throw InputError("", "control rate",
+                     "a whole number of simulation steps (dt = " + std::to_string(sim.dt()) + " s) per control period");
+  const int nj = model.numJoints();
+  const int nf = static_cast<int>(cfg.feet.size());
+  const double mg = model.totalMass() * model.gravity.norm();
+
+  // Record layout.
+  if (record) {
+    record->columns.clear();
+    record->data.clear();
+    auto& c = record->columns;
+    c = {"time_s",      "base_x_m",    "base_y_m",    "base_z_m",     "quat_w",        "quat_x",        "quat_y",
+         "quat_z",      "roll_deg",    "pitch_deg",   "yaw_deg",      "base_wx_rad_s", "base_wy_rad_s", "base_wz_rad_s",
+         "base_vx_m_s", "base_vy_m_s", "base_vz_m_s", "world_vx_m_s", "world_vy_m_s",  "world_vz_m_s"};
+    for (int k = 0; k < nf; ++k) {
+      const std::string n = model.frames[cfg.feet[k]].name;
+      for (const char* s : {"_contact", "_grf_x_n", "_grf_y_n", "_grf_z_n", "_slip_m_s"}) c.push_back(n + s);
+    }
+    c.push_back("body_contact");
+    for (int j = 0; j < nj; ++j) c.push_back("q_" + model.bodies[j + 1].jointName + "_rad");
+    for (int j = 0; j < nj; ++j) c.push_back("qd_" + model.bodies[j + 1].jointName + "_rad_s");
+    for (int j = 0; j < nj; ++j) c.push_back("tau_" + model.bodies[j + 1].jointName + "_nm");
+    for (size_t k = 0; k < cfg.knees.size(); ++k) c.push_back("delta_" + model.bodies[cfg.knees[k]].jointName + "_rad");
+    const size_t steps = static_cast<size_t>(opt.duration * opt.controlRate / std::max(1, opt.recordEvery)) + 2;
+    record->data.reserve(steps * c.size());
+  }
+  auto writeRow = [&](const Simulation& s) {
+    if (!record) return;
+    auto& d = record->data;
+    const RobotState& x = s.state();
+    const Quat qt = x.baseOrientation();
+    const Vec3 rpy = rollPitchYaw(qt) * (180.0 / M_PI);
+    const Vec3 vW = qt.normalized().toRotationMatrix() * x.nu.segment<3>(3);
+    d.push_back(s.time());
+    for (int i = 0; i < 7; ++i) d.push_back(x.q[i]);
+    for (int i = 0; i < 3; ++i) d.push_back(rpy[i]);
+    for (int i = 0; i < 6; ++i) d.push_back(x.nu[i]);
+    for (int i = 0; i < 3; ++i) d.push_back(vW[i]);
+    for (const auto& c : s.contacts().feet) {
+      d.push_back(c.inContact ? 1 : 0);
+      for (int i = 0; i < 3; ++i) d.push_back(c.force_W[i]);
+      d.push_back(c.slipSpeed);
+    }
+    d.push_back(s.contacts().bodyContact ? 1 : 0);
+    for (int j = 0; j < nj; ++j) d.push_back(x.q[7 + j]);
+    for (int j = 0; j < nj; ++j) d.push_back(x.nu[6 + j]);
+    for (int j = 0; j < nj; ++j) d.push_back(s.appliedTorques()[j]);
+    for (int k = 0; k < s.kneeDelta().size(); ++k) d.push_back(s.kneeDelta()[k]);
+  };
+
+  SimulateSummary sum;
+  Commands cmd;
+  cmd.resize(model, cfg);
+  cmd.kneeDelta = sim.kneeDelta();
+  controller.reset(sim.state(), sim.time());
+  const double h0 = sim.state().q[2] - sim.groundHeight(sim.state().q[0], sim.state().q[1]);
+  sum.minBodyHeight = sum.maxBodyHeight = h0;
+  const int steps = static_cast<int>(std::llround(opt.duration * opt.controlRate));
+
+  // Foot drift: anchor at touchdown, largest horizontal excursion while the contact lasts.
+  DynamicsWorkspace ws(model);
+  std::vector<Vec3> anchor(nf, Vec3::Zero());
+  std::vector<bool> wasInContact(nf, false);
+  double grfSum = 0;
+  const double t0 = sim.time();
+  writeRow(sim);
+
+  const auto wall0 = Clock::now();
+  Clock::duration tCtrl{}, tBullet{};
+  for (int k = 0; k < steps; ++k) {
+    const auto a = Clock::now();
+    controller.compute(sim.time(), sim.state(), sim.contacts(), cmd);
+    const auto b = Clock::now();
+    for (int s = 0; s < substeps; ++s) sim.step(cmd);
+    const auto c = Clock::now();
+    tCtrl += b - a;
+    tBullet += c - b;
+    ++sum.controlSteps;
+
+    const RobotState& x = sim.state();
+    const ContactReadings& cr = sim.contacts();
+    forwardKinematics(model, ws, x.q);
+    for (int f = 0; f < nf; ++f) {
+      const Vec3 p = framePositionWorld(model, ws, cfg.feet[f]);
+      if (cr.feet[f].inContact) {
+        if (!wasInContact[f]) anchor[f] = p;
+        sum.footDriftMax = std::max(sum.footDriftMax, (p - anchor[f]).head<2>().norm());
+      }
+      wasInContact[f] = cr.feet[f].inContact;
+    }
+    grfSum += cr.totalForce_W().z();
+    sum.maxPenetration = std::max(sum.maxPenetration, sim.maxFootPenetration());
+    const double h = x.q[2] - sim.groundHeight(x.q[0], x.q[1]);
+    sum.minBodyHeight = std::min(sum.minBodyHeight, h);
+    sum.maxBodyHeight = std::max(sum.maxBodyHeight, h);
+    if (record && (k + 1) % std::max(1, opt.recordEvery) == 0) writeRow(sim);
+
+    if (sim.options().ground) {
+      const Vec3 rpy = rollPitchYaw(x.baseOrientation());
+      std::string reason;
+      if (cr.bodyContact)
+        reason = "body contact";
+      else if (std::abs(rpy[0]) > opt.fallAngle || std::abs(rpy[1]) > opt.fallAngle)
+        reason = "roll/pitch";
+      else if (h < opt.fallHeightFraction * h0)
+        reason = "height";
+      if (!reason.empty() && !sum.fell) {
+        sum.fell = true;
+        sum.fallReason = reason;
+        sum.survivedSeconds = sim.time() - t0;
+        if (opt.stopOnFall) break;
+      }
+    }
+    if (opt.onStep && !opt.onStep(sim)) break;
+  }
+  const auto wall1 = Clock::now();
+  sum.wallSeconds = seconds(wall1 - wall0);
+  sum.bulletSeconds = seconds(tBullet);
+  sum.controllerSeconds = seconds(tCtrl);
+  const double simulated = sim.time() - t0;
+  if (!sum.fell) sum.survivedSeconds = simulated;
+  sum.realTimeFactor = sum.wallSeconds > 0 ? simulated / sum.wallSeconds : 0;
+  sum.grfZOverMg = sum.controlSteps > 0 ? grfSum / sum.controlSteps / mg : 0;
+  return sum;
+}
+
+void writeTrajectoryCsv(const std::string& path, const Trajectory& t) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  const std::string tmp = path + ".tmp";
+  {
+    FILE* f = std::fopen(tmp.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    for (size_t i = 0; i < t.columns.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", t.columns[i].c_str());
+    std::fputc('\n', f);
+    const size_t nc = t.columns.size();
+    for (int r = 0; r < t.rows(); ++r) {
+      for (size_t i = 0; i < nc; ++i) std::fprintf(f, "%s%.17g", i ? "," : "", t.data[r * nc + i]);
+      std::fputc('\n', f);
+    }
+    if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace gaittune::sim

@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<!-- Bad input for tests/model/urdf_test.cpp: the <robot> element is never closed. -->
+<robot name="unclosed">
+  <link name="base">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>

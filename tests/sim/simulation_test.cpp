@@ -1,0 +1,378 @@
+// The Bullet simulation against our dynamics (one-step acceleration vs ABA, mass matrix vs CRBA), standing,
+// a passive drop (no energy gain), determinism and bad input.
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/control/controller_factory.hpp"
+#include "gaittune/control/stand_controller.hpp"
+#include "gaittune/dynamics/aba.hpp"
+#include "gaittune/dynamics/crba.hpp"
+#include "gaittune/dynamics/kinematics.hpp"
+#include "gaittune/model/urdf.hpp"
+#include "gaittune/model/urdf_collision.hpp"
+#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/simulate.hpp"
+#include "support/bullet_inverse_dynamics.hpp"
+
+namespace gaittune {
+namespace {
+
+namespace bid = btInverseDynamicsBullet3;
+
+const std::string kSrc = GAITTUNE_SOURCE_DIR;
+
+struct Robot {
+  Model model;
+  RobotConfig config;
+};
+
+Robot loadRobot(const std::string& urdf, bool withYaml) {
+  Robot r;
+  r.model = loadUrdf(kSrc + "/models/" + urdf);
+  attachUrdfCollisions(r.model, kSrc + "/models/" + urdf);
+  r.config = withYaml ? sim::loadRobotConfig(sim::robotConfigPathFor(kSrc + "/models/" + urdf), r.model)
+                      : sim::defaultRobotConfig(r.model);
+  return r;
+}
+
+RobotState randomState(const Model& model, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  RobotState x = RobotState::neutral(model);
+  x.q.head<3>() = Vec3(u(rng), u(rng), 1 + u(rng));
+  x.setBaseOrientation(Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const JointLimits& L = model.bodies[j + 1].limits;
+    const double lo = std::max(L.lower, -1.5), hi = std::min(L.upper, 1.5);
+    x.q[7 + j] = lo + (hi - lo) * (0.2 + 0.6 * (0.5 + 0.5 * u(rng)));  // well inside the limits
+  }
+  for (int i = 0; i < model.nv; ++i) x.nu[i] = 2 * u(rng);
+  return x;
+}
+
+// Free floating, gravity on, known torques: the velocity change Bullet integrates over one tiny step, read
+// back in our convention, is our ABA's nudot. dt = 1e-8 s: the finite difference's O(dt) error (~1e-8
+// relative) and its rounding (~1e-8) both sit far below the 1e-6 tolerance.
+class SimVersusDynamics : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SimVersusDynamics, OneStepAccelerationMatchesAba) {
+  Robot r = loadRobot(GetParam(), false);
+  sim::SimOptions opt;
+  opt.ground = false;
+  opt.dt = 1e-8;
+  sim::Simulation sim(r.model, r.config, opt);
+  DynamicsWorkspace ws(r.model);
+  std::mt19937 rng(3);
+  Commands cmd;
+  cmd.resize(r.model, r.config);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 10; ++trial) {
+    const RobotState x0 = randomState(r.model, rng);
+    for (int j = 0; j < cmd.tau.size(); ++j) cmd.tau[j] = 20 * u(rng);
+    sim.setState(x0);
+    sim.step(cmd);
+    const Eigen::VectorXd fd = (sim.state().nu - x0.nu) / opt.dt;
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.model.nv), nudot(r.model.nv);
+    tau.tail(r.model.numJoints()) = sim.appliedTorques();
+    aba(r.model, ws, x0.q, x0.nu, tau, nudot);
+    EXPECT_LE((fd - nudot).norm(), 1e-6 * nudot.norm())
+        << "trial " << trial << "\nBullet " << fd.transpose() << "\nABA    " << nudot.transpose();
+  }
+}
+
+// Bullet's mass matrix of the btMultiBody we built, from the multibody's own link data (COM frames, principal
+// inertias, pivot offsets as Bullet stores them) through BulletInverseDynamics, mapped to our velocity
+// coordinates (Bullet's base velocity is the COM's in principal axes): equals our CRBA.
+TEST_P(SimVersusDynamics, BulletMassMatrixEqualsCrba) {
+  Robot r = loadRobot(GetParam(), false);
+  sim::SimOptions opt;
+  opt.ground = false;
+  sim::Simulation sim(r.model, r.config, opt);
+  btMultiBody* mb = sim.multiBody();
+  auto toV = [](const btVector3& v) { return bid::vec3(v); };
+  bid::MultiBodyTree tree;
+  // Body frames for Bullet ID: at each pivot, oriented as Bullet's link (COM) frame; the base's at its COM.
+  {
+    const btVector3 I0 = mb->getBaseInertia();
+    btMatrix3x3 I;
+    I.setValue(I0.x(), 0, 0, 0, I0.y(), 0, 0, 0, I0.z());
+    ASSERT_EQ(
+        tree.addBody(0, -1, bid::FLOATING, toV(btVector3(0, 0, 0)), bid::mat33(btMatrix3x3::getIdentity()),
+                     toV(btVector3(0, 0, 1)), mb->getBaseMass(), toV(btVector3(0, 0, 0)), bid::mat33(I), 0, nullptr),
+        0);
+  }
+  for (int i = 0; i < mb->getNumLinks(); ++i) {
+    const btMultibodyLink& L = mb->getLink(i);
+    const btVector3 d = L.m_dVector;  // pivot -> COM, this frame
+    const btVector3 parentD = L.m_parent >= 0 ? mb->getLink(L.m_parent).m_dVector : btVector3(0, 0, 0);
+    const btVector3 r = parentD + L.m_eVector;  // parent pivot -> this pivot, parent frame
+    btMatrix3x3 I;
+    I.setValue(L.m_inertiaLocal.x(), 0, 0, 0, L.m_inertiaLocal.y(), 0, 0, 0, L.m_inertiaLocal.z());
+    btMatrix3x3 dd;  // parallel axis: I_pivot = I_com + m (|d|^2 1 - d d^T)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) dd[a][b] = L.m_mass * ((a == b ? d.length2() : 0) - d[a] * d[b]);
+    const bool revolute = L.m_jointType == btMultibodyLink::eRevolute;
+    ASSERT_EQ(tree.addBody(i + 1, L.m_parent + 1, revolute ? bid::REVOLUTE : bid::PRISMATIC, toV(r),
+                           bid::mat33(btMatrix3x3(L.m_zeroRotParentToThis)),
+                           toV(revolute ? L.getAxisTop(0) : L.getAxisBottom(0)), L.m_mass, toV(d), bid::mat33(I + dd),
+                           0, nullptr),
+              0);
+  }
+  ASSERT_EQ(tree.finalize(), 0);
+  DynamicsWorkspace ws(r.model);
+  std::mt19937 rng(5);
+  // nu_Bullet = T nu_ours with T = blockdiag(CX_0, 1): C the base's COM frame (origin c0, axes Rc0).
+  const Vec3 c0 = r.model.bodies[0].inertia.com();
+  const btQuaternion& zero = mb->getWorldToBaseRot();
+  (void)zero;
+  for (int trial = 0; trial < 5; ++trial) {
+    const RobotState x = randomState(r.model, rng);
+    sim.setState(x);
+    // Bullet's base axes relative to our base frame, from the simulator's own base pose.
+    const btMatrix3x3 R_CW(mb->getWorldToBaseRot());
+    Mat3 R_WC;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) R_WC(a, b) = R_CW[b][a];
+    const Mat3 Rc0 = x.baseOrientation().toRotationMatrix().transpose() * R_WC;
+    bid::vecx q(r.model.nv);
+    for (int i = 0; i < 6; ++i) q(i) = 0;
+    for (int j = 0; j < r.model.numJoints(); ++j) q(6 + j) = mb->getJointPos(j);
+    bid::matxx Hb(r.model.nv, r.model.nv);
+    ASSERT_EQ(tree.calculateMassMatrix(q, &Hb), 0);
+    Eigen::MatrixXd H(r.model.nv, r.model.nv);
+    for (int a = 0; a < r.model.nv; ++a)
+      for (int b = 0; b < r.model.nv; ++b) H(a, b) = Hb(a, b);
+    Eigen::MatrixXd T = Eigen::MatrixXd::Identity(r.model.nv, r.model.nv);
+    T.topLeftCorner<6, 6>() = Transform{Rc0.transpose(), c0}.matrix();
+    const Eigen::MatrixXd Hours = T.transpose() * H * T;
+    crba(r.model, ws, x.q);
+    EXPECT_LE((Hours - ws.H).norm(), 1e-10 * ws.H.norm()) << "trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, SimVersusDynamics, ::testing::Values("quadruped.urdf", "test/hexapod.urdf"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (auto& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+// The stand pose with the feet on the ground, the knee actuators where the controller wants them.
+void placeStanding(sim::Simulation& sim, Controller& ctl, double above = 0) {
+  const Model& m = sim.model();
+  RobotState x = RobotState::neutral(m);
+  x.q.tail(m.numJoints()) = sim.config().standPose;
+  DynamicsWorkspace ws(m);
+  forwardKinematics(m, ws, x.q);
+  double lift = -1e300;
+  for (int f : sim.config().feet) lift = std::max(lift, sim.config().footRadius - framePositionWorld(m, ws, f).z());
+  x.q[2] = lift + above;
+  sim.setState(x);
+  Commands c;
+  c.resize(m, sim.config());
+  ctl.reset(x, 0);
+  ctl.compute(0, x, sim.contacts(), c);
+  sim.setKneeDelta(c.kneeDelta);
+}
+
+TEST(Simulation, StandsTenSecondsWithoutDrift) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  sim::Simulation sim(r.model, r.config);
+  StandController ctl(r.model, sim.config());
+  placeStanding(sim, ctl);
+  sim::SimulateOptions opt;
+  opt.duration = 10;
+  sim::Trajectory traj;
+  const auto s = sim::simulate(sim, ctl, opt, &traj);
+  EXPECT_FALSE(s.fell) << s.fallReason;
+  EXPECT_LT(s.footDriftMax, 1e-3);
+  EXPECT_NEAR(s.grfZOverMg, 1.0, 0.01);
+  const double mg = r.model.totalMass() * 9.81;
+  EXPECT_NEAR(sim.contacts().totalForce_W().z(), mg, 0.01 * mg);  // and at the end, not only on average
+  EXPECT_LT(sim.contacts().totalForce_W().head<2>().norm(), 0.01 * mg);
+  int bodyCol = traj.column("body_contact");
+  for (int row = 0; row < traj.rows(); ++row) ASSERT_EQ(traj.at(row, bodyCol), 0) << "row " << row;
+}
+
+// A controller doing nothing: joints free, knee springs at their rest set-point.
+class Passive final : public Controller {
+ public:
+  explicit Passive(Eigen::VectorXd delta) : delta_(std::move(delta)) {}
+  std::string name() const override { return "passive"; }
+  void reset(const RobotState&, double) override {}
+  void compute(double, const RobotState&, const ContactReadings&, Commands& out) override {
+    out.tau.setZero();
+    out.kneeDelta = delta_;
+  }
+  Eigen::VectorXd delta_;
+};
+
+double totalEnergy(const sim::Simulation& sim) {
+  const Model& m = sim.model();
+  DynamicsWorkspace ws(m);
+  forwardKinematics(m, ws, sim.state().q, sim.state().nu);
+  double e = kineticEnergy(m, ws) + potentialEnergy(m, ws);
+  for (size_t k = 0; k < sim.config().knees.size(); ++k)
+    e += sim.config().spring.energy(sim.state().q[7 + sim.config().knees[k] - 1], sim.kneeDelta()[k]);
+  return e;
+}
+
+TEST(Simulation, DropOntoPassiveSpringsGainsNoEnergy) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  sim::Simulation sim(r.model, r.config);
+  StandController stand(r.model, sim.config());
+  placeStanding(sim, stand, 0.2);
+  Passive passive(sim.kneeDelta());
+  const double e0 = totalEnergy(sim);
+  double emax = e0, eFlightEnd = e0;
+  bool touched = false;
+  for (int k = 0; k < 1000; ++k) {
+    Commands c;
+    c.resize(r.model, sim.config());
+    passive.compute(sim.time(), sim.state(), sim.contacts(), c);
+    sim.step(c);
+    const double e = totalEnergy(sim);
+    emax = std::max(emax, e);
+    bool any = false;
+    for (const auto& f : sim.contacts().feet) any |= f.inContact;
+    if (!touched && !any) eFlightEnd = e;
+    touched |= any;
+  }
+  ASSERT_TRUE(touched);
+  const double scale = r.model.totalMass() * 9.81 * 0.2;  // the drop's potential energy
+  EXPECT_LE(eFlightEnd - e0, 1e-3 * scale) << "energy drift in flight";
+  EXPECT_LE(emax - e0, 1e-3 * scale) << "energy gained across the bounce";
+  EXPECT_LT(totalEnergy(sim), e0 - 0.1 * scale) << "contact and spring damping dissipate";
+}
+
+TEST(Simulation, DeterministicBitForBit) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  std::vector<double> runs[2];
+  for (auto& out : runs) {
+    sim::Simulation sim(r.model, r.config);
+    StandController ctl(r.model, sim.config());
+    placeStanding(sim, ctl, 0.05);  // a drop: contacts made and broken
+    sim::SimulateOptions opt;
+    opt.duration = 2;
+    sim::Trajectory traj;
+    sim::simulate(sim, ctl, opt, &traj);
+    out = traj.data;
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  EXPECT_EQ(std::memcmp(runs[0].data(), runs[1].data(), runs[0].size() * sizeof(double)), 0);
+}
+
+TEST(Simulation, SetStateIsExactAndRepeatable) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  sim::Simulation sim(r.model, r.config);
+  StandController ctl(r.model, sim.config());
+  placeStanding(sim, ctl, 0.02);
+  Commands c;
+  c.resize(r.model, sim.config());
+  for (int k = 0; k < 300; ++k) {
+    ctl.compute(sim.time(), sim.state(), sim.contacts(), c);
+    sim.step(c);
+  }
+  const RobotState mid = sim.state();
+  const Eigen::VectorXd delta = sim.kneeDelta();
+  sim.setState(mid);
+  EXPECT_LE((sim.state().q - mid.q).cwiseAbs().maxCoeff(), 1e-15);
+  std::vector<Eigen::VectorXd> a, b;
+  for (auto* out : {&a, &b}) {
+    sim.setState(mid);
+    sim.setKneeDelta(delta);
+    for (int k = 0; k < 200; ++k) {
+      ctl.compute(sim.time(), sim.state(), sim.contacts(), c);
+      sim.step(c);
+      out->push_back(sim.state().q);
+    }
+  }
+  for (size_t k = 0; k < a.size(); ++k) ASSERT_TRUE(a[k] == b[k]) << "step " << k;
+}
+
+TEST(Simulation, BadInputIsAClearError) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  sim::Simulation sim(r.model, r.config);
+  RobotState x = sim.state();
+  x.nu[4] = std::nan("");
+  EXPECT_THROW(sim.setState(x), InputError);
+  ControllerContext ctx{r.model, r.config};
+  try {
+    makeController("trot-magic", ctx);
+    FAIL() << "no error for an unknown controller";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stand"), std::string::npos) << e.what();
+  }
+  // A spring section without its stiffness.
+  const std::string path = ::testing::TempDir() + "/missing_spring.yaml";
+  {
+    std::ofstream f(path);
+    f << "knee_spring:\n  damping_nms_per_rad: 6\n  rest_angle_rad: 0.9\n  delta_rate_max_rad_per_s: 10\n";
+  }
+  try {
+    sim::loadRobotConfig(path, r.model);
+    FAIL() << "no error for a missing spring field";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "knee_spring.stiffness_nm_per_rad");
+  }
+  // The command line maps it to exit code 2.
+  const std::string cmd = std::string(GAITTUNE_BINARY) + " simulate --controller nope --out " + ::testing::TempDir() +
+                          "/x > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+}
+
+// Friction: the robot standing, launched sideways at 1 m/s: while a foot slides, its horizontal over vertical
+// ground force is the kinetic coefficient 0.6 (not Bullet's product of the two colliders'
+// coefficients: 0.36 if both carried 0.6), and sliding ends with the feet stuck.
+TEST(Simulation, SlidingFeetFeelTheKineticCoefficient) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  sim::Simulation sim(r.model, r.config);
+  StandController ctl(r.model, sim.config());
+  placeStanding(sim, ctl);
+  Commands c;
+  c.resize(r.model, sim.config());
+  for (int k = 0; k < 200; ++k) {  // settle
+    ctl.compute(sim.time(), sim.state(), sim.contacts(), c);
+    sim.step(c);
+  }
+  RobotState x = sim.state();
+  x.nu.segment<3>(3) += Vec3(0, 1.0, 0);  // base coordinates = world here (level, yaw 0)
+  sim.setState(x);
+  double ratioMin = 1e9, ratioMax = 0;
+  int sliding = 0;
+  std::vector<double> slipBefore(sim.contacts().feet.size(), 0.0);
+  for (int k = 0; k < 40; ++k) {
+    ctl.compute(sim.time(), sim.state(), sim.contacts(), c);
+    sim.step(c);
+    // A foot that slipped in the previous step carries the kinetic coefficient and, still sliding, sits on
+    // the edge of its friction cone.
+    for (size_t f = 0; f < slipBefore.size(); ++f) {
+      const auto& cf = sim.contacts().feet[f];
+      if (slipBefore[f] > 0.02 && cf.slipSpeed > 0.02 && cf.force_W.z() > 1) {
+        const double ratio = cf.force_W.head<2>().norm() / cf.force_W.z();
+        ratioMin = std::min(ratioMin, ratio);
+        ratioMax = std::max(ratioMax, ratio);
+        ++sliding;
+      }
+      slipBefore[f] = cf.slipSpeed;
+    }
+  }
+  EXPECT_GT(sliding, 4);
+  EXPECT_NEAR(ratioMin, 0.6, 0.01);
+  EXPECT_NEAR(ratioMax, 0.6, 0.01);
+  for (int k = 0; k < 500; ++k) {
+    ctl.compute(sim.time(), sim.state(), sim.contacts(), c);
+    sim.step(c);
+  }
+  for (const auto& f : sim.contacts().feet) EXPECT_LT(f.slipSpeed, 1e-3);
+}
+
+}  // namespace
+}  // namespace gaittune
