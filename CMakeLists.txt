@@ -66,7 +66,7 @@ gaittune_layer(gaittune_dynamics common spatial model dynamics)
 target_link_libraries(gaittune_dynamics PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)
 
 gaittune_layer(gaittune_io io)
-target_link_libraries(gaittune_io PUBLIC gaittune_dynamics)
+target_link_libraries(gaittune_io PUBLIC gaittune_dynamics nlohmann_json::nlohmann_json yaml-cpp)
 
 set(GAITTUNE_LIBS gaittune_dynamics gaittune_io)
 file(GLOB_RECURSE _sim_srcs CONFIGURE_DEPENDS src/sim/*.cpp)

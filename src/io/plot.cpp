@@ -36,7 +36,7 @@ bool renderPlot(const std::string& pngPath, const std::vector<PlotPanel>& panels
   std::ostringstream g;
   g << "set terminal pngcairo size " << width << "," << height << " font 'Sans,9'\n";
   g << "set output " << quote(pngPath) << "\n";
-  g << "set datafile separator ','\nset key top right font ',8'\nset grid\n";
+  g << "set datafile separator ','\nset key bottom left font ',8'\nset grid\n";
   g << "set multiplot layout " << rows << "," << columns << "\n";
   for (const auto& p : panels) {
     g << "unset logscale\nunset arrow\nunset label\n";
@@ -51,7 +51,7 @@ bool renderPlot(const std::string& pngPath, const std::vector<PlotPanel>& panels
         << ", graph 1 nohead dt 2 lc rgb '#555555'\n";
       if (k < p.verticalLabels.size())
         g << "set label " << quote(p.verticalLabels[k]) << " at " << p.verticalLines[k]
-          << ", graph 0.95 offset 0.5,0 font ',8'\n";
+          << ", graph 0.95 offset 0.5,0 font ',8' noenhanced\n";
     }
     g << p.raw << "\n";
     g << "plot ";
@@ -63,7 +63,7 @@ bool renderPlot(const std::string& pngPath, const std::vector<PlotPanel>& panels
         continue;
       }
       g << (first ? "" : ", ") << quote(s.csvPath) << " using " << cx << ":" << cy << " skip 1 with " << s.style
-        << " title " << quote(s.title) << " " << s.extra;
+        << " title " << quote(s.title) << " noenhanced " << s.extra;
       first = false;
     }
     if (first) g << "NaN notitle";
