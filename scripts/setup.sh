@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs every Debian package gaittune needs (idempotent: quick when all is present) and builds it.
-# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize]
+# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize] [--targets "t1 t2"]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,12 +30,13 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-build=1 build_dir=build sanitize=OFF
+build=1 build_dir=build sanitize=OFF targets=""
 while (($#)); do
   case "$1" in
     --no-build) build=0 ;;
     --build-dir) build_dir="$2"; shift ;;
     --sanitize) sanitize=ON ;;
+    --targets) targets="$2"; shift ;;
     *) echo "setup: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -44,8 +45,7 @@ done
 
 build_type=Release
 [ "$sanitize" = ON ] && build_type=RelWithDebInfo
-if [ ! -f "$build_dir/build.ninja" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" >/dev/null
-fi
-cmake --build "$build_dir" -j"$(nproc)"
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
+  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" >/dev/null
+# shellcheck disable=SC2086
+cmake --build "$build_dir" -j"$(nproc)" ${targets:+--target $targets}

@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Sets everything up (Debian packages, build) and runs the whole test suite with ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+ctest --test-dir build --output-on-failure -j2 --timeout 600
