@@ -1,8 +1,6 @@
 // gaittune verify: the paper's Sec. 6.1 accuracy study. (a) Fig. 7: errors of the closed-chain recursive
 // algorithm against the closed form over ground masses 1e-4..1e8 x total mass at a mid-stance trot state;
 // (b) for random trot stances, whether the minimum of the inertia and bias errors lies in Eq. 59's range.
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -30,33 +28,6 @@ struct Options {
   bool json = false;
 };
 
-struct Ranges {
-  Eigen::VectorXd lower, upper, stand;
-};
-
-// Trot joint ranges and the stand pose from the model-side YAML next to the URDF.
-Ranges readRanges(const Model& model, const std::string& urdf) {
-  std::string yaml = urdf.substr(0, urdf.size() - (urdf.size() > 5 && urdf.ends_with(".urdf") ? 5 : 0)) + ".yaml";
-  const int nj = model.numJoints();
-  Ranges r{Eigen::VectorXd::Zero(nj), Eigen::VectorXd::Zero(nj), Eigen::VectorXd::Zero(nj)};
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml);
-  } catch (const std::exception& e) {
-    throw InputError(yaml, "", std::string("cannot read the model's YAML (trot_ranges, stand_pose): ") + e.what());
-  }
-  for (int j = 0; j < nj; ++j) {
-    const Body& b = model.bodies[j + 1];
-    const YAML::Node range = root["trot_ranges"][b.jointName];
-    if (!range || !range.IsSequence() || range.size() != 2)
-      throw InputError(yaml, "trot_ranges." + b.jointName, "[lower, upper] in rad");
-    r.lower[j] = range[0].as<double>();
-    r.upper[j] = range[1].as<double>();
-    r.stand[j] = root["stand_pose"][b.jointName] ? root["stand_pose"][b.jointName].as<double>() : 0.0;
-  }
-  return r;
-}
-
 struct Errors {
   double lambdaAbs, lambdaRel, jAbs, jRel, bAbs, bRel;
 };
@@ -69,7 +40,7 @@ Errors compare(const OperationalSpace& rec, const OperationalSpace& ref) {
 
 // A mid-stance trot state: the stance pair (contacts) under the hips with knees compressed, the swing pair
 // tucked, running forward at 3.6 m/s with the stance feet pinned.
-RobotState midStance(const Model& model, DynamicsWorkspace& ws, const Ranges& r, const std::vector<int>& contacts) {
+RobotState midStance(const Model& model, DynamicsWorkspace& ws, const TrotRanges& r, const std::vector<int>& contacts) {
   RobotState s = RobotState::neutral(model);
   s.q.tail(model.numJoints()) = r.stand;
   for (int j = 0; j < model.numJoints(); ++j) {
@@ -90,7 +61,7 @@ RobotState midStance(const Model& model, DynamicsWorkspace& ws, const Ranges& r,
 
 int run(const Options& o) {
   const Model model = loadUrdf(o.model);
-  const Ranges ranges = readRanges(model, o.model);
+  const TrotRanges ranges = readTrotRanges(model, o.model);
   const std::vector<int> contacts = frameIndices(model, splitList(o.contacts), "--contacts");
   if (o.points < 25) throw InputError("", "--points", "at least 25 ground masses");
   io::ensureDirectory(o.out);

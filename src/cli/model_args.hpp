@@ -1,6 +1,8 @@
 // Shared helpers of the verbs that load a model and name contact frames.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -49,6 +51,33 @@ nlohmann::json vectorJson(const V& v) {
   nlohmann::json a = nlohmann::json::array();
   for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
   return a;
+}
+
+struct TrotRanges {
+  Eigen::VectorXd lower, upper, stand;  // per joint, rad
+};
+
+// Trot joint ranges and the stand pose from the model-side YAML next to the URDF (models/quadruped.yaml).
+inline TrotRanges readTrotRanges(const Model& model, const std::string& urdf) {
+  const std::string yaml = (urdf.ends_with(".urdf") ? urdf.substr(0, urdf.size() - 5) : urdf) + ".yaml";
+  const int nj = model.numJoints();
+  TrotRanges r{Eigen::VectorXd::Zero(nj), Eigen::VectorXd::Zero(nj), Eigen::VectorXd::Zero(nj)};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml);
+  } catch (const std::exception& e) {
+    throw InputError(yaml, "", std::string("cannot read the model's YAML (trot_ranges, stand_pose): ") + e.what());
+  }
+  for (int j = 0; j < nj; ++j) {
+    const Body& b = model.bodies[j + 1];
+    const YAML::Node range = root["trot_ranges"][b.jointName];
+    if (!range || !range.IsSequence() || range.size() != 2)
+      throw InputError(yaml, "trot_ranges." + b.jointName, "[lower, upper] in rad");
+    r.lower[j] = range[0].as<double>();
+    r.upper[j] = range[1].as<double>();
+    r.stand[j] = root["stand_pose"][b.jointName] ? root["stand_pose"][b.jointName].as<double>() : 0.0;
+  }
+  return r;
 }
 
 }  // namespace gaittune::cli

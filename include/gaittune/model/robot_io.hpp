@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,11 @@ class Controller {
   virtual void reset(const RobotState& initial, double time) = 0;
   // state: q, nu in the project convention; contacts: this step's readings; out: pre-sized by the caller.
   virtual void compute(double time, const RobotState& state, const ContactReadings& contacts, Commands& out) = 0;
+  // Optional diagnostics of the last compute(), recorded as extra trajectory columns (units in the names; the
+  // names are fixed once the controller is built). simulate() scores some by name: phase, torso_control,
+  // roll_des_rad, pitch_des_rad, tof, steps, no_flight_steps, speed_cmd_m_s.
+  virtual std::span<const std::string> telemetryNames() const { return {}; }
+  virtual std::span<const double> telemetry() const { return {}; }
 };
 
 }  // namespace gaittune

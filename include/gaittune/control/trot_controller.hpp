@@ -1,0 +1,112 @@
+// The hybrid trot controller of the paper's Fig. 6 (Sec. 5): a gait phase machine, a Raibert-style step
+// controller at top of flight, PD swing servos planned in leg angle / leg length, and one of three stance
+// (torso) controllers:
+//   osc-closed  Eqs. 49, 51-55 with Lambda~_t, J~_t^T, b~_t of the closed-chain recursive algorithm (Table 2)
+//   osc-open    the same with Lambda_t, J-bar_t^T, b_t of the open-chain algorithm fed with the measured ground
+//               forces (Eq. 50; its printed J~ read as the open-chain J-bar, the only one Table 1 provides)
+//   hip-torque  the baseline of Sec. 5.2, Eqs. 56-57 (ab/ad on roll, hip swing on pitch, per stance leg)
+//
+// Knees (series springs, model/robot_io.hpp KneeSpring): the knee is driven only through its spring set-point
+// delta, never by a direct motor torque in stance. S_st therefore holds the stance legs' ab/ad and hip joints
+// (A = J~^T S_st^T is 6 x 4); the knee spring torques k (theta0 + delta - theta) - c thetadot are known from the
+// state and the controller's model of the delta actuator and enter the right-hand side of Eq. 55 like the swing
+// torques. Why: realising an OSC knee torque through delta (delta = theta - theta0 + tau/k) would need delta to
+// follow 1 kHz torque changes, but the actuator moves at most 10 rad/s (2800 N*m/s of spring torque) and its
+// travel is also what injects the thrust energy E; with knees excluded the OSC stays exact at every step.
+// Thrust: at maximum leg compression (the stance pair's mean knee flexion rate crossing zero) delta drops by
+// d so that each knee gains E/2 of spring energy: 1/2 k ((c + d)^2 - c^2) = E/2, c the compression.
+//
+// Legend: legs in RobotConfig::feet order [lf, rf, lh, rh]; pairs (lf, rh) and (rf, lh); leg angle phi (foot
+// ahead of the hip > 0) and lateral angle a (foot toward +y > 0) in the heading frame (yaw only), length r
+// hip-to-foot-centre; gamma roll, beta pitch (Z-Y-X Euler angles of the torso).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "gaittune/control/controller_params.hpp"
+#include "gaittune/control/gait_phase.hpp"
+#include "gaittune/control/stance_solve.hpp"
+#include "gaittune/dynamics/operational_space.hpp"
+#include "gaittune/dynamics/workspace.hpp"
+#include "gaittune/model/robot_io.hpp"
+
+namespace gaittune {
+
+enum class StanceMode { OscClosed, OscOpen, HipTorque };
+
+// What the stance controller did in the last control step (tests, diagnostics).
+struct StanceDiagnostics {
+  bool active = false;      // torso control ran this step
+  int pair = -1;
+  Vec6 xddDesired = Vec6::Zero();   // [omegadot; pdd] in torso coordinates
+  Vec6 xddPassive = Vec6::Zero();   // Eq. 53
+  TruncatedSolveInfo svd;
+  int stanceJoints[4] = {-1, -1, -1, -1};  // joint indices (nv - 6 numbering) of S_st's columns
+};
+
+class TrotController final : public Controller {
+ public:
+  TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
+                 double speed, double controlRate = 1000);
+  std::string name() const override;
+  void reset(const RobotState& initial, double time) override;
+  void compute(double time, const RobotState& state, const ContactReadings& contacts, Commands& out) override;
+  std::span<const std::string> telemetryNames() const override { return telemetryNames_; }
+  std::span<const double> telemetry() const override { return telemetry_; }
+
+  const ControllerParams& params() const { return p_; }
+  const GaitPhaseMachine& phases() const { return phase_; }
+  const StanceDiagnostics& stance() const { return diag_; }
+  double kneeSpringTorque(int leg, const RobotState& x) const;  // the controller's model of the spring torque
+
+  static StanceMode modeFromName(const std::string& name);  // InputError for an unknown name
+
+ private:
+  struct Leg {
+    int abad = 0, hip = 0, knee = 0;  // joint indices (0 .. nv - 7)
+    int kneeSlot = -1;                // index into Commands::kneeDelta
+    int pair = 0;
+    bool front = true;
+    Vec3 hipPos = Vec3::Zero();       // ab/ad joint origin in torso coordinates
+  };
+  struct SwingPlan {
+    double phi0 = 0, a0 = 0, r0 = 0;  // at liftoff
+    double rExt0 = 0, tExtend = 0;    // length and time when extension began
+    double phiTd = 0, aTd = 0;        // touchdown targets
+    bool frozen = false;
+  };
+  void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
+  void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk) const;
+  void planTouchdown(int pair, const Vec3& vH, double omegaZ);
+  void planStep(double height);
+  void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
+  void stanceHip(int pair, const RobotState& x, Commands& out);
+  double expectedStance() const;
+
+  const Model& model_;
+  const RobotConfig& config_;
+  ControllerParams p_;
+  StanceMode mode_;
+  double speed_, dt_;
+  std::array<Leg, 4> legs_;
+  GaitPhaseMachine phase_;
+  std::array<SwingPlan, 2> swing_;
+  DynamicsWorkspace ws_;
+  OperationalSpace os_;
+  double groundMass_ = 0;
+  Eigen::VectorXd tauKnown_, tauPassive_;
+  std::array<double, 4> deltaEst_{}, deltaCmd_{};
+  std::array<double, 2> deltaTd_{}, thrustDelta_{};
+  std::array<bool, 2> compressing_{}, thrustDone_{};
+  std::array<CubicSpline, 2> rollSpline_, pitchSpline_;  // per pair
+  std::array<bool, 2> splineOn_{};
+  double t0_ = 0, iVx_ = 0, energy_ = 0, hMax_ = 0, lastApex_ = 0, betaD_ = 0, gammaD_ = 0;
+  double rollDes_ = 0, pitchDes_ = 0, speedCmd_ = 0;
+  StanceDiagnostics diag_;
+  std::vector<std::string> telemetryNames_;
+  std::vector<double> telemetry_;
+};
+
+}  // namespace gaittune

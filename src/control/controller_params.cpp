@@ -1,0 +1,169 @@
+#include "gaittune/control/controller_params.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "gaittune/common/error.hpp"
+
+namespace gaittune {
+
+namespace {
+using P = ControllerParams;
+// name, field, lo, hi, unit, meaning. Bounds are the physically sensible range (the tuner's box).
+const std::array kSpecs = {
+    P::Spec{"gait.accel", &P::accel, 0.05, 20, "m/s^2", "ramp of the commanded forward speed"},
+    P::Spec{"gait.height_tof", &P::heightTof, 0.45, 0.8, "m", "desired top-of-flight base height"},
+    P::Spec{"gait.stance_time", &P::stanceTime, 0.08, 0.6, "s", "nominal expected stance time"},
+    P::Spec{"gait.stance_time_adapt", &P::stanceTimeAdapt, 0, 1, "1", "weight of the last measured stance"},
+    P::Spec{"phase.debounce", &P::debounce, 0, 0.03, "s", "contact flag debounce"},
+    P::Spec{"phase.firm_slip_speed", &P::firmSlipSpeed, 0.001, 1, "m/s", "slip speed of a firm foothold"},
+    P::Spec{"phase.firm_time", &P::firmTime, 0, 0.05, "s", "how long the feet must hold"},
+    P::Spec{"phase.firm_max_time", &P::firmMaxTime, 0, 0.2, "s", "torso control engages after this at latest"},
+    P::Spec{"phase.min_stance", &P::minStance, 0, 0.2, "s", "no compression/liftoff detection before"},
+    P::Spec{"step.neutral_gain", &P::neutralGain, 0, 2, "1", "neutral point gain on v T_st / 2"},
+    P::Spec{"step.k_vx", &P::kVx, 0, 0.5, "m/(m/s)", "fore-aft placement per speed error"},
+    P::Spec{"step.ki_vx", &P::kiVx, 0, 0.5, "m/(m/s)", "integral on speed error, per step"},
+    P::Spec{"step.i_vx_max", &P::iVxMax, 0, 0.4, "m", "clamp of the integral term"},
+    P::Spec{"step.k_vy", &P::kVy, 0, 0.5, "m/(m/s)", "lateral placement per lateral speed"},
+    P::Spec{"step.k_yaw", &P::kYaw, 0, 0.3, "m/(rad/s)", "fore/hind lateral scissoring per yaw rate"},
+    P::Spec{"step.leg_length_td", &P::legLengthTd, 0.45, 0.63, "m", "leg length at touchdown"},
+    P::Spec{"step.max_td_angle", &P::maxTdAngle, 0.1, 0.9, "rad", "clamp of touchdown leg angles"},
+    P::Spec{"step.thrust_energy", &P::thrustEnergy, 0, 150, "J", "nominal knee thrust per stance pair"},
+    P::Spec{"step.k_height", &P::kHeight, 0, 5000, "J/m", "thrust per TOF height error"},
+    P::Spec{"step.thrust_max", &P::thrustMax, 0, 300, "J", "largest thrust energy"},
+    P::Spec{"step.thrust_rate", &P::thrustRate, 0, 100, "J/step", "largest step-to-step thrust change"},
+    P::Spec{"step.pitch_nominal", &P::pitchNominal, -0.2, 0.2, "rad", "pitch setpoint chosen at TOF"},
+    P::Spec{"swing.retract", &P::retract, 0, 0.25, "m", "leg shortening in swing"},
+    P::Spec{"swing.retract_time", &P::retractTime, 0.005, 0.3, "s", "time to retract"},
+    P::Spec{"swing.extend_time", &P::extendTime, 0.005, 0.2, "s", "time to extend for touchdown"},
+    P::Spec{"swing.extend_lead", &P::extendLead, 0, 0.3, "s", "extension starts before expected liftoff"},
+    P::Spec{"swing.swing_fraction", &P::swingFraction, 0.2, 2, "1", "leg angle reaches target after this * T_st"},
+    P::Spec{"swing.kp_hip", &P::kpHip, 0, 5000, "N*m/rad", "swing hip PD"},
+    P::Spec{"swing.kd_hip", &P::kdHip, 0, 100, "N*m*s/rad", "swing hip PD"},
+    P::Spec{"swing.kp_abad", &P::kpAbad, 0, 5000, "N*m/rad", "swing ab/ad PD"},
+    P::Spec{"swing.kd_abad", &P::kdAbad, 0, 100, "N*m*s/rad", "swing ab/ad PD"},
+    P::Spec{"swing.kp_knee", &P::kpKnee, 0, 2000, "N*m/rad", "swing knee torque PD on top of the spring"},
+    P::Spec{"swing.kd_knee", &P::kdKnee, 0, 50, "N*m*s/rad", "swing knee torque PD on top of the spring"},
+    P::Spec{"stance.w_wx", &P::wWx, 0.01, 100, "1", "task weight roll (Eq. 54)"},
+    P::Spec{"stance.w_wy", &P::wWy, 0.01, 100, "1", "task weight pitch"},
+    P::Spec{"stance.w_wz", &P::wWz, 0.01, 100, "1", "task weight yaw"},
+    P::Spec{"stance.w_vx", &P::wVx, 0.01, 100, "1", "task weight forward"},
+    P::Spec{"stance.w_vy", &P::wVy, 0.01, 100, "1", "task weight lateral"},
+    P::Spec{"stance.w_vz", &P::wVz, 0.01, 100, "1", "task weight vertical"},
+    P::Spec{"stance.k_roll", &P::kRoll, 0, 1e4, "1/s^2", "Eq. 51 k_gamma"},
+    P::Spec{"stance.kd_roll", &P::kdRoll, 0, 300, "1/s", "Eq. 51 k_gammadot"},
+    P::Spec{"stance.k_pitch", &P::kPitch, 0, 1e4, "1/s^2", "Eq. 52 k_beta"},
+    P::Spec{"stance.kd_pitch", &P::kdPitch, 0, 300, "1/s", "Eq. 52 k_betadot"},
+    P::Spec{"stance.k_yaw_rate", &P::kYawRate, 0, 100, "1/s", "yaw-rate damping added to passive yaw"},
+    P::Spec{"stance.sigma_cut", &P::sigmaCut, 0, 0.5, "1", "relative singular value cut-off (Eq. 55)"},
+    P::Spec{"stance.ground_mass", &P::groundMass, 0, 1e12, "kg", "big ground mass, 0 = Eq. 58"},
+    P::Spec{"stance.pitch_centre", &P::pitchCentre, 0, 1, "1", "pitch spline centring"},
+    P::Spec{"stance.spline_min", &P::splineMin, 0.005, 0.5, "s", "shortest roll/pitch spline"},
+    P::Spec{"stance.td_damping", &P::tdDamping, 0, 100, "N*m*s/rad", "stance damping before the foothold"},
+    P::Spec{"hip.k_roll", &P::hipKRoll, 0, 1e4, "N*m/rad", "Eq. 56 K_gamma"},
+    P::Spec{"hip.kd_roll", &P::hipKdRoll, 0, 1000, "N*m*s/rad", "Eq. 56 K_gammadot"},
+    P::Spec{"hip.k_pitch", &P::hipKPitch, 0, 1e4, "N*m/rad", "Eq. 57 K_beta"},
+    P::Spec{"hip.kd_pitch", &P::hipKdPitch, 0, 1000, "N*m*s/rad", "Eq. 57 K_betadot"},
+    P::Spec{"hip.k_yaw", &P::hipKYaw, 0, 1000, "N*m/(rad/s)", "fore/hind ab/ad yaw damping"},
+};
+
+std::string fmt(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+}  // namespace
+
+std::span<const ControllerParams::Spec> ControllerParams::specs() { return kSpecs; }
+
+std::vector<std::string> ControllerParams::names() {
+  std::vector<std::string> n;
+  for (const auto& s : kSpecs) n.emplace_back(s.name);
+  return n;
+}
+
+const ControllerParams::Spec& ControllerParams::spec(const std::string& name) {
+  for (const auto& s : kSpecs)
+    if (name == s.name) return s;
+  throw InputError("", name, "a controller parameter name (see problems/params/README.md)");
+}
+
+double ControllerParams::get(const std::string& name) const { return this->*(spec(name).field); }
+
+void ControllerParams::set(const std::string& name, double value) {
+  const Spec& s = spec(name);
+  if (!(value >= s.lo && value <= s.hi))
+    throw InputError("", name, "a value in [" + fmt(s.lo) + ", " + fmt(s.hi) + "] " + s.unit + " (got " + fmt(value) + ")");
+  this->*(s.field) = value;
+}
+
+void ControllerParams::taskWeights(double w[6]) const {
+  w[0] = wWx, w[1] = wWy, w[2] = wWz, w[3] = wVx, w[4] = wVy, w[5] = wVz;
+}
+
+ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, "", std::string("valid YAML (") + e.what() + ")");
+  }
+  ControllerParams p;
+  if (!root || root.IsNull()) return p;
+  if (!root.IsMap()) throw InputError(file, "", "a map of parameter groups (gait:, phase:, step:, swing:, stance:, hip:)");
+  for (const auto& g : root) {
+    const std::string group = g.first.as<std::string>();
+    bool known = false;
+    for (const auto& s : kSpecs) known |= std::string(s.name).rfind(group + ".", 0) == 0;
+    if (!known) throw InputError(file, group, "a parameter group: gait, phase, step, swing, stance or hip");
+    if (!g.second.IsMap()) throw InputError(file, group, "a map of key: value");
+    for (const auto& kv : g.second) {
+      const std::string name = group + "." + kv.first.as<std::string>();
+      const Spec* s = nullptr;
+      for (const auto& x : kSpecs)
+        if (name == x.name) s = &x;
+      if (!s) throw InputError(file, name, "a known parameter of group '" + group + "' (see problems/params/README.md)");
+      double v = 0;
+      try {
+        if (!kv.second.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
+        v = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+        throw InputError(file, name, std::string("a number in ") + s->unit);
+      }
+      if (!std::isfinite(v) || v < s->lo || v > s->hi)
+        throw InputError(file, name, "a value in [" + fmt(s->lo) + ", " + fmt(s->hi) + "] " + s->unit + " (got " + fmt(v) + ")");
+      p.*(s->field) = v;
+    }
+  }
+  return p;
+}
+
+ControllerParams ControllerParams::load(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw InputError(path, "", "a readable controller parameter file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return fromYamlString(ss.str(), path);
+}
+
+std::string ControllerParams::toYaml() const {
+  std::string out, group;
+  for (const auto& s : kSpecs) {
+    const std::string n = s.name;
+    const std::string g = n.substr(0, n.find('.'));
+    if (g != group) {
+      out += g + ":\n";
+      group = g;
+    }
+    out += "  " + n.substr(n.find('.') + 1) + ": " + fmt(this->*(s.field)) + "  # " + s.unit + ", " + s.what + "\n";
+  }
+  return out;
+}
+
+}  // namespace gaittune
