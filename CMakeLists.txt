@@ -126,6 +126,7 @@ foreach(dir ${test_dirs})
       target_compile_definitions(test_${layer} PRIVATE GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                        GAITTUNE_BINARY="$<TARGET_FILE:gaittune>")
       target_link_libraries(test_${layer} PRIVATE gaittune_lib bullet_inverse_dynamics GTest::gtest_main GTest::gmock)
+      add_dependencies(test_${layer} gaittune)  # CLI tests run the binary
       gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
     endif()
   endif()

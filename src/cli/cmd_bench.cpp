@@ -97,7 +97,8 @@ Timings timeAll(const Model& model, const std::vector<int>& contacts, const Robo
 RobotState syntheticStance(const Model& m, const std::vector<int>& contacts) {
   std::mt19937 rng(7);
   DynamicsWorkspace ws(m);
-  Eigen::VectorXd lo = Eigen::VectorXd::Constant(m.numJoints(), 0.2), hi = Eigen::VectorXd::Constant(m.numJoints(), 0.6);
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(m.numJoints(), 0.2),
+                  hi = Eigen::VectorXd::Constant(m.numJoints(), 0.6);
   for (int j = 0; j < m.numJoints(); ++j)
     if (m.bodies[j + 1].axis.x() > 0.5) lo[j] = -0.1, hi[j] = 0.1;
   return sampleTrotStance(m, ws, contacts, lo, hi, rng);
@@ -172,7 +173,8 @@ int run(const Options& o) {
       io::PlotPanel time{std::string("time, ") + name, "links", "median ns", false, true, {}, {}, {}, "", "", ""};
       time.series = {{file, "links", "recursive_closed_ns", "recursive closed chain (Tables 1+2)", "linespoints", ""},
                      {file, "links", "closed_form_closed_ns", "closed form (Eqs. 20-26)", "linespoints", ""}};
-      io::PlotPanel flops{std::string("FLOPs (estimated), ") + name, "links", "FLOPs", false, true, {}, {}, {}, "", "", ""};
+      io::PlotPanel flops{
+          std::string("FLOPs (estimated), ") + name, "links", "FLOPs", false, true, {}, {}, {}, "", "", ""};
       flops.series = {{file, "links", "recursive_flops", "recursive O(nd)", "linespoints", ""},
                       {file, "links", "closed_form_flops", "closed form O(n^3+m^3)", "linespoints", ""}};
       panels.push_back(time);

@@ -77,11 +77,14 @@ int run(const Options& o) {
   out["recursive"]["closed"] = oscJson(recClosed, "JtildeT");
   out["closed_form"]["closed"] = oscJson(cfClosed, "JtildeT");
   auto rel = [](const auto& a, const auto& b) { return (a - b).norm() / std::max(b.norm(), 1e-300); };
-  out["relative_error"] = {
-      {"open", {{"Lambda", rel(recOpen.Lambda, cfOpen.Lambda)}, {"JbarT", rel(recOpen.JbarT, cfOpen.JbarT)},
-                {"b", rel(recOpen.b, cfOpen.b)}}},
-      {"closed", {{"Lambda", rel(recClosed.Lambda, cfClosed.Lambda)}, {"JtildeT", rel(recClosed.JbarT, cfClosed.JbarT)},
-                  {"b", rel(recClosed.b, cfClosed.b)}}}};
+  out["relative_error"] = {{"open",
+                            {{"Lambda", rel(recOpen.Lambda, cfOpen.Lambda)},
+                             {"JbarT", rel(recOpen.JbarT, cfOpen.JbarT)},
+                             {"b", rel(recOpen.b, cfOpen.b)}}},
+                           {"closed",
+                            {{"Lambda", rel(recClosed.Lambda, cfClosed.Lambda)},
+                             {"JtildeT", rel(recClosed.JbarT, cfClosed.JbarT)},
+                             {"b", rel(recClosed.b, cfClosed.b)}}}};
   if (o.json) {
     std::cout << out.dump(2) << "\n";
     return 0;
@@ -94,17 +97,18 @@ int run(const Options& o) {
   return 0;
 }
 
-const Registrar reg("dynamics", "Operational-space quantities of one state: recursive vs closed form", [](CLI::App& app) {
-  auto o = std::make_shared<Options>();
-  o->model = defaultModelPath();
-  app.add_option("--model", o->model, "URDF model")->capture_default_str();
-  app.add_option("--state", o->state, "state JSON file (see include/gaittune/io/state_file.hpp)")->required();
-  app.add_option("--contacts", o->contacts, "comma-separated contact frames, e.g. lf_foot,rh_foot");
-  app.add_option("--task-body", o->taskBody, "link to use as the task body (re-roots the tree, Sec. 4.3)");
-  app.add_option("--ground-mass", o->groundMass, "big-ground mass in kg (default Eq. 58: m_min/sqrt(eps))");
-  app.add_flag("--json", o->json, "print one JSON object");
-  return [o]() { return run(*o); };
-});
+const Registrar reg(
+    "dynamics", "Operational-space quantities of one state: recursive vs closed form", [](CLI::App& app) {
+      auto o = std::make_shared<Options>();
+      o->model = defaultModelPath();
+      app.add_option("--model", o->model, "URDF model")->capture_default_str();
+      app.add_option("--state", o->state, "state JSON file (see include/gaittune/io/state_file.hpp)")->required();
+      app.add_option("--contacts", o->contacts, "comma-separated contact frames, e.g. lf_foot,rh_foot");
+      app.add_option("--task-body", o->taskBody, "link to use as the task body (re-roots the tree, Sec. 4.3)");
+      app.add_option("--ground-mass", o->groundMass, "big-ground mass in kg (default Eq. 58: m_min/sqrt(eps))");
+      app.add_flag("--json", o->json, "print one JSON object");
+      return [o]() { return run(*o); };
+    });
 
 }  // namespace
 }  // namespace gaittune::cli

@@ -1,4 +1,5 @@
 // gaittune simulate: run a controller in the Bullet simulation, write trajectory.csv and summary.json.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -69,6 +70,7 @@ int run(const Options& o) {
   sim::SimulateOptions opt;
   opt.duration = o.duration;
   opt.controlRate = o.rate;
+  opt.commandedSpeed = o.speed;
   sim::Trajectory traj;
   const sim::SimulateSummary s = sim::simulate(sim, *controller, opt, &traj);
 
@@ -96,6 +98,42 @@ int run(const Options& o) {
   j["max_foot_penetration_m"] = s.maxPenetration;
   j["base_height_min_m"] = s.minBodyHeight;
   j["base_height_max_m"] = s.maxBodyHeight;
+  // Gait scores: means / RMS / maxima over [scored_from_s, end] only (start-up transient not scored).
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  j["scored_from_s"] = s.scoreFrom;
+  j["scoring_note"] = "means, RMS and maxima of speeds, TOF heights, stance roll/pitch, slips, cost of transport and "
+                      "torque saturation are taken after scored_from_s (the first 5 s are not scored)";
+  j["commanded_speed_m_s"] = o.speed;
+  j["steps"] = s.steps;
+  j["no_flight_steps"] = s.noFlightSteps;
+  j["mean_speed_x"] = num(s.meanSpeedX);
+  j["mean_speed_error"] = num(s.speedErrMean);
+  j["speed_error_rms"] = num(s.speedErrRms);
+  j["mean_speed_y"] = num(s.meanSpeedY);
+  j["speed_y_rms"] = num(s.rmsSpeedY);
+  j["mean_yaw_rate"] = num(s.meanYawRate);
+  j["yaw_rate_rms"] = num(s.rmsYawRate);
+  j["tof_count"] = s.tofCount;
+  j["tof_height_mean_m"] = num(s.tofHeightMean);
+  j["tof_height_min_m"] = num(s.tofHeightMin);
+  j["tof_height_max_m"] = num(s.tofHeightMax);
+  j["stance_roll_err_rms_deg"] = num(s.stanceRollErrRmsDeg);
+  j["stance_roll_err_max_deg"] = num(s.stanceRollErrMaxDeg);
+  j["stance_pitch_err_rms_deg"] = num(s.stancePitchErrRmsDeg);
+  j["stance_pitch_err_max_deg"] = num(s.stancePitchErrMaxDeg);
+  j["stance_roll_rms_deg"] = num(s.stanceRollRmsDeg);
+  j["stance_roll_max_deg"] = num(s.stanceRollMaxDeg);
+  j["stance_pitch_rms_deg"] = num(s.stancePitchRmsDeg);
+  j["stance_pitch_max_deg"] = num(s.stancePitchMaxDeg);
+  j["peak_grf_n"] = s.peakGrf;
+  j["peak_grf_z_n"] = s.peakGrfZ;
+  j["friction_slip_steps"] = s.frictionSlipSteps;
+  j["friction_slip_fraction"] = num(s.frictionSlipFraction);
+  j["friction_cone_violations"] = s.frictionConeViolations;
+  j["cost_of_transport"] = num(s.costOfTransport);
+  j["torque_saturation_fraction"] = num(s.torqueSaturationFraction);
+  j["distance_x_m"] = num(s.distanceX);
+  if (!o.params.empty()) j["params"] = o.params;
   const std::string tmp = o.out + "/summary.json.tmp";
   {
     std::ofstream f(tmp);
@@ -105,7 +143,8 @@ int run(const Options& o) {
   std::filesystem::rename(tmp, o.out + "/summary.json");
   std::cout << "simulate: " << o.controller << " " << s.survivedSeconds << " s"
             << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << s.footDriftMax * 1e3 << " mm, GRF/mg "
-            << s.grfZOverMg << ", " << s.realTimeFactor << "x real time -> " << o.out << "\n";
+            << s.grfZOverMg << ", steps " << s.steps << ", vx " << s.meanSpeedX << ", roll/pitch err rms "
+            << s.stanceRollErrRmsDeg << "/" << s.stancePitchErrRmsDeg << " deg, " << s.realTimeFactor << "x real time -> " << o.out << "\n";
   return 0;
 }
 

@@ -34,8 +34,9 @@ struct Errors {
 
 Errors compare(const OperationalSpace& rec, const OperationalSpace& ref) {
   auto abs = [](const auto& a, const auto& b) { return (a - b).norm(); };
-  return {abs(rec.Lambda, ref.Lambda), abs(rec.Lambda, ref.Lambda) / ref.Lambda.norm(), abs(rec.JbarT, ref.JbarT),
-          abs(rec.JbarT, ref.JbarT) / ref.JbarT.norm(), abs(rec.b, ref.b), abs(rec.b, ref.b) / ref.b.norm()};
+  return {abs(rec.Lambda, ref.Lambda), abs(rec.Lambda, ref.Lambda) / ref.Lambda.norm(),
+          abs(rec.JbarT, ref.JbarT),   abs(rec.JbarT, ref.JbarT) / ref.JbarT.norm(),
+          abs(rec.b, ref.b),           abs(rec.b, ref.b) / ref.b.norm()};
 }
 
 // A mid-stance trot state: the stance pair (contacts) under the hips with knees compressed, the swing pair
@@ -86,19 +87,28 @@ int run(const Options& o) {
       oscClosedRecursive(model, ws, mid.q, mid.nu, contacts, norm * mTotal, rec);
       const Errors e = compare(rec, ref);
       w.row({norm * mTotal, norm, e.lambdaAbs, e.lambdaRel, e.jAbs, e.jRel, e.bAbs, e.bRel});
-      sweep.push_back({{"normalized_ground_mass", norm}, {"lambda_rel", e.lambdaRel}, {"jtildeT_rel", e.jRel},
-                       {"b_rel", e.bRel}});
+      sweep.push_back(
+          {{"normalized_ground_mass", norm}, {"lambda_rel", e.lambdaRel}, {"jtildeT_rel", e.jRel}, {"b_rel", e.bRel}});
     }
   }
   oscClosedRecursive(model, ws, mid.q, mid.nu, contacts, mHeur, rec);
   const Errors atHeur = compare(rec, ref);
-  io::PlotPanel abs{"Fig. 7: closed-chain recursive vs closed form (absolute)", "ground mass / total mass",
-                    "error", true, true, {}, {mHeur / mTotal}, {"Eq. 58"}, "", "", ""};
+  io::PlotPanel abs{"Fig. 7: closed-chain recursive vs closed form (absolute)",
+                    "ground mass / total mass",
+                    "error",
+                    true,
+                    true,
+                    {},
+                    {mHeur / mTotal},
+                    {"Eq. 58"},
+                    "",
+                    "",
+                    ""};
   io::PlotPanel relp = abs;
   relp.title = "relative";
   relp.ylabel = "relative error";
-  for (auto [col, title] : {std::pair{"lambda", "Lambda~ (Frobenius)"}, {"jtildeT", "J~^T (Frobenius)"},
-                            {"b", "b~ (2-norm)"}}) {
+  for (auto [col, title] :
+       {std::pair{"lambda", "Lambda~ (Frobenius)"}, {"jtildeT", "J~^T (Frobenius)"}, {"b", "b~ (2-norm)"}}) {
     abs.series.push_back({csv, "normalized_ground_mass", std::string(col) + "_abs_err", title, "linespoints", ""});
     relp.series.push_back({csv, "normalized_ground_mass", std::string(col) + "_rel_err", title, "linespoints", ""});
   }

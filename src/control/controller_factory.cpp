@@ -5,14 +5,23 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/stand_controller.hpp"
+#include "gaittune/control/trot_controller.hpp"
 
 namespace gaittune {
 
 namespace {
+// The trot controllers take --params (defaults without it) and --speed.
+std::unique_ptr<Controller> makeTrot(const ControllerContext& c, StanceMode mode) {
+  const ControllerParams p = c.paramsFile.empty() ? ControllerParams{} : ControllerParams::load(c.paramsFile);
+  return std::make_unique<TrotController>(c.model, c.config, p, mode, c.speed, c.controlRate);
+}
 using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&)>;
 const std::vector<std::pair<std::string, Maker>>& table() {
   static const std::vector<std::pair<std::string, Maker>> t = {
       {"stand", [](const ControllerContext& c) { return std::make_unique<StandController>(c.model, c.config); }},
+      {"osc-closed", [](const ControllerContext& c) { return makeTrot(c, StanceMode::OscClosed); }},
+      {"osc-open", [](const ControllerContext& c) { return makeTrot(c, StanceMode::OscOpen); }},
+      {"hip-torque", [](const ControllerContext& c) { return makeTrot(c, StanceMode::HipTorque); }},
   };
   return t;
 }

@@ -5,8 +5,7 @@
 
 namespace gaittune {
 
-void crba(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-          bool kinematicsDone) {
+void crba(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, bool kinematicsDone) {
   if (!kinematicsDone) forwardKinematics(model, ws, q);
   const int nb = model.numBodies();
   for (int i = 0; i < nb; ++i) ws.Ic[i] = model.bodies[i].inertia;

@@ -54,8 +54,8 @@ void contactTerms(const Model& model, ClosedFormWorkspace& ws, std::span<const i
 }  // namespace
 
 void oscOpenClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts,
-                       OperationalSpace& out, int taskBody) {
+                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out,
+                       int taskBody) {
   const Vec6 JtdotNu = jointSpaceTerms(model, ws, q, nu, taskBody);
   // Eq. 10: Lambda = (J_t H^-1 J_t^T)^-1, via a 6x6 Cholesky
   const Mat6 LambdaInv = ws.Jt * ws.HinvJtT;
@@ -154,10 +154,10 @@ void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref
     JcdotNu.segment(3 * k, 3) = pointBiasAccelerationWorld(model, ws, contactFrames[k]);
   }
   const Eigen::MatrixXd LambdaC = (Jc * Hinv * Jc.transpose()).inverse();
-  const Eigen::MatrixXd JbarCT = LambdaC * Jc * Hinv;                                         // Eq. 11 for contacts
-  const Eigen::MatrixXd NcT = Eigen::MatrixXd::Identity(n, n) - Jc.transpose() * JbarCT;      // N_c^T
-  const Eigen::MatrixXd Lambda = (Jt * Hinv * NcT * Jt.transpose()).inverse();               // Eq. 20
-  const Eigen::MatrixXd JtildeT = Lambda * Jt * Hinv * NcT;                                   // Eq. 22
+  const Eigen::MatrixXd JbarCT = LambdaC * Jc * Hinv;                                     // Eq. 11 for contacts
+  const Eigen::MatrixXd NcT = Eigen::MatrixXd::Identity(n, n) - Jc.transpose() * JbarCT;  // N_c^T
+  const Eigen::MatrixXd Lambda = (Jt * Hinv * NcT * Jt.transpose()).inverse();            // Eq. 20
+  const Eigen::MatrixXd JtildeT = Lambda * Jt * Hinv * NcT;                               // Eq. 22
   const Eigen::VectorXd mu = JtildeT * CG + Lambda * Jt * Hinv * Jc.transpose() * LambdaC * JcdotNu -
                              Lambda * JtdotNu;  // Eqs. 25-26 (CG holds C + G)
   out.Lambda = Lambda;

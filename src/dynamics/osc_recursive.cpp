@@ -31,8 +31,8 @@ void inwardPass(const Model& model, DynamicsWorkspace& ws) {
     const Body& b = model.bodies[i];
     const int p = b.parent;
     const Transform& X = ws.Xup[i];
-    const Vec6 U = detail::matPhi(b, ws.IA[i]);      // I_i^A Phi_i
-    const double D = 1.0 / detail::phiDot(b, U);      // D_i
+    const Vec6 U = detail::matPhi(b, ws.IA[i]);   // I_i^A Phi_i
+    const double D = 1.0 / detail::phiDot(b, U);  // D_i
     // L_i^T y = y - U D Phi^T y (Eq. 37 with K_i = Phi D Phi^T)
     const Vec6 y = ws.pA[i] + ws.IA[i] * ws.zeta[i];
     const Vec6 Lty = y - U * (D * detail::phiDot(b, y));
@@ -67,8 +67,7 @@ void outputs(const Model& model, DynamicsWorkspace& ws, OperationalSpace& out) {
 }  // namespace
 
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts,
-                      OperationalSpace& out) {
+                      const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out) {
   initialise(model, ws, q, nu);
   // beta_i = v x* I v - f_i^e with f_i^e = +^{c_i}X_i^T f^e_{c_i} (sign corrected, see header)
   for (size_t k = 0; k < contacts.frames.size(); ++k) {

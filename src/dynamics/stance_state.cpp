@@ -66,7 +66,8 @@ RobotState sampleTrotStance(const Model& model, DynamicsWorkspace& ws, std::span
                             double maxTilt, double maxSpeed) {
   std::uniform_real_distribution<double> u(0, 1), s(-1, 1);
   RobotState st = RobotState::neutral(model);
-  const Quat qt = Eigen::AngleAxisd(s(rng) * 3.14159, Vec3::UnitZ()) * Eigen::AngleAxisd(maxTilt * s(rng), Vec3::UnitY()) *
+  const Quat qt = Eigen::AngleAxisd(s(rng) * 3.14159, Vec3::UnitZ()) *
+                  Eigen::AngleAxisd(maxTilt * s(rng), Vec3::UnitY()) *
                   Eigen::AngleAxisd(maxTilt * s(rng), Vec3::UnitX());
   st.setBaseOrientation(qt);
   st.q.head<3>() = Vec3(s(rng), s(rng), 0.55);

@@ -14,7 +14,8 @@ namespace {
 
 template <int N>
 Eigen::Matrix<double, N, 1> vectorField(const json& j, const std::string& src, const std::string& field) {
-  if (!j.contains(field)) throw InputError(src, field, "missing (expected an array of " + std::to_string(N) + " numbers)");
+  if (!j.contains(field))
+    throw InputError(src, field, "missing (expected an array of " + std::to_string(N) + " numbers)");
   const json& a = j.at(field);
   if (!a.is_array() || a.size() != N)
     throw InputError(src, field, "expected an array of " + std::to_string(N) + " numbers");
@@ -36,7 +37,8 @@ void jointField(const json& j, const std::string& src, const std::string& field,
     int body = -1;
     for (int i = 1; i < model.numBodies(); ++i)
       if (model.bodies[i].jointName == it.key()) body = i;
-    if (body < 0) throw InputError(src, field + "." + it.key(), "unknown joint (not a moving joint of " + model.sourceFile + ")");
+    if (body < 0)
+      throw InputError(src, field + "." + it.key(), "unknown joint (not a moving joint of " + model.sourceFile + ")");
     if (!it.value().is_number() || !std::isfinite(it.value().get<double>()))
       throw InputError(src, field + "." + it.key(), "expected a finite number");
     out[body - 1] = it.value().get<double>();
@@ -56,8 +58,8 @@ StateFile parseStateJson(const std::string& text, const std::string& src, const 
     throw InputError(src, "", std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw InputError(src, "", "expected a JSON object");
-  static const char* known[] = {"base_position", "base_orientation_wxyz", "base_velocity_body", "joint_positions",
-                                "joint_velocities", "contact_forces_world"};
+  static const char* known[] = {"base_position",   "base_orientation_wxyz", "base_velocity_body",
+                                "joint_positions", "joint_velocities",      "contact_forces_world"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : known) ok |= it.key() == k;
@@ -68,7 +70,8 @@ StateFile parseStateJson(const std::string& text, const std::string& src, const 
   out.state.q.head<3>() = vectorField<3>(j, src, "base_position");
   Eigen::Vector4d qw = vectorField<4>(j, src, "base_orientation_wxyz");
   if (std::abs(qw.norm() - 1.0) > 1e-3)
-    throw InputError(src, "base_orientation_wxyz", "expected a unit quaternion (norm " + std::to_string(qw.norm()) + ")");
+    throw InputError(src, "base_orientation_wxyz",
+                     "expected a unit quaternion (norm " + std::to_string(qw.norm()) + ")");
   out.state.q.segment<4>(3) = qw.normalized();
   out.state.nu.head<6>() = vectorField<6>(j, src, "base_velocity_body");
   jointField(j, src, "joint_positions", model, out.state.q.tail(model.nq - 7));
@@ -86,7 +89,9 @@ StateFile parseStateJson(const std::string& text, const std::string& src, const 
   return out;
 }
 
-StateFile readStateFile(const std::string& path, const Model& model) { return parseStateJson(readFile(path), path, model); }
+StateFile readStateFile(const std::string& path, const Model& model) {
+  return parseStateJson(readFile(path), path, model);
+}
 
 std::string stateToJson(const Model& model, const RobotState& s) {
   json j;

@@ -91,7 +91,8 @@ void Model::finalize() {
   for (const auto& b : bodies) {
     const std::string where = "link '" + b.name + "' inertial";
     if (!(b.inertia.m > 0) || !std::isfinite(b.inertia.m))
-      throw InputError(sourceFile, where, "a moving body needs a positive mass (got " + std::to_string(b.inertia.m) + ")");
+      throw InputError(sourceFile, where,
+                       "a moving body needs a positive mass (got " + std::to_string(b.inertia.m) + ")");
     const Mat3 Ic = b.inertia.inertiaAtCom();
     Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (Ic + Ic.transpose()));
     if (!Ic.allFinite() || es.eigenvalues().minCoeff() <= 0)

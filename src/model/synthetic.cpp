@@ -31,15 +31,15 @@ Model syntheticLeggedModel(int legs, int linksPerLeg) {
       b.Xtree = Transform::fromPose(Mat3::Identity(), offset);
       const double mass = k == 0 ? 1.0 : 4.0 / linksPerLeg;
       const double len = k == 0 ? 0.05 : linkLength;
-      b.inertia = Inertia::fromMassComInertia(mass, Vec3(0, 0, -0.5 * len),
-                                              Vec3(mass * len * len / 12 + 1e-4, mass * len * len / 12 + 1e-4, 1e-4)
-                                                  .asDiagonal());
+      b.inertia = Inertia::fromMassComInertia(
+          mass, Vec3(0, 0, -0.5 * len),
+          Vec3(mass * len * len / 12 + 1e-4, mass * len * len / 12 + 1e-4, 1e-4).asDiagonal());
       m.bodies.push_back(b);
       parent = static_cast<int>(m.bodies.size()) - 1;
       m.frames.push_back({b.name, parent, Transform{}});
     }
-    m.frames.push_back({"leg" + std::to_string(l) + "_foot", parent,
-                        Transform::fromPose(Mat3::Identity(), Vec3(0, 0, -linkLength))});
+    m.frames.push_back(
+        {"leg" + std::to_string(l) + "_foot", parent, Transform::fromPose(Mat3::Identity(), Vec3(0, 0, -linkLength))});
   }
   m.finalize();
   return m;

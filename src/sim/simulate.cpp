@@ -59,6 +59,7 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     for (int j = 0; j < nj; ++j) c.push_back("qd_" + model.bodies[j + 1].jointName + "_rad_s");
     for (int j = 0; j < nj; ++j) c.push_back("tau_" + model.bodies[j + 1].jointName + "_nm");
     for (size_t k = 0; k < cfg.knees.size(); ++k) c.push_back("delta_" + model.bodies[cfg.knees[k]].jointName + "_rad");
+    for (const auto& n : controller.telemetryNames()) c.push_back(n);
     const size_t steps = static_cast<size_t>(opt.duration * opt.controlRate / std::max(1, opt.recordEvery)) + 2;
     record->data.reserve(steps * c.size());
   }
@@ -84,6 +85,8 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     for (int j = 0; j < nj; ++j) d.push_back(x.nu[6 + j]);
     for (int j = 0; j < nj; ++j) d.push_back(s.appliedTorques()[j]);
     for (int k = 0; k < s.kneeDelta().size(); ++k) d.push_back(s.kneeDelta()[k]);
+    const auto tel = controller.telemetry();
+    for (size_t i = 0; i < controller.telemetryNames().size(); ++i) d.push_back(i < tel.size() ? tel[i] : NAN);
   };
 
   SimulateSummary sum;
@@ -102,6 +105,31 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   double grfSum = 0;
   const double t0 = sim.time();
   writeRow(sim);
+
+  // Gait scoring state.
+  auto tcol = [&](const char* n) {
+    const auto names = controller.telemetryNames();
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return static_cast<int>(i);
+    return -1;
+  };
+  const int cTorso = tcol("torso_control"), cRollD = tcol("roll_des_rad"), cPitchD = tcol("pitch_des_rad"),
+            cTof = tcol("tof"), cSteps = tcol("steps"), cNoFlight = tcol("no_flight_steps");
+  sum.scoreFrom = opt.duration > opt.scoreAfter ? opt.scoreAfter : 0.0;
+  struct Acc {
+    double s = 0, s2 = 0, mx = 0;
+    long n = 0;
+    void add(double v) { s += v, s2 += v * v, mx = std::max(mx, std::abs(v)), ++n; }
+    double mean() const { return n ? s / n : NAN; }
+    double rms() const { return n ? std::sqrt(s2 / n) : NAN; }
+  };
+  Acc vx, vxErr, vy, yawRate, tofH, rollErr, pitchErr, rollSt, pitchSt;
+  long contactSteps = 0, satSteps = 0, scoredSteps = 0;
+  double work = 0, xStart = NAN, xEnd = NAN, tofMin = 1e300, tofMax = -1e300;
+  const double muS = sim.options().frictionStatic;
+  Eigen::VectorXd deltaPrev = sim.kneeDelta();
+  std::vector<bool> isKnee(nj, false);
+  for (int b : cfg.knees) isKnee[b - 1] = true;
 
   const auto wall0 = Clock::now();
   Clock::duration tCtrl{}, tBullet{};
@@ -133,6 +161,64 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     sum.maxBodyHeight = std::max(sum.maxBodyHeight, h);
     if (record && (k + 1) % std::max(1, opt.recordEvery) == 0) writeRow(sim);
 
+    // Gait scores.
+    {
+      const auto tel = controller.telemetry();
+      auto telv = [&](int i) { return i >= 0 && i < static_cast<int>(tel.size()) ? tel[i] : NAN; };
+      if (cSteps >= 0) sum.steps = static_cast<int>(telv(cSteps));
+      if (cNoFlight >= 0) sum.noFlightSteps = static_cast<int>(telv(cNoFlight));
+      for (const auto& f : cr.feet) {
+        sum.peakGrf = std::max(sum.peakGrf, f.force_W.norm());
+        sum.peakGrfZ = std::max(sum.peakGrfZ, f.force_W.z());
+      }
+      if (sim.time() - t0 >= sum.scoreFrom - 1e-12) {
+        ++scoredSteps;
+        const Quat qt = x.baseOrientation().normalized();
+        const Mat3 R = qt.toRotationMatrix();
+        const Vec3 vW = R * x.nu.segment<3>(3);
+        const Vec3 rpy = rollPitchYaw(qt);
+        if (std::isnan(xStart)) xStart = x.q[0];
+        xEnd = x.q[0];
+        vx.add(vW.x());
+        vxErr.add(vW.x() - opt.commandedSpeed);
+        vy.add(vW.y());
+        yawRate.add((R * x.nu.head<3>()).z());
+        if (telv(cTof) > 0.5) {
+          tofH.add(h);
+          tofMin = std::min(tofMin, h);
+          tofMax = std::max(tofMax, h);
+        }
+        if (telv(cTorso) > 0.5) {
+          const double rd = telv(cRollD), pd = telv(cPitchD);
+          if (std::isfinite(rd)) rollErr.add((rpy[0] - rd) * 180 / M_PI);
+          if (std::isfinite(pd)) pitchErr.add((rpy[1] - pd) * 180 / M_PI);
+          rollSt.add(rpy[0] * 180 / M_PI);
+          pitchSt.add(rpy[1] * 180 / M_PI);
+        }
+        for (const auto& f : cr.feet) {
+          if (!f.inContact) continue;
+          ++contactSteps;
+          if (f.slipSpeed > opt.slipSpeed) ++sum.frictionSlipSteps;
+          if (f.force_W.z() > 0 && f.force_W.head<2>().norm() > 1.01 * muS * f.force_W.z()) ++sum.frictionConeViolations;
+        }
+        bool sat = false;
+        const double dtc = 1.0 / opt.controlRate;
+        for (int j = 0; j < nj; ++j) {
+          const double tau = sim.appliedTorques()[j];
+          sat |= std::abs(tau) >= model.bodies[j + 1].limits.effort * (1 - 1e-9);
+          if (!isKnee[j]) work += std::max(0.0, tau * x.nu[6 + j]) * dtc;
+        }
+        // Knee actuators work on the spring through delta: tau_spring * d delta.
+        for (size_t kk = 0; kk < cfg.knees.size(); ++kk) {
+          const int j = cfg.knees[kk] - 1;
+          const double dd = sim.kneeDelta()[kk] - deltaPrev[kk];
+          work += std::max(0.0, -sim.appliedTorques()[j] * dd);
+        }
+        satSteps += sat;
+      }
+      deltaPrev = sim.kneeDelta();
+    }
+
     if (sim.options().ground) {
       const Vec3 rpy = rollPitchYaw(x.baseOrientation());
       std::string reason;
@@ -159,6 +245,31 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   if (!sum.fell) sum.survivedSeconds = simulated;
   sum.realTimeFactor = sum.wallSeconds > 0 ? simulated / sum.wallSeconds : 0;
   sum.grfZOverMg = sum.controlSteps > 0 ? grfSum / sum.controlSteps / mg : 0;
+  sum.meanSpeedX = vx.mean();
+  sum.speedErrMean = vxErr.mean();
+  sum.speedErrRms = vxErr.rms();
+  sum.meanSpeedY = vy.mean();
+  sum.rmsSpeedY = vy.rms();
+  sum.meanYawRate = yawRate.mean();
+  sum.rmsYawRate = yawRate.rms();
+  sum.tofCount = static_cast<int>(tofH.n);
+  if (tofH.n) {
+    sum.tofHeightMean = tofH.mean();
+    sum.tofHeightMax = tofMax;
+    sum.tofHeightMin = tofMin;
+  }
+  sum.stanceRollErrRmsDeg = rollErr.rms();
+  sum.stanceRollErrMaxDeg = rollErr.n ? rollErr.mx : NAN;
+  sum.stancePitchErrRmsDeg = pitchErr.rms();
+  sum.stancePitchErrMaxDeg = pitchErr.n ? pitchErr.mx : NAN;
+  sum.stanceRollRmsDeg = rollSt.rms();
+  sum.stanceRollMaxDeg = rollSt.n ? rollSt.mx : NAN;
+  sum.stancePitchRmsDeg = pitchSt.rms();
+  sum.stancePitchMaxDeg = pitchSt.n ? pitchSt.mx : NAN;
+  sum.frictionSlipFraction = contactSteps ? static_cast<double>(sum.frictionSlipSteps) / contactSteps : NAN;
+  sum.torqueSaturationFraction = scoredSteps ? static_cast<double>(satSteps) / scoredSteps : NAN;
+  sum.distanceX = std::isnan(xStart) ? NAN : xEnd - xStart;
+  sum.costOfTransport = sum.distanceX > 0.01 ? work / (mg * sum.distanceX) : NAN;
   return sum;
 }
 

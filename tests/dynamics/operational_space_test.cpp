@@ -65,7 +65,10 @@ double legConditioning(const Model& m, DynamicsWorkspace& ws, const std::vector<
 RobotState pinnedState(const Model& m, const std::vector<int>& contacts, std::mt19937& rng) {
   DynamicsWorkspace ws(m);
   for (int attempt = 0;; ++attempt) {
-    if (attempt > 100000) throw std::runtime_error("no well-conditioned stance found, last " + std::to_string(legConditioning(m, ws, contacts)) + " contacts " + std::to_string(contacts.size()));
+    if (attempt > 100000)
+      throw std::runtime_error("no well-conditioned stance found, last " +
+                               std::to_string(legConditioning(m, ws, contacts)) + " contacts " +
+                               std::to_string(contacts.size()));
     RobotState s = randomState(m, rng, 0.5);
     forwardKinematics(m, ws, s.q);
     if (legConditioning(m, ws, contacts) < 0.15) continue;

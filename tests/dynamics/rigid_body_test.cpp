@@ -16,9 +16,9 @@ using namespace gaittune::testing;
 namespace {
 
 std::vector<Model> trees() {
-  return {randomTree({0, 1, 2, 3, 4, 5, 6}, 11),                 // serial chain with a prismatic joint
+  return {randomTree({0, 1, 2, 3, 4, 5, 6}, 11),                   // serial chain with a prismatic joint
           randomTree({0, 1, 2, 0, 4, 5, 0, 7, 8, 0, 10, 11}, 12),  // quadruped-shaped
-          randomTree({0, 1, 1, 3, 0, 5, 6, 6, 0}, 13)};           // irregular branching
+          randomTree({0, 1, 1, 3, 0, 5, 6, 6, 0}, 13)};            // irregular branching
 }
 
 TEST(Spatial, InertiaTransformMatchesMatrixCongruence) {

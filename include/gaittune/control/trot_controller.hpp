@@ -75,11 +75,13 @@ class TrotController final : public Controller {
     double phi0 = 0, a0 = 0, r0 = 0;  // at liftoff
     double rExt0 = 0, tExtend = 0;    // length and time when extension began
     double phiTd = 0, aTd = 0;        // touchdown targets
+    double rCmd = 0;                  // last commanded length
     bool frozen = false;
   };
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
   void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk) const;
   void planTouchdown(int pair, const Vec3& vH, double omegaZ);
+  double L1_ = 0.32, L2_ = 0.32;
   void planStep(double height);
   void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
   void stanceHip(int pair, const RobotState& x, Commands& out);
@@ -92,7 +94,7 @@ class TrotController final : public Controller {
   double speed_, dt_;
   std::array<Leg, 4> legs_;
   GaitPhaseMachine phase_;
-  std::array<SwingPlan, 2> swing_;
+  std::array<SwingPlan, 4> swing_;  // per leg
   DynamicsWorkspace ws_;
   OperationalSpace os_;
   double groundMass_ = 0;

@@ -29,8 +29,8 @@ struct ClosedFormWorkspace {
 };
 
 void oscOpenClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts,
-                       OperationalSpace& out, int taskBody = 0);
+                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out,
+                       int taskBody = 0);
 void oscClosedClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
                          OperationalSpace& out, int taskBody = 0);

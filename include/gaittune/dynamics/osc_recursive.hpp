@@ -15,8 +15,7 @@ namespace gaittune {
 
 // Table 1: Lambda_t, J-bar_t^T, b_t given the measured contact forces in contacts.forcesWorld.
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts,
-                      OperationalSpace& out);
+                      const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out);
 
 // Tables 1+2: Lambda~_t, J~_t^T, b~_t with each contact frame pinned through a ground point mass groundMass.
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -31,7 +31,7 @@ struct JointLimits {
 struct Frame {
   std::string name;
   int body = 0;
-  Transform X_body;  // frameX_body: motion from the body frame to this frame
+  Transform X_body;                           // frameX_body: motion from the body frame to this frame
   Vec3 position() const { return X_body.r; }  // origin in body coordinates
 };
 
@@ -40,10 +40,10 @@ struct Frame {
 struct Collision {
   enum class Shape { Box, Sphere, Cylinder, Capsule };
   Shape shape = Shape::Box;
-  Transform X_body;           // shapeX_body: pose of the shape frame in the body frame (as Frame::X_body)
-  Vec3 size = Vec3::Zero();   // box: full edge lengths x, y, z
-  double radius = 0;          // sphere, cylinder, capsule
-  double length = 0;          // cylinder, capsule: along the shape frame's z axis (capsule: between the caps' centres)
+  Transform X_body;          // shapeX_body: pose of the shape frame in the body frame (as Frame::X_body)
+  Vec3 size = Vec3::Zero();  // box: full edge lengths x, y, z
+  double radius = 0;         // sphere, cylinder, capsule
+  double length = 0;         // cylinder, capsule: along the shape frame's z axis (capsule: between the caps' centres)
 };
 
 struct Body {
@@ -59,7 +59,7 @@ struct Body {
   int vIndex = 0;  // first index in nu
   int nv = 0;      // DoFs of the joint: 6 floating, 1 otherwise
   int subtreeSize = 1;
-  int depth = 1;   // the floating base has depth 1
+  int depth = 1;  // the floating base has depth 1
   // A reversed joint (re-rooting): the URDF joint's child is this body's parent. The URDF joint variable
   // keeps its value and sign, and a positive torque means the same physical torque as in the URDF tree.
   bool reversed = false;

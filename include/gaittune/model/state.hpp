@@ -14,7 +14,12 @@ struct RobotState {
   static RobotState neutral(const Model& model);  // base at origin, identity orientation, joints at 0
   Vec3 basePosition() const { return q.head<3>(); }
   Quat baseOrientation() const { return Quat(q[3], q[4], q[5], q[6]); }  // world <- base
-  void setBaseOrientation(const Quat& qt) { q[3] = qt.w(); q[4] = qt.x(); q[5] = qt.y(); q[6] = qt.z(); }
+  void setBaseOrientation(const Quat& qt) {
+    q[3] = qt.w();
+    q[4] = qt.x();
+    q[5] = qt.y();
+    q[6] = qt.z();
+  }
   bool allFinite() const { return q.allFinite() && nu.allFinite(); }
 };
 

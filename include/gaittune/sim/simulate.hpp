@@ -20,6 +20,11 @@ struct SimulateOptions {
   int recordEvery = 1;                 // control steps between recorded rows
   double fallAngle = 30 * M_PI / 180;  // |roll| or |pitch| beyond this is a fall (issue 4)
   double fallHeightFraction = 0.5;     // base below this fraction of its initial height above ground: a fall
+  // Gait scores (means, RMS) use only the time after this (s from the start), so the start-up transient is not
+  // scored; runs not longer than it score from their start (SimulateSummary::scoreFrom says which).
+  double scoreAfter = 5;
+  double commandedSpeed = 0;  // m/s, forward speed the controller was asked for (speed error)
+  double slipSpeed = 0.05;    // m/s: a foot in contact sliding faster than this counts as a friction slip
   // Called after each control step (progress display, extra checks); may be empty. Return false to stop.
   std::function<bool(const Simulation&)> onStep;
 };
@@ -44,6 +49,24 @@ struct SimulateSummary {
   double grfZOverMg = 0;                        // mean summed vertical ground force over m g
   double maxPenetration = 0;                    // m, deepest foot penetration seen
   double maxBodyHeight = 0, minBodyHeight = 0;  // base origin height above ground (m)
+
+  // Gait scores over [scoreFrom, end] (NaN when nothing was scored). Controller telemetry (Controller::telemetry)
+  // supplies steps, TOF events, torso-control activity and the desired roll/pitch.
+  double scoreFrom = 0;                 // s after the start
+  int steps = 0, noFlightSteps = 0;     // touchdowns over the whole run; those without a flight before them
+  double meanSpeedX = NAN, speedErrMean = NAN, speedErrRms = NAN;  // world x velocity of the base (m/s)
+  double meanSpeedY = NAN, rmsSpeedY = NAN, meanYawRate = NAN, rmsYawRate = NAN;  // m/s, rad/s
+  int tofCount = 0;
+  double tofHeightMean = NAN, tofHeightMin = NAN, tofHeightMax = NAN;  // m, base height at TOF
+  double stanceRollErrRmsDeg = NAN, stanceRollErrMaxDeg = NAN, stancePitchErrRmsDeg = NAN, stancePitchErrMaxDeg = NAN;
+  double stanceRollRmsDeg = NAN, stanceRollMaxDeg = NAN, stancePitchRmsDeg = NAN, stancePitchMaxDeg = NAN;
+  double peakGrf = 0, peakGrfZ = 0;     // N, largest per-foot |F| and F_z
+  long frictionSlipSteps = 0;           // foot-steps in contact sliding faster than SimulateOptions::slipSpeed
+  double frictionSlipFraction = NAN;    // of all foot-steps in contact
+  long frictionConeViolations = 0;      // foot-steps with |F_t| > mu_s F_n (1 % margin)
+  double costOfTransport = NAN;         // positive actuator work / (m g distance_x)
+  double torqueSaturationFraction = NAN;  // control steps with some joint at its effort limit
+  double distanceX = NAN;               // m, scored window
 };
 
 // Runs controller on sim from its current state for options.duration. record may be null.

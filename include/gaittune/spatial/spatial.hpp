@@ -110,8 +110,8 @@ struct Transform {
 // Rigid-body spatial inertia about a frame origin (Eq. 3).
 struct Inertia {
   double m = 0;
-  Vec3 h = Vec3::Zero();      // m c
-  Mat3 Ibar = Mat3::Zero();   // rotational inertia about the frame origin
+  Vec3 h = Vec3::Zero();     // m c
+  Mat3 Ibar = Mat3::Zero();  // rotational inertia about the frame origin
 
   static Inertia fromMassComInertia(double mass, const Vec3& com, const Mat3& I_cm) {
     return {mass, mass * com, I_cm + mass * skew(com) * skew(com).transpose()};

@@ -1,0 +1,444 @@
+#include "gaittune/control/trot_controller.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/dynamics/osc_recursive.hpp"
+
+namespace gaittune {
+
+namespace {
+double smooth(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * (3 - 2 * s);
+}
+Mat3 rotX(double a) {
+  Mat3 R;
+  const double c = std::cos(a), s = std::sin(a);
+  R << 1, 0, 0, 0, c, -s, 0, s, c;
+  return R;
+}
+Mat3 rotY(double a) {
+  Mat3 R;
+  const double c = std::cos(a), s = std::sin(a);
+  R << c, 0, s, 0, 1, 0, -s, 0, c;
+  return R;
+}
+// Z-Y-X Euler angles (roll gamma, pitch beta, yaw psi) of world <- base.
+Vec3 eulerZYX(const Mat3& R) {
+  return Vec3(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0)));
+}
+constexpr const char* kTelemetry[] = {"phase",          "pair0_phase",      "pair1_phase",      "torso_control",
+                                      "roll_des_rad",   "pitch_des_rad",    "tof",              "steps",
+                                      "no_flight_steps", "thrust_energy_j", "apex_height_m",    "speed_cmd_m_s",
+                                      "stance_time_est_s", "svd_rank",      "foot_target_x_m",  "speed_integral_m"};
+}  // namespace
+
+StanceMode TrotController::modeFromName(const std::string& n) {
+  if (n == "osc-closed") return StanceMode::OscClosed;
+  if (n == "osc-open") return StanceMode::OscOpen;
+  if (n == "hip-torque") return StanceMode::HipTorque;
+  throw InputError("", "--controller", "osc-closed, osc-open or hip-torque (got '" + n + "')");
+}
+
+std::string TrotController::name() const {
+  switch (mode_) {
+    case StanceMode::OscClosed: return "osc-closed";
+    case StanceMode::OscOpen: return "osc-open";
+    default: return "hip-torque";
+  }
+}
+
+TrotController::TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params,
+                               StanceMode mode, double speed, double controlRate)
+    : model_(model),
+      config_(config),
+      p_(params),
+      mode_(mode),
+      speed_(speed),
+      dt_(1.0 / controlRate),
+      ws_(model),
+      os_(model.nv) {
+  if (config.feet.size() != 4) throw InputError(config.sourceFile, "feet", "four feet (a quadruped) for the trot");
+  if (!config.hasSpring()) throw InputError(config.sourceFile, "knee_spring", "a knee series spring on every leg");
+  for (int f = 0; f < 4; ++f) {
+    Leg& L = legs_[f];
+    const int shank = model.frames[config.feet[f]].body;
+    const int thigh = model.bodies[shank].parent;
+    const int hipLink = thigh >= 0 ? model.bodies[thigh].parent : -1;
+    if (hipLink < 1 || model.bodies[hipLink].parent != 0)
+      throw InputError(model.sourceFile, model.frames[config.feet[f]].name, "a foot on a torso-abad-hip-knee leg");
+    L.knee = model.bodies[shank].vIndex - 6;
+    L.hip = model.bodies[thigh].vIndex - 6;
+    L.abad = model.bodies[hipLink].vIndex - 6;
+    L.hipPos = model.bodies[hipLink].Xtree.r;
+    L.front = L.hipPos.x() > 0;
+    L.pair = (L.hipPos.x() > 0) == (L.hipPos.y() > 0) ? 0 : 1;
+    for (size_t k = 0; k < config.knees.size(); ++k)
+      if (config.knees[k] == shank) L.kneeSlot = static_cast<int>(k);
+    if (L.kneeSlot < 0) throw InputError(config.sourceFile, "knee_spring.joints", "every leg's knee spring-loaded");
+    if (f == 0) {
+      L1_ = model.bodies[shank].Xtree.r.norm();
+      L2_ = model.frames[config.feet[f]].X_body.r.norm();
+    }
+  }
+  groundMass_ = p_.groundMass > 0 ? p_.groundMass : groundMassHeuristic(model);
+  tauKnown_ = Eigen::VectorXd::Zero(model.numJoints());
+  tauPassive_ = Eigen::VectorXd::Zero(model.numJoints());
+  for (const char* n : kTelemetry) telemetryNames_.emplace_back(n);
+  telemetry_.assign(telemetryNames_.size(), 0.0);
+  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead});
+}
+
+double TrotController::expectedStance() const {
+  double last = 0;
+  int n = 0;
+  for (int p = 0; p < 2; ++p)
+    if (phase_.lastStanceDuration(p) > 0) last += phase_.lastStanceDuration(p), ++n;
+  if (n == 0) return p_.stanceTime;
+  return (1 - p_.stanceTimeAdapt) * p_.stanceTime + p_.stanceTimeAdapt * (last / n);
+}
+
+double TrotController::kneeSpringTorque(int leg, const RobotState& x) const {
+  const Leg& L = legs_[leg];
+  return config_.spring.torque(x.q[7 + L.knee], x.nu[6 + L.knee], deltaEst_[L.kneeSlot]);
+}
+
+// Heading-frame leg angle, lateral angle and length from the joint angles (analytic: abad about x, then the
+// hip-knee plane; knee flexion about -y).
+void TrotController::legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a,
+                                   double& r) const {
+  const Leg& L = legs_[leg];
+  const double qa = x.q[7 + L.abad], h = x.q[7 + L.hip], th = x.q[7 + L.knee];
+  const Vec3 dPlane(-L1_ * std::sin(h) - L2_ * std::sin(h - th), 0, -L1_ * std::cos(h) - L2_ * std::cos(h - th));
+  const Vec3 d = Rrp * (rotX(qa) * dPlane);
+  r = d.norm();
+  phi = std::asin(std::clamp(d.x() / r, -1.0, 1.0));
+  a = std::atan2(d.y(), -d.z());
+}
+
+void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh,
+                                double& qk) const {
+  const Leg& L = legs_[leg];
+  const Vec3 dH(r * std::sin(phi), r * std::cos(phi) * std::sin(a), -r * std::cos(phi) * std::cos(a));
+  const Vec3 d = Rrp.transpose() * dH;
+  qa = std::atan2(d.y(), -d.z());
+  const double zp = -std::hypot(d.y(), d.z());
+  const double c = (r * r - L1_ * L1_ - L2_ * L2_) / (2 * L1_ * L2_);
+  const auto& lim = model_.bodies[L.knee + 1].limits;
+  qk = std::clamp(std::acos(std::clamp(c, -1.0, 1.0)), lim.lower, lim.upper);
+  const double alpha = std::atan2(L2_ * std::sin(qk), L1_ + L2_ * std::cos(qk));
+  qh = alpha - std::atan2(d.x(), -zp);
+}
+
+void TrotController::reset(const RobotState& x, double time) {
+  t0_ = time;
+  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead});
+  phase_.reset(time, 0);
+  iVx_ = 0;
+  energy_ = p_.thrustEnergy;
+  hMax_ = lastApex_ = x.q[2];
+  betaD_ = p_.pitchNominal;
+  gammaD_ = 0;
+  rollDes_ = pitchDes_ = std::nan("");
+  speedCmd_ = 0;
+  compressing_ = {false, false};
+  thrustDone_ = {false, false};
+  splineOn_ = {false, false};
+  thrustDelta_ = {0, 0};
+  const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
+  const Vec3 e = eulerZYX(R);
+  const Mat3 Rrp = rotY(e[1]) * rotX(e[0]);
+  for (int f = 0; f < 4; ++f) {
+    const Leg& L = legs_[f];
+    // The knee actuators start holding the stand pose (the spring carrying a quarter of the weight).
+    const double th = x.q[7 + L.knee];
+    // Foot under the hip: the knee carries F * L2 sin(theta / 2), F a quarter of the weight.
+    const double load = model_.totalMass() * model_.gravity.norm() / 4;
+    const double lever = L2_ * std::sin(th / 2);
+    deltaEst_[L.kneeSlot] = deltaCmd_[L.kneeSlot] = th - config_.spring.restAngle - load * lever / config_.spring.stiffness;
+    SwingPlan& s = swing_[f];
+    legKinematics(f, x, Rrp, s.phi0, s.a0, s.r0);
+    s.rCmd = s.r0;
+    s.phiTd = s.phi0;
+    s.aTd = s.a0;
+    s.frozen = false;
+  }
+  for (int p = 0; p < 2; ++p) deltaTd_[p] = deltaEst_[legs_[GaitPhaseMachine::kPairFeet[p][0]].kneeSlot];
+  // Pair 0 starts in stance: torso control holds the start attitude, level at the end of the first stance.
+  rollSpline_[0] = {time, p_.stanceTime, e[0], 0, 0, 0};
+  pitchSpline_[0] = {time, p_.stanceTime, e[1], 0, betaD_, 0};
+  splineOn_[0] = true;
+  diag_ = {};
+}
+
+// Raibert placement for the pair about to land: neutral point v T_st / 2 plus proportional and integral terms
+// on the forward speed error, lateral speed and fore/hind lateral scissoring on yaw rate.
+void TrotController::planTouchdown(int pair, const Vec3& vH, double omegaZ) {
+  const double T = expectedStance();
+  const double r = p_.legLengthTd;
+  const double x = p_.neutralGain * vH.x() * T / 2 + p_.kVx * (vH.x() - speedCmd_) + iVx_;
+  const double yBase = p_.neutralGain * vH.y() * T / 2 + p_.kVy * vH.y();
+  for (int f : GaitPhaseMachine::kPairFeet[pair]) {
+    SwingPlan& s = swing_[f];
+    const double y = yBase + (legs_[f].front ? 1 : -1) * p_.kYaw * omegaZ;
+    s.phiTd = std::clamp(std::asin(std::clamp(x / r, -1.0, 1.0)), -p_.maxTdAngle, p_.maxTdAngle);
+    s.aTd = std::clamp(std::asin(std::clamp(y / r, -1.0, 1.0)), -p_.maxTdAngle, p_.maxTdAngle);
+  }
+  telemetry_[14] = x;
+}
+
+// Thrust energy for the coming stance from the apex (TOF) height, rate-limited; pitch/roll setpoints.
+void TrotController::planStep(double apex) {
+  lastApex_ = apex;
+  const double want = std::clamp(p_.thrustEnergy + p_.kHeight * (p_.heightTof - apex), 0.0, p_.thrustMax);
+  energy_ += std::clamp(want - energy_, -p_.thrustRate, p_.thrustRate);
+  betaD_ = p_.pitchNominal;
+  gammaD_ = 0;
+}
+
+void TrotController::compute(double time, const RobotState& x, const ContactReadings& c, Commands& out) {
+  const int nj = model_.numJoints();
+  const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
+  const Vec3 eul = eulerZYX(R);
+  const double gamma = eul[0], beta = eul[1], psi = eul[2];
+  const Mat3 Rrp = rotY(beta) * rotX(gamma);
+  const Vec3 w = x.nu.head<3>();
+  const Vec3 vW = R * x.nu.segment<3>(3);
+  const double cpsi = std::cos(psi), spsi = std::sin(psi);
+  const Vec3 vH(cpsi * vW.x() + spsi * vW.y(), -spsi * vW.x() + cpsi * vW.y(), vW.z());
+  const double omegaZ = (R * w).z();
+  const double tb = std::tan(beta), cg = std::cos(gamma), sg = std::sin(gamma);
+  const double gammaDot = w.x() + sg * tb * w.y() + cg * tb * w.z();
+  const double betaDot = cg * w.y() - sg * w.z();
+  speedCmd_ = speed_ >= 0 ? std::min(speed_, p_.accel * (time - t0_)) : std::max(speed_, -p_.accel * (time - t0_));
+
+  // Phases.
+  PhaseInput in;
+  in.time = time;
+  for (int f = 0; f < 4; ++f) {
+    in.contact[f] = c.feet[f].inContact;
+    in.slip[f] = c.feet[f].slipSpeed;
+  }
+  in.vz = vW.z();
+  in.expectedStance = expectedStance();
+  const PhaseEvents& ev = phase_.update(in);
+  hMax_ = std::max(hMax_, x.q[2]);
+  telemetry_[6] = ev.tof ? 1 : 0;
+
+  if (ev.tof) {
+    planStep(x.q[2]);
+    // Freeze the landing pair's targets: the pair that has swung longer.
+    const int landing = phase_.liftoffTime(0) <= phase_.liftoffTime(1) ? 0 : 1;
+    planTouchdown(landing, vH, omegaZ);
+    for (int f : GaitPhaseMachine::kPairFeet[landing]) swing_[f].frozen = true;
+  }
+  for (int p = 0; p < 2; ++p) {
+    const auto& feet = GaitPhaseMachine::kPairFeet[p];
+    if (ev.touchdown[p]) {
+      if (ev.noFlight) planStep(hMax_);  // a step without flight: plan now, apex = highest point since last touchdown
+      hMax_ = x.q[2];
+      iVx_ = std::clamp(iVx_ + p_.kiVx * (vH.x() - speedCmd_), -p_.iVxMax, p_.iVxMax);
+      // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
+      double qa, qh, qk;
+      legInverse(feet[0], Mat3::Identity(), 0, 0, p_.legLengthTd, qa, qh, qk);
+      deltaTd_[p] = qk - config_.spring.restAngle;
+      thrustDelta_[p] = 0;
+      thrustDone_[p] = compressing_[p] = splineOn_[p] = false;
+      for (int f : feet) swing_[f].frozen = false;
+    }
+    if (ev.liftoff[p])
+      for (int f : feet) {
+        SwingPlan& s = swing_[f];
+        legKinematics(f, x, Rrp, s.phi0, s.a0, s.r0);
+        s.rCmd = s.r0;
+        s.frozen = false;
+        splineOn_[p] = false;
+      }
+    if (ev.extend[p])
+      for (int f : feet) {
+        swing_[f].rExt0 = swing_[f].rCmd;
+        swing_[f].tExtend = time;
+      }
+    if (ev.firm[p]) {
+      const double Trem = std::max(in.expectedStance - (time - phase_.touchdownTime(p)), p_.splineMin);
+      rollSpline_[p] = {time, Trem, gamma, gammaDot, gammaD_, 0};
+      pitchSpline_[p] = {time, Trem, beta, betaDot, betaD_ - p_.pitchCentre * (beta - betaD_), 0};
+      splineOn_[p] = true;
+    }
+  }
+
+  // Swing legs: PD servos on the joint angles of the planned leg angle / length; knees through their springs.
+  out.tau.setZero();
+  for (int p = 0; p < 2; ++p) {
+    if (phase_.onGround(p)) continue;
+    if (!swing_[GaitPhaseMachine::kPairFeet[p][0]].frozen) planTouchdown(p, vH, omegaZ);
+    const double tLo = phase_.liftoffTime(p);
+    const double s = smooth((time - tLo) / std::max(1e-3, p_.swingFraction * in.expectedStance));
+    for (int f : GaitPhaseMachine::kPairFeet[p]) {
+      SwingPlan& sp = swing_[f];
+      const Leg& L = legs_[f];
+      const double phi = sp.phi0 + (sp.phiTd - sp.phi0) * s;
+      const double a = sp.a0 + (sp.aTd - sp.a0) * s;
+      const double rRet = p_.legLengthTd - p_.retract;
+      if (phase_.pair(p) == PairPhase::Swing)
+        sp.rCmd = sp.r0 + (rRet - sp.r0) * smooth((time - tLo) / p_.retractTime);
+      else
+        sp.rCmd = sp.rExt0 + (p_.legLengthTd - sp.rExt0) * smooth((time - sp.tExtend) / p_.extendTime);
+      double qa, qh, qk;
+      legInverse(f, Rrp, phi, a, sp.rCmd, qa, qh, qk);
+      out.tau[L.abad] = p_.kpAbad * (qa - x.q[7 + L.abad]) - p_.kdAbad * x.nu[6 + L.abad];
+      out.tau[L.hip] = p_.kpHip * (qh - x.q[7 + L.hip]) - p_.kdHip * x.nu[6 + L.hip];
+      out.tau[L.knee] = p_.kpKnee * (qk - x.q[7 + L.knee]) - p_.kdKnee * x.nu[6 + L.knee];
+      deltaCmd_[L.kneeSlot] = qk - config_.spring.restAngle;
+    }
+  }
+
+  // Stance knees: spring at rest at touchdown; at maximum compression the thrust drop of delta (E/2 per knee).
+  for (int p = 0; p < 2; ++p) {
+    if (!phase_.onGround(p)) continue;
+    const auto& feet = GaitPhaseMachine::kPairFeet[p];
+    const double rate = 0.5 * (x.nu[6 + legs_[feet[0]].knee] + x.nu[6 + legs_[feet[1]].knee]);
+    const bool early = time - phase_.touchdownTime(p) < p_.minStance;
+    if (rate > 0) compressing_[p] = true;
+    if (!thrustDone_[p] && compressing_[p] && !early && rate <= 0) {
+      thrustDone_[p] = true;
+      double d = 0;
+      for (int f : feet) {
+        const double comp = std::max(0.0, x.q[7 + legs_[f].knee] - config_.spring.restAngle - deltaTd_[p]);
+        d += -comp + std::sqrt(comp * comp + energy_ / config_.spring.stiffness);
+      }
+      thrustDelta_[p] = d / 2;
+    }
+    for (int f : feet) deltaCmd_[legs_[f].kneeSlot] = deltaTd_[p] - thrustDelta_[p];
+  }
+  // The controller's model of the delta actuators (the same rate limit and travel as the simulated ones).
+  const auto& sp = config_.spring;
+  for (int k = 0; k < 4; ++k) {
+    deltaCmd_[k] = std::clamp(deltaCmd_[k], sp.deltaMin, sp.deltaMax);
+    const double step = std::clamp(deltaCmd_[k] - deltaEst_[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
+    deltaEst_[k] = std::clamp(deltaEst_[k] + step, sp.deltaMin, sp.deltaMax);
+    out.kneeDelta[k] = deltaCmd_[k];
+  }
+
+  // Stance legs: damping until the foothold is firm, then torso control.
+  diag_.active = false;
+  diag_.pair = -1;
+  rollDes_ = pitchDes_ = std::nan("");
+  int controlled = -1;
+  for (int p = 0; p < 2; ++p) {
+    if (!phase_.onGround(p)) continue;
+    const bool on = phase_.pair(p) == PairPhase::Stance && splineOn_[p];
+    if (on && (controlled < 0 || phase_.touchdownTime(p) > phase_.touchdownTime(controlled))) controlled = p;
+    for (int f : GaitPhaseMachine::kPairFeet[p]) {
+      const Leg& L = legs_[f];
+      out.tau[L.abad] = -p_.tdDamping * x.nu[6 + L.abad];
+      out.tau[L.hip] = -p_.tdDamping * x.nu[6 + L.hip];
+    }
+  }
+  if (controlled >= 0) {
+    double gd, gdd, bd, bdd;
+    rollSpline_[controlled].eval(time, gd, gdd);
+    pitchSpline_[controlled].eval(time, bd, bdd);
+    rollDes_ = gd;
+    pitchDes_ = bd;
+    // The spline's desired rates ride along in the diagnostics' xdd computation below.
+    diag_.active = true;
+    diag_.pair = controlled;
+    if (mode_ == StanceMode::HipTorque) {
+      for (int f : GaitPhaseMachine::kPairFeet[controlled]) {
+        const Leg& L = legs_[f];
+        // Eqs. 56-57, signed so that a positive error torques the torso back (the joint's reaction on the torso
+        // is -tau about x / y); plus fore/hind ab/ad yaw-rate damping.
+        out.tau[L.abad] = p_.hipKRoll * (gamma - gd) + p_.hipKdRoll * (gammaDot - gdd) +
+                          (L.front ? 1 : -1) * p_.hipKYaw * omegaZ;
+        out.tau[L.hip] = p_.hipKPitch * (beta - bd) + p_.hipKdPitch * (betaDot - bdd);
+      }
+    } else {
+      diag_.xddDesired[0] = p_.kRoll * (gd - gamma) + p_.kdRoll * (gdd - gammaDot);  // Eq. 51
+      diag_.xddDesired[1] = p_.kPitch * (bd - beta) + p_.kdPitch * (bdd - betaDot);  // Eq. 52
+      stanceOsc(controlled, x, c, out);
+    }
+  }
+
+  // Telemetry.
+  telemetry_[0] = static_cast<double>(phase_.phase());
+  telemetry_[1] = static_cast<double>(phase_.pair(0));
+  telemetry_[2] = static_cast<double>(phase_.pair(1));
+  telemetry_[3] = diag_.active ? 1 : 0;
+  telemetry_[4] = rollDes_;
+  telemetry_[5] = pitchDes_;
+  telemetry_[7] = phase_.steps();
+  telemetry_[8] = phase_.noFlightSteps();
+  telemetry_[9] = energy_;
+  telemetry_[10] = lastApex_;
+  telemetry_[11] = speedCmd_;
+  telemetry_[12] = in.expectedStance;
+  telemetry_[13] = diag_.active && mode_ != StanceMode::HipTorque ? diag_.svd.rank : 0;
+  telemetry_[15] = iVx_;
+  (void)nj;
+}
+
+// Eqs. 53-55 for the stance pair p: passive accelerations from the knee springs alone, desired roll/pitch
+// accelerations (already in diag_.xddDesired[0..1]), stance ab/ad + hip torques by the truncated pseudoinverse.
+void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings& c, Commands& out) {
+  const int nj = model_.numJoints();
+  std::array<int, 4> frames{};
+  std::array<Vec3, 4> forces{};
+  int n = 0;
+  if (mode_ == StanceMode::OscClosed) {
+    for (int f : GaitPhaseMachine::kPairFeet[p])
+      if (phase_.footContact(f)) frames[n++] = config_.feet[f];
+    if (n == 0)
+      for (int f : GaitPhaseMachine::kPairFeet[p]) frames[n++] = config_.feet[f];
+    oscClosedRecursive(model_, ws_, x.q, x.nu, std::span<const int>(frames.data(), n), groundMass_, os_);
+  } else {
+    for (int f = 0; f < 4; ++f)
+      if (c.feet[f].inContact) {
+        frames[n] = config_.feet[f];
+        forces[n++] = c.feet[f].force_W;
+      }
+    ContactSet cs{std::span<const int>(frames.data(), n), std::span<const Vec3>(forces.data(), n)};
+    oscOpenRecursive(model_, ws_, x.q, x.nu, cs, os_);
+  }
+  // Known joint torques: the swing servos (already in out.tau) and every knee's spring.
+  tauKnown_.setZero();
+  tauPassive_.setZero();
+  for (int f = 0; f < 4; ++f) {
+    const Leg& L = legs_[f];
+    const double spring = kneeSpringTorque(f, x) + out.tau[L.knee];
+    tauKnown_[L.knee] = spring;
+    if (L.pair == p) {
+      tauPassive_[L.knee] = spring;
+    } else {
+      tauKnown_[L.abad] = out.tau[L.abad];
+      tauKnown_[L.hip] = out.tau[L.hip];
+    }
+  }
+  const auto JT = os_.JbarT.rightCols(nj);
+  // Eq. 53: passive torso acceleration.
+  const Vec6 rhsP = JT * tauPassive_ - os_.b;
+  diag_.xddPassive = os_.Lambda.ldlt().solve(rhsP);
+  Vec6& xdd = diag_.xddDesired;
+  xdd.tail<4>() = diag_.xddPassive.tail<4>();
+  xdd[2] += -p_.kYawRate * x.nu[2];  // optional yaw-rate damping on top of the passive yaw
+  // Eq. 55 with S_st = the stance legs' ab/ad and hip joints.
+  StanceMatrix A(6, 4);
+  int col = 0;
+  for (int f : GaitPhaseMachine::kPairFeet[p]) {
+    const Leg& L = legs_[f];
+    A.col(col) = JT.col(L.abad);
+    diag_.stanceJoints[col++] = L.abad;
+    A.col(col) = JT.col(L.hip);
+    diag_.stanceJoints[col++] = L.hip;
+  }
+  const Vec6 r = os_.Lambda * xdd + os_.b - JT * tauKnown_;
+  double wts[6];
+  p_.taskWeights(wts);
+  StanceVector tau;
+  diag_.svd = weightedTruncatedSolve(A, r, wts, p_.sigmaCut, tau);
+  for (int k = 0; k < 4; ++k) out.tau[diag_.stanceJoints[k]] = tau[k];
+}
+
+}  // namespace gaittune

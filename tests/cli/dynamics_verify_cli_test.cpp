@@ -1,0 +1,128 @@
+// The dynamics and verify verbs end to end: their JSON against the library, and bad input as exit code 2 with a
+// message naming the file, the field and what was expected.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kBin = GAITTUNE_BINARY;
+const std::string kSrc = GAITTUNE_SOURCE_DIR;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = kBin + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("gaittune_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// verify writes a pinned mid-stance state; dynamics on it must agree with itself within the bounds.
+TEST(CliDynamics, MidStanceStateFromVerifyGivesConsistentJson) {
+  const std::string dir = tempDir("verify");
+  const Result v = run("verify --configs 20 --json --out " + dir);
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto vj = nlohmann::json::parse(v.out);
+  EXPECT_EQ(vj["configs"], 20);
+  EXPECT_TRUE(fs::exists(dir + "/fig7_ground_mass_sweep.csv"));
+  const Result d = run("dynamics --state " + dir + "/mid_stance_state.json --contacts lf_foot,rh_foot --json");
+  ASSERT_EQ(d.code, 0) << d.out;
+  const auto j = nlohmann::json::parse(d.out);
+  EXPECT_EQ(j["dofs"].size(), 18u);
+  EXPECT_EQ(j["recursive"]["closed"]["JtildeT"].size(), 6u);
+  EXPECT_EQ(j["recursive"]["closed"]["JtildeT"][0].size(), 18u);
+  EXPECT_LT(j["relative_error"]["open"]["Lambda"].get<double>(), 1e-10);
+  EXPECT_LT(j["relative_error"]["closed"]["Lambda"].get<double>(), 1e-5);
+  EXPECT_LT(j["relative_error"]["closed"]["b"].get<double>(), 1e-4);
+  // the first six columns of JtildeT are the identity
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(j["recursive"]["closed"]["JtildeT"][r][c].get<double>(), r == c, 1e-12);
+  // re-rooted at a shank: the dofs name the new columns, the joints keep their names
+  const Result rr =
+      run("dynamics --state " + dir + "/mid_stance_state.json --contacts rh_foot --task-body lf_shank_link --json");
+  ASSERT_EQ(rr.code, 0) << rr.out;
+  const auto jr = nlohmann::json::parse(rr.out);
+  EXPECT_EQ(jr["task_body"], "lf_shank_link");
+  EXPECT_EQ(jr["dofs"][6], "lf_knee");
+}
+
+TEST(CliDynamics, MovingContactIsRefusedForTheClosedChain) {
+  const std::string dir = tempDir("moving");
+  ASSERT_EQ(run("verify --configs 1 --json --out " + dir).code, 0);
+  auto st = nlohmann::json::parse(std::ifstream(dir + "/mid_stance_state.json"));
+  st["joint_velocities"]["lf_knee"] = st["joint_velocities"]["lf_knee"].get<double>() + 1.0;
+  write(dir + "/moving.json", st.dump());
+  const Result r = run("dynamics --state " + dir + "/moving.json --contacts lf_foot,rh_foot --json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("moving.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("|J_c nu|"), std::string::npos) << r.out;
+}
+
+TEST(CliDynamics, BadInputsNameFileFieldAndExpectation) {
+  const std::string dir = tempDir("bad");
+  ASSERT_EQ(run("verify --configs 1 --json --out " + dir).code, 0);
+  const auto good = nlohmann::json::parse(std::ifstream(dir + "/mid_stance_state.json"));
+  struct Case {
+    std::string name, contacts, expect;
+    std::function<void(nlohmann::json&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"unknown_joint", "lf_foot", "joint_positions.lf_elbow", [](auto& j) { j["joint_positions"]["lf_elbow"] = 0.1; }},
+      {"missing_joint", "lf_foot", "joint_positions.rh_knee", [](auto& j) { j["joint_positions"].erase("rh_knee"); }},
+      {"bad_quat", "lf_foot", "base_orientation_wxyz",
+       [](auto& j) {
+         j["base_orientation_wxyz"] = {2, 0, 0, 0};
+       }},
+      {"short_velocity", "lf_foot", "base_velocity_body",
+       [](auto& j) {
+         j["base_velocity_body"] = {0, 0, 0};
+       }},
+      {"unknown_key", "lf_foot", "colour", [](auto& j) { j["colour"] = "red"; }},
+      {"unknown_frame", "lf_paw", "lf_paw", [](auto&) {}},
+  };
+  for (const auto& c : cases) {
+    auto j = good;
+    c.edit(j);
+    const std::string path = dir + "/" + c.name + ".json";
+    write(path, j.dump());
+    const Result r = run("dynamics --state " + path + " --contacts " + c.contacts);
+    EXPECT_EQ(r.code, 2) << c.name << ": " << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.name << ": " << r.out;
+  }
+  write(dir + "/broken.json", "{ \"base_position\": [0, 0");
+  Result r = run("dynamics --state " + dir + "/broken.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("broken.json"), std::string::npos) << r.out;
+  r = run("dynamics --state " + dir + "/nothere.json");
+  EXPECT_EQ(r.code, 2);
+  r = run("dynamics --model " + dir + "/nothere.urdf --state " + dir + "/mid_stance_state.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("nothere.urdf"), std::string::npos) << r.out;
+  r = run("dynamics --state " + dir + "/mid_stance_state.json --task-body lf_tail");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("lf_tail"), std::string::npos) << r.out;
+}
+
+}  // namespace
