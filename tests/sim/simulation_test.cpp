@@ -302,7 +302,7 @@ TEST(Simulation, BadInputIsAClearError) {
   RobotState x = sim.state();
   x.nu[4] = std::nan("");
   EXPECT_THROW(sim.setState(x), InputError);
-  ControllerContext ctx{r.model, r.config};
+  ControllerContext ctx{r.model, r.config, 1000, "", 0};
   try {
     makeController("trot-magic", ctx);
     FAIL() << "no error for an unknown controller";
