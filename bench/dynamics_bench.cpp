@@ -4,6 +4,7 @@
 
 #include "gaittune/dynamics/aba.hpp"
 #include "gaittune/dynamics/crba.hpp"
+#include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_closed_form.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
 #include "gaittune/dynamics/stance_state.hpp"
@@ -77,4 +78,12 @@ BENCHMARK(BM_DirectClosed);
 BENCHMARK(BM_Aba);
 BENCHMARK(BM_Crba);
 
+}  // namespace
+
+namespace {
+void BM_ForwardKinematicsWithVelocity(benchmark::State& st) {
+  auto& f = fx();
+  for (auto _ : st) gaittune::forwardKinematics(f.model, f.ws, f.s.q, f.s.nu);
+}
+BENCHMARK(BM_ForwardKinematicsWithVelocity);
 }  // namespace

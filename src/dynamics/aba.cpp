@@ -26,7 +26,7 @@ void aba(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen
     ws.u[i] = tau[b.vIndex] - detail::phiDot(b, ws.pA[i]);
     const Mat6 Ia = ws.IA[i] - ws.U[i] * (ws.D[i] * ws.U[i].transpose());
     const Vec6 pa = ws.pA[i] + Ia * ws.zeta[i] + ws.U[i] * (ws.D[i] * ws.u[i]);
-    ws.IA[b.parent] += detail::congruence(ws.Xup[i], Ia);
+    ws.IA[b.parent] += detail::congruence(ws.Xup[i], Ia, detail::fastAxis(b));
     ws.pA[b.parent] += ws.Xup[i].applyTranspose(pa);
   }
   // the floating base (RBDA Table 9.6), gravity-biased: a_0 = IA_0^-1 (tau_0 - pA_0)

@@ -1,5 +1,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 
+#include <cmath>
+
 namespace gaittune {
 
 Transform jointTransform(const Body& body, const Eigen::Ref<const Eigen::VectorXd>& q) {
@@ -7,7 +9,17 @@ Transform jointTransform(const Body& body, const Eigen::Ref<const Eigen::VectorX
   Transform XJ;
   if (body.jointType == JointType::Revolute) {
     // Child frame rotated by +qi about the axis: iR_joint = R(axis, qi)^T.
-    XJ.E = axisRotation(body.axis, qi).transpose();
+    if (body.coordinateAxis >= 0) {
+      // about +-e_k: only the plane of the other two axes turns (no general Rodrigues formula needed)
+      const int k = body.coordinateAxis, i = (k + 1) % 3, j = (k + 2) % 3;
+      const double c = std::cos(qi), s = body.axisSign * std::sin(qi);
+      XJ.E(i, i) = c;
+      XJ.E(i, j) = s;
+      XJ.E(j, i) = -s;
+      XJ.E(j, j) = c;
+    } else {
+      XJ.E = axisRotation(body.axis, qi).transpose();
+    }
   } else {
     XJ.r = body.axis * qi;
   }
@@ -35,7 +47,12 @@ void forwardKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen::R
   ws.X0[0] = ws.Xup[0];
   for (int i = 1; i < model.numBodies(); ++i) {
     const Body& b = model.bodies[i];
-    ws.Xup[i] = jointTransform(b, q) * b.Xtree;
+    if (b.treeRotationIdentity && b.jointType == JointType::Revolute) {
+      ws.Xup[i].E = jointTransform(b, q).E;  // XJ * Xtree with a pure-translation Xtree
+      ws.Xup[i].r = b.Xtree.r;
+    } else {
+      ws.Xup[i] = jointTransform(b, q) * b.Xtree;
+    }
     ws.X0[i] = ws.Xup[i] * ws.X0[b.parent];
   }
   ws.haveVelocity = false;

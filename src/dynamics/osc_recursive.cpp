@@ -36,7 +36,7 @@ void inwardPass(const Model& model, DynamicsWorkspace& ws) {
     // L_i^T y = y - U D Phi^T y (Eq. 37 with K_i = Phi D Phi^T)
     const Vec6 y = ws.pA[i] + ws.IA[i] * ws.zeta[i];
     const Vec6 Lty = y - U * (D * detail::phiDot(b, y));
-    ws.IA[p] += detail::congruence(X, ws.IA[i] - U * (D * U.transpose()));  // L^T I^A is I^A - U D U^T
+    ws.IA[p] += detail::congruence(X, ws.IA[i] - U * (D * U.transpose()), detail::fastAxis(b));  // L^T I^A is I^A - U D U^T
     ws.pA[p] += X.applyTranspose(Lty);
     // B_{p(i)k} := X^T L^T B_ik for k in c*(i): the subtree's columns after i's own.
     const int c0 = b.vIndex + 1;

@@ -71,6 +71,14 @@ void Model::finalize() {
       if (b.axis.norm() < 1e-12) throw InputError(sourceFile, "joint '" + b.jointName + "' axis", "a non-zero axis");
       b.axis.normalize();
     }
+    b.coordinateAxis = -1;
+    b.axisSign = 1;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(std::abs(b.axis[k]) - 1.0) < 1e-15 && std::abs(b.axis.norm() - 1.0) < 1e-15) {
+        b.coordinateAxis = k;
+        b.axisSign = b.axis[k] > 0 ? 1.0 : -1.0;
+      }
+    b.treeRotationIdentity = b.Xtree.E == Mat3::Identity();
     b.qIndex = q;
     b.vIndex = v;
     b.nv = 1;

@@ -63,6 +63,11 @@ struct Body {
   // A reversed joint (re-rooting): the URDF joint's child is this body's parent. The URDF joint variable
   // keeps its value and sign, and a positive torque means the same physical torque as in the URDF tree.
   bool reversed = false;
+  // Derived by Model::finalize() for fast kinematics: the axis is +-e_k (coordinateAxis = k, axisSign = +-1) or
+  // general (-1), and whether Xtree has no rotation.
+  int coordinateAxis = -1;
+  double axisSign = 1;
+  bool treeRotationIdentity = false;
   std::vector<Collision> collisions;  // may be empty: the simulator then derives capsules from the kinematics
 };
 
