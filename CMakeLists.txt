@@ -125,8 +125,14 @@ foreach(dir ${test_dirs})
       target_include_directories(test_${layer} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
       target_compile_definitions(test_${layer} PRIVATE GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                        GAITTUNE_BINARY="$<TARGET_FILE:gaittune>")
-      target_link_libraries(test_${layer} PRIVATE gaittune_lib bullet_inverse_dynamics GTest::gtest_main GTest::gmock)
-      add_dependencies(test_${layer} gaittune)  # CLI tests run the binary
+      if(layer STREQUAL "model" OR layer STREQUAL "dynamics" OR layer STREQUAL "spatial")
+        # the lower layers' tests link only those layers (quick sanitizer builds)
+        target_link_libraries(test_${layer} PRIVATE gaittune_dynamics yaml-cpp bullet_inverse_dynamics GTest::gtest_main
+                                                    GTest::gmock)
+      else()
+        target_link_libraries(test_${layer} PRIVATE gaittune_lib bullet_inverse_dynamics GTest::gtest_main GTest::gmock)
+        add_dependencies(test_${layer} gaittune)  # CLI tests run the binary
+      endif()
       gtest_discover_tests(test_${layer} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
     endif()
   endif()
