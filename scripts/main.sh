@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Sets everything up and runs the main job. Until tuning lands (issue 5) that is `gaittune verify`, the
-# paper's Sec. 6.1 accuracy study, followed by the timing table of `gaittune bench`.
+# Sets everything up and runs the main job: tune the operational-space trot at 2 m/s (problems/trot-2.yaml,
+# a few minutes), then replay the best, which re-simulates it and checks the stored objective bit for bit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-./build/gaittune verify --out outputs/verify
-./build/gaittune bench --out outputs/bench
+./build/gaittune tune problems/trot-2.yaml
+./build/gaittune replay outputs/trot-2/best.yaml

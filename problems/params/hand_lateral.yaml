@@ -16,7 +16,7 @@ step:
   neutral_gain: 1.0
   k_vx: 0.08
   ki_vx: 0.05
-  i_vx_max: 0.25
+  i_vx_max: 0.4
   k_vy: 0.08
   k_yaw: 0.03
   leg_length_td: 0.575
@@ -25,6 +25,7 @@ step:
   k_height: 400
   thrust_max: 80
   thrust_rate: 8
+  td_preload: 0.3
   pitch_nominal: 0
 swing:
   retract: 0.12

@@ -1,5 +1,6 @@
 // gaittune simulate: run a controller in the Bullet simulation, write trajectory.csv and summary.json.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,11 +10,12 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
-#include "gaittune/dynamics/kinematics.hpp"
-#include "gaittune/dynamics/workspace.hpp"
+#include "gaittune/io/plot.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_output.hpp"
+#include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
 namespace gaittune::cli {
@@ -24,8 +26,67 @@ struct Options {
   std::string model, config, controller = "stand", out, terrain = "flat", params;
   double duration = 5, dt = 1e-3, rate = 1000, speed = 0, dropHeight = 0;
   int iterations = -1;
-  bool rigid = false;
+  bool rigid = false, plots = true;
 };
+
+// The paper's Fig. 9 (velocities, height, roll and pitch with their targets over the last 2.5 steps) and Fig. 11
+// (the ground reaction forces of one stance of the LF+RH pair) from the trajectory CSV. Trot controllers only.
+void writeStepPlots(const std::string& dir, const sim::Trajectory& t) {
+  const int cSteps = t.column("steps"), cTime = t.column("time_s"), cPair = t.column("pair0_phase");
+  if (cSteps < 0 || cPair < 0 || t.rows() < 10) return;
+  std::vector<double> tdTimes;
+  for (int r = 1; r < t.rows(); ++r)
+    if (t.at(r, cSteps) > t.at(r - 1, cSteps)) tdTimes.push_back(t.at(r, cTime));
+  const double tEnd = t.at(t.rows() - 1, cTime);
+  if (tdTimes.size() < 4) return;
+  const size_t n = tdTimes.size();
+  const double stepT = (tdTimes[n - 1] - tdTimes[n - 4]) / 3;
+  const std::string csv = dir + "/trajectory.csv";
+  char range[96];
+  std::snprintf(range, sizeof range, "[%.4f:%.4f]", std::max(0.0, tEnd - 2.5 * stepT), tEnd);
+  auto panel = [&](const std::string& title, const std::string& ylabel, std::vector<io::PlotSeries> s) {
+    io::PlotPanel p;
+    p.title = title;
+    p.xlabel = "time (s)";
+    p.ylabel = ylabel;
+    p.xrange = range;
+    p.series = std::move(s);
+    return p;
+  };
+  const std::string target = "dt 2 lw 2 lc rgb '#cc0000'";
+  auto S = [&](const std::string& y, const std::string& title, const std::string& extra = "") {
+    io::PlotSeries r;
+    r.csvPath = csv;
+    r.xColumn = "time_s";
+    r.yColumn = y;
+    r.title = title;
+    r.extra = extra;
+    return r;
+  };
+  std::vector<io::PlotPanel> fig9 = {
+      panel("forward velocity", "v_x (m/s)", {S("world_vx_m_s", "v_x"), S("speed_cmd_m_s", "command", target)}),
+      panel("lateral velocity", "v_y (m/s)", {S("world_vy_m_s", "v_y")}),
+      panel("height", "z (m)", {S("base_z_m", "base height")}),
+      panel("roll", "roll (deg)", {S("roll_deg", "roll"), S("roll_des_deg", "desired", target)}),
+      panel("pitch", "pitch (deg)", {S("pitch_deg", "pitch"), S("pitch_des_deg", "desired", target)})};
+  io::renderPlot(dir + "/fig9_last_steps.png", fig9, 900, 1300);
+  // Fig. 11: the last complete stance of pair 0 (touchdown phase 2 entered, swing phase 0 entered).
+  double t0 = -1, t1 = -1;
+  for (int r = t.rows() - 1; r > 0 && t0 < 0; --r) {
+    const double ph = t.at(r, cPair), prev = t.at(r - 1, cPair);
+    if (t1 < 0 && ph == 0 && prev >= 2) t1 = t.at(r, cTime);
+    if (t1 > 0 && ph == 2 && prev < 2) t0 = t.at(r, cTime);
+  }
+  if (t0 < 0) return;
+  std::snprintf(range, sizeof range, "[%.4f:%.4f]", t0 - 0.01, t1 + 0.01);
+  std::vector<io::PlotPanel> fig11;
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::string a = axis;
+    fig11.push_back(panel("GRF " + a + " over one stance of LF+RH", "F_" + a + " (N)",
+                          {S("lf_foot_grf_" + a + "_n", "LF"), S("rh_foot_grf_" + a + "_n", "RH", "dt 2")}));
+  }
+  io::renderPlot(dir + "/fig11_grf_one_step.png", fig11, 900, 900);
+}
 
 int run(const Options& o) {
   const std::string modelPath = o.model.empty() ? defaultModelPath() : o.model;
@@ -45,27 +106,10 @@ int run(const Options& o) {
   if (o.rigid) so.contactStiffness = 0;
   sim::Simulation sim(model, cfg, so);
 
-  // Start in the stand pose with the feet on the ground (the sphere bottoms at the terrain height).
-  RobotState x0 = sim.state();
-  {
-    DynamicsWorkspace ws(model);
-    forwardKinematics(model, ws, x0.q);
-    double lift = -1e300;
-    for (int f : cfg.feet) {
-      const Vec3 p = framePositionWorld(model, ws, f);
-      lift = std::max(lift, sim.groundHeight(p.x(), p.y()) + cfg.footRadius - p.z());
-    }
-    x0.q[2] += lift + o.dropHeight;
-  }
-  sim.setState(x0);
-  // The knee actuators start where the controller first asks them to be (no start-up ramp of delta).
-  {
-    Commands first;
-    first.resize(model, cfg);
-    controller->reset(sim.state(), sim.time());
-    controller->compute(sim.time(), sim.state(), sim.contacts(), first);
-    if (first.kneeDelta.size()) sim.setKneeDelta(first.kneeDelta);
-  }
+  // Start in the stand pose with the feet on the ground; the knee actuators where the controller wants them.
+  sim::StartOptions start;
+  start.dropHeight = o.dropHeight;
+  sim::startRun(sim, *controller, sim::startState(sim, start));
 
   sim::SimulateOptions opt;
   opt.duration = o.duration;
@@ -85,54 +129,8 @@ int run(const Options& o) {
   j["solver_iterations"] = so.solverIterations;
   j["contact_stiffness_n_m"] = so.contactStiffness;
   j["contact_damping_n_s_m"] = so.contactDamping;
-  j["fell"] = s.fell;
-  j["fall_reason"] = s.fallReason;
-  j["survived_s"] = s.survivedSeconds;
-  j["control_steps"] = s.controlSteps;
-  j["real_time_factor"] = s.realTimeFactor;
-  j["wall_s"] = s.wallSeconds;
-  j["bullet_us_per_step"] = s.controlSteps ? 1e6 * s.bulletSeconds / s.controlSteps : 0.0;
-  j["controller_us_per_step"] = s.controlSteps ? 1e6 * s.controllerSeconds / s.controlSteps : 0.0;
-  j["foot_drift_max_m"] = s.footDriftMax;
-  j["grf_z_over_mg"] = s.grfZOverMg;
-  j["max_foot_penetration_m"] = s.maxPenetration;
-  j["base_height_min_m"] = s.minBodyHeight;
-  j["base_height_max_m"] = s.maxBodyHeight;
-  // Gait scores: means / RMS / maxima over [scored_from_s, end] only (start-up transient not scored).
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
-  j["scored_from_s"] = s.scoreFrom;
-  j["scoring_note"] = "means, RMS and maxima of speeds, TOF heights, stance roll/pitch, slips, cost of transport and "
-                      "torque saturation are taken after scored_from_s (the first 5 s are not scored)";
-  j["commanded_speed_m_s"] = o.speed;
-  j["steps"] = s.steps;
-  j["no_flight_steps"] = s.noFlightSteps;
-  j["mean_speed_x"] = num(s.meanSpeedX);
-  j["mean_speed_error"] = num(s.speedErrMean);
-  j["speed_error_rms"] = num(s.speedErrRms);
-  j["mean_speed_y"] = num(s.meanSpeedY);
-  j["speed_y_rms"] = num(s.rmsSpeedY);
-  j["mean_yaw_rate"] = num(s.meanYawRate);
-  j["yaw_rate_rms"] = num(s.rmsYawRate);
-  j["tof_count"] = s.tofCount;
-  j["tof_height_mean_m"] = num(s.tofHeightMean);
-  j["tof_height_min_m"] = num(s.tofHeightMin);
-  j["tof_height_max_m"] = num(s.tofHeightMax);
-  j["stance_roll_err_rms_deg"] = num(s.stanceRollErrRmsDeg);
-  j["stance_roll_err_max_deg"] = num(s.stanceRollErrMaxDeg);
-  j["stance_pitch_err_rms_deg"] = num(s.stancePitchErrRmsDeg);
-  j["stance_pitch_err_max_deg"] = num(s.stancePitchErrMaxDeg);
-  j["stance_roll_rms_deg"] = num(s.stanceRollRmsDeg);
-  j["stance_roll_max_deg"] = num(s.stanceRollMaxDeg);
-  j["stance_pitch_rms_deg"] = num(s.stancePitchRmsDeg);
-  j["stance_pitch_max_deg"] = num(s.stancePitchMaxDeg);
-  j["peak_grf_n"] = s.peakGrf;
-  j["peak_grf_z_n"] = s.peakGrfZ;
-  j["friction_slip_steps"] = s.frictionSlipSteps;
-  j["friction_slip_fraction"] = num(s.frictionSlipFraction);
-  j["friction_cone_violations"] = s.frictionConeViolations;
-  j["cost_of_transport"] = num(s.costOfTransport);
-  j["torque_saturation_fraction"] = num(s.torqueSaturationFraction);
-  j["distance_x_m"] = num(s.distanceX);
+  const nlohmann::ordered_json metrics = sim::summaryJson(s, o.speed);
+  for (const auto& [key, value] : metrics.items()) j[key] = value;
   if (!o.params.empty()) j["params"] = o.params;
   const std::string tmp = o.out + "/summary.json.tmp";
   {
@@ -141,15 +139,21 @@ int run(const Options& o) {
     if (!f) throw std::runtime_error("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, o.out + "/summary.json");
+  if (o.plots) {
+    sim::writeGaitPlots(o.out, traj, o.speed);
+    writeStepPlots(o.out, traj);  // issue 4: Fig. 9 with lateral velocity over 2.5 steps, Fig. 11
+  }
   std::cout << "simulate: " << o.controller << " " << s.survivedSeconds << " s"
             << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << s.footDriftMax * 1e3 << " mm, GRF/mg "
             << s.grfZOverMg << ", steps " << s.steps << ", vx " << s.meanSpeedX << ", roll/pitch err rms "
-            << s.stanceRollErrRmsDeg << "/" << s.stancePitchErrRmsDeg << " deg, " << s.realTimeFactor << "x real time -> " << o.out << "\n";
+            << s.stanceRollErrRmsDeg << "/" << s.stancePitchErrRmsDeg << " deg, " << s.realTimeFactor
+            << "x real time -> " << o.out << "\n";
   return 0;
 }
 
 const Registrar reg(
-    "simulate", "Run a controller in the Bullet simulation (trajectory.csv, summary.json)", [](CLI::App& app) {
+    "simulate", "Run a controller in the Bullet simulation (trajectory.csv, summary.json, gait plots)",
+    [](CLI::App& app) {
       auto o = std::make_shared<Options>();
       app.add_option("--model", o->model, "URDF of the robot (default models/quadruped.urdf)");
       app.add_option("--robot-config", o->config, "robot YAML (default: the URDF's path with .yaml)");
@@ -167,6 +171,7 @@ const Registrar reg(
       app.add_option("--drop", o->dropHeight, "start this high above the ground (m)")->capture_default_str();
       app.add_option("--params", o->params, "controller parameter file (controllers that take one)");
       app.add_option("--speed", o->speed, "commanded forward speed (m/s)")->capture_default_str();
+      app.add_flag("!--no-plots", o->plots, "skip gait.png / fig9.png");
       return [o]() { return run(*o); };
     });
 

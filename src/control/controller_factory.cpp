@@ -10,35 +10,61 @@
 namespace gaittune {
 
 namespace {
-// The trot controllers take --params (defaults without it) and --speed.
-std::unique_ptr<Controller> makeTrot(const ControllerContext& c, StanceMode mode) {
-  const ControllerParams p = c.paramsFile.empty() ? ControllerParams{} : ControllerParams::load(c.paramsFile);
+// The trot controllers take --params (defaults without it; or a set in memory) and --speed.
+std::unique_ptr<Controller> makeTrot(const ControllerContext& c, const ControllerParams* given, StanceMode mode) {
+  const ControllerParams p = given                  ? *given
+                             : c.paramsFile.empty() ? ControllerParams{}
+                                                    : ControllerParams::load(c.paramsFile);
   return std::make_unique<TrotController>(c.model, c.config, p, mode, c.speed, c.controlRate);
 }
-using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&)>;
-const std::vector<std::pair<std::string, Maker>>& table() {
-  static const std::vector<std::pair<std::string, Maker>> t = {
-      {"stand", [](const ControllerContext& c) { return std::make_unique<StandController>(c.model, c.config); }},
-      {"osc-closed", [](const ControllerContext& c) { return makeTrot(c, StanceMode::OscClosed); }},
-      {"osc-open", [](const ControllerContext& c) { return makeTrot(c, StanceMode::OscOpen); }},
-      {"hip-torque", [](const ControllerContext& c) { return makeTrot(c, StanceMode::HipTorque); }},
+using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&, const ControllerParams*)>;
+struct Row {
+  std::string name;
+  Maker make;
+  bool takesParams;
+};
+const std::vector<Row>& table() {
+  static const std::vector<Row> t = {
+      {"stand",
+       [](const ControllerContext& c, const ControllerParams*) {
+         return std::make_unique<StandController>(c.model, c.config);
+       },
+       false},
+      {"osc-closed",
+       [](const ControllerContext& c, const ControllerParams* p) { return makeTrot(c, p, StanceMode::OscClosed); },
+       true},
+      {"osc-open",
+       [](const ControllerContext& c, const ControllerParams* p) { return makeTrot(c, p, StanceMode::OscOpen); }, true},
+      {"hip-torque",
+       [](const ControllerContext& c, const ControllerParams* p) { return makeTrot(c, p, StanceMode::HipTorque); },
+       true},
   };
   return t;
+}
+const Row& row(const std::string& name) {
+  for (const Row& r : table())
+    if (r.name == name) return r;
+  std::string list;
+  for (const auto& n : controllerNames()) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("", "--controller", "one of " + list + " (got '" + name + "')");
 }
 }  // namespace
 
 std::vector<std::string> controllerNames() {
   std::vector<std::string> n;
-  for (const auto& [name, make] : table()) n.push_back(name);
+  for (const Row& r : table()) n.push_back(r.name);
   return n;
 }
 
 std::unique_ptr<Controller> makeController(const std::string& name, const ControllerContext& context) {
-  for (const auto& [n, make] : table())
-    if (n == name) return make(context);
-  std::string list;
-  for (const auto& n : controllerNames()) list += (list.empty() ? "" : ", ") + n;
-  throw InputError("", "--controller", "one of " + list + " (got '" + name + "')");
+  return row(name).make(context, nullptr);
 }
+
+std::unique_ptr<Controller> makeController(const std::string& name, const ControllerContext& context,
+                                           const ControllerParams& params) {
+  return row(name).make(context, &params);
+}
+
+bool controllerTakesParams(const std::string& name) { return row(name).takesParams; }
 
 }  // namespace gaittune

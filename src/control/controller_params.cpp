@@ -29,7 +29,7 @@ const std::array kSpecs = {
     P::Spec{"step.neutral_gain", &P::neutralGain, 0, 2, "1", "neutral point gain on v T_st / 2"},
     P::Spec{"step.k_vx", &P::kVx, 0, 0.5, "m/(m/s)", "fore-aft placement per speed error"},
     P::Spec{"step.ki_vx", &P::kiVx, 0, 0.5, "m/(m/s)", "integral on speed error, per step"},
-    P::Spec{"step.i_vx_max", &P::iVxMax, 0, 0.4, "m", "clamp of the integral term"},
+    P::Spec{"step.i_vx_max", &P::iVxMax, 0, 0.6, "m", "clamp of the integral term"},
     P::Spec{"step.k_vy", &P::kVy, 0, 0.5, "m/(m/s)", "lateral placement per lateral speed"},
     P::Spec{"step.k_yaw", &P::kYaw, 0, 0.3, "m/(rad/s)", "fore/hind lateral scissoring per yaw rate"},
     P::Spec{"step.leg_length_td", &P::legLengthTd, 0.45, 0.63, "m", "leg length at touchdown"},
@@ -38,6 +38,7 @@ const std::array kSpecs = {
     P::Spec{"step.k_height", &P::kHeight, 0, 5000, "J/m", "thrust per TOF height error"},
     P::Spec{"step.thrust_max", &P::thrustMax, 0, 300, "J", "largest thrust energy"},
     P::Spec{"step.thrust_rate", &P::thrustRate, 0, 100, "J/step", "largest step-to-step thrust change"},
+    P::Spec{"step.td_preload", &P::tdPreload, 0, 0.6, "rad", "knee spring preload from touchdown"},
     P::Spec{"step.pitch_nominal", &P::pitchNominal, -0.2, 0.2, "rad", "pitch setpoint chosen at TOF"},
     P::Spec{"swing.retract", &P::retract, 0, 0.25, "m", "leg shortening in swing"},
     P::Spec{"swing.retract_time", &P::retractTime, 0.005, 0.3, "s", "time to retract"},
@@ -99,7 +100,8 @@ double ControllerParams::get(const std::string& name) const { return this->*(spe
 void ControllerParams::set(const std::string& name, double value) {
   const Spec& s = spec(name);
   if (!(value >= s.lo && value <= s.hi))
-    throw InputError("", name, "a value in [" + fmt(s.lo) + ", " + fmt(s.hi) + "] " + s.unit + " (got " + fmt(value) + ")");
+    throw InputError("", name,
+                     "a value in [" + fmt(s.lo) + ", " + fmt(s.hi) + "] " + s.unit + " (got " + fmt(value) + ")");
   this->*(s.field) = value;
 }
 
@@ -116,7 +118,8 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
   }
   ControllerParams p;
   if (!root || root.IsNull()) return p;
-  if (!root.IsMap()) throw InputError(file, "", "a map of parameter groups (gait:, phase:, step:, swing:, stance:, hip:)");
+  if (!root.IsMap())
+    throw InputError(file, "", "a map of parameter groups (gait:, phase:, step:, swing:, stance:, hip:)");
   for (const auto& g : root) {
     const std::string group = g.first.as<std::string>();
     bool known = false;
@@ -128,7 +131,8 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
       const Spec* s = nullptr;
       for (const auto& x : kSpecs)
         if (name == x.name) s = &x;
-      if (!s) throw InputError(file, name, "a known parameter of group '" + group + "' (see problems/params/README.md)");
+      if (!s)
+        throw InputError(file, name, "a known parameter of group '" + group + "' (see problems/params/README.md)");
       double v = 0;
       try {
         if (!kv.second.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
@@ -137,7 +141,8 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
         throw InputError(file, name, std::string("a number in ") + s->unit);
       }
       if (!std::isfinite(v) || v < s->lo || v > s->hi)
-        throw InputError(file, name, "a value in [" + fmt(s->lo) + ", " + fmt(s->hi) + "] " + s->unit + " (got " + fmt(v) + ")");
+        throw InputError(file, name,
+                         "a value in [" + fmt(s->lo) + ", " + fmt(s->hi) + "] " + s->unit + " (got " + fmt(v) + ")");
       p.*(s->field) = v;
     }
   }

@@ -4,8 +4,8 @@
 
 namespace gaittune {
 
-TruncatedSolveInfo weightedTruncatedSolve(const StanceMatrix& A, const Eigen::Matrix<double, 6, 1>& r, const double w[6],
-                                          double cut, StanceVector& x) {
+TruncatedSolveInfo weightedTruncatedSolve(const StanceMatrix& A, const Eigen::Matrix<double, 6, 1>& r,
+                                          const double w[6], double cut, StanceVector& x) {
   StanceMatrix WA = A;
   Eigen::Matrix<double, 6, 1> Wr = r;
   for (int i = 0; i < 6; ++i) {

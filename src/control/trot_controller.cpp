@@ -29,10 +29,24 @@ Mat3 rotY(double a) {
 Vec3 eulerZYX(const Mat3& R) {
   return Vec3(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0)));
 }
-constexpr const char* kTelemetry[] = {"phase",          "pair0_phase",      "pair1_phase",      "torso_control",
-                                      "roll_des_rad",   "pitch_des_rad",    "tof",              "steps",
-                                      "no_flight_steps", "thrust_energy_j", "apex_height_m",    "speed_cmd_m_s",
-                                      "stance_time_est_s", "svd_rank",      "foot_target_x_m",  "speed_integral_m"};
+constexpr const char* kTelemetry[] = {"phase",
+                                      "pair0_phase",
+                                      "pair1_phase",
+                                      "torso_control",
+                                      "roll_des_rad",
+                                      "pitch_des_rad",
+                                      "tof",
+                                      "steps",
+                                      "no_flight_steps",
+                                      "thrust_energy_j",
+                                      "apex_height_m",
+                                      "speed_cmd_m_s",
+                                      "stance_time_est_s",
+                                      "svd_rank",
+                                      "foot_target_x_m",
+                                      "speed_integral_m",
+                                      "roll_des_deg",
+                                      "pitch_des_deg"};
 }  // namespace
 
 StanceMode TrotController::modeFromName(const std::string& n) {
@@ -44,9 +58,12 @@ StanceMode TrotController::modeFromName(const std::string& n) {
 
 std::string TrotController::name() const {
   switch (mode_) {
-    case StanceMode::OscClosed: return "osc-closed";
-    case StanceMode::OscOpen: return "osc-open";
-    default: return "hip-torque";
+    case StanceMode::OscClosed:
+      return "osc-closed";
+    case StanceMode::OscOpen:
+      return "osc-open";
+    default:
+      return "hip-torque";
   }
 }
 
@@ -157,7 +174,8 @@ void TrotController::reset(const RobotState& x, double time) {
     // Foot under the hip: the knee carries F * L2 sin(theta / 2), F a quarter of the weight.
     const double load = model_.totalMass() * model_.gravity.norm() / 4;
     const double lever = L2_ * std::sin(th / 2);
-    deltaEst_[L.kneeSlot] = deltaCmd_[L.kneeSlot] = th - config_.spring.restAngle - load * lever / config_.spring.stiffness;
+    deltaEst_[L.kneeSlot] = deltaCmd_[L.kneeSlot] =
+        th - config_.spring.restAngle - load * lever / config_.spring.stiffness;
     SwingPlan& s = swing_[f];
     legKinematics(f, x, Rrp, s.phi0, s.a0, s.r0);
     s.rCmd = s.r0;
@@ -199,7 +217,6 @@ void TrotController::planStep(double apex) {
 }
 
 void TrotController::compute(double time, const RobotState& x, const ContactReadings& c, Commands& out) {
-  const int nj = model_.numJoints();
   const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
   const Vec3 eul = eulerZYX(R);
   const double gamma = eul[0], beta = eul[1], psi = eul[2];
@@ -243,7 +260,7 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
       // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
       double qa, qh, qk;
       legInverse(feet[0], Mat3::Identity(), 0, 0, p_.legLengthTd, qa, qh, qk);
-      deltaTd_[p] = qk - config_.spring.restAngle;
+      deltaTd_[p] = qk - config_.spring.restAngle - p_.tdPreload;
       thrustDelta_[p] = 0;
       thrustDone_[p] = compressing_[p] = splineOn_[p] = false;
       for (int f : feet) swing_[f].frozen = false;
@@ -351,8 +368,8 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
         const Leg& L = legs_[f];
         // Eqs. 56-57, signed so that a positive error torques the torso back (the joint's reaction on the torso
         // is -tau about x / y); plus fore/hind ab/ad yaw-rate damping.
-        out.tau[L.abad] = p_.hipKRoll * (gamma - gd) + p_.hipKdRoll * (gammaDot - gdd) +
-                          (L.front ? 1 : -1) * p_.hipKYaw * omegaZ;
+        out.tau[L.abad] =
+            p_.hipKRoll * (gamma - gd) + p_.hipKdRoll * (gammaDot - gdd) + (L.front ? 1 : -1) * p_.hipKYaw * omegaZ;
         out.tau[L.hip] = p_.hipKPitch * (beta - bd) + p_.hipKdPitch * (betaDot - bdd);
       }
     } else {
@@ -377,7 +394,8 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
   telemetry_[12] = in.expectedStance;
   telemetry_[13] = diag_.active && mode_ != StanceMode::HipTorque ? diag_.svd.rank : 0;
   telemetry_[15] = iVx_;
-  (void)nj;
+  telemetry_[16] = rollDes_ * 180 / M_PI;
+  telemetry_[17] = pitchDes_ * 180 / M_PI;
 }
 
 // Eqs. 53-55 for the stance pair p: passive accelerations from the knee springs alone, desired roll/pitch

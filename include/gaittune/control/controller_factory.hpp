@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gaittune/control/controller_params.hpp"
 #include "gaittune/model/robot_io.hpp"
 
 namespace gaittune {
@@ -23,5 +24,11 @@ struct ControllerContext {
 std::vector<std::string> controllerNames();
 // Throws InputError("", "--controller", "one of ...") for an unknown name.
 std::unique_ptr<Controller> makeController(const std::string& name, const ControllerContext& context);
+// The same with a parameter set in memory instead of context.paramsFile (the tuner); controllers that take no
+// parameters ignore it.
+std::unique_ptr<Controller> makeController(const std::string& name, const ControllerContext& context,
+                                           const ControllerParams& params);
+// Whether the named controller reads a ControllerParams set (the trot controllers do, stand does not).
+bool controllerTakesParams(const std::string& name);
 
 }  // namespace gaittune

@@ -22,52 +22,53 @@ struct ControllerParams {
   double stanceTime = 0.30;      // gait.stance_time, s: nominal expected stance duration T_st
   double stanceTimeAdapt = 0.5;  // gait.stance_time_adapt, 1: weight of the last measured stance in T_st
   // phase: contact debouncing and foothold detection
-  double debounce = 0.003;       // phase.debounce, s: a contact flag change must persist this long
-  double firmSlipSpeed = 0.05;   // phase.firm_slip_speed, m/s: feet slower than this hold firmly
-  double firmTime = 0.005;       // phase.firm_time, s: for this long
-  double firmMaxTime = 0.06;     // phase.firm_max_time, s: torso control engages at the latest after this
-  double minStance = 0.04;       // phase.min_stance, s: no compression / liftoff detection before this
+  double debounce = 0.003;      // phase.debounce, s: a contact flag change must persist this long
+  double firmSlipSpeed = 0.05;  // phase.firm_slip_speed, m/s: feet slower than this hold firmly
+  double firmTime = 0.005;      // phase.firm_time, s: for this long
+  double firmMaxTime = 0.06;    // phase.firm_max_time, s: torso control engages at the latest after this
+  double minStance = 0.04;      // phase.min_stance, s: no compression / liftoff detection before this
   // step: Raibert-style step controller at TOF
-  double neutralGain = 1.0;      // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
-  double kVx = 0.08;             // step.k_vx, m/(m/s): fore-aft placement per forward speed error
-  double kiVx = 0.05;            // step.ki_vx, m/(m/s)/step: integral on forward speed error (per step)
-  double iVxMax = 0.12;          // step.i_vx_max, m: clamp of the integral term
-  double kVy = 0.08;             // step.k_vy, m/(m/s): lateral placement per lateral speed error
-  double kYaw = 0.03;            // step.k_yaw, m/(rad/s): lateral scissoring fore vs hind per yaw-rate error
-  double legLengthTd = 0.575;    // step.leg_length_td, m: hip-to-foot-centre length at touchdown
-  double maxTdAngle = 0.6;       // step.max_td_angle, rad: clamp of the touchdown leg angles
-  double thrustEnergy = 15;      // step.thrust_energy, J: nominal knee thrust energy E per stance pair
-  double kHeight = 400;          // step.k_height, J/m: thrust change per TOF height error
-  double thrustMax = 80;         // step.thrust_max, J
-  double thrustRate = 8;         // step.thrust_rate, J/step: largest change of E from one step to the next
-  double pitchNominal = 0;       // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
+  double neutralGain = 1.0;    // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
+  double kVx = 0.08;           // step.k_vx, m/(m/s): fore-aft placement per forward speed error
+  double kiVx = 0.05;          // step.ki_vx, m/(m/s)/step: integral on forward speed error (per step)
+  double iVxMax = 0.4;         // step.i_vx_max, m: clamp of the integral term
+  double kVy = 0.08;           // step.k_vy, m/(m/s): lateral placement per lateral speed error
+  double kYaw = 0.03;          // step.k_yaw, m/(rad/s): lateral scissoring fore vs hind per yaw-rate error
+  double legLengthTd = 0.575;  // step.leg_length_td, m: hip-to-foot-centre length at touchdown
+  double maxTdAngle = 0.6;     // step.max_td_angle, rad: clamp of the touchdown leg angles
+  double thrustEnergy = 15;    // step.thrust_energy, J: nominal knee thrust energy E per stance pair
+  double kHeight = 400;        // step.k_height, J/m: thrust change per TOF height error
+  double thrustMax = 80;       // step.thrust_max, J
+  double thrustRate = 8;       // step.thrust_rate, J/step: largest change of E from one step to the next
+  double tdPreload = 0.1;      // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
+  double pitchNominal = 0;     // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
   // swing: PD servos in leg angle / leg length
-  double retract = 0.12;         // swing.retract, m: leg shortening during swing (ground clearance)
-  double retractTime = 0.06;     // swing.retract_time, s
-  double extendTime = 0.04;      // swing.extend_time, s: extension to the touchdown length
-  double extendLead = 0.05;      // swing.extend_lead, s: start extending this long before the expected liftoff
-  double swingFraction = 0.8;    // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
+  double retract = 0.12;             // swing.retract, m: leg shortening during swing (ground clearance)
+  double retractTime = 0.06;         // swing.retract_time, s
+  double extendTime = 0.04;          // swing.extend_time, s: extension to the touchdown length
+  double extendLead = 0.05;          // swing.extend_lead, s: start extending this long before the expected liftoff
+  double swingFraction = 0.8;        // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
   double kpHip = 400, kdHip = 15;    // swing.kp_hip N*m/rad, swing.kd_hip N*m*s/rad
   double kpAbad = 300, kdAbad = 12;  // swing.kp_abad, swing.kd_abad
   double kpKnee = 0, kdKnee = 0;     // swing.kp_knee, swing.kd_knee: direct knee torque added to the spring
   // stance: operational-space torso control (Eqs. 51-55)
   double wWx = 10, wWy = 10, wWz = 1, wVx = 1, wVy = 1, wVz = 1;  // stance.w_*: task weights W (Eq. 54)
-  double kRoll = 400, kdRoll = 40;      // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
-  double kPitch = 400, kdPitch = 40;    // stance.k_pitch, stance.kd_pitch (Eq. 52)
-  double kYawRate = 0;                  // stance.k_yaw_rate, 1/s: yaw-rate damping added to the passive yaw
-  double sigmaCut = 0.01;               // stance.sigma_cut, 1: singular values below sigma_cut*sigma_max dropped
-  double groundMass = 0;                // stance.ground_mass, kg: big ground mass; 0 = Eq. 58 heuristic
-  double pitchCentre = 1.0;             // stance.pitch_centre, 1: pitch spline end = beta_d - c (beta0 - beta_d)
-  double splineMin = 0.05;              // stance.spline_min, s: shortest roll/pitch spline
-  double tdDamping = 5;                 // stance.td_damping, N*m*s/rad: stance ab/ad+hip damping before foothold
+  double kRoll = 900, kdRoll = 60;                                // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
+  double kPitch = 900, kdPitch = 60;                              // stance.k_pitch, stance.kd_pitch (Eq. 52)
+  double kYawRate = 20;      // stance.k_yaw_rate, 1/s: yaw-rate damping added to the passive yaw
+  double sigmaCut = 0.01;    // stance.sigma_cut, 1: singular values below sigma_cut*sigma_max dropped
+  double groundMass = 0;     // stance.ground_mass, kg: big ground mass; 0 = Eq. 58 heuristic
+  double pitchCentre = 1.0;  // stance.pitch_centre, 1: pitch spline end = beta_d - c (beta0 - beta_d)
+  double splineMin = 0.05;   // stance.spline_min, s: shortest roll/pitch spline
+  double tdDamping = 5;      // stance.td_damping, N*m*s/rad: stance ab/ad+hip damping before foothold
   // hip: the hip-torque baseline (Eqs. 56-57), per stance leg
-  double hipKRoll = 600, hipKdRoll = 40;    // hip.k_roll N*m/rad, hip.kd_roll N*m*s/rad
+  double hipKRoll = 600, hipKdRoll = 40;      // hip.k_roll N*m/rad, hip.kd_roll N*m*s/rad
   double hipKPitch = 1500, hipKdPitch = 100;  // hip.k_pitch, hip.kd_pitch
   double hipKYaw = 30;                        // hip.k_yaw, N*m/(rad/s): fore/hind ab/ad yaw damping
 
   struct Spec {
     const char* name;
-    double ControllerParams::* field;
+    double ControllerParams::*field;
     double lo, hi;
     const char* unit;
     const char* what;

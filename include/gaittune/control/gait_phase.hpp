@@ -29,19 +29,19 @@ struct PhaseTimings {
 
 struct PhaseInput {
   double time = 0;
-  std::array<bool, 4> contact{};   // raw contact flags
-  std::array<double, 4> slip{};    // m/s
-  double vz = 0;                   // base vertical velocity, world frame (m/s)
-  double expectedStance = 0.3;     // s, T_st of the step controller
+  std::array<bool, 4> contact{};  // raw contact flags
+  std::array<double, 4> slip{};   // m/s
+  double vz = 0;                  // base vertical velocity, world frame (m/s)
+  double expectedStance = 0.3;    // s, T_st of the step controller
 };
 
 struct PhaseEvents {
-  bool tof = false;                    // top of flight this step
-  std::array<bool, 2> touchdown{};     // pair touched down this step
-  std::array<bool, 2> liftoff{};       // pair left the ground (or was lifted) this step
-  std::array<bool, 2> firm{};          // pair's foothold became firm this step (torso control starts)
-  std::array<bool, 2> extend{};        // pair began extending for touchdown
-  bool noFlight = false;               // with touchdown: no TOF since the previous touchdown
+  bool tof = false;                 // top of flight this step
+  std::array<bool, 2> touchdown{};  // pair touched down this step
+  std::array<bool, 2> liftoff{};    // pair left the ground (or was lifted) this step
+  std::array<bool, 2> firm{};       // pair's foothold became firm this step (torso control starts)
+  std::array<bool, 2> extend{};     // pair began extending for touchdown
+  bool noFlight = false;            // with touchdown: no TOF since the previous touchdown
 };
 
 class GaitPhaseMachine {

@@ -16,14 +16,14 @@ using StanceMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxStanceJo
 using StanceVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStanceJoints, 1>;
 
 struct TruncatedSolveInfo {
-  int rank = 0;              // singular values kept
-  int count = 0;             // singular values computed (min(6, m))
-  double sigma[6] = {};      // all singular values, descending
+  int rank = 0;          // singular values kept
+  int count = 0;         // singular values computed (min(6, m))
+  double sigma[6] = {};  // all singular values, descending
 };
 
 // x = (diag(w) A)^+ diag(w) r with the relative cut-off; returns what was kept.
-TruncatedSolveInfo weightedTruncatedSolve(const StanceMatrix& A, const Eigen::Matrix<double, 6, 1>& r, const double w[6],
-                                          double cut, StanceVector& x);
+TruncatedSolveInfo weightedTruncatedSolve(const StanceMatrix& A, const Eigen::Matrix<double, 6, 1>& r,
+                                          const double w[6], double cut, StanceVector& x);
 
 // p(t) on [t0, t0 + T] from (p0, v0) to (p1, v1); held at (p1, 0) afterwards.
 struct CubicSpline {

@@ -38,10 +38,10 @@ enum class StanceMode { OscClosed, OscOpen, HipTorque };
 
 // What the stance controller did in the last control step (tests, diagnostics).
 struct StanceDiagnostics {
-  bool active = false;      // torso control ran this step
+  bool active = false;  // torso control ran this step
   int pair = -1;
-  Vec6 xddDesired = Vec6::Zero();   // [omegadot; pdd] in torso coordinates
-  Vec6 xddPassive = Vec6::Zero();   // Eq. 53
+  Vec6 xddDesired = Vec6::Zero();  // [omegadot; pdd] in torso coordinates
+  Vec6 xddPassive = Vec6::Zero();  // Eq. 53
   TruncatedSolveInfo svd;
   int stanceJoints[4] = {-1, -1, -1, -1};  // joint indices (nv - 6 numbering) of S_st's columns
 };
@@ -69,7 +69,7 @@ class TrotController final : public Controller {
     int kneeSlot = -1;                // index into Commands::kneeDelta
     int pair = 0;
     bool front = true;
-    Vec3 hipPos = Vec3::Zero();       // ab/ad joint origin in torso coordinates
+    Vec3 hipPos = Vec3::Zero();  // ab/ad joint origin in torso coordinates
   };
   struct SwingPlan {
     double phi0 = 0, a0 = 0, r0 = 0;  // at liftoff

@@ -1,0 +1,97 @@
+// One evaluation of the objective: a parameter set simulated in every run of a stage (scenario x perturbation
+// seed), the runs in parallel on all cores, each with its own Simulation and Controller, combined in a fixed
+// order so the value does not depend on the thread count (the simulation is deterministic).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gaittune/model/model.hpp"
+#include "gaittune/model/robot_io.hpp"
+#include "gaittune/sim/simulate.hpp"
+#include "gaittune/tune/objective.hpp"
+#include "gaittune/tune/problem.hpp"
+
+namespace gaittune::tune {
+
+// Thrown out of an evaluation stopped by the cancel flag (Ctrl-C): nothing of it is stored.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+struct RunSpec {
+  int scenario = 0;
+  std::uint64_t seed = 0;
+};
+
+struct RunResult {
+  RunSpec spec;
+  sim::SimulateSummary summary;        // fresh runs only (a run from the study store has its JSON form only)
+  nlohmann::ordered_json summaryJson;  // sim::summaryJson keys; what is stored and reported
+  RunContext context;
+  Terms terms{};
+  double score = 0;  // weighted sum of the terms
+  bool fell() const { return summaryJson.value("fell", false); }
+};
+
+struct Evaluation {
+  std::vector<double> unit;    // the unit-box point
+  std::vector<double> values;  // the tuned parameters (physical units)
+  std::vector<RunResult> runs;
+  Terms terms{};         // mean over runs of each term
+  double score = 0;      // aggregated (mean or worst) weighted sum
+  bool feasible = true;  // no constraint violated
+  double objective = 0;  // what NLopt sees: score (+ penalty if infeasible), always finite
+  double wallSeconds = 0;
+  bool cached = false;  // taken from the study store, not simulated
+};
+
+// Overrides of one run (replay): negative / empty = the scenario's own.
+struct RunOverrides {
+  double duration = -1;
+  double speed = NAN;
+  long long seed = -1;
+};
+
+// The largest Floquet multiplier magnitude of a parameter set in a scenario (issue 6 fills it in).
+using CycleHook = std::function<double(const ControllerParams&, const Scenario&)>;
+
+class Evaluator {
+ public:
+  // stage: which speed of a gain schedule (0 otherwise). threads <= 0: all cores.
+  Evaluator(const Problem& problem, int stage, int threads = 0, CycleHook cycle = {});
+  ~Evaluator();
+  const Problem& problem() const { return problem_; }
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  const std::vector<RunSpec>& runs() const { return runs_; }
+  int threads() const { return threads_; }
+
+  // Simulates every run at the tuned values (physical units). cancel (may be null) stops the runs early: then
+  // Interrupted is thrown. Exceptions of a run are rethrown (the first in run order).
+  Evaluation evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel = nullptr) const;
+  // The same for a complete parameter set (replay of a stored best); values stays empty.
+  Evaluation evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel = nullptr) const;
+  // Combines runs into an Evaluation (aggregation, feasibility, objective); used by evaluate() and replay.
+  Evaluation combine(std::vector<RunResult> runs) const;
+
+  // One run, optionally recorded and with overrides (replay).
+  RunResult runOne(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record = nullptr,
+                   const RunOverrides& overrides = {}, const std::atomic<bool>* cancel = nullptr) const;
+
+ private:
+  struct Robot;
+  const Problem& problem_;
+  int stage_, threads_;
+  CycleHook cycle_;
+  std::vector<Scenario> scenarios_;
+  std::vector<RunSpec> runs_;
+  std::unique_ptr<Robot> robot_;
+};
+
+}  // namespace gaittune::tune

@@ -1,0 +1,117 @@
+// A tuning problem (problems/*.yaml, schema in problems/README.md): which controller and parameters to tune,
+// in which scenarios, scored by which objective terms, searched by which NLopt algorithm with which budget.
+//
+// Paths inside a problem file are relative to the file's folder. Every field is validated: a missing, unknown
+// or out-of-range field is an InputError(file, field, what was expected).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gaittune/control/controller_params.hpp"
+#include "gaittune/sim/run_setup.hpp"
+#include "gaittune/sim/simulation.hpp"
+
+namespace gaittune::tune {
+
+enum class Scale { Linear, Log };
+
+// One tuned parameter: a ControllerParams name, its start and its search box (inside the parameter's own).
+struct TunedParam {
+  std::string name;  // "group.key"
+  double initial = 0, lo = 0, hi = 0;
+  Scale scale = Scale::Linear;
+};
+
+struct Scenario {
+  std::string name;
+  double speed = 0;                     // m/s, commanded forward speed (replaced by the stage speed of a gain schedule)
+  double lateralSpeed = 0;              // m/s (the trot controller takes a forward command only: must be 0)
+  double yawRate = 0;                   // rad/s (same)
+  double duration = 10;                 // s
+  double warmup = 3;                    // s not scored (SimulateOptions::scoreAfter)
+  double dropHeight = 0;                // m, initial condition: start this high above the resting stand pose
+  double initialSpeed = 0;              // m/s, initial forward torso velocity
+  std::vector<std::uint64_t> seeds{0};  // one run per seed; 0 = unperturbed start
+  sim::StartPerturbation perturbation;
+  std::vector<sim::Push> pushes;
+  double massScale = 1, frictionScale = 1;  // model perturbations (simulated robot only; the controller keeps
+                                            // the nominal model)
+  std::string terrain = "flat";             // sim::Terrain::parse syntax
+};
+
+enum class Aggregation { Mean, Worst };
+
+// Weights of the objective terms (objective.hpp defines each term). 0 = not used.
+struct ObjectiveWeights {
+  double survival = 100;        // 1 - survived/duration
+  double speedError = 10;       // |mean v_x - v_cmd| (m/s)
+  double speedRms = 0;          // RMS of v_x - v_cmd (m/s)
+  double lateralDrift = 1;      // RMS v_y (m/s)
+  double yaw = 1;               // RMS yaw rate (rad/s)
+  double rollPitch = 1;         // stance roll/pitch tracking RMS (deg)
+  double tofHeight = 1;         // TOF height error (m)
+  double costOfTransport = 0;   // (1)
+  double frictionCone = 0;      // friction-cone violations per scored foot-step
+  double frictionSlip = 0;      // fraction of contact foot-steps slipping
+  double torqueSaturation = 0;  // fraction of control steps with a joint at its limit
+  double limitCycle = 0;        // largest Floquet multiplier magnitude (issue 6; needs a hook)
+};
+
+struct Constraints {
+  bool mustNotFall = true;  // a run that falls makes the point infeasible
+  double penalty = 100;     // added to the objective NLopt sees for an infeasible point
+};
+
+struct OptimizerSpec {
+  std::vector<std::string> algorithms{"LN_SBPLX"};  // one, or a chain (global then local)
+  std::vector<double> budgetSplit;                  // fraction of max_evaluations per chain stage (sums to 1)
+  int maxEvaluations = 100;                         // per stage of a gain schedule
+  double maxTime = 0;                               // s, 0 = none (a time stop is not reproducible on resume)
+  double xtolRel = 1e-4, ftolRel = 0, ftolAbs = 0;
+  double initialStep = 0.1;  // unit-box step of the local algorithms
+  int restarts = 0;          // local restarts from the best point, perturbed within initialStep
+  int population = 0;        // global algorithms' population, 0 = NLopt's default
+  std::uint64_t seed = 1;    // nlopt::srand and the restarts
+};
+
+struct Problem {
+  std::string file;  // absolute path of the problem file
+  std::string dir;   // its folder
+  std::string text;  // the file's text (hashed, stored with the results)
+  std::string name;
+  std::string model, robotConfig;  // absolute paths
+  std::string controller;
+  std::string baseParamsFile;  // absolute path, "" = ControllerParams defaults
+  ControllerParams base;
+  std::vector<TunedParam> params;
+  std::vector<Scenario> scenarios;
+  std::vector<double> speeds;  // gain schedule: one stage per speed (empty: one stage, the scenarios' speeds)
+  Aggregation aggregation = Aggregation::Mean;
+  ObjectiveWeights weights;
+  Constraints constraints;
+  OptimizerSpec optimizer;
+  double controlRate = 1000;   // Hz
+  sim::SimOptions simOptions;  // dt, contact, solver iterations
+
+  int stageCount() const { return speeds.empty() ? 1 : static_cast<int>(speeds.size()); }
+  // The scenarios of stage s (the schedule's speed substituted).
+  std::vector<Scenario> stageScenarios(int stage) const;
+  // The full parameter set at the tuned values x (physical units, order of params).
+  ControllerParams paramsAt(const std::vector<double>& x) const;
+  std::vector<double> initialValues() const;
+};
+
+// Reads and validates a problem file. text: when given, parsed instead of reading path (replay of a stored
+// problem); path still names the file in errors and anchors relative paths.
+Problem loadProblem(const std::string& path);
+Problem parseProblem(const std::string& text, const std::string& path);
+
+// 64-bit FNV-1a of a text, as 16 hex digits (provenance; not cryptographic).
+std::string textHash(const std::string& text);
+
+// NLopt algorithm names accepted in optimizer.algorithm.
+const std::vector<std::string>& algorithmNames();
+
+}  // namespace gaittune::tune

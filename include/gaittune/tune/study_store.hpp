@@ -1,0 +1,58 @@
+// The study store: every finished evaluation committed to SQLite (outputs/<problem>/study.sqlite) before the
+// next one begins, so a killed run (kill -9 included) loses at most the evaluation in progress, and a resumed
+// run finds each point it already paid for by its exact unit-box vector (the simulation is deterministic).
+//
+// Schema (version 1; problems/README.md repeats it):
+//   study(key TEXT PRIMARY KEY, value TEXT)            schema_version, problem_name, problem_file, problem_hash,
+//                                                      project_version, seed, created_utc
+//   evaluations(id INTEGER PRIMARY KEY,                1, 2, ... in the order evaluations finished
+//               stage INTEGER, speed_m_s REAL,         gain-schedule stage and its speed (NULL: no schedule)
+//               x_key TEXT,                            the unit-box point, bit-exact: hex of the IEEE-754 doubles
+//               x_unit TEXT, params TEXT,              JSON: the unit point; {name: value} in physical units
+//               objective REAL, score REAL, feasible INTEGER, terms TEXT (JSON {term: mean over runs}),
+//               wall_s REAL, finished_utc TEXT,        UNIQUE(stage, x_key))
+//   runs(evaluation, run, scenario TEXT, seed INTEGER, fell INTEGER, fall_reason TEXT, score REAL,
+//        terms TEXT, summary TEXT)                     one row per run; summary = simulate's summary.json keys
+//   metrics(evaluation, run, name TEXT, value REAL)    every numeric metric, run = -1 for the aggregates
+//                                                      (objective, score, feasible, term.*); NULL for NaN
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gaittune/tune/evaluate.hpp"
+
+namespace SQLite {
+class Database;
+}
+
+namespace gaittune::tune {
+
+class StudyStore {
+ public:
+  // Opens (creating if needed) the database. meta: key/values written on creation; an existing store whose
+  // problem_hash differs from meta's is refused (InputError): its points belong to another problem.
+  StudyStore(const std::string& path, const std::map<std::string, std::string>& meta);
+  ~StudyStore();
+  StudyStore(const StudyStore&) = delete;
+  StudyStore& operator=(const StudyStore&) = delete;
+
+  static std::string key(const std::vector<double>& unit);  // bit-exact hex key
+
+  // The stored evaluation at exactly this point, if any (marked cached).
+  std::optional<Evaluation> find(int stage, const std::vector<double>& unit) const;
+  // Commits one evaluation (a transaction); returns its id. Points already stored are not stored twice.
+  long long add(int stage, double speed, const Evaluation& e, const std::vector<std::string>& paramNames,
+                const std::vector<Scenario>& scenarios);
+  long long count() const;
+  std::string meta(const std::string& key) const;
+
+ private:
+  std::unique_ptr<SQLite::Database> db_;
+  std::map<std::pair<int, std::string>, Evaluation> cache_;  // everything stored, loaded at open
+};
+
+}  // namespace gaittune::tune

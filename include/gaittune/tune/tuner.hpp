@@ -1,0 +1,81 @@
+// The NLopt driver: per stage (one speed of a gain schedule, or the single stage) the initial point first, then
+// the algorithm chain (each starting from the best so far, sharing max_evaluations), then restarts of the last
+// algorithm from the best point perturbed; every call looked up in / committed to the study store. Its own
+// best-so-far (feasible before infeasible, then lower objective, then earlier) is the result, whatever result
+// code NLopt ends with.
+//
+// Determinism: NLopt's random generator is seeded (nlopt::srand) per algorithm run, the objective is a
+// deterministic function of the unit-box point, and a stored point returns its stored value, so a resumed run
+// follows the same path as an uninterrupted one and ends with the same best (unless max_time_s cut it).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gaittune/tune/evaluate.hpp"
+#include "gaittune/tune/problem.hpp"
+
+namespace gaittune::tune {
+
+struct Progress {
+  int stage = 0, stages = 1;
+  int calls = 0, budget = 0;      // objective calls of this stage / its budget
+  int simulated = 0, cached = 0;  // of all calls so far (all stages)
+  double current = 0, best = 0;   // objective of this call / best so far (this stage)
+  bool bestFeasible = false;
+  double elapsed = 0, remaining = 0;  // s; remaining is an estimate (NaN before the first simulated call)
+  std::string algorithm;
+};
+
+struct CallRecord {
+  int call = 0;  // 1, 2, ... within the stage
+  int stage = 0;
+  std::string algorithm;  // "initial", an NLopt name, or "NAME restart k"
+  double objective = 0, bestSoFar = 0;
+  bool feasible = false, cached = false;
+  double wallSeconds = 0;
+};
+
+struct StageResult {
+  int stage = 0;
+  double speed = NAN;                 // the schedule's speed, NaN without a schedule
+  std::vector<double> initialValues;  // the start of this stage (warm start: the previous stage's best)
+  Evaluation initial, best;
+  int bestCall = 0;
+  bool hasBest = false;
+  int calls = 0, simulated = 0;
+  std::vector<CallRecord> log;
+  std::vector<std::string> algorithmResults;  // "GN_CRS2_LM: MAXEVAL_REACHED (120 calls)"
+};
+
+struct TuneOptions {
+  std::string studyPath;  // outputs/<problem>/study.sqlite
+  bool resume = false;    // false: an existing store is moved aside (study.sqlite.prev) first
+  int threads = 0;        // 0: all cores
+  std::string projectVersion;
+  CycleHook cycle;                            // issue 6: the limit-cycle multiplier (objective.limit_cycle)
+  const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop after saving
+  std::function<void(const Progress&)> onProgress;
+};
+
+struct TuneSummary {
+  std::vector<StageResult> stages;
+  bool interrupted = false;
+  std::string error;  // an exception inside an evaluation stopped the search with this message
+  double wallSeconds = 0;
+  int calls = 0, simulated = 0, cached = 0;
+  bool timeLimited = false;  // max_time_s cut a stage (a resume may then differ)
+  std::string briefReport() const;
+};
+
+TuneSummary tune(const Problem& problem, const TuneOptions& options);
+
+// The study's identity: the problem text's hash combined with the base parameter file's text.
+std::string problemHash(const Problem& problem);
+
+// Whether a is better than b: feasible first, then the lower objective.
+bool better(const Evaluation& a, const Evaluation& b);
+
+}  // namespace gaittune::tune

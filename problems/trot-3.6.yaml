@@ -1,0 +1,53 @@
+# The paper's 3.6 m/s trot with the closed-chain operational-space stance controller (Sec. 5, Fig. 9).
+# Starts from the hand-set parameters (params/hand.yaml), which fall after about 3 s (12 steps) when asked for
+# 3.6 m/s: the speed ramp outruns the step controller above about 2.3 m/s and the robot sinks.
+# Each evaluation averages four runs from perturbed initial states (survival is chaotic: one run is luck).
+name: trot-3.6
+model: ../models/quadruped.urdf
+controller: osc-closed
+base_params: params/hand.yaml
+parameters:
+  - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
+  - {name: gait.height_tof, bounds: [0.55, 0.70]}
+  - {name: gait.stance_time, bounds: [0.10, 0.40]}
+  - {name: step.neutral_gain, bounds: [0.3, 1.6]}
+  - {name: step.k_vx, bounds: [0.0, 0.3]}
+  - {name: step.ki_vx, bounds: [0.0, 0.3]}
+  - {name: step.leg_length_td, bounds: [0.50, 0.62]}
+  - {name: step.max_td_angle, bounds: [0.3, 0.9]}
+  - {name: step.thrust_energy, bounds: [4, 120], scale: log}
+  - {name: step.k_height, bounds: [50, 5000], scale: log}
+  - {name: step.thrust_max, bounds: [20, 300], scale: log}
+  - {name: step.thrust_rate, bounds: [1, 60], scale: log}
+  - {name: swing.retract, bounds: [0.04, 0.20]}
+  - {name: swing.extend_lead, bounds: [0.0, 0.15]}
+  - {name: swing.swing_fraction, bounds: [0.3, 1.5]}
+  - {name: swing.kp_hip, bounds: [100, 3000], scale: log}
+  - {name: swing.kd_hip, bounds: [2, 80], scale: log}
+  - {name: stance.k_pitch, bounds: [100, 5000], scale: log}
+  - {name: stance.kd_pitch, bounds: [10, 250], scale: log}
+  - {name: stance.k_roll, bounds: [100, 5000], scale: log}
+scenarios:
+  - name: cruise
+    speed_m_s: 3.6
+    duration_s: 14
+    warmup_s: 6
+    perturb_seeds: [1, 2, 3, 4]
+aggregation: mean
+objective:
+  survival: 100
+  speed_error: 20
+  roll_pitch: 2
+  tof_height: 5
+  lateral_drift: 1
+  yaw: 1
+constraints:
+  must_not_fall: true
+  penalty: 100
+optimizer:
+  algorithm: [GN_CRS2_LM, LN_SBPLX]
+  budget_split: [0.6, 0.4]
+  max_evaluations: 700
+  max_time_s: 1800
+  initial_step: 0.1
+  seed: 1

@@ -1,0 +1,37 @@
+// gaittune export: the gain tables of a tuned best.yaml as YAML (ROS parameters), JSON, CSV or a C++ header.
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "gaittune/io/files.hpp"
+#include "gaittune/tune/export.hpp"
+
+namespace gaittune::cli {
+
+namespace {
+
+struct Options {
+  std::string best, format = "yaml", out;
+};
+
+int run(const Options& o) {
+  const tune::ExportFormat f = tune::exportFormat(o.format);
+  const std::string text = tune::exportGains(tune::loadBest(o.best), f);
+  if (o.out.empty() || o.out == "-")
+    std::cout << text;
+  else
+    io::writeFileAtomic(o.out, text);
+  return 0;
+}
+
+const Registrar reg("export", "Write the gain tables of a best.yaml (yaml, json, csv, cpp)", [](CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_option("best", o->best, "outputs/<problem>/best.yaml")->required();
+  app.add_option("--format", o->format, "yaml, json, csv or cpp")->capture_default_str();
+  app.add_option("-o,--output", o->out, "output file (default: standard output)");
+  return [o]() { return run(*o); };
+});
+
+}  // namespace
+
+}  // namespace gaittune::cli

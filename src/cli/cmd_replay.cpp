@@ -1,0 +1,66 @@
+// gaittune replay: re-simulate a tuned best.yaml, check that it reproduces the stored metrics exactly, and
+// write trajectory.csv, summary.json (simulate's keys) and the gait plots.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "gaittune/tune/results.hpp"
+
+namespace gaittune::cli {
+
+namespace {
+
+struct Options {
+  std::string best, out;
+  double duration = -1, speed = NAN;
+  long long perturbSeed = -1;
+  int run = 0, stage = -1, threads = 0;
+  bool plots = true;
+};
+
+int run(const Options& o) {
+  const tune::BestFile best = tune::loadBest(o.best);
+  tune::ReplayOptions ro;
+  ro.stage = o.stage;
+  ro.overrides.duration = o.duration;
+  ro.overrides.speed = o.speed;
+  ro.overrides.seed = o.perturbSeed;
+  ro.run = o.run;
+  ro.threads = o.threads;
+  ro.plots = o.plots;
+  ro.outDir = o.out;
+  if (ro.outDir.empty()) {
+    std::string name = "replay";
+    if (o.perturbSeed >= 0) name += "_seed" + std::to_string(o.perturbSeed);
+    ro.outDir = (std::filesystem::path(o.best).parent_path() / name).string();
+  }
+  const tune::ReplayResult r = tune::replayBest(best, o.best, ro);
+  std::cout << r.report << "\n-> " << ro.outDir << "\n";
+  if (r.checked && !r.reproduced) {
+    std::cerr << "gaittune: error: the replay does not reproduce the stored metrics\n";
+    return 1;
+  }
+  return 0;
+}
+
+const Registrar reg(
+    "replay", "Re-simulate a tuned best.yaml (reproduces its metrics; trajectory, summary, plots)", [](CLI::App& app) {
+      auto o = std::make_shared<Options>();
+      app.add_option("best", o->best, "outputs/<problem>/best.yaml")->required();
+      app.add_option("--duration", o->duration, "simulated time of the recorded run (s)");
+      app.add_option("--speed", o->speed, "commanded speed (m/s; picks the nearest schedule stage)");
+      app.add_option("--perturb-seed", o->perturbSeed,
+                     "perturb the initial joint angles and velocities with this seed (0: none)");
+      app.add_option("--run", o->run, "which run (scenario x seed) of the stage to record")->capture_default_str();
+      app.add_option("--stage", o->stage, "gain-schedule stage (default: by --speed, else 0)");
+      app.add_option("--threads", o->threads, "threads (0: all cores)");
+      app.add_option("--out", o->out, "output folder (default: beside best.yaml, replay*/)");
+      app.add_flag("!--no-plots", o->plots, "skip the plots");
+      return [o]() { return run(*o); };
+    });
+
+}  // namespace
+
+}  // namespace gaittune::cli

@@ -1,0 +1,78 @@
+#include "gaittune/sim/run_setup.hpp"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <algorithm>
+
+#include "gaittune/dynamics/kinematics.hpp"
+#include "gaittune/dynamics/workspace.hpp"
+
+namespace gaittune::sim {
+
+namespace {
+// splitmix64 (Steele, Lea & Flood 2014): a tiny portable generator, so a perturbation seed means the same
+// state everywhere (std:: distributions are implementation-defined).
+struct SplitMix {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform(double a) {  // in [-a, a)
+    return a * (2.0 * static_cast<double>(next() >> 11) * 0x1.0p-53 - 1.0);
+  }
+};
+}  // namespace
+
+RobotState startState(const Simulation& sim, const StartOptions& o) {
+  const Model& model = sim.model();
+  const RobotConfig& cfg = sim.config();
+  RobotState x0 = sim.state();
+  const int nj = model.numJoints();
+  x0.nu.setZero();
+  x0.nu[3] = o.forwardSpeed;
+  if (o.perturbSeed != 0) {
+    SplitMix rng{o.perturbSeed};
+    const StartPerturbation& p = o.perturbation;
+    for (int j = 0; j < nj; ++j) {
+      const JointLimits& L = model.bodies[j + 1].limits;
+      x0.q[7 + j] = std::clamp(x0.q[7 + j] + rng.uniform(p.jointAngle), L.lower, L.upper);
+    }
+    for (int i = 0; i < 3; ++i) x0.nu[i] += rng.uniform(p.baseAngularRate);
+    for (int i = 3; i < 6; ++i) x0.nu[i] += rng.uniform(p.baseVelocity);
+    for (int j = 0; j < nj; ++j) x0.nu[6 + j] += rng.uniform(p.jointRate);
+  }
+  // Rest the lowest foot sphere on the terrain.
+  DynamicsWorkspace ws(model);
+  forwardKinematics(model, ws, x0.q);
+  double lift = -1e300;
+  for (int f : cfg.feet) {
+    const Vec3 p = framePositionWorld(model, ws, f);
+    lift = std::max(lift, sim.groundHeight(p.x(), p.y()) + cfg.footRadius - p.z());
+  }
+  if (cfg.feet.empty()) lift = 0;
+  x0.q[2] += lift + o.dropHeight;
+  return x0;
+}
+
+void startRun(Simulation& sim, Controller& controller, const RobotState& x0) {
+  sim.setState(x0);
+  Commands first;
+  first.resize(sim.model(), sim.config());
+  controller.reset(sim.state(), sim.time());
+  controller.compute(sim.time(), sim.state(), sim.contacts(), first);
+  if (first.kneeDelta.size()) sim.setKneeDelta(first.kneeDelta);
+}
+
+void applyBaseForce(Simulation& sim, const Vec3& f) { sim.multiBody()->addBaseForce(btVector3(f.x(), f.y(), f.z())); }
+
+Vec3 pushForceAt(const std::vector<Push>& pushes, double t) {
+  Vec3 f = Vec3::Zero();
+  for (const Push& p : pushes)
+    if (t >= p.time - 1e-12 && t < p.time + p.duration - 1e-12) f += p.force_W;
+  return f;
+}
+
+}  // namespace gaittune::sim

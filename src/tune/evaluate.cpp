@@ -1,0 +1,182 @@
+#include "gaittune/tune/evaluate.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/control/controller_factory.hpp"
+#include "gaittune/model/urdf.hpp"
+#include "gaittune/model/urdf_collision.hpp"
+#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_output.hpp"
+#include "gaittune/sim/run_setup.hpp"
+
+namespace gaittune::tune {
+
+struct Evaluator::Robot {
+  Model model;  // nominal: the controller's model
+  RobotConfig config;
+  std::vector<Model> simModels;  // per scenario: mass-scaled copies for the simulator
+  std::vector<sim::SimOptions> simOptions;
+};
+
+namespace {
+Model scaledMass(const Model& m, double s) {
+  Model out = m;
+  for (auto& b : out.bodies) {
+    b.inertia.m *= s;
+    b.inertia.h *= s;
+    b.inertia.Ibar *= s;
+  }
+  return out;
+}
+}  // namespace
+
+Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleHook cycle)
+    : problem_(problem), stage_(stage), cycle_(std::move(cycle)), robot_(std::make_unique<Robot>()) {
+  if (problem.weights.limitCycle > 0 && !cycle_)
+    throw InputError(problem.file, "objective.limit_cycle",
+                     "0: the limit-cycle multiplier (issue 6) is not available in this build");
+  threads_ = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  scenarios_ = problem.stageScenarios(stage);
+  for (int s = 0; s < static_cast<int>(scenarios_.size()); ++s)
+    for (auto seed : scenarios_[s].seeds) runs_.push_back({s, seed});
+  Robot& r = *robot_;
+  r.model = loadUrdf(problem.model);
+  attachUrdfCollisions(r.model, problem.model);
+  r.config = sim::loadRobotConfig(problem.robotConfig, r.model);
+  for (const Scenario& sc : scenarios_) {
+    r.simModels.push_back(sc.massScale == 1 ? r.model : scaledMass(r.model, sc.massScale));
+    sim::SimOptions so = problem.simOptions;
+    so.terrain = sim::Terrain::parse(sc.terrain);
+    so.frictionStatic *= sc.frictionScale;
+    so.frictionKinetic *= sc.frictionScale;
+    r.simOptions.push_back(so);
+  }
+}
+
+Evaluator::~Evaluator() = default;
+
+RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
+                            const RunOverrides& ov, const std::atomic<bool>* cancel) const {
+  const Robot& r = *robot_;
+  const Scenario& sc = scenarios_.at(spec.scenario);
+  const double speed = std::isnan(ov.speed) ? sc.speed : ov.speed;
+  const double duration = ov.duration > 0 ? ov.duration : sc.duration;
+  const std::uint64_t seed = ov.seed >= 0 ? static_cast<std::uint64_t>(ov.seed) : spec.seed;
+
+  ControllerContext ctx{r.model, r.config, problem_.controlRate, "", speed};
+  auto controller = makeController(problem_.controller, ctx, params);
+  sim::Simulation sim(r.simModels[spec.scenario], r.config, r.simOptions[spec.scenario]);
+  sim::StartOptions start;
+  start.dropHeight = sc.dropHeight;
+  start.forwardSpeed = sc.initialSpeed;
+  start.perturbSeed = seed;
+  start.perturbation = sc.perturbation;
+  sim::startRun(sim, *controller, sim::startState(sim, start));
+
+  sim::SimulateOptions opt;
+  opt.duration = duration;
+  opt.controlRate = problem_.controlRate;
+  opt.scoreAfter = sc.warmup;
+  opt.commandedSpeed = speed;
+  opt.record = record != nullptr;
+  bool stopped = false;
+  const double t0 = sim.time();
+  sim::Simulation* simp = &sim;
+  const bool pushes = !sc.pushes.empty();
+  auto pushAt = [&](double t) {
+    const Vec3 f = sim::pushForceAt(sc.pushes, t);
+    if (f.squaredNorm() > 0) sim::applyBaseForce(*simp, f);
+  };
+  // Forces act on the next step (Bullet clears them after each): apply for [t, t + dt).
+  if (pushes) pushAt(0);
+  if (pushes || cancel)
+    opt.onStep = [&](const sim::Simulation& s) {
+      if (cancel && cancel->load(std::memory_order_relaxed)) {
+        stopped = true;
+        return false;
+      }
+      if (pushes) pushAt(s.time() - t0);
+      return true;
+    };
+  RunResult out;
+  out.spec = {spec.scenario, seed};
+  out.summary = sim::simulate(sim, *controller, opt, record);
+  if (stopped) throw Interrupted();
+  out.context.duration = duration;
+  out.context.commandedSpeed = speed;
+  out.context.tofTarget = params.heightTof;
+  out.context.controlRate = problem_.controlRate;
+  out.context.limitCycle = problem_.weights.limitCycle > 0 && cycle_ ? cycle_(params, sc) : 0.0;
+  out.summaryJson = sim::summaryJson(out.summary, speed);
+  out.terms = computeTerms(out.summary, out.context);
+  out.score = weightedSum(out.terms, problem_.weights);
+  return out;
+}
+
+Evaluation Evaluator::combine(std::vector<RunResult> runs) const {
+  Evaluation e;
+  e.runs = std::move(runs);
+  const double n = static_cast<double>(e.runs.size());
+  double sum = 0, worst = -1e300;
+  e.terms.fill(0);
+  for (const RunResult& r : e.runs) {  // fixed (run) order: the result does not depend on the threads
+    for (int k = 0; k < kTermCount; ++k) e.terms[k] += r.terms[k] / n;
+    sum += r.score;
+    worst = std::max(worst, r.score);
+    if (problem_.constraints.mustNotFall && r.fell()) e.feasible = false;
+  }
+  e.score = problem_.aggregation == Aggregation::Mean ? sum / n : worst;
+  e.objective = e.score + (e.feasible ? 0.0 : problem_.constraints.penalty);
+  if (!std::isfinite(e.objective)) e.objective = 1e12;  // never NaN to NLopt
+  return e;
+}
+
+Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel) const {
+  Evaluation e = evaluateParams(problem_.paramsAt(values), cancel);
+  e.values = values;
+  return e;
+}
+
+Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel) const {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(runs_.size());
+  std::vector<RunResult> results(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<int> next{0};
+  auto worker = [&]() {
+    for (int i; (i = next.fetch_add(1)) < n;) {
+      try {
+        results[i] = runOne(params, runs_[i], nullptr, {}, cancel);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const int nt = std::min(threads_, n);
+  if (nt <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  // An interruption wins over other errors (they may be its consequence); otherwise the first in run order.
+  for (int i = 0; i < n; ++i)
+    if (errors[i]) try {
+        std::rethrow_exception(errors[i]);
+      } catch (const Interrupted&) {
+        throw;
+      } catch (...) {
+      }
+  for (int i = 0; i < n; ++i)
+    if (errors[i]) std::rethrow_exception(errors[i]);
+  Evaluation e = combine(std::move(results));
+  e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return e;
+}
+
+}  // namespace gaittune::tune

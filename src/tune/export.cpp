@@ -1,0 +1,266 @@
+#include "gaittune/tune/export.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "gaittune/common/error.hpp"
+
+namespace gaittune::tune {
+
+namespace {
+using json = nlohmann::ordered_json;
+
+std::string num(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  std::string s = b;
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";  // a double literal in C++ and YAML alike
+  return s;
+}
+
+struct PartInfo {
+  const char* part;
+  const char* cppType;
+  const char* what;
+};
+const PartInfo kParts[] = {
+    {"stance_task", "StanceTask",
+     "stance (osc-closed / osc-open): roll/pitch PD gains, Eqs. 51-52, and yaw-rate damping"},
+    {"stance_weights", "StanceWeights", "stance (osc-*): task weights W of Eq. 54, [wx wy wz vx vy vz]"},
+    {"stance_settings", "StanceSettings", "stance (osc-*): truncation, ground mass, splines, touchdown damping"},
+    {"hip_torque", "HipTorque", "stance (hip-torque baseline): Eqs. 56-57 gains per stance leg"},
+    {"step_gains", "StepGains", "step controller at top of flight: placement and thrust feedback gains"},
+    {"step_nominal", "StepNominal", "step controller: nominal values, limits and gait timing"},
+    {"swing_servo", "SwingServo", "swing legs: PD servo gains per joint"},
+    {"swing_timing", "SwingTiming", "swing legs: retraction / extension timing"},
+    {"phase", "Phase", "gait phase machine: contact debouncing and foothold detection"},
+};
+
+const char* partOf(const std::string& param, std::string& field) {
+  const std::string g = param.substr(0, param.find('.')), k = param.substr(param.find('.') + 1);
+  field = k;
+  if (g == "stance") {
+    if (k.rfind("w_", 0) == 0) return "stance_weights";
+    if (k == "k_roll" || k == "kd_roll" || k == "k_pitch" || k == "kd_pitch" || k == "k_yaw_rate") return "stance_task";
+    return "stance_settings";
+  }
+  if (g == "hip") return "hip_torque";
+  if (g == "step") {
+    if (k == "neutral_gain" || k == "k_vx" || k == "ki_vx" || k == "k_vy" || k == "k_yaw" || k == "k_height")
+      return "step_gains";
+    return "step_nominal";
+  }
+  if (g == "gait") return "step_nominal";
+  if (g == "swing") {
+    for (const char* j : {"hip", "abad", "knee"}) {
+      if (k == std::string("kp_") + j) return field = std::string(j) + ".kp", "swing_servo";
+      if (k == std::string("kd_") + j) return field = std::string(j) + ".kd", "swing_servo";
+    }
+    return "swing_timing";
+  }
+  return "phase";
+}
+
+const BestStage& stageAt(const BestFile& b, size_t s) { return b.stages.at(s); }
+double valueOf(const BestStage& s, const std::string& param) { return s.params.get(param); }
+bool tuned(const BestStage& s, const std::string& param) {
+  for (const auto& n : s.names)
+    if (n == param) return true;
+  return false;
+}
+std::string ident(const std::string& field) {  // "hip.kp" -> "hip_kp"
+  std::string s = field;
+  for (char& c : s)
+    if (c == '.') c = '_';
+  return s;
+}
+}  // namespace
+
+const std::vector<ExportEntry>& exportEntries() {
+  static const std::vector<ExportEntry> e = [] {
+    std::vector<ExportEntry> all;
+    for (const PartInfo& p : kParts)
+      for (const auto& s : ControllerParams::specs()) {
+        std::string field;
+        if (std::string(partOf(s.name, field)) == p.part) all.push_back({p.part, field, s.name, s.unit});
+      }
+    return all;
+  }();
+  return e;
+}
+
+ExportFormat exportFormat(const std::string& n) {
+  if (n == "yaml") return ExportFormat::Yaml;
+  if (n == "json") return ExportFormat::Json;
+  if (n == "csv") return ExportFormat::Csv;
+  if (n == "cpp") return ExportFormat::Cpp;
+  throw InputError("", "--format", "yaml, json, csv or cpp (got '" + n + "')");
+}
+
+std::vector<double> exportSpeeds(const BestFile& b) {
+  std::vector<double> v;
+  const Problem p = parseProblem(b.problemText, b.problemFile);
+  for (const auto& s : b.stages) v.push_back(std::isnan(s.speed) ? p.scenarios.at(0).speed : s.speed);
+  return v;
+}
+
+std::string exportGains(const BestFile& b, ExportFormat format) {
+  const std::vector<double> speeds = exportSpeeds(b);
+  const auto& entries = exportEntries();
+  const size_t ns = b.stages.size();
+  std::ostringstream o;
+  switch (format) {
+    case ExportFormat::Json: {
+      json j;
+      j["schema_version"] = kExportSchemaVersion;
+      j["provenance"] = {{"problem", b.problemName},
+                         {"problem_file", b.problemFile},
+                         {"problem_hash", b.problemHash},
+                         {"project_version", b.projectVersion},
+                         {"seed", b.seed},
+                         {"algorithm", b.algorithm},
+                         {"created_utc", b.created}};
+      j["controller"] = b.controller;
+      j["speeds_m_s"] = speeds;
+      json parts = json::object();
+      for (const PartInfo& p : kParts) {
+        json part = json::object();
+        part["description"] = p.what;
+        json fields = json::object();
+        for (const auto& e : entries) {
+          if (e.part != p.part) continue;
+          json vals = json::array();
+          bool t = false;
+          for (size_t s = 0; s < ns; ++s)
+            vals.push_back(valueOf(stageAt(b, s), e.param)), t |= tuned(stageAt(b, s), e.param);
+          fields[e.field] = {{"values", vals}, {"unit", e.unit}, {"param", e.param}, {"tuned", t}};
+        }
+        part["gains"] = fields;
+        parts[p.part] = part;
+      }
+      j["parts"] = parts;
+      o << j.dump(2) << "\n";
+      break;
+    }
+    case ExportFormat::Yaml: {
+      o << "# gaittune gain table (export schema " << kExportSchemaVersion << "), ROS 2 parameter file.\n";
+      o << "# problem " << b.problemName << " (hash " << b.problemHash << "), gaittune " << b.projectVersion
+        << ", seed " << b.seed << ", controller " << b.controller << ".\n";
+      o << "# "
+        << (ns > 1 ? "Gain schedule: each value is a list, one entry per speed in speeds_m_s."
+                   : "One speed: plain values.")
+        << "\n";
+      o << "gaittune_gains:\n  ros__parameters:\n";
+      o << "    schema_version: " << kExportSchemaVersion << "\n";
+      o << "    controller: \"" << b.controller << "\"\n";
+      o << "    provenance:\n      problem: \"" << b.problemName << "\"\n      problem_hash: \"" << b.problemHash
+        << "\"\n      project_version: \"" << b.projectVersion << "\"\n      seed: " << b.seed << "\n";
+      auto values = [&](const std::string& param) {
+        if (ns == 1) return num(valueOf(stageAt(b, 0), param));
+        std::string s = "[";
+        for (size_t k = 0; k < ns; ++k) s += (k ? ", " : "") + num(valueOf(stageAt(b, k), param));
+        return s + "]";
+      };
+      o << "    speeds_m_s: [";
+      for (size_t k = 0; k < ns; ++k) o << (k ? ", " : "") << num(speeds[k]);
+      o << "]\n";
+      for (const PartInfo& p : kParts) {
+        o << "    " << p.part << ":  # " << p.what << "\n";
+        std::string sub;
+        for (const auto& e : entries) {
+          if (e.part != p.part) continue;
+          const auto dot = e.field.find('.');
+          if (dot != std::string::npos) {
+            const std::string s = e.field.substr(0, dot);
+            if (s != sub) o << "      " << s << ":\n", sub = s;
+            o << "        " << e.field.substr(dot + 1) << ": " << values(e.param) << "  # " << e.unit << "\n";
+          } else {
+            o << "      " << e.field << ": " << values(e.param) << "  # " << e.unit << "\n";
+          }
+        }
+      }
+      break;
+    }
+    case ExportFormat::Csv: {
+      o << "speed_m_s";
+      for (const auto& e : entries) o << "," << e.part << "." << e.field << " (" << e.unit << ")";
+      o << "\n";
+      for (size_t s = 0; s < ns; ++s) {
+        o << num(speeds[s]);
+        for (const auto& e : entries) o << "," << num(valueOf(stageAt(b, s), e.param));
+        o << "\n";
+      }
+      break;
+    }
+    case ExportFormat::Cpp: {
+      auto str = [](const std::string& s) { return json(s).dump(); };
+      o << "// Generated by `gaittune export --format cpp`: the tuned gain table of problem " << b.problemName
+        << ".\n// Units per field in the comments; one entry of kGains per speed (a gain schedule has several).\n";
+      o << "#pragma once\n\nnamespace gaittune_gains {\n\n";
+      o << "inline constexpr int kSchemaVersion = " << kExportSchemaVersion << ";\n\n";
+      o << "struct Provenance {\n  const char* problem;\n  const char* problemHash;\n  const char* projectVersion;\n"
+           "  unsigned long long seed;\n  const char* controller;\n  const char* algorithm;\n  const char* "
+           "createdUtc;\n};\n";
+      o << "inline constexpr Provenance kProvenance{" << str(b.problemName) << ", " << str(b.problemHash) << ", "
+        << str(b.projectVersion) << ", " << b.seed << "ULL, " << str(b.controller) << ", " << str(b.algorithm) << ", "
+        << str(b.created) << "};\n\n";
+      for (const PartInfo& p : kParts) {
+        o << "// " << p.what << "\nstruct " << p.cppType << " {\n";
+        bool joint = false;
+        for (const auto& e : entries)
+          if (e.part == p.part && e.field.find('.') != std::string::npos) joint = true;
+        if (joint) {
+          o << "  struct Joint {\n    double kp;  // N*m/rad\n    double kd;  // N*m*s/rad\n  };\n";
+          std::string sub;
+          for (const auto& e : entries)
+            if (e.part == p.part) {
+              const std::string s = e.field.substr(0, e.field.find('.'));
+              if (s != sub) o << "  Joint " << s << ";\n", sub = s;
+            }
+        } else {
+          for (const auto& e : entries)
+            if (e.part == p.part) o << "  double " << e.field << ";  // " << e.unit << " (" << e.param << ")\n";
+        }
+        o << "};\n\n";
+      }
+      o << "struct Gains {\n  double speed_m_s;\n";
+      for (const PartInfo& p : kParts) o << "  " << p.cppType << " " << p.part << ";\n";
+      o << "};\n\n";
+      o << "inline constexpr int kGainCount = " << ns << ";\n";
+      o << "inline constexpr Gains kGains[kGainCount] = {\n";
+      for (size_t s = 0; s < ns; ++s) {
+        o << "    {" << num(speeds[s]);
+        for (const PartInfo& p : kParts) {
+          o << ",\n     {";
+          bool first = true;
+          std::string sub;
+          for (const auto& e : entries) {
+            if (e.part != p.part) continue;
+            const auto dot = e.field.find('.');
+            if (dot != std::string::npos) {
+              const std::string sb = e.field.substr(0, dot);
+              if (sb != sub) {
+                o << (sub.empty() ? "{" : "}, {");
+                sub = sb;
+                first = true;
+              }
+            }
+            o << (first ? "" : ", ") << num(valueOf(stageAt(b, s), e.param));
+            first = false;
+          }
+          if (!sub.empty()) o << "}";
+          o << "}";
+        }
+        o << "},\n";
+      }
+      o << "};\n\n}  // namespace gaittune_gains\n";
+      (void)ident;
+      break;
+    }
+  }
+  return o.str();
+}
+
+}  // namespace gaittune::tune

@@ -1,0 +1,235 @@
+#include "gaittune/tune/study_store.hpp"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+
+#include "gaittune/common/error.hpp"
+
+namespace gaittune::tune {
+
+namespace {
+using json = nlohmann::ordered_json;
+
+std::string utcNow() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return b;
+}
+
+std::vector<double> decodeKey(const std::string& k) {
+  std::vector<double> x(k.size() / 16);
+  for (size_t i = 0; i < x.size(); ++i) {
+    const std::uint64_t bits = std::stoull(k.substr(16 * i, 16), nullptr, 16);
+    std::memcpy(&x[i], &bits, sizeof bits);
+  }
+  return x;
+}
+
+json termsJson(const Terms& t) {
+  json j = json::object();
+  for (int k = 0; k < kTermCount; ++k) j[termName(k)] = t[k];
+  return j;
+}
+Terms termsFrom(const json& j) {
+  Terms t{};
+  for (int k = 0; k < kTermCount; ++k)
+    t[k] = j.contains(termName(k)) && j[termName(k)].is_number() ? j[termName(k)].get<double>() : 0.0;
+  return t;
+}
+
+void bindNullable(SQLite::Statement& s, int i, double v) {
+  if (std::isfinite(v))
+    s.bind(i, v);
+  else
+    s.bind(i);
+}
+}  // namespace
+
+std::string StudyStore::key(const std::vector<double>& unit) {
+  std::string k;
+  char b[17];
+  for (double v : unit) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(bits));
+    k += b;
+  }
+  return k;
+}
+
+StudyStore::StudyStore(const std::string& path, const std::map<std::string, std::string>& meta) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  db_ = std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+  db_->exec("PRAGMA journal_mode=WAL");
+  db_->exec("PRAGMA synchronous=FULL");  // a commit is on disk before the next evaluation begins
+  db_->exec("PRAGMA foreign_keys=ON");
+  db_->exec(
+      "CREATE TABLE IF NOT EXISTS study(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+      "CREATE TABLE IF NOT EXISTS evaluations(id INTEGER PRIMARY KEY, stage INTEGER NOT NULL, speed_m_s REAL,"
+      " x_key TEXT NOT NULL, x_unit TEXT NOT NULL, params TEXT NOT NULL, objective REAL NOT NULL, score REAL NOT NULL,"
+      " feasible INTEGER NOT NULL, terms TEXT NOT NULL, wall_s REAL NOT NULL, finished_utc TEXT NOT NULL,"
+      " UNIQUE(stage, x_key));"
+      "CREATE TABLE IF NOT EXISTS runs(evaluation INTEGER NOT NULL REFERENCES evaluations(id), run INTEGER NOT NULL,"
+      " scenario_index INTEGER NOT NULL, scenario TEXT NOT NULL, seed INTEGER NOT NULL, fell INTEGER NOT NULL,"
+      " fall_reason TEXT NOT NULL, score REAL NOT NULL, terms TEXT NOT NULL, summary TEXT NOT NULL,"
+      " PRIMARY KEY(evaluation, run));"
+      "CREATE TABLE IF NOT EXISTS metrics(evaluation INTEGER NOT NULL REFERENCES evaluations(id), run INTEGER NOT NULL,"
+      " name TEXT NOT NULL, value REAL, PRIMARY KEY(evaluation, run, name));");
+  // Meta: written once; a store of another problem is refused.
+  const auto it = meta.find("problem_hash");
+  const std::string stored = this->meta("problem_hash");
+  if (!stored.empty() && it != meta.end() && stored != it->second)
+    throw InputError(path, "problem_hash",
+                     "a study of the same problem (the store has " + stored + ", the problem file now hashes to " +
+                         it->second + "; run without --resume to start a new study)");
+  if (stored.empty()) {
+    SQLite::Transaction tr(*db_);
+    SQLite::Statement ins(*db_, "INSERT OR REPLACE INTO study(key, value) VALUES(?, ?)");
+    for (const auto& [k, v] : meta) {
+      ins.bind(1, k);
+      ins.bind(2, v);
+      ins.exec();
+      ins.reset();
+    }
+    ins.bind(1, std::string("schema_version"));
+    ins.bind(2, std::string("1"));
+    ins.exec();
+    ins.reset();
+    ins.bind(1, std::string("created_utc"));
+    ins.bind(2, utcNow());
+    ins.exec();
+    tr.commit();
+  }
+  // Load everything stored, for the exact-point lookups of a resumed run.
+  SQLite::Statement q(*db_,
+                      "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s FROM evaluations");
+  SQLite::Statement qr(
+      *db_, "SELECT run, scenario_index, seed, score, terms, summary FROM runs WHERE evaluation = ? ORDER BY run");
+  while (q.executeStep()) {
+    Evaluation e;
+    const int64_t id = q.getColumn(0).getInt64();
+    const int stage = q.getColumn(1).getInt();
+    const std::string k = q.getColumn(2).getString();
+    e.unit = decodeKey(k);
+    const json params = json::parse(q.getColumn(3).getString());
+    for (const auto& [name, v] : params.items()) e.values.push_back(v.get<double>());
+    e.objective = q.getColumn(4).getDouble();
+    e.score = q.getColumn(5).getDouble();
+    e.feasible = q.getColumn(6).getInt() != 0;
+    e.terms = termsFrom(json::parse(q.getColumn(7).getString()));
+    e.wallSeconds = q.getColumn(8).getDouble();
+    e.cached = true;
+    qr.bind(1, id);
+    while (qr.executeStep()) {
+      RunResult r;
+      r.spec.scenario = qr.getColumn(1).getInt();
+      r.spec.seed = static_cast<std::uint64_t>(qr.getColumn(2).getInt64());
+      r.score = qr.getColumn(3).getDouble();
+      r.terms = termsFrom(json::parse(qr.getColumn(4).getString()));
+      r.summaryJson = json::parse(qr.getColumn(5).getString());
+      e.runs.push_back(std::move(r));
+    }
+    qr.reset();
+    cache_[{stage, k}] = std::move(e);
+  }
+}
+
+StudyStore::~StudyStore() = default;
+
+std::string StudyStore::meta(const std::string& k) const {
+  SQLite::Statement q(*db_, "SELECT value FROM study WHERE key = ?");
+  q.bind(1, k);
+  return q.executeStep() ? q.getColumn(0).getString() : std::string();
+}
+
+long long StudyStore::count() const { return static_cast<long long>(cache_.size()); }
+
+std::optional<Evaluation> StudyStore::find(int stage, const std::vector<double>& unit) const {
+  const auto it = cache_.find({stage, key(unit)});
+  if (it == cache_.end()) return std::nullopt;
+  return it->second;
+}
+
+long long StudyStore::add(int stage, double speed, const Evaluation& e, const std::vector<std::string>& names,
+                          const std::vector<Scenario>& scenarios) {
+  const std::string k = key(e.unit);
+  if (cache_.count({stage, k})) return -1;
+  json params = json::object(), unit = json::array();
+  for (size_t i = 0; i < e.values.size(); ++i) params[names.at(i)] = e.values[i];
+  for (double u : e.unit) unit.push_back(u);
+  SQLite::Transaction tr(*db_);
+  SQLite::Statement ins(*db_,
+                        "INSERT INTO evaluations(stage, speed_m_s, x_key, x_unit, params, objective, score, feasible,"
+                        " terms, wall_s, finished_utc) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  ins.bind(1, stage);
+  bindNullable(ins, 2, speed);
+  ins.bind(3, k);
+  ins.bind(4, unit.dump());
+  ins.bind(5, params.dump());
+  ins.bind(6, e.objective);
+  ins.bind(7, e.score);
+  ins.bind(8, e.feasible ? 1 : 0);
+  ins.bind(9, termsJson(e.terms).dump());
+  ins.bind(10, e.wallSeconds);
+  ins.bind(11, utcNow());
+  ins.exec();
+  const int64_t id = db_->getLastInsertRowid();
+  SQLite::Statement run(*db_,
+                        "INSERT INTO runs(evaluation, run, scenario_index, scenario, seed, fell, fall_reason, score,"
+                        " terms, summary) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  SQLite::Statement met(*db_, "INSERT INTO metrics(evaluation, run, name, value) VALUES(?, ?, ?, ?)");
+  auto metric = [&](int r, const std::string& name, double v) {
+    met.bind(1, id);
+    met.bind(2, r);
+    met.bind(3, name);
+    bindNullable(met, 4, v);
+    met.exec();
+    met.reset();
+  };
+  for (size_t r = 0; r < e.runs.size(); ++r) {
+    const RunResult& x = e.runs[r];
+    run.bind(1, id);
+    run.bind(2, static_cast<int>(r));
+    run.bind(3, x.spec.scenario);
+    run.bind(4, scenarios.at(x.spec.scenario).name);
+    run.bind(5, static_cast<int64_t>(x.spec.seed));
+    run.bind(6, x.fell() ? 1 : 0);
+    run.bind(7, x.summaryJson.value("fall_reason", std::string()));
+    run.bind(8, x.score);
+    run.bind(9, termsJson(x.terms).dump());
+    run.bind(10, x.summaryJson.dump());
+    run.exec();
+    run.reset();
+    for (const auto& [name, v] : x.summaryJson.items()) {
+      if (v.is_number())
+        metric(static_cast<int>(r), name, v.get<double>());
+      else if (v.is_boolean())
+        metric(static_cast<int>(r), name, v.get<bool>() ? 1 : 0);
+      else if (v.is_null())
+        metric(static_cast<int>(r), name, NAN);
+    }
+    for (int t = 0; t < kTermCount; ++t) metric(static_cast<int>(r), std::string("term.") + termName(t), x.terms[t]);
+    metric(static_cast<int>(r), "score", x.score);
+  }
+  metric(-1, "objective", e.objective);
+  metric(-1, "score", e.score);
+  metric(-1, "feasible", e.feasible ? 1 : 0);
+  for (int t = 0; t < kTermCount; ++t) metric(-1, std::string("term.") + termName(t), e.terms[t]);
+  tr.commit();
+  Evaluation c = e;
+  c.cached = true;
+  cache_[{stage, k}] = std::move(c);
+  return id;
+}
+
+}  // namespace gaittune::tune

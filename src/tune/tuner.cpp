@@ -1,0 +1,295 @@
+#include "gaittune/tune/tuner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlopt.hpp>
+#include <sstream>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/io/files.hpp"
+#include "gaittune/tune/param_space.hpp"
+#include "gaittune/tune/study_store.hpp"
+
+namespace gaittune::tune {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+const char* resultName(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED:
+      return "FTOL_REACHED";
+    case nlopt::XTOL_REACHED:
+      return "XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED:
+      return "MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED:
+      return "MAXTIME_REACHED";
+    case nlopt::FAILURE:
+      return "FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "FORCED_STOP";
+    default:
+      return "UNKNOWN";
+  }
+}
+
+// Why a call stopped the search (an exception thrown through NLopt is always nlopt::forced_stop).
+enum class Stop { None, Budget, Time, Interrupted, Error };
+
+std::uint64_t splitmix(std::uint64_t& s) {
+  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
+bool better(const Evaluation& a, const Evaluation& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  return a.objective < b.objective;
+}
+
+std::string problemHash(const Problem& p) {
+  std::string t = p.text;
+  if (!p.baseParamsFile.empty()) t += "\n--- base_params ---\n" + io::readFile(p.baseParamsFile);
+  return textHash(t);
+}
+
+std::string TuneSummary::briefReport() const {
+  std::ostringstream s;
+  s << "tune: " << calls << " calls (" << simulated << " simulated, " << cached << " from the store) in " << wallSeconds
+    << " s";
+  if (interrupted) s << ", interrupted";
+  if (!error.empty()) s << ", stopped by an error: " << error;
+  for (const auto& st : stages) {
+    s << "\n  stage " << st.stage;
+    if (std::isfinite(st.speed)) s << " (" << st.speed << " m/s)";
+    if (st.hasBest)
+      s << ": best " << st.best.objective << (st.best.feasible ? " (feasible)" : " (INFEASIBLE)") << " at call "
+        << st.bestCall << " of " << st.calls << ", initial " << st.initial.objective;
+    else
+      s << ": no evaluation";
+  }
+  return s.str();
+}
+
+TuneSummary tune(const Problem& problem, const TuneOptions& options) {
+  const auto wall0 = Clock::now();
+  TuneSummary sum;
+  const std::string hash = problemHash(problem);
+  if (!options.resume && std::filesystem::exists(options.studyPath)) {
+    // A fresh study: keep the previous one beside it rather than deleting anybody's data.
+    std::filesystem::rename(options.studyPath, options.studyPath + ".prev");
+    for (const char* ext : {"-wal", "-shm"})
+      if (std::filesystem::exists(options.studyPath + ext)) std::filesystem::remove(options.studyPath + ext);
+  }
+  StudyStore store(options.studyPath, {{"problem_name", problem.name},
+                                       {"problem_file", problem.file},
+                                       {"problem_hash", hash},
+                                       {"project_version", options.projectVersion},
+                                       {"seed", std::to_string(problem.optimizer.seed)}});
+  std::vector<std::string> names;
+  for (const auto& t : problem.params) names.push_back(t.name);
+  const OptimizerSpec& os = problem.optimizer;
+  const int n = static_cast<int>(problem.params.size());
+  double simulatedWall = 0;  // for the time estimate
+
+  std::vector<double> start = problem.initialValues();
+  for (int stage = 0; stage < problem.stageCount(); ++stage) {
+    StageResult st;
+    st.stage = stage;
+    st.speed = problem.speeds.empty() ? NAN : problem.speeds[stage];
+    st.initialValues = start;
+    std::vector<TunedParam> tp = problem.params;
+    for (int i = 0; i < n; ++i) tp[i].initial = std::clamp(start[i], tp[i].lo, tp[i].hi);
+    const ParamSpace space(tp);
+    const Evaluator ev(problem, stage, options.threads, options.cycle);
+    const std::vector<Scenario>& scen = ev.scenarios();
+    const int budget = os.maxEvaluations;
+    Stop stop = Stop::None;
+    std::string algorithm = "initial";
+
+    std::vector<double> uStart(n), startValues(n);
+    for (int i = 0; i < n; ++i) {
+      startValues[i] = tp[i].initial;
+      uStart[i] = std::clamp(space.toUnit(i, tp[i].initial), 0.0, 1.0);
+    }
+    auto f = [&](const std::vector<double>& u) -> double {
+      if (options.cancel && options.cancel->load()) {
+        stop = Stop::Interrupted;
+        throw nlopt::forced_stop();
+      }
+      if (st.calls >= budget) {
+        stop = Stop::Budget;
+        throw nlopt::forced_stop();
+      }
+      if (os.maxTime > 0 && std::chrono::duration<double>(Clock::now() - wall0).count() > os.maxTime) {
+        stop = Stop::Time;
+        throw nlopt::forced_stop();
+      }
+      std::vector<double> x(u);
+      for (double& v : x) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
+      Evaluation e;
+      if (auto hit = store.find(stage, x)) {
+        e = std::move(*hit);
+        ++sum.cached;
+      } else {
+        try {
+          // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
+          e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel);
+        } catch (const Interrupted&) {
+          stop = Stop::Interrupted;
+          throw nlopt::forced_stop();
+        } catch (const std::exception& ex) {
+          stop = Stop::Error;
+          sum.error = ex.what();
+          throw nlopt::forced_stop();
+        }
+        e.unit = x;
+        store.add(stage, st.speed, e, names, scen);
+        ++sum.simulated;
+        ++st.simulated;
+        simulatedWall += e.wallSeconds;
+      }
+      ++st.calls;
+      ++sum.calls;
+      if (st.calls == 1) st.initial = e;
+      if (!st.hasBest || better(e, st.best)) {
+        st.best = e;
+        st.bestCall = st.calls;
+        st.hasBest = true;
+      }
+      CallRecord rec{st.calls, stage, algorithm, e.objective, st.best.objective, e.feasible, e.cached, e.wallSeconds};
+      st.log.push_back(rec);
+      if (options.onProgress) {
+        Progress p;
+        p.stage = stage;
+        p.stages = problem.stageCount();
+        p.calls = st.calls;
+        p.budget = budget;
+        p.simulated = sum.simulated;
+        p.cached = sum.cached;
+        p.current = e.objective;
+        p.best = st.best.objective;
+        p.bestFeasible = st.best.feasible;
+        p.elapsed = std::chrono::duration<double>(Clock::now() - wall0).count();
+        const double perCall = sum.simulated ? simulatedWall / sum.simulated : NAN;
+        const int left = (budget - st.calls) + (problem.stageCount() - stage - 1) * budget;
+        p.remaining = perCall * left;
+        p.algorithm = algorithm;
+        options.onProgress(p);
+      }
+      return e.objective;
+    };
+
+    // 1. The initial point, always first: the study shows where the search started.
+    try {
+      f(uStart);
+    } catch (const nlopt::forced_stop&) {
+    }
+
+    // 2. The chain, then 3. restarts of its last algorithm.
+    std::uint64_t rng = os.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage);
+    const int chain = static_cast<int>(os.algorithms.size());
+    double cumulative = 0;
+    for (int run = 0; run < chain + os.restarts && stop == Stop::None; ++run) {
+      const bool restart = run >= chain;
+      const std::string name = os.algorithms[std::min(run, chain - 1)];
+      int share;
+      if (!restart) {
+        cumulative += os.budgetSplit[run];
+        const int upTo = run == chain - 1 && os.restarts == 0 ? budget
+                         : run == chain - 1 ? static_cast<int>(std::lround(cumulative * budget / (1.0 + os.restarts)))
+                                            : static_cast<int>(std::lround(cumulative * budget));
+        // With restarts the last algorithm's share is split between its first run and the restarts.
+        share = upTo - st.calls;
+      } else {
+        const int left = chain + os.restarts - run;
+        share = (budget - st.calls) / left;
+      }
+      if (share < 1) continue;
+      nlopt::opt o(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str())), static_cast<unsigned>(n));
+      o.set_lower_bounds(std::vector<double>(n, 0.0));
+      o.set_upper_bounds(std::vector<double>(n, 1.0));
+      o.set_min_objective(
+          [](unsigned nn, const double* x, double*, void* d) {
+            auto& fn = *static_cast<decltype(f)*>(d);
+            return fn(std::vector<double>(x, x + nn));
+          },
+          &f);
+      o.set_maxeval(share);
+      if (os.maxTime > 0) {
+        const double left = os.maxTime - std::chrono::duration<double>(Clock::now() - wall0).count();
+        if (left <= 0) {
+          stop = Stop::Time;
+          break;
+        }
+        o.set_maxtime(left);
+      }
+      if (os.xtolRel > 0) o.set_xtol_rel(os.xtolRel);
+      if (os.ftolRel > 0) o.set_ftol_rel(os.ftolRel);
+      if (os.ftolAbs > 0) o.set_ftol_abs(os.ftolAbs);
+      if (os.population > 0) o.set_population(static_cast<unsigned>(os.population));
+      std::vector<double> x = st.best.unit.empty() ? uStart : st.best.unit;
+      if (restart) {
+        for (double& v : x) {
+          const double r = static_cast<double>(splitmix(rng) >> 11) * 0x1.0p-53;
+          v = std::clamp(v + os.initialStep * (2 * r - 1), 0.0, 1.0);
+        }
+      }
+      if (name.rfind("LN_", 0) == 0) {
+        // Steps that stay inside the box (BOBYQA refuses a step beyond half a range).
+        std::vector<double> dx(n);
+        for (int i = 0; i < n; ++i) dx[i] = std::min(os.initialStep, 0.5);
+        o.set_initial_step(dx);
+      }
+      algorithm = restart ? name + " restart " + std::to_string(run - chain + 1) : name;
+      nlopt::srand(static_cast<unsigned long>(os.seed + 7919ULL * stage + 104729ULL * run));
+      const int before = st.calls;
+      std::string result;
+      try {
+        double fx = 0;
+        result = resultName(o.optimize(x, fx));
+      } catch (const nlopt::forced_stop&) {
+        result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
+        if (stop == Stop::Budget) stop = Stop::None;
+      } catch (const nlopt::roundoff_limited&) {
+        result = "ROUNDOFF_LIMITED";
+      } catch (const std::invalid_argument& e) {
+        throw InputError(problem.file, "optimizer",
+                         std::string("arguments NLopt accepts for ") + name + " (" + e.what() + ")");
+      } catch (const std::runtime_error& e) {
+        result = std::string("FAILURE: ") + e.what();
+      }
+      st.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(st.calls - before) + " calls)");
+      if (o.last_optimize_result() == nlopt::MAXTIME_REACHED) {
+        sum.timeLimited = true;
+        stop = Stop::Time;
+      }
+    }
+    if (stop == Stop::Time) sum.timeLimited = true;
+    if (stop == Stop::Interrupted) sum.interrupted = true;
+    sum.stages.push_back(std::move(st));
+    if (stop == Stop::Interrupted || stop == Stop::Error || stop == Stop::Time) break;
+    // Warm start of the next speed from this one's best.
+    if (sum.stages.back().hasBest) start = sum.stages.back().best.values;
+  }
+  sum.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return sum;
+}
+
+}  // namespace gaittune::tune

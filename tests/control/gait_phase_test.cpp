@@ -1,0 +1,145 @@
+// Gait phase machine on scripted contact sequences: debouncing, touchdown/liftoff/firm events, TOF in flight,
+// steps without flight (the other pair lifted at touchdown, reported as noFlight).
+#include "gaittune/control/gait_phase.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gaittune {
+namespace {
+
+// feet [lf, rf, lh, rh]: pair 0 = lf + rh, pair 1 = rf + lh.
+PhaseInput input(double t, bool pair0, bool pair1, double vz = 0, double slip = 0) {
+  PhaseInput in;
+  in.time = t;
+  in.contact = {pair0, pair1, pair1, pair0};
+  in.slip = {slip, slip, slip, slip};
+  in.vz = vz;
+  in.expectedStance = 0.2;
+  return in;
+}
+
+struct Script {
+  GaitPhaseMachine m;
+  double t = 0;
+  static constexpr double dt = 1e-3;
+  PhaseTimings timings;
+  Script() {
+    timings.debounce = 0.003;
+    timings.firmTime = 0.005;
+    timings.firmMaxTime = 0.06;
+    timings.minStance = 0.04;
+    timings.extendLead = 0.05;
+    m.setTimings(timings);
+    m.reset(0, 0);
+  }
+  // Runs n steps of the same contacts; returns the step index of the first occurrence of each event (or -1).
+  PhaseEvents run(int n, bool p0, bool p1, double vz = 0, double slip = 0, int* firstTof = nullptr) {
+    PhaseEvents any;
+    for (int i = 0; i < n; ++i) {
+      t += dt;
+      const PhaseEvents& e = m.update(input(t, p0, p1, vz, slip));
+      any.tof |= e.tof;
+      if (e.tof && firstTof && *firstTof < 0) *firstTof = i;
+      for (int p = 0; p < 2; ++p) {
+        any.touchdown[p] = any.touchdown[p] || e.touchdown[p];
+        any.liftoff[p] = any.liftoff[p] || e.liftoff[p];
+        any.firm[p] = any.firm[p] || e.firm[p];
+        any.extend[p] = any.extend[p] || e.extend[p];
+      }
+      any.noFlight |= e.noFlight;
+    }
+    return any;
+  }
+};
+
+TEST(GaitPhase, TrotWithFlightSequence) {
+  Script s;
+  EXPECT_EQ(s.m.pair(0), PairPhase::Stance);
+  EXPECT_EQ(s.m.pair(1), PairPhase::Swing);
+  // Pair 1's feet still touch during its swing (scuffing): ignored, no touchdown.
+  auto e = s.run(100, true, true);
+  EXPECT_FALSE(e.touchdown[1]);
+  // After expectedStance - extendLead = 0.15 s of pair 0's stance, pair 1 extends.
+  e = s.run(60, true, false);
+  EXPECT_TRUE(e.extend[1]);
+  EXPECT_EQ(s.m.pair(1), PairPhase::Extend);
+  // Pair 0 lifts off: a 2-step blip off is debounced away, 3 steps are a liftoff.
+  e = s.run(2, false, false, 0.2);
+  EXPECT_FALSE(e.liftoff[0]);
+  e = s.run(1, true, false, 0.2);
+  e = s.run(5, false, false, 0.2);
+  EXPECT_TRUE(e.liftoff[0]);
+  EXPECT_TRUE(s.m.inFlight());
+  EXPECT_EQ(s.m.phase(), GaitPhase::Flight);
+  // TOF: vz crossing zero downward in flight, exactly once.
+  int first = -1;
+  e = s.run(10, false, false, -0.1, 0, &first);
+  EXPECT_TRUE(e.tof);
+  EXPECT_EQ(first, 0);
+  e = s.run(10, false, false, 0.1);
+  e = s.run(10, false, false, -0.1);
+  EXPECT_FALSE(e.tof) << "one TOF per flight";
+  // Pair 1 touches down with slipping feet: touchdown after the debounce, not firm while slipping.
+  e = s.run(2, false, true, -0.3, 0.5);
+  EXPECT_FALSE(e.touchdown[1]);
+  e = s.run(2, false, true, -0.3, 0.5);
+  EXPECT_TRUE(e.touchdown[1]);
+  EXPECT_FALSE(e.noFlight);
+  EXPECT_EQ(s.m.pair(1), PairPhase::Touchdown);
+  EXPECT_EQ(s.m.phase(), GaitPhase::Touchdown);
+  e = s.run(10, false, true, -0.3, 0.5);
+  EXPECT_FALSE(e.firm[1]);
+  // Feet stop slipping: firm after firmTime.
+  e = s.run(4, false, true, -0.3, 0.0);
+  EXPECT_FALSE(e.firm[1]);
+  e = s.run(2, false, true, -0.3, 0.0);
+  EXPECT_TRUE(e.firm[1]);
+  EXPECT_EQ(s.m.pair(1), PairPhase::Stance);
+  EXPECT_EQ(s.m.steps(), 1);
+}
+
+TEST(GaitPhase, FirmFootholdTimesOut) {
+  Script s;
+  s.run(160, true, false);  // pair 1 extends
+  s.run(5, false, false, 0.1);
+  s.run(5, false, false, -0.1);
+  auto e = s.run(4, false, true, -0.1, 1.0);
+  EXPECT_TRUE(e.touchdown[1]);
+  e = s.run(55, false, true, -0.1, 1.0);
+  EXPECT_FALSE(e.firm[1]);
+  e = s.run(5, false, true, -0.1, 1.0);
+  EXPECT_TRUE(e.firm[1]) << "torso control engages after firm_max_time even on slipping feet";
+}
+
+TEST(GaitPhase, StepWithoutFlightLiftsTheOtherPair) {
+  Script s;
+  s.run(160, true, false);  // pair 1 extends while pair 0 stands
+  ASSERT_EQ(s.m.pair(1), PairPhase::Extend);
+  // Pair 1 lands while pair 0 is still on the ground: no flight, no TOF.
+  auto e = s.run(4, true, true, 0.05);
+  EXPECT_TRUE(e.touchdown[1]);
+  EXPECT_TRUE(e.noFlight);
+  EXPECT_FALSE(e.tof);
+  EXPECT_TRUE(e.liftoff[0]) << "the other pair is lifted at touchdown";
+  EXPECT_EQ(s.m.pair(0), PairPhase::Swing);
+  EXPECT_EQ(s.m.phase(), GaitPhase::Touchdown);
+  EXPECT_EQ(s.m.noFlightSteps(), 1);
+  // Pair 0's feet still on the ground while it lifts: not a touchdown (it is in swing).
+  e = s.run(20, true, true);
+  EXPECT_FALSE(e.touchdown[0]);
+  EXPECT_EQ(s.m.phase(), GaitPhase::Liftoff);
+  e = s.run(20, false, true);
+  EXPECT_EQ(s.m.phase(), GaitPhase::Stance);
+  EXPECT_EQ(s.m.steps(), 1);
+  // A stance shorter than min_stance does not end on a contact loss.
+  s.run(150, false, true);  // pair 0 extends
+  e = s.run(4, true, true);
+  EXPECT_TRUE(e.touchdown[0]);
+  e = s.run(10, false, false);
+  EXPECT_FALSE(e.liftoff[0]);
+  e = s.run(40, false, false);
+  EXPECT_TRUE(e.liftoff[0]);
+}
+
+}  // namespace
+}  // namespace gaittune

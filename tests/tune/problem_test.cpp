@@ -1,0 +1,129 @@
+// Problem files: the committed ones load; each malformed field gives an InputError naming the file, the field
+// and what was expected.
+#include "gaittune/tune/problem.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gaittune/common/error.hpp"
+#include "tune_test_support.hpp"
+
+namespace gaittune::tune {
+namespace {
+
+using namespace gaittune::tune::testing;
+
+TEST(Problem, CommittedProblemsLoad) {
+  for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml"}) {
+    SCOPED_TRACE(f);
+    const Problem p = loadProblem(kSrc + "/problems/" + f);
+    EXPECT_FALSE(p.params.empty());
+    EXPECT_FALSE(p.scenarios.empty());
+    for (const auto& t : p.params) {
+      EXPECT_LT(t.lo, t.hi);
+      EXPECT_GE(t.initial, t.lo);
+      EXPECT_LE(t.initial, t.hi);
+    }
+  }
+}
+
+TEST(Problem, TinyFieldsAsWritten) {
+  const Problem p = parseProblem(tinyProblemText(), "/tmp/x/tiny.yaml");
+  EXPECT_EQ(p.name, "tiny");
+  ASSERT_EQ(p.params.size(), 2u);
+  EXPECT_EQ(p.params[0].name, "stance.k_roll");
+  EXPECT_EQ(p.params[0].scale, Scale::Log);
+  EXPECT_EQ(p.params[0].initial, 900);  // from the base file params/hand.yaml
+  EXPECT_EQ(p.params[1].initial, 0.1);
+  ASSERT_EQ(p.scenarios.size(), 1u);
+  EXPECT_EQ(p.scenarios[0].seeds, (std::vector<std::uint64_t>{0, 1}));
+  EXPECT_EQ(p.optimizer.maxEvaluations, 6);
+  EXPECT_EQ(p.weights.speedError, 10);
+  EXPECT_EQ(p.weights.yaw, 0) << "terms not listed under objective are off";
+}
+
+struct Bad {
+  const char* what;
+  std::string from, to;
+  std::string field, expected;  // substrings of the message
+};
+
+class Malformed : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(Malformed, NamesFileFieldAndExpectation) {
+  const Bad& b = GetParam();
+  const std::string text = tinyProblemText({{b.from, b.to}});
+  ASSERT_NE(text, tinyProblemText()) << "the substitution must change the file";
+  try {
+    parseProblem(text, "/tmp/bad/problem.yaml");
+    FAIL() << "accepted: " << b.what;
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(e.file(), "/tmp/bad/problem.yaml");
+    EXPECT_NE(m.find(b.field), std::string::npos) << m;
+    EXPECT_NE(m.find(b.expected), std::string::npos) << m;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, Malformed,
+    ::testing::Values(
+        Bad{"unknown top-level key", "name: tiny", "name: tiny\nbudget: 3", "budget", "a known key"},
+        Bad{"unknown parameter", "name: step.k_vx", "name: step.k_vz", "parameters[1].name",
+            "controller parameter name"},
+        Bad{"bounds outside the parameter's own", "bounds: [0.0, 0.3]", "bounds: [0.0, 0.9]", "parameters[1].bounds[1]",
+            "[0, 0.5]"},
+        Bad{"bad scale", "scale: log", "scale: logarithmic", "parameters[0].scale", "linear or log"},
+        Bad{"log with a zero bound", "bounds: [0.0, 0.3]\n", "bounds: [0.0, 0.3]\n    scale: log\n",
+            "parameters[1].bounds", "> 0 for scale: log"},
+        Bad{"initial outside bounds", "initial: 0.1", "initial: 0.5", "parameters[1].initial", "within bounds"},
+        Bad{"missing duration", "    duration_s: 1.5\n", "", "scenarios[0].duration_s", "duration"},
+        Bad{"warm-up not shorter than the run", "warmup_s: 0.5", "warmup_s: 2", "scenarios[0].warmup_s",
+            "shorter than duration_s"},
+        Bad{"not a number", "speed_m_s: 1.0", "speed_m_s: fast", "scenarios[0].speed_m_s", "a number"},
+        Bad{"unknown scenario key", "duration_s: 1.5", "duration_s: 1.5\n    gravity: 3", "scenarios[0].gravity",
+            "a known key"},
+        Bad{"lateral command", "speed_m_s: 1.0", "speed_m_s: 1.0\n    lateral_speed_m_s: 0.3",
+            "scenarios[0].lateral_speed_m_s", "forward speed command only"},
+        Bad{"bad terrain", "speed_m_s: 1.0", "speed_m_s: 1.0\n    terrain: lava", "scenarios[0].terrain", "flat"},
+        Bad{"unknown objective term", "tof_height: 1", "tof_height: 1\n  elegance: 3", "objective.elegance",
+            "survival"},
+        Bad{"negative weight", "roll_pitch: 1", "roll_pitch: -1", "objective.roll_pitch", "a weight >= 0"},
+        Bad{"unknown algorithm", "algorithm: LN_SBPLX", "algorithm: LN_MAGIC", "optimizer.algorithm", "GN_CRS2_LM"},
+        Bad{"zero budget", "max_evaluations: 6", "max_evaluations: 0", "optimizer.max_evaluations", "[1, 1000000]"},
+        Bad{"budget split mismatch", "algorithm: LN_SBPLX", "algorithm: [GN_CRS2_LM, LN_SBPLX]\n  budget_split: [1.0]",
+            "optimizer.budget_split", "one fraction per algorithm"},
+        Bad{"controller without parameters", "controller: osc-closed", "controller: stand", "controller",
+            "osc-closed, osc-open or hip-torque"},
+        Bad{"missing model", "quadruped.urdf", "nothing.urdf", "model", "an existing URDF"},
+        Bad{"bad aggregation", "name: tiny", "name: tiny\naggregation: median", "aggregation", "mean or worst"},
+        Bad{"speed with a schedule", "name: tiny", "name: tiny\nspeeds: [1.0, 2.0]", "scenarios[0].speed_m_s",
+            "gain schedule"},
+        Bad{"not YAML", "name: tiny", "name: [tiny", "", "valid YAML"}),
+    [](const auto& i) {
+      std::string n = i.param.what;
+      for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
+
+TEST(Problem, BaseParameterFileErrorsNameThatFile) {
+  const std::string d = freshDir("badbase");
+  writeText(d + "/base.yaml", "step:\n  k_vx: 7\n");
+  const std::string text = tinyProblemText({{kSrc + "/problems/params/hand.yaml", d + "/base.yaml"}});
+  try {
+    parseProblem(text, d + "/p.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), d + "/base.yaml");
+    EXPECT_EQ(e.field(), "step.k_vx");
+  }
+}
+
+TEST(Problem, HashChangesWithTheText) {
+  EXPECT_EQ(textHash("abc"), textHash("abc"));
+  EXPECT_NE(textHash("abc"), textHash("abd"));
+  EXPECT_EQ(textHash(""), "cbf29ce484222325");  // the FNV-1a 64 offset basis: nothing hashed
+}
+
+}  // namespace
+}  // namespace gaittune::tune

@@ -1,0 +1,215 @@
+// The tune / replay verbs as a user runs them (the binary as a child process): a small problem tunes end to end;
+// kill -9 during a tune, then --resume, loses nothing and ends with the uninterrupted result; Ctrl-C stops with
+// everything saved (exit 130); replay reproduces the stored objective bit for bit.
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "gaittune/io/files.hpp"
+#include "tune_test_support.hpp"
+
+namespace gaittune::tune {
+namespace {
+
+using namespace gaittune::tune::testing;
+
+long long storedEvaluations(const std::string& db) {
+  if (!std::filesystem::exists(db)) return 0;
+  try {
+    SQLite::Database d(db, SQLite::OPEN_READONLY);
+    SQLite::Statement q(d, "SELECT count(*) FROM evaluations");
+    return q.executeStep() ? q.getColumn(0).getInt64() : 0;
+  } catch (const std::exception&) {
+    return 0;  // not created yet
+  }
+}
+
+// Starts `gaittune tune problem --out out --quiet [extra]` as a child; returns its pid.
+pid_t startTune(const std::string& problem, const std::string& out, const char* extra = nullptr) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string log = out + ".log";
+    freopen(log.c_str(), "w", stderr);
+    freopen("/dev/null", "w", stdout);
+    if (extra)
+      execl(kBin.c_str(), kBin.c_str(), "tune", problem.c_str(), "--out", out.c_str(), "--quiet", extra, nullptr);
+    else
+      execl(kBin.c_str(), kBin.c_str(), "tune", problem.c_str(), "--out", out.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  return pid;
+}
+
+int waitExit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : (WIFSIGNALED(st) ? 128 + WTERMSIG(st) : -1);
+}
+
+// Waits until the store holds at least n evaluations (or the child ended).
+bool waitForEvaluations(pid_t pid, const std::string& db, long long n) {
+  for (int i = 0; i < 3000; ++i) {
+    if (storedEvaluations(db) >= n) return true;
+    int st;
+    if (waitpid(pid, &st, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+struct Best {
+  double objective;
+  bool feasible;
+  std::vector<double> tuned;
+  int call;
+};
+Best readBest(const std::string& path) {
+  const YAML::Node n = YAML::LoadFile(path)["stages"][0];
+  Best b{n["objective"].as<double>(), n["feasible"].as<bool>(), {}, n["call"].as<int>()};
+  for (const auto& kv : n["tuned"]) b.tuned.push_back(kv.second.as<double>());
+  return b;
+}
+
+// Calls that were simulated (not taken from the store).
+long long simulatedCalls(const std::string& path) {
+  const io::CsvTable t = io::readCsv(path);
+  const int c = t.column("cached");
+  long long n = 0;
+  for (const auto& r : t.rows) n += r[c] == 0;
+  return n;
+}
+
+// The convergence columns that do not depend on the wall clock or on what came from the store.
+std::vector<std::vector<double>> convergence(const std::string& path) {
+  const io::CsvTable t = io::readCsv(path);
+  std::vector<std::vector<double>> rows;
+  for (const auto& r : t.rows) rows.push_back({r[0], r[3], r[4], r[5], r[6]});
+  return rows;
+}
+
+TEST(TuneCli, SmallProblemTunesEndToEndAndReplaysBitForBit) {
+  const std::string d = freshDir("e2e");
+  writeText(d + "/tiny.yaml", tinyProblemText());
+  ASSERT_EQ(run(kBin + " tune " + d + "/tiny.yaml --out " + d + "/out --quiet > " + d + "/log 2>&1"), 0)
+      << readText(d + "/log");
+  for (const char* f : {"best.yaml", "summary.md", "convergence.csv", "convergence.png", "study.sqlite",
+                        "best_replay/trajectory.csv", "best_replay/summary.json", "best_replay/fig9.png"})
+    EXPECT_TRUE(std::filesystem::exists(d + "/out/" + f)) << f;
+  const Best b = readBest(d + "/out/best.yaml");
+  EXPECT_TRUE(b.feasible);
+  // The best is the minimum of everything evaluated (the convergence log is independent of best.yaml's writer).
+  const auto conv = convergence(d + "/out/convergence.csv");
+  ASSERT_EQ(conv.size(), 6u) << "the budget: 6 calls";
+  double lo = 1e300;
+  for (const auto& r : conv) lo = std::min(lo, r[2]);
+  EXPECT_EQ(b.objective, lo);
+  EXPECT_LE(b.objective, conv[0][2]) << "no worse than the initial point";
+  EXPECT_EQ(storedEvaluations(d + "/out/study.sqlite"), simulatedCalls(d + "/out/convergence.csv"))
+      << "every simulated call stored, no point twice";
+  {
+    // Every stored row has its metrics and one runs row per (scenario, seed).
+    SQLite::Database db(d + "/out/study.sqlite", SQLite::OPEN_READONLY);
+    SQLite::Statement q(db,
+                        "SELECT (SELECT count(*) FROM runs) , (SELECT count(*) FROM evaluations), "
+                        "(SELECT count(DISTINCT name) FROM metrics WHERE run = 0)");
+    ASSERT_TRUE(q.executeStep());
+    EXPECT_EQ(q.getColumn(0).getInt(), 2 * q.getColumn(1).getInt());
+    EXPECT_GT(q.getColumn(2).getInt(), 30);
+  }
+
+  // Replay: every run re-simulated, the objective identical to the stored one.
+  ASSERT_EQ(run(kBin + " replay " + d + "/out/best.yaml --out " + d + "/replay > " + d + "/rlog 2>&1"), 0)
+      << readText(d + "/rlog");
+  const auto j = nlohmann::json::parse(readText(d + "/replay/summary.json"));
+  EXPECT_TRUE(j["reproduced"].get<bool>());
+  EXPECT_EQ(j["objective_replayed"].get<double>(), b.objective);
+  // simulate's summary keys are all there.
+  for (const char* k : {"fell", "survived_s", "mean_speed_x", "stance_roll_err_rms_deg", "cost_of_transport"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_TRUE(std::filesystem::exists(d + "/replay/trajectory.csv"));
+
+  // A perturbed, longer replay runs and is not checked against the store.
+  ASSERT_EQ(run(kBin + " replay " + d + "/out/best.yaml --perturb-seed 7 --duration 2 --no-plots --out " + d +
+                "/replay7 > " + d + "/rlog7 2>&1"),
+            0)
+      << readText(d + "/rlog7");
+  const auto j7 = nlohmann::json::parse(readText(d + "/replay7/summary.json"));
+  EXPECT_EQ(j7["perturb_seed"].get<int>(), 7);
+  EXPECT_FALSE(j7.contains("reproduced"));
+  EXPECT_NE(j7["mean_speed_x"], j["mean_speed_x"]);
+}
+
+TEST(TuneCli, KillNineThenResumeLosesNothingAndReproduces) {
+  const std::string d = freshDir("resume");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 14"}}));
+  // The uninterrupted reference.
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/ref")), 0) << readText(d + "/ref.log");
+  const long long total = storedEvaluations(d + "/ref/study.sqlite");
+  ASSERT_GT(total, 6);
+
+  // Killed mid-run, hard.
+  const pid_t pid = startTune(d + "/p.yaml", d + "/run");
+  ASSERT_TRUE(waitForEvaluations(pid, d + "/run/study.sqlite", 4)) << "the child ended before 4 evaluations";
+  kill(pid, SIGKILL);
+  EXPECT_EQ(waitExit(pid), 128 + SIGKILL);
+  const long long before = storedEvaluations(d + "/run/study.sqlite");
+  EXPECT_GE(before, 4);
+  EXPECT_LT(before, total) << "killed too late to test anything";
+
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", "--resume")), 0) << readText(d + "/run.log");
+  // Nothing was simulated twice: the stored points are exactly those of the uninterrupted run.
+  EXPECT_EQ(storedEvaluations(d + "/run/study.sqlite"), total);
+  {
+    SQLite::Database a(d + "/ref/study.sqlite", SQLite::OPEN_READONLY),
+        b(d + "/run/study.sqlite", SQLite::OPEN_READONLY);
+    SQLite::Statement qa(a, "SELECT x_key, objective FROM evaluations ORDER BY id"),
+        qb(b, "SELECT x_key, objective FROM evaluations ORDER BY id");
+    while (qa.executeStep()) {
+      ASSERT_TRUE(qb.executeStep());
+      EXPECT_EQ(qa.getColumn(0).getString(), qb.getColumn(0).getString());
+      EXPECT_EQ(qa.getColumn(1).getDouble(), qb.getColumn(1).getDouble());
+    }
+  }
+  const Best ra = readBest(d + "/ref/best.yaml"), rb = readBest(d + "/run/best.yaml");
+  EXPECT_EQ(ra.objective, rb.objective);
+  EXPECT_EQ(ra.call, rb.call);
+  EXPECT_EQ(ra.tuned, rb.tuned);
+  EXPECT_EQ(convergence(d + "/ref/convergence.csv"), convergence(d + "/run/convergence.csv"));
+
+  // A changed problem is refused on resume (its points would be another problem's).
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 15"}}));
+  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", "--resume")), 2);
+  EXPECT_NE(readText(d + "/run.log").find("problem_hash"), std::string::npos) << readText(d + "/run.log");
+}
+
+TEST(TuneCli, InterruptStopsGracefullyWithEverythingSaved) {
+  const std::string d = freshDir("sigint");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 40"}}));
+  const pid_t pid = startTune(d + "/p.yaml", d + "/out");
+  ASSERT_TRUE(waitForEvaluations(pid, d + "/out/study.sqlite", 2));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitExit(pid), 130) << readText(d + "/out.log");
+  const long long n = storedEvaluations(d + "/out/study.sqlite");
+  EXPECT_GE(n, 2);
+  EXPECT_TRUE(std::filesystem::exists(d + "/out/best.yaml"));
+  EXPECT_EQ(simulatedCalls(d + "/out/convergence.csv"), n) << "every finished evaluation logged and stored";
+  EXPECT_NE(readText(d + "/out.log").find("--resume"), std::string::npos);
+}
+
+TEST(TuneCli, MalformedProblemExitsTwoWithTheField) {
+  const std::string d = freshDir("badcli");
+  writeText(d + "/p.yaml", tinyProblemText({{"scale: log", "scale: cubic"}}));
+  EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --out " + d + "/out > " + d + "/log 2>&1"), 2);
+  const std::string log = readText(d + "/log");
+  EXPECT_NE(log.find(d + "/p.yaml: parameters[0].scale: linear or log"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace gaittune::tune

@@ -1,0 +1,177 @@
+// The tune layer in-process: objective terms, thread-count independence, an exception inside an evaluation
+// stopping NLopt cleanly, a gain schedule warm-starting each speed from its neighbour's best.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/tune/evaluate.hpp"
+#include "gaittune/tune/objective.hpp"
+#include "gaittune/tune/param_space.hpp"
+#include "gaittune/tune/study_store.hpp"
+#include "gaittune/tune/tuner.hpp"
+#include "tune_test_support.hpp"
+
+namespace gaittune::tune {
+namespace {
+
+using namespace gaittune::tune::testing;
+
+TEST(Objective, SurvivalIsGradedAndCapsKeepEverythingFinite) {
+  sim::SimulateSummary s;  // a run that fell at 2.5 s of 10 s before anything was scored: gait scores NaN
+  s.fell = true;
+  s.survivedSeconds = 2.5;
+  s.scoreFrom = 3;
+  RunContext c;
+  c.duration = 10;
+  c.commandedSpeed = 3.6;
+  c.tofTarget = 0.62;
+  const Terms t = computeTerms(s, c);
+  EXPECT_DOUBLE_EQ(t[kSurvival], 0.75);
+  EXPECT_EQ(t[kSpeedError], 3.6) << "NaN speed -> the cap max(1, |v_cmd|)";
+  EXPECT_EQ(t[kRollPitch], 10);
+  EXPECT_EQ(t[kTofHeight], 0.2);
+  for (double v : t) EXPECT_TRUE(std::isfinite(v));
+  // Surviving longer is strictly better, all else equal: the optimiser has a slope.
+  sim::SimulateSummary later = s;
+  later.survivedSeconds = 5;
+  ObjectiveWeights w;
+  EXPECT_LT(weightedSum(computeTerms(later, c), w), weightedSum(t, w));
+  // A run that did not fall has no survival term at all.
+  sim::SimulateSummary ok = s;
+  ok.fell = false;
+  ok.survivedSeconds = 10 - 1e-12;
+  EXPECT_EQ(computeTerms(ok, c)[kSurvival], 0);
+}
+
+TEST(Objective, TermsMatchTheirDefinitions) {
+  sim::SimulateSummary s;
+  s.survivedSeconds = 10;
+  s.scoreFrom = 2;
+  s.meanSpeedX = 3.4;
+  s.speedErrRms = 0.3;
+  s.rmsSpeedY = 0.05;
+  s.rmsYawRate = 0.1;
+  s.stanceRollErrRmsDeg = 0.3;
+  s.stancePitchErrRmsDeg = 0.4;
+  s.tofCount = 20;
+  s.tofHeightMean = 0.60;
+  s.tofHeightMin = 0.58;
+  s.tofHeightMax = 0.64;
+  s.costOfTransport = 0.8;
+  s.frictionConeViolations = 80;
+  s.frictionSlipFraction = 0.1;
+  s.torqueSaturationFraction = 0.02;
+  RunContext c{10, 3.6, 0.62, 1000, 0.7};
+  const Terms t = computeTerms(s, c);
+  EXPECT_NEAR(t[kSpeedError], 0.2, 1e-12);
+  EXPECT_EQ(t[kSpeedRms], 0.3);
+  EXPECT_NEAR(t[kRollPitch], std::sqrt((0.09 + 0.16) / 2), 1e-12);
+  EXPECT_NEAR(t[kTofHeight], std::hypot(0.02, 0.03), 1e-12);
+  EXPECT_NEAR(t[kFrictionCone], 80.0 / 8000.0, 1e-15);  // per scored control step (8 s at 1 kHz)
+  EXPECT_EQ(t[kLimitCycle], 0.7);
+  ObjectiveWeights w{};
+  w = ObjectiveWeights{0, 2, 0, 0, 0, 3, 0, 0, 0, 0, 0, 0};
+  EXPECT_NEAR(weightedSum(t, w), 2 * 0.2 + 3 * t[kRollPitch], 1e-12);
+}
+
+TEST(Evaluator, ResultDoesNotDependOnTheThreadCount) {
+  const Problem p = parseProblem(
+      tinyProblemText({{"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"}, {"duration_s: 1.5", "duration_s: 1.0"}}),
+      "/tmp/tiny.yaml");
+  const std::vector<double> x = {1500, 0.12};
+  const Evaluation a = Evaluator(p, 0, 1).evaluate(x), b = Evaluator(p, 0, 3).evaluate(x);
+  ASSERT_EQ(a.runs.size(), 3u);
+  EXPECT_EQ(a.objective, b.objective);
+  for (size_t r = 0; r < 3; ++r) {
+    EXPECT_EQ(a.runs[r].score, b.runs[r].score);
+    EXPECT_EQ(a.runs[r].summary.meanSpeedX, b.runs[r].summary.meanSpeedX);
+  }
+  // The perturbed runs really differ from the unperturbed one (the average is over distinct runs).
+  EXPECT_NE(a.runs[0].summary.meanSpeedX, a.runs[1].summary.meanSpeedX);
+  EXPECT_NE(a.runs[1].summary.meanSpeedX, a.runs[2].summary.meanSpeedX);
+}
+
+TEST(Evaluator, PushActsFromItsTimeOnAndMovesTheRobotSideways) {
+  const std::string push = "    pushes:\n      - {time_s: 0.6, duration_s: 0.1, force_n: [0, 400, 0]}\n";
+  const Problem calm = parseProblem(tinyProblemText(), "/tmp/tiny.yaml");
+  const Problem pushed = parseProblem(
+      tinyProblemText({{"    perturb_seeds: [0, 1]\n", "    perturb_seeds: [0, 1]\n" + push}}), "/tmp/tiny.yaml");
+  ASSERT_EQ(pushed.scenarios[0].pushes.size(), 1u);
+  const ControllerParams params = calm.paramsAt(calm.initialValues());
+  sim::Trajectory a, b;
+  Evaluator(calm, 0, 1).runOne(params, {0, 0}, &a);
+  Evaluator(pushed, 0, 1).runOne(params, {0, 0}, &b);
+  const int t = a.column("time_s"), vy = a.column("world_vy_m_s");
+  ASSERT_EQ(a.rows(), b.rows());
+  double before = 0, after = 0, towardPlusY = 0;
+  int n = 0;
+  for (int r = 0; r < a.rows(); ++r) {
+    const double d = b.at(r, vy) - a.at(r, vy);
+    if (a.at(r, t) <= 0.6 + 1e-9) {
+      before = std::max(before, std::abs(d));
+    } else {
+      after = std::max(after, std::abs(d));
+      if (a.at(r, t) <= 0.8) towardPlusY += d, ++n;
+    }
+  }
+  EXPECT_EQ(before, 0) << "identical until the push starts";
+  EXPECT_GT(after, 0.05) << "the push changes the motion";
+  EXPECT_GT(towardPlusY / n, 0.02) << "in the direction of the force (+y)";
+}
+
+TEST(Tuner, ExceptionInsideAnEvaluationStopsCleanlyWithItsMessage) {
+  // The limit-cycle hook (issue 6's slot) throws on the third evaluation.
+  const Problem p = parseProblem(tinyProblemText({{"tof_height: 1", "tof_height: 1\n  limit_cycle: 1"},
+                                                  {"duration_s: 1.5", "duration_s: 0.6"},
+                                                  {"warmup_s: 0.5", "warmup_s: 0.2"}}),
+                                 "/tmp/tiny.yaml");
+  const std::string d = freshDir("error");
+  std::atomic<int> calls{0};
+  TuneOptions o;
+  o.studyPath = d + "/study.sqlite";
+  o.threads = 1;
+  o.cycle = [&](const ControllerParams&, const Scenario&) {
+    if (++calls > 4) throw std::runtime_error("multiplier exploded");
+    return 0.5;
+  };
+  const TuneSummary s = tune(p, o);
+  EXPECT_EQ(s.error, "multiplier exploded");
+  ASSERT_EQ(s.stages.size(), 1u);
+  EXPECT_EQ(s.simulated, 2) << "two evaluations of two runs each finished";
+  EXPECT_TRUE(s.stages[0].hasBest) << "the best so far is kept";
+  EXPECT_EQ(StudyStore(o.studyPath, {}).count(), 2);
+  // Without a hook the term is refused up front, naming the field.
+  try {
+    Evaluator ev(p, 0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "objective.limit_cycle");
+  }
+}
+
+TEST(Tuner, GainScheduleWarmStartsEachSpeedFromTheNeighbour) {
+  const Problem p = parseProblem(tinyProblemText({{"name: tiny", "name: tiny-schedule\nspeeds: [0.5, 1.0]"},
+                                                  {"    speed_m_s: 1.0\n", ""},
+                                                  {"duration_s: 1.5", "duration_s: 0.8"},
+                                                  {"warmup_s: 0.5", "warmup_s: 0.2"},
+                                                  {"max_evaluations: 6", "max_evaluations: 4"}}),
+                                 "/tmp/tiny.yaml");
+  ASSERT_EQ(p.stageCount(), 2);
+  const std::string d = freshDir("schedule");
+  TuneOptions o;
+  o.studyPath = d + "/study.sqlite";
+  const TuneSummary s = tune(p, o);
+  ASSERT_EQ(s.stages.size(), 2u) << s.briefReport();
+  EXPECT_EQ(s.stages[0].speed, 0.5);
+  EXPECT_EQ(s.stages[1].speed, 1.0);
+  EXPECT_EQ(s.stages[0].initialValues, p.initialValues());
+  EXPECT_EQ(s.stages[1].initialValues, s.stages[0].best.values) << "warm start from the 0.5 m/s best";
+  EXPECT_EQ(s.stages[1].initial.values, s.stages[0].best.values);
+  // The second stage really simulated its own speed.
+  EXPECT_EQ(s.stages[1].best.runs[0].context.commandedSpeed, 1.0);
+}
+
+}  // namespace
+}  // namespace gaittune::tune
