@@ -1,17 +1,19 @@
 // Real-time factor of the Bullet simulation with a controller in the loop (issue 3): simulated seconds per
-// wall second for the quadruped standing and hopping, the closed-chain recursive operational-space algorithm
+// wall second for the quadruped standing and trotting, the closed-chain recursive operational-space algorithm
 // (oscClosedRecursive, feet in contact pinned) evaluated every control step. Argument: solver iterations.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
 
+#include "gaittune/control/controller_factory.hpp"
 #include "gaittune/control/stand_controller.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
 namespace gaittune {
@@ -32,7 +34,7 @@ const Quadruped& quadruped() {
   return q;
 }
 
-// Stand (or hop: the knee set-points swing at 2 Hz, the robot bouncing on and off the ground) plus the
+// Stand (the hop mode swings the knee set-points at 2 Hz; unused since the trot controller exists) plus the
 // closed-chain operational-space quantities of the feet in contact, as the trot's stance controller will need.
 class LoadedController final : public Controller {
  public:
@@ -64,27 +66,30 @@ class LoadedController final : public Controller {
   std::vector<int> frames_;
 };
 
-void run(benchmark::State& state, bool hop) {
+void run(benchmark::State& state, bool trot) {
   const Quadruped& q = quadruped();
   sim::SimOptions opt;
   opt.solverIterations = static_cast<int>(state.range(0));
   double simulated = 0, wall = 0, bullet = 0, ctrl = 0, drift = 0, grf = 0, pen = 0;
   for (auto _ : state) {
     sim::Simulation sim(q.model, q.config, opt);
-    LoadedController ctl(q.model, sim.config(), hop);
-    RobotState x = sim.state();
-    DynamicsWorkspace ws(q.model);
-    forwardKinematics(q.model, ws, x.q);
-    x.q[2] += q.config.footRadius - framePositionWorld(q.model, ws, q.config.feet[0]).z();
-    sim.setState(x);
-    Commands c;
-    c.resize(q.model, sim.config());
-    ctl.compute(0, x, sim.contacts(), c);
-    sim.setKneeDelta(c.kneeDelta);
+    // standing: PD stand + the closed-chain quantities every step; trotting: the osc-closed trot controller at
+    // 1.5 m/s with the hand-set parameters (Table 2 and Eq. 55 every stance control step)
+    std::unique_ptr<Controller> ctl;
+    if (trot) {
+      const ControllerContext ctx{q.model, sim.config(), 1000,
+                                  std::string(GAITTUNE_SOURCE_DIR) + "/problems/params/hand.yaml", 1.5};
+      ctl = makeController("osc-closed", ctx);
+    } else {
+      ctl = std::make_unique<LoadedController>(q.model, sim.config(), false);
+    }
+    sim::StartOptions start;
+    sim::startRun(sim, *ctl, sim::startState(sim, start));
     sim::SimulateOptions so;
     so.duration = 5;
     so.record = false;
-    const auto s = sim::simulate(sim, ctl, so, nullptr);
+    so.commandedSpeed = trot ? 1.5 : 0.0;
+    const auto s = sim::simulate(sim, *ctl, so, nullptr);
     simulated += s.survivedSeconds;
     wall += s.wallSeconds;
     bullet += s.bulletSeconds;
@@ -103,7 +108,7 @@ void run(benchmark::State& state, bool hop) {
 }
 
 void BM_RealTimeFactorStanding(benchmark::State& s) { run(s, false); }
-void BM_RealTimeFactorHopping(benchmark::State& s) { run(s, true); }
+void BM_RealTimeFactorTrotting(benchmark::State& s) { run(s, true); }
 BENCHMARK(BM_RealTimeFactorStanding)
     ->Arg(5)
     ->Arg(10)
@@ -112,7 +117,7 @@ BENCHMARK(BM_RealTimeFactorStanding)
     ->Arg(50)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
-BENCHMARK(BM_RealTimeFactorHopping)
+BENCHMARK(BM_RealTimeFactorTrotting)
     ->Arg(5)
     ->Arg(10)
     ->Arg(20)
