@@ -43,6 +43,8 @@ while (($#)); do
 done
 ((build)) || exit 0
 
+# Paths relative to the checkout in ccache's hashes, so a fresh clone elsewhere reuses the cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 build_type=Release
 [ "$sanitize" = ON ] && build_type=RelWithDebInfo
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
