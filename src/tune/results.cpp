@@ -82,15 +82,6 @@ json yamlToJson(const YAML::Node& n) {
   return s;
 }
 
-std::string utcNow() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return b;
-}
-
 std::string stageDirName(const BestFile& b, int s) {
   if (b.stages.size() <= 1 && std::isnan(b.stages.at(s).speed)) return "best_replay";
   char buf[64];
@@ -133,7 +124,7 @@ BestFile makeBest(const Problem& problem, const TuneSummary& summary, const std:
   b.projectVersion = version;
   b.controller = problem.controller;
   for (const auto& a : problem.optimizer.algorithms) b.algorithm += (b.algorithm.empty() ? "" : " > ") + a;
-  b.created = utcNow();
+  b.created = io::utcNow();
   b.seed = problem.optimizer.seed;
   for (const StageResult& st : summary.stages) {
     if (!st.hasBest) continue;

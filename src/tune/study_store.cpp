@@ -10,20 +10,12 @@
 #include <filesystem>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/files.hpp"
 
 namespace gaittune::tune {
 
 namespace {
 using json = nlohmann::ordered_json;
-
-std::string utcNow() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return b;
-}
 
 std::vector<double> decodeKey(const std::string& k) {
   std::vector<double> x(k.size() / 16);
@@ -106,7 +98,7 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
     ins.exec();
     ins.reset();
     ins.bind(1, std::string("created_utc"));
-    ins.bind(2, utcNow());
+    ins.bind(2, io::utcNow());
     ins.exec();
     tr.commit();
   }
@@ -181,7 +173,7 @@ long long StudyStore::add(int stage, double speed, const Evaluation& e, const st
   ins.bind(8, e.feasible ? 1 : 0);
   ins.bind(9, termsJson(e.terms).dump());
   ins.bind(10, e.wallSeconds);
-  ins.bind(11, utcNow());
+  ins.bind(11, io::utcNow());
   ins.exec();
   const int64_t id = db_->getLastInsertRowid();
   SQLite::Statement run(*db_,

@@ -14,6 +14,8 @@ void writeFileAtomic(const std::string& path, const std::string& content);
 // Reads a whole file; throws InputError(path, "", "cannot read file") when it cannot.
 std::string readFile(const std::string& path);
 void ensureDirectory(const std::string& dir);
+// The current time as ISO 8601 UTC ("2026-12-14T18:00:00Z"), for provenance records.
+std::string utcNow();
 
 // A CSV with a header row (units in the column names, e.g. "time_s", "roll_deg"); rows are doubles printed with
 // 17 significant digits (bit-exact round trip). Written to path.tmp and renamed on close().
