@@ -29,65 +29,6 @@ struct Options {
   bool rigid = false, plots = true;
 };
 
-// The paper's Fig. 9 (velocities, height, roll and pitch with their targets over the last 2.5 steps) and Fig. 11
-// (the ground reaction forces of one stance of the LF+RH pair) from the trajectory CSV. Trot controllers only.
-void writeStepPlots(const std::string& dir, const sim::Trajectory& t) {
-  const int cSteps = t.column("steps"), cTime = t.column("time_s"), cPair = t.column("pair0_phase");
-  if (cSteps < 0 || cPair < 0 || t.rows() < 10) return;
-  std::vector<double> tdTimes;
-  for (int r = 1; r < t.rows(); ++r)
-    if (t.at(r, cSteps) > t.at(r - 1, cSteps)) tdTimes.push_back(t.at(r, cTime));
-  const double tEnd = t.at(t.rows() - 1, cTime);
-  if (tdTimes.size() < 4) return;
-  const size_t n = tdTimes.size();
-  const double stepT = (tdTimes[n - 1] - tdTimes[n - 4]) / 3;
-  const std::string csv = dir + "/trajectory.csv";
-  char range[96];
-  std::snprintf(range, sizeof range, "[%.4f:%.4f]", std::max(0.0, tEnd - 2.5 * stepT), tEnd);
-  auto panel = [&](const std::string& title, const std::string& ylabel, std::vector<io::PlotSeries> s) {
-    io::PlotPanel p;
-    p.title = title;
-    p.xlabel = "time (s)";
-    p.ylabel = ylabel;
-    p.xrange = range;
-    p.series = std::move(s);
-    return p;
-  };
-  const std::string target = "dt 2 lw 2 lc rgb '#cc0000'";
-  auto S = [&](const std::string& y, const std::string& title, const std::string& extra = "") {
-    io::PlotSeries r;
-    r.csvPath = csv;
-    r.xColumn = "time_s";
-    r.yColumn = y;
-    r.title = title;
-    r.extra = extra;
-    return r;
-  };
-  std::vector<io::PlotPanel> fig9 = {
-      panel("forward velocity", "v_x (m/s)", {S("world_vx_m_s", "v_x"), S("speed_cmd_m_s", "command", target)}),
-      panel("lateral velocity", "v_y (m/s)", {S("world_vy_m_s", "v_y")}),
-      panel("height", "z (m)", {S("base_z_m", "base height")}),
-      panel("roll", "roll (deg)", {S("roll_deg", "roll"), S("roll_des_deg", "desired", target)}),
-      panel("pitch", "pitch (deg)", {S("pitch_deg", "pitch"), S("pitch_des_deg", "desired", target)})};
-  io::renderPlot(dir + "/fig9_last_steps.png", fig9, 900, 1300);
-  // Fig. 11: the last complete stance of pair 0 (touchdown phase 2 entered, swing phase 0 entered).
-  double t0 = -1, t1 = -1;
-  for (int r = t.rows() - 1; r > 0 && t0 < 0; --r) {
-    const double ph = t.at(r, cPair), prev = t.at(r - 1, cPair);
-    if (t1 < 0 && ph == 0 && prev >= 2) t1 = t.at(r, cTime);
-    if (t1 > 0 && ph == 2 && prev < 2) t0 = t.at(r, cTime);
-  }
-  if (t0 < 0) return;
-  std::snprintf(range, sizeof range, "[%.4f:%.4f]", t0 - 0.01, t1 + 0.01);
-  std::vector<io::PlotPanel> fig11;
-  for (const char* axis : {"x", "y", "z"}) {
-    const std::string a = axis;
-    fig11.push_back(panel("GRF " + a + " over one stance of LF+RH", "F_" + a + " (N)",
-                          {S("lf_foot_grf_" + a + "_n", "LF"), S("rh_foot_grf_" + a + "_n", "RH", "dt 2")}));
-  }
-  io::renderPlot(dir + "/fig11_grf_one_step.png", fig11, 900, 900);
-}
-
 int run(const Options& o) {
   const std::string modelPath = o.model.empty() ? defaultModelPath() : o.model;
   Model model = loadUrdf(modelPath);
@@ -139,10 +80,7 @@ int run(const Options& o) {
     if (!f) throw std::runtime_error("cannot write " + tmp);
   }
   std::filesystem::rename(tmp, o.out + "/summary.json");
-  if (o.plots) {
-    sim::writeGaitPlots(o.out, traj, o.speed);
-    writeStepPlots(o.out, traj);  // issue 4: Fig. 9 with lateral velocity over 2.5 steps, Fig. 11
-  }
+  if (o.plots) sim::writeGaitPlots(o.out, traj, o.speed);
   std::cout << "simulate: " << o.controller << " " << s.survivedSeconds << " s"
             << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << s.footDriftMax * 1e3 << " mm, GRF/mg "
             << s.grfZOverMg << ", steps " << s.steps << ", vx " << s.meanSpeedX << ", roll/pitch err rms "
@@ -171,7 +109,7 @@ const Registrar reg(
       app.add_option("--drop", o->dropHeight, "start this high above the ground (m)")->capture_default_str();
       app.add_option("--params", o->params, "controller parameter file (controllers that take one)");
       app.add_option("--speed", o->speed, "commanded forward speed (m/s)")->capture_default_str();
-      app.add_flag("!--no-plots", o->plots, "skip gait.png / fig9.png");
+      app.add_flag("!--no-plots", o->plots, "skip gait.png / fig9.png / fig11.png");
       return [o]() { return run(*o); };
     });
 

@@ -1,5 +1,6 @@
 #include "gaittune/sim/run_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -66,21 +67,43 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
 }
 
 bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commandedSpeed, double zoomSeconds) {
-  const int cT = t.column("time_s"), cVx = t.column("world_vx_m_s"), cZ = t.column("base_z_m"),
-            cR = t.column("roll_deg"), cP = t.column("pitch_deg"), cRd = t.column("roll_des_rad"),
-            cPd = t.column("pitch_des_rad"), cTorso = t.column("torso_control"), cCmd = t.column("speed_cmd_m_s");
+  const int cT = t.column("time_s"), cVx = t.column("world_vx_m_s"), cVy = t.column("world_vy_m_s"),
+            cZ = t.column("base_z_m"), cR = t.column("roll_deg"), cP = t.column("pitch_deg"),
+            cRd = t.column("roll_des_rad"), cPd = t.column("pitch_des_rad"), cTorso = t.column("torso_control"),
+            cCmd = t.column("speed_cmd_m_s"), cSteps = t.column("steps"), cPair = t.column("pair0_phase");
   if (cT < 0 || cVx < 0 || cZ < 0 || cR < 0 || cP < 0 || t.rows() == 0) return false;
+  // the LF+RH ground reaction forces, for Fig. 11
+  std::vector<int> cGrf;
+  for (const char* foot : {"lf", "rh"})
+    for (const char* axis : {"x", "y", "z"}) cGrf.push_back(t.column(std::string(foot) + "_foot_grf_" + axis + "_n"));
+  const bool haveGrf = std::find(cGrf.begin(), cGrf.end(), -1) == cGrf.end();
   const std::string csv = dir + "/gait.csv";
   {
-    io::CsvWriter w(csv, {"time_s", "vx_m_s", "vx_cmd_m_s", "height_m", "roll_deg", "roll_des_deg", "pitch_deg",
-                          "pitch_des_deg", "torso_control"});
+    std::vector<std::string> header = {"time_s",   "vx_m_s",       "vx_cmd_m_s", "vy_m_s",        "height_m",
+                                       "roll_deg", "roll_des_deg", "pitch_deg",  "pitch_des_deg", "torso_control"};
+    if (haveGrf)
+      for (const char* c : {"lf_grf_x_n", "lf_grf_y_n", "lf_grf_z_n", "rh_grf_x_n", "rh_grf_y_n", "rh_grf_z_n"})
+        header.push_back(c);
+    io::CsvWriter w(csv, header);
+    std::vector<double> row;
     for (int r = 0; r < t.rows(); ++r) {
       // Set-points only while the torso controller acts (stance); elsewhere NaN leaves a gap in the plot.
       const bool on = cTorso >= 0 && t.at(r, cTorso) > 0.5;
       const double rd = on && cRd >= 0 ? t.at(r, cRd) * 180 / M_PI : NAN;
       const double pd = on && cPd >= 0 ? t.at(r, cPd) * 180 / M_PI : NAN;
-      w.row({t.at(r, cT), t.at(r, cVx), cCmd >= 0 ? t.at(r, cCmd) : commandedSpeed, t.at(r, cZ), t.at(r, cR), rd,
-             t.at(r, cP), pd, on ? 1.0 : 0.0});
+      row = {t.at(r, cT),
+             t.at(r, cVx),
+             cCmd >= 0 ? t.at(r, cCmd) : commandedSpeed,
+             cVy >= 0 ? t.at(r, cVy) : NAN,
+             t.at(r, cZ),
+             t.at(r, cR),
+             rd,
+             t.at(r, cP),
+             pd,
+             on ? 1.0 : 0.0};
+      if (haveGrf)
+        for (const int c : cGrf) row.push_back(t.at(r, c));
+      w.row(row);
     }
     w.close();
   }
@@ -93,7 +116,7 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
     x.extra = extra;
     return x;
   };
-  auto panel = [](const std::string& title, const char* ylabel, std::vector<io::PlotSeries> s,
+  auto panel = [](const std::string& title, const std::string& ylabel, std::vector<io::PlotSeries> s,
                   const std::string& range) {
     io::PlotPanel p;
     p.title = title;
@@ -105,19 +128,45 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
   };
   auto panels = [&](const std::string& range, const std::string& what) {
     return std::vector<io::PlotPanel>{
-        panel("forward velocity" + what, "m/s",
+        panel("forward velocity" + what, "v_x (m/s)",
               {series("vx_m_s", "world v_x"), series("vx_cmd_m_s", "command", "dt 2")}, range),
-        panel("base height", "m", {series("height_m", "z")}, range),
-        panel("roll", "deg", {series("roll_deg", "roll"), series("roll_des_deg", "desired (stance)", "lw 2")}, range),
-        panel("pitch", "deg", {series("pitch_deg", "pitch"), series("pitch_des_deg", "desired (stance)", "lw 2")},
-              range)};
+        panel("lateral velocity", "v_y (m/s)", {series("vy_m_s", "world v_y")}, range),
+        panel("base height", "z (m)", {series("height_m", "z")}, range),
+        panel("roll", "roll (deg)", {series("roll_deg", "roll"), series("roll_des_deg", "desired (stance)", "lw 2")},
+              range),
+        panel("pitch", "pitch (deg)",
+              {series("pitch_deg", "pitch"), series("pitch_des_deg", "desired (stance)", "lw 2")}, range)};
   };
+  // Fig. 9 shows the last 2.5 steps (touchdowns counted by the trot controller), else the last zoomSeconds.
   const double tEnd = t.at(t.rows() - 1, cT), tStart = t.at(0, cT);
+  double window = zoomSeconds;
+  if (cSteps >= 0) {
+    std::vector<double> td;
+    for (int r = 1; r < t.rows(); ++r)
+      if (t.at(r, cSteps) > t.at(r - 1, cSteps)) td.push_back(t.at(r, cT));
+    if (td.size() >= 4) window = 2.5 * (td.back() - td[td.size() - 4]) / 3;
+  }
   char range[96];
-  std::snprintf(range, sizeof range, "[%.6f:%.6f]", std::max(tStart, tEnd - zoomSeconds), tEnd);
-  bool ok = io::renderPlot(dir + "/gait.png", panels("", " (whole run)"), 1000, 900, 1);
-  ok = io::renderPlot(dir + "/fig9.png", panels(range, " (last strides, cf. paper Fig. 9)"), 1000, 900, 1) && ok;
-  return ok;
+  std::snprintf(range, sizeof range, "[%.6f:%.6f]", std::max(tStart, tEnd - window), tEnd);
+  bool ok = io::renderPlot(dir + "/gait.png", panels("", " (whole run)"), 1000, 1100, 1);
+  ok = io::renderPlot(dir + "/fig9.png", panels(range, " (last 2.5 steps, cf. paper Fig. 9)"), 1000, 1100, 1) && ok;
+  // Fig. 11: the GRFs of the last complete stance of pair 0 (LF+RH: touchdown phase 2 entered, then swing 0).
+  if (!haveGrf || cPair < 0) return ok;
+  double t0 = -1, t1 = -1;
+  for (int r = t.rows() - 1; r > 0 && t0 < 0; --r) {
+    const double ph = t.at(r, cPair), prev = t.at(r - 1, cPair);
+    if (t1 < 0 && ph == 0 && prev >= 2) t1 = t.at(r, cT);
+    if (t1 > 0 && ph == 2 && prev < 2) t0 = t.at(r, cT);
+  }
+  if (t0 < 0) return ok;
+  std::snprintf(range, sizeof range, "[%.4f:%.4f]", t0 - 0.01, t1 + 0.01);
+  std::vector<io::PlotPanel> fig11;
+  for (const std::string a : {"x", "y", "z"}) {
+    const std::string lf = "lf_grf_" + a + "_n", rh = "rh_grf_" + a + "_n";
+    fig11.push_back(panel("GRF " + a + " over one stance of LF+RH (cf. paper Fig. 11)", "F_" + a + " (N)",
+                          {series(lf.c_str(), "LF"), series(rh.c_str(), "RH", "dt 2")}, range));
+  }
+  return io::renderPlot(dir + "/fig11.png", fig11, 900, 900) && ok;
 }
 
 }  // namespace gaittune::sim

@@ -376,7 +376,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
   m << "## Replay of the best\n\n";
   for (const auto& n : replayNotes) m << "- " << n << "\n";
   m << "\nFiles: best.yaml, convergence.csv/.png, study.sqlite, best_replay*/ (trajectory.csv, summary.json, gait.png, "
-       "fig9.png).\n";
+       "fig9.png, fig11.png).\n";
   io::writeFileAtomic(out + "/summary.md", m.str());
 }
 

@@ -13,9 +13,11 @@ namespace gaittune::sim {
 // The summary's metrics under the keys `simulate` writes to summary.json (NaN scores become null).
 nlohmann::ordered_json summaryJson(const SimulateSummary& summary, double commandedSpeed);
 
-// Writes DIR/gait.csv (time_s, vx_m_s, vx_cmd_m_s, height_m, roll_deg, roll_des_deg, pitch_deg, pitch_des_deg,
-// torso_control) from a recorded trajectory and renders DIR/gait.png (whole run) and DIR/fig9.png (the last
-// `zoomSeconds` of the run, Fig. 9 style). Returns false if a plot could not be rendered (the CSV is kept).
+// Writes DIR/gait.csv (time, forward speed and command, lateral speed, height, roll and pitch with their stance
+// set-points, torso_control, and the LF/RH ground reaction forces when recorded) from a trajectory and renders
+// DIR/gait.png (whole run), DIR/fig9.png (paper Fig. 9: the last 2.5 steps, or the last `zoomSeconds` without a
+// step count) and DIR/fig11.png (paper Fig. 11: the GRFs of the last complete LF+RH stance, trot controllers).
+// Returns false if a plot could not be rendered (the CSV is kept).
 bool writeGaitPlots(const std::string& dir, const Trajectory& trajectory, double commandedSpeed,
                     double zoomSeconds = 0.75);
 
