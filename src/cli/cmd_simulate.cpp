@@ -1,8 +1,6 @@
 // gaittune simulate: run a controller in the Bullet simulation, write trajectory.csv and summary.json.
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,6 +8,7 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
+#include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
@@ -73,13 +72,7 @@ int run(const Options& o) {
   const nlohmann::ordered_json metrics = sim::summaryJson(s, o.speed);
   for (const auto& [key, value] : metrics.items()) j[key] = value;
   if (!o.params.empty()) j["params"] = o.params;
-  const std::string tmp = o.out + "/summary.json.tmp";
-  {
-    std::ofstream f(tmp);
-    f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, o.out + "/summary.json");
+  io::writeFileAtomic(o.out + "/summary.json", j.dump(2) + "\n");
   if (o.plots) sim::writeGaitPlots(o.out, traj, o.speed);
   std::cout << "simulate: " << o.controller << " " << s.survivedSeconds << " s"
             << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << s.footDriftMax * 1e3 << " mm, GRF/mg "
