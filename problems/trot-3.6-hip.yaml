@@ -1,12 +1,12 @@
 # The 3.6 m/s problem of trot-3.6.yaml with the hip-torque baseline (Sec. 5.2, Eqs. 56-57) and its own stance
 # gains, same scenarios, objective and budget: the paper found this controller cannot trot at 3.6 m/s.
-# Starts from the hand-set parameters (params/hand.yaml), which fall after about 3 s (12 steps) when asked for
-# 3.6 m/s: the speed ramp outruns the step controller above about 2.3 m/s and the robot sinks.
+# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback), with which hip-torque falls
+# after 6 steps (about 2.9 s) when asked for 3.6 m/s.
 # Each evaluation averages four runs from perturbed initial states (survival is chaotic: one run is luck).
 name: trot-3.6-hip
 model: ../models/quadruped.urdf
 controller: hip-torque
-base_params: params/hand.yaml
+base_params: params/trot-3.6-start.yaml
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}

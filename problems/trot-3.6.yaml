@@ -1,11 +1,11 @@
 # The paper's 3.6 m/s trot with the closed-chain operational-space stance controller (Sec. 5, Fig. 9).
-# Starts from the hand-set parameters (params/hand.yaml), which fall after about 3 s (12 steps) when asked for
-# 3.6 m/s: the speed ramp outruns the step controller above about 2.3 m/s and the robot sinks.
+# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback), with which osc-closed falls
+# after 6 steps (about 2.9 s) when asked for 3.6 m/s.
 # Each evaluation averages four runs from perturbed initial states (survival is chaotic: one run is luck).
 name: trot-3.6
 model: ../models/quadruped.urdf
 controller: osc-closed
-base_params: params/hand.yaml
+base_params: params/trot-3.6-start.yaml
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}

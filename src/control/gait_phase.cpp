@@ -1,5 +1,7 @@
 #include "gaittune/control/gait_phase.hpp"
 
+#include <utility>
+
 namespace gaittune {
 
 void GaitPhaseMachine::reset(double time, int stancePair) {
@@ -100,6 +102,44 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
   }
   vzLast_ = in.vz;
   return ev_;
+}
+
+void GaitPhaseMachine::memory(double time, double* m) const {
+  for (int p = 0; p < 2; ++p) {
+    m[4 * p + 0] = time - start_[p];
+    m[4 * p + 1] = time - tdTime_[p];
+    m[4 * p + 2] = time - loTime_[p];
+    m[4 * p + 3] = lastStance_[p];
+  }
+}
+
+void GaitPhaseMachine::setMemory(double time, const double* m) {
+  for (int p = 0; p < 2; ++p) {
+    start_[p] = time - m[4 * p + 0];
+    tdTime_[p] = time - m[4 * p + 1];
+    loTime_[p] = time - m[4 * p + 2];
+    lastStance_[p] = m[4 * p + 3];
+  }
+}
+
+void GaitPhaseMachine::mirror() {
+  std::swap(pair_[0], pair_[1]);
+  std::swap(start_[0], start_[1]);
+  std::swap(tdTime_[0], tdTime_[1]);
+  std::swap(loTime_[0], loTime_[1]);
+  std::swap(lastStance_[0], lastStance_[1]);
+  std::swap(firmSince_[0], firmSince_[1]);
+  for (int f : {0, 2}) {  // lf <-> rf, lh <-> rh
+    std::swap(deb_[f], deb_[f + 1]);
+    std::swap(rawSince_[f], rawSince_[f + 1]);
+    std::swap(rawLast_[f], rawLast_[f + 1]);
+  }
+}
+
+bool GaitPhaseMachine::sameMode(const GaitPhaseMachine& o) const {
+  return pair_ == o.pair_ && deb_ == o.deb_ && rawLast_ == o.rawLast_ && tofSinceTouchdown_ == o.tofSinceTouchdown_ &&
+         flightTofDone_ == o.flightTofDone_ && ((firmSince_[0] < 0) == (o.firmSince_[0] < 0)) &&
+         ((firmSince_[1] < 0) == (o.firmSince_[1] < 0));
 }
 
 GaitPhase GaitPhaseMachine::phase() const {

@@ -100,6 +100,10 @@ TrotController::TrotController(const Model& model, const RobotConfig& config, co
       L2_ = model.frames[config.feet[f]].X_body.r.norm();
     }
   }
+  for (int f = 0; f < 4; ++f)
+    for (int g = 0; g < 4; ++g)
+      if ((legs_[g].hipPos - Vec3(legs_[f].hipPos.x(), -legs_[f].hipPos.y(), legs_[f].hipPos.z())).norm() < 1e-9)
+        mirrorFoot_[f] = g;
   groundMass_ = p_.groundMass > 0 ? p_.groundMass : groundMassHeuristic(model);
   tauKnown_ = Eigen::VectorXd::Zero(model.numJoints());
   tauPassive_ = Eigen::VectorXd::Zero(model.numJoints());
@@ -457,6 +461,88 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   StanceVector tau;
   diag_.svd = weightedTruncatedSolve(A, r, wts, p_.sigmaCut, tau);
   for (int k = 0; k < 4; ++k) out.tau[diag_.stanceJoints[k]] = tau[k];
+}
+
+namespace {
+constexpr const char* kFootNames[] = {"lf", "rf", "lh", "rh"};
+constexpr int kSwingMemory = 5;  // phi0, a0, r0, rExt0, extension age
+}  // namespace
+
+std::vector<std::string> TrotController::memoryNames() const {
+  std::vector<std::string> n{"ctrl.speed_integral_m", "ctrl.thrust_energy_j"};
+  for (const char* f : kFootNames)
+    for (const char* k : {".phi0_rad", ".a0_rad", ".r0_m", ".r_extend0_m", ".extend_age_s"})
+      n.push_back(std::string("ctrl.") + f + k);
+  for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".delta_model_rad");
+  for (const char* p : {"pair0", "pair1"})
+    for (const char* k : {".phase_age_s", ".touchdown_age_s", ".liftoff_age_s", ".last_stance_s"})
+      n.push_back(std::string("phase.") + p + k);
+  return n;
+}
+
+Eigen::VectorXd TrotController::memory(double time) const {
+  Eigen::VectorXd m(2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize);
+  m[0] = iVx_;
+  m[1] = energy_;
+  int i = 2;
+  for (int f = 0; f < 4; ++f) {
+    const SwingPlan& s = swing_[f];
+    for (double v : {s.phi0, s.a0, s.r0, s.rExt0, time - s.tExtend}) m[i++] = v;
+  }
+  for (int f = 0; f < 4; ++f) m[i++] = deltaEst_[legs_[f].kneeSlot];
+  phase_.memory(time, m.data() + i);
+  return m;
+}
+
+void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m) {
+  if (m.size() != 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize || !m.allFinite())
+    throw InputError("", "controller memory", "a finite vector of memoryNames().size() values");
+  iVx_ = m[0];
+  energy_ = m[1];
+  int i = 2;
+  for (int f = 0; f < 4; ++f) {
+    SwingPlan& s = swing_[f];
+    s.phi0 = m[i++];
+    s.a0 = m[i++];
+    s.r0 = m[i++];
+    s.rExt0 = m[i++];
+    s.tExtend = time - m[i++];
+  }
+  for (int f = 0; f < 4; ++f) deltaEst_[legs_[f].kneeSlot] = m[i++];
+  phase_.setMemory(time, m.data() + i);
+}
+
+void TrotController::mirror() {
+  auto negateSpline = [](CubicSpline& c) { c.p0 = -c.p0, c.v0 = -c.v0, c.p1 = -c.p1, c.v1 = -c.v1; };
+  std::array<SwingPlan, 4> sw = swing_;
+  std::array<double, 4> est = deltaEst_, cmd = deltaCmd_;
+  for (int f = 0; f < 4; ++f) {
+    const int g = mirrorFoot_[f];
+    swing_[f] = sw[g];
+    swing_[f].a0 = -sw[g].a0;
+    swing_[f].aTd = -sw[g].aTd;
+    deltaEst_[legs_[f].kneeSlot] = est[legs_[g].kneeSlot];
+    deltaCmd_[legs_[f].kneeSlot] = cmd[legs_[g].kneeSlot];
+  }
+  std::swap(deltaTd_[0], deltaTd_[1]);
+  std::swap(thrustDelta_[0], thrustDelta_[1]);
+  std::swap(compressing_[0], compressing_[1]);
+  std::swap(thrustDone_[0], thrustDone_[1]);
+  std::swap(splineOn_[0], splineOn_[1]);
+  std::swap(rollSpline_[0], rollSpline_[1]);
+  std::swap(pitchSpline_[0], pitchSpline_[1]);
+  negateSpline(rollSpline_[0]);
+  negateSpline(rollSpline_[1]);
+  gammaD_ = -gammaD_;
+  rollDes_ = -rollDes_;
+  phase_.mirror();
+}
+
+bool TrotController::sameMode(const TrotController& o) const {
+  for (int f = 0; f < 4; ++f)
+    if (swing_[f].frozen != o.swing_[f].frozen) return false;
+  return phase_.sameMode(o.phase_) && compressing_ == o.compressing_ && thrustDone_ == o.thrustDone_ &&
+         splineOn_ == o.splineOn_;
 }
 
 }  // namespace gaittune

@@ -66,6 +66,16 @@ class GaitPhaseMachine {
   int noFlightSteps() const { return noFlight_; }
   const PhaseEvents& events() const { return ev_; }
 
+  // Stride maps (cycle layer) treat robot + controller as one state. The machine's continuous memory: per pair the
+  // ages (time - t) of its phase entry, touchdown and liftoff, and its last stance duration (kMemorySize values).
+  static constexpr int kMemorySize = 8;
+  void memory(double time, double* m) const;
+  void setMemory(double time, const double* m);
+  // Left-right mirror: feet lf <-> rf, lh <-> rh, hence pair 0 <-> pair 1.
+  void mirror();
+  // The discrete state (pair phases, debounced flags, TOF bookkeeping) equals other's.
+  bool sameMode(const GaitPhaseMachine& other) const;
+
  private:
   void enter(int p, PairPhase ph, double t);
   PhaseTimings t_;

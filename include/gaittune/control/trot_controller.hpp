@@ -63,6 +63,16 @@ class TrotController final : public Controller {
 
   static StanceMode modeFromName(const std::string& name);  // InputError for an unknown name
 
+  // Stride maps (cycle layer) treat robot + controller as one state: the controller's continuous memory that
+  // outlives a top of flight (speed integral, thrust energy, swing start points, delta actuator model, phase clocks
+  // as ages before `time`), its names, and the left-right mirror of the whole controller state (lf <-> rf,
+  // lh <-> rh, so pair 0 <-> 1; lateral quantities change sign). The discrete state is kept as it is.
+  std::vector<std::string> memoryNames() const;
+  Eigen::VectorXd memory(double time) const;
+  void setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m);
+  void mirror();
+  bool sameMode(const TrotController& other) const;  // same discrete state (phases, plan flags)
+
  private:
   struct Leg {
     int abad = 0, hip = 0, knee = 0;  // joint indices (0 .. nv - 7)
@@ -94,7 +104,8 @@ class TrotController final : public Controller {
   double speed_, dt_;
   std::array<Leg, 4> legs_;
   GaitPhaseMachine phase_;
-  std::array<SwingPlan, 4> swing_;  // per leg
+  std::array<SwingPlan, 4> swing_;             // per leg
+  std::array<int, 4> mirrorFoot_{1, 0, 3, 2};  // the foot on the other side (same hip x, opposite y)
   DynamicsWorkspace ws_;
   OperationalSpace os_;
   double groundMass_ = 0;

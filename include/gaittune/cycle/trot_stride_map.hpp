@@ -1,0 +1,96 @@
+// The trot's stride map P (issue 6): from the robot + controller state at top of flight (TOF), one step (stance of
+// one diagonal pair and the flight after it) in the Bullet simulation with the trot controller, to the next TOF,
+// mirrored left <-> right so that consecutive steps compare (the trot's half-period symmetry).
+//
+// Coordinates of x (names() spells them out):
+//   robot   z, roll, pitch of the torso; omega (torso coordinates); forward and lateral velocity in the heading
+//           frame; 12 joint angles, 12 joint rates; the 4 knee-spring actuator positions delta (simulated state).
+//           Removed: x, y and yaw (cyclic: the dynamics and the controller do not depend on them) and the vertical
+//           velocity (the section: TOF is v_z = 0, with v_z set to -1 um/s so the controller sees the crossing).
+//   memory  the trot controller's continuous state that outlives a TOF (TrotController::memoryNames()): speed
+//           integral, thrust energy, swing start points, its model of delta, phase clocks as ages. Without it P
+//           would not be a function of x (the controller remembers), so its multipliers belong to the closed loop.
+// The discrete state (which pair lands next, debounced flags) is fixed by the section: every stride must come back
+// to the reference snapshot's mode, else the stride fails ("mode changed").
+// Mirror: y -> -y; roll, omega_x, omega_z, lateral velocity, ab/ad angles change sign; lf <-> rf, lh <-> rh.
+// Terrain must be flat (the section height is above z = 0).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "gaittune/control/controller_params.hpp"
+#include "gaittune/control/trot_controller.hpp"
+#include "gaittune/cycle/stride_map.hpp"
+#include "gaittune/model/model.hpp"
+#include "gaittune/model/robot_io.hpp"
+#include "gaittune/sim/simulation.hpp"
+
+namespace gaittune::cycle {
+
+// No stable trot to take a section of (a fall or no flight phase during the settling run).
+class NoCycle : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TrotCycleOptions {
+  double settleTime = 10;      // s of trot from the start before the reference section is taken
+  double maxStrideTime = 1.0;  // s without the next TOF: the stride failed
+  double fallAngle = 30 * M_PI / 180;
+  double fallHeightFraction = 0.5;  // of the reference TOF height
+  sim::SimOptions sim;
+};
+
+// One recorded control step of a stride (orbit fits, plots).
+struct StrideSample {
+  double t = 0;
+  RobotState state;
+  std::array<bool, 4> contact{};
+};
+
+class TrotStrideMap final : public StrideMap {
+ public:
+  // Runs the settling trot; throws NoCycle when it falls or never flies.
+  TrotStrideMap(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
+                double speed, const TrotCycleOptions& options = {});
+  ~TrotStrideMap() override;
+
+  int dimension() const override { return nRobot_ + nMemory_; }
+  std::vector<std::string> names() const override { return names_; }
+  Eigen::VectorXd scale() const override { return scale_; }
+  StrideStep apply(const Eigen::VectorXd& x) const override { return apply(x, nullptr); }
+  // The same, recording every control step (world frame of the stride's start: x = y = yaw = 0).
+  StrideStep apply(const Eigen::VectorXd& x, std::vector<StrideSample>* record) const;
+
+  // A continuous run of `duration` s from x (no mirroring, no stop at the section), every control step recorded;
+  // returns false (and stops) if the robot falls.
+  bool run(const Eigen::VectorXd& x, double duration, std::vector<StrideSample>& record) const;
+
+  const Eigen::VectorXd& reference() const { return reference_; }  // the settled TOF point
+  int robotDimension() const { return nRobot_; }
+  double settledSpeed() const { return settledSpeed_; }  // mean forward speed over the last settling second
+
+  // Full robot state (and delta, feet order) of a point's robot part, and back.
+  RobotState robotState(const Eigen::VectorXd& x) const;
+  Eigen::VectorXd mirror(const Eigen::VectorXd& x) const;  // robot part and memory
+
+ private:
+  Eigen::VectorXd reduce(const RobotState& s, const Eigen::VectorXd& kneeDelta) const;
+  void mirrorRobot(Eigen::Ref<Eigen::VectorXd> r) const;
+  const Model& model_;
+  const RobotConfig& config_;
+  TrotCycleOptions options_;
+  std::unique_ptr<sim::Simulation> sim_;
+  std::unique_ptr<TrotController> refCtrl_;
+  double tRef_ = 0, zRef_ = 0, settledSpeed_ = 0;
+  int nj_ = 0, nRobot_ = 0, nMemory_ = 0;
+  std::array<int, 4> kneeSlot_{};   // feet order -> RobotConfig::knees slot
+  std::vector<int> mirrorJoint_;    // joint j -> joint on the other side
+  std::vector<double> mirrorSign_;  // its sign
+  std::vector<std::string> names_;
+  Eigen::VectorXd scale_, reference_;
+};
+
+}  // namespace gaittune::cycle

@@ -1,0 +1,132 @@
+// gaittune cycle: the trot's limit cycle for a tuned best.yaml (or a parameter file): the fixed point of the
+// stride map (Ceres), its Floquet multipliers, the measured decay of a perturbation, the Fourier fit of the
+// steady orbit; cycle.json and plots. Exit 0: a stable cycle; 3: no stable cycle (the reason is printed).
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "gaittune/common/error.hpp"
+#include "gaittune/cycle/cycle_analysis.hpp"
+#include "gaittune/model/urdf.hpp"
+#include "gaittune/model/urdf_collision.hpp"
+#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/results.hpp"
+
+namespace gaittune::cli {
+
+namespace {
+
+struct Options {
+  std::string best, params, controller = "osc-closed", model = "models/quadruped.urdf", out;
+  double speed = NAN, settle = 10, stepFraction = 0.5, perturbation = 10.0;
+  int stage = -1, iterations = 15;
+  bool json = false, plots = true;
+};
+
+int run(const Options& o) {
+  ControllerParams params;
+  std::string modelPath, configPath, controller;
+  double speed = o.speed;
+  std::string outDir = o.out;
+  if (!o.best.empty()) {
+    const tune::BestFile best = tune::loadBest(o.best);
+    const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
+    int stage = o.stage;
+    if (stage < 0) {
+      stage = 0;
+      if (std::isfinite(o.speed))
+        for (size_t s = 0; s < best.stages.size(); ++s)
+          if (std::abs(best.stages[s].speed - o.speed) < std::abs(best.stages[stage].speed - o.speed))
+            stage = static_cast<int>(s);
+    }
+    if (stage >= static_cast<int>(best.stages.size()))
+      throw InputError(o.best, "stages", "a stage " + std::to_string(stage) + " (--stage)");
+    params = best.stages[stage].params;
+    modelPath = problem.model;
+    configPath = problem.robotConfig;
+    controller = problem.controller;
+    if (!std::isfinite(speed))
+      speed = std::isfinite(best.stages[stage].speed) ? best.stages[stage].speed : problem.scenarios.at(0).speed;
+    if (outDir.empty()) outDir = (std::filesystem::path(o.best).parent_path() / "cycle").string();
+  } else {
+    if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
+    params = ControllerParams::load(o.params);
+    modelPath = o.model;
+    configPath = std::filesystem::path(o.model).replace_extension(".yaml").string();
+    controller = o.controller;
+    if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
+    if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
+  }
+  const StanceMode mode = TrotController::modeFromName(controller);
+  Model model = loadUrdf(modelPath);
+  attachUrdfCollisions(model, modelPath);
+  const RobotConfig config = sim::loadRobotConfig(configPath, model);
+
+  cycle::CycleAnalysisOptions co;
+  co.trot.settleTime = o.settle;
+  co.stepFraction = o.stepFraction;
+  co.perturbation = o.perturbation;
+  co.fixedPoint.maxIterations = o.iterations;
+  co.progress = [](const std::string& m) { std::cerr << "cycle: " << m << "\n"; };
+  const cycle::CycleAnalysis a = cycle::analyseTrotCycle(model, config, params, mode, speed, co);
+  cycle::writeCycleOutputs(a, outDir, o.plots);
+  if (o.json) {
+    std::cout << a.toJson().dump(2) << "\n";
+  } else {
+    std::cout << "cycle: " << controller << " at " << speed << " m/s: " << a.verdict << "\n";
+    if (a.cycle) {
+      const auto& fp = a.fixedPoint;
+      std::cout << "  fixed point: scaled residual " << fp.residualScaledMax << " (start "
+                << fp.residualScaledMaxInitial << "), " << fp.iterations << " Ceres iterations, " << fp.mapEvaluations
+                << " strides simulated, " << fp.seconds << " s; step " << fp.strideDuration
+                << " s\n  multipliers (largest first):";
+      for (size_t i = 0; i < a.floquet.multipliers.size() && i < 6; ++i) {
+        const auto& m = a.floquet.multipliers[i];
+        std::cout << "\n    |" << m.value.real() << (m.value.imag() >= 0 ? " +" : " -") << std::abs(m.value.imag())
+                  << "i| = " << m.magnitude << "   mostly";
+        for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << w << ")";
+      }
+      std::cout << "\n  reproduced over " << a.reproduce.size() << " strides: noise band (largest scaled distance) "
+                << a.noiseBand << "\n  perturbation decay per stride: measured " << a.decayRateMeasured
+                << ", linear prediction " << a.decayRatePredicted << ", max |lambda| " << a.floquet.maxMagnitude
+                << "\n  orbit: ";
+      if (a.orbit.ok)
+        std::cout << "period " << a.orbit.period << " s, order " << a.orbit.order << ", stride length "
+                  << a.strideLength << " m, duty factor " << a.dutyFactor << "\n";
+      else
+        std::cout << a.orbit.message << "\n";
+    }
+    std::cout << "-> " << outDir << "\n";
+  }
+  return a.stable ? 0 : 3;
+}
+
+const Registrar reg(
+    "cycle", "Limit cycle of a trot: stride-map fixed point (Ceres), Floquet multipliers, decay, orbit fit",
+    [](CLI::App& app) {
+      auto o = std::make_shared<Options>();
+      app.add_option("best", o->best, "outputs/<problem>/best.yaml (or use --params)");
+      app.add_option("--params", o->params, "a controller parameter file instead of a best.yaml");
+      app.add_option("--controller", o->controller, "with --params: osc-closed, osc-open, hip-torque")
+          ->capture_default_str();
+      app.add_option("--model", o->model, "with --params: the URDF")->capture_default_str();
+      app.add_option("--speed", o->speed, "commanded speed (m/s; default the tuned one)");
+      app.add_option("--stage", o->stage, "gain-schedule stage (default: by --speed, else 0)");
+      app.add_option("--settle", o->settle, "seconds of trot before the section is taken")->capture_default_str();
+      app.add_option("--step-fraction", o->stepFraction, "finite-difference step (fraction of each scale)")
+          ->capture_default_str();
+      app.add_option("--perturbation", o->perturbation, "scaled size of the decay test's perturbation")
+          ->capture_default_str();
+      app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
+      app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
+      app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
+      app.add_flag("!--no-plots", o->plots, "skip the plots");
+      return [o]() { return run(*o); };
+    });
+
+}  // namespace
+
+}  // namespace gaittune::cli

@@ -1,0 +1,358 @@
+#include "gaittune/cycle/cycle_analysis.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "gaittune/io/files.hpp"
+#include "gaittune/io/plot.hpp"
+
+namespace gaittune::cycle {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+// Euclidean norm of the scaled difference (a few noisy coordinates dominate the max norm less).
+double scaledDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& s) {
+  return (a - b).cwiseQuotient(s).norm();
+}
+
+// exp of the least-squares slope of log d_k over the k with d_k above the floor (NaN with fewer than 3 points).
+double geometricRate(const std::vector<double>& d, double floor) {
+  double sk = 0, sl = 0, skk = 0, skl = 0;
+  int n = 0;
+  for (size_t k = 1; k < d.size(); ++k) {
+    if (!(d[k] > floor)) break;
+    const double l = std::log(d[k]);
+    sk += k, sl += l, skk += double(k) * k, skl += k * l, ++n;
+  }
+  if (n < 3) return NAN;
+  return std::exp((n * skl - sk * sl) / (n * skk - sk * sk));
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+}  // namespace
+
+CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, const ControllerParams& params,
+                               StanceMode mode, double speed, const CycleAnalysisOptions& o) {
+  CycleAnalysis a;
+  a.speed = speed;
+  auto say = [&](const std::string& m) {
+    if (o.progress) o.progress(m);
+  };
+  std::unique_ptr<TrotStrideMap> map;
+  try {
+    map = std::make_unique<TrotStrideMap>(model, config, params, mode, speed, o.trot);
+  } catch (const NoCycle& e) {
+    a.verdict = std::string("no stable cycle: ") + e.what();
+    return a;
+  }
+  a.names = map->names();
+  a.scale = map->scale();
+  a.start = map->reference();
+  a.settledSpeed = map->settledSpeed();
+  say("settled " + fmt("%.1f", o.trot.settleTime) + " s, mean v_x " + fmt("%.3f", a.settledSpeed) + " m/s; " +
+      std::to_string(map->dimension()) + " coordinates");
+
+  FixedPointResult& fp = a.fixedPoint;
+  if (o.quick) {
+    const StrideStep st = map->apply(a.start);
+    fp.x = a.start;
+    fp.mapEvaluations = 1;
+    fp.ok = st.ok;
+    fp.message = st.ok ? "settled TOF point (quick: not solved)" : st.message;
+    if (st.ok) {
+      fp.residual = st.x - a.start;
+      fp.residualScaledMax = fp.residualScaledMaxInitial = scaledDistance(st.x, a.start, a.scale);
+      fp.strideDuration = st.duration;
+    }
+  } else {
+    FixedPointOptions fo = o.fixedPoint;
+    fo.stepFraction = o.stepFraction;
+    if (!fo.progress && o.progress)
+      fo.progress = [&](int it, double cost, double sec) {
+        say("fixed point: iteration " + std::to_string(it) + ", cost " + fmt("%.3e", cost) + ", " + fmt("%.1f", sec) +
+            " s");
+      };
+    fp = findFixedPoint(*map, a.start, fo);
+  }
+  if (!fp.ok) {
+    a.verdict = "no stable cycle: the stride map has no usable fixed point (" + fp.message + ")";
+    return a;
+  }
+  a.cycle = true;
+  const auto tf = Clock::now();
+  a.floquet = floquetMultipliers(*map, fp.x, o.stepFraction);
+  a.floquetSeconds = std::chrono::duration<double>(Clock::now() - tf).count();
+  if (!a.floquet.ok) {
+    a.cycle = false;
+    a.verdict = "no stable cycle: the multipliers could not be computed (" + a.floquet.message + ")";
+    return a;
+  }
+  const double lmax = a.floquet.maxMagnitude;
+  a.stable = lmax < 1;
+  say("multipliers: max |lambda| = " + fmt("%.4f", lmax));
+  if (o.quick) {
+    a.verdict =
+        (a.stable ? "stable" : "unstable") + std::string(" (quick: settled point) max |lambda| ") + fmt("%.3f", lmax);
+    return a;
+  }
+
+  // The fixed point reproduces itself.
+  Eigen::VectorXd x = fp.x;
+  for (int k = 0; k < o.reproduceStrides; ++k) {
+    const StrideStep st = map->apply(x);
+    if (!st.ok) {
+      a.stable = false;
+      a.verdict = "the fixed point does not repeat: stride " + std::to_string(k + 1) + " failed (" + st.message + ")";
+      return a;
+    }
+    x = st.x;
+    a.reproduce.push_back(scaledDistance(x, fp.x, a.scale));
+  }
+  // A perturbation's decay along the dominant multiplier's eigenvector (its real part), measured, and predicted by
+  // the linear map J^k: the simulated distances should shrink by about max |lambda| per stride until they reach the
+  // map's noise band (the scatter of the reproduction above, from 1 ms event timing).
+  {
+    const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
+    Eigen::EigenSolver<Eigen::MatrixXd> es(Js);
+    int best = 0;
+    for (int i = 1; i < Js.rows(); ++i)
+      if (std::abs(es.eigenvalues()[i]) > std::abs(es.eigenvalues()[best])) best = i;
+    Eigen::VectorXd v = es.eigenvectors().col(best).real();
+    if (v.cwiseAbs().maxCoeff() < 1e-12) v = es.eigenvectors().col(best).imag();
+    v *= o.perturbation / v.cwiseAbs().maxCoeff();
+    Eigen::VectorXd y = v;
+    x = fp.x + a.scale.cwiseProduct(v);
+    a.decay.push_back(v.norm());
+    a.decayLinear.push_back(v.norm());
+    for (int k = 0; k < o.decayStrides; ++k) {
+      const StrideStep st = map->apply(x);
+      y = Js * y;
+      a.decayLinear.push_back(y.norm());
+      if (!st.ok) {
+        say("perturbed start: stride " + std::to_string(k + 1) + " failed (" + st.message + ")");
+        break;
+      }
+      x = st.x;
+      a.decay.push_back(scaledDistance(x, fp.x, a.scale));
+    }
+    a.noiseBand = fp.residual.cwiseQuotient(a.scale).norm();
+    for (double r : a.reproduce) a.noiseBand = std::max(a.noiseBand, r);
+    a.decayRateMeasured = geometricRate(a.decay, 2 * a.noiseBand);
+    std::vector<double> lin(a.decayLinear.begin(), a.decayLinear.begin() + a.decay.size());
+    a.decayRatePredicted = geometricRate(lin, 2 * a.noiseBand);
+  }
+  // The orbit: a continuous run of four full gait cycles (eight steps) from x*.
+  if (o.orbit) {
+    const double T = 2 * fp.strideDuration;
+    std::vector<StrideSample> rec;
+    const bool stayed = map->run(fp.x, 4 * T, rec);
+    OrbitSamples os;
+    os.names = {"z_m", "vx_m_s", "vz_m_s", "roll_rad", "pitch_rad"};
+    os.channels.assign(os.names.size(), {});
+    for (const auto& s : rec) {
+      const Mat3 R = s.state.baseOrientation().normalized().toRotationMatrix();
+      const Vec3 vW = R * s.state.nu.segment<3>(3);
+      os.t.push_back(s.t);
+      os.channels[0].push_back(s.state.q[2]);
+      os.channels[1].push_back(vW.x());
+      os.channels[2].push_back(vW.z());
+      os.channels[3].push_back(std::atan2(R(2, 1), R(2, 2)));
+      os.channels[4].push_back(std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
+    }
+    OrbitFitOptions oo;
+    oo.periodGuess = T;
+    a.orbit = stayed ? fitOrbit(os, oo) : OrbitFit{};
+    if (!stayed) a.orbit.message = "the continuous run from x* fell";
+    if (a.orbit.ok) {
+      const double P = a.orbit.period;
+      double vx = 0;
+      long nIn = 0, nAll = 0;
+      for (const auto& s : rec) {
+        if (s.t >= std::floor(rec.back().t / P) * P) break;  // whole periods only
+        vx += os.channels[1][&s - rec.data()];
+        for (bool c : s.contact) nIn += c, ++nAll;
+      }
+      const long nS = nAll / 4;
+      a.strideLength = nS ? vx / nS * P : NAN;
+      a.dutyFactor = nAll ? double(nIn) / nAll : NAN;
+    }
+    a.orbitSamples = std::move(rec);
+    say("orbit fit: " + (a.orbit.ok
+                             ? "period " + fmt("%.4f", a.orbit.period) + " s, order " + std::to_string(a.orbit.order)
+                             : a.orbit.message));
+  }
+  a.verdict = std::string(a.stable ? "stable" : "unstable") + " limit cycle: max |lambda| = " + fmt("%.3f", lmax) +
+              ", fixed-point residual " + fmt("%.1e", fp.residualScaledMax) + " (scaled)";
+  return a;
+}
+
+nlohmann::ordered_json CycleAnalysis::toJson() const {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["cycle"] = cycle;
+  j["stable"] = stable;
+  j["verdict"] = verdict;
+  j["speed_m_s"] = speed;
+  j["settled_speed_m_s"] = settledSpeed;
+  j["max_multiplier_magnitude"] = cycle ? J(floquet.maxMagnitude) : J(nullptr);
+  if (!names.empty()) {
+    J f;
+    f["ok"] = fixedPoint.ok;
+    f["message"] = fixedPoint.message;
+    f["residual_scaled_max"] = fixedPoint.residualScaledMax;
+    f["residual_scaled_max_initial"] = fixedPoint.residualScaledMaxInitial;
+    f["iterations"] = fixedPoint.iterations;
+    f["map_evaluations"] = fixedPoint.mapEvaluations;
+    f["seconds"] = fixedPoint.seconds;
+    f["step_duration_s"] = fixedPoint.strideDuration;
+    f["ceres"] = fixedPoint.ceresSummary;
+    J xs = J::object(), sc = J::object(), rs = J::object();
+    for (size_t i = 0; i < names.size() && i < size_t(fixedPoint.x.size()); ++i) {
+      xs[names[i]] = fixedPoint.x[i];
+      sc[names[i]] = scale[i];
+      if (fixedPoint.residual.size() == fixedPoint.x.size()) rs[names[i]] = fixedPoint.residual[i];
+    }
+    f["x"] = xs;
+    f["residual"] = rs;
+    f["scale"] = sc;
+    j["fixed_point"] = f;
+  }
+  J m = J::array();
+  for (const auto& mu : floquet.multipliers) {
+    J d = J::array();
+    for (const auto& [n, w] : mu.dominant) d.push_back({n, w});
+    m.push_back({{"re", mu.value.real()}, {"im", mu.value.imag()}, {"magnitude", mu.magnitude}, {"dominant", d}});
+  }
+  j["multipliers"] = m;
+  j["floquet_seconds"] = floquetSeconds;
+  j["reproduce_scaled_distance"] = reproduce;
+  j["noise_band_scaled"] = noiseBand;
+  j["decay"] = {{"measured_rate", std::isfinite(decayRateMeasured) ? J(decayRateMeasured) : J(nullptr)},
+                {"linear_prediction_rate", std::isfinite(decayRatePredicted) ? J(decayRatePredicted) : J(nullptr)},
+                {"max_multiplier_magnitude", cycle ? J(floquet.maxMagnitude) : J(nullptr)},
+                {"counted_above", 2 * noiseBand},
+                {"measured", decay},
+                {"linear", decayLinear}};
+  J ob;
+  ob["ok"] = orbit.ok;
+  ob["message"] = orbit.message;
+  ob["period_s"] = orbit.period;
+  ob["order"] = orbit.order;
+  ob["iterations"] = orbit.iterations;
+  ob["seconds"] = orbit.seconds;
+  ob["stride_length_m"] = std::isfinite(strideLength) ? J(strideLength) : J(nullptr);
+  ob["duty_factor"] = std::isfinite(dutyFactor) ? J(dutyFactor) : J(nullptr);
+  ob["rms_by_order"] = orbit.rmsByOrder;
+  J ch = J::array();
+  for (const auto& c : orbit.channels)
+    ch.push_back({{"name", c.name},
+                  {"mean", c.mean},
+                  {"a", c.a},
+                  {"b", c.b},
+                  {"rms_residual", c.rmsResidual},
+                  {"rms_signal", c.rmsSignal}});
+  ob["channels"] = ch;
+  j["orbit"] = ob;
+  return j;
+}
+
+void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plots) {
+  io::ensureDirectory(dir);
+  io::writeFileAtomic(dir + "/cycle.json", a.toJson().dump(2) + "\n");
+  if (!a.cycle) return;
+  {
+    io::CsvWriter w(dir + "/multipliers.csv", {"re", "im", "magnitude"});
+    for (const auto& m : a.floquet.multipliers) w.row({m.value.real(), m.value.imag(), m.magnitude});
+    w.close();
+    io::CsvWriter c(dir + "/unit_circle.csv", {"re", "im"});
+    for (int i = 0; i <= 360; ++i) c.row({std::cos(i * M_PI / 180), std::sin(i * M_PI / 180)});
+    c.close();
+  }
+  {
+    // J = dP/dx in scaled coordinates (S^-1 J S): rows = outputs, columns = inputs, in names order.
+    std::ofstream j(dir + "/jacobian_scaled.csv");
+    j << "output";
+    for (const auto& n : a.names) j << "," << n;
+    j << "\n";
+    const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
+    for (int r = 0; r < Js.rows(); ++r) {
+      j << a.names[r];
+      for (int c = 0; c < Js.cols(); ++c) j << "," << Js(r, c);
+      j << "\n";
+    }
+  }
+  if (!a.decay.empty()) {
+    io::CsvWriter w(dir + "/decay.csv", {"stride", "measured", "linear", "max_multiplier_power"});
+    for (size_t k = 0; k < a.decayLinear.size(); ++k)
+      w.row({double(k), k < a.decay.size() ? a.decay[k] : NAN, a.decayLinear[k],
+             a.decay.front() * std::pow(a.floquet.maxMagnitude, double(k))});
+    w.close();
+  }
+  const bool orbit = a.orbit.channels.size() == 5 && !a.orbitSamples.empty();
+  if (orbit) {
+    io::CsvWriter w(dir + "/orbit.csv", {"t_s", "z_m", "z_fit_m", "vx_m_s", "vx_fit_m_s", "vz_m_s", "vz_fit_m_s",
+                                         "roll_deg", "roll_fit_deg", "pitch_deg", "pitch_fit_deg"});
+    for (const auto& s : a.orbitSamples) {
+      const Mat3 R = s.state.baseOrientation().normalized().toRotationMatrix();
+      const Vec3 vW = R * s.state.nu.segment<3>(3);
+      const double d = 180 / M_PI;
+      w.row({s.t, s.state.q[2], a.orbit.value(0, s.t), vW.x(), a.orbit.value(1, s.t), vW.z(), a.orbit.value(2, s.t),
+             std::atan2(R(2, 1), R(2, 2)) * d, a.orbit.value(3, s.t) * d,
+             std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * d, a.orbit.value(4, s.t) * d});
+    }
+    w.close();
+  }
+  if (!plots) return;
+  io::PlotPanel u;
+  u.title = "Floquet multipliers (max |lambda| " + fmt("%.3f", a.floquet.maxMagnitude) + ")";
+  u.xlabel = "Re";
+  u.ylabel = "Im";
+  u.xrange = u.yrange = "[-1.2:1.2]";
+  u.raw = "set size square";
+  u.series = {{dir + "/unit_circle.csv", "re", "im", "unit circle", "lines", "lc rgb '#888888'"},
+              {dir + "/multipliers.csv", "re", "im", "multipliers", "points", "pt 7 ps 1.2 lc rgb '#cc0000'"}};
+  io::renderPlot(dir + "/multipliers.png", {u}, 700, 700);
+  if (!a.decay.empty()) {
+    io::PlotPanel p;
+    p.title = "Return-map convergence of a perturbed start (measured rate " + fmt("%.3f", a.decayRateMeasured) +
+              ", max |lambda| " + fmt("%.3f", a.floquet.maxMagnitude) + ")";
+    p.xlabel = "stride (step)";
+    p.ylabel = "scaled distance from x*";
+    p.logy = true;
+    p.series = {{dir + "/decay.csv", "stride", "measured", "simulated", "linespoints", ""},
+                {dir + "/decay.csv", "stride", "linear", "linear map J^k", "linespoints", "dt 2"},
+                {dir + "/decay.csv", "stride", "max_multiplier_power", "d0 max|lambda|^k", "lines", "dt 3"}};
+    io::renderPlot(dir + "/decay.png", {p}, 900, 500);
+  }
+  if (orbit) {
+    std::vector<io::PlotPanel> ps;
+    const char* cols[][3] = {{"z_m", "z_fit_m", "base height (m)"},
+                             {"vx_m_s", "vx_fit_m_s", "forward velocity (m/s)"},
+                             {"vz_m_s", "vz_fit_m_s", "vertical velocity (m/s)"},
+                             {"roll_deg", "roll_fit_deg", "roll (deg)"},
+                             {"pitch_deg", "pitch_fit_deg", "pitch (deg)"}};
+    for (auto& c : cols) {
+      io::PlotPanel p;
+      p.ylabel = c[2];
+      p.xlabel = "time from x* (s)";
+      p.series = {{dir + "/orbit.csv", "t_s", c[0], "simulated", "lines", ""},
+                  {dir + "/orbit.csv", "t_s", c[1], "Fourier fit", "lines", "dt 2 lw 2"}};
+      ps.push_back(p);
+    }
+    ps.front().title = "Steady orbit: period " + fmt("%.4f", a.orbit.period) + " s, order " +
+                       std::to_string(a.orbit.order) + ", stride " + fmt("%.3f", a.strideLength) + " m, duty " +
+                       fmt("%.3f", a.dutyFactor);
+    io::renderPlot(dir + "/orbit.png", ps, 900, 1200);
+  }
+}
+
+}  // namespace gaittune::cycle

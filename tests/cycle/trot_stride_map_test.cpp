@@ -1,0 +1,102 @@
+// The trot's stride map on the quadruped: the mirror is an involution that maps the gait to itself, the map is
+// deterministic, a settled trot is (nearly) periodic and its fixed point stable, and a falling parameter set
+// has no cycle.
+#include "gaittune/cycle/trot_stride_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gaittune/cycle/cycle_analysis.hpp"
+#include "gaittune/model/urdf.hpp"
+#include "gaittune/model/urdf_collision.hpp"
+#include "gaittune/sim/robot_config.hpp"
+
+using namespace gaittune;
+using namespace gaittune::cycle;
+
+namespace {
+struct Robot {
+  Model model;
+  RobotConfig config;
+  Robot() {
+    const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
+    model = loadUrdf(urdf);
+    attachUrdfCollisions(model, urdf);
+    config = sim::loadRobotConfig(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.yaml", model);
+  }
+};
+const Robot& robot() {
+  static const Robot r;
+  return r;
+}
+ControllerParams params(const char* file) {
+  return ControllerParams::load(std::string(GAITTUNE_SOURCE_DIR) + "/problems/params/" + file);
+}
+}  // namespace
+
+TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
+  const TrotStrideMap map(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5);
+  const Eigen::VectorXd x = map.reference();
+  const Eigen::VectorXd m = map.mirror(x);
+  EXPECT_LT((map.mirror(m) - x).cwiseAbs().maxCoeff(), 1e-12);
+  const auto names = map.names();
+  auto at = [&](const std::string& n) {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return static_cast<int>(i);
+    ADD_FAILURE() << "no coordinate " << n;
+    return 0;
+  };
+  EXPECT_EQ(m[at("z_m")], x[at("z_m")]);
+  EXPECT_EQ(m[at("roll_rad")], -x[at("roll_rad")]);
+  EXPECT_EQ(m[at("pitch_rad")], x[at("pitch_rad")]);
+  EXPECT_EQ(m[at("vy_m_s")], -x[at("vy_m_s")]);
+  EXPECT_EQ(m[at("q.lf_abad")], -x[at("q.rf_abad")]);
+  EXPECT_EQ(m[at("q.lf_hip")], x[at("q.rf_hip")]);
+  EXPECT_EQ(m[at("q.lh_knee")], x[at("q.rh_knee")]);
+  EXPECT_EQ(m[at("ctrl.lf.a0_rad")], -x[at("ctrl.rf.a0_rad")]);
+  EXPECT_EQ(m[at("ctrl.lf.phi0_rad")], x[at("ctrl.rf.phi0_rad")]);
+  EXPECT_EQ(m[at("phase.pair0.liftoff_age_s")], x[at("phase.pair1.liftoff_age_s")]);
+  // The settled trot is left-right symmetric to within the map's scatter: P(x) (already mirrored) ~ x.
+  const StrideStep s = map.apply(x);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_LT((s.x - x).cwiseQuotient(map.scale()).norm(), 10.0);
+  EXPECT_GT(s.duration, 0.1);
+  EXPECT_LT(s.duration, 0.6);
+  // Deterministic.
+  const StrideStep s2 = map.apply(x);
+  EXPECT_EQ((s2.x - s.x).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
+  EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("trot-3.6-start.yaml"), StanceMode::OscClosed, 3.6),
+               NoCycle);
+  CycleAnalysisOptions o;
+  const CycleAnalysis a =
+      analyseTrotCycle(robot().model, robot().config, params("trot-3.6-start.yaml"), StanceMode::OscClosed, 3.6, o);
+  EXPECT_FALSE(a.cycle);
+  EXPECT_FALSE(a.stable);
+  EXPECT_NE(a.verdict.find("no stable cycle"), std::string::npos) << a.verdict;
+  EXPECT_TRUE(a.toJson()["max_multiplier_magnitude"].is_null());
+}
+
+TEST(TrotCycle, HandSetTrotIsAStableLimitCycle) {
+  CycleAnalysisOptions o;
+  o.reproduceStrides = 10;
+  o.decayStrides = 12;
+  const CycleAnalysis a =
+      analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_TRUE(a.stable) << a.verdict;
+  EXPECT_LT(a.fixedPoint.residualScaledMax, a.fixedPoint.residualScaledMaxInitial);
+  EXPECT_LT(a.floquet.maxMagnitude, 1.0);
+  // The perturbation along the dominant mode shrinks: far below its start after the decay strides.
+  ASSERT_GE(a.decay.size(), 8u);
+  EXPECT_LT(a.decay.back(), 0.5 * a.decay.front());
+  // The fitted orbit's period is two steps (one per diagonal pair) of the stride map.
+  ASSERT_TRUE(a.orbit.ok) << a.orbit.message;
+  EXPECT_NEAR(a.orbit.period, 2 * a.fixedPoint.strideDuration, 0.02 * a.orbit.period);
+  EXPECT_NEAR(a.strideLength / a.orbit.period, a.settledSpeed, 0.1);
+  EXPECT_GT(a.dutyFactor, 0.1);
+  EXPECT_LT(a.dutyFactor, 0.6);
+}
