@@ -104,6 +104,21 @@ int run(const Options& o) {
   return a.stable ? 0 : 3;
 }
 
+// objective.limit_cycle of a problem: the quick analysis (the settled TOF point's multipliers, no Ceres solve;
+// about a second per run) of the scenario's speed on the nominal model. NaN (capped by the objective) if none.
+double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
+  Model model = loadUrdf(problem.model);
+  attachUrdfCollisions(model, problem.model);
+  const RobotConfig config = sim::loadRobotConfig(problem.robotConfig, model);
+  cycle::CycleAnalysisOptions co;
+  co.quick = true;
+  co.trot.settleTime = std::max(4.0, sc.duration - 1.0);
+  const cycle::CycleAnalysis a =
+      cycle::analyseTrotCycle(model, config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
+  return a.cycle ? a.floquet.maxMagnitude : NAN;
+}
+const bool hookInstalled = (tune::installCycleHook(quickMultiplier), true);
+
 const Registrar reg(
     "cycle", "Limit cycle of a trot: stride-map fixed point (Ceres), Floquet multipliers, decay, orbit fit",
     [](CLI::App& app) {

@@ -34,11 +34,23 @@ Model scaledMass(const Model& m, double s) {
 }
 }  // namespace
 
+namespace {
+CycleHook& installedCycleHook() {
+  static CycleHook hook;
+  return hook;
+}
+}  // namespace
+
+void installCycleHook(CycleHook hook) { installedCycleHook() = std::move(hook); }
+
 Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleHook cycle)
-    : problem_(problem), stage_(stage), cycle_(std::move(cycle)), robot_(std::make_unique<Robot>()) {
+    : problem_(problem),
+      stage_(stage),
+      cycle_(cycle ? std::move(cycle) : installedCycleHook()),
+      robot_(std::make_unique<Robot>()) {
   if (problem.weights.limitCycle > 0 && !cycle_)
     throw InputError(problem.file, "objective.limit_cycle",
-                     "0: the limit-cycle multiplier (issue 6) is not available in this build");
+                     "0: no limit-cycle hook is installed (the gaittune CLI installs one; see cycle/)");
   threads_ = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
   scenarios_ = problem.stageScenarios(stage);
   for (int s = 0; s < static_cast<int>(scenarios_.size()); ++s)
@@ -110,7 +122,7 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
   out.context.commandedSpeed = speed;
   out.context.tofTarget = params.heightTof;
   out.context.controlRate = problem_.controlRate;
-  out.context.limitCycle = problem_.weights.limitCycle > 0 && cycle_ ? cycle_(params, sc) : 0.0;
+  out.context.limitCycle = problem_.weights.limitCycle > 0 && cycle_ ? cycle_(problem_, params, sc) : 0.0;
   out.summaryJson = sim::summaryJson(out.summary, speed);
   out.terms = computeTerms(out.summary, out.context);
   out.score = weightedSum(out.terms, problem_.weights);

@@ -9,33 +9,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/cli.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kBin = GAITTUNE_BINARY;
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = kBin + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-
-std::string tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gaittune_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+using Result = gaittune::testing::CliResult;
+Result run(const std::string& args) { return gaittune::testing::runCli(args); }
+std::string tempDir(const std::string& name) { return gaittune::testing::freshTempDir(name); }
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 

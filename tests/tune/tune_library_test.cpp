@@ -132,7 +132,7 @@ TEST(Tuner, ExceptionInsideAnEvaluationStopsCleanlyWithItsMessage) {
   TuneOptions o;
   o.studyPath = d + "/study.sqlite";
   o.threads = 1;
-  o.cycle = [&](const ControllerParams&, const Scenario&) {
+  o.cycle = [&](const Problem&, const ControllerParams&, const Scenario&) {
     if (++calls > 4) throw std::runtime_error("multiplier exploded");
     return 0.5;
   };

@@ -59,8 +59,10 @@ struct RunOverrides {
   long long seed = -1;
 };
 
-// The largest Floquet multiplier magnitude of a parameter set in a scenario (issue 6 fills it in).
-using CycleHook = std::function<double(const ControllerParams&, const Scenario&)>;
+// The largest Floquet multiplier magnitude of a parameter set in a scenario (NaN: no cycle). The cycle layer sits
+// above tuning, so the CLI installs it (src/cli/cmd_cycle.cpp); an Evaluator given none uses the installed one.
+using CycleHook = std::function<double(const Problem&, const ControllerParams&, const Scenario&)>;
+void installCycleHook(CycleHook hook);
 
 class Evaluator {
  public:

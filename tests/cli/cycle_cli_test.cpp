@@ -1,0 +1,54 @@
+// gaittune cycle end to end: a stable trot gives its multipliers (all inside the unit circle), JSON and plots;
+// a parameter set that falls says clearly that there is no stable cycle (exit 3); bad input exits 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+
+using gaittune::testing::freshTempDir;
+using gaittune::testing::runCli;
+namespace fs = std::filesystem;
+const std::string kSrc = GAITTUNE_SOURCE_DIR;
+
+TEST(CliCycle, StableTrotReportsMultipliersInsideTheUnitCircle) {
+  const std::string d = freshTempDir("cycle_stable");
+  const auto r = runCli("cycle --params " + kSrc + "/problems/params/hand.yaml --model " + kSrc +
+                            "/models/quadruped.urdf --speed 1.5 --json --out " + d,
+                        false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["stable"].get<bool>());
+  const double m = j["max_multiplier_magnitude"].get<double>();
+  EXPECT_LT(m, 1.0);
+  EXPECT_GT(m, 0.0);
+  EXPECT_DOUBLE_EQ(j["multipliers"][0]["magnitude"].get<double>(), m);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(d + "/cycle.json")), j);
+  for (const char* f : {"multipliers.csv", "decay.csv", "orbit.csv", "jacobian_scaled.csv"})
+    EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+    for (const char* f : {"multipliers.png", "decay.png", "orbit.png"}) EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
+}
+
+TEST(CliCycle, FallingParametersHaveNoStableCycle) {
+  const std::string d = freshTempDir("cycle_fall");
+  const auto r = runCli("cycle --params " + kSrc + "/problems/params/trot-3.6-start.yaml --model " + kSrc +
+                        "/models/quadruped.urdf --speed 3.6 --out " + d);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("no stable cycle"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("fell"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(std::ifstream(d + "/cycle.json"));
+  EXPECT_FALSE(j["cycle"].get<bool>());
+  EXPECT_TRUE(j["max_multiplier_magnitude"].is_null());
+}
+
+TEST(CliCycle, BadInputNamesTheFile) {
+  const auto r = runCli("cycle --params /nonexistent/params.yaml --speed 1 --out " + freshTempDir("cycle_bad"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/params.yaml"), std::string::npos) << r.out;
+  const auto r2 = runCli("cycle --params " + kSrc + "/problems/params/hand.yaml --speed 1");
+  EXPECT_EQ(r2.code, 2) << r2.out;
+  EXPECT_NE(r2.out.find("--out"), std::string::npos) << r2.out;
+}

@@ -1,0 +1,35 @@
+// Running the gaittune binary from tests: exit code and combined output, and fresh temporary folders.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace gaittune::testing {
+
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+inline CliResult runCli(const std::string& args, bool mergeStderr = true) {
+  const std::string cmd = std::string(GAITTUNE_BINARY) + " " + args + (mergeStderr ? " 2>&1" : " 2>/dev/null");
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+inline std::string freshTempDir(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("gaittune_cli_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+}  // namespace gaittune::testing
