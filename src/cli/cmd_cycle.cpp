@@ -22,7 +22,7 @@ namespace {
 struct Options {
   std::string best, params, controller = "osc-closed", model = "models/quadruped.urdf", out;
   double speed = NAN, settle = 10, stepFraction = 0.5, perturbation = 10.0;
-  int stage = -1, iterations = 15;
+  int stage = -1, iterations = 15, pairs = 0;
   bool json = false, plots = true;
 };
 
@@ -69,6 +69,7 @@ int run(const Options& o) {
   co.trot.settleTime = o.settle;
   co.stepFraction = o.stepFraction;
   co.perturbation = o.perturbation;
+  co.jacobianPairs = o.pairs;
   co.fixedPoint.maxIterations = o.iterations;
   co.progress = [](const std::string& m) { std::cerr << "cycle: " << m << "\n"; };
   const cycle::CycleAnalysis a = cycle::analyseTrotCycle(model, config, params, mode, speed, co);
@@ -89,7 +90,7 @@ int run(const Options& o) {
                   << "i| = " << m.magnitude << "   mostly";
         for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << w << ")";
       }
-      std::cout << "\n  reproduced over " << a.reproduce.size() << " strides: noise band (largest scaled distance) "
+      std::cout << "\n  reproduced over " << a.reproduce.size() << " strides: noise band (mean scaled distance) "
                 << a.noiseBand << "\n  perturbation decay per stride: measured " << a.decayRateMeasured
                 << ", linear prediction " << a.decayRatePredicted << ", max |lambda| " << a.floquet.maxMagnitude
                 << "\n  orbit: ";
@@ -104,15 +105,17 @@ int run(const Options& o) {
   return a.stable ? 0 : 3;
 }
 
-// objective.limit_cycle of a problem: the quick analysis (the settled TOF point's multipliers, no Ceres solve;
-// about a second per run) of the scenario's speed on the nominal model. NaN (capped by the objective) if none.
+// objective.limit_cycle / constraints.max_multiplier of a problem: the quick analysis (8 s settling trot, the
+// settled TOF point's multipliers without the Ceres solve, steps from its scatter over 8 strides; about a second) of
+// the scenario's speed on the nominal model. NaN (capped by the objective) if none.
 double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
   Model model = loadUrdf(problem.model);
   attachUrdfCollisions(model, problem.model);
   const RobotConfig config = sim::loadRobotConfig(problem.robotConfig, model);
   cycle::CycleAnalysisOptions co;
   co.quick = true;
-  co.trot.settleTime = std::max(4.0, sc.duration - 1.0);
+  co.trot.settleTime = 8;
+  co.reproduceStrides = 8;
   const cycle::CycleAnalysis a =
       cycle::analyseTrotCycle(model, config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
   return a.cycle ? a.floquet.maxMagnitude : NAN;
@@ -134,6 +137,8 @@ const Registrar reg(
       app.add_option("--step-fraction", o->stepFraction, "finite-difference step (fraction of each scale)")
           ->capture_default_str();
       app.add_option("--perturbation", o->perturbation, "scaled size of the decay test's perturbation")
+          ->capture_default_str();
+      app.add_option("--pairs", o->pairs, "multipliers from a regression Jacobian over this many +- perturbations")
           ->capture_default_str();
       app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");

@@ -24,7 +24,7 @@ double scaledDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const 
 double geometricRate(const std::vector<double>& d, double floor) {
   double sk = 0, sl = 0, skk = 0, skl = 0;
   int n = 0;
-  for (size_t k = 1; k < d.size(); ++k) {
+  for (size_t k = 0; k < d.size(); ++k) {
     if (!(d[k] > floor)) break;
     const double l = std::log(d[k]);
     sk += k, sl += l, skk += double(k) * k, skl += k * l, ++n;
@@ -88,8 +88,39 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     return a;
   }
   a.cycle = true;
+  // The fixed point reproduces itself (quick mode: the settled point's scatter, for the noise-aware steps).
+  {
+    Eigen::VectorXd x = fp.x;
+    for (int k = 0; k < o.reproduceStrides; ++k) {
+      const StrideStep st = map->apply(x);
+      if (!st.ok) {
+        a.cycle = false;
+        a.verdict = "no stable cycle: the fixed point does not repeat: stride " + std::to_string(k + 1) + " failed (" +
+                    st.message + ")";
+        return a;
+      }
+      x = st.x;
+      a.reproduce.push_back(scaledDistance(x, fp.x, a.scale));
+      const Eigen::VectorXd dev = (x - fp.x).cwiseAbs();
+      a.spread = a.spread.size() ? Eigen::VectorXd(a.spread.cwiseMax(dev)) : dev;
+    }
+  }
   const auto tf = Clock::now();
-  a.floquet = floquetMultipliers(*map, fp.x, o.stepFraction);
+  // Finite-difference steps: a fraction of each scale, but at least twice the coordinate's own stride-to-stride
+  // scatter about x* (the simulator's noise, from the reproduction strides; the quick mode has none).
+  Eigen::VectorXd steps = o.stepFraction * a.scale;
+  if (a.spread.size() == steps.size()) steps = steps.cwiseMax(o.noiseStepFactor * a.spread);
+  a.jacobianSteps = steps;
+  if (o.jacobianPairs > 0) {
+    a.floquet = floquetMultipliers(*map, fp.x, o.stepFraction, 3, o.jacobianPairs);
+  } else {
+    Eigen::MatrixXd J;
+    std::string why;
+    if (mapJacobianSteps(*map, fp.x, steps, J, &why))
+      a.floquet = floquetFromJacobian(*map, std::move(J));
+    else
+      a.floquet.message = why;
+  }
   a.floquetSeconds = std::chrono::duration<double>(Clock::now() - tf).count();
   if (!a.floquet.ok) {
     a.cycle = false;
@@ -105,21 +136,10 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     return a;
   }
 
-  // The fixed point reproduces itself.
-  Eigen::VectorXd x = fp.x;
-  for (int k = 0; k < o.reproduceStrides; ++k) {
-    const StrideStep st = map->apply(x);
-    if (!st.ok) {
-      a.stable = false;
-      a.verdict = "the fixed point does not repeat: stride " + std::to_string(k + 1) + " failed (" + st.message + ")";
-      return a;
-    }
-    x = st.x;
-    a.reproduce.push_back(scaledDistance(x, fp.x, a.scale));
-  }
   // A perturbation's decay along the dominant multiplier's eigenvector (its real part), measured, and predicted by
   // the linear map J^k: the simulated distances should shrink by about max |lambda| per stride until they reach the
-  // map's noise band (the scatter of the reproduction above, from 1 ms event timing).
+  // map's noise band (the mean scatter of the reproduction above, from 1 ms event timing). Four starts (+-v at the
+  // given size and at twice it) are averaged as d_k / d_0 so the scatter of one run does not decide the rate.
   {
     const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
     Eigen::EigenSolver<Eigen::MatrixXd> es(Js);
@@ -128,27 +148,46 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
       if (std::abs(es.eigenvalues()[i]) > std::abs(es.eigenvalues()[best])) best = i;
     Eigen::VectorXd v = es.eigenvectors().col(best).real();
     if (v.cwiseAbs().maxCoeff() < 1e-12) v = es.eigenvectors().col(best).imag();
-    v *= o.perturbation / v.cwiseAbs().maxCoeff();
+    v /= v.cwiseAbs().maxCoeff();
     Eigen::VectorXd y = v;
-    x = fp.x + a.scale.cwiseProduct(v);
-    a.decay.push_back(v.norm());
-    a.decayLinear.push_back(v.norm());
+    a.decayLinear.push_back(1.0);
     for (int k = 0; k < o.decayStrides; ++k) {
-      const StrideStep st = map->apply(x);
       y = Js * y;
-      a.decayLinear.push_back(y.norm());
-      if (!st.ok) {
-        say("perturbed start: stride " + std::to_string(k + 1) + " failed (" + st.message + ")");
-        break;
-      }
-      x = st.x;
-      a.decay.push_back(scaledDistance(x, fp.x, a.scale));
+      a.decayLinear.push_back(y.norm() / v.norm());
     }
-    a.noiseBand = fp.residual.cwiseQuotient(a.scale).norm();
-    for (double r : a.reproduce) a.noiseBand = std::max(a.noiseBand, r);
-    a.decayRateMeasured = geometricRate(a.decay, 2 * a.noiseBand);
-    std::vector<double> lin(a.decayLinear.begin(), a.decayLinear.begin() + a.decay.size());
-    a.decayRatePredicted = geometricRate(lin, 2 * a.noiseBand);
+    std::vector<double> sum(o.decayStrides + 1, 0.0);
+    int complete = 0;
+    double d0 = 0;
+    for (double amp : {o.perturbation, -o.perturbation, 2 * o.perturbation, -2 * o.perturbation}) {
+      Eigen::VectorXd x = fp.x + a.scale.cwiseProduct(amp * v);
+      std::vector<double> d{1.0};
+      for (int k = 0; k < o.decayStrides; ++k) {
+        const StrideStep st = map->apply(x);
+        if (!st.ok) {
+          say("perturbed start (" + fmt("%+.0f", amp) + "): stride " + std::to_string(k + 1) + " failed (" +
+              st.message + ")");
+          break;
+        }
+        x = st.x;
+        d.push_back(scaledDistance(x, fp.x, a.scale) / (std::abs(amp) * v.norm()));
+      }
+      if (static_cast<int>(d.size()) != o.decayStrides + 1) continue;
+      for (size_t k = 0; k < d.size(); ++k) sum[k] += d[k];
+      d0 += std::abs(amp) * v.norm();
+      ++complete;
+    }
+    double meanNoise = 0;
+    for (double r : a.reproduce) meanNoise += r / std::max<size_t>(1, a.reproduce.size());
+    a.noiseBand = meanNoise;
+    if (complete > 0) {
+      for (double& s : sum) s /= complete;
+      d0 /= complete;
+      a.decay = sum;
+      a.decayStarts = complete;
+      a.decayFloor = 2 * meanNoise / d0;
+      a.decayRateMeasured = geometricRate(a.decay, a.decayFloor);
+      a.decayRatePredicted = geometricRate(a.decayLinear, a.decayFloor);
+    }
   }
   // The orbit: a continuous run of four full gait cycles (eight steps) from x*.
   if (o.orbit) {
@@ -234,12 +273,23 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   }
   j["multipliers"] = m;
   j["floquet_seconds"] = floquetSeconds;
+  if (jacobianSteps.size() == static_cast<int>(names.size())) {
+    J st = J::object();
+    for (size_t i = 0; i < names.size(); ++i) st[names[i]] = jacobianSteps[i];
+    j["jacobian_steps"] = st;
+  }
   j["reproduce_scaled_distance"] = reproduce;
-  j["noise_band_scaled"] = noiseBand;
+  j["noise_band_scaled"] = noiseBand;  // mean scaled distance of the reproduction strides from x*
+  if (spread.size() == static_cast<int>(names.size())) {
+    J sp = J::object();
+    for (size_t i = 0; i < names.size(); ++i) sp[names[i]] = spread[i];
+    j["reproduce_spread"] = sp;  // largest |x_k - x*| per coordinate over the reproduction strides (physical units)
+  }
   j["decay"] = {{"measured_rate", std::isfinite(decayRateMeasured) ? J(decayRateMeasured) : J(nullptr)},
                 {"linear_prediction_rate", std::isfinite(decayRatePredicted) ? J(decayRatePredicted) : J(nullptr)},
                 {"max_multiplier_magnitude", cycle ? J(floquet.maxMagnitude) : J(nullptr)},
-                {"counted_above", 2 * noiseBand},
+                {"counted_above", decayFloor},
+                {"starts", decayStarts},
                 {"measured", decay},
                 {"linear", decayLinear}};
   J ob;
@@ -294,7 +344,7 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
     io::CsvWriter w(dir + "/decay.csv", {"stride", "measured", "linear", "max_multiplier_power"});
     for (size_t k = 0; k < a.decayLinear.size(); ++k)
       w.row({double(k), k < a.decay.size() ? a.decay[k] : NAN, a.decayLinear[k],
-             a.decay.front() * std::pow(a.floquet.maxMagnitude, double(k))});
+             std::pow(a.floquet.maxMagnitude, double(k))});
     w.close();
   }
   const bool orbit = a.orbit.channels.size() == 5 && !a.orbitSamples.empty();
@@ -326,11 +376,13 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
     p.title = "Return-map convergence of a perturbed start (measured rate " + fmt("%.3f", a.decayRateMeasured) +
               ", max |lambda| " + fmt("%.3f", a.floquet.maxMagnitude) + ")";
     p.xlabel = "stride (step)";
-    p.ylabel = "scaled distance from x*";
+    p.ylabel = "distance from x* / initial (mean of " + std::to_string(a.decayStarts) + " starts)";
     p.logy = true;
     p.series = {{dir + "/decay.csv", "stride", "measured", "simulated", "linespoints", ""},
                 {dir + "/decay.csv", "stride", "linear", "linear map J^k", "linespoints", "dt 2"},
-                {dir + "/decay.csv", "stride", "max_multiplier_power", "d0 max|lambda|^k", "lines", "dt 3"}};
+                {dir + "/decay.csv", "stride", "max_multiplier_power", "max|lambda|^k", "lines", "dt 3"}};
+    p.raw = "set arrow from graph 0, first " + fmt("%.6g", a.decayFloor) + " to graph 1, first " +
+            fmt("%.6g", a.decayFloor) + " nohead dt 4 lc rgb '#888888'";
     io::renderPlot(dir + "/decay.png", {p}, 900, 500);
   }
   if (orbit) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <random>
 
 namespace gaittune::cycle {
 
@@ -63,24 +64,63 @@ class Progress final : public ceres::IterationCallback {
 
 bool mapJacobian(const StrideMap& map, const Eigen::VectorXd& x, double stepFraction, Eigen::MatrixXd& J,
                  std::string* message) {
+  return mapJacobianSteps(map, x, stepFraction * map.scale(), J, message);
+}
+
+bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eigen::VectorXd& steps, Eigen::MatrixXd& J,
+                      std::string* message) {
   const int n = map.dimension();
-  const Eigen::VectorXd s = map.scale();
   J.resize(n, n);
   for (int j = 0; j < n; ++j) {
-    const double h = stepFraction * s[j];
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    const StrideStep a = map.apply(xp), b = map.apply(xm);
+    // A step that changes the gait's mode (or falls) is halved, up to three times: large steps ride over the
+    // event-timing scatter, but a noisy gait may not take them.
+    double h = steps[j];
+    StrideStep a, b;
+    for (int tries = 0; tries < 4; ++tries, h *= 0.5) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += h;
+      xm[j] -= h;
+      a = map.apply(xp);
+      b = map.apply(xm);
+      if (a.ok && b.ok) break;
+    }
     if (!a.ok || !b.ok) {
       if (message)
-        *message =
-            "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
+        *message = "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
       return false;
     }
     J.col(j) = (a.x - b.x) / (2 * h);
   }
   return true;
+}
+
+bool mapJacobianRegression(const StrideMap& map, const Eigen::VectorXd& x, double stepFraction, int pairs,
+                           std::uint64_t seed, Eigen::MatrixXd& J, std::string* message) {
+  const int n = map.dimension();
+  const Eigen::VectorXd s = map.scale();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd D(pairs, n), Y(pairs, n);
+  int used = 0;
+  for (int k = 0; k < pairs; ++k) {
+    Eigen::VectorXd d(n);
+    for (int i = 0; i < n; ++i) d[i] = stepFraction * s[i] * g(rng);
+    const StrideStep a = map.apply(x + d), b = map.apply(x - d);
+    if (!a.ok || !b.ok) continue;  // a perturbation that changes the mode says nothing about the linearisation
+    D.row(used) = 2 * d.transpose();
+    Y.row(used) = (a.x - b.x).transpose();
+    ++used;
+  }
+  if (used < n + 5) {
+    if (message) *message = "too few successful perturbed strides (" + std::to_string(used) + ")";
+    return false;
+  }
+  // Solve in scaled coordinates (well conditioned): Y S^-1 = (D S^-1) (S^-1 J S)^T ... J^T = D^+ Y.
+  const Eigen::MatrixXd Ds = D.topRows(used) * s.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd Ys = Y.topRows(used) * s.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd JsT = Ds.colPivHouseholderQr().solve(Ys);
+  J = s.asDiagonal() * JsT.transpose() * s.cwiseInverse().asDiagonal();
+  return J.allFinite();
 }
 
 FixedPointResult findFixedPoint(const StrideMap& map, const Eigen::VectorXd& x0, const FixedPointOptions& o) {
@@ -134,9 +174,18 @@ FixedPointResult findFixedPoint(const StrideMap& map, const Eigen::VectorXd& x0,
 }
 
 FloquetResult floquetMultipliers(const StrideMap& map, const Eigen::VectorXd& xStar, double stepFraction,
-                                 int dominantComponents) {
+                                 int dominantComponents, int pairs) {
   FloquetResult out;
-  if (!mapJacobian(map, xStar, stepFraction, out.J, &out.message)) return out;
+  Eigen::MatrixXd J;
+  if (pairs > 0 ? !mapJacobianRegression(map, xStar, stepFraction, pairs, 1, J, &out.message)
+                : !mapJacobian(map, xStar, stepFraction, J, &out.message))
+    return out;
+  return floquetFromJacobian(map, std::move(J), dominantComponents);
+}
+
+FloquetResult floquetFromJacobian(const StrideMap& map, Eigen::MatrixXd J, int dominantComponents) {
+  FloquetResult out;
+  out.J = std::move(J);
   const int n = map.dimension();
   const Eigen::VectorXd s = map.scale();
   const auto names = map.names();

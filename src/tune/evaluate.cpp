@@ -48,7 +48,7 @@ Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleHook c
       stage_(stage),
       cycle_(cycle ? std::move(cycle) : installedCycleHook()),
       robot_(std::make_unique<Robot>()) {
-  if (problem.weights.limitCycle > 0 && !cycle_)
+  if ((problem.weights.limitCycle > 0 || problem.constraints.maxMultiplier > 0) && !cycle_)
     throw InputError(problem.file, "objective.limit_cycle",
                      "0: no limit-cycle hook is installed (the gaittune CLI installs one; see cycle/)");
   threads_ = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
@@ -122,7 +122,8 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
   out.context.commandedSpeed = speed;
   out.context.tofTarget = params.heightTof;
   out.context.controlRate = problem_.controlRate;
-  out.context.limitCycle = problem_.weights.limitCycle > 0 && cycle_ ? cycle_(problem_, params, sc) : 0.0;
+  const bool wantCycle = problem_.weights.limitCycle > 0 || problem_.constraints.maxMultiplier > 0;
+  out.context.limitCycle = wantCycle && cycle_ ? cycle_(problem_, params, sc) : 0.0;
   out.summaryJson = sim::summaryJson(out.summary, speed);
   out.terms = computeTerms(out.summary, out.context);
   out.score = weightedSum(out.terms, problem_.weights);
@@ -140,6 +141,9 @@ Evaluation Evaluator::combine(std::vector<RunResult> runs) const {
     sum += r.score;
     worst = std::max(worst, r.score);
     if (problem_.constraints.mustNotFall && r.fell()) e.feasible = false;
+    // The term is the multiplier magnitude capped at 10 (NaN, no cycle: the cap).
+    if (problem_.constraints.maxMultiplier > 0 && !(r.terms[kLimitCycle] < problem_.constraints.maxMultiplier))
+      e.feasible = false;
   }
   e.score = problem_.aggregation == Aggregation::Mean ? sum / n : worst;
   e.objective = e.score + (e.feasible ? 0.0 : problem_.constraints.penalty);

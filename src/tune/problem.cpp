@@ -408,10 +408,13 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   }
   // constraints
   if (const YAML::Node c = root["constraints"]) {
-    r.keys(c, "constraints", {"must_not_fall", "penalty"});
+    r.keys(c, "constraints", {"must_not_fall", "penalty", "max_multiplier"});
     if (c["must_not_fall"]) p.constraints.mustNotFall = r.boolean(c["must_not_fall"], "constraints.must_not_fall");
     p.constraints.penalty =
         r.number(c, "penalty", "constraints.", 0, 1e9, "(added to an infeasible objective)", p.constraints.penalty);
+    p.constraints.maxMultiplier = r.number(c, "max_multiplier", "constraints.", 0, 10,
+                                           "(0: off; else the largest Floquet multiplier magnitude allowed)",
+                                           p.constraints.maxMultiplier);
   }
   if (root["optimizer"]) p.optimizer = readOptimizer(r, root["optimizer"]);
   const bool bobyqa = std::find(p.optimizer.algorithms.begin(), p.optimizer.algorithms.end(), "LN_BOBYQA") !=

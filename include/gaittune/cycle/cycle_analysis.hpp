@@ -3,10 +3,10 @@
 // multipliers predict, and the steady orbit's Fourier fit (period, stride length, duty factor).
 //
 // Legend: x* the fixed point, J = dP/dx at x*, lambda its eigenvalues; d_k = |S^-1 (x_k - x*)| (Euclidean) the
-// scaled distance of the k-th stride of a perturbed start from x* (started along the dominant eigenvector); the noise
-// band is the largest d of the unperturbed strides from x* (the map is piecewise smooth: events fall on 1 ms steps,
-// so iterates scatter about x*); the measured rate is exp of the least-squares slope of log d_k over the strides
-// before d_k falls below twice the band, the linear prediction the same of d_k^lin = |J^k (x_0 - x*)| (scaled).
+// scaled distance of the k-th stride of a perturbed start from x* (started along the dominant eigenvector v); the noise
+// band is the mean d of the unperturbed strides from x* (the map is piecewise smooth: events fall on 1 ms steps,
+// so iterates scatter about x*); the measured rate is exp of the least-squares slope of log(d_k / d_0), averaged over
+// four starts, over the strides before it falls below twice the band, the prediction the same of |J^k v| / |v|.
 #pragma once
 
 #include <functional>
@@ -23,10 +23,12 @@ namespace gaittune::cycle {
 struct CycleAnalysisOptions {
   TrotCycleOptions trot;
   FixedPointOptions fixedPoint;
-  double stepFraction = 0.5;   // finite-difference step (fraction of each scale), Ceres and Floquet; docs/cycle.md
-  int reproduceStrides = 20;   // strides from x* that must stay at x*
-  int decayStrides = 15;       // strides of the perturbed start
-  double perturbation = 10.0;  // largest scaled component of the decay test's initial perturbation
+  double stepFraction = 0.5;     // finite-difference step (fraction of each scale), Ceres and Floquet; docs/cycle.md
+  double noiseStepFactor = 2.0;  // steps at least this many times each coordinate's scatter about x*
+  int jacobianPairs = 0;         // > 0: the regression Jacobian (fixed_point.hpp) with this many pairs
+  int reproduceStrides = 20;     // strides from x* that must stay at x*
+  int decayStrides = 15;         // strides of the perturbed start
+  double perturbation = 10.0;    // largest scaled component of the decay test's initial perturbation
   std::uint64_t perturbSeed = 1;
   bool orbit = true;   // fit the Fourier orbit
   bool quick = false;  // tuning: no Ceres solve (the settled TOF point), no reproduction/decay/orbit
@@ -42,10 +44,13 @@ struct CycleAnalysis {
   Eigen::VectorXd scale, start;
   FixedPointResult fixedPoint;
   FloquetResult floquet;
+  Eigen::VectorXd jacobianSteps;  // the finite-difference step of each coordinate (physical units)
   double floquetSeconds = 0;
   std::vector<double> reproduce;           // scaled distance of P^k(x*) from x*, k = 1..reproduceStrides
-  std::vector<double> decay, decayLinear;  // d_k and d_k^lin, k = 0..decayStrides
-  double decayRateMeasured = NAN, decayRatePredicted = NAN, noiseBand = 0;
+  Eigen::VectorXd spread;                  // largest |P^k(x*) - x*| per coordinate over those strides
+  std::vector<double> decay, decayLinear;  // mean d_k / d_0 and |J^k v| / |v|, k = 0..decayStrides
+  double decayRateMeasured = NAN, decayRatePredicted = NAN, noiseBand = 0, decayFloor = 0;
+  int decayStarts = 0;  // perturbed starts that completed every decay stride
   OrbitFit orbit;
   double strideLength = NAN, dutyFactor = NAN;  // m per step (one stance + flight), stance fraction of a foot
   std::vector<StrideSample> orbitSamples;       // two steps from x* (plots)

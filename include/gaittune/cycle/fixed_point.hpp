@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +43,15 @@ FixedPointResult findFixedPoint(const StrideMap& map, const Eigen::VectorXd& x0,
 // Central-difference Jacobian dP/dx at x (2 n map evaluations). False (with message) if an evaluation fails.
 bool mapJacobian(const StrideMap& map, const Eigen::VectorXd& x, double stepFraction, Eigen::MatrixXd& J,
                  std::string* message = nullptr);
+// The same with a step per coordinate (physical units).
+bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eigen::VectorXd& steps, Eigen::MatrixXd& J,
+                      std::string* message = nullptr);
+
+// Least-squares Jacobian from `pairs` random symmetric perturbations x +- d_k, d_k = stepFraction * S g_k with g_k
+// standard normal (seeded): J minimises sum_k |P(x + d_k) - P(x - d_k) - 2 J d_k|^2. With pairs >> n the scatter of
+// the piecewise-smooth map averages out (error ~ noise / sqrt(pairs)) where central differences see every jump.
+bool mapJacobianRegression(const StrideMap& map, const Eigen::VectorXd& x, double stepFraction, int pairs,
+                           std::uint64_t seed, Eigen::MatrixXd& J, std::string* message = nullptr);
 
 struct Multiplier {
   std::complex<double> value;
@@ -58,7 +68,10 @@ struct FloquetResult {
   double maxMagnitude = 0;
 };
 
+// pairs > 0: the regression Jacobian with that many pairs (seed 1); 0: central differences.
 FloquetResult floquetMultipliers(const StrideMap& map, const Eigen::VectorXd& xStar, double stepFraction = 0.5,
-                                 int dominantComponents = 3);
+                                 int dominantComponents = 3, int pairs = 0);
+// The multipliers of a given Jacobian J = dP/dx (physical units).
+FloquetResult floquetFromJacobian(const StrideMap& map, Eigen::MatrixXd J, int dominantComponents = 3);
 
 }  // namespace gaittune::cycle

@@ -62,6 +62,7 @@ struct ObjectiveWeights {
 struct Constraints {
   bool mustNotFall = true;  // a run that falls makes the point infeasible
   double penalty = 100;     // added to the objective NLopt sees for an infeasible point
+  double maxMultiplier = 0; // > 0: a run whose largest Floquet multiplier magnitude is not below this is infeasible
 };
 
 struct OptimizerSpec {

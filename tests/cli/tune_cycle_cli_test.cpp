@@ -1,0 +1,41 @@
+// The limit-cycle multiplier as a tuning objective term and constraint (issue 6) through the CLI, which installs
+// the cycle layer's hook: the term lands in best.yaml inside (0, 1) for a stable trot, and an unreachable bound on
+// the multiplier makes every point infeasible.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+
+#include "support/cli.hpp"
+
+using gaittune::testing::freshTempDir;
+using gaittune::testing::runCli;
+const std::string kSrc = GAITTUNE_SOURCE_DIR;
+
+namespace {
+std::string problem(const std::string& name, double maxMultiplier) {
+  return "name: " + name + "\nmodel: " + kSrc + "/models/quadruped.urdf\ncontroller: osc-closed\nbase_params: " + kSrc +
+         "/problems/params/hand.yaml\nparameters:\n  - {name: step.k_vx, initial: 0.08, bounds: [0.0, 0.3]}\n"
+         "scenarios:\n  - {name: walk, speed_m_s: 1.5, duration_s: 5, warmup_s: 2, perturb_seeds: [0]}\n"
+         "objective: {survival: 100, speed_error: 10, limit_cycle: 1}\nconstraints: {max_multiplier: " +
+         std::to_string(maxMultiplier) + "}\noptimizer: {algorithm: LN_SBPLX, max_evaluations: 2, initial_step: 0.1}\n";
+}
+}  // namespace
+
+TEST(CliTuneCycle, MultiplierIsAnObjectiveTermAndAConstraint) {
+  const std::string d = freshTempDir("tune_cycle");
+  std::ofstream(d + "/ok.yaml") << problem("cyc-ok", 1.0);
+  const auto r = runCli("tune --quiet " + d + "/ok.yaml --out " + d + "/ok --threads 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const YAML::Node best = YAML::LoadFile(d + "/ok/best.yaml");
+  const double m = best["stages"][0]["terms"]["limit_cycle"].as<double>();
+  EXPECT_GT(m, 0.0);
+  EXPECT_LT(m, 1.0);
+  EXPECT_TRUE(best["stages"][0]["feasible"].as<bool>());
+
+  std::ofstream(d + "/strict.yaml") << problem("cyc-strict", 0.01);
+  const auto r2 = runCli("tune --quiet " + d + "/strict.yaml --out " + d + "/strict --threads 1");
+  ASSERT_EQ(r2.code, 0) << r2.out;
+  const YAML::Node b2 = YAML::LoadFile(d + "/strict/best.yaml");
+  EXPECT_FALSE(b2["stages"][0]["feasible"].as<bool>());
+}
