@@ -22,9 +22,9 @@ struct Recorded {
   std::vector<double> times;
   Recorded() {
     const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-    model = loadUrdf(urdf);
-    attachUrdfCollisions(model, urdf);
-    config = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
+    sim::LoadedRobot r = sim::loadRobot(urdf);
+    model = std::move(r.model);
+    config = std::move(r.config);
     // Two seconds of a 1.5 m/s trot: every control input, replayed below.
     sim::Simulation s(model, config);
     TrotController c(model, config, ControllerParams{}, StanceMode::OscClosed, 1.5);

@@ -55,15 +55,15 @@ int run(const Options& o) {
     if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
     params = ControllerParams::load(o.params);
     modelPath = o.model;
-    configPath = std::filesystem::path(o.model).replace_extension(".yaml").string();
+    configPath = sim::robotConfigPathFor(o.model);
     controller = o.controller;
     if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
     if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
   }
   const StanceMode mode = TrotController::modeFromName(controller);
-  Model model = loadUrdf(modelPath);
-  attachUrdfCollisions(model, modelPath);
-  const RobotConfig config = sim::loadRobotConfig(configPath, model);
+  const sim::LoadedRobot robot = sim::loadRobot(modelPath, configPath);
+  const Model& model = robot.model;
+  const RobotConfig& config = robot.config;
 
   cycle::CycleAnalysisOptions co;
   co.trot.settleTime = o.settle;
@@ -109,9 +109,9 @@ int run(const Options& o) {
 // settled TOF point's multipliers without the Ceres solve, steps from its scatter over 8 strides; about a second) of
 // the scenario's speed on the nominal model. NaN (capped by the objective) if none.
 double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
-  Model model = loadUrdf(problem.model);
-  attachUrdfCollisions(model, problem.model);
-  const RobotConfig config = sim::loadRobotConfig(problem.robotConfig, model);
+  const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
+  const Model& model = robot.model;
+  const RobotConfig& config = robot.config;
   cycle::CycleAnalysisOptions co;
   co.quick = true;
   co.trot.settleTime = 8;

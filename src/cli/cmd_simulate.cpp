@@ -30,10 +30,9 @@ struct Options {
 
 int run(const Options& o) {
   const std::string modelPath = o.model.empty() ? defaultModelPath() : o.model;
-  Model model = loadUrdf(modelPath);
-  attachUrdfCollisions(model, modelPath);
-  const std::string cfgPath = o.config.empty() ? sim::robotConfigPathFor(modelPath) : o.config;
-  const RobotConfig cfg = sim::loadRobotConfig(cfgPath, model);
+  const sim::LoadedRobot robot = sim::loadRobot(modelPath, o.config);
+  const Model& model = robot.model;
+  const RobotConfig& cfg = robot.config;
   if (o.out.empty()) throw InputError("", "--out", "an output folder");
 
   ControllerContext ctx{model, cfg, o.rate, o.params, o.speed};

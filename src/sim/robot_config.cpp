@@ -6,6 +6,8 @@
 #include <filesystem>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/model/urdf.hpp"
+#include "gaittune/model/urdf_collision.hpp"
 
 namespace gaittune::sim {
 
@@ -112,6 +114,14 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
     if (c.knees.empty()) throw InputError(path, k + "joints", "at least one knee joint (none named *knee*)");
   }
   return c;
+}
+
+LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath) {
+  LoadedRobot r;
+  r.model = loadUrdf(urdfPath);
+  attachUrdfCollisions(r.model, urdfPath);
+  r.config = loadRobotConfig(yamlPath.empty() ? robotConfigPathFor(urdfPath) : yamlPath, r.model);
+  return r;
 }
 
 }  // namespace gaittune::sim

@@ -56,9 +56,9 @@ Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleHook c
   for (int s = 0; s < static_cast<int>(scenarios_.size()); ++s)
     for (auto seed : scenarios_[s].seeds) runs_.push_back({s, seed});
   Robot& r = *robot_;
-  r.model = loadUrdf(problem.model);
-  attachUrdfCollisions(r.model, problem.model);
-  r.config = sim::loadRobotConfig(problem.robotConfig, r.model);
+  sim::LoadedRobot loaded = sim::loadRobot(problem.model, problem.robotConfig);
+  r.model = std::move(loaded.model);
+  r.config = std::move(loaded.config);
   for (const Scenario& sc : scenarios_) {
     r.simModels.push_back(sc.massScale == 1 ? r.model : scaledMass(r.model, sc.massScale));
     sim::SimOptions so = problem.simOptions;

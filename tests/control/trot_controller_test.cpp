@@ -26,9 +26,9 @@ struct Robot {
   RobotConfig config;
   Robot() {
     const std::string urdf = kSrc + "/models/quadruped.urdf";
-    model = loadUrdf(urdf);
-    attachUrdfCollisions(model, urdf);
-    config = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
+    sim::LoadedRobot r = sim::loadRobot(urdf);
+    model = std::move(r.model);
+    config = std::move(r.config);
   }
 };
 const Robot& robot() {

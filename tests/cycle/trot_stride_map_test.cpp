@@ -20,10 +20,9 @@ struct Robot {
   Model model;
   RobotConfig config;
   Robot() {
-    const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-    model = loadUrdf(urdf);
-    attachUrdfCollisions(model, urdf);
-    config = sim::loadRobotConfig(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.yaml", model);
+    sim::LoadedRobot r = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
+    model = std::move(r.model);
+    config = std::move(r.config);
   }
 };
 const Robot& robot() {

@@ -25,9 +25,9 @@ struct Quadruped {
   RobotConfig config;
   Quadruped() {
     const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-    model = loadUrdf(urdf);
-    attachUrdfCollisions(model, urdf);
-    config = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
+    sim::LoadedRobot r = sim::loadRobot(urdf);
+    model = std::move(r.model);
+    config = std::move(r.config);
   }
 };
 

@@ -17,6 +17,14 @@ std::string robotConfigPathFor(const std::string& urdfPath);
 // field but joints is required). Throws InputError(file, field, expected) on a missing or bad field.
 RobotConfig loadRobotConfig(const std::string& yamlPath, const Model& model);
 
+// A simulated robot as the verbs, the tuner, the tests and the benchmarks load it: the URDF with its collision
+// shapes and the YAML beside it (or yamlPath). The config's indices refer to this model.
+struct LoadedRobot {
+  Model model;
+  RobotConfig config;
+};
+LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath = "");
+
 // A config without a file: feet by name, no spring, zero stand pose (tests, free-floating models).
 RobotConfig defaultRobotConfig(const Model& model);
 
