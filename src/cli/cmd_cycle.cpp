@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 struct Options {
   std::string best, params, controller = "osc-closed", model = "models/quadruped.urdf", out;
-  double speed = NAN, settle = 10, stepFraction = 0.5, perturbation = 10.0;
+  double speed = NAN, settle = 10, stepFraction = 0.5, perturbation = 10.0, muStatic = NAN, muKinetic = NAN;
   int stage = -1, iterations = 15, pairs = 0;
   bool json = false, plots = true;
 };
@@ -67,6 +68,13 @@ int run(const Options& o) {
 
   cycle::CycleAnalysisOptions co;
   co.trot.settleTime = o.settle;
+  // Diagnostics: other friction coefficients than the paper's (e.g. equal ones: no static/kinetic switching).
+  for (auto [v, name, dst] : {std::tuple{o.muStatic, "--mu-static", &co.trot.sim.frictionStatic},
+                              std::tuple{o.muKinetic, "--mu-kinetic", &co.trot.sim.frictionKinetic}}) {
+    if (std::isnan(v)) continue;
+    if (!(v > 0 && v <= 2)) throw InputError("", name, "a friction coefficient in (0, 2]");
+    *dst = v;
+  }
   co.stepFraction = o.stepFraction;
   co.perturbation = o.perturbation;
   co.jacobianPairs = o.pairs;
@@ -140,6 +148,8 @@ const Registrar reg(
           ->capture_default_str();
       app.add_option("--pairs", o->pairs, "multipliers from a regression Jacobian over this many +- perturbations")
           ->capture_default_str();
+      app.add_option("--mu-static", o->muStatic, "diagnostic: static friction coefficient (default 0.75)");
+      app.add_option("--mu-kinetic", o->muKinetic, "diagnostic: kinetic friction coefficient (default 0.6)");
       app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
       app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
