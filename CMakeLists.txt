@@ -98,8 +98,17 @@ endif()
 add_library(gaittune_lib INTERFACE)
 target_link_libraries(gaittune_lib INTERFACE ${GAITTUNE_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
 
+# GAITTUNE_CODE_HASH (generated/code_hash.hpp) on every build: the study store refuses to resume other code's study.
+add_custom_target(code_hash
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/code_hash.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/code_hash.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/code_hash.hpp
+  COMMENT "code hash")
+
 file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(gaittune ${cli_srcs})
+add_dependencies(gaittune code_hash)
+target_include_directories(gaittune PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(gaittune PRIVATE ${GAITTUNE_WARNINGS})
 target_compile_definitions(gaittune PRIVATE GAITTUNE_VERSION="${PROJECT_VERSION}"
                                             GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "code_hash.hpp"
 #include "command.hpp"
 #include "gaittune/tune/results.hpp"
 #include "gaittune/tune/tuner.hpp"
@@ -59,6 +60,7 @@ int run(const Options& o) {
   to.resume = o.resume;
   to.threads = o.threads;
   to.projectVersion = GAITTUNE_VERSION;
+  to.codeHash = GAITTUNE_CODE_HASH;
   to.cancel = &gStop;
   if (!o.quiet)
     to.onProgress = [tty](const tune::Progress& p) {

@@ -77,13 +77,19 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
       " PRIMARY KEY(evaluation, run));"
       "CREATE TABLE IF NOT EXISTS metrics(evaluation INTEGER NOT NULL REFERENCES evaluations(id), run INTEGER NOT NULL,"
       " name TEXT NOT NULL, value REAL, PRIMARY KEY(evaluation, run, name));");
-  // Meta: written once; a store of another problem is refused.
-  const auto it = meta.find("problem_hash");
+  // Meta: written once; a store of another problem, or made by other code, is refused.
   const std::string stored = this->meta("problem_hash");
-  if (!stored.empty() && it != meta.end() && stored != it->second)
-    throw InputError(path, "problem_hash",
-                     "a study of the same problem (the store has " + stored + ", the problem file now hashes to " +
-                         it->second + "; run without --resume to start a new study)");
+  for (const char* guarded : {"problem_hash", "code_hash"}) {
+    const auto it = meta.find(guarded);
+    const std::string was = this->meta(guarded);
+    if (was.empty() || it == meta.end() || it->second.empty() || was == it->second) continue;
+    throw InputError(path, guarded,
+                     std::string(guarded) == "problem_hash"
+                         ? "a study of the same problem (the store has " + was + ", the problem file now hashes to " +
+                               it->second + "; run without --resume to start a new study)"
+                         : "a study made by this build's code (the store has " + was + ", this build is " + it->second +
+                               ": its evaluations may differ now; run without --resume to start a new study)");
+  }
   if (stored.empty()) {
     SQLite::Transaction tr(*db_);
     SQLite::Statement ins(*db_, "INSERT OR REPLACE INTO study(key, value) VALUES(?, ?)");

@@ -101,6 +101,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
                                        {"problem_file", problem.file},
                                        {"problem_hash", hash},
                                        {"project_version", options.projectVersion},
+                                       {"code_hash", options.codeHash},
                                        {"seed", std::to_string(problem.optimizer.seed)}});
   std::vector<std::string> names;
   for (const auto& t : problem.params) names.push_back(t.name);

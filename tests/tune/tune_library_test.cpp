@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/tune/evaluate.hpp"
@@ -171,6 +173,23 @@ TEST(Tuner, GainScheduleWarmStartsEachSpeedFromTheNeighbour) {
   EXPECT_EQ(s.stages[1].initial.values, s.stages[0].best.values);
   // The second stage really simulated its own speed.
   EXPECT_EQ(s.stages[1].best.runs[0].context.commandedSpeed, 1.0);
+}
+
+TEST(StudyStore, RefusesAStudyOfAnotherProblemOrOtherCode) {
+  const std::string path = freshDir("guard") + "/study.sqlite";
+  { StudyStore s(path, {{"problem_hash", "p1"}, {"code_hash", "c1"}}); }
+  { StudyStore same(path, {{"problem_hash", "p1"}, {"code_hash", "c1"}}); }  // the same study opens again
+  for (const auto& [field, meta] : std::vector<std::pair<std::string, std::map<std::string, std::string>>>{
+           {"code_hash", {{"problem_hash", "p1"}, {"code_hash", "c2"}}},
+           {"problem_hash", {{"problem_hash", "p2"}, {"code_hash", "c1"}}}}) {
+    try {
+      StudyStore other(path, meta);
+      ADD_FAILURE() << "accepted a study with another " << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field);
+      EXPECT_EQ(e.file(), path);
+    }
+  }
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 //
 // Schema (version 1; problems/README.md repeats it):
 //   study(key TEXT PRIMARY KEY, value TEXT)            schema_version, problem_name, problem_file, problem_hash,
-//                                                      project_version, seed, created_utc
+//                                                      project_version, code_hash, seed, created_utc
 //   evaluations(id INTEGER PRIMARY KEY,                1, 2, ... in the order evaluations finished
 //               stage INTEGER, speed_m_s REAL,         gain-schedule stage and its speed (NULL: no schedule)
 //               x_key TEXT,                            the unit-box point, bit-exact: hex of the IEEE-754 doubles
@@ -34,7 +34,8 @@ namespace gaittune::tune {
 class StudyStore {
  public:
   // Opens (creating if needed) the database. meta: key/values written on creation; an existing store whose
-  // problem_hash differs from meta's is refused (InputError): its points belong to another problem.
+  // problem_hash or code_hash differs from meta's is refused (InputError): its points belong to another problem
+  // or were computed by other code. A store written before code_hash existed is accepted.
   StudyStore(const std::string& path, const std::map<std::string, std::string>& meta);
   ~StudyStore();
   StudyStore(const StudyStore&) = delete;

@@ -55,6 +55,7 @@ struct TuneOptions {
   bool resume = false;    // false: an existing store is moved aside (study.sqlite.prev) first
   int threads = 0;        // 0: all cores
   std::string projectVersion;
+  std::string codeHash;  // GAITTUNE_CODE_HASH of the build: --resume refuses a study made by other code
   CycleHook cycle;                            // issue 6: the limit-cycle multiplier (objective.limit_cycle)
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop after saving
   std::function<void(const Progress&)> onProgress;
