@@ -9,6 +9,7 @@
 
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
+#include "gaittune/sim/simulate.hpp"
 
 namespace gaittune::cycle {
 
@@ -204,8 +205,9 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
       os.channels[0].push_back(s.state.q[2]);
       os.channels[1].push_back(vW.x());
       os.channels[2].push_back(vW.z());
-      os.channels[3].push_back(std::atan2(R(2, 1), R(2, 2)));
-      os.channels[4].push_back(std::asin(std::clamp(-R(2, 0), -1.0, 1.0)));
+      const Vec3 rpy = sim::rollPitchYaw(s.state.baseOrientation());
+      os.channels[3].push_back(rpy[0]);
+      os.channels[4].push_back(rpy[1]);
     }
     OrbitFitOptions oo;
     oo.periodGuess = T;
@@ -354,10 +356,10 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
     for (const auto& s : a.orbitSamples) {
       const Mat3 R = s.state.baseOrientation().normalized().toRotationMatrix();
       const Vec3 vW = R * s.state.nu.segment<3>(3);
+      const Vec3 rpy = sim::rollPitchYaw(s.state.baseOrientation());
       const double d = 180 / M_PI;
       w.row({s.t, s.state.q[2], a.orbit.value(0, s.t), vW.x(), a.orbit.value(1, s.t), vW.z(), a.orbit.value(2, s.t),
-             std::atan2(R(2, 1), R(2, 2)) * d, a.orbit.value(3, s.t) * d,
-             std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) * d, a.orbit.value(4, s.t) * d});
+             rpy[0] * d, a.orbit.value(3, s.t) * d, rpy[1] * d, a.orbit.value(4, s.t) * d});
     }
     w.close();
   }

@@ -86,7 +86,8 @@ bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eige
     }
     if (!a.ok || !b.ok) {
       if (message)
-        *message = "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
+        *message =
+            "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
       return false;
     }
     J.col(j) = (a.x - b.x) / (2 * h);

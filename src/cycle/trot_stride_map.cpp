@@ -7,6 +7,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
 #include "gaittune/sim/run_setup.hpp"
+#include "gaittune/sim/simulate.hpp"
 
 namespace gaittune::cycle {
 
@@ -14,9 +15,6 @@ namespace {
 constexpr const char* kFeet[] = {"lf", "rf", "lh", "rh"};
 constexpr double kSectionVz = -1e-6;  // m/s: just past the crossing, so the controller's TOF test fires
 
-Vec3 eulerZYX(const Mat3& R) {
-  return Vec3(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0)));
-}
 double worldVz(const RobotState& s) {
   return (s.baseOrientation().normalized().toRotationMatrix() * s.nu.segment<3>(3)).z();
 }
@@ -126,16 +124,11 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
     deltaPrev = sim_->kneeDelta();
     vzPrev = vz;
     sim_->step(cmd);
-    const RobotState& n = sim_->state();
-    const Vec3 e = eulerZYX(n.baseOrientation().normalized().toRotationMatrix());
-    const char* why = sim_->contacts().bodyContact                                               ? "body contact"
-                      : std::abs(e[0]) > options.fallAngle || std::abs(e[1]) > options.fallAngle ? "roll/pitch"
-                      : n.q[2] < options.fallHeightFraction * h0                                 ? "height"
-                                                                                                 : nullptr;
-    if (why)
+    if (const char* why = fallReason(*sim_, h0))
       throw NoCycle("the trot fell (" + std::string(why) + ") at t = " + std::to_string(sim_->time()) +
                     " s of the settling run: there is no stable cycle");
     if (sim_->time() > options.settleTime - 1.0) {
+      const RobotState& n = sim_->state();
       vxSum += (n.baseOrientation().normalized().toRotationMatrix() * n.nu.segment<3>(3)).x();
       ++vxN;
     }
@@ -146,7 +139,7 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
 Eigen::VectorXd TrotStrideMap::reduce(const RobotState& s, const Eigen::VectorXd& kneeDelta) const {
   Eigen::VectorXd r(nRobot_);
   const Mat3 R = s.baseOrientation().normalized().toRotationMatrix();
-  const Vec3 e = eulerZYX(R);
+  const Vec3 e = sim::rollPitchYaw(s.baseOrientation());
   const Vec3 vW = R * s.nu.segment<3>(3);
   const double c = std::cos(e[2]), sn = std::sin(e[2]);
   r[0] = s.q[2];
@@ -202,16 +195,29 @@ Eigen::VectorXd TrotStrideMap::mirror(const Eigen::VectorXd& x) const {
   return y;
 }
 
-bool TrotStrideMap::run(const Eigen::VectorXd& x, double duration, std::vector<StrideSample>& record) const {
-  if (x.size() != dimension() || !x.allFinite()) return false;
+const char* TrotStrideMap::fallReason(const sim::Simulation& sim, double height) const {
+  const Vec3 e = sim::rollPitchYaw(sim.state().baseOrientation());
+  if (sim.contacts().bodyContact) return "body contact";
+  if (std::abs(e[0]) > options_.fallAngle || std::abs(e[1]) > options_.fallAngle) return "roll/pitch";
+  if (sim.state().q[2] < options_.fallHeightFraction * height) return "height";
+  return nullptr;
+}
+
+TrotController TrotStrideMap::startAt(const Eigen::VectorXd& x) const {
   Eigen::VectorXd delta(static_cast<int>(config_.knees.size()));
   for (int f = 0; f < 4; ++f) delta[kneeSlot_[f]] = x[8 + 2 * nj_ + f];
-  sim::Simulation& sim = *sim_;
-  sim.setState(robotState(x));
-  sim.setKneeDelta(delta);
-  sim.setTime(tRef_);
+  sim_->setState(robotState(x));
+  sim_->setKneeDelta(delta);
+  sim_->setTime(tRef_);
   TrotController c(*refCtrl_);
   c.setMemory(tRef_, x.tail(nMemory_));
+  return c;
+}
+
+bool TrotStrideMap::run(const Eigen::VectorXd& x, double duration, std::vector<StrideSample>& record) const {
+  if (x.size() != dimension() || !x.allFinite()) return false;
+  sim::Simulation& sim = *sim_;
+  TrotController c = startAt(x);
   Commands cmd;
   cmd.resize(model_, config_);
   const long steps = std::lround(duration / sim.dt());
@@ -220,10 +226,7 @@ bool TrotStrideMap::run(const Eigen::VectorXd& x, double duration, std::vector<S
     for (int f = 0; f < 4; ++f) record.back().contact[f] = sim.contacts().feet[f].inContact;
     c.compute(sim.time(), sim.state(), sim.contacts(), cmd);
     sim.step(cmd);
-    const Vec3 e = eulerZYX(sim.state().baseOrientation().normalized().toRotationMatrix());
-    if (sim.contacts().bodyContact || std::abs(e[0]) > options_.fallAngle || std::abs(e[1]) > options_.fallAngle ||
-        sim.state().q[2] < options_.fallHeightFraction * zRef_)
-      return false;
+    if (fallReason(sim, zRef_)) return false;
   }
   return true;
 }
@@ -234,15 +237,8 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
     out.message = "not a finite point of the stride map";
     return out;
   }
-  const RobotState s0 = robotState(x);
-  Eigen::VectorXd delta(static_cast<int>(config_.knees.size()));
-  for (int f = 0; f < 4; ++f) delta[kneeSlot_[f]] = x[8 + 2 * nj_ + f];
   sim::Simulation& sim = *sim_;
-  sim.setState(s0);
-  sim.setKneeDelta(delta);
-  sim.setTime(tRef_);
-  TrotController c(*refCtrl_);
-  c.setMemory(tRef_, x.tail(nMemory_));
+  TrotController c = startAt(x);
   Commands cmd;
   cmd.resize(model_, config_);
   const double dt = sim.dt();
@@ -294,11 +290,8 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
     deltaPrev = sim.kneeDelta();
     vzPrev = vz;
     sim.step(cmd);
-    const RobotState& n = sim.state();
-    const Vec3 e = eulerZYX(n.baseOrientation().normalized().toRotationMatrix());
-    if (sim.contacts().bodyContact || std::abs(e[0]) > options_.fallAngle || std::abs(e[1]) > options_.fallAngle ||
-        n.q[2] < options_.fallHeightFraction * zRef_) {
-      out.message = "fell at " + std::to_string(sim.time() - tRef_) + " s into the stride";
+    if (const char* why = fallReason(sim, zRef_)) {
+      out.message = "fell (" + std::string(why) + ") at " + std::to_string(sim.time() - tRef_) + " s into the stride";
       return out;
     }
   }

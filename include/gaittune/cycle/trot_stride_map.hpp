@@ -78,6 +78,10 @@ class TrotStrideMap final : public StrideMap {
 
  private:
   Eigen::VectorXd reduce(const RobotState& s, const Eigen::VectorXd& kneeDelta) const;
+  // Sets the simulation to x (time tRef_) and returns the reference controller carrying x's memory.
+  TrotController startAt(const Eigen::VectorXd& x) const;
+  // Why the simulation's current state is a fall (body contact, tilt, height below the fraction of `height`).
+  const char* fallReason(const sim::Simulation& sim, double height) const;
   void mirrorRobot(Eigen::Ref<Eigen::VectorXd> r) const;
   const Model& model_;
   const RobotConfig& config_;
