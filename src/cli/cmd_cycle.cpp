@@ -2,9 +2,13 @@
 // stride map (Ceres), its Floquet multipliers, the measured decay of a perturbation, the Fourier fit of the
 // steady orbit; cycle.json and plots. Exit 0: a stable cycle; 3: no stable cycle (the reason is printed).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <tuple>
 
 #include "command.hpp"
@@ -116,17 +120,48 @@ int run(const Options& o) {
 // objective.limit_cycle / constraints.max_multiplier of a problem: the quick analysis (8 s settling trot, the
 // settled TOF point's multipliers without the Ceres solve, steps from its scatter over 8 strides; about a second) of
 // the scenario's speed on the nominal model. NaN (capped by the objective) if none.
-double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
+double quickMultiplierUncached(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
   const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
-  const Model& model = robot.model;
-  const RobotConfig& config = robot.config;
   cycle::CycleAnalysisOptions co;
   co.quick = true;
   co.trot.settleTime = 8;
   co.reproduceStrides = 8;
-  const cycle::CycleAnalysis a =
-      cycle::analyseTrotCycle(model, config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
+  const cycle::CycleAnalysis a = cycle::analyseTrotCycle(
+      robot.model, robot.config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
   return a.cycle ? a.floquet.maxMagnitude : NAN;
+}
+
+// The value does not depend on a run's perturbation seed, so the runs of one evaluation share it: the first run
+// of a (model, controller, speed, parameters) computes it, concurrent ones wait for that result.
+double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_future<double>> cache;
+  char speed[32];
+  std::snprintf(speed, sizeof speed, "%.17g", sc.speed);
+  const std::string key =
+      problem.model + "|" + problem.robotConfig + "|" + problem.controller + "|" + speed + "|" + params.toYaml();
+  std::promise<double> mine;
+  std::shared_future<double> result;
+  bool compute = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+      result = mine.get_future().share();
+      cache.emplace(key, result);
+      compute = true;
+    } else {
+      result = it->second;
+    }
+  }
+  if (compute) {
+    try {
+      mine.set_value(quickMultiplierUncached(problem, params, sc));
+    } catch (...) {
+      mine.set_exception(std::current_exception());
+    }
+  }
+  return result.get();  // rethrows the computing run's exception
 }
 const bool hookInstalled = (tune::installCycleHook(quickMultiplier), true);
 
