@@ -5,8 +5,6 @@
 
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
@@ -15,19 +13,14 @@ namespace gaittune {
 namespace {
 
 struct Recorded {
-  Model model;
-  RobotConfig config;
+  sim::LoadedRobot robot = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   std::vector<RobotState> states;
   std::vector<ContactReadings> contacts;
   std::vector<double> times;
   Recorded() {
-    const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-    sim::LoadedRobot r = sim::loadRobot(urdf);
-    model = std::move(r.model);
-    config = std::move(r.config);
     // Two seconds of a 1.5 m/s trot: every control input, replayed below.
-    sim::Simulation s(model, config);
-    TrotController c(model, config, ControllerParams{}, StanceMode::OscClosed, 1.5);
+    sim::Simulation s(robot.model, robot.config);
+    TrotController c(robot.model, robot.config, ControllerParams{}, StanceMode::OscClosed, 1.5);
     sim::startRun(s, c, sim::startState(s, {}));
     sim::SimulateOptions opt;
     opt.duration = 2.0;
@@ -48,9 +41,9 @@ const Recorded& recorded() {
 // The whole control step, replaying the recorded inputs in order (the phase machine sees a real gait).
 void BM_TrotControlStep(benchmark::State& st, StanceMode mode) {
   const Recorded& r = recorded();
-  TrotController c(r.model, r.config, ControllerParams{}, mode, 1.5);
+  TrotController c(r.robot.model, r.robot.config, ControllerParams{}, mode, 1.5);
   Commands cmd;
-  cmd.resize(r.model, r.config);
+  cmd.resize(r.robot.model, r.robot.config);
   size_t i = 0;
   c.reset(r.states[0], r.times[0]);
   long active = 0;
@@ -74,13 +67,13 @@ BENCHMARK_CAPTURE(BM_TrotControlStep, hip_torque, StanceMode::HipTorque);
 // The closed-chain algorithm alone on the stance states (the paper's 13.1 us part).
 void BM_OscClosedStancePair(benchmark::State& st) {
   const Recorded& r = recorded();
-  DynamicsWorkspace ws(r.model);
-  OperationalSpace os(r.model.nv);
-  const double M = groundMassHeuristic(r.model);
-  const int frames[2] = {r.config.feet[0], r.config.feet[3]};
+  DynamicsWorkspace ws(r.robot.model);
+  OperationalSpace os(r.robot.model.nv);
+  const double M = groundMassHeuristic(r.robot.model);
+  const int frames[2] = {r.robot.config.feet[0], r.robot.config.feet[3]};
   size_t i = r.states.size() / 2;
   for (auto _ : st) {
-    oscClosedRecursive(r.model, ws, r.states[i].q, r.states[i].nu, frames, M, os);
+    oscClosedRecursive(r.robot.model, ws, r.states[i].q, r.states[i].nu, frames, M, os);
     benchmark::DoNotOptimize(os.b.data());
     if (++i == r.states.size()) i = 0;
   }

@@ -10,8 +10,6 @@
 #include "gaittune/control/stand_controller.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
@@ -19,18 +17,8 @@
 namespace gaittune {
 namespace {
 
-struct Quadruped {
-  Model model;
-  RobotConfig config;
-  Quadruped() {
-    const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-    sim::LoadedRobot r = sim::loadRobot(urdf);
-    model = std::move(r.model);
-    config = std::move(r.config);
-  }
-};
-const Quadruped& quadruped() {
-  static const Quadruped q;
+const sim::LoadedRobot& quadruped() {
+  static const sim::LoadedRobot q = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   return q;
 }
 
@@ -67,7 +55,7 @@ class LoadedController final : public Controller {
 };
 
 void run(benchmark::State& state, bool trot) {
-  const Quadruped& q = quadruped();
+  const sim::LoadedRobot& q = quadruped();
   sim::SimOptions opt;
   opt.solverIterations = static_cast<int>(state.range(0));
   double simulated = 0, wall = 0, bullet = 0, ctrl = 0, drift = 0, grf = 0, pen = 0;

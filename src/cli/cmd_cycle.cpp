@@ -14,8 +14,6 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/results.hpp"

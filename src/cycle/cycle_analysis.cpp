@@ -238,6 +238,13 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
 
 nlohmann::ordered_json CycleAnalysis::toJson() const {
   using J = nlohmann::ordered_json;
+  // A per-coordinate vector as {name: value} (empty object if it is not one value per coordinate).
+  auto named = [&](const Eigen::VectorXd& v) {
+    J o = J::object();
+    if (v.size() == static_cast<int>(names.size()))
+      for (size_t i = 0; i < names.size(); ++i) o[names[i]] = v[i];
+    return o;
+  };
   J j;
   j["cycle"] = cycle;
   j["stable"] = stable;
@@ -256,15 +263,9 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
     f["seconds"] = fixedPoint.seconds;
     f["step_duration_s"] = fixedPoint.strideDuration;
     f["ceres"] = fixedPoint.ceresSummary;
-    J xs = J::object(), sc = J::object(), rs = J::object();
-    for (size_t i = 0; i < names.size() && i < size_t(fixedPoint.x.size()); ++i) {
-      xs[names[i]] = fixedPoint.x[i];
-      sc[names[i]] = scale[i];
-      if (fixedPoint.residual.size() == fixedPoint.x.size()) rs[names[i]] = fixedPoint.residual[i];
-    }
-    f["x"] = xs;
-    f["residual"] = rs;
-    f["scale"] = sc;
+    f["x"] = named(fixedPoint.x);
+    f["residual"] = named(fixedPoint.residual);
+    f["scale"] = named(scale);
     j["fixed_point"] = f;
   }
   J m = J::array();
@@ -275,18 +276,11 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   }
   j["multipliers"] = m;
   j["floquet_seconds"] = floquetSeconds;
-  if (jacobianSteps.size() == static_cast<int>(names.size())) {
-    J st = J::object();
-    for (size_t i = 0; i < names.size(); ++i) st[names[i]] = jacobianSteps[i];
-    j["jacobian_steps"] = st;
-  }
+  if (jacobianSteps.size()) j["jacobian_steps"] = named(jacobianSteps);
   j["reproduce_scaled_distance"] = reproduce;
   j["noise_band_scaled"] = noiseBand;  // mean scaled distance of the reproduction strides from x*
-  if (spread.size() == static_cast<int>(names.size())) {
-    J sp = J::object();
-    for (size_t i = 0; i < names.size(); ++i) sp[names[i]] = spread[i];
-    j["reproduce_spread"] = sp;  // largest |x_k - x*| per coordinate over the reproduction strides (physical units)
-  }
+  // largest |x_k - x*| per coordinate over the reproduction strides (physical units)
+  if (spread.size()) j["reproduce_spread"] = named(spread);
   j["decay"] = {{"measured_rate", std::isfinite(decayRateMeasured) ? J(decayRateMeasured) : J(nullptr)},
                 {"linear_prediction_rate", std::isfinite(decayRatePredicted) ? J(decayRatePredicted) : J(nullptr)},
                 {"max_multiplier_magnitude", cycle ? J(floquet.maxMagnitude) : J(nullptr)},

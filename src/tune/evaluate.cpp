@@ -7,8 +7,6 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"

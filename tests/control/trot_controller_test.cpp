@@ -11,8 +11,6 @@
 #include "gaittune/control/stand_controller.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -21,24 +19,14 @@ namespace {
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-struct Robot {
-  Model model;
-  RobotConfig config;
-  Robot() {
-    const std::string urdf = kSrc + "/models/quadruped.urdf";
-    sim::LoadedRobot r = sim::loadRobot(urdf);
-    model = std::move(r.model);
-    config = std::move(r.config);
-  }
-};
-const Robot& robot() {
-  static const Robot r;
+const sim::LoadedRobot& robot() {
+  static const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
   return r;
 }
 
 // The stand pose with the foot spheres resting on flat ground, knee actuators where the controller wants them.
 void placeStanding(sim::Simulation& s, Controller& c) {
-  const Robot& r = robot();
+  const sim::LoadedRobot& r = robot();
   RobotState x = s.state();
   x.q.tail(r.model.numJoints()) = r.config.standPose;
   DynamicsWorkspace ws(r.model);
@@ -57,7 +45,7 @@ void placeStanding(sim::Simulation& s, Controller& c) {
 class ThreeControllers : public testing::TestWithParam<StanceMode> {};
 
 TEST_P(ThreeControllers, TrotFiveSecondsWithoutError) {
-  const Robot& r = robot();
+  const sim::LoadedRobot& r = robot();
   sim::Simulation s(r.model, r.config);
   TrotController c(r.model, r.config, ControllerParams{}, GetParam(), 1.0);
   placeStanding(s, c);
@@ -100,7 +88,7 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
   // springs): J~^T S_st^T is 6 x 12 of full rank 6, so Eq. 55 can realise any task acceleration. (With the
   // ab/ad and hip joints alone the vertical direction's singular value falls below the 1/100 cut: vertical
   // force needs the knees.)
-  const Robot& r = robot();
+  const sim::LoadedRobot& r = robot();
   sim::SimOptions so;
   so.contactStiffness = 0;  // rigid: the big-ground-inertia model pins the feet
   so.solverIterations = 100;
@@ -163,7 +151,7 @@ TEST(StanceTorques, PairStanceActsAsTheClosedChainModelPredicts) {
   // One diagonal pair planted (rigid contact), the other retracted in the air: J~^T S_st^T is 6 x 4 (rank 4). The
   // controller's stance torques change the torso acceleration by Lambda~^-1 J~^T S_st^T tau_st, as the
   // closed-chain model says, measured as the difference of two Bullet steps from the same state.
-  const Robot& r = robot();
+  const sim::LoadedRobot& r = robot();
   sim::SimOptions so;
   so.contactStiffness = 0;
   so.solverIterations = 100;

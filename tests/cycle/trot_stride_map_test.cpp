@@ -8,25 +8,14 @@
 #include <cmath>
 
 #include "gaittune/cycle/cycle_analysis.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 
 using namespace gaittune;
 using namespace gaittune::cycle;
 
 namespace {
-struct Robot {
-  Model model;
-  RobotConfig config;
-  Robot() {
-    sim::LoadedRobot r = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
-    model = std::move(r.model);
-    config = std::move(r.config);
-  }
-};
-const Robot& robot() {
-  static const Robot r;
+const sim::LoadedRobot& robot() {
+  static const sim::LoadedRobot r = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   return r;
 }
 ControllerParams params(const char* file) {

@@ -10,8 +10,6 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulation.hpp"
@@ -20,21 +18,12 @@ namespace {
 
 using namespace gaittune;
 
-struct Quadruped {
-  Model model;
-  RobotConfig config;
-  Quadruped() {
-    const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-    sim::LoadedRobot r = sim::loadRobot(urdf);
-    model = std::move(r.model);
-    config = std::move(r.config);
-  }
-};
+sim::LoadedRobot quadruped() { return sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf"); }
 
 class TerrainGeometry : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TerrainGeometry, BulletGroundIsTheDescribedSurface) {
-  const Quadruped q;
+  const sim::LoadedRobot q = quadruped();
   sim::SimOptions opt;
   opt.terrain = sim::Terrain::parse(GetParam());
   sim::Simulation s(q.model, q.config, opt);
@@ -80,7 +69,7 @@ TEST(Terrain, SeedsAreReproducibleAndDistinct) {
 
 // On a slope the start state is lifted so the lowest foot sphere rests on the surface beneath it.
 TEST(Terrain, StartStateRestsOnTheSlope) {
-  const Quadruped q;
+  const sim::LoadedRobot q = quadruped();
   sim::SimOptions opt;
   opt.terrain = sim::Terrain::parse("slope:0.1");
   sim::Simulation s(q.model, q.config, opt);
