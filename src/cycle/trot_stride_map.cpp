@@ -253,7 +253,11 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
     const double t = sim.time(), vz = worldVz(s);
     if (record) record->push_back({t - tRef_, s, {}});
     if (record)
-      for (int f = 0; f < 4; ++f) record->back().contact[f] = sim.contacts().feet[f].inContact;
+      for (int f = 0; f < 4; ++f) {
+        record->back().contact[f] = sim.contacts().feet[f].inContact;
+        record->back().slip[f] = sim.contacts().feet[f].slipSpeed;
+        record->back().kneeDelta = sim.kneeDelta();
+      }
     if (k > 0 && touched && c.phases().inFlight() && vzPrev > 0 && vz <= 0) {
       const double a = vzPrev / (vzPrev - vz);
       const double tSec = t - dt + a * dt;

@@ -48,6 +48,8 @@ struct StrideSample {
   double t = 0;
   RobotState state;
   std::array<bool, 4> contact{};
+  std::array<double, 4> slip{};  // foot contact-point slip speed (m/s)
+  Eigen::VectorXd kneeDelta;     // knee actuator positions (RobotConfig::knees order)
 };
 
 class TrotStrideMap final : public StrideMap {
