@@ -1,6 +1,7 @@
 // gaittune cycle: the trot's limit cycle for a tuned best.yaml (or a parameter file): the fixed point of the
-// stride map (Ceres), its Floquet multipliers, the measured decay of a perturbation, the Fourier fit of the
-// steady orbit; cycle.json and plots. Exit 0: a stable cycle; 3: no stable cycle (the reason is printed).
+// stride map (Ceres), its Floquet multipliers (with a check of the finite-difference step), the reproduction from
+// x*, the measured growth or decay of a small perturbation, the Fourier fit of the steady orbit; cycle.json and plots.
+// Exit 0: a stable cycle; 3: no stable cycle (the reason is printed).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +25,7 @@ namespace {
 
 struct Options {
   std::string best, params, controller = "osc-closed", model = "models/quadruped.urdf", out;
-  double speed = NAN, settle = 10, stepFraction = 0.5, perturbation = 10.0, muStatic = NAN, muKinetic = NAN;
+  double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN;
   int stage = -1, iterations = 15, pairs = 0;
   bool json = false, plots = true;
 };
@@ -100,10 +101,27 @@ int run(const Options& o) {
                   << "i| = " << m.magnitude << "   mostly";
         for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << w << ")";
       }
-      std::cout << "\n  reproduced over " << a.reproduce.size() << " strides: noise band (mean scaled distance) "
-                << a.noiseBand << "\n  perturbation decay per stride: measured " << a.decayRateMeasured
-                << ", linear prediction " << a.decayRatePredicted << ", max |lambda| " << a.floquet.maxMagnitude
-                << "\n  orbit: ";
+      std::cout << "\n  step check: ";
+      if (a.stepChecked)
+        std::cout << "max |lambda| " << a.floquet.maxMagnitude << " at step " << a.stepFraction << ", "
+                  << a.maxMagnitudeStepOver10
+                  << " at step/10; ||J_h - J_h/10|| / ||J_h|| = " << a.stepRelativeDifference
+                  << (a.smooth ? " (smooth)" : " (WARNING: the map is not smooth at this step)")
+                  << "; columns across a jump (retried at h/10, one-sided): " << a.jacobianInfo.shrunk << ", "
+                  << a.jacobianInfo.oneSided << " at step, " << a.jacobianInfoStepOver10.shrunk << ", "
+                  << a.jacobianInfoStepOver10.oneSided << " at step/10";
+      else
+        std::cout << "not done";
+      std::cout << "\n  reproduction over " << a.reproduce.size() << " strides from x*: max scaled distance "
+                << a.reproduceMax << " (band of the iterates, mean " << a.band << "), linear bound " << a.reproduceBound
+                << " from residual " << a.residualScaled << ": "
+                << (a.reproduces ? "reproduces" : "does not reproduce");
+      if (!a.reproduceFailure.empty()) std::cout << " (" << a.reproduceFailure << ")";
+      const double rate = std::isfinite(a.decayRateMeasured) ? a.decayRateMeasured : a.floquet.maxMagnitude;
+      std::cout << "\n  perturbation " << (rate < 1 ? "decay" : "growth") << " per stride (linear regime, "
+                << (a.decay.empty() ? 0 : a.decay.size() - 1) << " strides, " << a.decayStarts << " starts of "
+                << a.perturbation << "): measured " << a.decayRateMeasured << ", linear prediction "
+                << a.decayRatePredicted << ", max |lambda| " << a.floquet.maxMagnitude << "\n  orbit: ";
       if (a.orbit.ok)
         std::cout << "period " << a.orbit.period << " s, order " << a.orbit.order << ", stride length "
                   << a.strideLength << " m, duty factor " << a.dutyFactor << "\n";
@@ -116,14 +134,13 @@ int run(const Options& o) {
 }
 
 // objective.limit_cycle / constraints.max_multiplier of a problem: the quick analysis (8 s settling trot, the
-// settled TOF point's multipliers without the Ceres solve, steps from its scatter over 8 strides; about a second) of
+// settled TOF point's multipliers without the Ceres solve, the default step 1e-3 of the scales; about a second) of
 // the scenario's speed on the nominal model. NaN (capped by the objective) if none.
 double quickMultiplierUncached(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
   const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
   cycle::CycleAnalysisOptions co;
   co.quick = true;
   co.trot.settleTime = 8;
-  co.reproduceStrides = 8;
   const cycle::CycleAnalysis a = cycle::analyseTrotCycle(
       robot.model, robot.config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
   return a.cycle ? a.floquet.maxMagnitude : NAN;
@@ -177,7 +194,8 @@ const Registrar reg(
       app.add_option("--settle", o->settle, "seconds of trot before the section is taken")->capture_default_str();
       app.add_option("--step-fraction", o->stepFraction, "finite-difference step (fraction of each scale)")
           ->capture_default_str();
-      app.add_option("--perturbation", o->perturbation, "scaled size of the decay test's perturbation")
+      app.add_option("--perturbation", o->perturbation,
+                     "largest scaled component of the growth/decay test's perturbation")
           ->capture_default_str();
       app.add_option("--pairs", o->pairs, "multipliers from a regression Jacobian over this many +- perturbations")
           ->capture_default_str();

@@ -21,17 +21,25 @@ double scaledDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const 
   return (a - b).cwiseQuotient(s).norm();
 }
 
-// exp of the least-squares slope of log d_k over the k with d_k above the floor (NaN with fewer than 3 points).
-double geometricRate(const std::vector<double>& d, double floor) {
+// exp of the least-squares slope of log d_k over k = 0..n-1 (NaN with fewer than 3 points or a non-positive d).
+double geometricRate(const std::vector<double>& d, size_t n) {
   double sk = 0, sl = 0, skk = 0, skl = 0;
-  int n = 0;
-  for (size_t k = 0; k < d.size(); ++k) {
-    if (!(d[k] > floor)) break;
-    const double l = std::log(d[k]);
-    sk += k, sl += l, skk += double(k) * k, skl += k * l, ++n;
-  }
+  n = std::min(n, d.size());
   if (n < 3) return NAN;
+  for (size_t k = 0; k < n; ++k) {
+    if (!(d[k] > 0)) return NAN;
+    const double l = std::log(d[k]);
+    sk += k, sl += l, skk += double(k) * k, skl += k * l;
+  }
   return std::exp((n * skl - sk * sl) / (n * skk - sk * sk));
+}
+
+// The dominant multiplier in words: what kind of mode it is.
+std::string modeKind(const Multiplier& m, bool stable) {
+  if (std::abs(m.value.imag()) > 1e-9 * std::max(1.0, m.magnitude))
+    return stable ? "complex pair, oscillatory" : "complex pair, oscillatory growth";
+  if (m.value.real() < 0) return stable ? "real, alternating" : "real, period doubling";
+  return stable ? "real, monotone" : "real, monotone divergence";
 }
 
 std::string fmt(const char* f, double v) {
@@ -45,6 +53,9 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
                                StanceMode mode, double speed, const CycleAnalysisOptions& o) {
   CycleAnalysis a;
   a.speed = speed;
+  a.stepFraction = o.stepFraction;
+  a.perturbation = o.perturbation;
+  a.linearLimit = o.linearLimit;
   auto say = [&](const std::string& m) {
     if (o.progress) o.progress(m);
   };
@@ -89,35 +100,20 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     return a;
   }
   a.cycle = true;
-  // The fixed point reproduces itself (quick mode: the settled point's scatter, for the noise-aware steps).
-  {
-    Eigen::VectorXd x = fp.x;
-    for (int k = 0; k < o.reproduceStrides; ++k) {
-      const StrideStep st = map->apply(x);
-      if (!st.ok) {
-        a.cycle = false;
-        a.verdict = "no stable cycle: the fixed point does not repeat: stride " + std::to_string(k + 1) + " failed (" +
-                    st.message + ")";
-        return a;
-      }
-      x = st.x;
-      a.reproduce.push_back(scaledDistance(x, fp.x, a.scale));
-      const Eigen::VectorXd dev = (x - fp.x).cwiseAbs();
-      a.spread = a.spread.size() ? Eigen::VectorXd(a.spread.cwiseMax(dev)) : dev;
-    }
-  }
+  if (fp.residual.size() == a.scale.size()) a.residualScaled = fp.residual.cwiseQuotient(a.scale).norm();
+
+  // The Floquet Jacobian: central differences at h = stepFraction * s (the map is smooth at that scale;
+  // docs/cycle.md), or the regression one.
   const auto tf = Clock::now();
-  // Finite-difference steps: a fraction of each scale, but at least twice the coordinate's own stride-to-stride
-  // scatter about x* (the simulator's noise, from the reproduction strides; the quick mode has none).
-  Eigen::VectorXd steps = o.stepFraction * a.scale;
-  if (a.spread.size() == steps.size()) steps = steps.cwiseMax(o.noiseStepFactor * a.spread);
-  a.jacobianSteps = steps;
-  if (o.jacobianPairs > 0) {
-    a.floquet = floquetMultipliers(*map, fp.x, o.stepFraction, 3, o.jacobianPairs);
-  } else {
+  a.jacobianSteps = o.stepFraction * a.scale;
+  auto jacobian = [&](double fraction, Eigen::MatrixXd& J, std::string* why, JacobianInfo* info) {
+    if (o.jacobianPairs > 0) return mapJacobianRegression(*map, fp.x, fraction, o.jacobianPairs, 1, J, why);
+    return mapJacobianSteps(*map, fp.x, fraction * a.scale, J, why, info);
+  };
+  {
     Eigen::MatrixXd J;
     std::string why;
-    if (mapJacobianSteps(*map, fp.x, steps, J, &why))
+    if (jacobian(o.stepFraction, J, &why, &a.jacobianInfo))
       a.floquet = floquetFromJacobian(*map, std::move(J));
     else
       a.floquet.message = why;
@@ -136,13 +132,55 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
         (a.stable ? "stable" : "unstable") + std::string(" (quick: settled point) max |lambda| ") + fmt("%.3f", lmax);
     return a;
   }
+  const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
 
-  // A perturbation's decay along the dominant multiplier's eigenvector (its real part), measured, and predicted by
-  // the linear map J^k: the simulated distances should shrink by about max |lambda| per stride until they reach the
-  // map's noise band (the mean scatter of the reproduction above, from 1 ms event timing). Four starts (+-v at the
-  // given size and at twice it) are averaged as d_k / d_0 so the scatter of one run does not decide the rate.
+  // The step check: a Jacobian that changes between h and h / 10 is not the local derivative (a jump or a
+  // nonlinearity within the step), so its multipliers would not be the local ones.
+  if (o.stepCheck) {
+    Eigen::MatrixXd J10;
+    std::string why;
+    if (jacobian(o.stepFraction / 10, J10, &why, &a.jacobianInfoStepOver10)) {
+      const Eigen::MatrixXd Js10 = a.scale.cwiseInverse().asDiagonal() * J10 * a.scale.asDiagonal();
+      a.stepChecked = true;
+      a.stepRelativeDifference = (Js - Js10).norm() / Js.norm();
+      a.smooth = a.stepRelativeDifference <= o.smoothTolerance;
+      const FloquetResult f10 = floquetFromJacobian(*map, std::move(J10));
+      a.maxMagnitudeStepOver10 = f10.ok ? f10.maxMagnitude : NAN;
+      say("step check: max |lambda| " + fmt("%.4f", a.maxMagnitudeStepOver10) + " at step / 10, relative change " +
+          fmt("%.2e", a.stepRelativeDifference));
+    } else {
+      say("step check failed: " + why);
+    }
+  }
+
+  // The unperturbed iterates y_k = P^k(x*): the reproduction (d_k, k <= reproduceStrides) and the reference the
+  // perturbed starts are measured against.
+  std::vector<Eigen::VectorXd> ref{fp.x};
+  for (int k = 0; k < std::max(o.reproduceStrides, o.decayStrides); ++k) {
+    const StrideStep st = map->apply(ref.back());
+    if (!st.ok) {
+      if (k < o.reproduceStrides)
+        a.reproduceFailure = "stride " + std::to_string(k + 1) + " from x* failed (" + st.message + ")";
+      break;
+    }
+    ref.push_back(st.x);
+    if (k >= o.reproduceStrides) continue;
+    a.reproduce.push_back(scaledDistance(st.x, fp.x, a.scale));
+    const Eigen::VectorXd dev = (st.x - fp.x).cwiseAbs();
+    a.spread = a.spread.size() ? Eigen::VectorXd(a.spread.cwiseMax(dev)) : dev;
+  }
+  for (double d : a.reproduce) a.band += d / a.reproduce.size(), a.reproduceMax = std::max(a.reproduceMax, d);
+  if (a.stable) {
+    a.reproduceBound = 2 * a.residualScaled / (1 - lmax) + 1e-9;
+    a.reproduces = a.reproduceFailure.empty() && a.reproduceMax <= a.reproduceBound;
+  }
+
+  // A small perturbation along the dominant multiplier's eigenvector (its real part), in the linear regime:
+  // e_k = |S^-1 (x_k - y_k)| against the unperturbed iterates (so the part of x_k - x* that the fixed point's
+  // residual drives, which grows or settles at the same rates, cancels), until x_k or y_k is farther than
+  // linearLimit from x*. Four starts (+-amp, +-2 amp); the mean of e_k / e_0 over the strides all of them completed
+  // is fitted, and the same strides of |J^k v| / |v| give the prediction.
   {
-    const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
     Eigen::EigenSolver<Eigen::MatrixXd> es(Js);
     int best = 0;
     for (int i = 1; i < Js.rows(); ++i)
@@ -156,39 +194,40 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
       y = Js * y;
       a.decayLinear.push_back(y.norm() / v.norm());
     }
-    std::vector<double> sum(o.decayStrides + 1, 0.0);
-    int complete = 0;
-    double d0 = 0;
+    std::vector<std::vector<double>> series;
     for (double amp : {o.perturbation, -o.perturbation, 2 * o.perturbation, -2 * o.perturbation}) {
+      const double e0 = std::abs(amp) * v.norm();
       Eigen::VectorXd x = fp.x + a.scale.cwiseProduct(amp * v);
-      std::vector<double> d{1.0};
-      for (int k = 0; k < o.decayStrides; ++k) {
+      std::vector<double> e{1.0};
+      for (int k = 0; k < o.decayStrides && k + 1 < static_cast<int>(ref.size()); ++k) {
         const StrideStep st = map->apply(x);
         if (!st.ok) {
-          say("perturbed start (" + fmt("%+.0f", amp) + "): stride " + std::to_string(k + 1) + " failed (" +
+          say("perturbed start (" + fmt("%+.1e", amp) + "): stride " + std::to_string(k + 1) + " failed (" +
               st.message + ")");
           break;
         }
         x = st.x;
-        d.push_back(scaledDistance(x, fp.x, a.scale) / (std::abs(amp) * v.norm()));
+        if (scaledDistance(x, fp.x, a.scale) > o.linearLimit ||
+            scaledDistance(ref[k + 1], fp.x, a.scale) > o.linearLimit)
+          break;  // out of the linear regime
+        e.push_back(scaledDistance(x, ref[k + 1], a.scale) / e0);
       }
-      if (static_cast<int>(d.size()) != o.decayStrides + 1) continue;
-      for (size_t k = 0; k < d.size(); ++k) sum[k] += d[k];
-      d0 += std::abs(amp) * v.norm();
-      ++complete;
+      if (e.size() >= 4) series.push_back(std::move(e));
     }
-    double meanNoise = 0;
-    for (double r : a.reproduce) meanNoise += r / std::max<size_t>(1, a.reproduce.size());
-    a.noiseBand = meanNoise;
-    if (complete > 0) {
-      for (double& s : sum) s /= complete;
-      d0 /= complete;
-      a.decay = sum;
-      a.decayStarts = complete;
-      a.decayFloor = 2 * meanNoise / d0;
-      a.decayRateMeasured = geometricRate(a.decay, a.decayFloor);
-      a.decayRatePredicted = geometricRate(a.decayLinear, a.decayFloor);
+    if (!series.empty()) {
+      size_t n = series.front().size();
+      for (const auto& e : series) n = std::min(n, e.size());
+      a.decay.assign(n, 0.0);
+      for (const auto& e : series)
+        for (size_t k = 0; k < n; ++k) a.decay[k] += e[k] / series.size();
+      a.decayStarts = static_cast<int>(series.size());
+      a.decayRateMeasured = geometricRate(a.decay, n);
+      a.decayRatePredicted = geometricRate(a.decayLinear, n);
     }
+    const double rate = std::isfinite(a.decayRateMeasured) ? a.decayRateMeasured : lmax;
+    say(std::string(rate < 1 ? "decay" : "growth") + " per stride (linear regime, " +
+        std::to_string(a.decay.empty() ? 0 : a.decay.size() - 1) + " strides, " + std::to_string(a.decayStarts) +
+        " starts): measured " + fmt("%.4f", a.decayRateMeasured) + ", predicted " + fmt("%.4f", a.decayRatePredicted));
   }
   // The orbit: a continuous run of four full gait cycles (eight steps) from x*.
   if (o.orbit) {
@@ -231,8 +270,35 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
                              ? "period " + fmt("%.4f", a.orbit.period) + " s, order " + std::to_string(a.orbit.order)
                              : a.orbit.message));
   }
-  a.verdict = std::string(a.stable ? "stable" : "unstable") + " limit cycle: max |lambda| = " + fmt("%.3f", lmax) +
-              ", fixed-point residual " + fmt("%.1e", fp.residualScaledMax) + " (scaled)";
+  const Multiplier& m0 = a.floquet.multipliers.front();
+  std::string dominant = fmt("max |lambda| %.3f", lmax) + ", " + modeKind(m0, a.stable) + "; dominant:";
+  for (size_t i = 0; i < m0.dominant.size(); ++i) dominant += (i ? ", " : " ") + m0.dominant[i].first;
+  const std::string strides = std::to_string(a.reproduce.size()) + " strides";
+  if (a.stable) {
+    a.verdict =
+        "stable limit cycle (" + dominant + "), fixed-point residual " + fmt("%.1e", a.residualScaled) + " (scaled); " +
+        (a.reproduces                 ? "reproduces within the linear bound over " + strides
+         : a.reproduceFailure.empty() ? "does not reproduce: the strides from x* reach " + fmt("%.2e", a.reproduceMax) +
+                                            " (scaled) against the linear bound " + fmt("%.2e", a.reproduceBound)
+                                      : "does not reproduce: " + a.reproduceFailure);
+  } else {
+    a.verdict = "no stable cycle: the fixed point is unstable (" + dominant + "); " +
+                (a.reproduceFailure.empty()
+                     ? "the trot stays within a band of " + fmt("%.2e", a.reproduceMax) + " (scaled) of x* over " +
+                           strides + " from it (residual " + fmt("%.1e", a.residualScaled) +
+                           ", amplified by the unstable mode): bounded there but not periodic"
+                     : "the strides from x* do not continue: " + a.reproduceFailure);
+  }
+  if (fp.residualScaledMax > o.fixedPoint.tolerance)
+    a.verdict += "; Ceres stalled at scaled residual " + fmt("%.1e", fp.residualScaledMax) + " (tolerance " +
+                 fmt("%.0e", o.fixedPoint.tolerance) + "): x* is approximate";
+  if (a.decay.empty())
+    a.verdict += "; no linear-regime strides (the iterates leave " + fmt("%.0e", o.linearLimit) + " of x* at once)";
+  if (a.stepChecked && !a.smooth)
+    a.verdict += "; warning: the stride map is not smooth at the finite-difference step " +
+                 fmt("%.1e", o.stepFraction) +
+                 " (||J_h - J_h/10|| / ||J_h|| = " + fmt("%.2f", a.stepRelativeDifference) +
+                 "): the multipliers are not the local ones";
   return a;
 }
 
@@ -277,14 +343,34 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["multipliers"] = m;
   j["floquet_seconds"] = floquetSeconds;
   if (jacobianSteps.size()) j["jacobian_steps"] = named(jacobianSteps);
-  j["reproduce_scaled_distance"] = reproduce;
-  j["noise_band_scaled"] = noiseBand;  // mean scaled distance of the reproduction strides from x*
+  auto num = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
+  if (stepChecked)
+    j["jacobian_step_check"] = {{"step_fraction", stepFraction},
+                                {"max_multiplier_magnitude_at_step", floquet.maxMagnitude},
+                                {"max_multiplier_magnitude_at_step_over_10", num(maxMagnitudeStepOver10)},
+                                {"relative_difference", stepRelativeDifference},
+                                {"smooth", smooth},
+                                {"columns_retried_at_step", jacobianInfo.shrunk},
+                                {"columns_one_sided_at_step", jacobianInfo.oneSided},
+                                {"columns_retried_at_step_over_10", jacobianInfoStepOver10.shrunk},
+                                {"columns_one_sided_at_step_over_10", jacobianInfoStepOver10.oneSided}};
+  j["fixed_point_residual_scaled"] = num(residualScaled);  // r, Euclidean (fixed_point.residual_scaled_max: max)
+  j["reproduce_scaled_distance"] = reproduce;              // d_k, k = 1..
+  j["reproduce_band_scaled"] = band;                       // mean d_k: the band of the iterates
+  j["reproduce_max_scaled"] = reproduceMax;                // max d_k
+  j["reproduce_bound_scaled"] = num(reproduceBound);       // 2 r / (1 - max|lambda|) + 1e-9; null if unstable
+  j["reproduces"] = reproduces;
+  if (!reproduceFailure.empty()) j["reproduce_failure"] = reproduceFailure;
   // largest |x_k - x*| per coordinate over the reproduction strides (physical units)
   if (spread.size()) j["reproduce_spread"] = named(spread);
-  j["decay"] = {{"measured_rate", std::isfinite(decayRateMeasured) ? J(decayRateMeasured) : J(nullptr)},
-                {"linear_prediction_rate", std::isfinite(decayRatePredicted) ? J(decayRatePredicted) : J(nullptr)},
+  const double rate = std::isfinite(decayRateMeasured) ? decayRateMeasured : floquet.maxMagnitude;
+  j["decay"] = {{"kind", rate < 1 ? "decay" : "growth"},
+                {"measured_rate", num(decayRateMeasured)},
+                {"linear_prediction_rate", num(decayRatePredicted)},
                 {"max_multiplier_magnitude", cycle ? J(floquet.maxMagnitude) : J(nullptr)},
-                {"counted_above", decayFloor},
+                {"perturbation_scaled", perturbation},
+                {"linear_limit_scaled", linearLimit},
+                {"strides", decay.empty() ? 0 : static_cast<int>(decay.size()) - 1},
                 {"starts", decayStarts},
                 {"measured", decay},
                 {"linear", decayLinear}};
@@ -369,16 +455,16 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
   io::renderPlot(dir + "/multipliers.png", {u}, 700, 700);
   if (!a.decay.empty()) {
     io::PlotPanel p;
-    p.title = "Return-map convergence of a perturbed start (measured rate " + fmt("%.3f", a.decayRateMeasured) +
-              ", max |lambda| " + fmt("%.3f", a.floquet.maxMagnitude) + ")";
+    p.title = std::string(a.decayRateMeasured < 1 ? "Decay" : "Growth") +
+              " of a small perturbation in the linear regime (measured rate " + fmt("%.3f", a.decayRateMeasured) +
+              ", predicted " + fmt("%.3f", a.decayRatePredicted) + ", max |lambda| " +
+              fmt("%.3f", a.floquet.maxMagnitude) + ")";
     p.xlabel = "stride (step)";
-    p.ylabel = "distance from x* / initial (mean of " + std::to_string(a.decayStarts) + " starts)";
+    p.ylabel = "distance from P^k(x*) / initial (mean of " + std::to_string(a.decayStarts) + " starts)";
     p.logy = true;
     p.series = {{dir + "/decay.csv", "stride", "measured", "simulated", "linespoints", ""},
                 {dir + "/decay.csv", "stride", "linear", "linear map J^k", "linespoints", "dt 2"},
                 {dir + "/decay.csv", "stride", "max_multiplier_power", "max|lambda|^k", "lines", "dt 3"}};
-    p.raw = "set arrow from graph 0, first " + fmt("%.6g", a.decayFloor) + " to graph 1, first " +
-            fmt("%.6g", a.decayFloor) + " nohead dt 4 lc rgb '#888888'";
     io::renderPlot(dir + "/decay.png", {p}, 900, 500);
   }
   if (orbit) {

@@ -17,8 +17,9 @@ using Clock = std::chrono::steady_clock;
 // r(y) = S^-1 (P(x) - x), x = x0 + S y; its Jacobian from the central-difference dP/dx.
 class StrideResidual final : public ceres::CostFunction {
  public:
-  StrideResidual(const StrideMap& map, const Eigen::VectorXd& x0, double stepFraction, int* evaluations)
-      : map_(map), x0_(x0), s_(map.scale()), step_(stepFraction), evaluations_(evaluations) {
+  StrideResidual(const StrideMap& map, const Eigen::VectorXd& x0, double stepFraction, bool detectJumps,
+                 int* evaluations)
+      : map_(map), x0_(x0), s_(map.scale()), step_(stepFraction), jumps_(detectJumps), evaluations_(evaluations) {
     set_num_residuals(map.dimension());
     mutable_parameter_block_sizes()->push_back(map.dimension());
   }
@@ -32,8 +33,8 @@ class StrideResidual final : public ceres::CostFunction {
     Eigen::Map<Eigen::VectorXd>(residuals, n) = (st.x - x).cwiseQuotient(s_);
     if (jacobians && jacobians[0]) {
       Eigen::MatrixXd J;
-      if (!mapJacobian(map_, x, step_, J)) return false;
-      *evaluations_ += 2 * n;
+      if (!mapJacobian(map_, x, step_, J, nullptr, nullptr, jumps_)) return false;
+      *evaluations_ += 2 * n + jumps_;
       // d r / d y = S^-1 (J - I) S
       Eigen::MatrixXd Jr = s_.cwiseInverse().asDiagonal() * (J - Eigen::MatrixXd::Identity(n, n)) * s_.asDiagonal();
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], n, n) = Jr;
@@ -45,52 +46,81 @@ class StrideResidual final : public ceres::CostFunction {
   const StrideMap& map_;
   Eigen::VectorXd x0_, s_;
   double step_;
+  bool jumps_;
   int* evaluations_;
 };
 
 class Progress final : public ceres::IterationCallback {
  public:
-  explicit Progress(const FixedPointOptions& o) : o_(o) {}
+  Progress(const FixedPointOptions& o, int offset, double stopBelow) : o_(o), offset_(offset), stop_(stopBelow) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    if (o_.progress) o_.progress(s.iteration, s.cost, s.cumulative_time_in_seconds);
-    return ceres::SOLVER_CONTINUE;
+    if (o_.progress) o_.progress(offset_ + s.iteration, s.cost, s.cumulative_time_in_seconds);
+    // cost = |r|^2 / 2
+    return std::sqrt(2 * s.cost) < stop_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
 
  private:
   const FixedPointOptions& o_;
+  int offset_;
+  double stop_;
 };
 
 }  // namespace
 
 bool mapJacobian(const StrideMap& map, const Eigen::VectorXd& x, double stepFraction, Eigen::MatrixXd& J,
-                 std::string* message) {
-  return mapJacobianSteps(map, x, stepFraction * map.scale(), J, message);
+                 std::string* message, JacobianInfo* info, bool detectJumps) {
+  return mapJacobianSteps(map, x, stepFraction * map.scale(), J, message, info, detectJumps);
 }
 
 bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eigen::VectorXd& steps, Eigen::MatrixXd& J,
-                      std::string* message) {
+                      std::string* message, JacobianInfo* info, bool detectJumps) {
   const int n = map.dimension();
+  const Eigen::VectorXd s = map.scale();
   J.resize(n, n);
+  if (info) *info = {};
+  const StrideStep p0 = detectJumps ? map.apply(x) : StrideStep{true, x, 0, ""};  // for one-sided differences
+  if (!p0.ok) {
+    if (message) *message = "stride map failed at the point itself: " + p0.message;
+    return false;
+  }
   for (int j = 0; j < n; ++j) {
-    // A step that changes the gait's mode (or falls) is halved, up to three times: large steps ride over the
-    // event-timing scatter, but a noisy gait may not take them.
     double h = steps[j];
-    StrideStep a, b;
-    for (int tries = 0; tries < 4; ++tries, h *= 0.5) {
-      Eigen::VectorXd xp = x, xm = x;
-      xp[j] += h;
-      xm[j] -= h;
-      a = map.apply(xp);
-      b = map.apply(xm);
-      if (a.ok && b.ok) break;
+    for (int shrink = 0;; ++shrink) {
+      // A step that changes the gait's mode (or falls) is halved, up to three times: near a mode boundary the
+      // neighbourhood that keeps the mode may be smaller than the requested step.
+      StrideStep a, b;
+      for (int tries = 0; tries < 4; ++tries, h *= 0.5) {
+        Eigen::VectorXd xp = x, xm = x;
+        xp[j] += h;
+        xm[j] -= h;
+        a = map.apply(xp);
+        b = map.apply(xm);
+        if (a.ok && b.ok) break;
+      }
+      if (!a.ok || !b.ok) {
+        if (message)
+          *message =
+              "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
+        return false;
+      }
+      // Forward and backward differences agree on a smooth map (to O(h) curvature); a discontinuity within the
+      // step (an event moving across a 1 ms control tick) puts jump / h into one of them only.
+      const Eigen::VectorXd fwd = (a.x - p0.x) / h, bwd = (p0.x - b.x) / h;
+      const double nf = fwd.cwiseQuotient(s).norm() * s[j], nb = bwd.cwiseQuotient(s).norm() * s[j];
+      const double gap = (fwd - bwd).cwiseQuotient(s).norm() * s[j];
+      if (!detectJumps || !(gap > 0.25 * (nf + nb) && gap > 1.0)) {
+        J.col(j) = (a.x - b.x) / (2 * h);
+        break;
+      }
+      if (shrink < 2) {
+        h *= 0.1;  // a jump between h / 10 and h of x: a smaller step may stay clear of it
+        if (info) ++info->shrunk;
+        continue;
+      }
+      J.col(j) = nf <= nb ? fwd : bwd;  // x lies within h of the jump: the side without it
+      if (info) ++info->oneSided;
+      break;
     }
-    if (!a.ok || !b.ok) {
-      if (message)
-        *message =
-            "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
-      return false;
-    }
-    J.col(j) = (a.x - b.x) / (2 * h);
   }
   return true;
 }
@@ -138,26 +168,43 @@ FixedPointResult findFixedPoint(const StrideMap& map, const Eigen::VectorXd& x0,
   }
   out.residualScaledMaxInitial = ((first.x - x0).cwiseQuotient(s)).cwiseAbs().maxCoeff();
 
-  std::vector<double> y(n, 0.0);
-  ceres::Problem problem;
-  problem.AddResidualBlock(new StrideResidual(map, x0, o.stepFraction, &out.mapEvaluations), nullptr, y.data());
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = o.maxIterations;
-  so.function_tolerance = 1e-12;
-  so.gradient_tolerance = 1e-14;
-  so.parameter_tolerance = 1e-10;
-  so.num_threads = 1;
-  so.minimizer_progress_to_stdout = false;
-  so.logging_type = ceres::SILENT;
-  Progress cb(o);
-  so.callbacks.push_back(&cb);
+  // One Levenberg-Marquardt solve from `base` with the given finite-difference step; stops early once the scaled
+  // residual's norm is below `stopBelow`.
+  Eigen::VectorXd x = x0;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  out.ceresSummary = summary.BriefReport();
+  auto solve = [&](double step, bool detectJumps, int maxIterations, double stopBelow, int iterationOffset) {
+    const Eigen::VectorXd base = x;
+    std::vector<double> y(n, 0.0);
+    ceres::Problem problem;
+    problem.AddResidualBlock(new StrideResidual(map, base, step, detectJumps, &out.mapEvaluations), nullptr, y.data());
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = maxIterations;
+    so.function_tolerance = 1e-12;
+    so.gradient_tolerance = 1e-14;
+    so.parameter_tolerance = 1e-10;
+    so.num_threads = 1;
+    so.minimizer_progress_to_stdout = false;
+    so.logging_type = ceres::SILENT;
+    Progress cb(o, iterationOffset, stopBelow);
+    so.callbacks.push_back(&cb);
+    summary = ceres::Solver::Summary{};
+    ceres::Solve(so, &problem, &summary);
+    x = base + s.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+    return static_cast<int>(summary.iterations.size()) - 1;
+  };
+  // Globalisation: the local Jacobian (steps of 1e-3 s) is exact between the map's jumps but LM from the settled
+  // point can stall against a jump (every trial step crosses it); a secant Jacobian over coarse steps sees past
+  // the jumps and brings the iterate to the fixed point's cell, where the fine steps converge quadratically.
+  if (o.coarseStepFraction > 0 && o.coarseStepFraction != o.stepFraction) {
+    out.coarseIterations = solve(o.coarseStepFraction, false, o.maxIterations, o.coarseStopBelow, 0);
+    out.ceresSummary = "coarse (step " + std::to_string(o.coarseStepFraction) + "): " + summary.BriefReport() + "; ";
+  }
+  out.iterations =
+      out.coarseIterations + solve(o.stepFraction, true, o.maxIterations, o.stopBelow, out.coarseIterations);
+  out.ceresSummary += summary.BriefReport();
 
-  out.x = x0 + s.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+  out.x = x;
   const StrideStep last = map.apply(out.x);
   ++out.mapEvaluations;
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

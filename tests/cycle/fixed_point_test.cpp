@@ -141,6 +141,40 @@ TEST(FixedPoint, DampedHopperMatchesClosedForm) {
   }
 }
 
+// An affine map with a jump of half a scale in every output where x0 crosses a threshold just beside the point:
+// the central difference over the jump is wrong by jump / (2h); the jump-aware one recovers A.
+class JumpMap final : public StrideMap {
+ public:
+  AffineMap affine;
+  double threshold = 0;
+  int dimension() const override { return affine.dimension(); }
+  std::vector<std::string> names() const override { return affine.names(); }
+  Eigen::VectorXd scale() const override { return affine.scale(); }
+  StrideStep apply(const Eigen::VectorXd& x) const override {
+    StrideStep s = affine.apply(x);
+    if (x[0] > threshold) s.x.array() += 0.25;  // 0.5 s
+    return s;
+  }
+};
+
+TEST(FixedPoint, JacobianStepsAroundAJump) {
+  JumpMap map;
+  map.affine.A = Eigen::Matrix2d{{0.5, 0.2}, {-0.1, 0.8}};
+  map.affine.c = Eigen::Vector2d(0.1, 0.2);
+  const Eigen::Vector2d x(0.3, -0.4);
+  for (double gap : {2e-4, 2e-6}) {  // the jump between h / 10 and h, and within h / 100, of x (h = 1e-3 s)
+    map.threshold = x[0] + gap;
+    Eigen::MatrixXd plain, aware;
+    JacobianInfo info;
+    ASSERT_TRUE(mapJacobian(map, x, 1e-3, plain, nullptr, nullptr, false));
+    ASSERT_TRUE(mapJacobian(map, x, 1e-3, aware, nullptr, &info));
+    EXPECT_GT((plain - map.affine.A).cwiseAbs().maxCoeff(), 10.0);  // 0.25 / (2 * 5e-4)
+    EXPECT_LT((aware - map.affine.A).cwiseAbs().maxCoeff(), 1e-8) << aware;
+    EXPECT_GE(info.shrunk, 1);
+    EXPECT_EQ(info.oneSided, gap < 1e-5 ? 1 : 0);
+  }
+}
+
 TEST(FixedPoint, FailingMapIsReportedNotThrown) {
   HopperMap map;
   const FixedPointResult fp = findFixedPoint(map, Eigen::Vector2d(0.5, 2.0));  // below the leg: no stride

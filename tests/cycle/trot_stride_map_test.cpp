@@ -1,6 +1,6 @@
 // The trot's stride map on the quadruped: the mirror is an involution that maps the gait to itself, the map is
-// deterministic, a settled trot is (nearly) periodic and its fixed point stable, and a falling parameter set
-// has no cycle.
+// deterministic, a settled trot has a fixed point whose local multipliers (the Jacobian does not depend on the
+// step) predict the growth or decay of a small perturbation, and a falling parameter set has no cycle.
 #include "gaittune/cycle/trot_stride_map.hpp"
 
 #include <gtest/gtest.h>
@@ -68,19 +68,33 @@ TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_TRUE(a.toJson()["max_multiplier_magnitude"].is_null());
 }
 
-TEST(TrotCycle, HandSetTrotIsAStableLimitCycle) {
+// Properties that hold whether or not the hand-set trot's fixed point is stable (it is not: a complex pair outside
+// the unit circle, docs/cycle.md).
+TEST(TrotCycle, HandSetTrotLocalMultipliersAndLinearRegime) {
   CycleAnalysisOptions o;
-  o.reproduceStrides = 10;
   o.decayStrides = 12;
   const CycleAnalysis a =
       analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
   ASSERT_TRUE(a.cycle) << a.verdict;
-  EXPECT_TRUE(a.stable) << a.verdict;
+  // Ceres converges on the smooth map.
+  EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
   EXPECT_LT(a.fixedPoint.residualScaledMax, a.fixedPoint.residualScaledMaxInitial);
-  EXPECT_LT(a.floquet.maxMagnitude, 1.0);
-  // The perturbation along the dominant mode shrinks: far below its start after the decay strides.
-  ASSERT_GE(a.decay.size(), 8u);
-  EXPECT_LT(a.decay.back(), 0.5 * a.decay.front());
+  // The Jacobian is the local derivative: it does not change when the step shrinks tenfold.
+  ASSERT_TRUE(a.stepChecked);
+  EXPECT_LT(a.stepRelativeDifference, 0.05);
+  EXPECT_NEAR(a.maxMagnitudeStepOver10, a.floquet.maxMagnitude, 0.05 * a.floquet.maxMagnitude);
+  // In the linear regime the simulated perturbation grows or decays as J^k predicts.
+  ASSERT_GE(a.decay.size(), 6u);
+  ASSERT_TRUE(std::isfinite(a.decayRateMeasured));
+  ASSERT_TRUE(std::isfinite(a.decayRatePredicted));
+  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
+  // The verdict follows the multipliers; reproducing x* needs a stable one.
+  EXPECT_EQ(a.stable, a.floquet.maxMagnitude < 1);
+  if (a.reproduces) {
+    EXPECT_TRUE(a.stable);
+  }
+  EXPECT_EQ(a.verdict.find("no stable cycle") != std::string::npos, !a.stable) << a.verdict;
+  EXPECT_EQ(static_cast<int>(a.reproduce.size()), o.reproduceStrides);
   // The fitted orbit's period is two steps (one per diagonal pair) of the stride map.
   ASSERT_TRUE(a.orbit.ok) << a.orbit.message;
   EXPECT_NEAR(a.orbit.period, 2 * a.fixedPoint.strideDuration, 0.02 * a.orbit.period);

@@ -1,12 +1,14 @@
-// The limit-cycle analysis of a trot (issue 6): settle, fixed point of the stride map (Ceres), Floquet multipliers,
-// the fixed point's reproduction over further strides, the measured decay of a perturbation against the decay the
-// multipliers predict, and the steady orbit's Fourier fit (period, stride length, duty factor).
+// The limit-cycle analysis of a trot (issue 6): settle, fixed point of the stride map (Ceres), Floquet multipliers
+// (with a check of the finite-difference step), the fixed point's reproduction over further strides, the measured
+// growth or decay of a small perturbation against the rate the multipliers predict, and the steady orbit's Fourier
+// fit (period, stride length, duty factor).
 //
-// Legend: x* the fixed point, J = dP/dx at x*, lambda its eigenvalues; d_k = |S^-1 (x_k - x*)| (Euclidean) the
-// scaled distance of the k-th stride of a perturbed start from x* (started along the dominant eigenvector v); the noise
-// band is the mean d of the unperturbed strides from x* (the map is piecewise smooth: events fall on 1 ms steps,
-// so iterates scatter about x*); the measured rate is exp of the least-squares slope of log(d_k / d_0), averaged over
-// four starts, over the strides before it falls below twice the band, the prediction the same of |J^k v| / |v|.
+// Legend: x* the fixed point, r = |S^-1 (P(x*) - x*)| its scaled residual (Euclidean), J = dP/dx at x* (central
+// differences, step h_i = stepFraction * s_i), lambda its eigenvalues; y_k = P^k(x*) the unperturbed iterates and
+// d_k = |S^-1 (y_k - x*)| their scaled distance from x* (the reproduction; their band = mean d_k); a perturbed start
+// x_0 = x* + S amp v along the dominant eigenvector v (largest component 1) gives e_k = |S^-1 (x_k - y_k)|, kept
+// while x_k and y_k are within linearLimit of x* (the linear regime); the measured rate is exp of the
+// least-squares slope of log(mean over the starts of e_k / e_0), the predicted one the same of |J^k v| / |v|.
 #pragma once
 
 #include <functional>
@@ -23,15 +25,16 @@ namespace gaittune::cycle {
 struct CycleAnalysisOptions {
   TrotCycleOptions trot;
   FixedPointOptions fixedPoint;
-  double stepFraction = 0.5;     // finite-difference step (fraction of each scale), Ceres and Floquet; docs/cycle.md
-  double noiseStepFactor = 2.0;  // steps at least this many times each coordinate's scatter about x*
-  int jacobianPairs = 0;         // > 0: the regression Jacobian (fixed_point.hpp) with this many pairs
-  int reproduceStrides = 20;     // strides from x* that must stay at x*
-  int decayStrides = 15;         // strides of the perturbed start
-  double perturbation = 10.0;    // largest scaled component of the decay test's initial perturbation
-  std::uint64_t perturbSeed = 1;
-  bool orbit = true;   // fit the Fourier orbit
-  bool quick = false;  // tuning: no Ceres solve (the settled TOF point), no reproduction/decay/orbit
+  double stepFraction = 1e-3;     // finite-difference step (fraction of each scale), Ceres and Floquet; docs/cycle.md
+  bool stepCheck = true;          // also the Jacobian at stepFraction / 10 (not in quick mode)
+  double smoothTolerance = 0.05;  // ||J_h - J_h/10||_F / ||J_h||_F above this: the map is not smooth at h
+  int jacobianPairs = 0;          // > 0: the regression Jacobian (fixed_point.hpp) with this many pairs
+  int reproduceStrides = 20;      // strides from x*
+  int decayStrides = 15;          // strides of a perturbed start at most
+  double perturbation = 1e-6;     // largest scaled component of the perturbed starts (+-1 and +-2 times it)
+  double linearLimit = 1e-2;      // a start's series ends once it (or y_k) is farther than this from x* (scaled)
+  bool orbit = true;              // fit the Fourier orbit
+  bool quick = false;             // tuning: no Ceres solve (the settled TOF point's multipliers only), nothing else
   std::function<void(const std::string&)> progress;
 };
 
@@ -44,13 +47,23 @@ struct CycleAnalysis {
   Eigen::VectorXd scale, start;
   FixedPointResult fixedPoint;
   FloquetResult floquet;
+  double stepFraction = NAN, perturbation = NAN, linearLimit = NAN;  // the options used
   Eigen::VectorXd jacobianSteps;  // the finite-difference step of each coordinate (physical units)
   double floquetSeconds = 0;
-  std::vector<double> reproduce;           // scaled distance of P^k(x*) from x*, k = 1..reproduceStrides
-  Eigen::VectorXd spread;                  // largest |P^k(x*) - x*| per coordinate over those strides
-  std::vector<double> decay, decayLinear;  // mean d_k / d_0 and |J^k v| / |v|, k = 0..decayStrides
-  double decayRateMeasured = NAN, decayRatePredicted = NAN, noiseBand = 0, decayFloor = 0;
-  int decayStarts = 0;  // perturbed starts that completed every decay stride
+  // The step check: J at h / 10, its max |lambda|, ||J_h - J_h/10||_F / ||J_h||_F of the scaled Jacobians.
+  bool stepChecked = false, smooth = true;
+  JacobianInfo jacobianInfo, jacobianInfoStepOver10;  // columns that crossed a jump (fixed_point.hpp)
+  double maxMagnitudeStepOver10 = NAN, stepRelativeDifference = NAN;
+  double residualScaled = NAN;        // r: Euclidean norm of S^-1 (P(x*) - x*)
+  std::vector<double> reproduce;      // d_k, k = 1..reproduceStrides (fewer if a stride failed)
+  std::string reproduceFailure;       // why a reproduction stride failed ("" if none did)
+  Eigen::VectorXd spread;             // largest |P^k(x*) - x*| per coordinate over those strides
+  double band = 0, reproduceMax = 0;  // mean and max of d_k
+  double reproduceBound = NAN;        // 2 r / (1 - max|lambda|) + 1e-9 (stable only): the linear bound of sum J^k r
+  bool reproduces = false;            // stable and max d_k <= the bound
+  std::vector<double> decay, decayLinear;  // mean e_k / e_0 and |J^k v| / |v|, k = 0..decayStrides (linear regime)
+  double decayRateMeasured = NAN, decayRatePredicted = NAN;
+  int decayStarts = 0;  // perturbed starts averaged (each ran at least decay.size() - 1 strides in the linear regime)
   OrbitFit orbit;
   double strideLength = NAN, dutyFactor = NAN;  // m per step (one stance + flight), stance fraction of a foot
   std::vector<StrideSample> orbitSamples;       // two steps from x* (plots)
