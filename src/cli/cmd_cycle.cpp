@@ -1,7 +1,8 @@
 // gaittune cycle: the trot's limit cycle for a tuned best.yaml (or a parameter file): the fixed point of the
 // stride map (Ceres), its Floquet multipliers (with a check of the finite-difference step), the reproduction from
 // x*, the measured growth or decay of a small perturbation, the Fourier fit of the steady orbit; cycle.json and plots.
-// Exit 0: a stable cycle; 3: no stable cycle (the reason is printed).
+// Exit 0: a stable cycle; 3: no stable cycle (the reason is printed). --quick: the tuning hook's analysis instead
+// (the cycle score; exit 0 iff it is periodic with max |lambda| < 1).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -27,7 +28,7 @@ struct Options {
   std::string best, params, controller = "osc-closed", model = "models/quadruped.urdf", out;
   double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN;
   int stage = -1, iterations = 15, pairs = 0;
-  bool json = false, plots = true;
+  bool json = false, plots = true, quick = false, settleGiven = false;
 };
 
 int run(const Options& o) {
@@ -70,7 +71,9 @@ int run(const Options& o) {
   const RobotConfig& config = robot.config;
 
   cycle::CycleAnalysisOptions co;
-  co.trot.settleTime = o.settle;
+  co.quick = o.quick;
+  // --quick is the tuning hook's analysis (quickMultiplierUncached): its 8 s settling unless --settle says otherwise.
+  co.trot.settleTime = o.quick && !o.settleGiven ? 8 : o.settle;
   // Diagnostics: other friction coefficients than the paper's (e.g. equal ones: no static/kinetic switching).
   for (auto [v, name, dst] : {std::tuple{o.muStatic, "--mu-static", &co.trot.sim.frictionStatic},
                               std::tuple{o.muKinetic, "--mu-kinetic", &co.trot.sim.frictionKinetic}}) {
@@ -89,8 +92,16 @@ int run(const Options& o) {
     std::cout << a.toJson().dump(2) << "\n";
   } else {
     std::cout << "cycle: " << controller << " at " << speed << " m/s: " << a.verdict << "\n";
-    if (a.cycle) {
+    if (a.quick) {
+      std::cout << "  cycle score (the tuning hook's value) " << a.cycleScore << "; rho " << a.settledRho << " over "
+                << a.settledStrides << " strides from the settled point, " << (a.periodic ? "periodic" : "not periodic")
+                << " (tolerance " << a.periodicTolerance << ")";
+      if (a.cycle) std::cout << "; max |lambda| " << a.floquet.maxMagnitude << " at the last iterate";
+      std::cout << "\n";
+    } else if (a.cycle) {
       const auto& fp = a.fixedPoint;
+      std::cout << "  from the settled point: rho " << a.settledRho << " over " << a.settledStrides << " strides, "
+                << (a.periodic ? "periodic" : "not periodic") << " (tolerance " << a.periodicTolerance << ")\n";
       std::cout << "  fixed point: scaled residual " << fp.residualScaledMax << " (start "
                 << fp.residualScaledMaxInitial << "), " << fp.iterations << " Ceres iterations, " << fp.mapEvaluations
                 << " strides simulated, " << fp.seconds << " s; step " << fp.strideDuration
@@ -133,9 +144,18 @@ int run(const Options& o) {
   return a.stable ? 0 : 3;
 }
 
-// objective.limit_cycle / constraints.max_multiplier of a problem: the quick analysis (8 s settling trot, the
-// settled TOF point's multipliers without the Ceres solve, the default step 1e-3 of the scales; about a second) of
-// the scenario's speed on the nominal model. NaN (capped by the objective) if none.
+// objective.limit_cycle / constraints.max_multiplier of a problem: the cycle score of the quick analysis of the
+// scenario's speed on the nominal model (8 s settling trot, 6 strides from the settled TOF point, the local
+// multipliers at the last one with the default step 1e-3 of the scales, no Ceres solve; about a second):
+//   periodic (max stride-to-stride scaled distance rho <= 0.05): max |lambda|, the cycle's margin;
+//   not periodic: 1 + 0.25 log10(1 + rho / 0.01), always > 1;
+//   NaN (the objective's cap) if the trot falls or a stride fails.
+// Why not max |lambda| alone: every trot we have (tuned 3.6 m/s osc-closed and hip-torque, hand-set 1.5 m/s, and
+// 150 random parameter sets near each) is not a period-1 cycle after the settling run: its strides wander
+// chaotically in a band (rho 1..50). At a point of that band the local Jacobian's max |lambda| is erratic (0.8 ..
+// 4000 measured), sometimes < 1 by chance: noise as an objective, and a constraint max_multiplier < 1 could accept
+// a chaotic trot. The non-periodic score cannot pass max_multiplier <= 1 and ranks smaller bands better, a slope
+// for the optimiser (cycle_score.hpp, docs/cycle.md).
 double quickMultiplierUncached(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
   const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
   cycle::CycleAnalysisOptions co;
@@ -143,7 +163,7 @@ double quickMultiplierUncached(const tune::Problem& problem, const ControllerPar
   co.trot.settleTime = 8;
   const cycle::CycleAnalysis a = cycle::analyseTrotCycle(
       robot.model, robot.config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
-  return a.cycle ? a.floquet.maxMagnitude : NAN;
+  return a.cycle ? a.cycleScore : NAN;
 }
 
 // The value does not depend on a run's perturbation seed, so the runs of one evaluation share it: the first run
@@ -191,7 +211,12 @@ const Registrar reg(
       app.add_option("--model", o->model, "with --params: the URDF")->capture_default_str();
       app.add_option("--speed", o->speed, "commanded speed (m/s; default the tuned one)");
       app.add_option("--stage", o->stage, "gain-schedule stage (default: by --speed, else 0)");
-      app.add_option("--settle", o->settle, "seconds of trot before the section is taken")->capture_default_str();
+      auto* settle =
+          app.add_option("--settle", o->settle, "seconds of trot before the section is taken (--quick: default 8)")
+              ->capture_default_str();
+      app.add_flag("--quick", o->quick,
+                   "the tuning hook's analysis: no Ceres solve; rho over 6 strides from the settled point, the "
+                   "multipliers at the last, the cycle score (docs/cycle.md)");
       app.add_option("--step-fraction", o->stepFraction, "finite-difference step (fraction of each scale)")
           ->capture_default_str();
       app.add_option("--perturbation", o->perturbation,
@@ -205,7 +230,10 @@ const Registrar reg(
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
       app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
-      return [o]() { return run(*o); };
+      return [o, settle]() {
+        o->settleGiven = settle->count() > 0;
+        return run(*o);
+      };
     });
 
 }  // namespace

@@ -73,19 +73,57 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
   say("settled " + fmt("%.1f", o.trot.settleTime) + " s, mean v_x " + fmt("%.3f", a.settledSpeed) + " m/s; " +
       std::to_string(map->dimension()) + " coordinates");
 
+  // Quick: the iterates from the settled point, the local multipliers at the last one, the cycle score.
+  a.quick = o.quick;
+  a.periodicTolerance = o.periodicTolerance;
   FixedPointResult& fp = a.fixedPoint;
   if (o.quick) {
-    const StrideStep st = map->apply(a.start);
-    fp.x = a.start;
-    fp.mapEvaluations = 1;
-    fp.ok = st.ok;
-    fp.message = st.ok ? "settled TOF point (quick: not solved)" : st.message;
-    if (st.ok) {
-      fp.residual = st.x - a.start;
-      fp.residualScaledMax = fp.residualScaledMaxInitial = scaledDistance(st.x, a.start, a.scale);
-      fp.strideDuration = st.duration;
+    CycleScoreOptions so;
+    so.strides = o.periodicStrides;
+    so.periodicTolerance = o.periodicTolerance;
+    so.stepFraction = o.stepFraction;
+    const auto tf = Clock::now();
+    CycleScore cs = quickCycleScore(*map, a.start, so);
+    a.settledStrides = cs.iterates.strides;
+    a.settledRho = cs.iterates.rho;
+    a.periodic = cs.iterates.periodic;
+    a.settledFailure = cs.iterates.failure;
+    a.jacobianSteps = o.stepFraction * a.scale;
+    fp.x = cs.iterates.last;
+    fp.mapEvaluations = cs.iterates.strides + 1;
+    fp.ok = cs.residual.size() == a.scale.size();
+    if (fp.ok) {
+      fp.message = "the settled TOF point after " + std::to_string(a.settledStrides) + " strides (quick: not solved)";
+      fp.residual = cs.residual;
+      fp.residualScaledMax = fp.residualScaledMaxInitial = cs.residual.cwiseQuotient(a.scale).cwiseAbs().maxCoeff();
+      fp.strideDuration = cs.strideDuration;
+      a.residualScaled = cs.residual.cwiseQuotient(a.scale).norm();
     }
-  } else {
+    if (!cs.ok) {
+      a.verdict = "no stable cycle (quick): " + cs.message;
+      a.floquet.message = cs.message;
+      return a;
+    }
+    a.cycle = true;
+    a.floquet = std::move(cs.floquet);
+    a.jacobianInfo = cs.jacobianInfo;
+    a.floquetSeconds = std::chrono::duration<double>(Clock::now() - tf).count();
+    a.cycleScore = cs.score;
+    const double lmax = a.floquet.maxMagnitude;
+    a.stable = a.periodic && lmax < 1;
+    say("quick: rho " + fmt("%.3g", a.settledRho) + " over " + std::to_string(a.settledStrides) + " strides (" +
+        (a.periodic ? "periodic" : "not periodic") + "), max |lambda| " + fmt("%.4f", lmax) +
+        " at the last iterate, cycle score " + fmt("%.4f", a.cycleScore));
+    a.verdict = std::string(a.stable ? "stable" : "no stable cycle") +
+                " (quick): " + (a.periodic ? "periodic" : "not periodic") + ", max stride-to-stride distance " +
+                fmt("%.3g", a.settledRho) + " (scaled) over " + std::to_string(a.settledStrides) +
+                " strides from the settled point (tolerance " + fmt("%.3g", o.periodicTolerance) + "); max |lambda| " +
+                fmt("%.3f", lmax) + " at the last iterate" +
+                (a.periodic ? "" : " (not the cycle's margin: the point lies in a band)") + "; cycle score " +
+                fmt("%.4f", a.cycleScore);
+    return a;
+  }
+  {
     FixedPointOptions fo = o.fixedPoint;
     fo.stepFraction = o.stepFraction;
     if (!fo.progress && o.progress)
@@ -93,6 +131,14 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
         say("fixed point: iteration " + std::to_string(it) + ", cost " + fmt("%.3e", cost) + ", " + fmt("%.1f", sec) +
             " s");
       };
+    // rho from the settled point (a few strides, against Ceres' hundreds): is the settled trot already periodic?
+    const StrideIterates it = iterateStrides(*map, a.start, o.periodicStrides, o.periodicTolerance);
+    a.settledStrides = it.strides;
+    a.settledRho = it.rho;
+    a.periodic = it.periodic;
+    a.settledFailure = it.failure;
+    say("from the settled point: rho " + fmt("%.3g", a.settledRho) + " over " + std::to_string(a.settledStrides) +
+        " strides (" + (a.periodic ? "periodic" : "not periodic") + ")");
     fp = findFixedPoint(*map, a.start, fo);
   }
   if (!fp.ok) {
@@ -127,11 +173,6 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
   const double lmax = a.floquet.maxMagnitude;
   a.stable = lmax < 1;
   say("multipliers: max |lambda| = " + fmt("%.4f", lmax));
-  if (o.quick) {
-    a.verdict =
-        (a.stable ? "stable" : "unstable") + std::string(" (quick: settled point) max |lambda| ") + fmt("%.3f", lmax);
-    return a;
-  }
   const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
 
   // The step check: a Jacobian that changes between h and h / 10 is not the local derivative (a jump or a
@@ -318,6 +359,18 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["speed_m_s"] = speed;
   j["settled_speed_m_s"] = settledSpeed;
   j["max_multiplier_magnitude"] = cycle ? J(floquet.maxMagnitude) : J(nullptr);
+  auto finite = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
+  j["quick"] = quick;
+  if (quick) j["cycle_score"] = finite(cycleScore);  // the tuning hook's value (null: none -> the objective's cap)
+  if (!names.empty()) {
+    // rho over the strides from the settled point (quick: the multipliers are at the last of them)
+    J si = {{"strides", settledStrides},
+            {"stride_distance_max_scaled", finite(settledRho)},
+            {"periodic_tolerance_scaled", periodicTolerance},
+            {"periodic", periodic}};
+    if (!settledFailure.empty()) si["failure"] = settledFailure;
+    j["settled_iterates"] = si;
+  }
   if (!names.empty()) {
     J f;
     f["ok"] = fixedPoint.ok;

@@ -1,8 +1,9 @@
 // gaittune cycle end to end: a trot gives its multipliers, JSON and plots, exit 0 when they are inside the unit
 // circle and 3 otherwise; a parameter set that falls says clearly that there is no stable cycle (exit 3); bad
-// input exits 2.
+// input exits 2; --quick reports the tuning hook's cycle score.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -58,4 +59,31 @@ TEST(CliCycle, BadInputNamesTheFile) {
   const auto r2 = runCli("cycle --params " + kSrc + "/problems/params/hand.yaml --speed 1");
   EXPECT_EQ(r2.code, 2) << r2.out;
   EXPECT_NE(r2.out.find("--out"), std::string::npos) << r2.out;
+}
+
+// --quick is the tuning hook's analysis: rho over the strides from the settled point, the cycle score (max |lambda|
+// if periodic, else the band formula, > 1), exit 0 iff periodic with max |lambda| < 1.
+TEST(CliCycle, QuickReportsTheCycleScoreAndRho) {
+  const std::string d = freshTempDir("cycle_quick");
+  const auto r = runCli("cycle --quick --params " + kSrc + "/problems/params/hand.yaml --model " + kSrc +
+                            "/models/quadruped.urdf --speed 1.5 --json --out " + d,
+                        false);
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["cycle"].get<bool>()) << j["verdict"];
+  EXPECT_TRUE(j["quick"].get<bool>());
+  const auto& si = j["settled_iterates"];
+  const double rho = si["stride_distance_max_scaled"].get<double>();
+  const bool periodic = si["periodic"].get<bool>();
+  EXPECT_EQ(periodic, rho <= si["periodic_tolerance_scaled"].get<double>());
+  const double m = j["max_multiplier_magnitude"].get<double>(), score = j["cycle_score"].get<double>();
+  if (periodic) {
+    EXPECT_EQ(score, m);
+  } else {
+    EXPECT_NEAR(score, 1 + 0.25 * std::log10(1 + rho / 0.01), 1e-12);
+    EXPECT_GT(score, 1.0);
+  }
+  EXPECT_EQ(j["stable"].get<bool>(), periodic && m < 1);
+  EXPECT_EQ(r.code, j["stable"].get<bool>() ? 0 : 3);
+  EXPECT_FALSE(j.contains("jacobian_step_check"));  // quick: nothing else
 }

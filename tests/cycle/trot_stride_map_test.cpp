@@ -102,3 +102,33 @@ TEST(TrotCycle, HandSetTrotLocalMultipliersAndLinearRegime) {
   EXPECT_GT(a.dutyFactor, 0.1);
   EXPECT_LT(a.dutyFactor, 0.6);
 }
+
+// The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot: its strides wander in a
+// chaotic band (docs/cycle.md), so it is not periodic, and its score is the band formula of the reported rho,
+// above 1 whatever the local multiplier at the last iterate. (If the controller ever makes this trot periodic,
+// this test needs another chaotic parameter set: it guards that a non-periodic trot cannot score < 1.)
+TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
+  CycleAnalysisOptions o;
+  o.quick = true;
+  o.trot.settleTime = 8;
+  const CycleAnalysis a =
+      analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_EQ(a.settledStrides, o.periodicStrides);
+  ASSERT_GT(a.settledRho, o.periodicTolerance) << "the hand-set trot converged: " << a.verdict;
+  EXPECT_FALSE(a.periodic);
+  EXPECT_FALSE(a.stable);
+  EXPECT_GT(a.cycleScore, 1.0);
+  EXPECT_NEAR(a.cycleScore, 1 + 0.25 * std::log10(1 + a.settledRho / 0.01), 1e-12);
+  // The multipliers are those of the last iterate, which is where the reported fixed_point.x is.
+  EXPECT_TRUE(std::isfinite(a.floquet.maxMagnitude));
+  const StrideStep st =
+      TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o.trot)
+          .apply(a.fixedPoint.x);
+  ASSERT_TRUE(st.ok) << st.message;
+  EXPECT_LT((st.x - a.fixedPoint.x - a.fixedPoint.residual).cwiseQuotient(a.scale).cwiseAbs().maxCoeff(), 1e-9);
+  const auto j = a.toJson();
+  EXPECT_EQ(j["cycle_score"].get<double>(), a.cycleScore);
+  EXPECT_EQ(j["settled_iterates"]["stride_distance_max_scaled"].get<double>(), a.settledRho);
+  EXPECT_FALSE(j["settled_iterates"]["periodic"].get<bool>());
+}

@@ -9,6 +9,10 @@
 // x_0 = x* + S amp v along the dominant eigenvector v (largest component 1) gives e_k = |S^-1 (x_k - y_k)|, kept
 // while x_k and y_k are within linearLimit of x* (the linear regime); the measured rate is exp of the
 // least-squares slope of log(mean over the starts of e_k / e_0), the predicted one the same of |J^k v| / |v|.
+// Both modes also iterate periodicStrides strides from the settled point x_0: rho = max_k |S^-1 (x_{k+1} - x_k)|,
+// periodic iff rho <= periodicTolerance (cycle_score.hpp). Quick mode (the tuning hook) is only that, the local
+// Jacobian at the last iterate and the cycle score; the full analysis reports rho beside its own results (Ceres
+// still starts from x_0).
 #pragma once
 
 #include <functional>
@@ -16,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "gaittune/cycle/cycle_score.hpp"
 #include "gaittune/cycle/fixed_point.hpp"
 #include "gaittune/cycle/orbit_fit.hpp"
 #include "gaittune/cycle/trot_stride_map.hpp"
@@ -34,14 +39,26 @@ struct CycleAnalysisOptions {
   double perturbation = 1e-6;     // largest scaled component of the perturbed starts (+-1 and +-2 times it)
   double linearLimit = 1e-2;      // a start's series ends once it (or y_k) is farther than this from x* (scaled)
   bool orbit = true;              // fit the Fourier orbit
-  bool quick = false;             // tuning: no Ceres solve (the settled TOF point's multipliers only), nothing else
+  // Strides from the settled point for rho, both modes; periodic iff rho <= periodicTolerance (scaled, Euclidean).
+  int periodicStrides = 6;
+  double periodicTolerance = 0.05;
+  // Tuning: no Ceres solve, nothing else: the periodicStrides iterates, the local multipliers at the last one (step
+  // stepFraction, central differences; jacobianPairs is not used) and the cycle score (cycle_score.hpp).
+  bool quick = false;
   std::function<void(const std::string&)> progress;
 };
 
 struct CycleAnalysis {
   bool cycle = false;   // a periodic orbit was found (fixed point usable)
-  bool stable = false;  // and every multiplier inside the unit circle
+  bool stable = false;  // and every multiplier inside the unit circle (quick: and periodic)
   std::string verdict;  // one line for people
+  bool quick = false;   // the quick analysis (then cycleScore is set)
+  // From the settled point: strides iterated, rho over them, periodic (rho <= the tolerance; false if one failed).
+  int settledStrides = 0;
+  double settledRho = NAN, periodicTolerance = NAN;
+  bool periodic = false;
+  std::string settledFailure;  // why a stride from the settled point failed ("" if none did)
+  double cycleScore = NAN;     // quick: max|lambda| if periodic, else 1 + 0.25 log10(1 + rho / 0.01); NaN: none
   double speed = 0, settledSpeed = 0;
   std::vector<std::string> names;
   Eigen::VectorXd scale, start;

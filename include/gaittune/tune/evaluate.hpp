@@ -59,8 +59,10 @@ struct RunOverrides {
   long long seed = -1;
 };
 
-// The largest Floquet multiplier magnitude of a parameter set in a scenario (NaN: no cycle). The cycle layer sits
-// above tuning, so the CLI installs it (src/cli/cmd_cycle.cpp); an Evaluator given none uses the installed one.
+// The cycle score of a parameter set in a scenario (NaN: no cycle): the largest Floquet multiplier magnitude if
+// the trot is a period-1 cycle, else a value > 1 that grows with its stride-to-stride band (src/cli/cmd_cycle.cpp,
+// cycle/cycle_score.hpp). The cycle layer sits above tuning, so the CLI installs it; an Evaluator given none uses
+// the installed one.
 using CycleHook = std::function<double(const Problem&, const ControllerParams&, const Scenario&)>;
 void installCycleHook(CycleHook hook);
 

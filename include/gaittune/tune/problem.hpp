@@ -56,13 +56,13 @@ struct ObjectiveWeights {
   double frictionCone = 0;      // friction-cone violations per scored foot-step
   double frictionSlip = 0;      // fraction of contact foot-steps slipping
   double torqueSaturation = 0;  // fraction of control steps with a joint at its limit
-  double limitCycle = 0;        // largest Floquet multiplier magnitude (issue 6; needs a hook)
+  double limitCycle = 0;        // the cycle score (issue 6; needs a hook; cycle/cycle_score.hpp)
 };
 
 struct Constraints {
-  bool mustNotFall = true;  // a run that falls makes the point infeasible
-  double penalty = 100;     // added to the objective NLopt sees for an infeasible point
-  double maxMultiplier = 0; // > 0: a run whose largest Floquet multiplier magnitude is not below this is infeasible
+  bool mustNotFall = true;   // a run that falls makes the point infeasible
+  double penalty = 100;      // added to the objective NLopt sees for an infeasible point
+  double maxMultiplier = 0;  // > 0: a run whose cycle score (limit_cycle's value) is not below this is infeasible
 };
 
 struct OptimizerSpec {
