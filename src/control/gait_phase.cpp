@@ -1,5 +1,6 @@
 #include "gaittune/control/gait_phase.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace gaittune {
@@ -16,6 +17,9 @@ void GaitPhaseMachine::reset(double time, int stancePair) {
   deb_.fill(true);  // starts standing on four feet
   rawLast_.fill(true);
   rawSince_.fill(time);
+  debTime_.fill(time);
+  slowSince_.fill(time);
+  slipLast_.fill(0);
   vzLast_ = 0;
   tofSinceTouchdown_ = false;
   flightTofDone_ = false;
@@ -24,6 +28,10 @@ void GaitPhaseMachine::reset(double time, int stancePair) {
 }
 
 void GaitPhaseMachine::enter(int p, PairPhase ph, double t) {
+  if (t_.continuous) {
+    const double a = std::clamp((t - (now_ - dtNow_)) / dtNow_, 1e-9, 1.0);
+    if (ev_.oldShare <= 0 || a < ev_.oldShare) ev_.oldShare = a;  // the old law holds until the earliest event
+  }
   if ((ph == PairPhase::Swing) && onGround(p)) {
     lastStance_[p] = t - tdTime_[p];
     loTime_[p] = t;
@@ -37,16 +45,34 @@ void GaitPhaseMachine::enter(int p, PairPhase ph, double t) {
   firmSince_[p] = -1;
 }
 
+double GaitPhaseMachine::eventTime(double tEv, double t, double dt) const {
+  if (!t_.continuous) return t;
+  return std::clamp(tEv, t - dt + 1e-12, t);
+}
+
 const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
   ev_ = {};
-  const double t = in.time;
+  const double t = in.time, dt = in.dt;
+  const bool cont = t_.continuous;
+  now_ = t;
+  dtNow_ = dt;
   // Debounce each foot: a change of the raw flag must persist for t_.debounce.
   for (int f = 0; f < 4; ++f) {
     if (in.contact[f] != rawLast_[f]) {
       rawLast_[f] = in.contact[f];
-      rawSince_[f] = t;
+      rawSince_[f] = cont ? t - std::clamp(in.contactLag[f], 0.0, dt) : t;
     }
-    if (rawLast_[f] != deb_[f] && t - rawSince_[f] >= t_.debounce - 1e-12) deb_[f] = rawLast_[f];
+    if (rawLast_[f] != deb_[f] && t - rawSince_[f] >= t_.debounce - 1e-12) {
+      deb_[f] = rawLast_[f];
+      debTime_[f] = eventTime(rawSince_[f] + t_.debounce, t, dt);
+    }
+    // Slip below firm_slip_speed since (interpolated crossing).
+    const bool slow = in.slip[f] < t_.firmSlipSpeed, wasSlow = slipLast_[f] < t_.firmSlipSpeed;
+    if (slow && !wasSlow) {
+      const double a = (slipLast_[f] - t_.firmSlipSpeed) / std::max(1e-12, slipLast_[f] - in.slip[f]);
+      slowSince_[f] = cont ? t - dt + std::clamp(a, 0.0, 1.0) * dt : t;
+    }
+    slipLast_[f] = in.slip[f];
   }
   for (int p = 0; p < 2; ++p) {
     const int o = 1 - p;
@@ -55,13 +81,19 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
     const bool both = deb_[ft[0]] && deb_[ft[1]];
     switch (pair_[p]) {
       case PairPhase::Swing:
-        if ((!onGround(o) && loTime_[o] > loTime_[p]) ||
-            (onGround(o) && t - tdTime_[o] >= in.expectedStance - t_.extendLead))
-          enter(p, PairPhase::Extend, t);
+        if (t_.extendAtTof && !(onGround(o) && t - tdTime_[o] >= in.expectedStance + t_.extendLead)) break;
+        if (!onGround(o) && loTime_[o] > loTime_[p])
+          enter(p, PairPhase::Extend, eventTime(loTime_[o], t, dt));
+        else if (onGround(o) && t - tdTime_[o] >= in.expectedStance - t_.extendLead)
+          enter(p, PairPhase::Extend, eventTime(tdTime_[o] + in.expectedStance - t_.extendLead, t, dt));
         break;
       case PairPhase::Extend:
         if (any) {
-          enter(p, PairPhase::Touchdown, t);
+          double tEv = t;
+          for (int f : ft)
+            if (deb_[f]) tEv = std::min(tEv, debTime_[f]);
+          tEv = eventTime(tEv, t, dt);
+          enter(p, PairPhase::Touchdown, tEv);
           ev_.touchdown[p] = true;
           ++steps_;
           if (!tofSinceTouchdown_) {
@@ -69,22 +101,27 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
             ++noFlight_;
           }
           tofSinceTouchdown_ = false;
-          if (onGround(o)) enter(o, PairPhase::Swing, t);  // no flight: lift the other pair now
+          if (onGround(o)) enter(o, PairPhase::Swing, tEv);  // no flight: lift the other pair now
         }
         break;
       case PairPhase::Touchdown:
       case PairPhase::Stance: {
         const double since = t - tdTime_[p];
         if (!any && since >= t_.minStance) {
-          enter(p, PairPhase::Swing, t);
+          const double tOff = std::max({debTime_[ft[0]], debTime_[ft[1]], tdTime_[p] + t_.minStance});
+          enter(p, PairPhase::Swing, eventTime(tOff, t, dt));
           break;
         }
         if (pair_[p] == PairPhase::Touchdown) {
           const bool holding = both && in.slip[ft[0]] < t_.firmSlipSpeed && in.slip[ft[1]] < t_.firmSlipSpeed;
-          if (holding && firmSince_[p] < 0) firmSince_[p] = t;
+          if (holding && firmSince_[p] < 0)
+            firmSince_[p] =
+                cont ? std::max({debTime_[ft[0]], debTime_[ft[1]], slowSince_[ft[0]], slowSince_[ft[1]]}) : t;
           if (!holding) firmSince_[p] = -1;
-          if ((holding && t - firmSince_[p] >= t_.firmTime - 1e-12) || since >= t_.firmMaxTime)
-            enter(p, PairPhase::Stance, t);
+          if (holding && t - firmSince_[p] >= t_.firmTime - 1e-12)
+            enter(p, PairPhase::Stance, eventTime(firmSince_[p] + t_.firmTime, t, dt));
+          else if (since >= t_.firmMaxTime)
+            enter(p, PairPhase::Stance, eventTime(tdTime_[p] + t_.firmMaxTime, t, dt));
         }
         break;
       }
@@ -96,6 +133,15 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
       ev_.tof = true;
       flightTofDone_ = true;
       tofSinceTouchdown_ = true;
+      if (t_.extendAtTof) {
+        // The pair that has swung longer extends from the (interpolated) TOF on.
+        const int p = loTime_[0] <= loTime_[1] ? 0 : 1;
+        if (pair_[p] == PairPhase::Swing) {
+          const double a = vzLast_ / std::max(1e-12, vzLast_ - in.vz);
+          enter(p, PairPhase::Extend, t_.continuous ? t - dt + std::clamp(a, 0.0, 1.0) * dt : t);
+          ev_.extend[p] = true;
+        }
+      }
     }
   } else {
     flightTofDone_ = false;
@@ -130,6 +176,9 @@ void GaitPhaseMachine::mirror() {
   std::swap(lastStance_[0], lastStance_[1]);
   std::swap(firmSince_[0], firmSince_[1]);
   for (int f : {0, 2}) {  // lf <-> rf, lh <-> rh
+    std::swap(debTime_[f], debTime_[f + 1]);
+    std::swap(slowSince_[f], slowSince_[f + 1]);
+    std::swap(slipLast_[f], slipLast_[f + 1]);
     std::swap(deb_[f], deb_[f + 1]);
     std::swap(rawSince_[f], rawSince_[f + 1]);
     std::swap(rawLast_[f], rawLast_[f + 1]);

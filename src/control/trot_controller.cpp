@@ -109,7 +109,8 @@ TrotController::TrotController(const Model& model, const RobotConfig& config, co
   tauPassive_ = Eigen::VectorXd::Zero(model.numJoints());
   for (const char* n : kTelemetry) telemetryNames_.emplace_back(n);
   telemetry_.assign(telemetryNames_.size(), 0.0);
-  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead});
+  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead,
+                     p_.extendAtTof > 0.5, p_.continuousEvents > 0.5});
 }
 
 double TrotController::expectedStance() const {
@@ -155,8 +156,14 @@ void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, 
 
 void TrotController::reset(const RobotState& x, double time) {
   t0_ = time;
-  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead});
+  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead,
+                     p_.extendAtTof > 0.5, p_.continuousEvents > 0.5});
   phase_.reset(time, 0);
+  prevSole_.fill(0);
+  prevFn_.fill(0);
+  prevFn2_.fill(0);
+  prevContact_.fill(true);
+  prevRate_.fill(0);
   iVx_ = 0;
   energy_ = p_.thrustEnergy;
   hMax_ = lastApex_ = x.q[2];
@@ -220,7 +227,67 @@ void TrotController::planStep(double apex) {
   gammaD_ = 0;
 }
 
+PhaseInput TrotController::phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp,
+                                      double vz) const {
+  PhaseInput in;
+  in.time = time;
+  in.dt = dt_;
+  for (int f = 0; f < 4; ++f) {
+    in.contact[f] = c.feet[f].inContact;
+    in.slip[f] = c.feet[f].slipSpeed;
+  }
+  in.vz = vz;
+  in.expectedStance = expectedStance();
+  if (p_.continuousEvents > 0.5)
+    for (int f = 0; f < 4; ++f) {
+      if (in.contact[f] == prevContact_[f]) continue;
+      double a = 1;  // fraction of the step before the change
+      if (in.contact[f]) {
+        // Touchdown: the sole's height crossing zero between the two steps (flat ground).
+        double phi, la, r;
+        legKinematics(f, x, Rrp, phi, la, r);
+        const double sole = x.q[2] + (x.baseOrientation().normalized().toRotationMatrix() * legs_[f].hipPos).z() -
+                            r * std::cos(phi) * std::cos(la) - config_.footRadius;
+        a = prevSole_[f] > sole ? prevSole_[f] / (prevSole_[f] - sole) : 1;
+      } else {
+        // Liftoff: the normal force extrapolated to zero from the last two steps with contact.
+        a = prevFn2_[f] > prevFn_[f] ? prevFn_[f] / (prevFn2_[f] - prevFn_[f]) : 1;
+      }
+      in.contactLag[f] = (1 - std::clamp(a, 0.0, 1.0)) * dt_;
+    }
+  return in;
+}
+
 void TrotController::compute(double time, const RobotState& x, const ContactReadings& c, Commands& out) {
+  if (p_.continuousEvents > 0.5) {
+    // The step's events, on a copy of the phase machine: with one, the previous phase's law holds for the part of
+    // the step before it (TOF is only planning, a continuous function of the state).
+    const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
+    const Vec3 e = eulerZYX(R);
+    GaitPhaseMachine probe = phase_;
+    const double a =
+        probe.update(phaseInput(time, x, c, rotY(e[1]) * rotX(e[0]), (R * x.nu.segment<3>(3)).z())).oldShare;
+    if (a > 0) {
+      TrotController old(*this);
+      Commands oldOut = out;
+      old.computeLaw(time, x, c, oldOut, true);
+      const std::array<double, 4> estBefore = deltaEst_;
+      computeLaw(time, x, c, out, false);
+      out.tau = a * oldOut.tau + (1 - a) * out.tau;
+      const auto& sp = config_.spring;
+      for (int k = 0; k < 4; ++k) {
+        out.kneeDelta[k] = a * oldOut.kneeDelta[k] + (1 - a) * out.kneeDelta[k];
+        const double step = std::clamp(out.kneeDelta[k] - estBefore[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
+        deltaEst_[k] = std::clamp(estBefore[k] + step, sp.deltaMin, sp.deltaMax);
+      }
+      return;
+    }
+  }
+  computeLaw(time, x, c, out, false);
+}
+
+void TrotController::computeLaw(double time, const RobotState& x, const ContactReadings& c, Commands& out,
+                                bool freeze) {
   const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
   const Vec3 eul = eulerZYX(R);
   const double gamma = eul[0], beta = eul[1], psi = eul[2];
@@ -235,16 +302,20 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
   const double betaDot = cg * w.y() - sg * w.z();
   speedCmd_ = speed_ >= 0 ? std::min(speed_, p_.accel * (time - t0_)) : std::max(speed_, -p_.accel * (time - t0_));
 
-  // Phases.
-  PhaseInput in;
-  in.time = time;
-  for (int f = 0; f < 4; ++f) {
-    in.contact[f] = c.feet[f].inContact;
-    in.slip[f] = c.feet[f].slipSpeed;
+  // Phases (frozen: the previous phase's law for the blend of a step with an event).
+  const PhaseInput in = phaseInput(time, x, c, Rrp, vW.z());
+  static const PhaseEvents kNone{};
+  const PhaseEvents& ev = freeze ? kNone : phase_.update(in);
+  if (!freeze && p_.continuousEvents > 0.5) {
+    for (int f = 0; f < 4; ++f) {
+      double phi, la, r;
+      legKinematics(f, x, Rrp, phi, la, r);
+      prevSole_[f] = x.q[2] + (R * legs_[f].hipPos).z() - r * std::cos(phi) * std::cos(la) - config_.footRadius;
+      prevFn2_[f] = prevFn_[f];
+      prevFn_[f] = c.feet[f].force_W.z();
+      prevContact_[f] = c.feet[f].inContact;
+    }
   }
-  in.vz = vW.z();
-  in.expectedStance = expectedStance();
-  const PhaseEvents& ev = phase_.update(in);
   hMax_ = std::max(hMax_, x.q[2]);
   telemetry_[6] = ev.tof ? 1 : 0;
 
@@ -280,12 +351,13 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
     if (ev.extend[p])
       for (int f : feet) {
         swing_[f].rExt0 = swing_[f].rCmd;
-        swing_[f].tExtend = time;
+        swing_[f].tExtend = phase_.phaseStart(p);
       }
     if (ev.firm[p]) {
-      const double Trem = std::max(in.expectedStance - (time - phase_.touchdownTime(p)), p_.splineMin);
-      rollSpline_[p] = {time, Trem, gamma, gammaDot, gammaD_, 0};
-      pitchSpline_[p] = {time, Trem, beta, betaDot, betaD_ - p_.pitchCentre * (beta - betaD_), 0};
+      const double tFirm = phase_.phaseStart(p);
+      const double Trem = std::max(in.expectedStance - (tFirm - phase_.touchdownTime(p)), p_.splineMin);
+      rollSpline_[p] = {tFirm, Trem, gamma, gammaDot, gammaD_, 0};
+      pitchSpline_[p] = {tFirm, Trem, beta, betaDot, betaD_ - p_.pitchCentre * (beta - betaD_), 0};
       splineOn_[p] = true;
     }
   }
@@ -323,7 +395,8 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
     const double rate = 0.5 * (x.nu[6 + legs_[feet[0]].knee] + x.nu[6 + legs_[feet[1]].knee]);
     const bool early = time - phase_.touchdownTime(p) < p_.minStance;
     if (rate > 0) compressing_[p] = true;
-    if (!thrustDone_[p] && compressing_[p] && !early && rate <= 0) {
+    double before = 0;  // share of this step before the thrust began (continuous events)
+    if (!freeze && !thrustDone_[p] && compressing_[p] && !early && rate <= 0) {
       thrustDone_[p] = true;
       double d = 0;
       for (int f : feet) {
@@ -331,8 +404,15 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
         d += -comp + std::sqrt(comp * comp + energy_ / config_.spring.stiffness);
       }
       thrustDelta_[p] = d / 2;
+      if (p_.continuousEvents > 0.5) {
+        // The knee rate's zero crossing, and not before min_stance.
+        const double aRate = prevRate_[p] > 0 ? prevRate_[p] / (prevRate_[p] - rate) : 0;
+        const double aEarly = (phase_.touchdownTime(p) + p_.minStance - (time - dt_)) / dt_;
+        before = std::clamp(std::max(aRate, aEarly), 0.0, 1.0);
+      }
     }
-    for (int f : feet) deltaCmd_[legs_[f].kneeSlot] = deltaTd_[p] - thrustDelta_[p];
+    for (int f : feet) deltaCmd_[legs_[f].kneeSlot] = deltaTd_[p] - (1 - before) * thrustDelta_[p];
+    if (!freeze) prevRate_[p] = rate;
   }
   // The controller's model of the delta actuators (the same rate limit and travel as the simulated ones).
   const auto& sp = config_.spring;
@@ -515,9 +595,12 @@ void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::Vector
 void TrotController::mirror() {
   auto negateSpline = [](CubicSpline& c) { c.p0 = -c.p0, c.v0 = -c.v0, c.p1 = -c.p1, c.v1 = -c.v1; };
   std::array<SwingPlan, 4> sw = swing_;
-  std::array<double, 4> est = deltaEst_, cmd = deltaCmd_;
+  std::array<double, 4> est = deltaEst_, cmd = deltaCmd_, sole = prevSole_, fn = prevFn_, fn2 = prevFn2_;
+  std::array<bool, 4> pc = prevContact_;
+  std::swap(prevRate_[0], prevRate_[1]);
   for (int f = 0; f < 4; ++f) {
     const int g = mirrorFoot_[f];
+    prevSole_[f] = sole[g], prevFn_[f] = fn[g], prevFn2_[f] = fn2[g], prevContact_[f] = pc[g];
     swing_[f] = sw[g];
     swing_[f].a0 = -sw[g].a0;
     swing_[f].aTd = -sw[g].aTd;

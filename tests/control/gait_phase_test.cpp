@@ -141,5 +141,50 @@ TEST(GaitPhase, StepWithoutFlightLiftsTheOtherPair) {
   EXPECT_TRUE(e.liftoff[0]);
 }
 
+// Continuous events: the raw flag's change time inside the step (PhaseInput::contactLag) carries through the
+// debounce into the event time, and the share of the detecting step before the event moves from 1 to 0 as the
+// change crosses a tick, so the event time is a continuous function of when the foot really landed.
+TEST(GaitPhase, ContinuousTouchdownTimeIsContinuousAcrossATick) {
+  constexpr double dt = 1e-3;
+  struct Seen {
+    double touchdownTime = 0, oldShare = 0;
+    int step = -1;
+  };
+  auto land = [&](bool continuous, double landAt) {
+    GaitPhaseMachine m;
+    PhaseTimings t;
+    t.debounce = 0.003;
+    t.extendLead = 0.05;
+    t.continuous = continuous;
+    m.setTimings(t);
+    m.reset(0, 0);
+    Seen seen;
+    for (int k = 1; k <= 400 && seen.step < 0; ++k) {
+      const double now = k * dt;
+      const bool stand0 = now < 0.2, down1 = now >= landAt;
+      PhaseInput in = input(now, stand0, down1, stand0 ? 0 : (now < 0.25 ? 0.1 : -0.1));
+      in.dt = dt;
+      const double lag = now - landAt;  // the change happened this long before `now`, if in this step
+      if (down1 && lag < dt) in.contactLag[1] = in.contactLag[2] = lag;
+      const PhaseEvents& e = m.update(in);
+      if (e.touchdown[1]) seen = {m.touchdownTime(1), e.oldShare, k};
+    }
+    return seen;
+  };
+  const double tick = 0.300, eps = 1e-7;
+  const Seen before = land(true, tick - eps), after = land(true, tick + eps);
+  ASSERT_GE(before.step, 0);
+  ASSERT_GE(after.step, 0);
+  EXPECT_NEAR(before.touchdownTime, tick - eps + 0.003, 1e-12);
+  EXPECT_NEAR(after.touchdownTime, tick + eps + 0.003, 1e-12);
+  EXPECT_EQ(after.step, before.step + 1) << "detected one step later";
+  EXPECT_NEAR(before.oldShare, 1.0, 1e-3);  // the old law held for (almost) all of that step
+  EXPECT_NEAR(after.oldShare, 0.0, 1e-3);   // and the new one for (almost) all of the next
+  // Without continuous events the event time is the detecting step's.
+  const Seen grid = land(false, tick + eps);
+  EXPECT_NEAR(grid.touchdownTime, grid.step * dt, 1e-12);
+  EXPECT_EQ(grid.oldShare, 0.0);
+}
+
 }  // namespace
 }  // namespace gaittune

@@ -27,6 +27,7 @@ struct ControllerParams {
   double firmTime = 0.005;      // phase.firm_time, s: for this long
   double firmMaxTime = 0.06;    // phase.firm_max_time, s: torso control engages at the latest after this
   double minStance = 0.04;      // phase.min_stance, s: no compression / liftoff detection before this
+  double continuousEvents = 0;  // phase.continuous_events, 0/1: event times inside the step, laws switched there
   // step: Raibert-style step controller at TOF
   double neutralGain = 1.0;    // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
   double kVx = 0.08;           // step.k_vx, m/(m/s): fore-aft placement per forward speed error
@@ -46,6 +47,7 @@ struct ControllerParams {
   double retract = 0.12;             // swing.retract, m: leg shortening during swing (ground clearance)
   double retractTime = 0.06;         // swing.retract_time, s
   double extendTime = 0.04;          // swing.extend_time, s: extension to the touchdown length
+  double extendAtTof = 0;            // swing.extend_at_tof, 0/1: extend at TOF (extend_lead: the no-flight fallback)
   double extendLead = 0.05;          // swing.extend_lead, s: start extending this long before the expected liftoff
   double swingFraction = 0.8;        // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
   double kpHip = 400, kdHip = 15;    // swing.kp_hip N*m/rad, swing.kd_hip N*m*s/rad

@@ -16,6 +16,11 @@
 // Thrust: at maximum leg compression (the stance pair's mean knee flexion rate crossing zero) delta drops by
 // d so that each knee gains E/2 of spring energy: 1/2 k ((c + d)^2 - c^2) = E/2, c the compression.
 //
+// Continuous events (phase.continuous_events, gait_phase.hpp): the controller interpolates touchdown from the
+// sole's height and liftoff from the normal force, and the thrust from the knee rate's zero crossing; in a step
+// with a phase event it blends the previous phase's commands (computed on a copy of the controller with the phases
+// frozen: that copy allocates, so these steps are not allocation-free) and the new ones by PhaseEvents::oldShare.
+//
 // Legend: legs in RobotConfig::feet order [lf, rf, lh, rh]; pairs (lf, rh) and (rf, lh); leg angle phi (foot
 // ahead of the hip > 0) and lateral angle a (foot toward +y > 0) in the heading frame (yaw only), length r
 // hip-to-foot-centre; gamma roll, beta pitch (Z-Y-X Euler angles of the torso).
@@ -96,6 +101,8 @@ class TrotController final : public Controller {
   void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
   void stanceHip(int pair, const RobotState& x, Commands& out);
   double expectedStance() const;
+  PhaseInput phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp, double vz) const;
+  void computeLaw(double time, const RobotState& state, const ContactReadings& contacts, Commands& out, bool freeze);
 
   const Model& model_;
   const RobotConfig& config_;
@@ -111,6 +118,11 @@ class TrotController final : public Controller {
   double groundMass_ = 0;
   Eigen::VectorXd tauKnown_, tauPassive_;
   std::array<double, 4> deltaEst_{}, deltaCmd_{};
+  // Continuous events: the previous step's foot sole heights, normal forces (two steps) and raw contact flags, and
+  // each pair's mean knee rate, for interpolating event times inside the step.
+  std::array<double, 4> prevSole_{}, prevFn_{}, prevFn2_{};
+  std::array<bool, 4> prevContact_{};
+  std::array<double, 2> prevRate_{};
   std::array<double, 2> deltaTd_{}, thrustDelta_{};
   std::array<bool, 2> compressing_{}, thrustDone_{};
   std::array<CubicSpline, 2> rollSpline_, pitchSpline_;  // per pair
