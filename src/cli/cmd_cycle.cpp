@@ -2,7 +2,7 @@
 // stride map (Ceres), its Floquet multipliers (with a check of the finite-difference step), the reproduction from
 // x*, the measured growth or decay of a small perturbation, the Fourier fit of the steady orbit; cycle.json and plots.
 // Exit 0: a stable cycle; 3: no stable cycle (the reason is printed). --quick: the tuning hook's analysis instead
-// (the cycle score; exit 0 iff it is periodic with max |lambda| < 1).
+// (the cycle score; exit 0 iff the iterates converge with max |lambda| < 1 at the last one).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -93,15 +93,19 @@ int run(const Options& o) {
   } else {
     std::cout << "cycle: " << controller << " at " << speed << " m/s: " << a.verdict << "\n";
     if (a.quick) {
-      std::cout << "  cycle score (the tuning hook's value) " << a.cycleScore << "; rho " << a.settledRho << " over "
-                << a.settledStrides << " strides from the settled point, " << (a.periodic ? "periodic" : "not periodic")
-                << " (tolerance " << a.periodicTolerance << ")";
+      std::cout << "  cycle score (the tuning hook's value) " << a.cycleScore << "; rho " << a.settledRho
+                << " over the last " << a.convergenceWindow << " of " << a.settledStrides
+                << " strides from the settled point, " << a.settledRhoFirst << " over the first, "
+                << (a.converging ? "converging" : "not converging") << " (tolerance " << a.periodicTolerance
+                << ", contraction " << a.contraction << ")";
       if (a.cycle) std::cout << "; max |lambda| " << a.floquet.maxMagnitude << " at the last iterate";
       std::cout << "\n";
     } else if (a.cycle) {
       const auto& fp = a.fixedPoint;
-      std::cout << "  from the settled point: rho " << a.settledRho << " over " << a.settledStrides << " strides, "
-                << (a.periodic ? "periodic" : "not periodic") << " (tolerance " << a.periodicTolerance << ")\n";
+      std::cout << "  from the settled point: rho " << a.settledRho << " over the last " << a.convergenceWindow
+                << " of " << a.settledStrides << " strides, " << a.settledRhoFirst << " over the first, "
+                << (a.converging ? "converging" : "not converging") << " (tolerance " << a.periodicTolerance
+                << ", contraction " << a.contraction << ")\n";
       std::cout << "  fixed point: scaled residual " << fp.residualScaledMax << " (start "
                 << fp.residualScaledMaxInitial << "), " << fp.iterations << " Ceres iterations, " << fp.mapEvaluations
                 << " strides simulated, " << fp.seconds << " s; step " << fp.strideDuration
@@ -145,17 +149,20 @@ int run(const Options& o) {
 }
 
 // objective.limit_cycle / constraints.max_multiplier of a problem: the cycle score of the quick analysis of the
-// scenario's speed on the nominal model (8 s settling trot, 6 strides from the settled TOF point, the local
-// multipliers at the last one with the default step 1e-3 of the scales, no Ceres solve; about a second):
-//   periodic (max stride-to-stride scaled distance rho <= 0.05): max |lambda|, the cycle's margin;
-//   not periodic: 1 + 0.25 log10(1 + rho / 0.01), always > 1;
+// scenario's speed on the nominal model (8 s settling trot, 30 strides from the settled TOF point, the local
+// multipliers at the last one with the default step 1e-3 of the scales, no Ceres solve; about 1.2 s).
+// rhoFirst / rho: the max stride-to-stride scaled distance over the first / the last 6 strides:
+//   converging (rho <= 0.05, or rho <= 0.3 rhoFirst): max |lambda|, the cycle's margin;
+//   not converging: 1 + 0.25 log10(1 + rho / 0.01), always > 1;
 //   NaN (the objective's cap) if the trot falls or a stride fails.
-// Why not max |lambda| alone: every trot we have (tuned 3.6 m/s osc-closed and hip-torque, hand-set 1.5 m/s, and
-// 150 random parameter sets near each) is not a period-1 cycle after the settling run: its strides wander
+// Why not max |lambda| alone: the trots with the default phase logic (tuned 3.6 m/s osc-closed and hip-torque,
+// hand-set 1.5 m/s, and 150 random parameter sets near each) are not period-1 cycles: their strides wander
 // chaotically in a band (rho 1..50). At a point of that band the local Jacobian's max |lambda| is erratic (0.8 ..
 // 4000 measured), sometimes < 1 by chance: noise as an objective, and a constraint max_multiplier < 1 could accept
-// a chaotic trot. The non-periodic score cannot pass max_multiplier <= 1 and ranks smaller bands better, a slope
-// for the optimiser (cycle_score.hpp, docs/cycle.md).
+// a chaotic trot. Why not "periodic" (rho <= 0.05 over the first strides) alone: a stable cycle (hand_cycle.yaml,
+// max |lambda| 0.888) is still about 2 scaled units from x* after the settling run, whose control grid is not
+// synchronised with TOF; iterated by the map it contracts. The non-converging score cannot pass
+// max_multiplier <= 1 and ranks smaller bands better, a slope for the optimiser (cycle_score.hpp, docs/cycle.md).
 double quickMultiplierUncached(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
   const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
   cycle::CycleAnalysisOptions co;
@@ -215,8 +222,8 @@ const Registrar reg(
           app.add_option("--settle", o->settle, "seconds of trot before the section is taken (--quick: default 8)")
               ->capture_default_str();
       app.add_flag("--quick", o->quick,
-                   "the tuning hook's analysis: no Ceres solve; rho over 6 strides from the settled point, the "
-                   "multipliers at the last, the cycle score (docs/cycle.md)");
+                   "the tuning hook's analysis: no Ceres solve; 30 strides from the settled point (converging?), "
+                   "the multipliers at the last, the cycle score (docs/cycle.md)");
       app.add_option("--step-fraction", o->stepFraction, "finite-difference step (fraction of each scale)")
           ->capture_default_str();
       app.add_option("--perturbation", o->perturbation,

@@ -76,18 +76,36 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
   // Quick: the iterates from the settled point, the local multipliers at the last one, the cycle score.
   a.quick = o.quick;
   a.periodicTolerance = o.periodicTolerance;
+  a.contraction = o.contraction;
+  CycleScoreOptions so;
+  so.strides = o.convergenceStrides;
+  so.window = o.convergenceWindow;
+  so.periodicTolerance = o.periodicTolerance;
+  so.contraction = o.contraction;
+  so.stepFraction = o.stepFraction;
+  auto keepIterates = [&](const StrideIterates& it) {
+    a.settledStrides = it.strides;
+    a.convergenceWindow = it.window;
+    a.settledRhoFirst = it.rhoFirst;
+    a.settledRhoMid = it.rhoMid;
+    a.settledRho = it.rho;
+    a.converging = it.converging;
+    a.settledFailure = it.failure;
+  };
+  // "rho 0.2 over the last 6 of 30 strides (3.4 over the first 6): converging"
+  auto iteratesText = [&]() {
+    return "rho " + fmt("%.3g", a.settledRho) + " over the last " + std::to_string(a.convergenceWindow) + " of " +
+           std::to_string(a.settledStrides) + " strides from the settled point (" + fmt("%.3g", a.settledRhoFirst) +
+           " over the first " + std::to_string(a.convergenceWindow) +
+           "; scaled): " + (a.converging ? "converging" : "not converging") +
+           " (rho <= " + fmt("%.3g", o.periodicTolerance) + " or <= " + fmt("%.3g", o.contraction) +
+           " x the first window's)";
+  };
   FixedPointResult& fp = a.fixedPoint;
   if (o.quick) {
-    CycleScoreOptions so;
-    so.strides = o.periodicStrides;
-    so.periodicTolerance = o.periodicTolerance;
-    so.stepFraction = o.stepFraction;
     const auto tf = Clock::now();
     CycleScore cs = quickCycleScore(*map, a.start, so);
-    a.settledStrides = cs.iterates.strides;
-    a.settledRho = cs.iterates.rho;
-    a.periodic = cs.iterates.periodic;
-    a.settledFailure = cs.iterates.failure;
+    keepIterates(cs.iterates);
     a.jacobianSteps = o.stepFraction * a.scale;
     fp.x = cs.iterates.last;
     fp.mapEvaluations = cs.iterates.strides + 1;
@@ -110,17 +128,13 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     a.floquetSeconds = std::chrono::duration<double>(Clock::now() - tf).count();
     a.cycleScore = cs.score;
     const double lmax = a.floquet.maxMagnitude;
-    a.stable = a.periodic && lmax < 1;
-    say("quick: rho " + fmt("%.3g", a.settledRho) + " over " + std::to_string(a.settledStrides) + " strides (" +
-        (a.periodic ? "periodic" : "not periodic") + "), max |lambda| " + fmt("%.4f", lmax) +
-        " at the last iterate, cycle score " + fmt("%.4f", a.cycleScore));
-    a.verdict = std::string(a.stable ? "stable" : "no stable cycle") +
-                " (quick): " + (a.periodic ? "periodic" : "not periodic") + ", max stride-to-stride distance " +
-                fmt("%.3g", a.settledRho) + " (scaled) over " + std::to_string(a.settledStrides) +
-                " strides from the settled point (tolerance " + fmt("%.3g", o.periodicTolerance) + "); max |lambda| " +
-                fmt("%.3f", lmax) + " at the last iterate" +
-                (a.periodic ? "" : " (not the cycle's margin: the point lies in a band)") + "; cycle score " +
-                fmt("%.4f", a.cycleScore);
+    a.stable = a.converging && lmax < 1;
+    say("quick: " + iteratesText() + "; max |lambda| " + fmt("%.4f", lmax) + " at the last iterate, cycle score " +
+        fmt("%.4f", a.cycleScore));
+    a.verdict = std::string(a.stable ? "stable" : "no stable cycle") + " (quick): " + iteratesText() +
+                "; max |lambda| " + fmt("%.3f", lmax) + " at the last iterate" +
+                (a.converging ? " (the cycle's margin)" : " (not the cycle's margin: the point lies in a band)") +
+                "; cycle score " + fmt("%.4f", a.cycleScore);
     return a;
   }
   {
@@ -131,14 +145,9 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
         say("fixed point: iteration " + std::to_string(it) + ", cost " + fmt("%.3e", cost) + ", " + fmt("%.1f", sec) +
             " s");
       };
-    // rho from the settled point (a few strides, against Ceres' hundreds): is the settled trot already periodic?
-    const StrideIterates it = iterateStrides(*map, a.start, o.periodicStrides, o.periodicTolerance);
-    a.settledStrides = it.strides;
-    a.settledRho = it.rho;
-    a.periodic = it.periodic;
-    a.settledFailure = it.failure;
-    say("from the settled point: rho " + fmt("%.3g", a.settledRho) + " over " + std::to_string(a.settledStrides) +
-        " strides (" + (a.periodic ? "periodic" : "not periodic") + ")");
+    // The iterates from the settled point (a few dozen strides, against Ceres' hundreds): do they converge?
+    keepIterates(iterateStrides(*map, a.start, so));
+    say(iteratesText());
     fp = findFixedPoint(*map, a.start, fo);
   }
   if (!fp.ok) {
@@ -212,7 +221,25 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
   }
   for (double d : a.reproduce) a.band += d / a.reproduce.size(), a.reproduceMax = std::max(a.reproduceMax, d);
   if (a.stable) {
-    a.reproduceBound = 2 * a.residualScaled / (1 - lmax) + 1e-9;
+    // What the residual explains under the linear map: its drift x_k - x* = sum_{i<k} J^i r (summed exactly, not
+    // through |lambda|^i: with a non-normal J, |J^i r| exceeds |lambda|^i |r| for a while), plus an error as large
+    // as the residual in every stride (the map is not known better than Ceres could solve it: its last residual,
+    // near the simulator's own precision), propagated by J: |r| sum_{i<k} ||S^-1 J^i S||. Twice the larger sum
+    // over the strides is the bound the strides from x* must stay within.
+    const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
+    const Eigen::VectorXd rs = fp.residual.cwiseQuotient(a.scale);
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(rs.size()), term = rs;
+    Eigen::MatrixXd power = Eigen::MatrixXd::Identity(Js.rows(), Js.cols());
+    double drift = 0, noise = 0, noiseSum = 0;
+    for (size_t k = 0; k < a.reproduce.size(); ++k) {
+      sum += term;
+      term = Js * term;
+      noiseSum += power.operatorNorm();
+      power = Js * power;
+      drift = std::max(drift, sum.norm());
+      noise = std::max(noise, rs.norm() * noiseSum);
+    }
+    a.reproduceBound = 2 * (drift + noise) + 1e-12;
     a.reproduces = a.reproduceFailure.empty() && a.reproduceMax <= a.reproduceBound;
   }
 
@@ -363,11 +390,17 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["quick"] = quick;
   if (quick) j["cycle_score"] = finite(cycleScore);  // the tuning hook's value (null: none -> the objective's cap)
   if (!names.empty()) {
-    // rho over the strides from the settled point (quick: the multipliers are at the last of them)
+    // The strides from the settled point (quick: the multipliers are at the last of them). rho_first / rho: the
+    // largest scaled stride-to-stride distance over the first / the last `window` strides; converging iff
+    // rho <= periodic_tolerance_scaled or both halves contract by sqrt(contraction) (cycle_score.hpp).
     J si = {{"strides", settledStrides},
-            {"stride_distance_max_scaled", finite(settledRho)},
+            {"window", convergenceWindow},
+            {"rho_first", finite(settledRhoFirst)},
+            {"rho_mid", finite(settledRhoMid)},
+            {"rho", finite(settledRho)},
             {"periodic_tolerance_scaled", periodicTolerance},
-            {"periodic", periodic}};
+            {"contraction", contraction},
+            {"converging", converging}};
     if (!settledFailure.empty()) si["failure"] = settledFailure;
     j["settled_iterates"] = si;
   }
@@ -411,7 +444,8 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["reproduce_scaled_distance"] = reproduce;              // d_k, k = 1..
   j["reproduce_band_scaled"] = band;                       // mean d_k: the band of the iterates
   j["reproduce_max_scaled"] = reproduceMax;                // max d_k
-  j["reproduce_bound_scaled"] = num(reproduceBound);       // 2 r / (1 - max|lambda|) + 1e-9; null if unstable
+  j["reproduce_bound_scaled"] =
+      num(reproduceBound);  // 2 (drift + noise) of the residual (cycle_analysis.cpp); null if unstable
   j["reproduces"] = reproduces;
   if (!reproduceFailure.empty()) j["reproduce_failure"] = reproduceFailure;
   // largest |x_k - x*| per coordinate over the reproduction strides (physical units)

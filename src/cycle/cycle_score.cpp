@@ -2,40 +2,56 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace gaittune::cycle {
 
-double cycleScore(bool periodic, double rho, double maxMagnitude) {
-  if (periodic) return maxMagnitude;
-  // > 1 for every rho > 0: a trot that has not converged to a period-1 cycle never passes max_multiplier <= 1,
-  // and a smaller band still scores better (each tenfold of rho above about 0.01 scaled adds 0.25).
+double cycleScore(bool converging, double rho, double maxMagnitude) {
+  if (converging) return maxMagnitude;
+  // > 1 for every rho > 0: a trot whose iterates do not converge to a period-1 cycle never passes
+  // max_multiplier <= 1, and a smaller band still scores better (each tenfold of rho above about 0.01 scaled adds
+  // 0.25).
   if (!(rho >= 0)) return NAN;
   return 1 + 0.25 * std::log10(1 + rho / 0.01);
 }
 
-StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, int strides, double tolerance) {
+StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, const CycleScoreOptions& o) {
   StrideIterates out;
   const Eigen::VectorXd s = map.scale();
+  std::vector<double> d;  // d_k, k = 1..strides done
+  d.reserve(std::max(o.strides, 0));
   out.last = x0;
-  double rho = 0;
-  for (int k = 0; k < strides; ++k) {
+  for (int k = 0; k < o.strides; ++k) {
     const StrideStep st = map.apply(out.last);
     if (!st.ok) {
       out.failure = "stride " + std::to_string(k + 1) + " failed (" + st.message + ")";
       break;
     }
-    rho = std::max(rho, (st.x - out.last).cwiseQuotient(s).norm());
+    d.push_back((st.x - out.last).cwiseQuotient(s).norm());
     out.last = st.x;
-    ++out.strides;
   }
-  out.rho = out.strides > 0 || strides <= 0 ? rho : NAN;
-  out.periodic = out.failure.empty() && rho <= tolerance;
+  out.strides = static_cast<int>(d.size());
+  out.window = std::min(std::max(o.window, 1), out.strides);
+  if (out.window > 0) {
+    out.rhoFirst = *std::max_element(d.begin(), d.begin() + out.window);
+    out.rho = *std::max_element(d.end() - out.window, d.end());
+    const size_t mid = (d.size() - out.window) / 2;
+    out.rhoMid = *std::max_element(d.begin() + mid, d.begin() + mid + out.window);
+  } else if (o.strides <= 0) {
+    out.rhoFirst = out.rhoMid = out.rho = 0;  // nothing asked: x_0 is taken as it is
+  }
+  // Contracting in each half (by sqrt(contraction) from the first to the middle window and from the middle to the
+  // last): a chaotic band's window maxima vary widely, and one lucky first/last pair passed a single ratio for 1 %
+  // of random starts of the logistic map, against 0.05 % with both halves (docs/cycle.md).
+  const double half = std::sqrt(o.contraction);
+  out.converging = out.failure.empty() && (out.rho <= o.periodicTolerance ||
+                                           (out.rhoMid <= half * out.rhoFirst && out.rho <= half * out.rhoMid));
   return out;
 }
 
 CycleScore quickCycleScore(const StrideMap& map, const Eigen::VectorXd& x0, const CycleScoreOptions& o) {
   CycleScore out;
-  out.iterates = iterateStrides(map, x0, o.strides, o.periodicTolerance);
+  out.iterates = iterateStrides(map, x0, o);
   if (!out.iterates.failure.empty()) {
     out.message = "from the start: " + out.iterates.failure;
     return out;
@@ -59,7 +75,7 @@ CycleScore quickCycleScore(const StrideMap& map, const Eigen::VectorXd& x0, cons
     out.message = "the multipliers could not be computed (" + out.floquet.message + ")";
     return out;
   }
-  out.score = cycleScore(out.iterates.periodic, out.iterates.rho, out.floquet.maxMagnitude);
+  out.score = cycleScore(out.iterates.converging, out.iterates.rho, out.floquet.maxMagnitude);
   out.ok = std::isfinite(out.score);
   if (!out.ok) out.message = "non-finite score";
   return out;

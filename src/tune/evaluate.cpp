@@ -139,7 +139,7 @@ Evaluation Evaluator::combine(std::vector<RunResult> runs) const {
     sum += r.score;
     worst = std::max(worst, r.score);
     if (problem_.constraints.mustNotFall && r.fell()) e.feasible = false;
-    // The term is the hook's cycle score capped at 10 (NaN, no cycle: the cap); a non-periodic trot scores > 1.
+    // The term is the hook's cycle score capped at 10 (NaN, no cycle: the cap); a non-converging trot scores > 1.
     if (problem_.constraints.maxMultiplier > 0 && !(r.terms[kLimitCycle] < problem_.constraints.maxMultiplier))
       e.feasible = false;
   }

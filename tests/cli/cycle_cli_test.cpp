@@ -61,8 +61,9 @@ TEST(CliCycle, BadInputNamesTheFile) {
   EXPECT_NE(r2.out.find("--out"), std::string::npos) << r2.out;
 }
 
-// --quick is the tuning hook's analysis: rho over the strides from the settled point, the cycle score (max |lambda|
-// if periodic, else the band formula, > 1), exit 0 iff periodic with max |lambda| < 1.
+// --quick is the tuning hook's analysis: rho_first / rho over the first / last window of strides from the settled
+// point, the cycle score (max |lambda| if converging, else the band formula of rho, > 1), exit 0 iff converging
+// with max |lambda| < 1.
 TEST(CliCycle, QuickReportsTheCycleScoreAndRho) {
   const std::string d = freshTempDir("cycle_quick");
   const auto r = runCli("cycle --quick --params " + kSrc + "/problems/params/hand.yaml --model " + kSrc +
@@ -73,17 +74,20 @@ TEST(CliCycle, QuickReportsTheCycleScoreAndRho) {
   ASSERT_TRUE(j["cycle"].get<bool>()) << j["verdict"];
   EXPECT_TRUE(j["quick"].get<bool>());
   const auto& si = j["settled_iterates"];
-  const double rho = si["stride_distance_max_scaled"].get<double>();
-  const bool periodic = si["periodic"].get<bool>();
-  EXPECT_EQ(periodic, rho <= si["periodic_tolerance_scaled"].get<double>());
+  EXPECT_GT(si["strides"].get<int>(), si["window"].get<int>());
+  const double rho = si["rho"].get<double>(), rhoFirst = si["rho_first"].get<double>();
+  const double rhoMid = si["rho_mid"].get<double>(), half = std::sqrt(si["contraction"].get<double>());
+  const bool converging = si["converging"].get<bool>();
+  EXPECT_EQ(converging, rho <= si["periodic_tolerance_scaled"].get<double>() ||
+                            (rhoMid <= half * rhoFirst && rho <= half * rhoMid));
   const double m = j["max_multiplier_magnitude"].get<double>(), score = j["cycle_score"].get<double>();
-  if (periodic) {
+  if (converging) {
     EXPECT_EQ(score, m);
   } else {
     EXPECT_NEAR(score, 1 + 0.25 * std::log10(1 + rho / 0.01), 1e-12);
     EXPECT_GT(score, 1.0);
   }
-  EXPECT_EQ(j["stable"].get<bool>(), periodic && m < 1);
+  EXPECT_EQ(j["stable"].get<bool>(), converging && m < 1);
   EXPECT_EQ(r.code, j["stable"].get<bool>() ? 0 : 3);
   EXPECT_FALSE(j.contains("jacobian_step_check"));  // quick: nothing else
 }

@@ -1,8 +1,10 @@
-// The tuning hook's cycle score (cycle_score.hpp) on maps with known answers: a start that has converged to a stable
-// period-1 cycle scores the cycle's largest multiplier (the damped hopper's closed form); a start that has not
-// converged, and every point of a chaotic map (the logistic map at r = 4, whose local |f'| is < 1 on part of its
-// band), score 1 + 0.25 log10(1 + rho / 0.01) > 1; an unstable fixed point scores its multiplier (> 1); a stride
-// that fails scores NaN.
+// The tuning hook's cycle score (cycle_score.hpp) on maps with known answers: a start on or converging to a stable
+// period-1 cycle scores the cycle's largest multiplier (the damped hopper's closed form; a start 5 cm off
+// converges within the tolerance, one 1 m/s off converges by contraction); an affine map contracting by 0.9 per
+// stride converges by the contraction rule, one contracting by 0.97 (0.97^24 = 0.48 > 0.3) does not and scores
+// 1 + 0.25 log10(1 + rho / 0.01) > 1, as does every start of a chaotic map (the logistic map at r = 4, whose local
+// |f'| is < 1 on part of its band); an unstable fixed point scores its multiplier (> 1); a stride that fails
+// scores NaN.
 #include "gaittune/cycle/cycle_score.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +12,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "cycle/test_maps.hpp"
 
@@ -19,19 +22,23 @@ using gaittune::cycle::testmaps::HopperMap;
 
 namespace {
 
-// The non-periodic score as the tuning docs define it (problems/README.md).
+// The non-converging score as the tuning docs define it (problems/README.md).
 double bandScore(double rho) { return 1 + 0.25 * std::log10(1 + rho / 0.01); }
 
-// rho over n strides from x, iterated here (max of |S^-1 (x_{k+1} - x_k)|).
-double rhoOf(const StrideMap& map, Eigen::VectorXd x, int n) {
-  double rho = 0;
+// d_k = |S^-1 (x_k - x_{k-1})|, k = 1..n, iterated here.
+std::vector<double> distances(const StrideMap& map, Eigen::VectorXd x, int n) {
+  std::vector<double> d;
   for (int k = 0; k < n; ++k) {
     const StrideStep st = map.apply(x);
     EXPECT_TRUE(st.ok);
-    rho = std::max(rho, (st.x - x).cwiseQuotient(map.scale()).norm());
+    d.push_back((st.x - x).cwiseQuotient(map.scale()).norm());
     x = st.x;
   }
-  return rho;
+  return d;
+}
+// The largest of d over [from, from + w).
+double windowMax(const std::vector<double>& d, int from, int w) {
+  return *std::max_element(d.begin() + from, d.begin() + from + w);
 }
 
 // x -> r x (1 - x) on [0, 1], r = 4: chaotic; f'(x) = r (1 - 2 x), |f'| < 1 for x in (3/8, 5/8).
@@ -71,47 +78,93 @@ TEST(CycleScore, ConvergedStableCycleScoresItsLargestMultiplier) {
   const CycleScore cs = quickCycleScore(map, Eigen::Vector2d(cf.hStar, map.ut));
   ASSERT_TRUE(cs.ok) << cs.message;
   EXPECT_EQ(cs.iterates.strides, CycleScoreOptions{}.strides);
+  EXPECT_EQ(cs.iterates.window, CycleScoreOptions{}.window);
   EXPECT_LT(cs.iterates.rho, 0.05);
-  EXPECT_TRUE(cs.iterates.periodic);
+  EXPECT_LT(cs.iterates.rhoFirst, 0.05);
+  EXPECT_TRUE(cs.iterates.converging);
   EXPECT_NEAR(cs.score, std::max(cf.e, cf.rho), 2e-4);
   EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
   EXPECT_LT(cs.score, 1.0);
 }
 
-TEST(CycleScore, UnconvergedStartOfAStableCycleScoresAboveOneByTheBandFormula) {
+TEST(CycleScore, StartOffAStableCycleConvergesAndScoresItsMultiplier) {
   const HopperMap map;
   const HopperClosedForm cf(map);
-  // 5 cm above the apex height: the first stride moves h by (1 - e) 5 cm, far more than the tolerance.
-  const Eigen::Vector2d x0(cf.hStar + 0.05, map.ut);
-  const CycleScore cs = quickCycleScore(map, x0);
-  ASSERT_TRUE(cs.ok) << cs.message;
-  const double rho = rhoOf(map, x0, 6);
-  EXPECT_NEAR(cs.iterates.rho, rho, 1e-12 * rho);
-  EXPECT_NEAR(rho, (1 - cf.e) * 0.05 / 0.01, 0.02 * rho);
-  EXPECT_FALSE(cs.iterates.periodic);
-  // The local multipliers still say "stable", the score does not pretend the start is on the cycle.
-  EXPECT_LT(cs.floquet.maxMagnitude, 1.0);
-  EXPECT_GT(cs.score, 1.0);
-  EXPECT_NEAR(cs.score, bandScore(rho), 1e-12);
-  // A looser tolerance accepts the same start: then the score is the local max |lambda|.
-  CycleScoreOptions loose;
-  loose.periodicTolerance = 2 * rho;
-  const CycleScore cl = quickCycleScore(map, x0, loose);
-  ASSERT_TRUE(cl.ok) << cl.message;
-  EXPECT_TRUE(cl.iterates.periodic);
-  EXPECT_EQ(cl.score, cl.floquet.maxMagnitude);
+  const CycleScoreOptions o;
+  // 5 cm above the apex height: the first strides move h by about (1 - e) 5 cm, far more than the tolerance; the
+  // last window, 24 strides later, has contracted by about e^24 = 5e-4, to within the tolerance.
+  {
+    const Eigen::Vector2d x0(cf.hStar + 0.05, map.ut);
+    const CycleScore cs = quickCycleScore(map, x0);
+    ASSERT_TRUE(cs.ok) << cs.message;
+    const std::vector<double> d = distances(map, x0, o.strides);
+    EXPECT_NEAR(cs.iterates.rhoFirst, windowMax(d, 0, o.window), 1e-12 * cs.iterates.rhoFirst);
+    EXPECT_NEAR(cs.iterates.rho, windowMax(d, o.strides - o.window, o.window), 1e-12);
+    EXPECT_NEAR(cs.iterates.rhoFirst, (1 - cf.e) * 0.05 / 0.01, 0.02 * cs.iterates.rhoFirst);
+    EXPECT_GT(cs.iterates.rhoFirst, 20 * o.periodicTolerance);  // the old 6-stride rule: not periodic
+    EXPECT_LT(cs.iterates.rho, o.periodicTolerance);
+    EXPECT_TRUE(cs.iterates.converging);
+    // x_30 is within micrometres of the fixed point: its local multiplier is the cycle's (u's, rho = 0.855).
+    EXPECT_LT(cs.score, 1.0);
+    EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
+    EXPECT_NEAR(cs.score, std::max(cf.e, cf.rho), 2e-4);
+  }
+  // 1 m/s off in forward speed, the slower mode (0.855 per stride, 0.855^24 = 0.023): the last window is still far
+  // above the tolerance but has contracted well below 0.3 of the first.
+  {
+    const Eigen::Vector2d x0(cf.hStar, map.ut + 1.0);
+    const CycleScore cs = quickCycleScore(map, x0);
+    ASSERT_TRUE(cs.ok) << cs.message;
+    const std::vector<double> d = distances(map, x0, o.strides);
+    EXPECT_NEAR(cs.iterates.rho, windowMax(d, o.strides - o.window, o.window), 1e-12 * cs.iterates.rho);
+    EXPECT_NEAR(cs.iterates.rhoFirst, (1 - cf.rho) * 1.0 / 0.01, 0.02 * cs.iterates.rhoFirst);
+    EXPECT_GT(cs.iterates.rho, o.periodicTolerance);
+    EXPECT_NEAR(cs.iterates.rho / cs.iterates.rhoFirst, std::pow(cf.rho, o.strides - o.window), 0.02);
+    EXPECT_TRUE(cs.iterates.converging);
+    EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
+    EXPECT_NEAR(cs.score, std::max(cf.e, cf.rho), 2e-4);  // u - u_t = 0.855^30 m/s = 9 mm/s, u's map is linear
+  }
+}
+
+TEST(CycleScore, ContractionRuleSeparatesFastAndSlowConvergence) {
+  // x -> a (x - c) + c: d_k = |a|^(k-1) d_1 exactly, so rho / rhoFirst = |a|^(N - W).
+  const CycleScoreOptions o;
+  for (double a : {0.9, -0.9, 0.97}) {
+    AffineMap map;
+    map.A = Eigen::MatrixXd::Constant(1, 1, a);
+    map.c = Eigen::VectorXd::Constant(1, 0.2);
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(1, 0.2 + 10.0);  // d_1 = (1 - a) 10 / 0.5
+    const CycleScore cs = quickCycleScore(map, x0);
+    ASSERT_TRUE(cs.ok) << cs.message;
+    const double ratio = std::pow(std::abs(a), o.strides - o.window);
+    EXPECT_NEAR(cs.iterates.rhoFirst, std::abs(1 - a) * 10 / 0.5, 1e-9) << a;
+    EXPECT_NEAR(cs.iterates.rho, ratio * cs.iterates.rhoFirst, 1e-9) << a;
+    EXPECT_GT(cs.iterates.rho, o.periodicTolerance) << a;  // only the contraction rule can accept it
+    EXPECT_NEAR(cs.floquet.maxMagnitude, std::abs(a), 1e-9);
+    if (ratio <= o.contraction) {  // 0.9^24 = 0.080
+      EXPECT_TRUE(cs.iterates.converging) << a;
+      EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
+    } else {  // 0.97^24 = 0.48: too slow to tell from a band; conservative
+      EXPECT_FALSE(cs.iterates.converging) << a;
+      EXPECT_NEAR(cs.score, bandScore(cs.iterates.rho), 1e-12);
+      EXPECT_GT(cs.score, 1.0);
+    }
+  }
 }
 
 TEST(CycleScore, ChaoticMapNeverScoresBelowOneWhereTheLocalMultiplierDoes) {
   const LogisticMap map;
+  const CycleScoreOptions o;
   int locallyContracting = 0;
   for (int i = 0; i < 60; ++i) {
     const double x0 = 0.013 + 0.0161 * i;  // in (0, 1), avoiding the fixed point 3/4 and the orbit of 0
     const CycleScore cs = quickCycleScore(map, Eigen::VectorXd::Constant(1, x0));
     ASSERT_TRUE(cs.ok) << cs.message;
-    EXPECT_FALSE(cs.iterates.periodic) << "x0 " << x0;
+    const std::vector<double> d = distances(map, Eigen::VectorXd::Constant(1, x0), o.strides);
+    EXPECT_FALSE(cs.iterates.converging) << "x0 " << x0 << " rhoFirst " << cs.iterates.rhoFirst << " rho "
+                                         << cs.iterates.rho;
     EXPECT_GT(cs.score, 1.0) << "x0 " << x0;
-    EXPECT_NEAR(cs.score, bandScore(rhoOf(map, Eigen::VectorXd::Constant(1, x0), 6)), 1e-12);
+    EXPECT_NEAR(cs.score, bandScore(windowMax(d, o.strides - o.window, o.window)), 1e-12);
     // The local multiplier at the last iterate is f' there (central differences are exact on a quadratic).
     const double xN = cs.iterates.last[0];
     EXPECT_NEAR(cs.floquet.maxMagnitude, std::abs(4 * (1 - 2 * xN)), 1e-9);
@@ -127,7 +180,7 @@ TEST(CycleScore, UnstableFixedPointScoresItsMultiplier) {
   const CycleScore cs = quickCycleScore(map, Eigen::VectorXd::Constant(1, 0.75));
   ASSERT_TRUE(cs.ok) << cs.message;
   EXPECT_EQ(cs.iterates.rho, 0.0);
-  EXPECT_TRUE(cs.iterates.periodic);
+  EXPECT_TRUE(cs.iterates.converging);
   EXPECT_NEAR(cs.score, 2.0, 1e-9);
 
   AffineMap affine;  // a saddle: eigenvalues 1.5 and 0.2
@@ -135,7 +188,7 @@ TEST(CycleScore, UnstableFixedPointScoresItsMultiplier) {
   affine.c = Eigen::Vector2d(0.4, -0.1);
   const CycleScore ca = quickCycleScore(affine, affine.c);
   ASSERT_TRUE(ca.ok) << ca.message;
-  EXPECT_TRUE(ca.iterates.periodic);
+  EXPECT_TRUE(ca.iterates.converging);
   EXPECT_NEAR(ca.score, 1.5, 1e-9);
 }
 
@@ -157,6 +210,6 @@ TEST(CycleScore, FormulaAndFailures) {
   EXPECT_FALSE(cs.ok);
   EXPECT_TRUE(std::isnan(cs.score));
   EXPECT_EQ(cs.iterates.strides, 0);
-  EXPECT_FALSE(cs.iterates.periodic);
+  EXPECT_FALSE(cs.iterates.converging);
   EXPECT_NE(cs.message.find("stride 1"), std::string::npos) << cs.message;
 }

@@ -21,6 +21,16 @@ const sim::LoadedRobot& robot() {
 ControllerParams params(const char* file) {
   return ControllerParams::load(std::string(GAITTUNE_SOURCE_DIR) + "/problems/params/" + file);
 }
+// The tuning hook's quick analysis (8 s settling) of a parameter file at 1.5 m/s, osc-closed.
+CycleAnalysisOptions quickOptions() {
+  CycleAnalysisOptions o;
+  o.quick = true;
+  o.trot.settleTime = 8;
+  return o;
+}
+CycleAnalysis quickAnalysis(const char* file, const CycleAnalysisOptions& o) {
+  return analyseTrotCycle(robot().model, robot().config, params(file), StanceMode::OscClosed, 1.5, o);
+}
 }  // namespace
 
 TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
@@ -103,20 +113,44 @@ TEST(TrotCycle, HandSetTrotLocalMultipliersAndLinearRegime) {
   EXPECT_LT(a.dutyFactor, 0.6);
 }
 
-// The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot: its strides wander in a
-// chaotic band (docs/cycle.md), so it is not periodic, and its score is the band formula of the reported rho,
-// above 1 whatever the local multiplier at the last iterate. (If the controller ever makes this trot periodic,
-// this test needs another chaotic parameter set: it guards that a non-periodic trot cannot score < 1.)
-TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
+// With event times interpolated inside the control step (phase.continuous_events), extension at top of flight and
+// no stance-time adaptation, the hand-set 1.5 m/s trot is a stable limit cycle: Ceres reaches the fixed point of a
+// continuous map, 20 strides from it stay within the linear bound of its residual, and a small perturbation decays
+// at the rate the multipliers predict.
+TEST(TrotCycle, ContinuousEventTrotIsAStableLimitCycle) {
+  const ControllerParams p = params("hand_cycle.yaml");
+  ASSERT_EQ(p.get("phase.continuous_events"), 1);
   CycleAnalysisOptions o;
-  o.quick = true;
-  o.trot.settleTime = 8;
-  const CycleAnalysis a =
-      analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
+  o.decayStrides = 12;
+  o.orbit = false;
+  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 1.5, o);
   ASSERT_TRUE(a.cycle) << a.verdict;
-  EXPECT_EQ(a.settledStrides, o.periodicStrides);
+  EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
+  EXPECT_LT(a.stepRelativeDifference, 0.05);
+  EXPECT_TRUE(a.stable) << a.verdict;
+  EXPECT_LT(a.floquet.maxMagnitude, 1.0);
+  EXPECT_TRUE(a.reproduces) << a.verdict;
+  ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
+  EXPECT_LT(a.decayRateMeasured, 1.0);
+  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
+}
+
+// The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot: its strides wander in a
+// chaotic band (docs/cycle.md), so they neither reach the tolerance nor contract between the first and the last
+// window, and its score is the band formula of the last window's rho, above 1 whatever the local multiplier at the
+// last iterate. (If the controller ever makes this trot converge, this test needs another chaotic parameter set:
+// it guards that a non-converging trot cannot score < 1.)
+TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
+  const CycleAnalysisOptions o = quickOptions();
+  const CycleAnalysis a = quickAnalysis("hand.yaml", o);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_EQ(a.settledStrides, o.convergenceStrides);
+  EXPECT_EQ(a.convergenceWindow, o.convergenceWindow);
   ASSERT_GT(a.settledRho, o.periodicTolerance) << "the hand-set trot converged: " << a.verdict;
-  EXPECT_FALSE(a.periodic);
+  const double half = std::sqrt(o.contraction);
+  ASSERT_FALSE(a.settledRhoMid <= half * a.settledRhoFirst && a.settledRho <= half * a.settledRhoMid)
+      << "the hand-set trot contracts: " << a.verdict;
+  EXPECT_FALSE(a.converging);
   EXPECT_FALSE(a.stable);
   EXPECT_GT(a.cycleScore, 1.0);
   EXPECT_NEAR(a.cycleScore, 1 + 0.25 * std::log10(1 + a.settledRho / 0.01), 1e-12);
@@ -129,6 +163,31 @@ TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
   EXPECT_LT((st.x - a.fixedPoint.x - a.fixedPoint.residual).cwiseQuotient(a.scale).cwiseAbs().maxCoeff(), 1e-9);
   const auto j = a.toJson();
   EXPECT_EQ(j["cycle_score"].get<double>(), a.cycleScore);
-  EXPECT_EQ(j["settled_iterates"]["stride_distance_max_scaled"].get<double>(), a.settledRho);
-  EXPECT_FALSE(j["settled_iterates"]["periodic"].get<bool>());
+  EXPECT_EQ(j["settled_iterates"]["rho"].get<double>(), a.settledRho);
+  EXPECT_EQ(j["settled_iterates"]["rho_first"].get<double>(), a.settledRhoFirst);
+  EXPECT_FALSE(j["settled_iterates"]["converging"].get<bool>());
+}
+
+// The quick analysis (8 s settling, as the hook) of the stable limit cycle above (ContinuousEventTrotIsAStable-
+// LimitCycle): its settled point is still far from x* (the settling run's control grid is not synchronised with
+// TOF, the map's is), so its first strides move by more than the tolerance, but iterated by the map it contracts:
+// converging, and the score is the local max |lambda| at the last iterate, below 1 (the gate the optimiser needs
+// to reward a stable cycle). The multipliers there are near the fixed point's (0.888 measured, full analysis).
+TEST(TrotCycle, QuickScoreOfTheContinuousEventTrotIsItsMultiplier) {
+  const CycleAnalysisOptions o = quickOptions();
+  const CycleAnalysis a = quickAnalysis("hand_cycle.yaml", o);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_EQ(a.settledStrides, o.convergenceStrides);
+  EXPECT_GT(a.settledRhoFirst, o.periodicTolerance) << "already periodic after settling: " << a.verdict;
+  const double half = std::sqrt(o.contraction);
+  EXPECT_TRUE(a.settledRho <= o.periodicTolerance ||
+              (a.settledRhoMid <= half * a.settledRhoFirst && a.settledRho <= half * a.settledRhoMid))
+      << a.verdict;
+  EXPECT_TRUE(a.converging) << a.verdict;
+  EXPECT_EQ(a.cycleScore, a.floquet.maxMagnitude);
+  EXPECT_LT(a.cycleScore, 1.0) << a.verdict;
+  EXPECT_TRUE(a.stable) << a.verdict;
+  // The last iterate is close to the cycle: one more stride moves it by no more than the last window did.
+  ASSERT_EQ(a.fixedPoint.residual.size(), a.scale.size());
+  EXPECT_LE(a.fixedPoint.residual.cwiseQuotient(a.scale).norm(), a.settledRho + 1e-12);
 }

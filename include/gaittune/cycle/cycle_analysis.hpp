@@ -9,10 +9,11 @@
 // x_0 = x* + S amp v along the dominant eigenvector v (largest component 1) gives e_k = |S^-1 (x_k - y_k)|, kept
 // while x_k and y_k are within linearLimit of x* (the linear regime); the measured rate is exp of the
 // least-squares slope of log(mean over the starts of e_k / e_0), the predicted one the same of |J^k v| / |v|.
-// Both modes also iterate periodicStrides strides from the settled point x_0: rho = max_k |S^-1 (x_{k+1} - x_k)|,
-// periodic iff rho <= periodicTolerance (cycle_score.hpp). Quick mode (the tuning hook) is only that, the local
-// Jacobian at the last iterate and the cycle score; the full analysis reports rho beside its own results (Ceres
-// still starts from x_0).
+// Both modes also iterate convergenceStrides = N strides from the settled point x_0: rhoFirst and rho the largest
+// d_k = |S^-1 (x_k - x_{k-1})| over the first and the last convergenceWindow strides, converging iff
+// rho <= periodicTolerance or rho <= contraction * rhoFirst (cycle_score.hpp). Quick mode (the tuning hook) is only
+// that, the local Jacobian at the last iterate x_N and the cycle score; the full analysis reports them beside its
+// own results (Ceres still starts from x_0).
 #pragma once
 
 #include <functional>
@@ -39,10 +40,13 @@ struct CycleAnalysisOptions {
   double perturbation = 1e-6;     // largest scaled component of the perturbed starts (+-1 and +-2 times it)
   double linearLimit = 1e-2;      // a start's series ends once it (or y_k) is farther than this from x* (scaled)
   bool orbit = true;              // fit the Fourier orbit
-  // Strides from the settled point for rho, both modes; periodic iff rho <= periodicTolerance (scaled, Euclidean).
-  int periodicStrides = 6;
+  // Strides from the settled point, both modes; converging iff rho (the last window's) <= periodicTolerance or
+  // <= contraction * rhoFirst (scaled, Euclidean; cycle_score.hpp).
+  int convergenceStrides = 30;
+  int convergenceWindow = 6;
   double periodicTolerance = 0.05;
-  // Tuning: no Ceres solve, nothing else: the periodicStrides iterates, the local multipliers at the last one (step
+  double contraction = 0.3;
+  // Tuning: no Ceres solve, nothing else: the convergenceStrides iterates, the local multipliers at the last one (step
   // stepFraction, central differences; jacobianPairs is not used) and the cycle score (cycle_score.hpp).
   bool quick = false;
   std::function<void(const std::string&)> progress;
@@ -50,15 +54,16 @@ struct CycleAnalysisOptions {
 
 struct CycleAnalysis {
   bool cycle = false;   // a periodic orbit was found (fixed point usable)
-  bool stable = false;  // and every multiplier inside the unit circle (quick: and periodic)
+  bool stable = false;  // and every multiplier inside the unit circle (quick: and converging)
   std::string verdict;  // one line for people
   bool quick = false;   // the quick analysis (then cycleScore is set)
-  // From the settled point: strides iterated, rho over them, periodic (rho <= the tolerance; false if one failed).
-  int settledStrides = 0;
-  double settledRho = NAN, periodicTolerance = NAN;
-  bool periodic = false;
+  // From the settled point: strides iterated, the window, rhoFirst and rho (max d_k over the first and the last
+  // window), converging (rho <= the tolerance or <= contraction * rhoFirst; false if a stride failed).
+  int settledStrides = 0, convergenceWindow = 0;
+  double settledRhoFirst = NAN, settledRhoMid = NAN, settledRho = NAN, periodicTolerance = NAN, contraction = NAN;
+  bool converging = false;
   std::string settledFailure;  // why a stride from the settled point failed ("" if none did)
-  double cycleScore = NAN;     // quick: max|lambda| if periodic, else 1 + 0.25 log10(1 + rho / 0.01); NaN: none
+  double cycleScore = NAN;     // quick: max|lambda| if converging, else 1 + 0.25 log10(1 + rho / 0.01); NaN: none
   double speed = 0, settledSpeed = 0;
   std::vector<std::string> names;
   Eigen::VectorXd scale, start;
@@ -71,13 +76,13 @@ struct CycleAnalysis {
   bool stepChecked = false, smooth = true;
   JacobianInfo jacobianInfo, jacobianInfoStepOver10;  // columns that crossed a jump (fixed_point.hpp)
   double maxMagnitudeStepOver10 = NAN, stepRelativeDifference = NAN;
-  double residualScaled = NAN;        // r: Euclidean norm of S^-1 (P(x*) - x*)
-  std::vector<double> reproduce;      // d_k, k = 1..reproduceStrides (fewer if a stride failed)
-  std::string reproduceFailure;       // why a reproduction stride failed ("" if none did)
-  Eigen::VectorXd spread;             // largest |P^k(x*) - x*| per coordinate over those strides
-  double band = 0, reproduceMax = 0;  // mean and max of d_k
-  double reproduceBound = NAN;        // 2 r / (1 - max|lambda|) + 1e-9 (stable only): the linear bound of sum J^k r
-  bool reproduces = false;            // stable and max d_k <= the bound
+  double residualScaled = NAN;             // r: Euclidean norm of S^-1 (P(x*) - x*)
+  std::vector<double> reproduce;           // d_k, k = 1..reproduceStrides (fewer if a stride failed)
+  std::string reproduceFailure;            // why a reproduction stride failed ("" if none did)
+  Eigen::VectorXd spread;                  // largest |P^k(x*) - x*| per coordinate over those strides
+  double band = 0, reproduceMax = 0;       // mean and max of d_k
+  double reproduceBound = NAN;             // 2 max_k |S^-1 sum_{i<k} J^i r| + 1e-9 (stable only): the residual's drift
+  bool reproduces = false;                 // stable and max d_k <= the bound
   std::vector<double> decay, decayLinear;  // mean e_k / e_0 and |J^k v| / |v|, k = 0..decayStrides (linear regime)
   double decayRateMeasured = NAN, decayRatePredicted = NAN;
   int decayStarts = 0;  // perturbed starts averaged (each ran at least decay.size() - 1 strides in the linear regime)

@@ -1,18 +1,27 @@
 // The tuning hook's cycle score (objective limit_cycle, constraint max_multiplier; docs/cycle.md "As a tuning
-// objective"): iterate the stride map a few strides from a start, decide whether the start has converged to a
-// period-1 cycle, and score it: the local max |lambda| at the last iterate if periodic, else a value > 1 that grows
-// with the stride-to-stride distance.
+// objective"): iterate the stride map N strides from a start, decide whether the iterates converge to a period-1
+// cycle, and score it: the local max |lambda| at the last iterate if converging, else a value > 1 that grows with
+// the stride-to-stride distance.
 //
-// Legend: x_0 the start (the settled TOF point), x_{k+1} = P(x_k), S = diag(s) the scales; rho = max over
-// k = 0..N-1 of |S^-1 (x_{k+1} - x_k)| (Euclidean) over N strides; periodic: rho <= periodicTolerance; J the local
-// Jacobian at x_N (central differences, step stepFraction * s, jump-aware: fixed_point.hpp), lambda its
-// eigenvalues. Score = max |lambda| if periodic, 1 + 0.25 log10(1 + rho / 0.01) if not.
+// Legend: x_0 the start (the settled TOF point), x_{k+1} = P(x_k), S = diag(s) the scales, d_k =
+// |S^-1 (x_k - x_{k-1})| (Euclidean), k = 1..N; W the window; rhoFirst = max of d_1..d_W, rho = max of
+// d_{N-W+1}..d_N (the last W strides), rhoMid the same over the middle W; converging iff rho <= periodicTolerance
+// (already periodic) or each half contracts, rhoMid <= sqrt(contraction) rhoFirst and rho <= sqrt(contraction)
+// rhoMid (still approaching, but contracting); J the local Jacobian at x_N (central
+// differences, step stepFraction * s, jump-aware: fixed_point.hpp), lambda its eigenvalues. Score = max |lambda|
+// if converging, 1 + 0.25 log10(1 + rho / 0.01) if not (rho of the last window).
 //
-// Why: a trot that has not converged after the settling run (all our trots: iterated from the settled point the
-// stride map wanders chaotically in a band, rho 1..50) sits at an arbitrary point of its band, where the local
-// max |lambda| is an erratic number (0.8 .. 4000 measured), sometimes < 1 by chance. Only at a converged point
-// (rho tiny) is it the cycle's margin. The non-periodic score never satisfies max_multiplier <= 1 and still
-// ranks less chaotic trots better (a slope for the optimiser).
+// Why: a chaotic trot (iterated from the settled point the stride map wanders in a band, rho 1..50; the hand-set
+// 1.5 m/s trot with the default phase logic) sits at an arbitrary point of its band, where the local max |lambda|
+// is an erratic number (0.8 .. 4000 measured), sometimes < 1 by chance; its max over W strides stays about the same
+// however long it is iterated, so it fails both tests. A stable cycle need not have converged after the settling
+// run: the settling simulation runs the 1 ms control grid freely, not restarted at every TOF as the stride map
+// does, so it settles on a slightly different orbit (hand_cycle.yaml at 1.5 m/s: a stable cycle, max |lambda|
+// 0.888, yet its settled point stays about 2 scaled units from x*, rho 3.4 after 10 s of settling, 2.3 after 30 s).
+// Iterated by the map itself it contracts: with max |lambda| <= 0.95 the last window's distances are
+// 0.95^(N - W) = 0.29 (N = 30, W = 6) of the first's or less (0.54 per half), so contraction = 0.3 accepts it, and x_N
+// is close enough to x* for its local max |lambda| to be the cycle's margin. The non-converging score never satisfies
+// max_multiplier <= 1 and still ranks less chaotic trots better (a slope for the optimiser).
 #pragma once
 
 #include <Eigen/Core>
@@ -25,24 +34,28 @@
 namespace gaittune::cycle {
 
 struct CycleScoreOptions {
-  int strides = 6;                  // N
-  double periodicTolerance = 0.05;  // periodic iff rho <= this (scaled, Euclidean)
+  int strides = 30;                 // N
+  int window = 6;                   // W (clamped to N)
+  double periodicTolerance = 0.05;  // converging if rho <= this (scaled, Euclidean) ...
+  double contraction = 0.3;         // ... or if rho <= contraction * rhoFirst
   double stepFraction = 1e-3;       // the Jacobian's step (fraction of each scale)
 };
 
-// N strides from x_0: rho, periodic, x_N (fewer strides and a failure message if one fails; rho then covers the
-// strides done, periodic is false).
+// N strides from x_0: rhoFirst, rho, converging, x_N (fewer strides and a failure message if one fails; the windows
+// then cover the strides done, converging is false).
 struct StrideIterates {
-  int strides = 0;   // strides done
-  double rho = NAN;  // max stride-to-stride scaled distance over them (NaN if none)
-  bool periodic = false;
+  int strides = 0;                                 // strides done
+  int window = 0;                                  // W used (min(W, strides done))
+  double rhoFirst = NAN, rhoMid = NAN, rho = NAN;  // max d_k over the first and the last window (NaN if no stride)
+  bool converging = false;
   Eigen::VectorXd last;  // x_N (the last iterate reached)
   std::string failure;   // why a stride failed ("" if none did)
 };
-StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, int strides, double periodicTolerance);
+StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, const CycleScoreOptions& options = {});
 
-// The score from rho and the local max |lambda| (a NaN input where it is used gives NaN).
-double cycleScore(bool periodic, double rho, double maxMagnitude);
+// The score from converging, rho (the last window's) and the local max |lambda| (a NaN input where it is used gives
+// NaN).
+double cycleScore(bool converging, double rho, double maxMagnitude);
 
 struct CycleScore {
   bool ok = false;            // every stride and the Jacobian succeeded
@@ -52,7 +65,7 @@ struct CycleScore {
   double strideDuration = 0;  // s, of that stride
   FloquetResult floquet;      // at x_N
   JacobianInfo jacobianInfo;  // its columns across jumps
-  double score = NAN;         // cycleScore(periodic, rho, floquet.maxMagnitude); NaN if not ok
+  double score = NAN;         // cycleScore(converging, rho, floquet.maxMagnitude); NaN if not ok
 };
 
 CycleScore quickCycleScore(const StrideMap& map, const Eigen::VectorXd& x0, const CycleScoreOptions& options = {});
