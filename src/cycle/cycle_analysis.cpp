@@ -96,10 +96,10 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
   auto iteratesText = [&]() {
     return "rho " + fmt("%.3g", a.settledRho) + " over the last " + std::to_string(a.convergenceWindow) + " of " +
            std::to_string(a.settledStrides) + " strides from the settled point (" + fmt("%.3g", a.settledRhoFirst) +
-           " over the first " + std::to_string(a.convergenceWindow) +
-           "; scaled): " + (a.converging ? "converging" : "not converging") +
-           " (rho <= " + fmt("%.3g", o.periodicTolerance) + " or <= " + fmt("%.3g", o.contraction) +
-           " x the first window's)";
+           " over the first " + std::to_string(a.convergenceWindow) + ", " + fmt("%.3g", a.settledRhoMid) +
+           " over the middle; scaled): " + (a.converging ? "converging" : "not converging") +
+           " (rho <= " + fmt("%.3g", o.periodicTolerance) + ", or each half contracting by sqrt(" +
+           fmt("%.3g", o.contraction) + "))";
   };
   FixedPointResult& fp = a.fixedPoint;
   if (o.quick) {
