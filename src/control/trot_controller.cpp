@@ -227,6 +227,14 @@ void TrotController::planStep(double apex) {
   gammaD_ = 0;
 }
 
+// Height of the foot sphere's lowest point above z = 0 (flat ground): base height, the hip's height, and the
+// leg vector's vertical component (yaw does not change it, so the heading-frame leg angles serve).
+double TrotController::soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const {
+  double phi, a, r;
+  legKinematics(leg, x, Rrp, phi, a, r);
+  return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;
+}
+
 PhaseInput TrotController::phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp,
                                       double vz) const {
   PhaseInput in;
@@ -244,10 +252,7 @@ PhaseInput TrotController::phaseInput(double time, const RobotState& x, const Co
       double a = 1;  // fraction of the step before the change
       if (in.contact[f]) {
         // Touchdown: the sole's height crossing zero between the two steps (flat ground).
-        double phi, la, r;
-        legKinematics(f, x, Rrp, phi, la, r);
-        const double sole = x.q[2] + (x.baseOrientation().normalized().toRotationMatrix() * legs_[f].hipPos).z() -
-                            r * std::cos(phi) * std::cos(la) - config_.footRadius;
+        const double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp);
         a = prevSole_[f] > sole ? prevSole_[f] / (prevSole_[f] - sole) : 1;
       } else {
         // Liftoff: the normal force extrapolated to zero from the last two steps with contact.
@@ -308,9 +313,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
   const PhaseEvents& ev = freeze ? kNone : phase_.update(in);
   if (!freeze && p_.continuousEvents > 0.5) {
     for (int f = 0; f < 4; ++f) {
-      double phi, la, r;
-      legKinematics(f, x, Rrp, phi, la, r);
-      prevSole_[f] = x.q[2] + (R * legs_[f].hipPos).z() - r * std::cos(phi) * std::cos(la) - config_.footRadius;
+      prevSole_[f] = soleHeight(f, x, R, Rrp);
       prevFn2_[f] = prevFn_[f];
       prevFn_[f] = c.feet[f].force_W.z();
       prevContact_[f] = c.feet[f].inContact;

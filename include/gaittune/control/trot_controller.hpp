@@ -94,6 +94,7 @@ class TrotController final : public Controller {
     bool frozen = false;
   };
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
+  double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;
   void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk) const;
   void planTouchdown(int pair, const Vec3& vH, double omegaZ);
   double L1_ = 0.32, L2_ = 0.32;
