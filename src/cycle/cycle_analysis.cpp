@@ -429,31 +429,30 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["multipliers"] = m;
   j["floquet_seconds"] = floquetSeconds;
   if (jacobianSteps.size()) j["jacobian_steps"] = named(jacobianSteps);
-  auto num = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
   if (stepChecked)
     j["jacobian_step_check"] = {{"step_fraction", stepFraction},
                                 {"max_multiplier_magnitude_at_step", floquet.maxMagnitude},
-                                {"max_multiplier_magnitude_at_step_over_10", num(maxMagnitudeStepOver10)},
+                                {"max_multiplier_magnitude_at_step_over_10", finite(maxMagnitudeStepOver10)},
                                 {"relative_difference", stepRelativeDifference},
                                 {"smooth", smooth},
                                 {"columns_retried_at_step", jacobianInfo.shrunk},
                                 {"columns_one_sided_at_step", jacobianInfo.oneSided},
                                 {"columns_retried_at_step_over_10", jacobianInfoStepOver10.shrunk},
                                 {"columns_one_sided_at_step_over_10", jacobianInfoStepOver10.oneSided}};
-  j["fixed_point_residual_scaled"] = num(residualScaled);  // r, Euclidean (fixed_point.residual_scaled_max: max)
-  j["reproduce_scaled_distance"] = reproduce;              // d_k, k = 1..
-  j["reproduce_band_scaled"] = band;                       // mean d_k: the band of the iterates
-  j["reproduce_max_scaled"] = reproduceMax;                // max d_k
+  j["fixed_point_residual_scaled"] = finite(residualScaled);  // r, Euclidean (fixed_point.residual_scaled_max: max)
+  j["reproduce_scaled_distance"] = reproduce;                 // d_k, k = 1..
+  j["reproduce_band_scaled"] = band;                          // mean d_k: the band of the iterates
+  j["reproduce_max_scaled"] = reproduceMax;                   // max d_k
   j["reproduce_bound_scaled"] =
-      num(reproduceBound);  // 2 (drift + noise) of the residual (cycle_analysis.cpp); null if unstable
+      finite(reproduceBound);  // 2 (drift + noise) of the residual (cycle_analysis.cpp); null if unstable
   j["reproduces"] = reproduces;
   if (!reproduceFailure.empty()) j["reproduce_failure"] = reproduceFailure;
   // largest |x_k - x*| per coordinate over the reproduction strides (physical units)
   if (spread.size()) j["reproduce_spread"] = named(spread);
   const double rate = std::isfinite(decayRateMeasured) ? decayRateMeasured : floquet.maxMagnitude;
   j["decay"] = {{"kind", rate < 1 ? "decay" : "growth"},
-                {"measured_rate", num(decayRateMeasured)},
-                {"linear_prediction_rate", num(decayRatePredicted)},
+                {"measured_rate", finite(decayRateMeasured)},
+                {"linear_prediction_rate", finite(decayRatePredicted)},
                 {"max_multiplier_magnitude", cycle ? J(floquet.maxMagnitude) : J(nullptr)},
                 {"perturbation_scaled", perturbation},
                 {"linear_limit_scaled", linearLimit},
@@ -468,8 +467,8 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   ob["order"] = orbit.order;
   ob["iterations"] = orbit.iterations;
   ob["seconds"] = orbit.seconds;
-  ob["stride_length_m"] = std::isfinite(strideLength) ? J(strideLength) : J(nullptr);
-  ob["duty_factor"] = std::isfinite(dutyFactor) ? J(dutyFactor) : J(nullptr);
+  ob["stride_length_m"] = finite(strideLength);
+  ob["duty_factor"] = finite(dutyFactor);
   ob["rms_by_order"] = orbit.rmsByOrder;
   J ch = J::array();
   for (const auto& c : orbit.channels)
