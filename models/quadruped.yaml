@@ -1,6 +1,8 @@
 # Poses and operating ranges of models/quadruped.urdf (reasoning in models/README.md). Radians, metres.
 # Other sections (knee_spring: ...) are added by the simulation; keep this file plain YAML.
 
+urdf: quadruped.urdf  # the URDF this file describes (relative to this file)
+
 # Contact frames (sphere centres) and the foot sphere radius, for the simulation and the controller.
 feet: [lf_foot, rf_foot, lh_foot, rh_foot]
 foot_radius_m: 0.025
@@ -40,8 +42,10 @@ trot_ranges:
   rh_hip: [-0.3, 1.4]
   rh_knee: [0.7, 1.8]
 
-# Knee series spring (simulation, models/README.md "Knee spring"): knee torque = k (theta0 + delta - theta) - c thetadot,
+# Knee series spring (simulation, models/README.md "Knee spring"): knee torque = k (f0 + delta - f) - c fdot in knee
+# flexion f (here the knee's own coordinate: its axis is -y and it bends that way),
 # delta set by the knee actuator at |d delta / dt| <= delta_rate_max within [delta_min, delta_max].
+knee_actuation: spring
 knee_spring:
   joints: [lf_knee, rf_knee, lh_knee, rh_knee]  # Commands::kneeDelta order
   stiffness_nm_per_rad: 280

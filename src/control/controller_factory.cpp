@@ -27,7 +27,7 @@ const std::vector<Row>& table() {
   static const std::vector<Row> t = {
       {"stand",
        [](const ControllerContext& c, const ControllerParams*) {
-         return std::make_unique<StandController>(c.model, c.config);
+         return std::make_unique<StandController>(c.model, c.config, StandParams{c.config.standKp, c.config.standKd});
        },
        false},
       {"osc-closed",

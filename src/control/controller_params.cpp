@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -15,10 +16,11 @@ namespace gaittune {
 
 namespace {
 using P = ControllerParams;
-// name, field, lo, hi, unit, meaning. Bounds are the physically sensible range (the tuner's box).
+// name, field, lo, hi, unit, meaning. Bounds are the physically sensible range for quadrupeds of 10-100 kg and
+// 0.3-0.8 m legs (a problem's own bounds are its tuner's box).
 const std::array kSpecs = {
     P::Spec{"gait.accel", &P::accel, 0.05, 20, "m/s^2", "ramp of the commanded forward speed"},
-    P::Spec{"gait.height_tof", &P::heightTof, 0.45, 0.8, "m", "desired top-of-flight base height"},
+    P::Spec{"gait.height_tof", &P::heightTof, 0.1, 1.5, "m", "desired top-of-flight base height"},
     P::Spec{"gait.stance_time", &P::stanceTime, 0.08, 0.6, "s", "nominal expected stance time"},
     P::Spec{"gait.stance_time_adapt", &P::stanceTimeAdapt, 0, 1, "1", "weight of the last measured stance"},
     P::Spec{"phase.debounce", &P::debounce, 0, 0.03, "s", "contact flag debounce"},
@@ -30,18 +32,18 @@ const std::array kSpecs = {
     P::Spec{"step.neutral_gain", &P::neutralGain, 0, 2, "1", "neutral point gain on v T_st / 2"},
     P::Spec{"step.k_vx", &P::kVx, 0, 0.5, "m/(m/s)", "fore-aft placement per speed error"},
     P::Spec{"step.ki_vx", &P::kiVx, 0, 0.5, "m/(m/s)", "integral on speed error, per step"},
-    P::Spec{"step.i_vx_max", &P::iVxMax, 0, 0.6, "m", "clamp of the integral term"},
+    P::Spec{"step.i_vx_max", &P::iVxMax, 0, 1.2, "m", "clamp of the integral term"},
     P::Spec{"step.k_vy", &P::kVy, 0, 0.5, "m/(m/s)", "lateral placement per lateral speed"},
     P::Spec{"step.k_yaw", &P::kYaw, 0, 0.3, "m/(rad/s)", "fore/hind lateral scissoring per yaw rate"},
-    P::Spec{"step.leg_length_td", &P::legLengthTd, 0.45, 0.63, "m", "leg length at touchdown"},
+    P::Spec{"step.leg_length_td", &P::legLengthTd, 0.1, 1.2, "m", "leg length at touchdown"},
     P::Spec{"step.max_td_angle", &P::maxTdAngle, 0.1, 0.9, "rad", "clamp of touchdown leg angles"},
-    P::Spec{"step.thrust_energy", &P::thrustEnergy, 0, 150, "J", "nominal knee thrust per stance pair"},
-    P::Spec{"step.k_height", &P::kHeight, 0, 5000, "J/m", "thrust per TOF height error"},
-    P::Spec{"step.thrust_max", &P::thrustMax, 0, 300, "J", "largest thrust energy"},
-    P::Spec{"step.thrust_rate", &P::thrustRate, 0, 100, "J/step", "largest step-to-step thrust change"},
+    P::Spec{"step.thrust_energy", &P::thrustEnergy, 0, 500, "J", "nominal knee thrust per stance pair"},
+    P::Spec{"step.k_height", &P::kHeight, 0, 20000, "J/m", "thrust per TOF height error"},
+    P::Spec{"step.thrust_max", &P::thrustMax, 0, 1000, "J", "largest thrust energy"},
+    P::Spec{"step.thrust_rate", &P::thrustRate, 0, 300, "J/step", "largest step-to-step thrust change"},
     P::Spec{"step.td_preload", &P::tdPreload, 0, 0.6, "rad", "knee spring preload from touchdown"},
     P::Spec{"step.pitch_nominal", &P::pitchNominal, -0.2, 0.2, "rad", "pitch setpoint chosen at TOF"},
-    P::Spec{"swing.retract", &P::retract, 0, 0.25, "m", "leg shortening in swing"},
+    P::Spec{"swing.retract", &P::retract, 0, 0.5, "m", "leg shortening in swing"},
     P::Spec{"swing.retract_time", &P::retractTime, 0.005, 0.3, "s", "time to retract"},
     P::Spec{"swing.extend_time", &P::extendTime, 0.005, 0.2, "s", "time to extend for touchdown"},
     P::Spec{"swing.extend_at_tof", &P::extendAtTof, 0, 1, "1", "extend for touchdown at TOF"},
@@ -169,6 +171,40 @@ std::string ControllerParams::toYaml() const {
       group = g;
     }
     out += "  " + n.substr(n.find('.') + 1) + ": " + fmt(this->*(s.field)) + "  # " + s.unit + ", " + s.what + "\n";
+  }
+  return out;
+}
+
+double ControllerParams::unitScale(const std::string& unit, double massRatio, double lengthRatio) {
+  // Dimensional analysis with g fixed: lengths ~ l, times ~ sqrt(l / g), masses ~ m.
+  const double L = lengthRatio, T = std::sqrt(lengthRatio), M = massRatio;
+  if (unit == "m") return L;
+  if (unit == "s") return T;
+  if (unit == "m/s") return L / T;
+  if (unit == "m/s^2") return 1;
+  if (unit == "m/(m/s)") return T;
+  if (unit == "m/(rad/s)") return L * T;
+  if (unit == "1/s") return 1 / T;
+  if (unit == "1/s^2") return 1 / (T * T);
+  if (unit == "J" || unit == "J/step" || unit == "N*m/rad") return M * L;
+  if (unit == "J/m") return M;
+  if (unit == "N*m*s/rad" || unit == "N*m/(rad/s)") return M * L * T;
+  if (unit == "kg") return M;
+  return 1;  // "1", "rad", on/off flags
+}
+
+double ControllerParams::scaleOf(const std::string& name, double massRatio, double lengthRatio, double heightRatio) {
+  const Spec& s = spec(name);
+  // The touchdown length and the flight height follow the robot's own leg and stand height.
+  if (name == "gait.height_tof") return heightRatio;
+  return unitScale(s.unit, massRatio, lengthRatio);
+}
+
+ControllerParams ControllerParams::scaledTo(double massRatio, double lengthRatio, double heightRatio) const {
+  ControllerParams out = *this;
+  for (const Spec& s : specs()) {
+    const double v = (this->*s.field) * scaleOf(s.name, massRatio, lengthRatio, heightRatio);
+    out.*s.field = std::clamp(v, s.lo, s.hi);
   }
   return out;
 }

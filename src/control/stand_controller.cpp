@@ -37,9 +37,11 @@ void StandController::compute(double, const RobotState& x, const ContactReadings
   const int nj = model_.numJoints();
   for (int j = 0; j < nj; ++j)
     out.tau[j] = isSpringKnee_[j] ? 0.0 : tauFF_[j] + params_.kp * (pose_[j] - x.q[7 + j]) - params_.kd * x.nu[6 + j];
-  for (size_t k = 0; k < config_.knees.size(); ++k) {
+  // Series springs: the set-point that holds the pose with the static torque (flexion coordinates).
+  for (int k = 0; k < config_.numKneeActuators(); ++k) {
     const int j = config_.knees[k] - 1;
-    out.kneeDelta[k] = pose_[j] - config_.spring.restAngle + tauFF_[j] / config_.spring.stiffness;
+    out.kneeDelta[k] = config_.kneeFlexion(k, pose_[j]) - config_.kneeRest[k] +
+                       config_.kneeSign[k] * tauFF_[j] / config_.spring.stiffness;
   }
 }
 

@@ -77,28 +77,32 @@ TrotController::TrotController(const Model& model, const RobotConfig& config, co
       dt_(1.0 / controlRate),
       ws_(model),
       os_(model.nv) {
-  if (config.feet.size() != 4) throw InputError(config.sourceFile, "feet", "four feet (a quadruped) for the trot");
-  if (!config.hasSpring()) throw InputError(config.sourceFile, "knee_spring", "a knee series spring on every leg");
+  if (config.legs.size() != 4)
+    throw InputError(config.sourceFile, "feet",
+                     "a quadruped whose four legs the trot can drive: " +
+                         (config.legsError.empty() ? std::string("no leg description") : config.legsError));
+  if (!config.hasKneeModel())
+    throw InputError(config.sourceFile, "knee_spring",
+                     "a knee spring on every leg (series, or emulated by direct-drive knees: knee_actuation: direct)");
+  direct_ = config.kneeActuation == KneeActuation::Direct;
   for (int f = 0; f < 4; ++f) {
     Leg& L = legs_[f];
-    const int shank = model.frames[config.feet[f]].body;
-    const int thigh = model.bodies[shank].parent;
-    const int hipLink = thigh >= 0 ? model.bodies[thigh].parent : -1;
-    if (hipLink < 1 || model.bodies[hipLink].parent != 0)
-      throw InputError(model.sourceFile, model.frames[config.feet[f]].name, "a foot on a torso-abad-hip-knee leg");
-    L.knee = model.bodies[shank].vIndex - 6;
-    L.hip = model.bodies[thigh].vIndex - 6;
-    L.abad = model.bodies[hipLink].vIndex - 6;
-    L.hipPos = model.bodies[hipLink].Xtree.r;
-    L.front = L.hipPos.x() > 0;
-    L.pair = (L.hipPos.x() > 0) == (L.hipPos.y() > 0) ? 0 : 1;
+    const LegDescription& D = config.legs[f];
+    L.desc = &D;
+    L.abad = D.joint[0];
+    L.hip = D.joint[1];
+    L.knee = D.joint[2];
+    L.hipPos = D.root;
+    L.rootOffset = D.root - D.chain.abadOrigin;
+    L.front = D.front;
+    L.pair = D.pair;
     for (size_t k = 0; k < config.knees.size(); ++k)
-      if (config.knees[k] == shank) L.kneeSlot = static_cast<int>(k);
-    if (L.kneeSlot < 0) throw InputError(config.sourceFile, "knee_spring.joints", "every leg's knee spring-loaded");
-    if (f == 0) {
-      L1_ = model.bodies[shank].Xtree.r.norm();
-      L2_ = model.frames[config.feet[f]].X_body.r.norm();
-    }
+      if (config.knees[k] == D.chain.body[2]) L.kneeSlot = static_cast<int>(k);
+    if (L.kneeSlot < 0)
+      throw InputError(config.sourceFile, "knee_spring.joints",
+                       "every leg's knee (" + model.bodies[D.chain.body[2]].jointName + " is missing)");
+    if (config.standPose.size() == model.numJoints())
+      for (int i = 0; i < 3; ++i) L.standGuess[i] = config.standPose[D.joint[i]];
   }
   for (int f = 0; f < 4; ++f)
     for (int g = 0; g < 4; ++g)
@@ -124,34 +128,44 @@ double TrotController::expectedStance() const {
 
 double TrotController::kneeSpringTorque(int leg, const RobotState& x) const {
   const Leg& L = legs_[leg];
-  return config_.spring.torque(x.q[7 + L.knee], x.nu[6 + L.knee], deltaEst_[L.kneeSlot]);
+  return config_.kneeSpringTorque(L.kneeSlot, x.q[7 + L.knee], x.nu[6 + L.knee], deltaEst_[L.kneeSlot]);
 }
 
-// Heading-frame leg angle, lateral angle and length from the joint angles (analytic: abad about x, then the
-// hip-knee plane; knee flexion about -y).
+double TrotController::kneeFlexion(int leg, double qKnee) const {
+  return config_.kneeFlexion(legs_[leg].kneeSlot, qKnee);
+}
+
+// Heading-frame leg angle, lateral angle and length of the foot from the leg's root (model/robot_description.hpp),
+// from the joint angles through the leg's own kinematics.
 void TrotController::legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a,
                                    double& r) const {
   const Leg& L = legs_[leg];
-  const double qa = x.q[7 + L.abad], h = x.q[7 + L.hip], th = x.q[7 + L.knee];
-  const Vec3 dPlane(-L1_ * std::sin(h) - L2_ * std::sin(h - th), 0, -L1_ * std::cos(h) - L2_ * std::cos(h - th));
-  const Vec3 d = Rrp * (rotX(qa) * dPlane);
+  const Vec3 q(x.q[7 + L.abad], x.q[7 + L.hip], x.q[7 + L.knee]);
+  const Vec3 d = Rrp * (legFootPosition(L.desc->chain, q) - L.rootOffset);
   r = d.norm();
   phi = std::asin(std::clamp(d.x() / r, -1.0, 1.0));
   a = std::atan2(d.y(), -d.z());
 }
 
+// Joint angles that put the foot at leg angle phi, lateral angle a and length r from the root (heading frame): the
+// closed form on an in-line leg, else Newton steps from the current joint angles (the stand pose when the knee is
+// near straight, so the knee stays on its branch).
 void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh,
-                                double& qk) const {
+                                double& qk, const RobotState* x) const {
   const Leg& L = legs_[leg];
   const Vec3 dH(r * std::sin(phi), r * std::cos(phi) * std::sin(a), -r * std::cos(phi) * std::cos(a));
   const Vec3 d = Rrp.transpose() * dH;
-  qa = std::atan2(d.y(), -d.z());
-  const double zp = -std::hypot(d.y(), d.z());
-  const double c = (r * r - L1_ * L1_ - L2_ * L2_) / (2 * L1_ * L2_);
-  const auto& lim = model_.bodies[L.knee + 1].limits;
-  qk = std::clamp(std::acos(std::clamp(c, -1.0, 1.0)), lim.lower, lim.upper);
-  const double alpha = std::atan2(L2_ * std::sin(qk), L1_ + L2_ * std::cos(qk));
-  qh = alpha - std::atan2(d.x(), -zp);
+  Vec3 guess = L.standGuess;
+  if (x) {
+    const Vec3 now(x->q[7 + L.abad], x->q[7 + L.hip], x->q[7 + L.knee]);
+    if (kneeFlexion(leg, now[2]) > 0.1) guess = now;
+  }
+  const bool atRoot = L.rootOffset.isZero(0);
+  const LegInverseResult res = gaittune::legInverse(L.desc->chain, atRoot ? d : Vec3(L.rootOffset + d), guess, true, 12,
+                                                    1e-12, atRoot ? r : 0.0);
+  qa = res.q[0];
+  qh = res.q[1];
+  qk = res.q[2];
 }
 
 void TrotController::reset(const RobotState& x, double time) {
@@ -182,11 +196,21 @@ void TrotController::reset(const RobotState& x, double time) {
     const Leg& L = legs_[f];
     // The knee actuators start holding the stand pose (the spring carrying a quarter of the weight).
     const double th = x.q[7 + L.knee];
-    // Foot under the hip: the knee carries F * L2 sin(theta / 2), F a quarter of the weight.
+    // Foot under the hip: the knee carries F * L2 sin(theta / 2) on an in-line leg, F a quarter of the weight;
+    // elsewhere the knee's column of the leg Jacobian gives the moment arm.
     const double load = model_.totalMass() * model_.gravity.norm() / 4;
-    const double lever = L2_ * std::sin(th / 2);
+    const LegChain& C = L.desc->chain;
+    double lever;
+    if (C.inLine) {
+      lever = C.shank * std::sin(kneeFlexion(f, th) / 2);
+    } else {
+      Vec3 p;
+      Mat3 J;
+      legFootJacobian(C, Vec3(x.q[7 + L.abad], x.q[7 + L.hip], th), p, J);
+      lever = config_.kneeSign[L.kneeSlot] * J.col(2).z();  // knee torque per unit upward foot force, as flexion
+    }
     deltaEst_[L.kneeSlot] = deltaCmd_[L.kneeSlot] =
-        th - config_.spring.restAngle - load * lever / config_.spring.stiffness;
+        kneeFlexion(f, th) - config_.kneeRest[L.kneeSlot] - load * lever / config_.spring.stiffness;
     SwingPlan& s = swing_[f];
     legKinematics(f, x, Rrp, s.phi0, s.a0, s.r0);
     s.rCmd = s.r0;
@@ -194,7 +218,7 @@ void TrotController::reset(const RobotState& x, double time) {
     s.aTd = s.a0;
     s.frozen = false;
   }
-  for (int p = 0; p < 2; ++p) deltaTd_[p] = deltaEst_[legs_[GaitPhaseMachine::kPairFeet[p][0]].kneeSlot];
+  for (int f = 0; f < 4; ++f) deltaTd_[f] = deltaEst_[legs_[f].kneeSlot];
   // Pair 0 starts in stance: torso control holds the start attitude, level at the end of the first stance.
   rollSpline_[0] = {time, p_.stanceTime, e[0], 0, 0, 0};
   pitchSpline_[0] = {time, p_.stanceTime, e[1], 0, betaD_, 0};
@@ -232,7 +256,7 @@ void TrotController::planStep(double apex) {
 double TrotController::soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const {
   double phi, a, r;
   legKinematics(leg, x, Rrp, phi, a, r);
-  return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;
+  return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;  // root
 }
 
 PhaseInput TrotController::phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp,
@@ -280,7 +304,7 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
       computeLaw(time, x, c, out, false);
       out.tau = a * oldOut.tau + (1 - a) * out.tau;
       const auto& sp = config_.spring;
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < out.kneeDelta.size(); ++k) {  // (direct-drive knees: the blend is in tau)
         out.kneeDelta[k] = a * oldOut.kneeDelta[k] + (1 - a) * out.kneeDelta[k];
         const double step = std::clamp(out.kneeDelta[k] - estBefore[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
         deltaEst_[k] = std::clamp(estBefore[k] + step, sp.deltaMin, sp.deltaMax);
@@ -336,9 +360,11 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       hMax_ = x.q[2];
       iVx_ = std::clamp(iVx_ + p_.kiVx * (vH.x() - speedCmd_), -p_.iVxMax, p_.iVxMax);
       // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
-      double qa, qh, qk;
-      legInverse(feet[0], Mat3::Identity(), 0, 0, p_.legLengthTd, qa, qh, qk);
-      deltaTd_[p] = qk - config_.spring.restAngle - p_.tdPreload;
+      for (int f : feet) {
+        double qa, qh, qk;
+        legInverse(f, Mat3::Identity(), 0, 0, p_.legLengthTd, qa, qh, qk);
+        deltaTd_[f] = kneeFlexion(f, qk) - config_.kneeRest[legs_[f].kneeSlot] - p_.tdPreload;
+      }
       thrustDelta_[p] = 0;
       thrustDone_[p] = compressing_[p] = splineOn_[p] = false;
       for (int f : feet) swing_[f].frozen = false;
@@ -383,11 +409,11 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       else
         sp.rCmd = sp.rExt0 + (p_.legLengthTd - sp.rExt0) * smooth((time - sp.tExtend) / p_.extendTime);
       double qa, qh, qk;
-      legInverse(f, Rrp, phi, a, sp.rCmd, qa, qh, qk);
+      legInverse(f, Rrp, phi, a, sp.rCmd, qa, qh, qk, &x);
       out.tau[L.abad] = p_.kpAbad * (qa - x.q[7 + L.abad]) - p_.kdAbad * x.nu[6 + L.abad];
       out.tau[L.hip] = p_.kpHip * (qh - x.q[7 + L.hip]) - p_.kdHip * x.nu[6 + L.hip];
       out.tau[L.knee] = p_.kpKnee * (qk - x.q[7 + L.knee]) - p_.kdKnee * x.nu[6 + L.knee];
-      deltaCmd_[L.kneeSlot] = qk - config_.spring.restAngle;
+      deltaCmd_[L.kneeSlot] = kneeFlexion(f, qk) - config_.kneeRest[L.kneeSlot];
     }
   }
 
@@ -395,7 +421,8 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
   for (int p = 0; p < 2; ++p) {
     if (!phase_.onGround(p)) continue;
     const auto& feet = GaitPhaseMachine::kPairFeet[p];
-    const double rate = 0.5 * (x.nu[6 + legs_[feet[0]].knee] + x.nu[6 + legs_[feet[1]].knee]);
+    const double rate = 0.5 * (config_.kneeSign[legs_[feet[0]].kneeSlot] * x.nu[6 + legs_[feet[0]].knee] +
+                               config_.kneeSign[legs_[feet[1]].kneeSlot] * x.nu[6 + legs_[feet[1]].knee]);
     const bool early = time - phase_.touchdownTime(p) < p_.minStance;
     if (rate > 0) compressing_[p] = true;
     double before = 0;  // share of this step before the thrust began (continuous events)
@@ -403,7 +430,8 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       thrustDone_[p] = true;
       double d = 0;
       for (int f : feet) {
-        const double comp = std::max(0.0, x.q[7 + legs_[f].knee] - config_.spring.restAngle - deltaTd_[p]);
+        const double comp =
+            std::max(0.0, kneeFlexion(f, x.q[7 + legs_[f].knee]) - config_.kneeRest[legs_[f].kneeSlot] - deltaTd_[f]);
         d += -comp + std::sqrt(comp * comp + energy_ / config_.spring.stiffness);
       }
       thrustDelta_[p] = d / 2;
@@ -414,7 +442,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
         before = std::clamp(std::max(aRate, aEarly), 0.0, 1.0);
       }
     }
-    for (int f : feet) deltaCmd_[legs_[f].kneeSlot] = deltaTd_[p] - (1 - before) * thrustDelta_[p];
+    for (int f : feet) deltaCmd_[legs_[f].kneeSlot] = deltaTd_[f] - (1 - before) * thrustDelta_[p];
     if (!freeze) prevRate_[p] = rate;
   }
   // The controller's model of the delta actuators (the same rate limit and travel as the simulated ones).
@@ -423,10 +451,11 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
     deltaCmd_[k] = std::clamp(deltaCmd_[k], sp.deltaMin, sp.deltaMax);
     const double step = std::clamp(deltaCmd_[k] - deltaEst_[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
     deltaEst_[k] = std::clamp(deltaEst_[k] + step, sp.deltaMin, sp.deltaMax);
-    out.kneeDelta[k] = deltaCmd_[k];
+    if (!direct_) out.kneeDelta[k] = deltaCmd_[k];
   }
 
   // Stance legs: damping until the foothold is firm, then torso control.
+  oscSolvedPair_ = -1;
   diag_.active = false;
   diag_.pair = -1;
   rollDes_ = pitchDes_ = std::nan("");
@@ -455,9 +484,10 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
         const Leg& L = legs_[f];
         // Eqs. 56-57, signed so that a positive error torques the torso back (the joint's reaction on the torso
         // is -tau about x / y); plus fore/hind ab/ad yaw-rate damping.
-        out.tau[L.abad] =
-            p_.hipKRoll * (gamma - gd) + p_.hipKdRoll * (gammaDot - gdd) + (L.front ? 1 : -1) * p_.hipKYaw * omegaZ;
-        out.tau[L.hip] = p_.hipKPitch * (beta - bd) + p_.hipKdPitch * (betaDot - bdd);
+        // (canonical torques: a joint whose axis points the other way gets the opposite sign)
+        out.tau[L.abad] = L.desc->sign[0] * (p_.hipKRoll * (gamma - gd) + p_.hipKdRoll * (gammaDot - gdd) +
+                                             (L.front ? 1 : -1) * p_.hipKYaw * omegaZ);
+        out.tau[L.hip] = L.desc->sign[1] * (p_.hipKPitch * (beta - bd) + p_.hipKdPitch * (betaDot - bdd));
       }
     } else {
       diag_.xddDesired[0] = p_.kRoll * (gd - gamma) + p_.kdRoll * (gdd - gammaDot);  // Eq. 51
@@ -465,6 +495,11 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       stanceOsc(controlled, x, c, out);
     }
   }
+
+  // Direct-drive knees: the motors emulate the spring at the modelled set-point, except where the OSC solved them.
+  if (direct_)
+    for (int f = 0; f < 4; ++f)
+      if (legs_[f].pair != oscSolvedPair_) out.tau[legs_[f].knee] += kneeSpringTorque(f, x);
 
   // Telemetry.
   telemetry_[0] = static_cast<double>(phase_.phase());
@@ -513,7 +548,9 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   for (int f = 0; f < 4; ++f) {
     const Leg& L = legs_[f];
     const double spring = kneeSpringTorque(f, x) + out.tau[L.knee];
-    tauKnown_[L.knee] = spring;
+    // Direct-drive knees of the stance pair are unknowns of Eq. 55 (S_st holds all six stance joints); their
+    // emulated spring is only the passive reference of Eq. 53.
+    tauKnown_[L.knee] = direct_ && L.pair == p ? 0.0 : spring;
     if (L.pair == p) {
       tauPassive_[L.knee] = spring;
     } else {
@@ -528,8 +565,9 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   Vec6& xdd = diag_.xddDesired;
   xdd.tail<4>() = diag_.xddPassive.tail<4>();
   xdd[2] += -p_.kYawRate * x.nu[2];  // optional yaw-rate damping on top of the passive yaw
-  // Eq. 55 with S_st = the stance legs' ab/ad and hip joints.
-  StanceMatrix A(6, 4);
+  // Eq. 55 with S_st = the stance legs' ab/ad and hip joints (series-spring knees), and their knees (direct drive).
+  const int m = direct_ ? 6 : 4;
+  StanceMatrix A(6, m);
   int col = 0;
   for (int f : GaitPhaseMachine::kPairFeet[p]) {
     const Leg& L = legs_[f];
@@ -537,13 +575,18 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
     diag_.stanceJoints[col++] = L.abad;
     A.col(col) = JT.col(L.hip);
     diag_.stanceJoints[col++] = L.hip;
+    if (direct_) {
+      A.col(col) = JT.col(L.knee);
+      diag_.stanceJoints[col++] = L.knee;
+    }
   }
   const Vec6 r = os_.Lambda * xdd + os_.b - JT * tauKnown_;
   double wts[6];
   p_.taskWeights(wts);
   StanceVector tau;
   diag_.svd = weightedTruncatedSolve(A, r, wts, p_.sigmaCut, tau);
-  for (int k = 0; k < 4; ++k) out.tau[diag_.stanceJoints[k]] = tau[k];
+  for (int k = 0; k < m; ++k) out.tau[diag_.stanceJoints[k]] = tau[k];
+  oscSolvedPair_ = p;
 }
 
 namespace {
@@ -610,7 +653,8 @@ void TrotController::mirror() {
     deltaEst_[legs_[f].kneeSlot] = est[legs_[g].kneeSlot];
     deltaCmd_[legs_[f].kneeSlot] = cmd[legs_[g].kneeSlot];
   }
-  std::swap(deltaTd_[0], deltaTd_[1]);
+  const std::array<double, 4> td = deltaTd_;
+  for (int f = 0; f < 4; ++f) deltaTd_[f] = td[mirrorFoot_[f]];
   std::swap(thrustDelta_[0], thrustDelta_[1]);
   std::swap(compressing_[0], compressing_[1]);
   std::swap(thrustDone_[0], thrustDone_[1]);

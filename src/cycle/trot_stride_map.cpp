@@ -28,8 +28,9 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
   if (options.sim.terrain.kind != sim::Terrain::Kind::Flat)
     throw InputError("", "terrain", "flat ground for the stride map (the section height is z)");
   nj_ = model.numJoints();
-  nRobot_ = 8 + 2 * nj_ + 4;
-  for (int f = 0; f < 4; ++f) {
+  nDelta_ = config.hasSpring() ? 4 : 0;  // series-spring set-points are robot state; direct-drive knees have none
+  nRobot_ = 8 + 2 * nj_ + nDelta_;
+  for (int f = 0; f < 4 && nDelta_; ++f) {
     kneeSlot_[f] = -1;
     const int shank = model.frames[config.feet[f]].body;
     for (size_t k = 0; k < config.knees.size(); ++k)
@@ -64,7 +65,8 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
   names_ = {"z_m", "roll_rad", "pitch_rad", "wx_rad_s", "wy_rad_s", "wz_rad_s", "vx_m_s", "vy_m_s"};
   for (int j = 0; j < nj_; ++j) names_.push_back("q." + model.bodies[j + 1].jointName);
   for (int j = 0; j < nj_; ++j) names_.push_back("qd." + model.bodies[j + 1].jointName);
-  for (const char* f : kFeet) names_.push_back(std::string("delta.") + f);
+  if (nDelta_)
+    for (const char* f : kFeet) names_.push_back(std::string("delta.") + f);
 
   // The settling run: trot from the start state, then stop at the first TOF after settleTime.
   sim_ = std::make_unique<sim::Simulation>(model, config, options.sim);
@@ -75,7 +77,7 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
   scale_.head<8>() << 0.01, 0.01, 0.01, 0.1, 0.1, 0.1, 0.05, 0.05;
   scale_.segment(8, nj_).setConstant(0.01);
   scale_.segment(8 + nj_, nj_).setConstant(0.2);
-  scale_.segment(8 + 2 * nj_, 4).setConstant(0.01);
+  scale_.segment(8 + 2 * nj_, nDelta_).setConstant(0.01);
   for (int i = nRobot_; i < dimension(); ++i) {
     const std::string& n = names_[i];
     scale_[i] = n.find("energy") != std::string::npos ? 1.0 : n.find("_s") + 2 == n.size() ? 0.02 : 0.01;
@@ -150,7 +152,7 @@ Eigen::VectorXd TrotStrideMap::reduce(const RobotState& s, const Eigen::VectorXd
   r[7] = -sn * vW.x() + c * vW.y();
   r.segment(8, nj_) = s.q.tail(nj_);
   r.segment(8 + nj_, nj_) = s.nu.tail(nj_);
-  for (int f = 0; f < 4; ++f) r[8 + 2 * nj_ + f] = kneeDelta[kneeSlot_[f]];
+  for (int f = 0; f < nDelta_; ++f) r[8 + 2 * nj_ + f] = kneeDelta[kneeSlot_[f]];
   return r;
 }
 
@@ -182,7 +184,7 @@ void TrotStrideMap::mirrorRobot(Eigen::Ref<Eigen::VectorXd> r) const {
     r[8 + mirrorJoint_[j]] = mirrorSign_[j] * o[8 + j];
     r[8 + nj_ + mirrorJoint_[j]] = mirrorSign_[j] * o[8 + nj_ + j];
   }
-  for (int f = 0; f < 4; ++f) r[8 + 2 * nj_ + (f ^ 1)] = o[8 + 2 * nj_ + f];  // lf <-> rf, lh <-> rh
+  for (int f = 0; f < nDelta_; ++f) r[8 + 2 * nj_ + (f ^ 1)] = o[8 + 2 * nj_ + f];  // lf <-> rf, lh <-> rh
 }
 
 Eigen::VectorXd TrotStrideMap::mirror(const Eigen::VectorXd& x) const {
@@ -204,8 +206,8 @@ const char* TrotStrideMap::fallReason(const sim::Simulation& sim, double height)
 }
 
 TrotController TrotStrideMap::startAt(const Eigen::VectorXd& x) const {
-  Eigen::VectorXd delta(static_cast<int>(config_.knees.size()));
-  for (int f = 0; f < 4; ++f) delta[kneeSlot_[f]] = x[8 + 2 * nj_ + f];
+  Eigen::VectorXd delta(config_.numKneeActuators());
+  for (int f = 0; f < nDelta_; ++f) delta[kneeSlot_[f]] = x[8 + 2 * nj_ + f];
   sim_->setState(robotState(x));
   sim_->setKneeDelta(delta);
   sim_->setTime(tRef_);

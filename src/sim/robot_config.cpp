@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -12,10 +13,6 @@
 namespace gaittune::sim {
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 double number(const YAML::Node& node, const std::string& file, const std::string& field, const std::string& unit) {
   if (!node) throw InputError(file, field, "a number (" + unit + "): the field is missing");
@@ -37,28 +34,75 @@ std::string robotConfigPathFor(const std::string& urdfPath) {
 RobotConfig defaultRobotConfig(const Model& model) {
   RobotConfig c;
   c.sourceFile = "";
-  for (int f = 0; f < static_cast<int>(model.frames.size()); ++f)
-    if (endsWith(model.frames[f].name, "foot")) c.feet.push_back(f);
+  c.feet = findFootFrames(model);
   c.standPose = Eigen::VectorXd::Zero(model.numJoints());
   return c;
 }
+
+namespace {
+
+// The legs (a quadruped) from the feet and the geometry; feet reordered lf, rf, lh, rh. Non-quadrupeds keep their
+// feet and carry the reason in legsError.
+void describe(RobotConfig& c, const Model& model, const std::string& path) {
+  if (c.feet.size() != 4) {
+    c.legsError = path + ": feet: four feet for a quadruped's trot (found " + std::to_string(c.feet.size()) + ")";
+    return;
+  }
+  LegDetectOptions o;
+  o.sourceFile = path;
+  o.standPose = &c.standPose;
+  try {
+    const auto legs = describeLegs(model, c.feet, o);
+    c.legs.assign(legs.begin(), legs.end());
+    for (int k = 0; k < 4; ++k) c.feet[k] = c.legs[k].chain.foot;
+  } catch (const InputError& e) {
+    c.legsError = e.what();
+  }
+}
+
+}  // namespace
 
 RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot read the robot's YAML file");
+    throw InputError(path, "",
+                     "cannot read the robot's YAML file (write one with: gaittune robot init URDF -o " + path + ")");
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("not valid YAML: ") + e.what());
   }
+  if (!root.IsMap()) throw InputError(path, "", "a mapping of robot fields (see models/README.md)");
+  static const char* kKeys[] = {"urdf",          "mass_kg",        "leg_length_m", "feet",
+                                "foot_radius_m", "stand_height",   "stand_pose",   "stand_gains",
+                                "trot_ranges",   "knee_actuation", "knee_spring"};
+  for (const auto& kv : root) {
+    std::string key;
+    try {
+      key = kv.first.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, "", "text keys");
+    }
+    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
+      std::string list;
+      for (const char* k : kKeys) list += (list.empty() ? "" : ", ") + std::string(k);
+      throw InputError(path, key, "a known field (" + list + ")");
+    }
+  }
   RobotConfig c = defaultRobotConfig(model);
   c.sourceFile = path;
+  auto text = [&](const YAML::Node& n, const std::string& field) {
+    try {
+      return n.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, field, "a name (text)");
+    }
+  };
   if (const YAML::Node feet = root["feet"]) {
     if (!feet.IsSequence()) throw InputError(path, "feet", "a list of foot frame (link) names");
     c.feet.clear();
     for (const auto& f : feet) {
-      const std::string name = f.as<std::string>();
+      const std::string name = text(f, "feet");
       try {
         c.feet.push_back(model.frameIndex(name));
       } catch (const InputError&) {
@@ -66,15 +110,20 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
       }
     }
   }
-  if (c.feet.empty()) throw InputError(path, "feet", "at least one foot frame (none named *foot in the model)");
+  if (c.feet.empty())
+    throw InputError(path, "feet", "at least one foot frame (none in the YAML, and no frame name ends in 'foot')");
   if (root["foot_radius_m"]) {
     c.footRadius = number(root["foot_radius_m"], path, "foot_radius_m", "m");
     if (!(c.footRadius > 0 && c.footRadius < 0.5)) throw InputError(path, "foot_radius_m", "a radius in (0, 0.5) m");
   }
+  if (root["stand_height"]) {
+    c.standHeight = number(root["stand_height"], path, "stand_height", "m");
+    if (!(c.standHeight > 0 && c.standHeight < 5)) throw InputError(path, "stand_height", "a height in (0, 5) m");
+  }
   if (const YAML::Node pose = root["stand_pose"]) {
     if (!pose.IsMap()) throw InputError(path, "stand_pose", "a mapping joint name -> angle (rad)");
     for (const auto& kv : pose) {
-      const std::string joint = kv.first.as<std::string>();
+      const std::string joint = text(kv.first, "stand_pose");
       int b = -1;
       try {
         b = model.jointBody(joint);
@@ -84,12 +133,29 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
       c.standPose[b - 1] = number(kv.second, path, "stand_pose." + joint, "rad");
     }
   }
+  if (const YAML::Node sg = root["stand_gains"]) {
+    if (!sg.IsMap()) throw InputError(path, "stand_gains", "a mapping with kp_nm_per_rad and kd_nms_per_rad");
+    c.standKp = number(sg["kp_nm_per_rad"], path, "stand_gains.kp_nm_per_rad", "N*m/rad");
+    c.standKd = number(sg["kd_nms_per_rad"], path, "stand_gains.kd_nms_per_rad", "N*m*s/rad");
+    if (!(c.standKp > 0)) throw InputError(path, "stand_gains.kp_nm_per_rad", "a positive gain");
+    if (!(c.standKd >= 0)) throw InputError(path, "stand_gains.kd_nms_per_rad", "a non-negative gain");
+  }
+  describe(c, model, path);
+
+  if (const YAML::Node act = root["knee_actuation"]) {
+    const std::string a = text(act, "knee_actuation");
+    if (a == "spring")
+      c.kneeActuation = KneeActuation::Spring;
+    else if (a == "direct")
+      c.kneeActuation = KneeActuation::Direct;
+    else
+      throw InputError(path, "knee_actuation", "spring or direct (got '" + a + "')");
+  }
   if (const YAML::Node ks = root["knee_spring"]) {
     if (!ks.IsMap()) throw InputError(path, "knee_spring", "a mapping (see models/README.md)");
     const std::string k = "knee_spring.";
     c.spring.stiffness = number(ks["stiffness_nm_per_rad"], path, k + "stiffness_nm_per_rad", "N*m/rad");
     c.spring.damping = number(ks["damping_nms_per_rad"], path, k + "damping_nms_per_rad", "N*m*s/rad");
-    c.spring.restAngle = number(ks["rest_angle_rad"], path, k + "rest_angle_rad", "rad");
     c.spring.deltaRateMax = number(ks["delta_rate_max_rad_per_s"], path, k + "delta_rate_max_rad_per_s", "rad/s");
     if (ks["delta_min_rad"]) c.spring.deltaMin = number(ks["delta_min_rad"], path, k + "delta_min_rad", "rad");
     if (ks["delta_max_rad"]) c.spring.deltaMax = number(ks["delta_max_rad"], path, k + "delta_max_rad", "rad");
@@ -100,18 +166,59 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
     if (const YAML::Node joints = ks["joints"]) {
       if (!joints.IsSequence()) throw InputError(path, k + "joints", "a list of knee joint names");
       for (const auto& j : joints) {
-        const std::string name = j.as<std::string>();
+        const std::string name = text(j, k + "joints");
         try {
           c.knees.push_back(model.jointBody(name));
         } catch (const InputError&) {
           throw InputError(path, k + "joints", "moving joints of the model (no joint '" + name + "')");
         }
       }
+    } else if (!c.legs.empty()) {
+      for (const auto& leg : c.legs) c.knees.push_back(leg.chain.body[2]);
     } else {
-      for (int b = 1; b < model.numBodies(); ++b)
-        if (model.bodies[b].jointName.find("knee") != std::string::npos) c.knees.push_back(b);
+      throw InputError(
+          path, k + "joints",
+          "the knee joints (list them: the robot is not a quadruped the legs can be found on: " + c.legsError + ")");
     }
-    if (c.knees.empty()) throw InputError(path, k + "joints", "at least one knee joint (none named *knee*)");
+    if (c.knees.empty()) throw InputError(path, k + "joints", "at least one knee joint");
+    // Per-knee flexion coordinates: from the leg description, else the joint itself (sign +1, straight at 0).
+    const int nk = static_cast<int>(c.knees.size());
+    c.kneeSign.assign(nk, 1.0);
+    c.kneeStraight.assign(nk, 0.0);
+    for (int i = 0; i < nk; ++i)
+      for (const auto& leg : c.legs)
+        if (leg.chain.body[2] == c.knees[i]) {
+          c.kneeSign[i] = leg.sign[2];
+          c.kneeStraight[i] = leg.kneeStraight;
+        }
+    const YAML::Node rest = ks["rest_angle_rad"];
+    c.kneeRest.assign(nk, 0.0);
+    if (rest && rest.IsMap()) {
+      for (int i = 0; i < nk; ++i) {
+        const std::string& jn = model.bodies[c.knees[i]].jointName;
+        c.kneeRest[i] = number(rest[jn], path, k + "rest_angle_rad." + jn, "rad of flexion");
+      }
+      c.spring.restAngle = c.kneeRest[0];
+    } else {
+      c.spring.restAngle = number(rest, path, k + "rest_angle_rad", "rad of knee flexion (or a map knee -> rad)");
+      c.kneeRest.assign(nk, c.spring.restAngle);
+    }
+    // A rest flexion outside the knee's range would drive the knee into its stop.
+    for (int i = 0; i < nk; ++i) {
+      const Body& b = model.bodies[c.knees[i]];
+      if (!(b.limits.lower > -1e299 && b.limits.upper < 1e299)) continue;
+      const double f1 = c.kneeFlexion(i, b.limits.lower), f2 = c.kneeFlexion(i, b.limits.upper);
+      const double lo = std::min(f1, f2), hi = std::max(f1, f2);
+      if (c.kneeRest[i] < lo || c.kneeRest[i] > hi)
+        throw InputError(path, k + "rest_angle_rad",
+                         "a knee flexion (rad, > 0 bends the knee the way it bends) within " + b.jointName +
+                             "'s range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] of flexion (got " +
+                             std::to_string(c.kneeRest[i]) + ")");
+    }
+  } else if (c.kneeActuation == KneeActuation::Direct && !c.legs.empty()) {
+    throw InputError(path, "knee_spring",
+                     "the leg spring the direct-drive knees emulate (stiffness_nm_per_rad, damping_nms_per_rad, "
+                     "rest_angle_rad, delta_rate_max_rad_per_s)");
   }
   return c;
 }
@@ -121,7 +228,35 @@ LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath) 
   r.model = loadUrdf(urdfPath);
   attachUrdfCollisions(r.model, urdfPath);
   r.config = loadRobotConfig(yamlPath.empty() ? robotConfigPathFor(urdfPath) : yamlPath, r.model);
+  r.config.urdfFile = urdfPath;
   return r;
 }
+
+std::string urdfOfRobotYaml(const std::string& yamlPath) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yamlPath);
+  } catch (const YAML::BadFile&) {
+    throw InputError(yamlPath, "", "cannot read the robot's YAML file (gaittune robot init URDF writes one)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(yamlPath, "", std::string("not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap() || !root["urdf"])
+    throw InputError(yamlPath, "urdf", "the path of the robot's URDF, relative to this file");
+  std::string rel;
+  try {
+    rel = root["urdf"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    throw InputError(yamlPath, "urdf", "a path (text)");
+  }
+  const auto p = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel)
+                                                          : std::filesystem::path(yamlPath).parent_path() / rel;
+  const std::string urdf = p.lexically_normal().string();
+  if (!std::filesystem::is_regular_file(urdf))
+    throw InputError(yamlPath, "urdf", "an existing URDF file, relative to this file (no file " + urdf + ")");
+  return urdf;
+}
+
+LoadedRobot loadRobotYaml(const std::string& yamlPath) { return loadRobot(urdfOfRobotYaml(yamlPath), yamlPath); }
 
 }  // namespace gaittune::sim

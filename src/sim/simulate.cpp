@@ -58,7 +58,8 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     for (int j = 0; j < nj; ++j) c.push_back("q_" + model.bodies[j + 1].jointName + "_rad");
     for (int j = 0; j < nj; ++j) c.push_back("qd_" + model.bodies[j + 1].jointName + "_rad_s");
     for (int j = 0; j < nj; ++j) c.push_back("tau_" + model.bodies[j + 1].jointName + "_nm");
-    for (size_t k = 0; k < cfg.knees.size(); ++k) c.push_back("delta_" + model.bodies[cfg.knees[k]].jointName + "_rad");
+    for (int k = 0; k < cfg.numKneeActuators(); ++k)
+      c.push_back("delta_" + model.bodies[cfg.knees[k]].jointName + "_rad");
     for (const auto& n : controller.telemetryNames()) c.push_back(n);
     const size_t steps = static_cast<size_t>(opt.duration * opt.controlRate / std::max(1, opt.recordEvery)) + 2;
     record->data.reserve(steps * c.size());
@@ -129,7 +130,8 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   const double muS = sim.options().frictionStatic;
   Eigen::VectorXd deltaPrev = sim.kneeDelta();
   std::vector<bool> isKnee(nj, false);
-  for (int b : cfg.knees) isKnee[b - 1] = true;
+  if (cfg.hasSpring())
+    for (int b : cfg.knees) isKnee[b - 1] = true;
 
   const auto wall0 = Clock::now();
   Clock::duration tCtrl{}, tBullet{};
@@ -199,7 +201,8 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
           if (!f.inContact) continue;
           ++contactSteps;
           if (f.slipSpeed > opt.slipSpeed) ++sum.frictionSlipSteps;
-          if (f.force_W.z() > 0 && f.force_W.head<2>().norm() > 1.01 * muS * f.force_W.z()) ++sum.frictionConeViolations;
+          if (f.force_W.z() > 0 && f.force_W.head<2>().norm() > 1.01 * muS * f.force_W.z())
+            ++sum.frictionConeViolations;
         }
         bool sat = false;
         const double dtc = 1.0 / opt.controlRate;
@@ -209,10 +212,10 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
           if (!isKnee[j]) work += std::max(0.0, tau * x.nu[6 + j]) * dtc;
         }
         // Knee actuators work on the spring through delta: tau_spring * d delta.
-        for (size_t kk = 0; kk < cfg.knees.size(); ++kk) {
+        for (int kk = 0; kk < cfg.numKneeActuators(); ++kk) {
           const int j = cfg.knees[kk] - 1;
           const double dd = sim.kneeDelta()[kk] - deltaPrev[kk];
-          work += std::max(0.0, -sim.appliedTorques()[j] * dd);
+          work += std::max(0.0, -cfg.kneeSign[kk] * sim.appliedTorques()[j] * dd);
         }
         satSteps += sat;
       }

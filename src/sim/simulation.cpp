@@ -433,7 +433,7 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
   state_ = RobotState::neutral(m);
   contacts_.feet.assign(config_.feet.size(), ContactReading{});
   tauApplied_ = Eigen::VectorXd::Zero(m.numJoints());
-  delta_ = Eigen::VectorXd::Zero(static_cast<int>(config_.knees.size()));
+  delta_ = Eigen::VectorXd::Zero(config_.numKneeActuators());
   if (config_.standPose.size() == m.numJoints()) state_.q.tail(m.numJoints()) = config_.standPose;
   setState(state_);
 }
@@ -510,7 +510,7 @@ void Simulation::step(const Commands& cmd) {
   for (int j = 0; j < nj; ++j) tauApplied_[j] = cmd.tau.size() == nj ? cmd.tau[j] : 0.0;
   for (int k = 0; k < delta_.size(); ++k) {
     const int j = I.kneeJoint[k];
-    tauApplied_[j] += config_.spring.torque(state_.q[7 + j], state_.nu[6 + j], delta_[k]);
+    tauApplied_[j] += config_.kneeSpringTorque(k, state_.q[7 + j], state_.nu[6 + j], delta_[k]);
   }
   for (int j = 0; j < nj; ++j) {
     tauApplied_[j] = std::clamp(tauApplied_[j], -I.effort[j], I.effort[j]);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +10,9 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/robot_init.hpp"
 
 namespace gaittune::tune {
 
@@ -94,9 +97,10 @@ std::string resolve(const std::string& dir, const std::string& p) {
   return path.lexically_normal().string();
 }
 
-const std::set<std::string> kTopKeys = {"name",        "model",     "robot_config", "controller",      "base_params",
-                                        "parameters",  "scenarios", "speeds",       "aggregation",     "objective",
-                                        "constraints", "optimizer", "simulation",   "control_rate_hz", "description"};
+const std::set<std::string> kTopKeys = {
+    "name",        "model",      "robot_config", "controller",      "base_params", "robot",
+    "scaling",     "parameters", "scenarios",    "speeds",          "aggregation", "objective",
+    "constraints", "optimizer",  "simulation",   "control_rate_hz", "description"};
 
 struct TermRow {
   const char* key;
@@ -117,14 +121,21 @@ const TermRow kTerms[] = {
     {"limit_cycle", &ObjectiveWeights::limitCycle},
 };
 
-Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f, int index, bool schedule) {
+// reach: the robot's leg reach (m) for a speed given as a Froude number (froude: v^2 / (g l)).
+Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f, int index, bool schedule,
+                      double reach) {
   r.keys(n, f,
-         {"name", "speed_m_s", "lateral_speed_m_s", "yaw_rate_rad_s", "duration_s", "warmup_s", "initial",
+         {"name", "speed_m_s", "froude", "lateral_speed_m_s", "yaw_rate_rad_s", "duration_s", "warmup_s", "initial",
           "perturb_seeds", "perturbation", "pushes", "mass_scale", "friction_scale", "terrain"});
   Scenario s;
   s.name = n["name"] ? r.string(n["name"], f + ".name", "a scenario name") : "scenario" + std::to_string(index);
   if (schedule) {
-    if (n["speed_m_s"]) r.fail(f + ".speed_m_s", "no speed: the top-level speeds (a gain schedule) set it");
+    if (n["speed_m_s"] || n["froude"])
+      r.fail(f + ".speed_m_s", "no speed: the top-level speeds (a gain schedule) set it");
+  } else if (n["froude"]) {
+    if (n["speed_m_s"]) r.fail(f + ".froude", "either froude or speed_m_s, not both");
+    const double fr = r.number(n["froude"], f + ".froude", 0, 10, "1 (v^2 / (g l), l the leg reach)");
+    s.speed = std::sqrt(fr * 9.81 * reach);
   } else {
     if (!n["speed_m_s"]) r.fail(f + ".speed_m_s", "the commanded forward speed (m/s), in [-2, 6]");
     s.speed = r.number(n["speed_m_s"], f + ".speed_m_s", -2, 6, "m/s");
@@ -297,13 +308,52 @@ Problem parseProblem(const std::string& text, const std::string& path) {
           std::string::npos ||
       p.name[0] == '.')
     r.fail("name", "letters, digits, '.', '_' or '-' only, not starting with '.' (got '" + p.name + "')");
-  p.model = resolve(p.dir, r.string(root["model"], "model", "the robot's URDF (path relative to the problem file)"));
-  if (!std::filesystem::exists(p.model)) r.fail("model", "an existing URDF file (no file " + p.model + ")");
-  p.robotConfig = root["robot_config"]
-                      ? resolve(p.dir, r.string(root["robot_config"], "robot_config", "the robot's YAML"))
-                      : sim::robotConfigPathFor(p.model);
-  if (!std::filesystem::exists(p.robotConfig))
-    r.fail("robot_config", "an existing robot YAML (no file " + p.robotConfig + ")");
+  if (root["robot"]) {
+    // The robot YAML names its URDF.
+    if (root["model"] || root["robot_config"])
+      r.fail("robot", "either robot (a robot YAML naming its URDF) or model [+ robot_config], not both");
+    p.robotConfig =
+        resolve(p.dir, r.string(root["robot"], "robot", "the robot YAML (path relative to the problem file)"));
+    if (!std::filesystem::is_regular_file(p.robotConfig))
+      r.fail("robot", "an existing robot YAML, relative to the problem file (no file " + p.robotConfig + ")");
+    p.model = sim::urdfOfRobotYaml(p.robotConfig);
+  } else {
+    p.model = resolve(p.dir, r.string(root["model"], "model",
+                                      "the robot's URDF, or robot: a robot YAML (paths relative to the problem file)"));
+    if (!std::filesystem::exists(p.model))
+      r.fail("model", "an existing URDF file, relative to the problem file (no file " + p.model + ")");
+    p.robotConfig = root["robot_config"]
+                        ? resolve(p.dir, r.string(root["robot_config"], "robot_config", "the robot's YAML"))
+                        : sim::robotConfigPathFor(p.model);
+    if (!std::filesystem::exists(p.robotConfig))
+      r.fail("robot_config", "an existing robot YAML, relative to the problem file (no file " + p.robotConfig + ")");
+  }
+  // scaling: robot -- parameter values and bounds are written for the reference robot (the built-in quadruped) and
+  // scaled to this robot by mass, leg reach and stand height (ControllerParams::scaledTo).
+  double massRatio = 1, lengthRatio = 1, heightRatio = 1, reach = 0;
+  bool scaled = false;
+  auto robotFigures = [&]() {
+    if (reach > 0) return;
+    const sim::LoadedRobot robot = sim::loadRobot(p.model, p.robotConfig);
+    if (robot.config.legs.size() != 4)
+      r.fail(root["scaling"] ? "scaling" : "scenarios", "a quadruped robot (" + robot.config.legsError + ")");
+    reach = 1e300;
+    for (const auto& L : robot.config.legs) reach = std::min(reach, L.reach);
+    massRatio = robot.model.totalMass() / kReferenceMass;
+    lengthRatio = reach / kReferenceReach;
+    double h = robot.config.standHeight;
+    if (!(h > 0)) h = -robot.config.legs[0].root.z() + kReferenceStandReach * reach + robot.config.footRadius;
+    heightRatio = h / kReferenceStandHeight;
+  };
+  if (root["scaling"]) {
+    const std::string sc = r.string(root["scaling"], "scaling", "none or robot");
+    if (sc == "robot") {
+      scaled = true;
+      robotFigures();
+    } else if (sc != "none") {
+      r.fail("scaling", "none or robot (got '" + sc + "')");
+    }
+  }
   p.controller = r.string(root["controller"], "controller", "osc-closed, osc-open or hip-torque");
   if (p.controller != "osc-closed" && p.controller != "osc-open" && p.controller != "hip-torque")
     r.fail("controller",
@@ -316,6 +366,7 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       r.fail("base_params", "an existing controller parameter file (no file " + p.baseParamsFile + ")");
     p.base = ControllerParams::load(p.baseParamsFile);
   }
+  if (scaled) p.base = p.base.scaledTo(massRatio, lengthRatio, heightRatio);
 
   // parameters
   if (!root["parameters"] || !root["parameters"].IsSequence() || root["parameters"].size() == 0)
@@ -343,6 +394,12 @@ Problem parseProblem(const std::string& text, const std::string& path) {
                       std::string(spec->unit) + " (the parameter's own bounds)");
       if (!(t.lo < t.hi)) r.fail(f + ".bounds", "lo < hi (got [" + fmt(t.lo) + ", " + fmt(t.hi) + "])");
     }
+    const double k = scaled ? ControllerParams::scaleOf(t.name, massRatio, lengthRatio, heightRatio) : 1.0;
+    if (scaled) {
+      t.lo = std::clamp(t.lo * k, spec->lo, spec->hi);
+      t.hi = std::clamp(t.hi * k, spec->lo, spec->hi);
+      if (!(t.lo < t.hi)) r.fail(f + ".bounds", "bounds that stay apart when scaled to the robot");
+    }
     if (n["scale"]) {
       const std::string s = r.string(n["scale"], f + ".scale", "linear or log");
       if (s == "linear")
@@ -356,7 +413,8 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       r.fail(f + ".bounds", "a lower bound > 0 for scale: log (got " + fmt(t.lo) + ")");
     const double baseValue = p.base.get(t.name);
     if (n["initial"]) {
-      t.initial = r.number(n["initial"], f + ".initial", t.lo, t.hi, std::string(spec->unit) + " (within bounds)");
+      t.initial = k * r.number(n["initial"], f + ".initial", t.lo / k, t.hi / k,
+                               std::string(spec->unit) + " (within bounds" + (scaled ? ", before scaling)" : ")"));
     } else {
       if (baseValue < t.lo || baseValue > t.hi)
         r.fail(f + ".initial", "an initial value: the base parameter value " + fmt(baseValue) +
@@ -378,10 +436,12 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   // scenarios
   if (!root["scenarios"] || !root["scenarios"].IsSequence() || root["scenarios"].size() == 0)
     r.fail("scenarios", "a non-empty list of scenarios (speed_m_s, duration_s, ...)");
+  for (const auto& sc : root["scenarios"])
+    if (sc.IsMap() && sc["froude"]) robotFigures();
   std::set<std::string> names;
   for (size_t i = 0; i < root["scenarios"].size(); ++i) {
     p.scenarios.push_back(readScenario(r, root["scenarios"][i], "scenarios[" + std::to_string(i) + "]",
-                                       static_cast<int>(i), !p.speeds.empty()));
+                                       static_cast<int>(i), !p.speeds.empty(), reach));
     if (!names.insert(p.scenarios.back().name).second)
       r.fail("scenarios[" + std::to_string(i) + "].name", "distinct scenario names");
   }
@@ -412,9 +472,9 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     if (c["must_not_fall"]) p.constraints.mustNotFall = r.boolean(c["must_not_fall"], "constraints.must_not_fall");
     p.constraints.penalty =
         r.number(c, "penalty", "constraints.", 0, 1e9, "(added to an infeasible objective)", p.constraints.penalty);
-    p.constraints.maxMultiplier = r.number(c, "max_multiplier", "constraints.", 0, 10,
-                                           "(0: off; else the largest Floquet multiplier magnitude allowed)",
-                                           p.constraints.maxMultiplier);
+    p.constraints.maxMultiplier =
+        r.number(c, "max_multiplier", "constraints.", 0, 10,
+                 "(0: off; else the largest Floquet multiplier magnitude allowed)", p.constraints.maxMultiplier);
   }
   if (root["optimizer"]) p.optimizer = readOptimizer(r, root["optimizer"]);
   const bool bobyqa = std::find(p.optimizer.algorithms.begin(), p.optimizer.algorithms.end(), "LN_BOBYQA") !=

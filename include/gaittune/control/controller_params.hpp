@@ -88,6 +88,13 @@ struct ControllerParams {
   static ControllerParams load(const std::string& path);
   static ControllerParams fromYamlString(const std::string& text, const std::string& sourceName);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString
+
+  // Dimensional scaling to another robot (problems/README.md "Scaling"): every parameter by its unit, with mass
+  // ratio m / m_ref, length ratio l / l_ref (leg reach) and time ratio sqrt(l / l_ref); gait.height_tof by the stand
+  // height ratio. Clamped to the parameters' own bounds.
+  static double unitScale(const std::string& unit, double massRatio, double lengthRatio);
+  static double scaleOf(const std::string& name, double massRatio, double lengthRatio, double heightRatio);
+  ControllerParams scaledTo(double massRatio, double lengthRatio, double heightRatio) const;
 };
 
 }  // namespace gaittune

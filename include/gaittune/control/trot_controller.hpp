@@ -6,6 +6,8 @@
 //               forces (Eq. 50; its printed J~ read as the open-chain J-bar, the only one Table 1 provides)
 //   hip-torque  the baseline of Sec. 5.2, Eqs. 56-57 (ab/ad on roll, hip swing on pitch, per stance leg)
 //
+// Legs: RobotConfig::legs (model/robot_description.hpp), any quadruped's kinematics; knee quantities in flexion.
+//
 // Knees (series springs, model/robot_io.hpp KneeSpring): the knee is driven only through its spring set-point
 // delta, never by a direct motor torque in stance. S_st therefore holds the stance legs' ab/ad and hip joints
 // (A = J~^T S_st^T is 6 x 4); the knee spring torques k (theta0 + delta - theta) - c thetadot are known from the
@@ -13,6 +15,8 @@
 // torques. Why: realising an OSC knee torque through delta (delta = theta - theta0 + tau/k) would need delta to
 // follow 1 kHz torque changes, but the actuator moves at most 10 rad/s (2800 N*m/s of spring torque) and its
 // travel is also what injects the thrust energy E; with knees excluded the OSC stays exact at every step.
+// Direct-drive knees: the knee motors emulate the same spring (its torque at the modelled set-point delta is the
+// knee command in swing and before the foothold is firm), and S_st holds all six stance joints, the paper's choice.
 // Thrust: at maximum leg compression (the stance pair's mean knee flexion rate crossing zero) delta drops by
 // d so that each knee gains E/2 of spring energy: 1/2 k ((c + d)^2 - c^2) = E/2, c the compression.
 //
@@ -80,11 +84,14 @@ class TrotController final : public Controller {
 
  private:
   struct Leg {
-    int abad = 0, hip = 0, knee = 0;  // joint indices (0 .. nv - 7)
-    int kneeSlot = -1;                // index into Commands::kneeDelta
+    const LegDescription* desc = nullptr;  // RobotConfig::legs (kinematics, signs)
+    int abad = 0, hip = 0, knee = 0;       // joint indices (0 .. nv - 7)
+    int kneeSlot = -1;                     // index into RobotConfig::knees (and Commands::kneeDelta)
     int pair = 0;
     bool front = true;
-    Vec3 hipPos = Vec3::Zero();  // ab/ad joint origin in torso coordinates
+    Vec3 hipPos = Vec3::Zero();      // the leg's root in torso coordinates (the ab/ad origin on an in-line leg)
+    Vec3 rootOffset = Vec3::Zero();  // root - ab/ad joint origin
+    Vec3 standGuess = Vec3::Zero();  // stand pose of the leg's joints (Newton's start near a straight knee)
   };
   struct SwingPlan {
     double phi0 = 0, a0 = 0, r0 = 0;  // at liftoff
@@ -95,9 +102,12 @@ class TrotController final : public Controller {
   };
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
   double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;
-  void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk) const;
+  void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk,
+                  const RobotState* now = nullptr) const;
+  double kneeFlexion(int leg, double qKnee) const;
   void planTouchdown(int pair, const Vec3& vH, double omegaZ);
-  double L1_ = 0.32, L2_ = 0.32;
+  bool direct_ = false;     // direct-drive knees (RobotConfig::kneeActuation)
+  int oscSolvedPair_ = -1;  // the pair whose joints Eq. 55 set this step
   void planStep(double height);
   void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
   void stanceHip(int pair, const RobotState& x, Commands& out);
@@ -124,7 +134,8 @@ class TrotController final : public Controller {
   std::array<double, 4> prevSole_{}, prevFn_{}, prevFn2_{};
   std::array<bool, 4> prevContact_{};
   std::array<double, 2> prevRate_{};
-  std::array<double, 2> deltaTd_{}, thrustDelta_{};
+  std::array<double, 4> deltaTd_{};  // per leg: knee set-point at touchdown (flexion)
+  std::array<double, 2> thrustDelta_{};
   std::array<bool, 2> compressing_{}, thrustDone_{};
   std::array<CubicSpline, 2> rollSpline_, pitchSpline_;  // per pair
   std::array<bool, 2> splineOn_{};

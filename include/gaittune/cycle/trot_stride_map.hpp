@@ -93,6 +93,7 @@ class TrotStrideMap final : public StrideMap {
   double tRef_ = 0, zRef_ = 0, settledSpeed_ = 0;
   int nj_ = 0, nRobot_ = 0, nMemory_ = 0;
   std::array<int, 4> kneeSlot_{};   // feet order -> RobotConfig::knees slot
+  int nDelta_ = 4;                  // knee spring set-points in the robot part of the state (0: direct drive)
   std::vector<int> mirrorJoint_;    // joint j -> joint on the other side
   std::vector<double> mirrorSign_;  // its sign
   std::vector<std::string> names_;

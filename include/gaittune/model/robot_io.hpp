@@ -5,8 +5,12 @@
 // Legend:
 //   feet[k]          frame index of foot k (a point foot, sphere centre); ContactReadings are in this order
 //   knees[k]         body index of knee k (its joint carries the series spring); Commands::kneeDelta in this order
-//   KneeSpring       tau_knee = k (theta0 + delta - theta) - c thetadot, delta moved by the actuator at
-//                    |d delta/dt| <= deltaRateMax toward its command
+//   KneeSpring       in knee flexion coordinates f = sign (theta - straight) (model/robot_description.hpp):
+//                    tau_f = k (f0 + delta - f) - c fdot, delta moved by the actuator at |d delta/dt| <= deltaRateMax
+//                    toward its command; the joint sees tau = sign tau_f
+//   KneeActuation    Spring: the simulation applies the series spring (delta is a simulated actuator state);
+//                    Direct: rigid knees driven by their motors; the controller emulates the same spring (a virtual
+//                    leg spring in its torque command) and its stance OSC solves for the knees too
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "gaittune/model/model.hpp"
+#include "gaittune/model/robot_description.hpp"
 #include "gaittune/model/state.hpp"
 
 namespace gaittune {
@@ -41,7 +46,7 @@ struct ContactReadings {
 struct KneeSpring {
   double stiffness = 0;     // k, N*m/rad
   double damping = 0;       // c, N*m*s/rad
-  double restAngle = 0;     // theta0, rad (joint coordinate of the knee at zero spring torque, delta = 0)
+  double restAngle = 0;     // f0, rad: knee flexion at zero spring torque, delta = 0 (per knee: RobotConfig::kneeRest)
   double deltaRateMax = 0;  // actuator speed limit on delta, rad/s
   double deltaMin = -1e300, deltaMax = 1e300;  // actuator travel, rad
   double torque(double theta, double thetaDot, double delta) const {
@@ -54,27 +59,52 @@ struct KneeSpring {
   }
 };
 
-// The robot's actuation layout, loaded from the model-side YAML next to the URDF (sim/robot_config.hpp).
+enum class KneeActuation { Spring, Direct };
+
+// The robot's description beyond its URDF, loaded from the robot YAML (sim/robot_config.hpp): feet, legs, stand
+// pose, knee actuation. Knee vectors are in the order of `knees` (the legs' order lf, rf, lh, rh on a quadruped).
 struct RobotConfig {
   std::string sourceFile;
-  std::vector<int> feet;      // frame indices
-  std::vector<int> knees;     // body indices of spring-loaded knee joints
-  KneeSpring spring;          // the same spring on every knee
-  Eigen::VectorXd standPose;  // joint positions (nv - 6, body order) of the standing posture
-  double footRadius = 0.025;  // m, sphere collider at each foot frame
-  bool hasSpring() const { return !knees.empty() && spring.stiffness > 0; }
+  std::string urdfFile;    // the URDF it describes (resolved path; empty when given separately)
+  std::vector<int> feet;   // frame indices (lf, rf, lh, rh on a quadruped)
+  std::vector<int> knees;  // body indices of the knee joints with a (series or virtual) spring
+  KneeActuation kneeActuation = KneeActuation::Spring;
+  KneeSpring spring;                                     // stiffness, damping, actuator limits: the same on every knee
+  std::vector<double> kneeRest, kneeSign, kneeStraight;  // per knee: f0, sign, straight (flexion coordinates)
+  Eigen::VectorXd standPose;                             // joint positions (nv - 6, body order) of the standing posture
+  double footRadius = 0.025;                             // m, sphere collider at each foot frame
+  double standHeight = 0;              // m, torso frame above flat ground standing in standPose (0: not given)
+  double standKp = 300, standKd = 10;  // the stand controller's joint PD (N*m/rad, N*m*s/rad): stand_gains
+  std::vector<LegDescription> legs;    // the four legs when the robot is a quadruped (describeLegs), else empty
+  std::string legsError;               // why legs is empty (the InputError's text), for the trot controller
+  // A series spring in the simulation.
+  bool hasSpring() const { return kneeActuation == KneeActuation::Spring && !knees.empty() && spring.stiffness > 0; }
+  // A spring model for the controller: series or emulated by direct-drive knees.
+  bool hasKneeModel() const { return !knees.empty() && spring.stiffness > 0; }
+  int numKneeActuators() const { return hasSpring() ? static_cast<int>(knees.size()) : 0; }
+  double kneeFlexion(int k, double theta) const { return kneeSign[k] * (theta - kneeStraight[k]); }
+  // Joint torque of knee k's spring at joint angle theta, rate thetaDot and set-point delta.
+  double kneeSpringTorque(int k, double theta, double thetaDot, double delta) const {
+    const double s = kneeSign[k];
+    return s *
+           (spring.stiffness * (kneeRest[k] + delta - s * (theta - kneeStraight[k])) - spring.damping * (s * thetaDot));
+  }
+  double kneeSpringEnergy(int k, double theta, double delta) const {
+    const double e = kneeRest[k] + delta - kneeFlexion(k, theta);
+    return 0.5 * spring.stiffness * e * e;
+  }
 };
 
 // What the controller returns. tau: one torque per joint (body order, nv - 6 entries; N*m or N). On a knee
 // the spring torque is added to tau's entry (the paper's controllers leave that entry at 0, the knee then
 // being driven through its spring only). kneeDelta: the commanded spring set-point delta per knee
-// (RobotConfig::knees order); the actuator follows it at its speed limit.
+// (RobotConfig::knees order; empty for direct-drive knees); the actuator follows it at its speed limit.
 struct Commands {
   Eigen::VectorXd tau;
   Eigen::VectorXd kneeDelta;
   void resize(const Model& model, const RobotConfig& config) {
     tau = Eigen::VectorXd::Zero(model.numJoints());
-    kneeDelta = Eigen::VectorXd::Zero(static_cast<int>(config.knees.size()));
+    kneeDelta = Eigen::VectorXd::Zero(config.numKneeActuators());
   }
 };
 

@@ -12,9 +12,11 @@ namespace gaittune::sim {
 // The YAML beside a URDF: same path with the extension replaced by .yaml.
 std::string robotConfigPathFor(const std::string& urdfPath);
 
-// Reads feet (optional: default the frames whose name ends in "foot"), foot_radius_m (optional), stand_pose
-// (optional, joint -> rad; joints left out stay 0) and knee_spring (optional as a whole; when present every
-// field but joints is required). Throws InputError(file, field, expected) on a missing or bad field.
+// Reads feet (optional: default the frames whose name ends in "foot", any case), foot_radius_m, stand_height,
+// stand_pose (joint -> rad; joints left out stay 0), knee_actuation (spring | direct) and knee_spring (optional as
+// a whole; when present every field but joints is required; rest_angle_rad is knee flexion, one number or a map per
+// knee). On a quadruped the legs are described from the geometry (model/robot_description.hpp), the feet reordered
+// lf, rf, lh, rh and the knees found by role. Throws InputError(file, field, expected) on a missing or bad field.
 RobotConfig loadRobotConfig(const std::string& yamlPath, const Model& model);
 
 // A simulated robot as the verbs, the tuner, the tests and the benchmarks load it: the URDF with its collision
@@ -24,6 +26,9 @@ struct LoadedRobot {
   RobotConfig config;
 };
 LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath = "");
+// The URDF a robot YAML names (its `urdf:` field, relative to the YAML), and the robot loaded from the YAML alone.
+std::string urdfOfRobotYaml(const std::string& yamlPath);
+LoadedRobot loadRobotYaml(const std::string& yamlPath);
 
 // A config without a file: feet by name, no spring, zero stand pose (tests, free-floating models).
 RobotConfig defaultRobotConfig(const Model& model);

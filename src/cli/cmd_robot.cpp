@@ -1,0 +1,118 @@
+// gaittune robot init URDF [-o robot.yaml]: a commented robot YAML from the URDF alone.
+// gaittune robot check robot.yaml: 5 s standing in Bullet; exit 3 when the robot cannot stand.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "gaittune/common/error.hpp"
+#include "gaittune/control/controller_factory.hpp"
+#include "gaittune/io/files.hpp"
+#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/robot_init.hpp"
+#include "model_args.hpp"
+
+namespace gaittune::cli {
+
+namespace {
+
+struct InitOptions {
+  std::string urdf, out;
+  double height = 0, footRadius = 0;
+  std::string knee = "direct", feet;
+  bool force = false, kneesForward = false;
+};
+
+int runInit(const InitOptions& o) {
+  if (!(o.height == 0 || (o.height > 0 && o.height < 5)))
+    throw InputError("", "--height", "a stand height in (0, 5) m (got " + std::to_string(o.height) + ")");
+  if (!(o.footRadius == 0 || (o.footRadius > 0 && o.footRadius < 0.5)))
+    throw InputError("", "--foot-radius", "a radius in (0, 0.5) m");
+  if (o.knee != "direct" && o.knee != "spring")
+    throw InputError("", "--knee", "direct or spring (got '" + o.knee + "')");
+  if (!std::filesystem::is_regular_file(o.urdf)) throw InputError(o.urdf, "", "an existing URDF file");
+  const std::string out = o.out.empty() ? std::filesystem::path(o.urdf).replace_extension(".yaml").string() : o.out;
+  if (out != "-" && std::filesystem::exists(out) && !o.force)
+    throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
+  sim::RobotInitOptions io;
+  io.standHeight = o.height;
+  io.footRadius = o.footRadius;
+  io.knee = o.knee;
+  io.feet = splitList(o.feet);
+  io.kneeBackward = o.kneesForward ? -1 : 1;
+  const sim::RobotInitSummary s = sim::robotInit(o.urdf, out == "-" ? "robot.yaml" : out, io);
+  for (const auto& n : s.notes) std::cerr << "robot init: " << n << "\n";
+  if (out == "-") {
+    std::cout << s.yaml;
+  } else {
+    io::writeFileAtomic(out, s.yaml);
+    std::cerr << "robot init: wrote " << out << " (check it with: gaittune robot check " << out << ")\n";
+  }
+  return 0;
+}
+
+struct CheckOptions {
+  std::string yaml;
+  double duration = 5;
+  bool json = false;
+};
+
+int runCheck(const CheckOptions& o) {
+  if (!(o.duration > 0 && o.duration <= 600)) throw InputError("", "--duration", "a duration in (0, 600] s");
+  const sim::LoadedRobot robot = sim::loadRobotYaml(o.yaml);
+  const ControllerContext ctx{robot.model, robot.config};
+  auto stand = makeController("stand", ctx);
+  sim::RobotCheckOptions co;
+  co.duration = o.duration;
+  const sim::RobotCheckSummary s = sim::robotCheck(robot.model, robot.config, *stand, co);
+  if (o.json) {
+    nlohmann::json j{{"stands", s.stands},
+                     {"verdict", s.verdict},
+                     {"drift_m", s.drift},
+                     {"height_change_m", s.heightChange},
+                     {"grf_over_mg", s.grfRatio},
+                     {"min_limit_margin_rad", s.minLimitMargin},
+                     {"min_limit_margin_joint", s.minMarginJoint},
+                     {"max_torque_over_limit", s.maxTorqueRatio},
+                     {"max_torque_joint", s.maxTorqueJoint},
+                     {"max_tilt_deg", s.maxTiltDeg},
+                     {"mass_kg", robot.model.totalMass()},
+                     {"legs_found", robot.config.legs.size() == 4}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << s.verdict << "\n";
+    std::printf("  drift %.4g m, height change %.4g m, GRF/mg %.4g, max tilt %.4g deg\n", s.drift, s.heightChange,
+                s.grfRatio, s.maxTiltDeg);
+    std::printf("  closest to a joint limit: %s, %.4g rad; largest torque: %s, %.4g of its limit\n",
+                s.minMarginJoint.c_str(), s.minLimitMargin, s.maxTorqueJoint.c_str(), s.maxTorqueRatio);
+    if (robot.config.legs.size() != 4) std::cout << "  no trot: " << robot.config.legsError << "\n";
+  }
+  return s.stands ? 0 : 3;
+}
+
+const Registrar reg(
+    "robot", "Describe a robot: init (URDF -> robot YAML), check (stand it in simulation)", [](CLI::App& app) {
+      app.require_subcommand(1);
+      auto io = std::make_shared<InitOptions>();
+      CLI::App* init = app.add_subcommand("init", "Write a commented robot YAML from a URDF");
+      init->add_option("urdf", io->urdf, "the robot's URDF")->required();
+      init->add_option("-o,--output", io->out, "robot YAML to write (default: the URDF's name .yaml; - for stdout)");
+      init->add_option("--height", io->height, "stand height of the torso frame (m; default from the leg reach)");
+      init->add_option("--foot-radius", io->footRadius,
+                       "foot sphere radius (m; default from the feet's collision spheres)");
+      init->add_option("--knee", io->knee, "knee actuation: direct or spring")->capture_default_str();
+      init->add_option("--feet", io->feet, "foot links lf,rf,lh,rh in any order (default: names ending in 'foot')");
+      init->add_flag("--knees-forward", io->kneesForward,
+                     "knees whose limits do not tell bend forward (default backward)");
+      init->add_flag("--force", io->force, "replace an existing output file");
+      auto co = std::make_shared<CheckOptions>();
+      CLI::App* check = app.add_subcommand("check", "Stand the robot 5 s in simulation (exit 3: it cannot)");
+      check->add_option("robot", co->yaml, "robot YAML (naming its URDF)")->required();
+      check->add_option("--duration", co->duration, "seconds")->capture_default_str();
+      check->add_flag("--json", co->json, "JSON output");
+      return [init, check, io, co]() { return init->parsed() ? runInit(*io) : runCheck(*co); };
+    });
+
+}  // namespace
+
+}  // namespace gaittune::cli
