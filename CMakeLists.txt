@@ -16,6 +16,8 @@ option(GAITTUNE_NATIVE "Optimise for AVX2/FMA CPUs (x86-64-v3); off: GCC 12 + Ei
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+# assimp reads collision meshes for their bounding boxes (model/mesh_bounds.cpp); private to the model layer.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -63,7 +65,7 @@ function(gaittune_layer name)
 endfunction()
 
 gaittune_layer(gaittune_dynamics common spatial model dynamics)
-target_link_libraries(gaittune_dynamics PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)
+target_link_libraries(gaittune_dynamics PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM PkgConfig::ASSIMP)
 
 gaittune_layer(gaittune_io io)
 target_link_libraries(gaittune_io PUBLIC gaittune_dynamics nlohmann_json::nlohmann_json yaml-cpp)

@@ -11,6 +11,7 @@ packages=(
   libnlopt-cxx-dev
   libceres-dev
   liburdfdom-dev
+  libassimp-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libsqlitecpp-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

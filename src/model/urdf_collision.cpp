@@ -3,14 +3,47 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/model/mesh_bounds.hpp"
 
 namespace gaittune {
+namespace {
 
-void attachUrdfCollisions(Model& model, const std::string& path) {
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+std::string boxText(const Vec3& e) { return num(e.x()) + " x " + num(e.y()) + " x " + num(e.z()) + " m"; }
+
+}  // namespace
+
+bool inertiaBox(double mass, const Mat3& I_com_link, const Vec3& com_link, Vec3& edges, Transform& X_link) {
+  if (!(mass > 0) || !std::isfinite(mass) || !I_com_link.allFinite() || !com_link.allFinite()) return false;
+  Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (I_com_link + I_com_link.transpose()));
+  const Vec3 lambda = es.eigenvalues();
+  const double sum = lambda.sum();
+  for (int k = 0; k < 3; ++k) {
+    const double e2 = 6.0 * (sum - 2.0 * lambda[k]) / mass;
+    // A principal moment >= the sum of the other two belongs to no solid body (the triangle inequality of
+    // inertia); the rank-one 1e-6 placeholder tensors of some published URDFs are such.
+    if (!(e2 > 0)) return false;
+    edges[k] = std::sqrt(e2);
+  }
+  Mat3 V = es.eigenvectors();  // link_R_box: columns are the principal axes in link coordinates
+  if (V.determinant() < 0) V.col(2) = -V.col(2);
+  X_link = Transform::fromPose(V, com_link);
+  return true;
+}
+
+std::vector<std::string> attachUrdfCollisions(Model& model, const std::string& path, std::ostream* warnings) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot read the URDF file");
   std::stringstream ss;
@@ -20,20 +53,28 @@ void attachUrdfCollisions(Model& model, const std::string& path) {
   const urdf::ModelInterfaceSharedPtr urdfModel = urdf::parseURDF(ss.str());
   console_bridge::setLogLevel(level);
   if (!urdfModel) throw InputError(path, "", "not a valid URDF (collision geometry)");
+  std::vector<std::string> messages;
+  auto warn = [&](const std::string& s) {
+    messages.push_back("warning: " + path + ": " + s);
+    if (warnings) *warnings << messages.back() << '\n';
+  };
   for (auto& b : model.bodies) b.collisions.clear();
   for (const Frame& fr : model.frames) {
     const auto link = urdfModel->getLink(fr.name);
     if (!link) continue;
+    // fr.X_body = frameX_body: E = frame_R_body, r = frame origin in body coordinates.
+    const Mat3 R_body_frame = fr.X_body.E.transpose();
+    auto place = [&](const Mat3& R_link_shape, const Vec3& p_link) {
+      return Transform::fromPose(R_body_frame * R_link_shape, fr.X_body.r + R_body_frame * p_link);
+    };
     for (const auto& col : link->collision_array) {
       if (!col || !col->geometry) continue;
       const urdf::Pose& o = col->origin;
       const Mat3 R_link_shape =
           Quat(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z).normalized().toRotationMatrix();
       const Vec3 p_link(o.position.x, o.position.y, o.position.z);
-      // fr.X_body = frameX_body: E = frame_R_body, r = frame origin in body coordinates.
-      const Mat3 R_body_frame = fr.X_body.E.transpose();
       Collision c;
-      c.X_body = Transform::fromPose(R_body_frame * R_link_shape, fr.X_body.r + R_body_frame * p_link);
+      c.X_body = place(R_link_shape, p_link);
       switch (col->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& g = static_cast<const urdf::Box&>(*col->geometry);
@@ -53,12 +94,52 @@ void attachUrdfCollisions(Model& model, const std::string& path) {
           c.length = g.length;
           break;
         }
+        case urdf::Geometry::MESH: {
+          const auto& g = static_cast<const urdf::Mesh&>(*col->geometry);
+          const std::string where = "link '" + link->name + "' <collision> mesh '" + g.filename + "'";
+          const std::string file = resolveMeshPath(g.filename, path);
+          std::string why;
+          c.shape = Collision::Shape::Box;
+          if (const auto bounds = readMeshBounds(file, &why)) {
+            // The scale acts in the mesh's frame (= the <collision> frame), before the collision origin.
+            const Vec3 scale(g.scale.x, g.scale.y, g.scale.z);
+            c.size = scale.cwiseAbs().cwiseProduct(bounds->hi - bounds->lo);
+            const Vec3 centre = scale.cwiseProduct(0.5 * (bounds->lo + bounds->hi));
+            c.X_body = place(R_link_shape, p_link + R_link_shape * centre);
+            warn(where + " (" + file + "): replaced by its bounding box " + boxText(c.size));
+            break;
+          }
+          const std::string reason = file.empty() ? "package not found" : file + ": " + why;
+          Vec3 edges;
+          Transform X_box_link;
+          bool usable = false;
+          if (link->inertial) {
+            const urdf::Inertial& li = *link->inertial;
+            Mat3 I;
+            I << li.ixx, li.ixy, li.ixz, li.ixy, li.iyy, li.iyz, li.ixz, li.iyz, li.izz;
+            const auto& r = li.origin.rotation;
+            const Mat3 R = Quat(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+            usable =
+                inertiaBox(li.mass, R * I * R.transpose(),
+                           Vec3(li.origin.position.x, li.origin.position.y, li.origin.position.z), edges, X_box_link);
+          }
+          if (!usable) {
+            warn(where + " (" + reason + "): skipped, the link has no mass and inertia a box could have");
+            continue;
+          }
+          c.size = edges;
+          c.X_body = place(X_box_link.E.transpose(), X_box_link.r);
+          warn(where + " (" + reason + "): replaced by the box of the link's mass and inertia " + boxText(edges) +
+               " at its centre of mass");
+          break;
+        }
         default:
-          continue;  // meshes: not used for contact here
+          continue;
       }
       model.bodies[fr.body].collisions.push_back(c);
     }
   }
+  return messages;
 }
 
 }  // namespace gaittune

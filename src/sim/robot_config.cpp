@@ -119,7 +119,7 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
 LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath) {
   LoadedRobot r;
   r.model = loadUrdf(urdfPath);
-  attachUrdfCollisions(r.model, urdfPath);
+  attachUrdfCollisions(r.model, urdfPath, &std::cerr);
   r.config = loadRobotConfig(yamlPath.empty() ? robotConfigPathFor(urdfPath) : yamlPath, r.model);
   return r;
 }
