@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -235,7 +236,7 @@ class Builder {
     base.parent = -1;
     base.jointType = JointType::Floating;
     model_.bodies.push_back(base);
-    visit(*root, 0, Transform::identity());
+    visit(*root, 0, Transform::identity(), true);  // the root: often a dummy frame, its mass in fixed children
     checkMasses();
     model_.finalize();
     return std::move(model_);
@@ -256,7 +257,8 @@ class Builder {
   }
 
   // The link's inertia about its own origin, in its own frame; checks what a single link must satisfy.
-  Inertia linkInertia(const urdf::Link& link) const {
+  // merged: the link hangs off its body through fixed joints (or is the root), so it is only a part of a body.
+  Inertia linkInertia(const urdf::Link& link, bool merged) const {
     if (!link.inertial) return Inertia{};
     const urdf::Inertial& in = *link.inertial;
     const std::string where = linkWhere(link.name, "<inertial>");
@@ -269,18 +271,28 @@ class Builder {
     // when merged; a moving body's combined inertia is checked for definiteness in checkMasses).
     Eigen::SelfAdjointEigenSolver<Mat3> es(I);
     const double scale = std::max(1e-300, es.eigenvalues().cwiseAbs().maxCoeff());
-    if (es.eigenvalues().minCoeff() < -1e-12 * scale)
-      throw InputError(source_, where,
-                       "a positive semi-definite inertia tensor (smallest principal moment " +
-                           num(es.eigenvalues().minCoeff()) + " kg m^2)");
+    if (es.eigenvalues().minCoeff() < -1e-12 * scale) {
+      if (!merged)
+        throw InputError(source_, where,
+                         "a positive semi-definite inertia tensor (smallest principal moment " +
+                             num(es.eigenvalues().minCoeff()) + " kg m^2)");
+      // Published URDFs give sensor frames placeholder tensors (mass 1e-6, every entry 1e-6, some signs
+      // flipped), which need not be positive semi-definite. Such a part only adds to its body, whose own
+      // tensor is checked below: keep its mass and COM, drop the negative principal moments, and say so.
+      std::cerr << "warning: " << source_ << ": " << where << ": inertia tensor not positive semi-definite "
+                << "(smallest principal moment " << num(es.eigenvalues().minCoeff())
+                << " kg m^2); merged with its negative principal moments set to 0\n";
+      I = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+    }
     const Mat3 R = rotationOf(in.origin.rotation);
     return Inertia::fromMassComInertia(in.mass, vectorOf(in.origin.position), R * I * R.transpose());
   }
 
   // Depth-first over the URDF links. body: the body this link belongs to; X_link_body = linkX_body.
-  void visit(const urdf::Link& link, int body, const Transform& X_link_body) {
+  void visit(const urdf::Link& link, int body, const Transform& X_link_body, bool merged) {
     model_.frames.push_back(Frame{link.name, body, X_link_body});
-    model_.bodies[body].inertia = model_.bodies[body].inertia + linkInertia(link).transformedToParent(X_link_body);
+    model_.bodies[body].inertia =
+        model_.bodies[body].inertia + linkInertia(link, merged).transformedToParent(X_link_body);
 
     std::vector<urdf::JointSharedPtr> joints = link.child_joints;
     std::stable_sort(joints.begin(), joints.end(),
@@ -295,7 +307,7 @@ class Builder {
       const Transform X_child_body = transformOf(j.parent_to_joint_origin_transform) * X_link_body;
       switch (j.type) {
         case urdf::Joint::FIXED:
-          visit(**child, body, X_child_body);
+          visit(**child, body, X_child_body, true);
           break;
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
@@ -314,7 +326,7 @@ class Builder {
           b.limits = limitsOf(j);
           const int index = model_.numBodies();
           model_.bodies.push_back(b);
-          visit(**child, index, Transform::identity());
+          visit(**child, index, Transform::identity(), false);
           break;
         }
         case urdf::Joint::PLANAR:

@@ -109,7 +109,11 @@ std::vector<std::string> attachUrdfCollisions(Model& model, const std::string& p
             warn(where + " (" + file + "): replaced by its bounding box " + boxText(c.size));
             break;
           }
-          const std::string reason = file.empty() ? "package not found" : file + ": " + why;
+          std::string reason = file + ": " + why;
+          if (file.empty()) {
+            const std::string pkg = g.filename.substr(10, g.filename.find('/', 10) - 10);  // after "package://"
+            reason = "no package '" + pkg + "' in or above the URDF's folder";
+          }
           Vec3 edges;
           Transform X_box_link;
           bool usable = false;

@@ -312,6 +312,46 @@ TEST(UrdfLoader, MasslessFixedChildIsFine) {
   EXPECT_EQ(m.frames[m.frameIndex("marker")].body, 0);
 }
 
+TEST(UrdfLoader, DummyRootTakesTheMassOfItsFixedTrunk) {
+  // base_link without <inertial>, the trunk behind a fixed joint, a leg hanging off the trunk.
+  const std::string xml = R"(<robot name="r">
+    <link name="base_link"/>
+    <link name="trunk"><inertial><origin xyz="0.1 0 0"/><mass value="3"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.3"/></inertial></link>
+    <link name="leg"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+    <joint name="fix" type="fixed"><parent link="base_link"/><child link="trunk"/><origin xyz="0 0 0.2"/></joint>
+    <joint name="j" type="continuous"><parent link="trunk"/><child link="leg"/><origin xyz="0.3 0 0"/></joint>
+  </robot>)";
+  const Model m = loadUrdfString(xml, "dummy.urdf");
+  ASSERT_EQ(m.numBodies(), 2);
+  EXPECT_EQ(m.bodies[0].name, "base_link");
+  EXPECT_NEAR(m.bodies[0].inertia.m, 3.0, 1e-15);
+  EXPECT_TRUE(m.bodies[0].inertia.com().isApprox(Vec3(0.1, 0, 0.2), 1e-15));
+  // The leg's joint hangs off the trunk: its origin composed through the fixed joint.
+  EXPECT_TRUE(m.bodies[1].Xtree.r.isApprox(Vec3(0.3, 0, 0.2), 1e-15));
+}
+
+TEST(UrdfLoader, IndefinitePlaceholderTensorOnAFixedFrameIsMergedWithAWarning) {
+  // mass 1e-6 and entries +-1e-6: eigenvalues 2e-6, 2e-6, -1e-6 (not a tensor any body has).
+  const std::string xml = R"(<robot name="r">
+    <link name="base"><inertial><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <link name="imu"><inertial><mass value="1e-6"/>
+      <inertia ixx="1e-6" ixy="1e-6" ixz="1e-6" iyy="1e-6" iyz="-1e-6" izz="1e-6"/></inertial></link>
+    <joint name="imu_joint" type="fixed"><parent link="base"/><child link="imu"/><origin xyz="0 0 0.1"/></joint>
+  </robot>)";
+  ::testing::internal::CaptureStderr();
+  Model m;
+  EXPECT_NO_THROW(m = loadUrdfString(xml, "imu.urdf"));
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_THAT(err, HasSubstr("imu.urdf"));
+  EXPECT_THAT(err, HasSubstr("link 'imu'"));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1);
+  EXPECT_NEAR(m.totalMass(), 2.0 + 1e-6, 1e-15);
+  // Only the clipped placeholder was added: the base's tensor about its origin changes by < 1e-5 kg m^2.
+  EXPECT_LT((m.bodies[0].inertia.Ibar - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-5);
+  // On a moving link's own <inertial> the same tensor is still refused (NonPositiveDefiniteInertia below).
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Bad input: each error names the file and the element.
 

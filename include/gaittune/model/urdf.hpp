@@ -12,6 +12,10 @@
 //               with the composed joint origin as their Xtree
 //   frames      one per URDF link, moving or merged; a moving body's own link frame has X_body = identity
 //   limits      <limit lower upper effort velocity>, as written (continuous joints: no position limits)
+//   placeholders the merging accepts, as published URDFs have them: a dummy root without <inertial> whose mass
+//               is in a fixed child, massless fixed frames, and fixed (or root) links with a tensor that is not
+//               positive semi-definite (e.g. mass 1e-6, every entry +-1e-6): its negative principal moments
+//               are set to 0, with one warning line on standard error; the merged body is checked as below
 // Errors are InputErrors naming the file and the element: missing file, XML or URDF syntax (urdfdom's own
 // message, its console output captured), planar/floating joints inside the tree, a moving body with no
 // positive mass or a non-positive-definite inertia, a link with negative mass, a zero joint axis.
