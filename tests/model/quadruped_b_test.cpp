@@ -166,5 +166,55 @@ TEST(QuadrupedB, MissingTrunkAndThighMeshesBecomeTheirInertiaBoxes) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// The refusal fixtures of models/test/ (README "Test trees"): each loads as a model with its documented figures,
+// so a refusal by robot init is about the one defect, not a loading error.
+
+struct Fixture {
+  std::string file;
+  int bodies, nv;
+  double mass;  // from the README: torso 10, per leg hip 0.5, thigh 1.0, shank 0.3, foot 0.05
+  int feet;     // frames named *_foot
+};
+
+TEST(RefusalFixtures, LoadWithTheirDocumentedFigures) {
+  const double leg = 0.5 + 1.0 + 0.3, foot = 0.05;
+  const std::vector<Fixture> fixtures = {
+      {"no_feet.urdf", 13, 18, 10 + 4 * leg, 0},
+      {"five_legs.urdf", 16, 21, 10 + 5 * (leg + foot), 5},
+      {"two_joint_leg.urdf", 12, 17, 10 + 3 * (leg + foot) + (leg - 0.5 + foot), 4},
+      {"missing_foot_mesh.urdf", 13, 18, 10 + 4 * (leg + foot), 4},
+  };
+  for (const Fixture& f : fixtures) {
+    const std::string path = kModels + "test/" + f.file;
+    Model m = loadUrdf(path);
+    EXPECT_EQ(m.numBodies(), f.bodies) << f.file;
+    EXPECT_EQ(m.nv, f.nv) << f.file;
+    EXPECT_NEAR(m.totalMass(), f.mass, 1e-12) << f.file;
+    int feet = 0;
+    for (const Frame& fr : m.frames) feet += fr.name.size() > 5 && fr.name.substr(fr.name.size() - 5) == "_foot";
+    EXPECT_EQ(feet, f.feet) << f.file;
+    // Spheres only at the feet (the shanks and thighs are cylinders).
+    std::ostringstream log;
+    attachUrdfCollisions(m, path, &log);
+    int spheres = 0, boxes = 0;
+    for (const Body& b : m.bodies)
+      for (const Collision& c : b.collisions) {
+        spheres += c.shape == Collision::Shape::Sphere;
+        boxes += c.shape == Collision::Shape::Box;
+      }
+    const bool meshFeet = f.file == "missing_foot_mesh.urdf";
+    EXPECT_EQ(spheres, meshFeet ? 0 : f.feet) << f.file;
+    // The torso's box, plus for the mesh feet their inertia boxes (a solid 0.05 kg sphere's: cubes of edge
+    // sqrt(6 I / m) with I = 8e-6), one warning line each.
+    EXPECT_EQ(boxes, 1 + (meshFeet ? 4 : 0)) << f.file;
+    const std::string text = log.str();
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), meshFeet ? 4 : 0) << f.file;
+    if (meshFeet)
+      for (const Collision& c : m.bodies[m.bodyIndex("lf_shank")].collisions)
+        if (c.shape == Collision::Shape::Box) EXPECT_TRUE(c.size.isApprox(Vec3::Constant(std::sqrt(6 * 8e-6 / 0.05))));
+  }
+}
+
 }  // namespace
 }  // namespace gaittune
