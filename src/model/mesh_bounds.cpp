@@ -1,6 +1,7 @@
 // Mesh file lookup and bounding boxes; see include/gaittune/model/mesh_bounds.hpp.
 #include "gaittune/model/mesh_bounds.hpp"
 
+#include <assimp/config.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
@@ -105,6 +106,9 @@ std::optional<MeshBounds> readMeshBounds(const std::string& path, std::string* e
   if (!isFile(path)) return fail("no such file");
   try {
     Assimp::Importer importer;
+    // A URDF mesh is in its link's coordinates as stored: assimp would turn a Collada file's Z_UP into its own
+    // Y-up convention (ROS viewers switch that off too). Its <unit> scale is kept: that is the file's metre.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     // No post-processing: the vertices as stored are all a bounding box needs.
     const aiScene* scene = importer.ReadFile(path, 0);
     if (!scene || !scene->mRootNode) return fail(std::string("assimp cannot read it: ") + importer.GetErrorString());

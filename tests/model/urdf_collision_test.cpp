@@ -164,6 +164,37 @@ TEST(UrdfCollisionMesh, PackagePathsResolveUpwardsAndRelativePathsAgainstTheUrdf
   EXPECT_FALSE(why.empty());
 }
 
+TEST(UrdfCollisionMesh, ColladaUnitsAndNodeTransformsApplyItsUpAxisDoesNotAndObjReads) {
+  TempDir tmp;
+  // Millimetres, Z_UP, the triangle's node moved 50 mm up: in metres, as stored (no Y-up turn).
+  writeFile(tmp.path / "m.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="millimeter" meter="0.001"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="9">0 0 0 100 0 0 0 200 300</float_array>
+      <technique_common><accessor source="#pa" count="3" stride="3"><param name="X" type="float"/>
+        <param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><translate>0 0 50</translate>
+    <instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)");
+  std::string why;
+  const auto dae = readMeshBounds((tmp.path / "m.dae").string(), &why);
+  ASSERT_TRUE(dae.has_value()) << why;
+  EXPECT_EQ(dae->vertices, 3);
+  EXPECT_TRUE(dae->lo.isApprox(Vec3(0, 0, 0.05), 1e-6)) << dae->lo.transpose();
+  EXPECT_TRUE(dae->hi.isApprox(Vec3(0.1, 0.2, 0.35), 1e-6)) << dae->hi.transpose();
+  writeFile(tmp.path / "m.obj", "v 0 0 0\nv 1 2 3\nv -1 0.5 0\nf 1 2 3\n");
+  const auto obj = readMeshBounds((tmp.path / "m.obj").string(), &why);
+  ASSERT_TRUE(obj.has_value()) << why;
+  EXPECT_TRUE(obj->lo.isApprox(Vec3(-1, 0, 0), 1e-6));
+  EXPECT_TRUE(obj->hi.isApprox(Vec3(1, 2, 3), 1e-6));
+}
+
 TEST(UrdfCollisionMesh, MissingOrUnreadableMeshFallsBackToTheBoxOfTheLinksMassAndInertia) {
   TempDir tmp;
   // The link's inertia is that of a solid box with edges (0.3, 0.2, 0.1) and mass 2.5, turned by Q in the

@@ -3,8 +3,9 @@
 // turn a mesh into a box a Bullet world can collide cheaply; nothing here throws for a missing or bad file.
 //
 // Legend:
-//   lo, hi   corners of the box in the mesh file's own frame (its node transforms applied, which carry a
-//            Collada file's <unit> and up axis as assimp reads them), metres as the file states them
+//   lo, hi   corners of the box in the mesh file's own frame: its node transforms applied, a Collada file's
+//            <unit> applied, its <up_axis> ignored (URDF meshes are in link coordinates as stored, as ROS
+//            viewers read them); metres
 #pragma once
 
 #include <optional>
