@@ -60,7 +60,7 @@ struct CheckOptions {
 int runCheck(const CheckOptions& o) {
   if (!(o.duration > 0 && o.duration <= 600)) throw InputError("", "--duration", "a duration in (0, 600] s");
   const sim::LoadedRobot robot = sim::loadRobotYaml(o.yaml);
-  const ControllerContext ctx{robot.model, robot.config};
+  const ControllerContext ctx{robot.model, robot.config, 1000, "", 0};
   auto stand = makeController("stand", ctx);
   sim::RobotCheckOptions co;
   co.duration = o.duration;
@@ -76,6 +76,7 @@ int runCheck(const CheckOptions& o) {
                      {"max_torque_over_limit", s.maxTorqueRatio},
                      {"max_torque_joint", s.maxTorqueJoint},
                      {"max_tilt_deg", s.maxTiltDeg},
+                     {"velocity_limit_steps", s.velocityLimitSteps},
                      {"mass_kg", robot.model.totalMass()},
                      {"legs_found", robot.config.legs.size() == 4}};
     std::cout << j.dump(2) << "\n";
@@ -83,8 +84,10 @@ int runCheck(const CheckOptions& o) {
     std::cout << s.verdict << "\n";
     std::printf("  drift %.4g m, height change %.4g m, GRF/mg %.4g, max tilt %.4g deg\n", s.drift, s.heightChange,
                 s.grfRatio, s.maxTiltDeg);
-    std::printf("  closest to a joint limit: %s, %.4g rad; largest torque: %s, %.4g of its limit\n",
-                s.minMarginJoint.c_str(), s.minLimitMargin, s.maxTorqueJoint.c_str(), s.maxTorqueRatio);
+    std::printf(
+        "  closest to a joint limit: %s, %.4g rad; largest torque: %s, %.4g of its limit; %ld steps at a "
+        "velocity limit\n",
+        s.minMarginJoint.c_str(), s.minLimitMargin, s.maxTorqueJoint.c_str(), s.maxTorqueRatio, s.velocityLimitSteps);
     if (robot.config.legs.size() != 4) std::cout << "  no trot: " << robot.config.legsError << "\n";
   }
   return s.stands ? 0 : 3;

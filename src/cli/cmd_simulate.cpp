@@ -10,6 +10,7 @@
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
+#include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"
@@ -20,21 +21,38 @@ namespace gaittune::cli {
 namespace {
 
 struct Options {
-  std::string model, config, controller = "stand", out, terrain = "flat", params;
+  std::string model, config, robot, controller = "stand", out, terrain = "flat", params;
   double duration = 5, dt = 1e-3, rate = 1000, speed = 0, dropHeight = 0;
   int iterations = -1;
-  bool rigid = false, plots = true;
+  bool rigid = false, plots = true, scale = false;
 };
 
 int run(const Options& o) {
-  const std::string modelPath = o.model.empty() ? defaultModelPath() : o.model;
-  const sim::LoadedRobot robot = sim::loadRobot(modelPath, o.config);
+  if (!o.robot.empty() && (!o.model.empty() || !o.config.empty()))
+    throw InputError("", "--robot", "either --robot (a robot YAML naming its URDF) or --model [--robot-config]");
+  const std::string modelPath = !o.robot.empty()  ? sim::urdfOfRobotYaml(o.robot)
+                                : o.model.empty() ? defaultModelPath()
+                                                  : o.model;
+  const sim::LoadedRobot robot = sim::loadRobot(modelPath, o.robot.empty() ? o.config : o.robot);
   const Model& model = robot.model;
   const RobotConfig& cfg = robot.config;
   if (o.out.empty()) throw InputError("", "--out", "an output folder");
 
   ControllerContext ctx{model, cfg, o.rate, o.params, o.speed};
-  auto controller = makeController(o.controller, ctx);  // before the world is built: bad names fail fast
+  std::unique_ptr<Controller> controller;  // before the world is built: bad names fail fast
+  if (o.scale && controllerTakesParams(o.controller)) {
+    // The parameter set is written for the reference robot: scale it to this one (ControllerParams::scaledTo).
+    if (cfg.legs.size() != 4) throw InputError(cfg.sourceFile, "feet", "a quadruped to scale to: " + cfg.legsError);
+    double reach = 1e300;
+    for (const auto& L : cfg.legs) reach = std::min(reach, L.reach);
+    const double h = cfg.standHeight > 0 ? cfg.standHeight : kReferenceStandHeight * reach / kReferenceReach;
+    const ControllerParams base = o.params.empty() ? ControllerParams{} : ControllerParams::load(o.params);
+    controller = makeController(
+        o.controller, ctx,
+        base.scaledTo(model.totalMass() / kReferenceMass, reach / kReferenceReach, h / kReferenceStandHeight));
+  } else {
+    controller = makeController(o.controller, ctx);
+  }
 
   sim::SimOptions so;
   so.dt = o.dt;
@@ -85,6 +103,9 @@ const Registrar reg(
       auto o = std::make_shared<Options>();
       app.add_option("--model", o->model, "URDF of the robot (default models/quadruped.urdf)");
       app.add_option("--robot-config", o->config, "robot YAML (default: the URDF's path with .yaml)");
+      app.add_option("--robot", o->robot, "robot YAML naming its URDF (instead of --model)");
+      app.add_flag("--scale", o->scale,
+                   "the parameters are the reference robot's: scale them to this robot (problems/README.md)");
       std::string names;
       for (const auto& n : controllerNames()) names += (names.empty() ? "" : ", ") + n;
       app.add_option("--controller", o->controller, "controller: " + names)->capture_default_str();

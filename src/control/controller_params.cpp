@@ -66,6 +66,7 @@ const std::array kSpecs = {
     P::Spec{"stance.k_pitch", &P::kPitch, 0, 1e4, "1/s^2", "Eq. 52 k_beta"},
     P::Spec{"stance.kd_pitch", &P::kdPitch, 0, 300, "1/s", "Eq. 52 k_betadot"},
     P::Spec{"stance.k_yaw_rate", &P::kYawRate, 0, 100, "1/s", "yaw-rate damping added to passive yaw"},
+    P::Spec{"stance.yaw_passive", &P::yawPassive, 0, 1, "1", "keep the passive yaw acceleration (Eq. 53)"},
     P::Spec{"stance.sigma_cut", &P::sigmaCut, 0, 0.5, "1", "relative singular value cut-off (Eq. 55)"},
     P::Spec{"stance.ground_mass", &P::groundMass, 0, 1e12, "kg", "big ground mass, 0 = Eq. 58"},
     P::Spec{"stance.pitch_centre", &P::pitchCentre, 0, 1, "1", "pitch spline centring"},

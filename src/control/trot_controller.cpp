@@ -548,9 +548,11 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   for (int f = 0; f < 4; ++f) {
     const Leg& L = legs_[f];
     const double spring = kneeSpringTorque(f, x) + out.tau[L.knee];
-    // Direct-drive knees of the stance pair are unknowns of Eq. 55 (S_st holds all six stance joints); their
-    // emulated spring is only the passive reference of Eq. 53.
-    tauKnown_[L.knee] = direct_ && L.pair == p ? 0.0 : spring;
+    // Direct-drive knees of the stance pair are in S_st too (all six stance joints): Eq. 55 solves for their torque
+    // on top of the emulated spring, which stays known. Why on top: a diagonal pair of point feet cannot turn the
+    // torso about the line through them, so A has rank 5 and the truncated solve zeroes that direction; solving
+    // for the whole knee torque would let it drop the leg spring's support with it.
+    tauKnown_[L.knee] = spring;
     if (L.pair == p) {
       tauPassive_[L.knee] = spring;
     } else {
@@ -564,7 +566,10 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   diag_.xddPassive = os_.Lambda.ldlt().solve(rhsP);
   Vec6& xdd = diag_.xddDesired;
   xdd.tail<4>() = diag_.xddPassive.tail<4>();
-  xdd[2] += -p_.kYawRate * x.nu[2];  // optional yaw-rate damping on top of the passive yaw
+  // Yaw: passive (the paper) plus optional rate damping; or, with stance.yaw_passive 0, only the damping: on a
+  // leg plane offset from the ab/ad axis the springs' passive yaw is not small (a second robot: tens of deg/s).
+  if (p_.yawPassive < 0.5) xdd[2] = 0;
+  xdd[2] += -p_.kYawRate * x.nu[2];
   // Eq. 55 with S_st = the stance legs' ab/ad and hip joints (series-spring knees), and their knees (direct drive).
   const int m = direct_ ? 6 : 4;
   StanceMatrix A(6, m);
@@ -586,6 +591,8 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   StanceVector tau;
   diag_.svd = weightedTruncatedSolve(A, r, wts, p_.sigmaCut, tau);
   for (int k = 0; k < m; ++k) out.tau[diag_.stanceJoints[k]] = tau[k];
+  if (direct_)
+    for (int f : GaitPhaseMachine::kPairFeet[p]) out.tau[legs_[f].knee] += tauKnown_[legs_[f].knee];
   oscSolvedPair_ = p;
 }
 

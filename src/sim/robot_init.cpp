@@ -1,6 +1,7 @@
 #include "gaittune/sim/robot_init.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,10 +19,18 @@ namespace gaittune::sim {
 
 namespace {
 
-std::string num(double v, int digits = 6) {
+// Numbers for people: `digits` significant digits, or (digits 0) rounded to 1e-9 and printed in the shortest form
+// that reads back to that value (std::to_chars).
+std::string num(double v, int digits = 0) {
+  if (std::abs(v) < 1e-12) v = 0;
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, std::abs(v) < 1e-12 ? 0.0 : v);
-  return buf;
+  if (digits > 0) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+  }
+  const double r = std::round(v * 1e9) / 1e9;
+  const auto res = std::to_chars(buf, buf + sizeof buf, r);
+  return std::string(buf, res.ptr);
 }
 
 // The radius of a sphere collision centred (within 5 mm) on the foot frame.
@@ -171,7 +180,10 @@ RobotInitSummary robotInit(const std::string& urdfPath, const std::string& yamlP
       for (int i = 0; i < 3; ++i)
         if (L.joint[i] == j) {
           static const double kBelow[3] = {0.15, 0.75, 0.2}, kAbove[3] = {0.15, 0.95, 0.9};
-          const double a = pose[j] - L.sign[i] * kBelow[i], b = pose[j] + L.sign[i] * kAbove[i];
+          // (the hip's excursion mirrors on a knee that bends forward: its thigh leans the other way)
+          const bool mirror = i == 1 && !L.kneeBackward();
+          const double below = mirror ? kAbove[i] : kBelow[i], above = mirror ? kBelow[i] : kAbove[i];
+          const double a = pose[j] - L.sign[i] * below, b = pose[j] + L.sign[i] * above;
           lo = std::max(lo, std::min(a, b));
           hi = std::min(hi, std::max(a, b));
         }
@@ -230,6 +242,7 @@ RobotCheckSummary robotCheck(const Model& model, const RobotConfig& config, Cont
     const RobotState& x = sim.state();
     if (!x.allFinite()) break;
     bodyContact |= sim.contacts().bodyContact;
+    s.velocityLimitSteps += sim.velocityLimited();
     const Vec3 rpy = rollPitchYaw(x.baseOrientation());
     s.maxTiltDeg = std::max(s.maxTiltDeg, std::max(std::abs(rpy[0]), std::abs(rpy[1])) * 180 / M_PI);
     for (int j = 0; j < nj; ++j) {

@@ -62,6 +62,7 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   j["friction_cone_violations"] = s.frictionConeViolations;
   j["cost_of_transport"] = num(s.costOfTransport);
   j["torque_saturation_fraction"] = num(s.torqueSaturationFraction);
+  j["velocity_limit_fraction"] = num(s.velocityLimitFraction);
   j["distance_x_m"] = num(s.distanceX);
   return j;
 }

@@ -125,7 +125,7 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     double rms() const { return n ? std::sqrt(s2 / n) : NAN; }
   };
   Acc vx, vxErr, vy, yawRate, tofH, rollErr, pitchErr, rollSt, pitchSt;
-  long contactSteps = 0, satSteps = 0, scoredSteps = 0;
+  long contactSteps = 0, satSteps = 0, velSteps = 0, scoredSteps = 0;
   double work = 0, xStart = NAN, xEnd = NAN, tofMin = 1e300, tofMax = -1e300;
   const double muS = sim.options().frictionStatic;
   Eigen::VectorXd deltaPrev = sim.kneeDelta();
@@ -218,6 +218,7 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
           work += std::max(0.0, -cfg.kneeSign[kk] * sim.appliedTorques()[j] * dd);
         }
         satSteps += sat;
+        velSteps += sim.velocityLimited();
       }
       deltaPrev = sim.kneeDelta();
     }
@@ -271,6 +272,7 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   sum.stancePitchMaxDeg = pitchSt.n ? pitchSt.mx : NAN;
   sum.frictionSlipFraction = contactSteps ? static_cast<double>(sum.frictionSlipSteps) / contactSteps : NAN;
   sum.torqueSaturationFraction = scoredSteps ? static_cast<double>(satSteps) / scoredSteps : NAN;
+  sum.velocityLimitFraction = scoredSteps ? static_cast<double>(velSteps) / scoredSteps : NAN;
   sum.distanceX = std::isnan(xStart) ? NAN : xEnd - xStart;
   sum.costOfTransport = sum.distanceX > 0.01 ? work / (mg * sum.distanceX) : NAN;
   return sum;

@@ -507,7 +507,18 @@ void Simulation::step(const Commands& cmd) {
     const double d = std::clamp(target - delta_[k], -maxStep, maxStep);
     delta_[k] = std::clamp(delta_[k] + d, config_.spring.deltaMin, config_.spring.deltaMax);
   }
-  for (int j = 0; j < nj; ++j) tauApplied_[j] = cmd.tau.size() == nj ? cmd.tau[j] : 0.0;
+  // Motors: no torque in the direction of motion at the URDF's velocity limit, fading in over its top tenth (a
+  // motor's torque-speed bound; a hard cut would make the stride map jump).
+  velocityLimited_ = false;
+  for (int j = 0; j < nj; ++j) {
+    double t = cmd.tau.size() == nj ? cmd.tau[j] : 0.0;
+    const double vmax = m.bodies[j + 1].limits.velocity, qd = state_.nu[6 + j];
+    if (vmax < 1e299 && t * qd > 0 && std::abs(qd) > 0.9 * vmax) {
+      t *= std::max(0.0, (vmax - std::abs(qd)) / (0.1 * vmax));
+      velocityLimited_ = true;
+    }
+    tauApplied_[j] = t;
+  }
   for (int k = 0; k < delta_.size(); ++k) {
     const int j = I.kneeJoint[k];
     tauApplied_[j] += config_.kneeSpringTorque(k, state_.q[7 + j], state_.nu[6 + j], delta_[k]);

@@ -100,7 +100,7 @@ std::string resolve(const std::string& dir, const std::string& p) {
 const std::set<std::string> kTopKeys = {
     "name",        "model",      "robot_config", "controller",      "base_params", "robot",
     "scaling",     "parameters", "scenarios",    "speeds",          "aggregation", "objective",
-    "constraints", "optimizer",  "simulation",   "control_rate_hz", "description"};
+    "constraints", "optimizer",  "simulation",   "control_rate_hz", "description", "base_values"};
 
 struct TermRow {
   const char* key;
@@ -365,6 +365,18 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     if (!std::filesystem::exists(p.baseParamsFile))
       r.fail("base_params", "an existing controller parameter file (no file " + p.baseParamsFile + ")");
     p.base = ControllerParams::load(p.baseParamsFile);
+  }
+  // base_values: parameters fixed at a value (not tuned) on top of base_params.
+  if (const YAML::Node bv = root["base_values"]) {
+    if (!bv.IsMap()) r.fail("base_values", "a mapping parameter name -> value (problems/params/README.md)");
+    for (const auto& kv : bv) {
+      const std::string key = r.string(kv.first, "base_values", "a parameter name");
+      bool known = false;
+      for (const auto& sp : ControllerParams::specs()) known |= key == sp.name;
+      if (!known) r.fail("base_values." + key, "a controller parameter name group.key (problems/params/README.md)");
+      const auto& sp = ControllerParams::spec(key);
+      p.base.set(key, r.number(kv.second, "base_values." + key, sp.lo, sp.hi, sp.unit));
+    }
   }
   if (scaled) p.base = p.base.scaledTo(massRatio, lengthRatio, heightRatio);
 

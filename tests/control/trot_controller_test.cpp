@@ -39,7 +39,7 @@ void placeStanding(sim::Simulation& s, Controller& c) {
   first.resize(r.model, r.config);
   c.reset(s.state(), s.time());
   c.compute(s.time(), s.state(), s.contacts(), first);
-  s.setKneeDelta(first.kneeDelta);
+  if (first.kneeDelta.size()) s.setKneeDelta(first.kneeDelta);
 }
 
 class ThreeControllers : public testing::TestWithParam<StanceMode> {};
@@ -147,11 +147,19 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
       << "a " << a.transpose() << "\ndesired " << (xddPassive + delta).transpose();
 }
 
-TEST(StanceTorques, PairStanceActsAsTheClosedChainModelPredicts) {
-  // One diagonal pair planted (rigid contact), the other retracted in the air: J~^T S_st^T is 6 x 4 (rank 4). The
-  // controller's stance torques change the torso acceleration by Lambda~^-1 J~^T S_st^T tau_st, as the
-  // closed-chain model says, measured as the difference of two Bullet steps from the same state.
-  const sim::LoadedRobot& r = robot();
+// The built-in robot as it is (series-spring knees) and with its knees made direct drives (the controller then
+// emulates the spring and solves Eq. 55 for all six stance joints).
+class KneeActuations : public testing::TestWithParam<KneeActuation> {};
+
+TEST_P(KneeActuations, PairStanceActsAsTheClosedChainModelPredicts) {
+  // One diagonal pair planted (rigid contact), the other retracted in the air: J~^T S_st^T is 6 x 4 (rank 4) with
+  // spring knees, 6 x 6 (rank 5: a pair of point feet cannot turn the torso about the line through them) with
+  // direct-drive knees. The controller's stance torques change the torso acceleration by
+  // Lambda~^-1 J~^T S_st^T tau_st, as the closed-chain model says, measured as the difference of two Bullet steps
+  // from the same state.
+  sim::LoadedRobot r = robot();
+  r.config.kneeActuation = GetParam();
+  const bool direct = GetParam() == KneeActuation::Direct;
   sim::SimOptions so;
   so.contactStiffness = 0;
   so.solverIterations = 100;
@@ -179,7 +187,7 @@ TEST(StanceTorques, PairStanceActsAsTheClosedChainModelPredicts) {
   cmd.resize(r.model, r.config);
   c.reset(s.state(), s.time());
   c.compute(s.time(), s.state(), s.contacts(), cmd);
-  s.setKneeDelta(cmd.kneeDelta);
+  if (!direct) s.setKneeDelta(cmd.kneeDelta);
   // Let the stance load up (40 ms of the controller) so the feet carry the weight inside their friction cones.
   for (int k = 0; k < 40; ++k) {
     s.step(cmd);
@@ -191,7 +199,11 @@ TEST(StanceTorques, PairStanceActsAsTheClosedChainModelPredicts) {
   c.compute(s.time(), x1, s.contacts(), cmd);
   ASSERT_TRUE(c.stance().active);
   const StanceDiagnostics d = c.stance();
-  EXPECT_EQ(d.svd.rank, 4);
+  EXPECT_EQ(d.svd.rank, direct ? 5 : 4);
+  if (direct) {
+    EXPECT_EQ(d.stanceJoints[2], r.config.legs[d.pair == 0 ? 0 : 1].joint[2]) << "the knee is a stance joint";
+    EXPECT_EQ(s.kneeDelta().size(), 0) << "no spring actuator is simulated";
+  }
   Commands zero = cmd;
   for (int j : d.stanceJoints) zero.tau[j] = 0;
   s.setState(x1);
@@ -212,6 +224,27 @@ TEST(StanceTorques, PairStanceActsAsTheClosedChainModelPredicts) {
   // here, against 5 % for the four-foot case above whose feet hardly rotate).
   EXPECT_LT((a - a0 - predicted).norm(), 0.2 * predicted.norm())
       << "realised " << (a - a0).transpose() << "\npredicted " << predicted.transpose();
+}
+
+INSTANTIATE_TEST_SUITE_P(Knees, KneeActuations, testing::Values(KneeActuation::Spring, KneeActuation::Direct),
+                         [](const auto& i) {
+                           return std::string(i.param == KneeActuation::Spring ? "Spring" : "Direct");
+                         });
+
+TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
+  sim::LoadedRobot r = robot();
+  r.config.kneeActuation = KneeActuation::Direct;
+  sim::Simulation s(r.model, r.config);
+  TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand.yaml"),
+                   StanceMode::OscClosed, 1.5);
+  placeStanding(s, c);
+  sim::SimulateOptions opt;
+  opt.duration = 6;
+  opt.commandedSpeed = 1.5;
+  const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+  EXPECT_FALSE(sum.fell) << sum.fallReason << " at " << sum.survivedSeconds << " s";
+  EXPECT_NEAR(sum.meanSpeedX, 1.5, 0.1);
+  EXPECT_LT(sum.stanceRollErrRmsDeg, 1.0);
 }
 
 }  // namespace

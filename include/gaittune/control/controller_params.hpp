@@ -58,6 +58,7 @@ struct ControllerParams {
   double kRoll = 900, kdRoll = 60;                                // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
   double kPitch = 900, kdPitch = 60;                              // stance.k_pitch, stance.kd_pitch (Eq. 52)
   double kYawRate = 20;      // stance.k_yaw_rate, 1/s: yaw-rate damping added to the passive yaw
+  double yawPassive = 1;     // stance.yaw_passive, 0/1: the passive yaw acceleration kept in the task (Eq. 53)
   double sigmaCut = 0.01;    // stance.sigma_cut, 1: singular values below sigma_cut*sigma_max dropped
   double groundMass = 0;     // stance.ground_mass, kg: big ground mass; 0 = Eq. 58 heuristic
   double pitchCentre = 1.0;  // stance.pitch_centre, 1: pitch spline end = beta_d - c (beta0 - beta_d)

@@ -40,6 +40,8 @@ struct LegDescription {
   double thighLength = 0, shankLength = 0;  // in the hip plane (m)
   double flexion(double qKnee) const { return sign[2] * (qKnee - kneeStraight); }
   double kneeFromFlexion(double f) const { return kneeStraight + sign[2] * f; }
+  // Flexion turns the shank about -y (the knee points backward), else about +y (forward).
+  bool kneeBackward() const { return sign[2] * (chain.R0[0] * chain.R0[1] * chain.R0[2] * chain.axis[2]).y() < 0; }
 };
 
 // Frames that name a foot: the name, case-insensitively, ends in "foot" (lf_foot, LF_FOOT, FL_foot, front_left_foot);

@@ -54,7 +54,8 @@ struct RobotCheckSummary {
   std::string minMarginJoint;
   double maxTorqueRatio = 0;  // largest |tau| / effort limit
   std::string maxTorqueJoint;
-  double maxTiltDeg = 0;  // largest roll or pitch
+  double maxTiltDeg = 0;        // largest roll or pitch
+  long velocityLimitSteps = 0;  // steps with a motor torque cut at its velocity limit
 };
 
 // Runs `stand` (a standing controller built for this model and config) from the stand pose resting on flat ground.

@@ -52,21 +52,22 @@ struct SimulateSummary {
 
   // Gait scores over [scoreFrom, end] (NaN when nothing was scored). Controller telemetry (Controller::telemetry)
   // supplies steps, TOF events, torso-control activity and the desired roll/pitch.
-  double scoreFrom = 0;                 // s after the start
-  int steps = 0, noFlightSteps = 0;     // touchdowns over the whole run; those without a flight before them
-  double meanSpeedX = NAN, speedErrMean = NAN, speedErrRms = NAN;  // world x velocity of the base (m/s)
+  double scoreFrom = 0;              // s after the start
+  int steps = 0, noFlightSteps = 0;  // touchdowns over the whole run; those without a flight before them
+  double meanSpeedX = NAN, speedErrMean = NAN, speedErrRms = NAN;                 // world x velocity of the base (m/s)
   double meanSpeedY = NAN, rmsSpeedY = NAN, meanYawRate = NAN, rmsYawRate = NAN;  // m/s, rad/s
   int tofCount = 0;
   double tofHeightMean = NAN, tofHeightMin = NAN, tofHeightMax = NAN;  // m, base height at TOF
   double stanceRollErrRmsDeg = NAN, stanceRollErrMaxDeg = NAN, stancePitchErrRmsDeg = NAN, stancePitchErrMaxDeg = NAN;
   double stanceRollRmsDeg = NAN, stanceRollMaxDeg = NAN, stancePitchRmsDeg = NAN, stancePitchMaxDeg = NAN;
-  double peakGrf = 0, peakGrfZ = 0;     // N, largest per-foot |F| and F_z
-  long frictionSlipSteps = 0;           // foot-steps in contact sliding faster than SimulateOptions::slipSpeed
-  double frictionSlipFraction = NAN;    // of all foot-steps in contact
-  long frictionConeViolations = 0;      // foot-steps with |F_t| > mu_s F_n (1 % margin)
-  double costOfTransport = NAN;         // positive actuator work / (m g distance_x)
+  double peakGrf = 0, peakGrfZ = 0;       // N, largest per-foot |F| and F_z
+  long frictionSlipSteps = 0;             // foot-steps in contact sliding faster than SimulateOptions::slipSpeed
+  double frictionSlipFraction = NAN;      // of all foot-steps in contact
+  long frictionConeViolations = 0;        // foot-steps with |F_t| > mu_s F_n (1 % margin)
+  double costOfTransport = NAN;           // positive actuator work / (m g distance_x)
   double torqueSaturationFraction = NAN;  // control steps with some joint at its effort limit
-  double distanceX = NAN;               // m, scored window
+  double velocityLimitFraction = NAN;     // control steps with a motor torque cut by its velocity limit
+  double distanceX = NAN;                 // m, scored window
 };
 
 // Runs controller on sim from its current state for options.duration. record may be null.

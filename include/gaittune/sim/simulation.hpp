@@ -71,13 +71,16 @@ class Simulation {
   void setKneeDelta(const Eigen::Ref<const Eigen::VectorXd>& delta);
   void setTime(double t) { time_ = t; }
 
-  // One step of dt: actuator delta moves toward cmd.kneeDelta, torques (spring added on knees) clipped to the
-  // effort limits, Bullet stepped, then state and contacts read back.
+  // One step of dt: actuator delta moves toward cmd.kneeDelta, motor torques faded at the velocity limits, torques
+  // (spring added on knees) clipped to the effort limits, Bullet stepped, then state and contacts read back.
   void step(const Commands& cmd);
 
   const RobotState& state() const { return state_; }
   const ContactReadings& contacts() const { return contacts_; }
   const Eigen::VectorXd& appliedTorques() const { return tauApplied_; }  // nv - 6, last step, after clipping
+  // Whether a motor torque was cut by its joint's velocity limit in the last step (URDF <limit velocity>: the motor
+  // part of a joint's torque fades to zero in the direction of motion over the top 10 % of the limit).
+  bool velocityLimited() const { return velocityLimited_; }
   const Eigen::VectorXd& kneeDelta() const { return delta_; }
   double time() const { return time_; }
   double dt() const { return options_.dt; }
@@ -105,6 +108,7 @@ class Simulation {
   ContactReadings contacts_;
   Eigen::VectorXd tauApplied_, delta_;
   double time_ = 0;
+  bool velocityLimited_ = false;
 };
 
 }  // namespace gaittune::sim

@@ -1,0 +1,103 @@
+// `gaittune problem init` and `scaling: robot`: one problem text serves robots of different size. The template
+// written for the second quadruped (30 kg, 0.5 m legs) reads, pointed at the built-in robot, as the reference
+// values; pointed at the second robot, every bound is the reference bound times the dimensional factor of its unit,
+// computed here from the two robots' figures (models/README.md), and the Froude speed is the asked speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/tune/problem.hpp"
+#include "support/cli.hpp"
+#include "tune_test_support.hpp"
+
+namespace gaittune::tune {
+namespace {
+
+using namespace gaittune::tune::testing;
+
+const TunedParam& param(const Problem& p, const std::string& name) {
+  for (const auto& t : p.params)
+    if (t.name == name) return t;
+  throw std::runtime_error("no parameter " + name);
+}
+
+TEST(ProblemScaling, OneTemplateForTwoRobots) {
+  const std::string d = gaittune::testing::freshTempDir("problem_scaling");
+  const auto r = gaittune::testing::runCli("problem init --robot " + kSrc +
+                                           "/models/quadruped_b.yaml --speed 3.18 -o " + d + "/b.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const Problem b = loadProblem(d + "/b.yaml");
+  // The same text for the built-in robot: only the robot line differs.
+  std::ifstream in(d + "/b.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto pos = text.find("robot: ");
+  text.replace(pos, text.find('\n', pos) - pos, "robot: " + kSrc + "/models/quadruped.yaml");
+  std::ofstream(d + "/q.yaml") << text;
+  const Problem q = loadProblem(d + "/q.yaml");
+
+  // Second robot: 30.000001 kg, reach 0.25 + 0.25 m, stand height 0.42 m; reference 76 kg, 0.64 m, 0.60 m.
+  const double M = 30.000001 / 76, L = 0.5 / 0.64, T = std::sqrt(L), H = 0.42 / 0.60;
+  struct Row {
+    const char* name;
+    double factor;
+  };
+  const Row rows[] = {{"swing.kp_hip", M * L},    {"swing.kd_hip", M * L * T}, {"step.thrust_energy", M * L},
+                      {"step.k_height", M},       {"gait.stance_time", T},     {"stance.k_roll", 1 / (T * T)},
+                      {"stance.kd_pitch", 1 / T}, {"swing.retract", L},        {"step.k_vx", T},
+                      {"gait.height_tof", H},     {"step.neutral_gain", 1},    {"gait.accel", 1}};
+  for (const Row& row : rows) {
+    const TunedParam& tq = param(q, row.name);
+    const TunedParam& tb = param(b, row.name);
+    EXPECT_NEAR(tb.lo, tq.lo * row.factor, 1e-9 * tq.hi) << row.name;
+    EXPECT_NEAR(tb.hi, tq.hi * row.factor, 1e-9 * tq.hi) << row.name;
+    EXPECT_NEAR(tb.initial, tq.initial * row.factor, 1e-9 * tq.hi) << row.name;
+  }
+  // For the reference robot the template's bounds are the numbers written (kp_hip [100, 3000]).
+  EXPECT_NEAR(param(q, "swing.kp_hip").lo, 100, 1e-9);
+  EXPECT_NEAR(param(q, "swing.kp_hip").hi, 3000, 1e-9);
+  // Speeds by Froude number v^2 / (g l): 3.18 m/s asked on the 0.5 m legs; the built-in robot's legs are 0.64 m.
+  ASSERT_EQ(b.scenarios.size(), 1u);
+  EXPECT_NEAR(b.scenarios[0].speed, 3.18, 2e-3);
+  EXPECT_NEAR(q.scenarios[0].speed, 3.18 * std::sqrt(0.64 / 0.5), 3e-3);
+  // Fixed values ride along: the yaw is damped rather than passive.
+  EXPECT_EQ(b.base.yawPassive, 0);
+}
+
+TEST(ProblemScaling, BadScalingFieldsNameTheField) {
+  const std::string d = gaittune::testing::freshTempDir("problem_scaling_bad");
+  const std::string head = "name: x\nrobot: " + kSrc + "/models/quadruped.yaml\ncontroller: osc-closed\n";
+  const std::string tail =
+      "parameters:\n  - {name: step.k_vx, bounds: [0, 0.3]}\nscenarios:\n  - {froude: 1, duration_s: 2}\n";
+  struct Case {
+    std::string text, field;
+  };
+  const Case cases[] = {
+      {head + "scaling: metric\n" + tail, "scaling"},
+      {head + "model: " + kSrc + "/models/quadruped.urdf\n" + tail, "robot"},
+      {head + "base_values: {stance.nope: 1}\n" + tail, "base_values.stance.nope"},
+      {head + "base_values: {stance.yaw_passive: 3}\n" + tail, "base_values.stance.yaw_passive"},
+      {head + "parameters:\n  - {name: step.k_vx, bounds: [0, 0.3]}\nscenarios:\n  - {froude: 1, speed_m_s: 2, "
+              "duration_s: 2}\n",
+       "froude"},
+      {head + "parameters:\n  - {name: step.k_vx, bounds: [0, 0.3]}\nscenarios:\n  - {froude: -1, duration_s: 2}\n",
+       "froude"},
+  };
+  int i = 0;
+  for (const Case& c : cases) {
+    const std::string path = d + "/p" + std::to_string(i++) + ".yaml";
+    std::ofstream(path) << c.text;
+    try {
+      loadProblem(path);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gaittune::tune
