@@ -99,7 +99,8 @@ int run(const Options& o) {
   else
     y << "  - {name: stance.k_pitch, bounds: [100, 5000], scale: log}\n"
       << "  - {name: stance.kd_pitch, bounds: [10, 250], scale: log}\n"
-      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n";
+      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n"
+      << "  - {name: stance.kd_roll, bounds: [10, 250], scale: log}\n";
   y << "scenarios:\n"
     << "  - name: cruise\n"
     << "    froude: " << num(froude) << "  # " << num(o.speed) << " m/s on " << num(reach) << " m legs\n"
@@ -110,7 +111,7 @@ int run(const Options& o) {
     << "objective:\n"
     << "  survival: 100\n"
     << "  speed_error: 20\n"
-    << "  roll_pitch: 2\n"
+    << "  roll_pitch: 10  # stance roll/pitch tracking (deg): the paper's Fig. 9 claim is a tenth of a degree\n"
     << "  tof_height: 5\n"
     << "  lateral_drift: 1\n"
     << "  yaw: 1\n"
