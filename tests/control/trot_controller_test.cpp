@@ -26,7 +26,7 @@ const sim::LoadedRobot& robot() {
 
 // The stand pose with the foot spheres resting on flat ground, knee actuators where the controller wants them.
 void placeStanding(sim::Simulation& s, Controller& c) {
-  const sim::LoadedRobot& r = robot();
+  const sim::LoadedRobot r{s.model(), s.config()};
   RobotState x = s.state();
   x.q.tail(r.model.numJoints()) = r.config.standPose;
   DynamicsWorkspace ws(r.model);
