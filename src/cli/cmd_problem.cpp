@@ -39,8 +39,7 @@ int run(const Options& o) {
   if (o.budget < 10 || o.budget > 100000) throw InputError("", "--budget", "10 to 100000 evaluations");
   const sim::LoadedRobot robot = sim::loadRobotYaml(o.robot);
   if (robot.config.legs.size() != 4) throw InputError(o.robot, "feet", "a quadruped (" + robot.config.legsError + ")");
-  double reach = 1e300;
-  for (const auto& L : robot.config.legs) reach = std::min(reach, L.reach);
+  const double reach = sim::robotScale(robot).reach;
   const double froude = o.speed * o.speed / (9.81 * reach);
   const std::string out = o.out.empty() ? "problem.yaml" : o.out;
   if (out != "-" && std::filesystem::exists(out) && !o.force)
@@ -99,8 +98,7 @@ int run(const Options& o) {
   else
     y << "  - {name: stance.k_pitch, bounds: [100, 5000], scale: log}\n"
       << "  - {name: stance.kd_pitch, bounds: [10, 250], scale: log}\n"
-      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n"
-      << "  - {name: stance.kd_roll, bounds: [10, 250], scale: log}\n";
+      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n";
   y << "scenarios:\n"
     << "  - name: cruise\n"
     << "    froude: " << num(froude) << "  # " << num(o.speed) << " m/s on " << num(reach) << " m legs\n"

@@ -42,14 +42,9 @@ int run(const Options& o) {
   std::unique_ptr<Controller> controller;  // before the world is built: bad names fail fast
   if (o.scale && controllerTakesParams(o.controller)) {
     // The parameter set is written for the reference robot: scale it to this one (ControllerParams::scaledTo).
-    if (cfg.legs.size() != 4) throw InputError(cfg.sourceFile, "feet", "a quadruped to scale to: " + cfg.legsError);
-    double reach = 1e300;
-    for (const auto& L : cfg.legs) reach = std::min(reach, L.reach);
-    const double h = cfg.standHeight > 0 ? cfg.standHeight : kReferenceStandHeight * reach / kReferenceReach;
+    const sim::RobotScale sc = sim::robotScale(robot);
     const ControllerParams base = o.params.empty() ? ControllerParams{} : ControllerParams::load(o.params);
-    controller = makeController(
-        o.controller, ctx,
-        base.scaledTo(model.totalMass() / kReferenceMass, reach / kReferenceReach, h / kReferenceStandHeight));
+    controller = makeController(o.controller, ctx, base.scaledTo(sc.mass, sc.length, sc.height));
   } else {
     controller = makeController(o.controller, ctx);
   }

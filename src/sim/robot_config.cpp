@@ -259,4 +259,18 @@ std::string urdfOfRobotYaml(const std::string& yamlPath) {
 
 LoadedRobot loadRobotYaml(const std::string& yamlPath) { return loadRobot(urdfOfRobotYaml(yamlPath), yamlPath); }
 
+RobotScale robotScale(const LoadedRobot& r) {
+  const RobotConfig& c = r.config;
+  if (c.legs.size() != 4) throw InputError(c.sourceFile, "feet", "a quadruped to scale to (" + c.legsError + ")");
+  RobotScale s;
+  s.reach = 1e300;
+  for (const auto& L : c.legs) s.reach = std::min(s.reach, L.reach);
+  const double h = c.standHeight > 0 ? c.standHeight
+                                     : -c.legs[0].root.z() + kReferenceStandReach * s.reach + c.footRadius;
+  s.mass = r.model.totalMass() / kReferenceMass;
+  s.length = s.reach / kReferenceReach;
+  s.height = h / kReferenceStandHeight;
+  return s;
+}
+
 }  // namespace gaittune::sim

@@ -334,17 +334,13 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   bool scaled = false;
   auto robotFigures = [&]() {
     if (reach > 0) return;
-    const sim::LoadedRobot robot = sim::loadRobot(p.model, p.robotConfig);
-    if (robot.config.legs.size() != 4)
-      r.fail(root["scaling"] ? "scaling" : "scenarios", "a quadruped robot (" + robot.config.legsError + ")");
-    reach = 1e300;
-    for (const auto& L : robot.config.legs) reach = std::min(reach, L.reach);
-    massRatio = robot.model.totalMass() / kReferenceMass;
-    lengthRatio = reach / kReferenceReach;
-    double h = robot.config.standHeight;
-    if (!(h > 0)) h = -robot.config.legs[0].root.z() + kReferenceStandReach * reach + robot.config.footRadius;
-    heightRatio = h / kReferenceStandHeight;
+    const sim::RobotScale sc = sim::robotScale(sim::loadRobot(p.model, p.robotConfig));
+    reach = sc.reach;
+    massRatio = sc.mass;
+    lengthRatio = sc.length;
+    heightRatio = sc.height;
   };
+
   if (root["scaling"]) {
     const std::string sc = r.string(root["scaling"], "scaling", "none or robot");
     if (sc == "robot") {

@@ -30,6 +30,15 @@ LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath =
 std::string urdfOfRobotYaml(const std::string& yamlPath);
 LoadedRobot loadRobotYaml(const std::string& yamlPath);
 
+// The robot against the reference robot of the hand-set gains (model/robot_description.hpp): mass ratio, length
+// ratio (the shortest leg's reach) and stand-height ratio, for ControllerParams::scaledTo and Froude speeds.
+// InputError (naming the robot YAML) when the robot is not a quadruped.
+struct RobotScale {
+  double mass = 1, length = 1, height = 1;
+  double reach = kReferenceReach;  // m
+};
+RobotScale robotScale(const LoadedRobot& robot);
+
 // A config without a file: feet by name, no spring, zero stand pose (tests, free-floating models).
 RobotConfig defaultRobotConfig(const Model& model);
 
