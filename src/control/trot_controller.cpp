@@ -69,8 +69,7 @@ std::string TrotController::name() const {
 
 TrotController::TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params,
                                StanceMode mode, double speed, double controlRate)
-    : model_(model),
-      config_(config),
+    : TrotBinding(model, config),
       p_(params),
       mode_(mode),
       speed_(speed),
@@ -111,6 +110,10 @@ TrotController::TrotController(const Model& model, const RobotConfig& config, co
   telemetry_.assign(telemetryNames_.size(), 0.0);
   phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead,
                      p_.extendAtTof > 0.5, p_.continuousEvents > 0.5});
+  if (p_.continuousEvents > 0.5) {
+    scratch_.c = std::make_unique<TrotController>(*this);  // its own scratch stays empty (Scratch's copy)
+    scratch_.out.resize(model, config);
+  }
 }
 
 double TrotController::expectedStance() const {
@@ -273,8 +276,15 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
     const double a =
         probe.update(phaseInput(time, x, c, rotY(e[1]) * rotX(e[0]), (R * x.nu.segment<3>(3)).z())).oldShare;
     if (a > 0) {
-      TrotController old(*this);
-      Commands oldOut = out;
+      if (!scratch_.c) {  // a copied controller: its first event step makes the scratch
+        scratch_.c = std::make_unique<TrotController>(*this);
+        scratch_.out.resize(model_, config_);
+      }
+      TrotController& old = *scratch_.c;
+      old = *this;  // copy-assigned in place: no allocation
+      Commands& oldOut = scratch_.out;
+      oldOut.tau = out.tau;
+      oldOut.kneeDelta = out.kneeDelta;
       old.computeLaw(time, x, c, oldOut, true);
       const std::array<double, 4> estBefore = deltaEst_;
       computeLaw(time, x, c, out, false);

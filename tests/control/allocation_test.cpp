@@ -1,70 +1,182 @@
-// The control step allocates nothing (preallocated workspaces, fixed-size Eigen): global operator new is counted
-// while the three trot controllers replay a recorded trot.
+// The control step allocates nothing: every heap call (malloc family and every operator new / delete, see
+// support/heap_counter.hpp) is counted over a few hundred closed-loop steps of a Bullet trot, after a warm-up, for
+// every controller and every combination of phase.continuous_events and swing.extend_at_tof. The counter is shown
+// first to see the allocations it is meant to catch. Simulation::step is counted separately (its bound is Bullet's,
+// measured and documented in docs/simulation.md).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <Eigen/Core>
+#include <iostream>
+#include <memory>
+#include <vector>
 
+#include "gaittune/control/controller_factory.hpp"
 #include "gaittune/control/trot_controller.hpp"
-#include "gaittune/model/urdf.hpp"
-#include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_setup.hpp"
-#include "gaittune/sim/simulate.hpp"
-
-namespace {
-std::atomic<long> gNews{0};
-}
-void* operator new(std::size_t n) {
-  ++gNews;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "gaittune/sim/simulation.hpp"
+#include "support/heap_counter.hpp"
 
 namespace gaittune {
 namespace {
 
-TEST(ControlStep, DoesNotAllocate) {
-  const std::string urdf = std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf";
-  Model model = loadUrdf(urdf);
-  attachUrdfCollisions(model, urdf);
-  const RobotConfig cfg = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
-  std::vector<RobotState> xs;
-  std::vector<ContactReadings> cs;
-  std::vector<double> ts;
+using testing::HeapCalls;
+using testing::HeapCount;
+
+const std::string kSrc = GAITTUNE_SOURCE_DIR;
+
+const sim::LoadedRobot& robot() {
+  static const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+  return r;
+}
+
+// Keeps the optimiser from deleting an allocation whose result is unused (GCC removes new/delete pairs).
+template <class T>
+void escape(T* p) {
+  asm volatile("" : : "g"(p) : "memory");
+}
+
+#define SKIP_WITHOUT_COUNTER()                                                             \
+  if (!testing::heapCountingAvailable()) GTEST_SKIP() << "the sanitizer owns malloc here"; \
+  static_assert(true)
+
+TEST(HeapCounter, SeesEigenAndVectorAllocations) {
+  SKIP_WITHOUT_COUNTER();
   {
-    sim::Simulation s(model, cfg);
-    TrotController c(model, cfg, ControllerParams{}, StanceMode::OscClosed, 1.5);
-    sim::startRun(s, c, sim::startState(s, {}));
-    sim::SimulateOptions opt;
-    opt.duration = 1.5;
-    opt.onStep = [&](const sim::Simulation& x) {
-      xs.push_back(x.state());
-      cs.push_back(x.contacts());
-      ts.push_back(x.time());
-      return true;
-    };
-    sim::simulate(s, c, opt);
+    HeapCount count;
+    Eigen::VectorXd v(100);
+    escape(v.data());
+    count.stop();
+    EXPECT_GE(count.calls().allocations(), 1) << count.calls().str();
+    EXPECT_EQ(count.calls().firstSize, 100 * sizeof(double)) << count.calls().str();
   }
-  ASSERT_GT(xs.size(), 1000u);
-  for (StanceMode mode : {StanceMode::OscClosed, StanceMode::OscOpen, StanceMode::HipTorque}) {
-    TrotController c(model, cfg, ControllerParams{}, mode, 1.5);
-    Commands cmd;
-    cmd.resize(model, cfg);
-    c.reset(xs[0], ts[0]);
-    long active = 0;
-    const long before = gNews.load();
-    for (size_t i = 0; i < xs.size(); ++i) {
-      c.compute(ts[i], xs[i], cs[i], cmd);
-      active += c.stance().active;
+  {
+    std::vector<int> v;
+    HeapCount count;
+    for (int i = 0; i < 100; ++i) v.push_back(i);  // grows by doubling: several reallocations
+    escape(v.data());
+    count.stop();
+    EXPECT_GE(count.calls().opNew, 5) << count.calls().str();
+    EXPECT_GE(count.calls().opDelete, 4) << count.calls().str();
+  }
+  {
+    HeapCount count;
+    void* p = std::malloc(24);
+    escape(p);
+    p = std::realloc(p, 4096);
+    escape(p);
+    std::free(p);
+    void* q = nullptr;
+    EXPECT_EQ(posix_memalign(&q, 64, 128), 0);
+    escape(q);
+    std::free(q);
+    count.stop();
+    const HeapCalls& c = count.calls();
+    EXPECT_EQ(c.malloc, 1);
+    EXPECT_EQ(c.realloc, 1);
+    EXPECT_EQ(c.memalign, 1);
+    EXPECT_EQ(c.free, 2);
+  }
+  {
+    // Only started intervals count; an inner counter counts alone and hands back to the outer one.
+    HeapCount idle(false), outer;
+    {
+      HeapCount inner;
+      void* p = std::malloc(8);
+      escape(p);
+      std::free(p);
+      inner.stop();
+      EXPECT_EQ(inner.calls().total(), 2) << inner.calls().str();
     }
-    EXPECT_EQ(gNews.load() - before, 0) << c.name();
-    EXPECT_GT(active, 500) << "torso control ran";
+    void* p = std::malloc(8);
+    escape(p);
+    std::free(p);
+    outer.stop();
+    EXPECT_EQ(outer.calls().total(), 2) << outer.calls().str();
+    EXPECT_EQ(idle.calls().total(), 0) << idle.calls().str();
+  }
+  {
+    // Code that does not allocate counts nothing.
+    HeapCount count;
+    Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Identity();
+    escape(m.data());
+    count.stop();
+    EXPECT_EQ(count.calls().total(), 0) << count.calls().str();
   }
 }
+
+struct Case {
+  std::string controller;  // stand, osc-closed, osc-open, hip-torque
+  int continuousEvents = 0, extendAtTof = 0;
+};
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.controller << " continuous_events " << c.continuousEvents << " extend_at_tof " << c.extendAtTof;
+}
+std::string caseName(const ::testing::TestParamInfo<Case>& i) {
+  std::string n = i.param.controller;
+  for (char& ch : n)
+    if (ch == '-') ch = '_';
+  return n + "_events" + std::to_string(i.param.continuousEvents) + "_tof" + std::to_string(i.param.extendAtTof);
+}
+
+class ControlStepAllocations : public ::testing::TestWithParam<Case> {};
+
+// Warm-up, then the counted window: every call of compute() and, separately, of Simulation::step.
+TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
+  SKIP_WITHOUT_COUNTER();
+  const Case& k = GetParam();
+  const sim::LoadedRobot& r = robot();
+  ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand_cycle.yaml");
+  p.continuousEvents = k.continuousEvents;
+  p.extendAtTof = k.extendAtTof;
+  const ControllerContext ctx{r.model, r.config, 1000, "", 1.5};
+  std::unique_ptr<Controller> c = makeController(k.controller, ctx, p);
+  sim::Simulation s(r.model, r.config);
+  sim::startRun(s, *c, sim::startState(s, {}));
+  Commands cmd;
+  cmd.resize(r.model, r.config);
+  constexpr int kWarm = 2000, kCounted = 800;  // the first flight (TOF) comes near 2 s at 1.5 m/s
+  HeapCount inCompute(false), inStep(false), inFirstStep(false), inWarmStep(false);
+  auto* trot = dynamic_cast<TrotController*>(c.get());
+  int touchdowns = 0, tofs = 0;
+  for (int i = 0; i < kWarm + kCounted; ++i) {
+    const bool counted = i >= kWarm;
+    const double before = trot ? trot->telemetry()[7] : 0;  // "steps": touchdowns so far
+    if (counted) inCompute.resume();
+    c->compute(s.time(), s.state(), s.contacts(), cmd);
+    inCompute.stop();
+    if (counted && trot) {
+      touchdowns += static_cast<int>(trot->telemetry()[7] - before);
+      tofs += trot->telemetry()[6] > 0.5;  // "tof"
+    }
+    ASSERT_FALSE(s.contacts().bodyContact) << "fell at " << s.time() << " s";
+    HeapCount& stepCount = counted ? inStep : i == 0 ? inFirstStep : inWarmStep;
+    stepCount.resume();
+    s.step(cmd);
+    stepCount.stop();
+  }
+  EXPECT_EQ(inCompute.calls().total(), 0) << c->name() << ": " << inCompute.calls().str();
+  if (trot) {
+    // The window must contain the phase events whose code paths differ (touchdown, TOF), or it proves little.
+    EXPECT_GE(touchdowns, 2) << c->name();
+    EXPECT_GE(tofs, 1) << c->name();
+  }
+  // Simulation::step: Bullet's per-step heap calls in steady state (docs/simulation.md, "Heap calls per step").
+  EXPECT_EQ(inStep.calls().total(), 0) << "Simulation::step over " << kCounted << " steps: " << inStep.calls().str();
+  // For the record (docs/simulation.md): Bullet's heap calls while contacts are first made.
+  RecordProperty("warmup_step_heap_calls", std::to_string(inFirstStep.calls().total() + inWarmStep.calls().total()));
+  std::cout << c->name() << ": Simulation::step heap calls, first step: " << inFirstStep.calls().str() << "; steps 2-"
+            << kWarm << ": " << inWarmStep.calls().str() << "\n";
+}
+
+std::vector<Case> allCases() {
+  std::vector<Case> v{{"stand", 0, 0}};
+  for (const char* n : {"osc-closed", "osc-open", "hip-torque"})
+    for (int e = 0; e < 2; ++e)
+      for (int t = 0; t < 2; ++t) v.push_back({n, e, t});
+  return v;
+}
+INSTANTIATE_TEST_SUITE_P(EveryControllerAndOption, ControlStepAllocations, ::testing::ValuesIn(allCases()), caseName);
 
 }  // namespace
 }  // namespace gaittune

@@ -19,7 +19,8 @@
 // Continuous events (phase.continuous_events, gait_phase.hpp): the controller interpolates touchdown from the
 // sole's height and liftoff from the normal force, and the thrust from the knee rate's zero crossing; in a step
 // with a phase event it blends the previous phase's commands (computed on a copy of the controller with the phases
-// frozen: that copy allocates, so these steps are not allocation-free) and the new ones by PhaseEvents::oldShare.
+// frozen) and the new ones by PhaseEvents::oldShare. The copy is a scratch controller built once and copy-assigned
+// on event steps: equal-sized Eigen and std::vector members are assigned in place, so these steps allocate nothing.
 //
 // Legend: legs in RobotConfig::feet order [lf, rf, lh, rh]; pairs (lf, rh) and (rf, lh); leg angle phi (foot
 // ahead of the hip > 0) and lateral angle a (foot toward +y > 0) in the heading frame (yaw only), length r
@@ -27,6 +28,8 @@
 #pragma once
 
 #include <array>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,22 @@ namespace gaittune {
 
 enum class StanceMode { OscClosed, OscOpen, HipTorque };
 
+namespace detail {
+// The model and robot a TrotController is bound to. Reference members would delete the controller's copy
+// assignment; this base keeps them as references and lets assignment go ahead between controllers of one robot.
+struct TrotBinding {
+  const Model& model_;
+  const RobotConfig& config_;
+  TrotBinding(const Model& model, const RobotConfig& config) : model_(model), config_(config) {}
+  TrotBinding(const TrotBinding&) = default;
+  TrotBinding& operator=(const TrotBinding& o) {
+    if (&o.model_ != &model_ || &o.config_ != &config_)
+      throw std::logic_error("TrotController assigned from a controller of another robot");
+    return *this;
+  }
+};
+}  // namespace detail
+
 // What the stance controller did in the last control step (tests, diagnostics).
 struct StanceDiagnostics {
   bool active = false;  // torso control ran this step
@@ -51,7 +70,7 @@ struct StanceDiagnostics {
   int stanceJoints[4] = {-1, -1, -1, -1};  // joint indices (nv - 6 numbering) of S_st's columns
 };
 
-class TrotController final : public Controller {
+class TrotController final : public Controller, private detail::TrotBinding {
  public:
   TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
                  double speed, double controlRate = 1000);
@@ -105,8 +124,15 @@ class TrotController final : public Controller {
   PhaseInput phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp, double vz) const;
   void computeLaw(double time, const RobotState& state, const ContactReadings& contacts, Commands& out, bool freeze);
 
-  const Model& model_;
-  const RobotConfig& config_;
+  // The scratch copy for continuous-event steps (see the header comment). Copying or assigning a controller leaves
+  // the target's own scratch alone: a copy makes its scratch on its first event step.
+  struct Scratch {
+    std::unique_ptr<TrotController> c;
+    Commands out;
+    Scratch() = default;
+    Scratch(const Scratch&) {}
+    Scratch& operator=(const Scratch&) { return *this; }
+  };
   ControllerParams p_;
   StanceMode mode_;
   double speed_, dt_;
@@ -133,6 +159,7 @@ class TrotController final : public Controller {
   StanceDiagnostics diag_;
   std::vector<std::string> telemetryNames_;
   std::vector<double> telemetry_;
+  Scratch scratch_;
 };
 
 }  // namespace gaittune
