@@ -11,6 +11,7 @@
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaittune {
 namespace {
@@ -42,7 +43,7 @@ TEST(ControllerParams, WrongKeysAndValuesFailClearly) {
 }
 
 TEST(ControllerParams, WrongFileFailsThroughTheFactory) {
-  const std::string path = testing::TempDir() + "/wrong_key.yaml";
+  const std::string path = gaittune::testing::uniqueTempDir("params") + "/wrong_key.yaml";
   std::ofstream(path) << "swing:\n  kp_hipp: 100\n";
   const std::string urdf = kSrc + "/models/quadruped.urdf";
   const Model model = loadUrdf(urdf);
@@ -55,7 +56,7 @@ TEST(ControllerParams, WrongFileFailsThroughTheFactory) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.field(), "swing.kp_hipp");
   }
-  ctx.paramsFile = testing::TempDir() + "/does_not_exist.yaml";
+  ctx.paramsFile = gaittune::testing::uniqueTempDir("params_missing") + "/does_not_exist.yaml";
   EXPECT_THROW(makeController("hip-torque", ctx), InputError);
 }
 

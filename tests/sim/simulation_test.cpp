@@ -19,6 +19,7 @@
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/simulate.hpp"
 #include "support/bullet_inverse_dynamics.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gaittune {
 namespace {
@@ -310,7 +311,8 @@ TEST(Simulation, BadInputIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("stand"), std::string::npos) << e.what();
   }
   // A spring section without its stiffness.
-  const std::string path = ::testing::TempDir() + "/missing_spring.yaml";
+  const std::string dir = gaittune::testing::uniqueTempDir("sim_bad_input");
+  const std::string path = dir + "/missing_spring.yaml";
   {
     std::ofstream f(path);
     f << "knee_spring:\n  damping_nms_per_rad: 6\n  rest_angle_rad: 0.9\n  delta_rate_max_rad_per_s: 10\n";
@@ -322,8 +324,8 @@ TEST(Simulation, BadInputIsAClearError) {
     EXPECT_EQ(e.field(), "knee_spring.stiffness_nm_per_rad");
   }
   // The command line maps it to exit code 2.
-  const std::string cmd = std::string(GAITTUNE_BINARY) + " simulate --controller nope --out " + ::testing::TempDir() +
-                          "/x > /dev/null 2>&1";
+  const std::string cmd =
+      std::string(GAITTUNE_BINARY) + " simulate --controller nope --out " + dir + "/x > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "support/temp_dir.hpp"
+
 namespace gaittune::testing {
 
 struct CliResult {
@@ -25,11 +27,7 @@ inline CliResult runCli(const std::string& args, bool mergeStderr = true) {
   return {WEXITSTATUS(status), out};
 }
 
-inline std::string freshTempDir(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("gaittune_cli_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
+// A new empty folder, unique to this call (support/temp_dir.hpp), removed when the test process ends.
+inline std::string freshTempDir(const std::string& name) { return uniqueTempDir("cli_" + name); }
 
 }  // namespace gaittune::testing

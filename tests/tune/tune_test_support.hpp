@@ -10,19 +10,15 @@
 #include <sstream>
 #include <string>
 
+#include "support/temp_dir.hpp"
+
 namespace gaittune::tune::testing {
 
 inline const std::string kSrc = GAITTUNE_SOURCE_DIR;
 inline const std::string kBin = GAITTUNE_BINARY;
 
-// A fresh folder under the system temp dir, unique per test.
-inline std::string freshDir(const std::string& name) {
-  const auto d =
-      std::filesystem::temp_directory_path() / ("gaittune_tune_test_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
+// A new empty folder, unique to this call (support/temp_dir.hpp), removed when the test process ends.
+inline std::string freshDir(const std::string& name) { return gaittune::testing::uniqueTempDir("tune_" + name); }
 
 inline std::string readText(const std::string& path) {
   std::ifstream f(path);
