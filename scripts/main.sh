@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-./build/gaittune tune problems/trot-2.yaml
+# --fresh: a re-run tunes again and keeps an earlier study as outputs/trot-2/study.sqlite.N (tune says so).
+./build/gaittune tune problems/trot-2.yaml --fresh
 ./build/gaittune replay outputs/trot-2/best.yaml
 rc=0
 ./build/gaittune cycle outputs/trot-2/best.yaml || rc=$?

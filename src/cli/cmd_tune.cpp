@@ -12,6 +12,7 @@
 
 #include "code_hash.hpp"
 #include "command.hpp"
+#include "gaittune/common/error.hpp"
 #include "gaittune/tune/results.hpp"
 #include "gaittune/tune/tuner.hpp"
 
@@ -31,9 +32,25 @@ extern "C" void onSignal(int sig) {
 
 struct Options {
   std::string problem, out;
-  bool resume = false, quiet = false;
+  bool resume = false, fresh = false, quiet = false;
   int threads = 0;
+  bool threadsGiven = false;
 };
+
+// The first unused numbered backup name (study.sqlite.1, .2, ...): an older backup is never overwritten.
+std::string backupName(const std::string& store) {
+  for (int k = 1;; ++k) {
+    const std::string b = store + "." + std::to_string(k);
+    if (!std::filesystem::exists(b)) return b;
+  }
+}
+
+// What a user must type to continue this run: every option that decides where and how it runs.
+std::string continueCommand(const Options& o, const std::string& out) {
+  std::string c = "gaittune tune " + o.problem + " --resume --out " + out;
+  if (o.threadsGiven) c += " --threads " + std::to_string(o.threads);
+  return c;
+}
 
 std::string clock(double s) {
   if (!std::isfinite(s)) return "--:--";
@@ -47,8 +64,27 @@ std::string clock(double s) {
 }
 
 int run(const Options& o) {
+  if (o.threads < 0) throw InputError("", "--threads", "0 (all cores) or a positive number of threads");
+  if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   const tune::Problem problem = tune::loadProblem(o.problem);
   const std::string out = o.out.empty() ? sourceDir() + "/outputs/" + problem.name : o.out;
+  const std::string store = out + "/study.sqlite";
+  // A study is never replaced or moved aside silently: --resume needs one, a new run needs none (or --fresh).
+  if (o.resume && !std::filesystem::exists(store))
+    throw InputError(store, "--resume",
+                     "an existing study store to continue (none there: check --out, or run without --resume to start "
+                     "a new study)");
+  if (!o.resume && std::filesystem::exists(store)) {
+    if (!o.fresh)
+      throw InputError(store, "--resume",
+                       "no study here for a new run: pass --resume to continue it, --out DIR for a new study "
+                       "elsewhere, or --fresh to move it to a numbered backup and start again");
+    const std::string backup = backupName(store);
+    std::filesystem::rename(store, backup);
+    for (const char* ext : {"-wal", "-shm"})
+      if (std::filesystem::exists(store + ext)) std::filesystem::rename(store + ext, backup + ext);
+    std::cerr << "tune: --fresh: moved the previous study " << store << " to " << backup << "\n";
+  }
   std::filesystem::create_directories(out);
   gStop.store(false);
   std::signal(SIGINT, onSignal);
@@ -56,7 +92,7 @@ int run(const Options& o) {
 
   const bool tty = isatty(STDERR_FILENO);
   tune::TuneOptions to;
-  to.studyPath = out + "/study.sqlite";
+  to.studyPath = store;
   to.resume = o.resume;
   to.threads = o.threads;
   to.projectVersion = GAITTUNE_VERSION;
@@ -87,25 +123,28 @@ int run(const Options& o) {
   tune::writeTuneOutputs(problem, sum, best, out);
   std::cout << sum.briefReport() << "\n-> " << out << "/best.yaml, summary.md, convergence.csv\n";
   if (sum.interrupted) {
-    std::cerr << "tune: interrupted; everything so far is saved. Continue with: gaittune tune " << o.problem
-              << " --resume\n";
+    std::cerr << "tune: interrupted; everything so far is saved. Continue with: " << continueCommand(o, out) << "\n";
     return 130;
   }
   if (!sum.error.empty()) throw std::runtime_error("an evaluation failed: " + sum.error);
   return 0;
 }
 
-const Registrar reg("tune", "Tune controller parameters for a problem file (NLopt; crash-safe study store)",
-                    [](CLI::App& app) {
-                      auto o = std::make_shared<Options>();
-                      app.add_option("problem", o->problem, "problem file (problems/*.yaml)")->required();
-                      app.add_flag("--resume", o->resume, "continue the study in outputs/<problem>/study.sqlite");
-                      app.add_option("--out", o->out, "output folder (default outputs/<problem name>)");
-                      app.add_option("--threads", o->threads, "threads for the runs of one evaluation (0: all cores)")
-                          ->capture_default_str();
-                      app.add_flag("--quiet", o->quiet, "no progress line");
-                      return [o]() { return run(*o); };
-                    });
+const Registrar reg(
+    "tune", "Tune controller parameters for a problem file (NLopt; crash-safe study store)", [](CLI::App& app) {
+      auto o = std::make_shared<Options>();
+      app.add_option("problem", o->problem, "problem file (problems/*.yaml)")->required();
+      app.add_flag("--resume", o->resume, "continue the study in <out>/study.sqlite (must exist)");
+      app.add_flag("--fresh", o->fresh, "start a new study where one exists, moving the old store to study.sqlite.N");
+      app.add_option("--out", o->out, "output folder (default outputs/<problem name>)");
+      auto* th = app.add_option("--threads", o->threads, "threads for the runs of one evaluation (0: all cores)")
+                     ->capture_default_str();
+      app.add_flag("--quiet", o->quiet, "no progress line");
+      return [o, th]() {
+        o->threadsGiven = th->count() > 0;
+        return run(*o);
+      };
+    });
 
 }  // namespace
 

@@ -91,12 +91,12 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   const auto wall0 = Clock::now();
   TuneSummary sum;
   const std::string hash = problemHash(problem);
-  if (!options.resume && std::filesystem::exists(options.studyPath)) {
-    // A fresh study: keep the previous one beside it rather than deleting anybody's data.
-    std::filesystem::rename(options.studyPath, options.studyPath + ".prev");
-    for (const char* ext : {"-wal", "-shm"})
-      if (std::filesystem::exists(options.studyPath + ext)) std::filesystem::remove(options.studyPath + ext);
-  }
+  // A study is never replaced silently: a new study needs a path without one (the command line's --fresh moves an
+  // old one to a numbered backup first), a resumed one needs it to exist.
+  if (!options.resume && std::filesystem::exists(options.studyPath))
+    throw InputError(options.studyPath, "resume", "no existing study for a new one (resume it or move it away)");
+  if (options.resume && !std::filesystem::exists(options.studyPath))
+    throw InputError(options.studyPath, "resume", "an existing study store to resume");
   StudyStore store(options.studyPath, {{"problem_name", problem.name},
                                        {"problem_file", problem.file},
                                        {"problem_hash", hash},

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "gaittune/io/files.hpp"
 #include "tune_test_support.hpp"
@@ -31,17 +32,19 @@ long long storedEvaluations(const std::string& db) {
   }
 }
 
-// Starts `gaittune tune problem --out out --quiet [extra]` as a child; returns its pid.
-pid_t startTune(const std::string& problem, const std::string& out, const char* extra = nullptr) {
+// Starts `gaittune tune problem --out out --quiet [extra...]` as a child (stderr in out.log); returns its pid.
+pid_t startTune(const std::string& problem, const std::string& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{kBin, "tune", problem, "--out", out, "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
   const pid_t pid = fork();
   if (pid == 0) {
     const std::string log = out + ".log";
     freopen(log.c_str(), "w", stderr);
     freopen("/dev/null", "w", stdout);
-    if (extra)
-      execl(kBin.c_str(), kBin.c_str(), "tune", problem.c_str(), "--out", out.c_str(), "--quiet", extra, nullptr);
-    else
-      execl(kBin.c_str(), kBin.c_str(), "tune", problem.c_str(), "--out", out.c_str(), "--quiet", nullptr);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(kBin.c_str(), argv.data());
     _exit(127);
   }
   return pid;
@@ -163,9 +166,12 @@ TEST(TuneCli, KillNineThenResumeLosesNothingAndReproduces) {
   EXPECT_GE(before, 4);
   EXPECT_LT(before, total) << "killed too late to test anything";
 
-  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", "--resume")), 0) << readText(d + "/run.log");
-  // Nothing was simulated twice: the stored points are exactly those of the uninterrupted run.
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", {"--resume"})), 0) << readText(d + "/run.log");
+  // Nothing was simulated twice: the stored points are exactly those of the uninterrupted run, and the resumed
+  // run simulated only the points the killed one had not stored (the others are `cached` in its log).
   EXPECT_EQ(storedEvaluations(d + "/run/study.sqlite"), total);
+  EXPECT_EQ(simulatedCalls(d + "/ref/convergence.csv"), total);
+  EXPECT_EQ(simulatedCalls(d + "/run/convergence.csv"), total - before);
   {
     SQLite::Database a(d + "/ref/study.sqlite", SQLite::OPEN_READONLY),
         b(d + "/run/study.sqlite", SQLite::OPEN_READONLY);
@@ -185,14 +191,14 @@ TEST(TuneCli, KillNineThenResumeLosesNothingAndReproduces) {
 
   // A changed problem is refused on resume (its points would be another problem's).
   writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 15"}}));
-  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", "--resume")), 2);
+  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", {"--resume"})), 2);
   EXPECT_NE(readText(d + "/run.log").find("problem_hash"), std::string::npos) << readText(d + "/run.log");
 }
 
 TEST(TuneCli, InterruptStopsGracefullyWithEverythingSaved) {
   const std::string d = freshDir("sigint");
   writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 40"}}));
-  const pid_t pid = startTune(d + "/p.yaml", d + "/out");
+  const pid_t pid = startTune(d + "/p.yaml", d + "/out", {"--threads", "1"});
   ASSERT_TRUE(waitForEvaluations(pid, d + "/out/study.sqlite", 2));
   kill(pid, SIGINT);
   EXPECT_EQ(waitExit(pid), 130) << readText(d + "/out.log");
@@ -200,7 +206,53 @@ TEST(TuneCli, InterruptStopsGracefullyWithEverythingSaved) {
   EXPECT_GE(n, 2);
   EXPECT_TRUE(std::filesystem::exists(d + "/out/best.yaml"));
   EXPECT_EQ(simulatedCalls(d + "/out/convergence.csv"), n) << "every finished evaluation logged and stored";
-  EXPECT_NE(readText(d + "/out.log").find("--resume"), std::string::npos);
+  // The hint is the exact command that continues this study: --out and the --threads that was given.
+  const std::string hint = "Continue with: gaittune tune " + d + "/p.yaml --resume --out " + d + "/out --threads 1\n";
+  EXPECT_NE(readText(d + "/out.log").find(hint), std::string::npos) << readText(d + "/out.log");
+}
+
+std::string fileBytes(const std::string& path) { return readText(path); }
+
+TEST(TuneCli, ResumeWithoutAStoreIsAnInputErrorAndWritesNothing) {
+  const std::string d = freshDir("noresume");
+  writeText(d + "/p.yaml", tinyProblemText());
+  const pid_t pid = startTune(d + "/p.yaml", d + "/elsewhere", {"--resume"});
+  EXPECT_EQ(waitExit(pid), 2);
+  const std::string log = readText(d + "/elsewhere.log");
+  EXPECT_NE(log.find(d + "/elsewhere/study.sqlite: --resume: an existing study store"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(d + "/elsewhere")) << "nothing created";
+}
+
+TEST(TuneCli, ExistingStudyIsRefusedWithoutResumeAndFreshKeepsNumberedBackups) {
+  const std::string d = freshDir("refuse");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 2"}}));
+  // Any file at the store's path counts as a study (it is never opened on this path).
+  std::filesystem::create_directories(d + "/out");
+  writeText(d + "/out/study.sqlite", "an older study\n");
+  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out")), 2);
+  const std::string log = readText(d + "/out.log");
+  EXPECT_NE(log.find(d + "/out/study.sqlite: --resume:"), std::string::npos) << log;
+  for (const char* w : {"--resume", "--out", "--fresh"}) EXPECT_NE(log.find(w), std::string::npos) << w << ": " << log;
+  EXPECT_EQ(fileBytes(d + "/out/study.sqlite"), "an older study\n") << "untouched";
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(d + "/out"), {}), 1) << "nothing else written";
+  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out", {"--resume", "--fresh"})), 2) << "one or the other";
+
+  // --fresh moves it to the first free number and says so; a second --fresh never overwrites that backup.
+  writeText(d + "/out/study.sqlite.1", "the oldest study\n");
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out", {"--fresh", "--threads", "1"})), 0)
+      << readText(d + "/out.log");
+  EXPECT_NE(readText(d + "/out.log")
+                .find("moved the previous study " + d + "/out/study.sqlite to " + d + "/out/study.sqlite.2"),
+            std::string::npos)
+      << readText(d + "/out.log");
+  EXPECT_EQ(fileBytes(d + "/out/study.sqlite.1"), "the oldest study\n");
+  EXPECT_EQ(fileBytes(d + "/out/study.sqlite.2"), "an older study\n");
+  const long long fresh = storedEvaluations(d + "/out/study.sqlite");
+  EXPECT_GE(fresh, 1);
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out", {"--fresh", "--threads", "1"})), 0)
+      << readText(d + "/out.log");
+  EXPECT_EQ(storedEvaluations(d + "/out/study.sqlite.3"), fresh) << "the tuned study became backup 3";
+  EXPECT_EQ(fileBytes(d + "/out/study.sqlite.2"), "an older study\n");
 }
 
 TEST(TuneCli, MalformedProblemExitsTwoWithTheField) {

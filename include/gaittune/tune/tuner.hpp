@@ -52,7 +52,7 @@ struct StageResult {
 
 struct TuneOptions {
   std::string studyPath;  // outputs/<problem>/study.sqlite
-  bool resume = false;    // false: an existing store is moved aside (study.sqlite.prev) first
+  bool resume = false;    // true: the store must exist; false: it must not (InputError otherwise)
   int threads = 0;        // 0: all cores
   std::string projectVersion;
   std::string codeHash;  // GAITTUNE_CODE_HASH of the build: --resume refuses a study made by other code
