@@ -213,7 +213,10 @@ const Registrar reg("bench", "Time the operational-space algorithms (paper Sec. 
   app.add_option("--seconds", o->seconds, "measuring time per function")->capture_default_str();
   app.add_flag("!--no-family", o->family, "skip the Fig. 8 family");
   app.add_flag("--json", o->json, "print one JSON object");
-  return [o]() { return run(*o); };
+  return [o, &app]() {
+    checkNumbers(app, {{"--seconds", o->seconds, o->seconds > 0 && o->seconds <= 3600, "a time in (0, 3600] s"}});
+    return run(*o);
+  };
 });
 
 }  // namespace

@@ -237,9 +237,22 @@ const Registrar reg(
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
       app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
-      return [o, settle]() {
+      return [o, settle, &app]() {
         o->settleGiven = settle->count() > 0;
-        return run(*o);
+        const Options& v = *o;
+        // Before any analysis: a bad number would otherwise run minutes of simulation first.
+        checkNumbers(
+            app,
+            {{"--speed", v.speed, std::abs(v.speed) <= 20, "a speed in [-20, 20] m/s"},
+             {"--stage", double(v.stage), v.stage >= 0, "a stage index >= 0"},
+             {"--settle", v.settle, v.settle > 0 && v.settle <= 1e4, "a settling time in (0, 1e4] s"},
+             {"--step-fraction", v.stepFraction, v.stepFraction > 0 && v.stepFraction <= 1, "a fraction in (0, 1]"},
+             {"--perturbation", v.perturbation, v.perturbation > 0 && v.perturbation <= 1, "a scaled size in (0, 1]"},
+             {"--pairs", double(v.pairs), v.pairs >= 0, "a number of pairs >= 0"},
+             {"--mu-static", v.muStatic, v.muStatic > 0 && v.muStatic <= 10, "a coefficient in (0, 10]"},
+             {"--mu-kinetic", v.muKinetic, v.muKinetic > 0 && v.muKinetic <= 10, "a coefficient in (0, 10]"},
+             {"--iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"}});
+        return run(v);
       };
     });
 

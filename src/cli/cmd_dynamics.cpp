@@ -107,7 +107,10 @@ const Registrar reg(
       app.add_option("--task-body", o->taskBody, "link to use as the task body (re-roots the tree, Sec. 4.3)");
       app.add_option("--ground-mass", o->groundMass, "big-ground mass in kg (default Eq. 58: m_min/sqrt(eps))");
       app.add_flag("--json", o->json, "print one JSON object");
-      return [o]() { return run(*o); };
+      return [o, &app]() {
+        checkNumbers(app, {{"--ground-mass", o->groundMass, o->groundMass > 0, "a mass > 0 kg"}});
+        return run(*o);
+      };
     });
 
 }  // namespace

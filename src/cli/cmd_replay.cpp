@@ -58,7 +58,16 @@ const Registrar reg(
       app.add_option("--threads", o->threads, "threads (0: all cores)");
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, replay*/)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
-      return [o]() { return run(*o); };
+      return [o, &app]() {
+        const Options& v = *o;
+        checkNumbers(app, {{"--duration", v.duration, v.duration > 0 && v.duration <= 1e6, "a duration in (0, 1e6] s"},
+                           {"--speed", v.speed, std::abs(v.speed) <= 20, "a speed in [-20, 20] m/s"},
+                           {"--perturb-seed", double(v.perturbSeed), v.perturbSeed >= 0, "a seed >= 0 (0: none)"},
+                           {"--run", double(v.run), v.run >= 0, "a run index >= 0"},
+                           {"--stage", double(v.stage), v.stage >= 0, "a stage index >= 0"},
+                           {"--threads", double(v.threads), v.threads >= 0, "0 (all cores) or a number of threads"}});
+        return run(v);
+      };
     });
 
 }  // namespace

@@ -100,7 +100,16 @@ const Registrar reg(
       app.add_option("--params", o->params, "controller parameter file (controllers that take one)");
       app.add_option("--speed", o->speed, "commanded forward speed (m/s)")->capture_default_str();
       app.add_flag("!--no-plots", o->plots, "skip gait.png / fig9.png / fig11.png");
-      return [o]() { return run(*o); };
+      return [o, &app]() {
+        const Options& v = *o;
+        checkNumbers(app, {{"--duration", v.duration, v.duration > 0 && v.duration <= 1e6, "a duration in (0, 1e6] s"},
+                           {"--dt", v.dt, v.dt > 0 && v.dt <= 0.1, "a time step in (0, 0.1] s"},
+                           {"--rate", v.rate, v.rate > 0 && v.rate <= 1e6, "a control rate in (0, 1e6] Hz"},
+                           {"--solver-iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"},
+                           {"--drop", v.dropHeight, v.dropHeight >= 0 && v.dropHeight <= 10, "a height in [0, 10] m"},
+                           {"--speed", v.speed, std::abs(v.speed) <= 20, "a speed in [-20, 20] m/s"}});
+        return run(v);
+      };
     });
 
 }  // namespace

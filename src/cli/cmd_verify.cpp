@@ -189,7 +189,13 @@ const Registrar reg("verify", "Reproduce the paper's Sec. 6.1 accuracy study (Fi
   app.add_option("--per-decade", o->perDecade, "ground-mass grid points per decade for Eq. 59")->capture_default_str();
   app.add_option("--seed", o->seed, "random seed")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
-  return [o]() { return run(*o); };
+  return [o, &app]() {
+    const Options& v = *o;
+    checkNumbers(app, {{"--points", double(v.points), v.points >= 25, "at least 25 ground masses"},
+                       {"--configs", double(v.configs), v.configs >= 1, "at least 1 stance"},
+                       {"--per-decade", double(v.perDecade), v.perDecade >= 1, "at least 1 point per decade"}});
+    return run(v);
+  };
 });
 
 }  // namespace

@@ -8,9 +8,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <functional>
+#include <initializer_list>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "gaittune/common/error.hpp"
 
 namespace gaittune::cli {
 
@@ -29,6 +34,25 @@ struct Registrar {
     verbs().push_back({std::move(name), std::move(description), std::move(setup)});
   }
 };
+
+// A numeric option's rule: the value the user gave must be finite and satisfy `ok` (computed by the caller; a
+// comparison with NaN is false, so NaN fails any range), else InputError("", option, expected) -> exit 2.
+struct NumberRule {
+  const char* option;
+  double value;
+  bool ok;
+  const char* expected;
+};
+// Checks the options the user gave (defaults are not checked), before the verb reads or writes anything.
+inline void checkNumbers(const CLI::App& app, std::initializer_list<NumberRule> rules) {
+  for (const NumberRule& r : rules) {
+    if (app.count(r.option) == 0 || (std::isfinite(r.value) && r.ok)) continue;
+    std::ostringstream got;
+    got.precision(17);
+    got << r.value;
+    throw InputError("", r.option, std::string(r.expected) + " (got " + got.str() + ")");
+  }
+}
 
 // Where the project's files live (models/, problems/): the source tree the binary was built from.
 std::string sourceDir();

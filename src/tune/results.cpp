@@ -197,6 +197,29 @@ BestFile loadBest(const std::string& path) {
     if (!n) throw InputError(path, field, "present (a best.yaml written by gaittune tune)");
     return n;
   };
+  // A number the tuner wrote is finite: NaN, an infinity or text in its place is a damaged or edited file.
+  auto finite = [&](const YAML::Node& n, const std::string& field) {
+    double v = NAN;
+    try {
+      v = req(n, field).as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, field,
+                       "a number (got '" + (n.IsScalar() ? n.Scalar() : std::string("not a scalar")) + "')");
+    }
+    if (!std::isfinite(v)) throw InputError(path, field, "a finite number (got '" + n.Scalar() + "')");
+    return v;
+  };
+  auto count = [&](const YAML::Node& n, const std::string& field, int lo) {
+    int v = 0;
+    try {
+      v = req(n, field).as<int>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, field,
+                       "a whole number (got '" + (n.IsScalar() ? n.Scalar() : std::string("not a scalar")) + "')");
+    }
+    if (v < lo) throw InputError(path, field, "at least " + std::to_string(lo) + " (got " + std::to_string(v) + ")");
+    return v;
+  };
   BestFile b;
   try {
     if (!root.IsMap()) throw InputError(path, "", "a best.yaml written by gaittune tune");
@@ -218,28 +241,33 @@ BestFile loadBest(const std::string& path) {
       const std::string f = "stages[" + std::to_string(i) + "]";
       BestStage s;
       const YAML::Node sp = req(n["speed_m_s"], f + ".speed_m_s");
-      s.speed = sp.IsNull() ? NAN : sp.as<double>();
-      s.objective = req(n["objective"], f + ".objective").as<double>();
-      s.score = req(n["score"], f + ".score").as<double>();
+      s.speed = sp.IsNull() ? NAN : finite(sp, f + ".speed_m_s");
+      s.objective = finite(n["objective"], f + ".objective");
+      s.score = finite(n["score"], f + ".score");
       s.feasible = req(n["feasible"], f + ".feasible").as<bool>();
-      s.call = req(n["call"], f + ".call").as<int>();
-      s.calls = req(n["calls"], f + ".calls").as<int>();
-      for (const auto& kv : req(n["tuned"], f + ".tuned")) {
+      s.calls = count(n["calls"], f + ".calls", 0);
+      s.call = count(n["call"], f + ".call", 0);  // 1-based, 0 before the first
+      if (s.call > s.calls)
+        throw InputError(path, f + ".call",
+                         "at most calls (" + std::to_string(s.calls) + "), got " + std::to_string(s.call));
+      const YAML::Node tuned = req(n["tuned"], f + ".tuned");
+      if (!tuned.IsMap()) throw InputError(path, f + ".tuned", "a map of parameter names to values");
+      for (const auto& kv : tuned) {
         s.names.push_back(kv.first.as<std::string>());
-        s.values.push_back(kv.second.as<double>());
+        s.values.push_back(finite(kv.second, f + ".tuned." + s.names.back()));
       }
       YAML::Emitter em;
       em << req(n["params"], f + ".params");
       s.params = ControllerParams::fromYamlString(em.c_str(), path + " (" + f + ".params)");
       if (const YAML::Node t = n["terms"])
         for (int k = 0; k < kTermCount; ++k)
-          if (t[termName(k)]) s.terms[k] = t[termName(k)].as<double>();
+          if (t[termName(k)]) s.terms[k] = finite(t[termName(k)], f + ".terms." + termName(k));
       if (const YAML::Node runs = n["runs"])
         for (const auto& r : runs) {
           RunResult rr;
           rr.spec.scenario = r["scenario"].as<int>();
           rr.spec.seed = r["seed"].as<std::uint64_t>();
-          rr.score = r["score"].as<double>();
+          rr.score = finite(r["score"], f + ".runs[" + std::to_string(s.runs.size()) + "].score");
           for (int k = 0; k < kTermCount; ++k)
             if (r["terms"][termName(k)]) rr.terms[k] = r["terms"][termName(k)].as<double>();
           rr.summaryJson = yamlToJson(r["summary"]);
