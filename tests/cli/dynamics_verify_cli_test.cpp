@@ -37,9 +37,15 @@ TEST(CliDynamics, MidStanceStateFromVerifyGivesConsistentJson) {
   EXPECT_EQ(j["dofs"].size(), 18u);
   EXPECT_EQ(j["recursive"]["closed"]["JtildeT"].size(), 6u);
   EXPECT_EQ(j["recursive"]["closed"]["JtildeT"][0].size(), 18u);
-  EXPECT_LT(j["relative_error"]["open"]["Lambda"].get<double>(), 1e-10);
-  EXPECT_LT(j["relative_error"]["closed"]["Lambda"].get<double>(), 1e-5);
-  EXPECT_LT(j["relative_error"]["closed"]["b"].get<double>(), 1e-4);
+  // About 100x the measured relative errors (open: round-off; closed: Table 2 at Eq. 58's ground mass,
+  // docs/dynamics.md): open 2.5e-16 / 4.4e-16 / 4.6e-17, closed 1.0e-9 / 1.27e-8 / 3.0e-9 (Lambda / J^T / b).
+  const auto& e = j["relative_error"];
+  EXPECT_LT(e["open"]["Lambda"].get<double>(), 3e-14);
+  EXPECT_LT(e["open"]["JbarT"].get<double>(), 5e-14);
+  EXPECT_LT(e["open"]["b"].get<double>(), 5e-15);
+  EXPECT_LT(e["closed"]["Lambda"].get<double>(), 1e-7);
+  EXPECT_LT(e["closed"]["JtildeT"].get<double>(), 1.3e-6);
+  EXPECT_LT(e["closed"]["b"].get<double>(), 3e-7);
   // the first six columns of JtildeT are the identity
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) EXPECT_NEAR(j["recursive"]["closed"]["JtildeT"][r][c].get<double>(), r == c, 1e-12);
@@ -50,6 +56,20 @@ TEST(CliDynamics, MidStanceStateFromVerifyGivesConsistentJson) {
   const auto jr = nlohmann::json::parse(rr.out);
   EXPECT_EQ(jr["task_body"], "lf_shank_link");
   EXPECT_EQ(jr["dofs"][6], "lf_knee");
+}
+
+// Eq. 59 over the default 500 random trot stances (docs/dynamics.md): measured 500 / 500 (an earlier build 499);
+// the threshold leaves one stance for a grid-edge round-off change, and nothing may fall below the range.
+TEST(CliDynamics, VerifyFindsTheErrorMinimaInsideEqFiftyNine) {
+  const std::string dir = tempDir("verify_eq59");
+  const Result v = run("verify --json --out " + dir);
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto j = nlohmann::json::parse(v.out);
+  ASSERT_EQ(j["configs"], 500);
+  EXPECT_GE(j["within_eq59"].get<int>(), 499) << v.out;
+  EXPECT_GE(j["within_eq59_lambda"].get<int>(), 499) << v.out;
+  EXPECT_GE(j["within_eq59_b"].get<int>(), 499) << v.out;
+  EXPECT_EQ(j["below_eq59"].get<int>(), 0) << v.out;
 }
 
 TEST(CliDynamics, MovingContactIsRefusedForTheClosedChain) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cstdio>
 
 #include "gaittune/dynamics/aba.hpp"
 #include "gaittune/dynamics/crba.hpp"
@@ -85,8 +87,27 @@ RobotState pinnedState(const Model& m, const std::vector<int>& contacts, std::mt
   }
 }
 
+// The worst relative error of each compared quantity over all cases and states, checked once against its
+// tolerance (about 100x the worst measured, stated beside it, so a regression of two orders of magnitude fails).
+struct Worst {
+  const char* name;
+  double tolerance;
+  double value = 0;
+  void add(double e) { value = std::max(value, e); }
+};
+void expectWithin(const std::vector<Worst*>& ws) {
+  for (const Worst* w : ws) {
+    EXPECT_LT(w->value, w->tolerance) << w->name;
+    std::printf("  %-28s worst %.3g (tolerance %.3g)\n", w->name, w->value, w->tolerance);
+  }
+}
+
+// Measured worst over these states (GCC 12 -O3, x86-64): Table 1 1.3e-15 / 1.3e-15 / 2.2e-15, the direct
+// Eqs. 10-27 1.5e-15 / 1.1e-15 / 2.2e-15 (Lambda / JbarT / b): round-off only.
 TEST(OperationalSpace, OpenChainRecursiveMatchesClosedForm) {
   std::mt19937 rng(41);
+  Worst rL{"Table 1 Lambda", 1e-13}, rJ{"Table 1 JbarT", 1e-13}, rB{"Table 1 b", 2e-13}, dL{"direct Lambda", 1e-13},
+      dJ{"direct JbarT", 1e-13}, dB{"direct b", 2e-13};
   for (const Case& c : cases()) {
     const Model& m = c.model;
     DynamicsWorkspace ws(m);
@@ -100,20 +121,23 @@ TEST(OperationalSpace, OpenChainRecursiveMatchesClosedForm) {
       oscOpenRecursive(m, ws, s.q, s.nu, cs, rec);
       oscOpenClosedForm(m, cf, s.q, s.nu, cs, ref);
       oscOpenDirect(m, ws, s.q, s.nu, cs, direct);
-      EXPECT_LT(relErr(rec.Lambda, ref.Lambda), 1e-10);
-      EXPECT_LT(relErr(rec.JbarT, ref.JbarT), 1e-10);
-      EXPECT_LT(relErr(rec.b, ref.b), 1e-10);
-      EXPECT_LT(relErr(direct.Lambda, ref.Lambda), 1e-9);
-      EXPECT_LT(relErr(direct.JbarT, ref.JbarT), 1e-9);
-      EXPECT_LT(relErr(direct.b, ref.b), 1e-9);
+      rL.add(relErr(rec.Lambda, ref.Lambda));
+      rJ.add(relErr(rec.JbarT, ref.JbarT));
+      rB.add(relErr(rec.b, ref.b));
+      dL.add(relErr(direct.Lambda, ref.Lambda));
+      dJ.add(relErr(direct.JbarT, ref.JbarT));
+      dB.add(relErr(direct.b, ref.b));
     }
   }
+  expectWithin({&rL, &rJ, &rB, &dL, &dJ, &dB});
 }
 
 // Physics check of the open chain, independent of Eqs. 10-27: with the contact forces applied as external
 // forces, ABA gives the task acceleration, and Lambda xdd + b must equal JbarT S^T tau.
+// Measured worst relative residual 1.0e-15.
 TEST(OperationalSpace, OpenChainPredictsForwardDynamics) {
   std::mt19937 rng(42);
+  Worst w{"open-chain residual", 1e-13};
   for (const Case& c : cases()) {
     const Model& m = c.model;
     DynamicsWorkspace ws(m);
@@ -138,12 +162,20 @@ TEST(OperationalSpace, OpenChainPredictsForwardDynamics) {
     xdd.tail<3>() += s.nu.head<3>().cross(s.nu.segment<3>(3));  // Eq. 39
     const Vec6 lhs = os.Lambda * xdd + os.b;
     const Vec6 rhs = os.JbarT * tau;
-    EXPECT_LT((lhs - rhs).norm(), 1e-9 * std::max(1.0, rhs.norm()));
+    w.add((lhs - rhs).norm() / std::max(1.0, rhs.norm()));
   }
+  expectWithin({&w});
 }
 
+// Measured worst: Table 2 1.8e-6 / 1.9e-6 / 3.3e-6 (Lambda~ / J~T / b~), the direct closed form 5.0e-14 / 4.0e-14 /
+// 4.1e-14. Table 2's error here is not round-off but the big-ground-inertia model's O(1/M) error at the heuristic
+// mass on these random trees (the quadruped's mid-stance state reaches 1e-9 at Eq. 58, tests/cli), a deterministic
+// function of the states that round-off moves by ~1e-9 of itself: a 3-5x margin is safe there, and 100x would
+// loosen the old 1e-5. The direct form is round-off: ~100x.
 TEST(OperationalSpace, ClosedChainRecursiveMatchesClosedFormAtHeuristicGroundMass) {
   std::mt19937 rng(43);
+  Worst rL{"Table 2 Lambda~", 1e-5}, rJ{"Table 2 J~T", 1e-5}, rB{"Table 2 b~", 1e-5}, dL{"direct Lambda~", 5e-12},
+      dJ{"direct J~T", 4e-12}, dB{"direct b~", 4e-12};
   for (const Case& c : cases()) {
     const Model& m = c.model;
     DynamicsWorkspace ws(m);
@@ -155,14 +187,15 @@ TEST(OperationalSpace, ClosedChainRecursiveMatchesClosedFormAtHeuristicGroundMas
       oscClosedRecursive(m, ws, s.q, s.nu, c.contacts, M, rec);
       oscClosedClosedForm(m, cf, s.q, s.nu, c.contacts, ref);
       oscClosedDirect(m, ws, s.q, s.nu, c.contacts, direct);
-      EXPECT_LT(relErr(rec.Lambda, ref.Lambda), 1e-5);
-      EXPECT_LT(relErr(rec.JbarT, ref.JbarT), 1e-5);
-      EXPECT_LT(relErr(rec.b, ref.b), 1e-4);
-      EXPECT_LT(relErr(direct.Lambda, ref.Lambda), 1e-8);
-      EXPECT_LT(relErr(direct.JbarT, ref.JbarT), 1e-8);
-      EXPECT_LT(relErr(direct.b, ref.b), 1e-8);
+      rL.add(relErr(rec.Lambda, ref.Lambda));
+      rJ.add(relErr(rec.JbarT, ref.JbarT));
+      rB.add(relErr(rec.b, ref.b));
+      dL.add(relErr(direct.Lambda, ref.Lambda));
+      dJ.add(relErr(direct.JbarT, ref.JbarT));
+      dB.add(relErr(direct.b, ref.b));
     }
   }
+  expectWithin({&rL, &rJ, &rB, &dL, &dJ, &dB});
 }
 
 // Fig. 7: the approximation error falls like 1/M until rounding takes over.
@@ -186,8 +219,10 @@ TEST(OperationalSpace, ClosedChainErrorFallsWithGroundMass) {
 
 // Physics check of the closed chain: with the feet pinned, solve the constrained forward dynamics as a KKT
 // system [H -Jc^T; Jc 0][nudot; F] = [tau - C - G; -Jcdot nu] and confirm Lambda~ xdd + b~ = J~^T S^T tau.
+// Measured worst relative residual 2.3e-7 (the same O(1/M) model error as above; tolerance kept at 1e-5, 44x).
 TEST(OperationalSpace, ClosedChainPredictsConstrainedForwardDynamics) {
   std::mt19937 rng(45);
+  Worst w{"closed-chain residual", 1e-5};
   for (const Case& c : cases()) {
     const Model& m = c.model;
     DynamicsWorkspace ws(m);
@@ -218,8 +253,9 @@ TEST(OperationalSpace, ClosedChainPredictsConstrainedForwardDynamics) {
     OperationalSpace os(n);
     oscClosedRecursive(m, ws, s.q, s.nu, c.contacts, groundMassHeuristic(m), os);
     const Vec6 rhs = os.JbarT * tau;
-    EXPECT_LT((os.Lambda * xdd + os.b - rhs).norm(), 1e-5 * std::max(1.0, rhs.norm()));
+    w.add((os.Lambda * xdd + os.b - rhs).norm() / std::max(1.0, rhs.norm()));
   }
+  expectWithin({&w});
 }
 
 }  // namespace
