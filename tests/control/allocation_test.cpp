@@ -123,7 +123,7 @@ class ControlStepAllocations : public ::testing::TestWithParam<Case> {};
 
 // Warm-up, then the counted window: every call of compute() and, separately, of Simulation::step.
 TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
-  SKIP_WITHOUT_COUNTER();
+  // Under a sanitizer nothing is counted, but the trot still runs every option's code path (ASan/UBSan stage).
   const Case& k = GetParam();
   const sim::LoadedRobot& r = robot();
   ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand_cycle.yaml");
@@ -155,15 +155,20 @@ TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
     s.step(cmd);
     stepCount.stop();
   }
-  EXPECT_EQ(inCompute.calls().total(), 0) << c->name() << ": " << inCompute.calls().str();
+  const bool counting = testing::heapCountingAvailable();
+  if (counting) {
+    EXPECT_EQ(inCompute.calls().total(), 0) << c->name() << ": " << inCompute.calls().str();
+  }
   if (trot) {
     // The window must contain the phase events whose code paths differ (touchdown, TOF), or it proves little.
     EXPECT_GE(touchdowns, 2) << c->name();
     EXPECT_GE(tofs, 1) << c->name();
   }
   // Simulation::step: Bullet's per-step heap calls in steady state (docs/simulation.md, "Heap calls per step").
-  EXPECT_EQ(inStep.calls().total(), 0) << "Simulation::step over " << kCounted << " steps: " << inStep.calls().str();
-  // For the record (docs/simulation.md): Bullet's heap calls while contacts are first made.
+  if (counting) {
+    EXPECT_EQ(inStep.calls().total(), 0) << "Simulation::step over " << kCounted << " steps: " << inStep.calls().str();
+  }
+  // For the record (docs/simulation.md): Bullet's heap calls in the first step and in the rest of the warm-up.
   RecordProperty("warmup_step_heap_calls", std::to_string(inFirstStep.calls().total() + inWarmStep.calls().total()));
   std::cout << c->name() << ": Simulation::step heap calls, first step: " << inFirstStep.calls().str() << "; steps 2-"
             << kWarm << ": " << inWarmStep.calls().str() << "\n";
