@@ -126,6 +126,37 @@ TEST(RobotDescription, RolesAndSignsFromTheGeometryNotTheNames) {
   }
 }
 
+TEST(RobotDescription, SecondQuadrupedRolesSignsAndRoundTrips) {
+  // models/README.md, "Dimensions and joint frames": HAA about +x on left legs and -x on right ones, HFE about +y
+  // everywhere, front knees bend with negative KFE (backward), hind knees with positive KFE (forward); reach
+  // 0.25 + 0.25 m; the hip-swing joints 0.07 m outward of the ab/ad axes.
+  const Model m = loadUrdf(kSrc + "/models/quadruped_b.urdf");
+  const auto legs = describeLegs(m, findFootFrames(m));
+  const double abad[4] = {1, -1, 1, -1}, knee[4] = {-1, -1, 1, 1};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int c = 0; c < 4; ++c) {
+    const auto& L = legs[c];
+    EXPECT_EQ(m.frames[L.chain.foot].name, std::string(c == 0 ? "LF" : c == 1 ? "RF" : c == 2 ? "LH" : "RH") + "_FOOT");
+    EXPECT_EQ(L.sign[0], abad[c]) << L.corner;
+    EXPECT_EQ(L.sign[1], 1) << L.corner;
+    EXPECT_EQ(L.sign[2], knee[c]) << L.corner;
+    EXPECT_EQ(L.kneeBackward(), c < 2) << L.corner;
+    EXPECT_NEAR(L.reach, 0.5, 1e-9) << L.corner;
+    EXPECT_NEAR(L.root.y() - L.chain.abadOrigin.y(), L.left ? 0.07 : -0.07, 1e-9) << L.corner;
+    EXPECT_FALSE(L.chain.inLine) << "the offset leg takes the Newton inverse";
+    for (int k = 0; k < 100; ++k) {
+      const double f = 1.1 + 0.6 * u(rng);
+      const Vec3 q(0.2 * u(rng), L.sign[1] * ((L.kneeBackward() ? 1 : -1) * f / 2 + 0.5 * u(rng)),
+                   L.kneeFromFlexion(f));
+      const Vec3 p = legFootPosition(L.chain, q);
+      const LegInverseResult r = legInverseFromRoot(L, p - (L.root - L.chain.abadOrigin));
+      ASSERT_TRUE(r.converged) << L.corner << " error " << r.error;
+      EXPECT_LT((r.q - q).norm(), 1e-9) << L.corner << ": the same joint angles, on the knee's branch";
+    }
+  }
+}
+
 TEST(RobotDescription, FootFramesAnyCaseOnePerLeg) {
   const Model m = loadUrdf(kSrc + "/models/quadruped.urdf");
   const auto feet = findFootFrames(m);
