@@ -21,7 +21,7 @@ namespace {
 struct Options {
   std::string robot, out, controller = "osc-closed", name;
   double speed = NAN;
-  int budget = 300;
+  int budget = 700;
   bool force = false;
 };
 
