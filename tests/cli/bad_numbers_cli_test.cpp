@@ -49,7 +49,9 @@ class BadNumbers : public ::testing::Test {
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(expected), std::string::npos) << args << "\n" << r.out;
     EXPECT_EQ(snapshot(dir()), before) << args << ": files changed";
-    if (!out.empty()) EXPECT_FALSE(fs::exists(out)) << args << ": " << out << " written";
+    if (!out.empty()) {
+      EXPECT_FALSE(fs::exists(out)) << args << ": " << out << " written";
+    }
   }
 
  private:
