@@ -46,6 +46,9 @@ done
 
 # Paths relative to the checkout in ccache's hashes, so a fresh clone elsewhere reuses the cache.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+# Debug builds (the sanitizer build) embed the build folder in their debug info, so ccache would key them by folder
+# and miss in every fresh clone; the debug info then names the folder of the first build, which nothing here reads.
+export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 build_type=Release
 [ "$sanitize" = ON ] && build_type=RelWithDebInfo
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
