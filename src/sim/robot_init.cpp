@@ -136,14 +136,12 @@ RobotInitSummary robotInit(const std::string& urdfPath, const std::string& yamlP
 
   // Knee spring: the built-in robot's, scaled (series spring or the leg spring direct-drive knees emulate).
   const double ts = torqueScale(s.mass, reach);
-  const double g = model.gravity.norm();
   const double stiffness = 280 * ts;
   const double damping = 6 * ts * std::sqrt(reach / kReferenceReach);
   const double rate = 10 * std::sqrt(kReferenceReach / reach);
   double rest = 0;
   for (const auto& L : legs) rest += L.flexion(pose[L.joint[2]]) / 4;
   rest = std::round(rest * 100) / 100;
-  (void)g;
 
   std::ostringstream y;
   const std::string name = std::filesystem::path(urdfPath).filename().string();
