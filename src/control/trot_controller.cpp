@@ -599,6 +599,7 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   double wts[6];
   p_.taskWeights(wts);
   StanceVector tau;
+  diag_.numStanceJoints = m;
   diag_.svd = weightedTruncatedSolve(A, r, wts, p_.sigmaCut, tau);
   for (int k = 0; k < m; ++k) out.tau[diag_.stanceJoints[k]] = tau[k];
   if (direct_)

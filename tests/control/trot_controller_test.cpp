@@ -205,7 +205,8 @@ TEST_P(KneeActuations, PairStanceActsAsTheClosedChainModelPredicts) {
     EXPECT_EQ(s.kneeDelta().size(), 0) << "no spring actuator is simulated";
   }
   Commands zero = cmd;
-  for (int j : d.stanceJoints) zero.tau[j] = 0;
+  ASSERT_EQ(d.numStanceJoints, direct ? 6 : 4);
+  for (int k = 0; k < d.numStanceJoints; ++k) zero.tau[d.stanceJoints[k]] = 0;
   s.setState(x1);
   const Vec6 a0 = stepAcceleration(s, zero);
   s.setState(x1);

@@ -71,7 +71,10 @@ struct StanceDiagnostics {
   Vec6 xddDesired = Vec6::Zero();  // [omegadot; pdd] in torso coordinates
   Vec6 xddPassive = Vec6::Zero();  // Eq. 53
   TruncatedSolveInfo svd;
-  int stanceJoints[4] = {-1, -1, -1, -1};  // joint indices (nv - 6 numbering) of S_st's columns
+  // Joint indices (nv - 6 numbering) of S_st's columns: ab/ad and hip of both stance legs, and their knees when
+  // the knees are direct-drive (six columns).
+  int stanceJoints[6] = {-1, -1, -1, -1, -1, -1};
+  int numStanceJoints = 0;
 };
 
 class TrotController final : public Controller, private detail::TrotBinding {
