@@ -1,5 +1,6 @@
-# A gain schedule: the osc-closed trot tuned at 1, 2 and 3 m/s, each speed warm-started from the previous
-# speed's best; `gaittune export outputs/schedule/best.yaml --format csv` writes one row per speed.
+# A gain schedule: the osc-closed trot tuned at 1, 2 and 3 m/s, each speed warm-started from the previous speed's
+# best and each a stable limit cycle (limit_cycle, max_multiplier); `gaittune export outputs/schedule/best.yaml
+# --format csv` writes one row per speed.
 name: schedule
 model: ../models/quadruped.urdf
 controller: osc-closed
@@ -24,6 +25,11 @@ objective:
   speed_error: 20
   roll_pitch: 2
   tof_height: 5
+  limit_cycle: 20
+constraints:
+  must_not_fall: true
+  penalty: 100
+  max_multiplier: 1
 optimizer:
   algorithm: LN_SBPLX
   max_evaluations: 80

@@ -1,6 +1,6 @@
 # The README's main job: tune the closed-chain operational-space trot at 2 m/s (a few minutes on 2 cores).
-# The hand-set parameters (params/hand.yaml) already trot here, but lag the command (1.96 m/s) and track roll to
-# only about 0.5 deg; the search tightens speed and roll/pitch tracking while keeping every perturbed run on its feet.
+# The hand-set parameters (params/hand.yaml) already trot here; the search tightens speed and roll/pitch tracking
+# while keeping every perturbed run on its feet and the trot a stable limit cycle (limit_cycle, max_multiplier).
 name: trot-2
 model: ../models/quadruped.urdf
 controller: osc-closed
@@ -29,9 +29,11 @@ objective:
   tof_height: 5
   lateral_drift: 1
   yaw: 1
+  limit_cycle: 20
 constraints:
   must_not_fall: true
   penalty: 100
+  max_multiplier: 1
 optimizer:
   algorithm: LN_SBPLX
   max_evaluations: 150

@@ -1,8 +1,6 @@
 # The 3.6 m/s problem of trot-3.6.yaml with the hip-torque baseline (Sec. 5.2, Eqs. 56-57) and its own stance
 # gains, same scenarios, objective and budget: the paper found this controller cannot trot at 3.6 m/s.
-# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback), with which hip-torque falls
-# after 6 steps (about 2.9 s) when asked for 3.6 m/s.
-# Each evaluation averages four runs from perturbed initial states (survival is chaotic: one run is luck).
+# Starts from params/trot-3.6-start.yaml, with which hip-torque falls within 10 steps at 3.6 m/s.
 name: trot-3.6-hip
 model: ../models/quadruped.urdf
 controller: hip-torque
@@ -20,8 +18,9 @@ parameters:
   - {name: step.k_height, bounds: [50, 5000], scale: log}
   - {name: step.thrust_max, bounds: [20, 300], scale: log}
   - {name: step.thrust_rate, bounds: [1, 60], scale: log}
+  - {name: step.td_preload, bounds: [0.0, 0.3]}
   - {name: swing.retract, bounds: [0.04, 0.20]}
-  - {name: swing.extend_lead, bounds: [0.0, 0.15]}
+  - {name: swing.extend_time, bounds: [0.01, 0.1]}
   - {name: swing.swing_fraction, bounds: [0.3, 1.5]}
   - {name: swing.kp_hip, bounds: [100, 3000], scale: log}
   - {name: swing.kd_hip, bounds: [2, 80], scale: log}
@@ -30,11 +29,28 @@ parameters:
   - {name: hip.k_roll, bounds: [100, 5000], scale: log}
   - {name: hip.kd_roll, bounds: [5, 300], scale: log}
 scenarios:
+  # Perturbed starts (survival is chaotic: one run is luck).
   - name: cruise
     speed_m_s: 3.6
     duration_s: 14
     warmup_s: 6
     perturb_seeds: [1, 2, 3, 4]
+  # What a user will try (magnitudes and why: problems/README.md "Robust by default"). Each disturbance comes
+  # after the 6 s warm-up, on the unperturbed start; they are scored like the cruise runs.
+  - {name: push-left, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8, duration_s: 0.1, force_n: [0, 150, 0]}]}
+  - {name: push-right, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8.13, duration_s: 0.1, force_n: [0, -150, 0]}]}
+  - {name: push-back, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8, duration_s: 0.1, force_n: [-150, 0, 0]}]}
+  - {name: push-forward, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8.13, duration_s: 0.1, force_n: [150, 0, 0]}]}
+  - {name: payload, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, mass_scale: 1.15}
+  - {name: lighter, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, mass_scale: 0.9}
+  - {name: wet, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, friction_scale: 0.7}
+  - {name: uphill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:0.035"}
+  - {name: downhill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:-0.035"}
+  - {name: rough, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "noise:0.01:0.3:7"}
 aggregation: mean
 objective:
   survival: 100
@@ -43,13 +59,14 @@ objective:
   tof_height: 5
   lateral_drift: 1
   yaw: 1
+  limit_cycle: 20
 constraints:
   must_not_fall: true
   penalty: 100
+  max_multiplier: 1
 optimizer:
-  algorithm: [GN_CRS2_LM, LN_SBPLX]
-  budget_split: [0.6, 0.4]
-  max_evaluations: 700
+  algorithm: LN_SBPLX
+  max_evaluations: 300
   max_time_s: 1800
   initial_step: 0.1
   seed: 1

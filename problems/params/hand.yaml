@@ -1,12 +1,15 @@
-# Hand-set trot controller parameters (issue 4). Units and meaning: problems/params/README.md.
+# Hand-set trot controller parameters (issue 4), with the limit-cycle phase logic of the defaults (event times inside
+# the control step, extension at top of flight, no stance-time adaptation): at 1.5 m/s osc-closed this trot is a
+# stable limit cycle (docs/cycle.md). Units and meaning: problems/params/README.md.
 # Only values that differ from the defaults matter, but the set is written out so it reads as one whole.
 # Task weights: the paper's [10, 10, 1, 1, 1, 1] (Fig. 9); hand_lateral.yaml has [2, 2, 1, 1, 3, 1] (Fig. 10).
 gait:
   accel: 1.0
   height_tof: 0.62
   stance_time: 0.30
-  stance_time_adapt: 0.5
+  stance_time_adapt: 0.0
 phase:
+  continuous_events: 1
   debounce: 0.003
   firm_slip_speed: 0.05
   firm_time: 0.005
@@ -28,6 +31,7 @@ step:
   td_preload: 0.3
   pitch_nominal: 0
 swing:
+  extend_at_tof: 1
   retract: 0.12
   retract_time: 0.06
   extend_time: 0.04

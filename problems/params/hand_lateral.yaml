@@ -5,8 +5,9 @@ gait:
   accel: 1.0
   height_tof: 0.62
   stance_time: 0.30
-  stance_time_adapt: 0.5
+  stance_time_adapt: 0.0
 phase:
+  continuous_events: 1
   debounce: 0.003
   firm_slip_speed: 0.05
   firm_time: 0.005
@@ -28,6 +29,7 @@ step:
   td_preload: 0.3
   pitch_nominal: 0
 swing:
+  extend_at_tof: 1
   retract: 0.12
   retract_time: 0.06
   extend_time: 0.04

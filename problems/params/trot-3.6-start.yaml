@@ -1,12 +1,14 @@
 # Starting point of the 3.6 m/s tuning problems (trot-3.6.yaml, trot-3.6-hip.yaml): params/hand.yaml with the
-# step controller's forward-speed feedback step.k_vx cut from 0.08 to 0.04, a plausible first guess that fails:
-# at 3.6 m/s osc-closed falls after 6 steps (2.96 s, 'height'). Units and meaning: params/README.md.
+# step controller's forward-speed feedback step.k_vx cut from 0.08 to 0.02, a plausible first guess that fails:
+# at 3.6 m/s osc-closed falls after 4 steps (2.67 s), hip-torque after 4 steps (2.51 s). (With k_vx 0.04, the
+# start before the limit-cycle defaults, osc-closed now trots at 3.1 m/s.) Units and meaning: params/README.md.
 gait:
   accel: 1.0
   height_tof: 0.62
   stance_time: 0.30
-  stance_time_adapt: 0.5
+  stance_time_adapt: 0.0
 phase:
+  continuous_events: 1
   debounce: 0.003
   firm_slip_speed: 0.05
   firm_time: 0.005
@@ -14,7 +16,7 @@ phase:
   min_stance: 0.04
 step:
   neutral_gain: 1.0
-  k_vx: 0.04
+  k_vx: 0.02
   ki_vx: 0.05
   i_vx_max: 0.4
   k_vy: 0.08
@@ -28,6 +30,7 @@ step:
   td_preload: 0.3
   pitch_nominal: 0
 swing:
+  extend_at_tof: 1
   retract: 0.12
   retract_time: 0.06
   extend_time: 0.04

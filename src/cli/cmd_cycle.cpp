@@ -159,7 +159,7 @@ int run(const Options& o) {
 // hand-set 1.5 m/s, and 150 random parameter sets near each) are not period-1 cycles: their strides wander
 // chaotically in a band (rho 1..50). At a point of that band the local Jacobian's max |lambda| is erratic (0.8 ..
 // 4000 measured), sometimes < 1 by chance: noise as an objective, and a constraint max_multiplier < 1 could accept
-// a chaotic trot. Why not "periodic" (rho <= 0.05 over the first strides) alone: a stable cycle (hand_cycle.yaml,
+// a chaotic trot. Why not "periodic" (rho <= 0.05 over the first strides) alone: a stable cycle (hand.yaml,
 // max |lambda| 0.888) is still about 2 scaled units from x* after the settling run, whose control grid is not
 // synchronised with TOF; iterated by the map it contracts. The non-converging score cannot pass
 // max_multiplier <= 1 and ranks smaller bands better, a slope for the optimiser (cycle_score.hpp, docs/cycle.md).

@@ -63,6 +63,28 @@ std::string clock(double s) {
   return b;
 }
 
+// What the cycle score of each stage's best says, in words: the search's goal is a stable period-1 cycle, and a
+// user must not have to read a term of the objective to learn that none was found.
+void printCycleVerdict(const tune::TuneSummary& sum, const std::string& out) {
+  for (const auto& st : sum.stages) {
+    if (!st.hasBest) continue;
+    const double v = st.best.terms[tune::kLimitCycle];
+    std::cout << "  cycle" << (sum.stages.size() > 1 ? " (stage " + std::to_string(st.stage) + ")" : std::string())
+              << ": ";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    if (v < 1)
+      std::cout << "stable period-1 cycle, max |lambda| " << b << " (quick analysis; the full one: gaittune cycle "
+                << out << "/best.yaml)\n";
+    else
+      std::cout << "NO stable cycle found: the best's cycle score is " << b
+                << (std::isfinite(v) ? " (> 1: its strides do not settle on a period-1 cycle)" : " (no cycle)")
+                << "; try more evaluations (raise optimizer.max_evaluations, then tune --resume), a lower speed, or "
+                   "gaittune cycle "
+                << out << "/best.yaml for the multipliers\n";
+  }
+}
+
 int run(const Options& o) {
   if (o.threads < 0) throw InputError("", "--threads", "0 (all cores) or a positive number of threads");
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
@@ -121,7 +143,9 @@ int run(const Options& o) {
   std::signal(SIGTERM, SIG_DFL);
   const tune::BestFile best = tune::makeBest(problem, sum, GAITTUNE_VERSION);
   tune::writeTuneOutputs(problem, sum, best, out);
-  std::cout << sum.briefReport() << "\n-> " << out << "/best.yaml, summary.md, convergence.csv\n";
+  std::cout << sum.briefReport() << "\n";
+  if (problem.weights.limitCycle > 0 || problem.constraints.maxMultiplier > 0) printCycleVerdict(sum, out);
+  std::cout << "-> " << out << "/best.yaml, summary.md, convergence.csv\n";
   if (sum.interrupted) {
     std::cerr << "tune: interrupted; everything so far is saved. Continue with: " << continueCommand(o, out) << "\n";
     return 130;

@@ -224,7 +224,7 @@ bool TrotStrideMap::run(const Eigen::VectorXd& x, double duration, std::vector<S
   cmd.resize(model_, config_);
   const long steps = std::lround(duration / sim.dt());
   for (long k = 0; k < steps; ++k) {
-    record.push_back({sim.time() - tRef_, sim.state(), {}});
+    record.push_back({sim.time() - tRef_, sim.state(), {}, {}, {}});
     for (int f = 0; f < 4; ++f) record.back().contact[f] = sim.contacts().feet[f].inContact;
     c.compute(sim.time(), sim.state(), sim.contacts(), cmd);
     sim.step(cmd);
@@ -253,7 +253,7 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
   for (long k = 0; k < maxSteps; ++k) {
     const RobotState& s = sim.state();
     const double t = sim.time(), vz = worldVz(s);
-    if (record) record->push_back({t - tRef_, s, {}});
+    if (record) record->push_back({t - tRef_, s, {}, {}, {}});
     if (record)
       for (int f = 0; f < 4; ++f) {
         record->back().contact[f] = sim.contacts().feet[f].inContact;

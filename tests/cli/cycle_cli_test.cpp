@@ -24,6 +24,8 @@ TEST(CliCycle, TrotReportsMultipliersAndTheVerdictDecidesTheExitCode) {
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["cycle"].get<bool>()) << j["verdict"];
   EXPECT_EQ(r.code, j["stable"].get<bool>() ? 0 : 3);
+  // The hand-set trot with the default phase logic is a stable cycle (tests/cycle: the analysis in detail).
+  EXPECT_EQ(r.code, 0) << j["verdict"];
   const double m = j["max_multiplier_magnitude"].get<double>();
   EXPECT_GT(m, 0.0);
   EXPECT_EQ(j["stable"].get<bool>(), m < 1);

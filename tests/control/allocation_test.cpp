@@ -126,7 +126,7 @@ TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
   // Under a sanitizer nothing is counted, but the trot still runs every option's code path (ASan/UBSan stage).
   const Case& k = GetParam();
   const sim::LoadedRobot& r = robot();
-  ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand_cycle.yaml");
+  ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
   p.continuousEvents = k.continuousEvents;
   p.extendAtTof = k.extendAtTof;
   const ControllerContext ctx{r.model, r.config, 1000, "", 1.5};

@@ -78,13 +78,13 @@ TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_TRUE(a.toJson()["max_multiplier_magnitude"].is_null());
 }
 
-// Properties that hold whether or not the hand-set trot's fixed point is stable (it is not: a complex pair outside
-// the unit circle, docs/cycle.md).
+// Properties that hold whether or not a trot's fixed point is stable, on the hand-set trot with the grid phase
+// logic (hand_grid.yaml: its fixed point is not stable, a complex pair outside the unit circle, docs/cycle.md).
 TEST(TrotCycle, HandSetTrotLocalMultipliersAndLinearRegime) {
   CycleAnalysisOptions o;
   o.decayStrides = 12;
   const CycleAnalysis a =
-      analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
+      analyseTrotCycle(robot().model, robot().config, params("hand_grid.yaml"), StanceMode::OscClosed, 1.5, o);
   ASSERT_TRUE(a.cycle) << a.verdict;
   // Ceres converges on the smooth map.
   EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
@@ -113,20 +113,26 @@ TEST(TrotCycle, HandSetTrotLocalMultipliersAndLinearRegime) {
   EXPECT_LT(a.dutyFactor, 0.6);
 }
 
-// With event times interpolated inside the control step (phase.continuous_events), extension at top of flight and
-// no stance-time adaptation, the hand-set 1.5 m/s trot is a stable limit cycle: Ceres reaches the fixed point of a
-// continuous map, 20 strides from it stay within the linear bound of its residual, and a small perturbation decays
-// at the rate the multipliers predict.
-TEST(TrotCycle, ContinuousEventTrotIsAStableLimitCycle) {
-  const ControllerParams p = params("hand_cycle.yaml");
-  ASSERT_EQ(p.get("phase.continuous_events"), 1);
+// The default phase logic (event times interpolated inside the control step, extension at top of flight, no
+// stance-time adaptation) makes the hand-set 1.5 m/s trot a stable limit cycle: the stride map is smooth (the
+// Jacobian does not change when its step shrinks tenfold), Ceres reaches the fixed point of a continuous map, 20
+// strides from it stay within the linear bound of its residual, and a small perturbation decays at the rate the
+// multipliers predict.
+TEST(TrotCycle, DefaultPhaseLogicMakesTheHandSetTrotAStableLimitCycle) {
+  const ControllerParams p = params("hand.yaml");
+  const ControllerParams defaults;
+  for (const char* name : {"phase.continuous_events", "swing.extend_at_tof", "gait.stance_time_adapt"})
+    ASSERT_EQ(p.get(name), defaults.get(name)) << name << ": hand.yaml is meant to run the default phase logic";
+  ASSERT_EQ(defaults.get("phase.continuous_events"), 1);
   CycleAnalysisOptions o;
   o.decayStrides = 12;
   o.orbit = false;
   const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 1.5, o);
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
+  ASSERT_TRUE(a.stepChecked);
   EXPECT_LT(a.stepRelativeDifference, 0.05);
+  EXPECT_NEAR(a.maxMagnitudeStepOver10, a.floquet.maxMagnitude, 0.05 * a.floquet.maxMagnitude);
   EXPECT_TRUE(a.stable) << a.verdict;
   EXPECT_LT(a.floquet.maxMagnitude, 1.0);
   EXPECT_TRUE(a.reproduces) << a.verdict;
@@ -135,14 +141,15 @@ TEST(TrotCycle, ContinuousEventTrotIsAStableLimitCycle) {
   EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
 }
 
-// The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot: its strides wander in a
+// The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot with the grid phase
+// logic (hand_grid.yaml): its strides wander in a
 // chaotic band (docs/cycle.md), so they neither reach the tolerance nor contract between the first and the last
 // window, and its score is the band formula of the last window's rho, above 1 whatever the local multiplier at the
 // last iterate. (If the controller ever makes this trot converge, this test needs another chaotic parameter set:
 // it guards that a non-converging trot cannot score < 1.)
 TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
   const CycleAnalysisOptions o = quickOptions();
-  const CycleAnalysis a = quickAnalysis("hand.yaml", o);
+  const CycleAnalysis a = quickAnalysis("hand_grid.yaml", o);
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_EQ(a.settledStrides, o.convergenceStrides);
   EXPECT_EQ(a.convergenceWindow, o.convergenceWindow);
@@ -157,7 +164,7 @@ TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
   // The multipliers are those of the last iterate, which is where the reported fixed_point.x is.
   EXPECT_TRUE(std::isfinite(a.floquet.maxMagnitude));
   const StrideStep st =
-      TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o.trot)
+      TrotStrideMap(robot().model, robot().config, params("hand_grid.yaml"), StanceMode::OscClosed, 1.5, o.trot)
           .apply(a.fixedPoint.x);
   ASSERT_TRUE(st.ok) << st.message;
   EXPECT_LT((st.x - a.fixedPoint.x - a.fixedPoint.residual).cwiseQuotient(a.scale).cwiseAbs().maxCoeff(), 1e-9);
@@ -168,14 +175,14 @@ TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
   EXPECT_FALSE(j["settled_iterates"]["converging"].get<bool>());
 }
 
-// The quick analysis (8 s settling, as the hook) of the stable limit cycle above (ContinuousEventTrotIsAStable-
-// LimitCycle): its settled point is still far from x* (the settling run's control grid is not synchronised with
+// The quick analysis (8 s settling, as the hook) of the stable limit cycle above (DefaultPhaseLogicMakesThe-
+// HandSetTrotAStableLimitCycle): its settled point is still far from x* (the settling run's control grid is not synchronised with
 // TOF, the map's is), so its first strides move by more than the tolerance, but iterated by the map it contracts:
 // converging, and the score is the local max |lambda| at the last iterate, below 1 (the gate the optimiser needs
 // to reward a stable cycle). The multipliers there are near the fixed point's (0.888 measured, full analysis).
 TEST(TrotCycle, QuickScoreOfTheContinuousEventTrotIsItsMultiplier) {
   const CycleAnalysisOptions o = quickOptions();
-  const CycleAnalysis a = quickAnalysis("hand_cycle.yaml", o);
+  const CycleAnalysis a = quickAnalysis("hand.yaml", o);
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_EQ(a.settledStrides, o.convergenceStrides);
   EXPECT_GT(a.settledRhoFirst, o.periodicTolerance) << "already periodic after settling: " << a.verdict;

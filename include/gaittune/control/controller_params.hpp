@@ -20,14 +20,14 @@ struct ControllerParams {
   double accel = 1.0;            // gait.accel, m/s^2: ramp of the commanded forward speed from rest
   double heightTof = 0.62;       // gait.height_tof, m: desired top-of-flight base height h_d
   double stanceTime = 0.30;      // gait.stance_time, s: nominal expected stance duration T_st
-  double stanceTimeAdapt = 0.5;  // gait.stance_time_adapt, 1: weight of the last measured stance in T_st
+  double stanceTimeAdapt = 0;    // gait.stance_time_adapt, 1: weight of the last measured stance in T_st
   // phase: contact debouncing and foothold detection
   double debounce = 0.003;      // phase.debounce, s: a contact flag change must persist this long
   double firmSlipSpeed = 0.05;  // phase.firm_slip_speed, m/s: feet slower than this hold firmly
   double firmTime = 0.005;      // phase.firm_time, s: for this long
   double firmMaxTime = 0.06;    // phase.firm_max_time, s: torso control engages at the latest after this
   double minStance = 0.04;      // phase.min_stance, s: no compression / liftoff detection before this
-  double continuousEvents = 0;  // phase.continuous_events, 0/1: event times inside the step, laws switched there
+  double continuousEvents = 1;  // phase.continuous_events, 0/1: event times inside the step, laws switched there
   // step: Raibert-style step controller at TOF
   double neutralGain = 1.0;    // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
   double kVx = 0.08;           // step.k_vx, m/(m/s): fore-aft placement per forward speed error
@@ -47,7 +47,7 @@ struct ControllerParams {
   double retract = 0.12;             // swing.retract, m: leg shortening during swing (ground clearance)
   double retractTime = 0.06;         // swing.retract_time, s
   double extendTime = 0.04;          // swing.extend_time, s: extension to the touchdown length
-  double extendAtTof = 0;            // swing.extend_at_tof, 0/1: extend at TOF (extend_lead: the no-flight fallback)
+  double extendAtTof = 1;            // swing.extend_at_tof, 0/1: extend at TOF (extend_lead: the no-flight fallback)
   double extendLead = 0.05;          // swing.extend_lead, s: start extending this long before the expected liftoff
   double swingFraction = 0.8;        // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
   double kpHip = 400, kdHip = 15;    // swing.kp_hip N*m/rad, swing.kd_hip N*m*s/rad

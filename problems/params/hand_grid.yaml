@@ -1,18 +1,20 @@
-# hand.yaml with the three limit-cycle settings of issue 6 (docs/cycle.md): event times inside the control step,
-# extension at top of flight, no stance-time adaptation. At 1.5 m/s osc-closed this trot is a stable limit cycle.
+# hand.yaml with the phase logic before the limit-cycle defaults: events detected on the 1 ms control grid
+# (phase.continuous_events 0), extension timed from the other pair's liftoff (swing.extend_at_tof 0) and the
+# adaptive expected stance time (gait.stance_time_adapt 0.5). It trots at 1.5 m/s osc-closed, but its stride map
+# wanders chaotically in a band (docs/cycle.md): the tests use it as the trot that is not a stable cycle.
 # Units and meaning: problems/params/README.md.
 gait:
   accel: 1.0
   height_tof: 0.62
   stance_time: 0.30
-  stance_time_adapt: 0.0
+  stance_time_adapt: 0.5
 phase:
+  continuous_events: 0
   debounce: 0.003
   firm_slip_speed: 0.05
   firm_time: 0.005
   firm_max_time: 0.06
   min_stance: 0.04
-  continuous_events: 1
 step:
   neutral_gain: 1.0
   k_vx: 0.08
@@ -29,7 +31,7 @@ step:
   td_preload: 0.3
   pitch_nominal: 0
 swing:
-  extend_at_tof: 1
+  extend_at_tof: 0
   retract: 0.12
   retract_time: 0.06
   extend_time: 0.04
