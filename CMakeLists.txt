@@ -22,6 +22,8 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# TBB: the robustness analysis runs its independent bisections (and their seeds) as nested parallel tasks.
+find_package(TBB REQUIRED)
 
 # Bullet in double precision: the define must match the *-float64 libraries or memory is silently corrupted.
 find_path(BULLET_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)
@@ -86,7 +88,8 @@ endif()
 file(GLOB_RECURSE _tune_srcs CONFIGURE_DEPENDS src/tune/*.cpp)
 if(_tune_srcs)
   gaittune_layer(gaittune_tune tune)
-  target_link_libraries(gaittune_tune PUBLIC ${GAITTUNE_LIBS} NLopt::nlopt SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  target_link_libraries(gaittune_tune PUBLIC ${GAITTUNE_LIBS} NLopt::nlopt SQLiteCpp yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+                                      TBB::tbb)
   list(APPEND GAITTUNE_LIBS gaittune_tune)
 endif()
 file(GLOB_RECURSE _cycle_srcs CONFIGURE_DEPENDS src/cycle/*.cpp)
