@@ -232,6 +232,12 @@ void bisectSide(const Problem& base, const ControllerParams& params, const Scena
   if (std::isnan(hi)) {
     side.atMax = true;
   } else {
+    // The rest of the doubling grid up to d_max: a larger magnitude that survives shows the side is not monotonic
+    // (reported, not bisected).
+    for (double d = hi; d < dmax;) {
+      d = std::min(2 * d, dmax);
+      if (probe(d)) side.survivedBeyond = valueAt(axis, side.sign, d);
+    }
     while (hi - lo > o.tolerance * hi && hi - lo > dmax / 1024 &&
            static_cast<int>(side.probes.size()) < o.maxProbesPerSide) {
       const double mid = 0.5 * (lo + hi);
@@ -404,8 +410,8 @@ std::string RobustnessSummary::markdown() const {
     o << "**The nominal trot falls** (" << nominal.fallReason << " at " << sig4(nominal.fellAt) << " s): no limits.\n";
     return o.str();
   }
-  o << "| kind | limit | unit | in other terms | bracket (survived → fell) | probes | side |\n";
-  o << "|---|---|---|---|---|---|---|\n";
+  o << "| kind | limit | unit | in other terms | bracket (survived → fell) | probes | sides | larger survived |\n";
+  o << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& k : kinds) {
     const RobustnessSide& s = k.sides[k.worst];
     o << "| " << k.axis.name << " | " << limitText(k) << " | " << k.axis.unit << " | "
@@ -419,11 +425,18 @@ std::string RobustnessSummary::markdown() const {
     } else {
       o << "–";
     }
-    o << " |\n";
+    o << " | ";
+    std::string beyond;  // non-monotonic: a probe of the doubling grid above the fallen end survived
+    for (const auto& side : k.sides)
+      if (std::isfinite(side.survivedBeyond))
+        beyond += (beyond.empty() ? "" : "; ") + (k.sides.size() > 1 ? sideName(k.axis, side.sign) + " " : "") +
+                  sig4(reported(k.axis, side.survivedBeyond));
+    o << (beyond.empty() ? "–" : beyond) << " |\n";
   }
   o << "\nEach limit is one boundary found by bisection on " << (seeds.size() > 1 ? "these seeds" : "one seed")
     << ": survival need not be monotonic in the magnitude (the trot is chaotic), so a larger disturbance may "
-       "survive and a smaller one between other probes may fall. "
+       "survive (\"larger survived\": probes of the doubling grid above the fallen end that survived) and a smaller "
+       "one between the probes may fall. "
     << runs << " simulations, " << sig4(wallSeconds) << " s wall on " << threads << " threads.\n";
   return o.str();
 }
@@ -480,6 +493,7 @@ nlohmann::ordered_json RobustnessSummary::toJson() const {
       x["limit"] = s.limit;
       x["bracket"] = J::array({s.bracketLo, num(s.bracketHi)});
       x["survived_max"] = s.atMax;
+      x["survived_beyond"] = num(s.survivedBeyond);
       J ps = J::array();
       for (const auto& p : s.probes) ps.push_back(probeJson(p));
       x["probes"] = ps;

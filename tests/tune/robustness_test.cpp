@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
+#include "gaittune/common/error.hpp"
 #include "gaittune/tune/evaluate.hpp"
 #include "tune_test_support.hpp"
 
@@ -80,7 +82,24 @@ TEST(RobustnessScenarios, MassScale) {
   EXPECT_FALSE(falls(line("mass_scale", 1.02)));
   EXPECT_FALSE(falls(line("mass_scale", 0.98)));
   EXPECT_TRUE(falls(line("mass_scale", 2)));
-  EXPECT_TRUE(falls(line("mass_scale", 0.5)));
+}
+
+// Lighter is where this trot is least monotonic (measured, 1.5 m/s): 0.875 of the mass falls after 6.2 s, 0.75
+// and 0.5 trot on for 12 s. The fall needs the longer run.
+TEST(RobustnessScenarios, LighterFallsLaterAndNotMonotonically) {
+  const std::string eight = "duration_s: 8\n";
+  auto fallsIn8 = [&](double m) {
+    std::string t = problemText(line("mass_scale", m));
+    char d[64];
+    std::snprintf(d, sizeof d, "duration_s: %.17g\n", kWarmup + kAfter);
+    t.replace(t.find(d), std::strlen(d), eight);
+    const Problem p = parseProblem(t, "/tmp/robustness_test.yaml");
+    const Evaluator ev(p, 0, 1);
+    return ev.runOne(hand(), ev.runs().at(0)).summary.fell;
+  };
+  EXPECT_FALSE(fallsIn8(0.98));
+  EXPECT_TRUE(fallsIn8(0.875));
+  EXPECT_FALSE(fallsIn8(0.5)) << "if the half-mass robot falls now, the docs' non-monotonic example is stale";
 }
 
 TEST(RobustnessScenarios, Friction) {
@@ -180,7 +199,8 @@ TEST(Robustness, EachLimitIsBracketedBySurvivedAndFallenProbesAndIndependentOfTh
     for (size_t i = 0; i < lat.sides[s].probes.size(); ++i) {
       EXPECT_EQ(b.kinds[0].sides[s].probes[i].value, lat.sides[s].probes[i].value);
       EXPECT_EQ(b.kinds[0].sides[s].probes[i].survived, lat.sides[s].probes[i].survived);
-      EXPECT_EQ(b.kinds[0].sides[s].probes[i].fellAt, lat.sides[s].probes[i].fellAt);
+      const double fa = b.kinds[0].sides[s].probes[i].fellAt, fb = lat.sides[s].probes[i].fellAt;
+      EXPECT_TRUE(fa == fb || (std::isnan(fa) && std::isnan(fb))) << fa << " vs " << fb;
     }
   }
 }

@@ -8,7 +8,8 @@
 // a probe survives when no run (one per start seed) falls within warm-up + duration. The bracket [d_lo, d_hi]
 // always has a survived probe at d_lo and a fallen one at d_hi; bisection stops when d_hi - d_lo <= tol * d_hi
 // (or below d_max / 1024). Survival need not be monotonic in d (the trot is chaotic): a bisection finds one
-// boundary, not necessarily the smallest fallen magnitude.
+// boundary, not necessarily the smallest fallen magnitude. The doubling grid d_max/16 * 2^k is probed up to d_max
+// even after the first fall, so a larger magnitude that survives again is reported (survivedBeyond).
 //
 // Deterministic for a given input on any number of threads: each side's probes are sequential, only independent
 // sides and seeds run in parallel (TBB), and results are combined in a fixed order.
@@ -68,6 +69,7 @@ struct RobustnessSide {
   double bracketLo = 0;                 // value at d_lo (survived)
   double bracketHi = NAN;               // value at d_hi (fell); NaN when the maximum survived
   bool atMax = false;                   // the maximum survived: the limit is ">= max"
+  double survivedBeyond = NAN;          // the largest probe of the doubling grid above d_hi that survived (NaN: none)
   std::vector<RobustnessProbe> probes;  // in the order simulated
   double wallSeconds = 0;
 };
