@@ -90,6 +90,34 @@ TEST_F(BadNumbers, CycleRefusesBadNumbersBeforeAnyAnalysis) {
   expectRefused("cycle " + best() + " --stage -3 --out " + out, "--stage", out);
 }
 
+TEST_F(BadNumbers, RobustnessRefusesBadNumbersAndFilesBeforeAnySimulation) {
+  const std::string out = dir() + "/robustness_out";
+  const std::string base = "robustness " + best() + " --out " + out + " ";
+  for (const char* v : kBadPositive)
+    expectRefused(base + "--duration " + v, "--duration: a duration after the warm-up in (0, 1e4] s", out);
+  for (const char* v : {"0", "1", "-0.1", "nan", "inf"})
+    expectRefused(base + "--tolerance " + v, "--tolerance: a relative tolerance in (0, 1)", out);
+  for (const char* v : {"-1", "nan", "inf"}) expectRefused(base + "--warmup " + v, "--warmup: a warm-up", out);
+  for (const char* v : {"nan", "inf", "1e9"}) expectRefused(base + "--speed " + v, "--speed: a speed", out);
+  expectRefused(base + "--seeds 0,-2", "--seeds: seeds >= 0", out);
+  expectRefused(base + "--threads -1", "--threads", out);
+  expectRefused(base + "--stage -1", "--stage", out);
+  expectRefused(base + "--stage 5", best() + ": stages", out);
+  expectRefused(base + "--kinds lateral_push,sideways", "--kinds: a comma-separated list of lateral_push", out);
+  expectRefused(base + "--kinds friction,friction", "--kinds: each kind at most once", out);
+  // Without --out the default folder beside best.yaml must not appear either.
+  expectRefused("robustness " + best() + " --duration -1", "--duration", dir() + "/study/robustness");
+  // Files: a missing best.yaml, a parameter set without its speed or folder, a missing parameter file.
+  expectRefused("robustness " + dir() + "/none/best.yaml --out " + out, dir() + "/none/best.yaml", out);
+  const std::string hand = gaittune::tune::testing::kSrc + "/problems/params/hand.yaml";
+  expectRefused("robustness --params " + hand + " --out " + out, "--speed: a commanded speed with --params", out);
+  expectRefused("robustness --params " + hand + " --speed 1.5", "--out: an output folder with --params");
+  expectRefused("robustness --params " + dir() + "/none.yaml --speed 1.5 --out " + out, dir() + "/none.yaml", out);
+  expectRefused("robustness --params " + hand + " --speed 1.5 --controller stand --out " + out, "--controller", out);
+  expectRefused("robustness " + best() + " --params " + hand + " --out " + out, "--params: either", out);
+  expectRefused("robustness --out " + out, "best: a best.yaml", out);
+}
+
 TEST_F(BadNumbers, SimulateRefusesEveryBadNumber) {
   const std::string out = dir() + "/sim_out";
   const std::string base = "simulate --controller stand --out " + out + " ";
@@ -149,6 +177,7 @@ TEST_F(BadNumbers, TamperedBestYamlExitsTwoNamingTheFileAndField) {
     expectRefused("replay " + path + " --out " + out, path + ": " + c.field, out);
     expectRefused("cycle " + path + " --out " + out, path + ": " + c.field, out);
     expectRefused("export " + path + " --format yaml -o " + out, path + ": " + c.field, out);
+    expectRefused("robustness " + path + " --out " + out, path + ": " + c.field, out);
   }
 }
 
