@@ -85,7 +85,7 @@ TEST(RobustnessScenarios, MassScale) {
 }
 
 // Lighter is where this trot is least monotonic (measured, 1.5 m/s): 0.875 of the mass falls after 6.2 s, 0.75
-// and 0.5 trot on for 12 s. The fall needs the longer run.
+// and 0.5 trot on through 8 s. The fall needs the longer run (8 s).
 TEST(RobustnessScenarios, LighterFallsLaterAndNotMonotonically) {
   const std::string eight = "duration_s: 8\n";
   auto fallsIn8 = [&](double m) {
