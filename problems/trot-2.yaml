@@ -1,11 +1,15 @@
 # The README's main job: tune the closed-chain operational-space trot at 2 m/s (a few minutes on 2 cores).
 # The hand-set parameters (params/hand.yaml) already trot here; the search tightens speed and roll/pitch tracking
-# while keeping every perturbed run on its feet and the trot a stable limit cycle (limit_cycle, max_multiplier).
+# while keeping every perturbed run on its feet and the trot a stable limit cycle (limit_cycle, max_multiplier):
+# hand.yaml's cycle is stable at 1.5 m/s but not at 2 (max |lambda| 1.31, a complex pair in the knee actuators), and
+# the TOF height and touchdown leg length move it back inside the unit circle.
 name: trot-2
 model: ../models/quadruped.urdf
 controller: osc-closed
 base_params: params/hand.yaml
 parameters:
+  - {name: gait.height_tof, bounds: [0.55, 0.70]}
+  - {name: step.leg_length_td, bounds: [0.50, 0.62]}
   - {name: step.neutral_gain, bounds: [0.3, 1.6]}
   - {name: step.k_vx, bounds: [0.0, 0.3]}
   - {name: step.ki_vx, bounds: [0.0, 0.3]}
@@ -37,6 +41,6 @@ constraints:
 optimizer:
   algorithm: LN_SBPLX
   max_evaluations: 150
-  max_time_s: 540
+  max_time_s: 1200
   initial_step: 0.1
   seed: 1

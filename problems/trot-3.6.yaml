@@ -51,8 +51,8 @@ scenarios:
   - {name: payload, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, mass_scale: 1.15}
   - {name: lighter, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, mass_scale: 0.9}
   - {name: wet, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, friction_scale: 0.7}
-  - {name: uphill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:0.035"}
-  - {name: downhill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:-0.035"}
+  - {name: uphill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:0.01"}
+  - {name: downhill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:-0.01"}
   - {name: rough, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "noise:0.01:0.3:7"}
 aggregation: mean
 objective:

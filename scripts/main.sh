@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # Sets everything up and runs the main job: tune the operational-space trot at 2 m/s (problems/trot-2.yaml,
 # a few minutes), then replay the best, which re-simulates it and checks the stored objective bit for bit, then
-# its limit cycle (stride-map fixed point, Floquet multipliers, orbit fit; exit 3 = no stable cycle, reported).
+# its limit cycle (stride-map fixed point, Floquet multipliers, orbit fit): the job's exit code is cycle's, 0 for a
+# stable cycle, 3 when there is none (the tuning problem asks for one, so that is a failure of the job).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 # --fresh: a re-run tunes again and keeps an earlier study as outputs/trot-2/study.sqlite.N (tune says so).
 ./build/gaittune tune problems/trot-2.yaml --fresh
 ./build/gaittune replay outputs/trot-2/best.yaml
-rc=0
-./build/gaittune cycle outputs/trot-2/best.yaml || rc=$?
-if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then exit "$rc"; fi
+./build/gaittune cycle outputs/trot-2/best.yaml
