@@ -14,9 +14,10 @@ using gaittune::testing::runCli;
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
 namespace {
-std::string problem(const std::string& name, double maxMultiplier) {
+std::string problem(const std::string& name, double maxMultiplier, const std::string& base = "hand.yaml") {
   return "name: " + name + "\nmodel: " + kSrc + "/models/quadruped.urdf\ncontroller: osc-closed\nbase_params: " + kSrc +
-         "/problems/params/hand.yaml\nparameters:\n  - {name: step.k_vx, initial: 0.08, bounds: [0.0, 0.3]}\n"
+         "/problems/params/" + base +
+         "\nparameters:\n  - {name: step.k_vx, initial: 0.08, bounds: [0.0, 0.3]}\n"
          "scenarios:\n  - {name: walk, speed_m_s: 1.5, duration_s: 5, warmup_s: 2, perturb_seeds: [0]}\n"
          "objective: {survival: 100, speed_error: 10, limit_cycle: 1}\nconstraints: {max_multiplier: " +
          std::to_string(maxMultiplier) + "}\noptimizer: {algorithm: LN_SBPLX, max_evaluations: 2, initial_step: 0.1}\n";
@@ -33,10 +34,27 @@ TEST(CliTuneCycle, MultiplierIsAnObjectiveTermAndAConstraint) {
   EXPECT_TRUE(std::isfinite(m));
   EXPECT_GT(m, 0.0);
   EXPECT_TRUE(best["stages"][0]["feasible"].as<bool>());
+  // hand.yaml at 1.5 m/s is a stable cycle (tests/cycle), and tune says so in words.
+  EXPECT_LT(m, 1.0);
+  EXPECT_NE(r.out.find("cycle: stable period-1 cycle, max |lambda| "), std::string::npos) << r.out;
 
   std::ofstream(d + "/strict.yaml") << problem("cyc-strict", 0.01);
   const auto r2 = runCli("tune --quiet " + d + "/strict.yaml --out " + d + "/strict --threads 1");
   ASSERT_EQ(r2.code, 0) << r2.out;
   const YAML::Node b2 = YAML::LoadFile(d + "/strict/best.yaml");
   EXPECT_FALSE(b2["stages"][0]["feasible"].as<bool>());
+}
+
+// The grid phase logic's hand-set trot wanders in a band (docs/cycle.md): tune's last words say no stable cycle was
+// found and what to try.
+TEST(CliTuneCycle, NoStableCycleIsSaidInWords) {
+  const std::string d = freshTempDir("tune_cycle_none");
+  std::ofstream(d + "/grid.yaml") << problem("cyc-grid", 1.0, "hand_grid.yaml");
+  const auto r = runCli("tune --quiet " + d + "/grid.yaml --out " + d + "/grid --threads 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const YAML::Node best = YAML::LoadFile(d + "/grid/best.yaml");
+  EXPECT_GT(best["stages"][0]["terms"]["limit_cycle"].as<double>(), 1.0);
+  EXPECT_FALSE(best["stages"][0]["feasible"].as<bool>());
+  EXPECT_NE(r.out.find("cycle: NO stable cycle found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gaittune cycle " + d + "/grid/best.yaml"), std::string::npos) << r.out;
 }

@@ -176,10 +176,11 @@ TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
 }
 
 // The quick analysis (8 s settling, as the hook) of the stable limit cycle above (DefaultPhaseLogicMakesThe-
-// HandSetTrotAStableLimitCycle): its settled point is still far from x* (the settling run's control grid is not synchronised with
-// TOF, the map's is), so its first strides move by more than the tolerance, but iterated by the map it contracts:
-// converging, and the score is the local max |lambda| at the last iterate, below 1 (the gate the optimiser needs
-// to reward a stable cycle). The multipliers there are near the fixed point's (0.888 measured, full analysis).
+// HandSetTrotAStableLimitCycle): its settled point is still far from x* (the settling run's control grid is not
+// synchronised with TOF, the map's is), so its first strides move by more than the tolerance, but iterated by the map
+// it contracts: converging, and the score is the local max |lambda| at the last iterate, below 1 (the gate the
+// optimiser needs to reward a stable cycle). The multipliers there are near the fixed point's (0.888 measured, full
+// analysis).
 TEST(TrotCycle, QuickScoreOfTheContinuousEventTrotIsItsMultiplier) {
   const CycleAnalysisOptions o = quickOptions();
   const CycleAnalysis a = quickAnalysis("hand.yaml", o);

@@ -12,9 +12,9 @@
 // if converging, 1 + 0.25 log10(1 + rho / 0.01) if not (rho of the last window).
 //
 // Why: a chaotic trot (iterated from the settled point the stride map wanders in a band, rho 1..50; the hand-set
-// 1.5 m/s trot with the grid phase logic, hand_grid.yaml) sits at an arbitrary point of its band, where the local max |lambda|
-// is an erratic number (0.8 .. 4000 measured), sometimes < 1 by chance; its max over W strides stays about the same
-// however long it is iterated, so it fails both tests. A stable cycle need not have converged after the settling
+// 1.5 m/s trot with the grid phase logic, hand_grid.yaml) sits at an arbitrary point of its band, where the local max
+// |lambda| is an erratic number (0.8 .. 4000 measured), sometimes < 1 by chance; its max over W strides stays about the
+// same however long it is iterated, so it fails both tests. A stable cycle need not have converged after the settling
 // run: the settling simulation runs the 1 ms control grid freely, not restarted at every TOF as the stride map
 // does, so it settles on a slightly different orbit (hand.yaml at 1.5 m/s: a stable cycle, max |lambda|
 // 0.888, yet its settled point stays about 2 scaled units from x*, rho 3.4 after 10 s of settling, 2.3 after 30 s).
