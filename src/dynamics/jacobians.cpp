@@ -28,13 +28,12 @@ Vec6 biasAcceleration(const Model& model, const DynamicsWorkspace& ws, int body)
 }
 }  // namespace
 
-void pointJacobianWorld(const Model& model, const DynamicsWorkspace& ws, int frame,
-                        Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> J) {
-  const Frame& fr = model.frames[frame];
-  const Transform& Xb = ws.X0[fr.body];
-  const Vec3 p_W = Xb.r + Xb.E.transpose() * fr.X_body.r;
+void bodyPointJacobianWorld(const Model& model, const DynamicsWorkspace& ws, int body, const Vec3& p_b_B,
+                            Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> J) {
+  const Transform& Xb = ws.X0[body];
+  const Vec3 p_W = Xb.r + Xb.E.transpose() * p_b_B;
   J.setZero();
-  for (int j = fr.body; j > 0; j = model.bodies[j].parent) {
+  for (int j = body; j > 0; j = model.bodies[j].parent) {
     const Body& b = model.bodies[j];
     const Vec6 m_W = ws.X0[j].applyInverse(detail::phi(b));
     J.col(b.vIndex) = m_W.tail<3>() + m_W.head<3>().cross(p_W);
@@ -45,16 +44,30 @@ void pointJacobianWorld(const Model& model, const DynamicsWorkspace& ws, int fra
   }
 }
 
-Vec3 pointBiasAccelerationWorld(const Model& model, const DynamicsWorkspace& ws, int frame) {
-  assert(ws.haveVelocity);
+void pointJacobianWorld(const Model& model, const DynamicsWorkspace& ws, int frame,
+                        Eigen::Ref<Eigen::Matrix<double, 3, Eigen::Dynamic>> J) {
   const Frame& fr = model.frames[frame];
-  const Vec6 a = biasAcceleration(model, ws, fr.body);
-  const Vec6& v = ws.v[fr.body];
-  const Vec3& p = fr.X_body.r;
+  bodyPointJacobianWorld(model, ws, fr.body, fr.X_body.r, J);
+}
+
+Vec3 bodyPointBiasAccelerationWorld(const Model& model, const DynamicsWorkspace& ws, int body, const Vec3& p) {
+  assert(ws.haveVelocity);
+  const Vec6 a = biasAcceleration(model, ws, body);
+  const Vec6& v = ws.v[body];
   const Vec3 w = v.head<3>();
   const Vec3 vp = v.tail<3>() + w.cross(p);
   const Vec3 acc = a.tail<3>() + a.head<3>().cross(p) + w.cross(vp);
-  return ws.X0[fr.body].E.transpose() * acc;
+  return ws.X0[body].E.transpose() * acc;
+}
+
+Vec3 pointBiasAccelerationWorld(const Model& model, const DynamicsWorkspace& ws, int frame) {
+  const Frame& fr = model.frames[frame];
+  return bodyPointBiasAccelerationWorld(model, ws, fr.body, fr.X_body.r);
+}
+
+Vec3 framePointOnBody(const Model& model, const DynamicsWorkspace& ws, int frame, const Vec3& offset_W) {
+  const Frame& fr = model.frames[frame];
+  return fr.X_body.r + ws.X0[fr.body].E * offset_W;
 }
 
 void bodyJacobian(const Model& model, const DynamicsWorkspace& ws, int body,

@@ -40,11 +40,14 @@ Vec6 jointSpaceTerms(const Model& model, ClosedFormWorkspace& ws, const Eigen::R
   return bodyTaskBiasAcceleration(model, ws.dyn, taskBody);
 }
 
-void contactTerms(const Model& model, ClosedFormWorkspace& ws, std::span<const int> frames) {
-  const int m = 3 * static_cast<int>(frames.size());
-  for (size_t k = 0; k < frames.size(); ++k) {
-    pointJacobianWorld(model, ws.dyn, frames[k], ws.Jc.middleRows<3>(3 * k));
-    ws.JcdotNu.segment<3>(3 * k) = pointBiasAccelerationWorld(model, ws.dyn, frames[k]);
+// J_c and Jdot_c nu of each contact point (frame origin + offset, a material point of the frame's body now).
+void contactTerms(const Model& model, ClosedFormWorkspace& ws, const ContactSet& contacts) {
+  const int m = 3 * static_cast<int>(contacts.frames.size());
+  for (size_t k = 0; k < contacts.frames.size(); ++k) {
+    const int body = model.frames[contacts.frames[k]].body;
+    const Vec3 c = framePointOnBody(model, ws.dyn, contacts.frames[k], contacts.offset(k));
+    bodyPointJacobianWorld(model, ws.dyn, body, c, ws.Jc.middleRows<3>(3 * k));
+    ws.JcdotNu.segment<3>(3 * k) = bodyPointBiasAccelerationWorld(model, ws.dyn, body, c);
   }
   auto Y = ws.HinvJcT.leftCols(m);
   Y = ws.Jc.topRows(m).transpose();
@@ -66,7 +69,9 @@ void oscOpenClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen:
   // Eqs. 12, 13, 27: b = JbarT (C + G) - Lambda Jdot_t nu - JbarT J_c^T F_c
   ws.rhs.head(model.nv) = ws.CG;
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
-    pointJacobianWorld(model, ws.dyn, contacts.frames[k], ws.Jc.middleRows<3>(3 * k));
+    const int body = model.frames[contacts.frames[k]].body;
+    const Vec3 c = framePointOnBody(model, ws.dyn, contacts.frames[k], contacts.offset(k));
+    bodyPointJacobianWorld(model, ws.dyn, body, c, ws.Jc.middleRows<3>(3 * k));
     ws.rhs.head(model.nv).noalias() -= ws.Jc.middleRows<3>(3 * k).transpose() * contacts.forcesWorld[k];
   }
   out.b.noalias() = out.JbarT * ws.rhs.head(model.nv);
@@ -74,11 +79,11 @@ void oscOpenClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen:
 }
 
 void oscClosedClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                         const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
-                         OperationalSpace& out, int taskBody) {
-  const int m = 3 * static_cast<int>(contactFrames.size());
+                         const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out,
+                         int taskBody) {
+  const int m = 3 * static_cast<int>(contacts.frames.size());
   const Vec6 JtdotNu = jointSpaceTerms(model, ws, q, nu, taskBody);
-  contactTerms(model, ws, contactFrames);
+  contactTerms(model, ws, contacts);
   auto Y = ws.HinvJcT.leftCols(m);  // H^-1 J_c^T
   // Lambda_c^-1 = J_c H^-1 J_c^T, factored once
   auto LcInv = ws.LambdaCInv.topLeftCorner(m, m);
@@ -105,6 +110,12 @@ void oscClosedClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eige
   out.b.noalias() += out.Lambda * (contactBias - JtdotNu);
 }
 
+void oscClosedClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
+                         OperationalSpace& out, int taskBody) {
+  oscClosedClosedForm(model, ws, q, nu, ContactSet{contactFrames, {}, {}}, out, taskBody);
+}
+
 // The paper's direct method as the equations are written: explicit inverses and dynamic-size temporaries.
 void oscOpenDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out) {
@@ -123,7 +134,8 @@ void oscOpenDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<c
   Eigen::VectorXd Fc(3 * contacts.frames.size());
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
     Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, n);
-    pointJacobianWorld(model, ws, contacts.frames[k], J);
+    const Vec3 c = framePointOnBody(model, ws, contacts.frames[k], contacts.offset(k));
+    bodyPointJacobianWorld(model, ws, model.frames[contacts.frames[k]].body, c, J);
     Jc.middleRows(3 * k, 3) = J;
     Fc.segment(3 * k, 3) = contacts.forcesWorld[k];
   }
@@ -134,8 +146,8 @@ void oscOpenDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<c
 }
 
 void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
-                     OperationalSpace& out) {
+                     const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out) {
+  const std::span<const int> contactFrames = contacts.frames;
   const int n = model.nv, m = 3 * static_cast<int>(contactFrames.size());
   Eigen::VectorXd CG(n);
   nonlinearEffects(model, ws, q, nu, CG);
@@ -149,9 +161,11 @@ void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref
   Eigen::VectorXd JcdotNu(m);
   for (int k = 0; k < static_cast<int>(contactFrames.size()); ++k) {
     Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, n);
-    pointJacobianWorld(model, ws, contactFrames[k], J);
+    const int body = model.frames[contactFrames[k]].body;
+    const Vec3 c = framePointOnBody(model, ws, contactFrames[k], contacts.offset(k));
+    bodyPointJacobianWorld(model, ws, body, c, J);
     Jc.middleRows(3 * k, 3) = J;
-    JcdotNu.segment(3 * k, 3) = pointBiasAccelerationWorld(model, ws, contactFrames[k]);
+    JcdotNu.segment(3 * k, 3) = bodyPointBiasAccelerationWorld(model, ws, body, c);
   }
   const Eigen::MatrixXd LambdaC = (Jc * Hinv * Jc.transpose()).inverse();
   const Eigen::MatrixXd JbarCT = LambdaC * Jc * Hinv;                                     // Eq. 11 for contacts
@@ -163,6 +177,12 @@ void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref
   out.Lambda = Lambda;
   out.JbarT = JtildeT;
   out.b = mu;
+}
+
+void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
+                     OperationalSpace& out) {
+  oscClosedDirect(model, ws, q, nu, ContactSet{contactFrames, {}, {}}, out);
 }
 
 }  // namespace gaittune

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gaittune/dynamics/jacobians.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "joint_subspace.hpp"
 
@@ -36,7 +37,8 @@ void inwardPass(const Model& model, DynamicsWorkspace& ws) {
     // L_i^T y = y - U D Phi^T y (Eq. 37 with K_i = Phi D Phi^T)
     const Vec6 y = ws.pA[i] + ws.IA[i] * ws.zeta[i];
     const Vec6 Lty = y - U * (D * detail::phiDot(b, y));
-    ws.IA[p] += detail::congruence(X, ws.IA[i] - U * (D * U.transpose()), detail::fastAxis(b));  // L^T I^A is I^A - U D U^T
+    ws.IA[p] +=
+        detail::congruence(X, ws.IA[i] - U * (D * U.transpose()), detail::fastAxis(b));  // L^T I^A is I^A - U D U^T
     ws.pA[p] += X.applyTranspose(Lty);
     // B_{p(i)k} := X^T L^T B_ik for k in c*(i): the subtree's columns after i's own.
     const int c0 = b.vIndex + 1;
@@ -71,12 +73,34 @@ void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Re
   initialise(model, ws, q, nu);
   // beta_i = v x* I v - f_i^e with f_i^e = +^{c_i}X_i^T f^e_{c_i} (sign corrected, see header)
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
-    const Frame& fr = model.frames[contacts.frames[k]];
-    const Vec3 f_b = ws.X0[fr.body].E * contacts.forcesWorld[k];
+    const int f = contacts.frames[k];
+    const int body = model.frames[f].body;
+    const Vec3 c = framePointOnBody(model, ws, f, contacts.offset(k));  // the contact point, body coordinates
+    const Vec3 f_b = ws.X0[body].E * contacts.forcesWorld[k];
     Vec6 fe;
-    fe.head<3>() = fr.X_body.r.cross(f_b);
+    fe.head<3>() = c.cross(f_b);
     fe.tail<3>() = f_b;
-    ws.pA[fr.body] -= fe;
+    ws.pA[body] -= fe;
+  }
+  inwardPass(model, ws);
+  outputs(model, ws, out);
+}
+
+void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, double groundMass,
+                        OperationalSpace& out) {
+  initialise(model, ws, q, nu);
+  // Table 2 (Eqs. 46-47): with I_c = M 1 and the spherical contact joint, ^cX_i^T L_c^T I_c ^cX_i is exactly a
+  // point mass M at the contact point; forming it directly avoids the spurious M*eps rotational inertia that
+  // 1 - I_c K_c leaves in floating point.
+  for (size_t k = 0; k < contacts.frames.size(); ++k) {
+    const int f = contacts.frames[k];
+    const int body = model.frames[f].body;
+    const Vec3 c = framePointOnBody(model, ws, f, contacts.offset(k));  // the pinned point, body coordinates
+    ws.IA[body] += pointMassInertia(groundMass, c);
+    const Vec3 Mg = groundMass * (ws.X0[body].E * model.gravity);
+    ws.pA[body].head<3>() += c.cross(Mg);
+    ws.pA[body].tail<3>() += Mg;
   }
   inwardPass(model, ws);
   outputs(model, ws, out);
@@ -85,20 +109,7 @@ void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Re
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
                         double groundMass, OperationalSpace& out) {
-  initialise(model, ws, q, nu);
-  // Table 2 (Eqs. 46-47): with I_c = M 1 and the spherical contact joint, ^cX_i^T L_c^T I_c ^cX_i is exactly a
-  // point mass M at the contact point; forming it directly avoids the spurious M*eps rotational inertia that
-  // 1 - I_c K_c leaves in floating point.
-  for (const int f : contactFrames) {
-    const Frame& fr = model.frames[f];
-    const Vec3& c = fr.X_body.r;
-    ws.IA[fr.body] += pointMassInertia(groundMass, c);
-    const Vec3 Mg = groundMass * (ws.X0[fr.body].E * model.gravity);
-    ws.pA[fr.body].head<3>() += c.cross(Mg);
-    ws.pA[fr.body].tail<3>() += Mg;
-  }
-  inwardPass(model, ws);
-  outputs(model, ws, out);
+  oscClosedRecursive(model, ws, q, nu, ContactSet{contactFrames, {}, {}}, groundMass, out);
 }
 
 }  // namespace gaittune

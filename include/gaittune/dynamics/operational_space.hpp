@@ -23,10 +23,16 @@ struct OperationalSpace {
   explicit OperationalSpace(int nv = 6) : JbarT(6, nv) { JbarT.setZero(); }
 };
 
-// Contacts: point contacts at the origins of named frames; forces are world-frame forces of the ground on the robot.
+// Contacts: point contacts on the bodies of named frames, at each frame's origin plus offsetsWorld[k] (world
+// coordinates; empty: at the origins). A foot sphere of radius r whose frame is its centre touches the ground at
+// -r n (n the ground normal toward the robot): the open chain's force acts there, and there the closed chain pins
+// the foot at this instant (the material point the sphere rolls on, not the centre: a rolling sphere's centre
+// moves). Forces are world-frame forces of the ground on the robot.
 struct ContactSet {
   std::span<const int> frames;
-  std::span<const Vec3> forcesWorld;  // open chain only; same length as frames (may be empty for closed chain)
+  std::span<const Vec3> forcesWorld;        // open chain only; same length as frames (may be empty for closed chain)
+  std::span<const Vec3> offsetsWorld = {};  // empty, or same length as frames: contact point minus frame origin (m)
+  Vec3 offset(size_t k) const { return offsetsWorld.empty() ? Vec3::Zero() : offsetsWorld[k]; }
 };
 
 // Eq. 58: m_min / sqrt(eps_mach), m_min the lightest moving body (the base excluded).

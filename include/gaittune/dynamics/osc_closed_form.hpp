@@ -31,12 +31,18 @@ struct ClosedFormWorkspace {
 void oscOpenClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                        const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out,
                        int taskBody = 0);
+// Contact points: frame origin + ContactSet offset (a material point of the frame's body at this instant).
+void oscClosedClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out,
+                         int taskBody = 0);
 void oscClosedClosedForm(const Model& model, ClosedFormWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
                          OperationalSpace& out, int taskBody = 0);
 
 void oscOpenDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out);
+void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out);
 void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
                      OperationalSpace& out);

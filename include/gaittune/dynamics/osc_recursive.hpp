@@ -13,11 +13,17 @@
 
 namespace gaittune {
 
-// Table 1: Lambda_t, J-bar_t^T, b_t given the measured contact forces in contacts.forcesWorld.
+// Table 1: Lambda_t, J-bar_t^T, b_t given the measured contact forces in contacts.forcesWorld, each acting at its
+// contact point (frame origin + offset: the moment rho x F about the frame origin included).
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out);
 
-// Tables 1+2: Lambda~_t, J~_t^T, b~_t with each contact frame pinned through a ground point mass groundMass.
+// Tables 1+2: Lambda~_t, J~_t^T, b~_t with each contact point (frame origin + offset, forces unused) pinned through
+// a ground point mass groundMass.
+void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, double groundMass,
+                        OperationalSpace& out);
+// The same with the contact points at the frames' origins.
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& nu, std::span<const int> contactFrames,
                         double groundMass, OperationalSpace& out);
