@@ -239,10 +239,17 @@ void TrotController::planTouchdown(int pair, const Vec3& vH, double omegaZ) {
   for (int f : GaitPhaseMachine::kPairFeet[pair]) {
     SwingPlan& s = swing_[f];
     const double y = yBase + (legs_[f].front ? 1 : -1) * p_.kYaw * omegaZ;
-    s.phiTd = std::clamp(std::asin(std::clamp(x / r, -1.0, 1.0)), -p_.maxTdAngle, p_.maxTdAngle);
-    s.aTd = std::clamp(std::asin(std::clamp(y / r, -1.0, 1.0)), -p_.maxTdAngle, p_.maxTdAngle);
+    touchdownAngles(x, y, r, p_.maxTdAngle, s.phiTd, s.aTd);
   }
   telemetry_[14] = x;
+}
+
+// The leg vector (r sin phi, r cos phi sin a, -r cos phi cos a) of legInverse puts the foot x = r sin phi ahead of
+// and y = r cos phi sin a beside the root: phi from x, then a from y on the leg's projection r cos phi (asin(y / r)
+// landed short by 1 - cos phi, 17 % at phi = 0.6 rad).
+void TrotController::touchdownAngles(double x, double y, double r, double maxAngle, double& phi, double& a) {
+  phi = std::clamp(std::asin(std::clamp(x / r, -1.0, 1.0)), -maxAngle, maxAngle);
+  a = std::clamp(std::asin(std::clamp(y / (r * std::cos(phi)), -1.0, 1.0)), -maxAngle, maxAngle);
 }
 
 // Thrust energy for the coming stance from the apex (TOF) height, rate-limited; pitch/roll setpoints.
@@ -535,21 +542,32 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
 void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings& c, Commands& out) {
   const int nj = model_.numJoints();
   std::array<int, 4> frames{};
-  std::array<Vec3, 4> forces{};
+  std::array<Vec3, 4> forces{}, offsets{};
   int n = 0;
+  // The contact point of foot f: its sphere's point along the sensed ground normal, -r n from the centre (the
+  // sphere's lowest point on flat ground; world z when the foot reads no contact).
+  auto contactOffset = [&](int f) {
+    const Vec3 nrm = c.feet[f].inContact ? c.feet[f].normal_W : Vec3::UnitZ();
+    return Vec3(-config_.footRadius * nrm);
+  };
   if (mode_ == StanceMode::OscClosed) {
+    // Pinned at each stance foot's contact point now (the material point the sphere rolls on), not at its centre.
     for (int f : GaitPhaseMachine::kPairFeet[p])
-      if (phase_.footContact(f)) frames[n++] = config_.feet[f];
+      if (phase_.footContact(f)) frames[n] = config_.feet[f], offsets[n++] = contactOffset(f);
     if (n == 0)
-      for (int f : GaitPhaseMachine::kPairFeet[p]) frames[n++] = config_.feet[f];
-    oscClosedRecursive(model_, ws_, x.q, x.nu, std::span<const int>(frames.data(), n), groundMass_, os_);
+      for (int f : GaitPhaseMachine::kPairFeet[p]) frames[n] = config_.feet[f], offsets[n++] = contactOffset(f);
+    const ContactSet cs{std::span<const int>(frames.data(), n), {}, std::span<const Vec3>(offsets.data(), n)};
+    oscClosedRecursive(model_, ws_, x.q, x.nu, cs, groundMass_, os_);
   } else {
+    // The sensed forces at their contact points (their moment about the sphere's centre included).
     for (int f = 0; f < 4; ++f)
       if (c.feet[f].inContact) {
         frames[n] = config_.feet[f];
+        offsets[n] = contactOffset(f);
         forces[n++] = c.feet[f].force_W;
       }
-    ContactSet cs{std::span<const int>(frames.data(), n), std::span<const Vec3>(forces.data(), n)};
+    const ContactSet cs{std::span<const int>(frames.data(), n), std::span<const Vec3>(forces.data(), n),
+                        std::span<const Vec3>(offsets.data(), n)};
     oscOpenRecursive(model_, ws_, x.q, x.nu, cs, os_);
   }
   // Known joint torques: the swing servos (already in out.tau) and every knee's spring.

@@ -643,6 +643,7 @@ void Simulation::readContacts() {
     const Vec3 vp = v + w_W.cross(-config_.footRadius * n);
     c.slipSpeed = (vp - vp.dot(n) * n).norm();
     c.point_W = weight[k] > 0 ? Vec3(pointSum[k] / weight[k]) : centre[k];
+    c.normal_W = n;
     if (!c.inContact) c.slipSpeed = 0;
     I.footSlipping[k] = c.inContact && c.slipSpeed > options_.slipSpeedThreshold;
   }

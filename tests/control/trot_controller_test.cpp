@@ -1,16 +1,19 @@
 // The trot controllers in the Bullet simulation: the three stance controllers each trot 5 s; the stance torques
 // of Eq. 55 realise the commanded task accelerations where J~^T S_st^T has full rank (four feet planted, checked
 // through Bullet's next-step acceleration); with a diagonal pair (rank 4) the torques act as the closed-chain
-// model predicts.
+// model predicts with the feet pinned at their contact points, and the open-chain model with Bullet's forces at those
+// points predicts the torso acceleration; the touchdown angles put the foot where the step controller asks.
 #include "gaittune/control/trot_controller.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cstdio>
 
 #include "gaittune/control/stand_controller.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
+#include "gaittune/model/leg_kinematics.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -104,54 +107,69 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
   const RobotState x = s.state();
   const int nj = r.model.numJoints();
   DynamicsWorkspace ws(r.model);
-  OperationalSpace os(r.model.nv);
-  oscClosedRecursive(r.model, ws, x.q, x.nu, r.config.feet, groundMassHeuristic(r.model), os);
   // Known torques: the knee springs (delta held where it is).
   Eigen::VectorXd tauKnown = Eigen::VectorXd::Zero(nj);
   for (size_t k = 0; k < r.config.knees.size(); ++k) {
     const int j = r.config.knees[k] - 1;
     tauKnown[j] = r.config.spring.torque(x.q[7 + j], x.nu[6 + j], s.kneeDelta()[k]);
   }
-  const auto JT = os.JbarT.rightCols(nj);
-  StanceMatrix A(6, nj);
-  std::vector<int> cols;
-  for (int j = 0; j < nj; ++j) cols.push_back(j);
-  for (int i = 0; i < nj; ++i) A.col(i) = JT.col(cols[i]);
-  const Vec6 xddPassive = os.Lambda.ldlt().solve(JT * tauKnown - os.b);
-  const double w[6] = {1, 1, 1, 1, 1, 1};
-
-  auto realise = [&](const Vec6& xddDesired, TruncatedSolveInfo& info) {
-    const Vec6 rhs = os.Lambda * xddDesired + os.b - JT * tauKnown;
-    StanceVector tau;
-    info = weightedTruncatedSolve(A, rhs, w, 0.01, tau);
-    Commands c;
-    c.resize(r.model, r.config);
-    c.kneeDelta = s.kneeDelta();
-    for (int i = 0; i < nj; ++i) c.tau[cols[i]] = tau[i];
-    s.setState(x);
-    return stepAcceleration(s, c);
-  };
-  TruncatedSolveInfo info;
-  const Vec6 aPassive = realise(xddPassive, info);
-  EXPECT_EQ(info.rank, 6);
   Vec6 delta;
   delta << 3.0, -2.0, 1.5, 0.4, -0.3, 0.5;  // rad/s^2, m/s^2
-  const Vec6 a = realise(xddPassive + delta, info);
-  EXPECT_EQ(info.rank, 6);
+  // Eq. 55 on the closed-chain model with the feet pinned at `contacts`, realised in Bullet from the same state: the
+  // commanded change of acceleration and the absolute acceleration, both checked against Bullet's.
+  struct Result {
+    Vec6 realised, delta, a, desired;
+  };
+  auto run = [&](const ContactSet& contacts) {
+    OperationalSpace os(r.model.nv);
+    oscClosedRecursive(r.model, ws, x.q, x.nu, contacts, groundMassHeuristic(r.model), os);
+    const auto JT = os.JbarT.rightCols(nj);
+    StanceMatrix A(6, nj);
+    for (int i = 0; i < nj; ++i) A.col(i) = JT.col(i);
+    const Vec6 xddPassive = os.Lambda.ldlt().solve(JT * tauKnown - os.b);
+    const double w[6] = {1, 1, 1, 1, 1, 1};
+    auto realise = [&](const Vec6& xddDesired) {
+      const Vec6 rhs = os.Lambda * xddDesired + os.b - JT * tauKnown;
+      StanceVector tau;
+      const TruncatedSolveInfo info = weightedTruncatedSolve(A, rhs, w, 0.01, tau);
+      EXPECT_EQ(info.rank, 6);
+      Commands c;
+      c.resize(r.model, r.config);
+      c.kneeDelta = s.kneeDelta();
+      for (int i = 0; i < nj; ++i) c.tau[i] = tau[i];
+      s.setState(x);
+      return stepAcceleration(s, c);
+    };
+    const Vec6 aPassive = realise(xddPassive);
+    const Vec6 a = realise(xddPassive + delta);
+    return Result{a - aPassive, delta, a, xddPassive + delta};
+  };
+  // The feet pinned at their contact points, -r n from the sphere centres (n Bullet's ground normal), and, for
+  // comparison, at the centres (the placement before issue 12, which needed 5 % and 15 % + 0.05 here).
+  std::vector<Vec3> offsets;
+  for (const ContactReading& f : s.contacts().feet) offsets.push_back(-r.config.footRadius * f.normal_W);
+  const Result res = run({r.config.feet, {}, offsets});
+  const Result centre = run({r.config.feet, {}, {}});
+  auto change = [&](const Result& q) { return (q.realised - q.delta).norm() / q.delta.norm(); };
+  auto absolute = [&](const Result& q) { return (q.a - q.desired).norm() / q.delta.norm(); };
+  std::printf(
+      "  four feet, rel. to |delta|: change off by %.3g, absolute by %.3g at the contact points; %.3g, %.3g at "
+      "the centres\n",
+      change(res), absolute(res), change(centre), absolute(centre));
+  // Measured 5.2e-4 and 6.7e-4 at the contact points.
   // The realised change of acceleration equals the commanded change, component by component.
-  const Vec6 realised = a - aPassive;
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(realised[i], delta[i], 0.05 * delta.norm()) << "component " << i;
-  EXPECT_LT((realised - delta).norm(), 0.05 * delta.norm()) << "realised " << realised.transpose();
-  // And the absolute acceleration is the desired one (Bullet's contact stabilisation adds a small bias).
-  EXPECT_LT((a - (xddPassive + delta)).norm(), 0.15 * delta.norm() + 0.05)
-      << "a " << a.transpose() << "\ndesired " << (xddPassive + delta).transpose();
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(res.realised[i], delta[i], 0.005 * delta.norm()) << "component " << i;
+  EXPECT_LT(change(res), 0.005) << "realised " << res.realised.transpose();
+  // And the absolute acceleration is the desired one.
+  EXPECT_LT(absolute(res), 0.01) << "a " << res.a.transpose() << "\ndesired " << res.desired.transpose();
+  EXPECT_GT(absolute(centre), 2 * absolute(res)) << "the centre-pinned model is the worse one";
 }
 
 // The built-in robot as it is (series-spring knees) and with its knees made direct drives (the controller then
 // emulates the spring and solves Eq. 55 for all six stance joints).
 class KneeActuations : public testing::TestWithParam<KneeActuation> {};
 
-TEST_P(KneeActuations, PairStanceActsAsTheClosedChainModelPredicts) {
+TEST_P(KneeActuations, PairStanceActsAsTheStanceModelsPredict) {
   // One diagonal pair planted (rigid contact), the other retracted in the air: J~^T S_st^T is 6 x 4 (rank 4) with
   // spring knees, 6 x 6 (rank 5: a pair of point feet cannot turn the torso about the line through them) with
   // direct-drive knees. The controller's stance torques change the torso acceleration by
@@ -211,26 +229,107 @@ TEST_P(KneeActuations, PairStanceActsAsTheClosedChainModelPredicts) {
   const Vec6 a0 = stepAcceleration(s, zero);
   s.setState(x1);
   const Vec6 a = stepAcceleration(s, cmd);
-  // Prediction of the closed-chain model for the same feet.
+  // What Bullet applied in that step: joint torques (springs included) and the feet's contact forces and normals.
+  const Eigen::VectorXd tauApplied = s.appliedTorques();
+  const ContactReadings stepContacts = s.contacts();
+  // Prediction of the closed-chain model for the same feet, pinned at their contact points (-r n from the sphere
+  // centres, n Bullet's ground normal: world z here) and, for comparison, at the centres (the old placement).
   const int nj = r.model.numJoints();
   std::vector<int> frames;
-  for (int f : GaitPhaseMachine::kPairFeet[d.pair]) frames.push_back(r.config.feet[f]);
-
-  OperationalSpace os(r.model.nv);
-  oscClosedRecursive(r.model, ws, x1.q, x1.nu, frames, groundMassHeuristic(r.model), os);
-  Eigen::VectorXd dtau = cmd.tau - zero.tau;
-  const Vec6 predicted = os.Lambda.ldlt().solve(os.JbarT.rightCols(nj) * dtau);
+  std::vector<Vec3> offsets;
+  for (int f : GaitPhaseMachine::kPairFeet[d.pair]) {
+    frames.push_back(r.config.feet[f]);
+    offsets.push_back(-r.config.footRadius * s.contacts().feet[f].normal_W);
+  }
+  const Eigen::VectorXd dtau = cmd.tau - zero.tau;
+  auto predictClosed = [&](const ContactSet& cs) {
+    OperationalSpace os(r.model.nv);
+    oscClosedRecursive(r.model, ws, x1.q, x1.nu, cs, groundMassHeuristic(r.model), os);
+    return Vec6(os.Lambda.ldlt().solve(os.JbarT.rightCols(nj) * dtau));
+  };
+  const Vec6 predicted = predictClosed({frames, {}, offsets});
+  const Vec6 predictedCentre = predictClosed({frames, {}, {}});
   EXPECT_GT(predicted.norm(), 0.5) << "the stance torques do something";
-  // 20 %: the model pins the foot sphere's centre, Bullet's sphere rolls on its contact point (measured: 11 %
-  // here, against 5 % for the four-foot case above whose feet hardly rotate).
-  EXPECT_LT((a - a0 - predicted).norm(), 0.2 * predicted.norm())
-      << "realised " << (a - a0).transpose() << "\npredicted " << predicted.transpose();
+  const double err = (a - a0 - predicted).norm() / predicted.norm();
+  const double errCentre = (a - a0 - predictedCentre).norm() / predictedCentre.norm();
+  std::printf("  closed chain, %s knees: prediction error %.3g at the contact points, %.3g at the sphere centres\n",
+              direct ? "direct" : "spring", err, errCentre);
+  // Measured: 0.12 % (spring knees) and 1.2e-5 (direct) pinned at the contact points, against 10.3 % and 0.76 % at
+  // the sphere centres with the same torques (a pinned centre cannot roll; Bullet's sphere rolls on its contact point).
+  // The bound was 20 % with the centres (the old controller's torques: 11 % measured).
+  EXPECT_LT(err, 0.01) << "realised " << (a - a0).transpose() << "\npredicted " << predicted.transpose();
+  EXPECT_GT(errCentre, 2 * err) << "the centre-pinned model is the worse one";
+
+  // The open-chain model (Table 1) with Bullet's forces of that step at the contact points predicts the torso
+  // acceleration itself: Lambda xdd + b(F) = J-bar^T S^T tau.
+  std::vector<int> cf;
+  std::vector<Vec3> forces, cOffsets;
+  for (int f = 0; f < 4; ++f)
+    if (stepContacts.feet[f].inContact) {
+      cf.push_back(r.config.feet[f]);
+      forces.push_back(stepContacts.feet[f].force_W);
+      cOffsets.push_back(-r.config.footRadius * stepContacts.feet[f].normal_W);
+    }
+  ASSERT_EQ(cf.size(), 2u);
+  auto predictOpen = [&](const ContactSet& cs) {
+    OperationalSpace os(r.model.nv);
+    oscOpenRecursive(r.model, ws, x1.q, x1.nu, cs, os);
+    return Vec6(os.Lambda.ldlt().solve(os.JbarT.rightCols(nj) * tauApplied - os.b));
+  };
+  const Vec6 open = predictOpen({cf, forces, cOffsets});
+  const Vec6 openCentre = predictOpen({cf, forces, {}});
+  const double errOpen = (open - a).norm() / a.norm();
+  const double errOpenCentre = (openCentre - a).norm() / a.norm();
+  std::printf(
+      "  open chain, %s knees: prediction error %.3g with the forces at the contact points, %.3g at the "
+      "centres\n",
+      direct ? "direct" : "spring", errOpen, errOpenCentre);
+  // Measured 2.8e-14 (spring) and 1.2e-14 (direct): exact up to round-off, Bullet applies these impulses at these
+  // points; with the forces at the centres (rho x F dropped) 5.4 % and 2.3 %.
+  EXPECT_LT(errOpen, 1e-9) << "Bullet " << a.transpose() << "\nTable 1 " << open.transpose();
+  EXPECT_GT(errOpenCentre, 0.01) << "dropping rho x F is the worse model";
 }
 
 INSTANTIATE_TEST_SUITE_P(Knees, KneeActuations, testing::Values(KneeActuation::Spring, KneeActuation::Direct),
                          [](const auto& i) {
                            return std::string(i.param == KneeActuation::Spring ? "Spring" : "Direct");
                          });
+
+// Lateral foot placement: the touchdown angles of a commanded foot offset (x ahead, y beside the leg's root), put
+// through the controller's leg inverse and the leg's forward kinematics, land the foot at that offset. The old
+// lateral angle asin(y / r) ignored that the leg inverse realises r cos(phi) sin(a): the foot landed at
+// y cos(phi), 17.5 % short at phi = 0.6 rad (measured below on the same grid: worst 1.75e-2 m of 0.1 m).
+TEST(LateralPlacement, LegInverseRealisesTheCommandedOffset) {
+  const sim::LoadedRobot& r = robot();
+  const ControllerParams p;
+  TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.0);
+  const double len = p.legLengthTd;
+  double worst = 0, worstOld = 0;
+  for (int f = 0; f < 4; ++f) {
+    const LegDescription& D = r.config.legs[f];
+    const Vec3 rootOffset = D.root - D.chain.abadOrigin;
+    // The foot relative to the leg's root (torso coordinates = heading frame at zero roll and pitch).
+    auto footAt = [&](double phi, double a) {
+      double qa, qh, qk;
+      c.legInverse(f, Mat3::Identity(), phi, a, len, qa, qh, qk);
+      return Vec3(legFootPosition(D.chain, Vec3(qa, qh, qk)) - rootOffset);
+    };
+    for (double phi0 = -0.6; phi0 <= 0.6 + 1e-12; phi0 += 0.15)
+      for (double y = -0.1; y <= 0.1 + 1e-12; y += 0.025) {
+        const double x = len * std::sin(phi0);
+        double phi, a;
+        TrotController::touchdownAngles(x, y, len, 0.9, phi, a);
+        const Vec3 foot = footAt(phi, a);
+        EXPECT_NEAR(foot.y(), y, 1e-9) << "leg " << f << " phi " << phi0 << " y " << y;
+        EXPECT_NEAR(foot.x(), x, 1e-9) << "leg " << f << " phi " << phi0 << " y " << y;
+        EXPECT_NEAR(foot.norm(), len, 1e-9);
+        worst = std::max(worst, std::abs(foot.y() - y));
+        worstOld = std::max(worstOld, std::abs(footAt(phi, std::asin(y / len)).y() - y));
+      }
+  }
+  std::printf("  lateral placement: worst |y - y_cmd| %.3g m (old asin(y / r): %.3g m)\n", worst, worstOld);
+  EXPECT_GT(worstOld, 0.01) << "the old formula lands short (the grid reaches the 17 % case)";
+}
 
 TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
   sim::LoadedRobot r = robot();

@@ -1,9 +1,12 @@
 // The hybrid trot controller of the paper's Fig. 6 (Sec. 5): a gait phase machine, a Raibert-style step
 // controller at top of flight, PD swing servos planned in leg angle / leg length, and one of three stance
 // (torso) controllers:
-//   osc-closed  Eqs. 49, 51-55 with Lambda~_t, J~_t^T, b~_t of the closed-chain recursive algorithm (Table 2)
+//   osc-closed  Eqs. 49, 51-55 with Lambda~_t, J~_t^T, b~_t of the closed-chain recursive algorithm (Table 2), each
+//               stance foot pinned at its contact point (the sphere's point -r n from its centre, n the sensed
+//               ground normal: the lowest point on flat ground), where the sphere rolls
 //   osc-open    the same with Lambda_t, J-bar_t^T, b_t of the open-chain algorithm fed with the measured ground
-//               forces (Eq. 50; its printed J~ read as the open-chain J-bar, the only one Table 1 provides)
+//               forces at those contact points (Eq. 50; its printed J~ read as the open-chain J-bar, the only one
+//               Table 1 provides)
 //   hip-torque  the baseline of Sec. 5.2, Eqs. 56-57 (ab/ad on roll, hip swing on pitch, per stance leg)
 //
 // Legs: RobotConfig::legs (model/robot_description.hpp), any quadruped's kinematics; knee quantities in flexion.
@@ -94,6 +97,17 @@ class TrotController final : public Controller, private detail::TrotBinding {
 
   static StanceMode modeFromName(const std::string& name);  // InputError for an unknown name
 
+  // Touchdown leg angle phi and lateral angle a (each clamped to +-maxAngle) that put the foot x ahead of and y
+  // beside the leg's root at leg length r (heading frame), as legInverse realises them: x = r sin phi,
+  // y = r cos phi sin a.
+  static void touchdownAngles(double x, double y, double r, double maxAngle, double& phi, double& a);
+  // Joint angles that put foot `leg` at leg angle phi, lateral angle a and length r from its root: the foot at
+  // (r sin phi, r cos phi sin a, -r cos phi cos a) in the heading frame, Rrp the torso's roll and pitch (heading <-
+  // torso without yaw; identity: the angles in torso coordinates); now: the state whose joint angles start Newton
+  // on a leg that is not in-line (else the stand pose).
+  void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk,
+                  const RobotState* now = nullptr) const;
+
   // Stride maps (cycle layer) treat robot + controller as one state: the controller's continuous memory that
   // outlives a top of flight (speed integral, thrust energy, swing start points, delta actuator model, phase clocks
   // as ages before `time`), its names, and the left-right mirror of the whole controller state (lf <-> rf,
@@ -124,8 +138,6 @@ class TrotController final : public Controller, private detail::TrotBinding {
   };
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
   double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;
-  void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk,
-                  const RobotState* now = nullptr) const;
   double kneeFlexion(int leg, double qKnee) const;
   void planTouchdown(int pair, const Vec3& vH, double omegaZ);
   bool direct_ = false;     // direct-drive knees (RobotConfig::kneeActuation)

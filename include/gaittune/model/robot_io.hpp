@@ -25,12 +25,14 @@
 namespace gaittune {
 
 // One foot's contact this step. Forces are world-frame forces of the ground ON the robot (N), summed over the
-// foot's contact points; the force is the solver's impulse over the step divided by dt.
+// foot's contact points; the force is the solver's impulse over the step divided by dt. A foot sphere of radius r
+// touches the ground at its centre - r normal_W.
 struct ContactReading {
   bool inContact = false;
-  Vec3 force_W = Vec3::Zero();  // ground reaction force on the robot, world frame (N)
-  Vec3 point_W = Vec3::Zero();  // contact point (on the ground side), world frame (m); the foot centre if none
-  double slipSpeed = 0;         // tangential speed of the foot's contact point relative to the ground (m/s)
+  Vec3 force_W = Vec3::Zero();    // ground reaction force on the robot, world frame (N)
+  Vec3 point_W = Vec3::Zero();    // contact point (on the ground side), world frame (m); the foot centre if none
+  Vec3 normal_W = Vec3::UnitZ();  // unit ground normal at the contact, toward the robot (world z if none)
+  double slipSpeed = 0;           // tangential speed of the foot's contact point relative to the ground (m/s)
 };
 
 struct ContactReadings {
