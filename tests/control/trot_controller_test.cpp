@@ -156,7 +156,7 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
       "  four feet, rel. to |delta|: change off by %.3g, absolute by %.3g at the contact points; %.3g, %.3g at "
       "the centres\n",
       change(res), absolute(res), change(centre), absolute(centre));
-  // Measured 5.2e-4 and 6.7e-4 at the contact points.
+  // Measured 5.2e-4 and 6.7e-4 at the contact points, 4.4e-2 and 4.3e-2 at the centres.
   // The realised change of acceleration equals the commanded change, component by component.
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(res.realised[i], delta[i], 0.005 * delta.norm()) << "component " << i;
   EXPECT_LT(change(res), 0.005) << "realised " << res.realised.transpose();
@@ -254,7 +254,7 @@ TEST_P(KneeActuations, PairStanceActsAsTheStanceModelsPredict) {
   const double errCentre = (a - a0 - predictedCentre).norm() / predictedCentre.norm();
   std::printf("  closed chain, %s knees: prediction error %.3g at the contact points, %.3g at the sphere centres\n",
               direct ? "direct" : "spring", err, errCentre);
-  // Measured: 0.12 % (spring knees) and 1.2e-5 (direct) pinned at the contact points, against 10.3 % and 0.76 % at
+  // Measured: 0.12 % (spring knees) and 2.7e-5 (direct) pinned at the contact points, against 10.3 % and 0.53 % at
   // the sphere centres with the same torques (a pinned centre cannot roll; Bullet's sphere rolls on its contact point).
   // The bound was 20 % with the centres (the old controller's torques: 11 % measured).
   EXPECT_LT(err, 0.01) << "realised " << (a - a0).transpose() << "\npredicted " << predicted.transpose();
@@ -284,8 +284,8 @@ TEST_P(KneeActuations, PairStanceActsAsTheStanceModelsPredict) {
       "  open chain, %s knees: prediction error %.3g with the forces at the contact points, %.3g at the "
       "centres\n",
       direct ? "direct" : "spring", errOpen, errOpenCentre);
-  // Measured 2.8e-14 (spring) and 1.2e-14 (direct): exact up to round-off, Bullet applies these impulses at these
-  // points; with the forces at the centres (rho x F dropped) 5.4 % and 2.3 %.
+  // Measured 2.8e-14 (spring) and 1.3e-14 (direct): exact up to round-off, Bullet applies these impulses at these
+  // points; with the forces at the centres (rho x F dropped) 5.4 % and 2.0 %.
   EXPECT_LT(errOpen, 1e-9) << "Bullet " << a.transpose() << "\nTable 1 " << open.transpose();
   EXPECT_GT(errOpenCentre, 0.01) << "dropping rho x F is the worse model";
 }
