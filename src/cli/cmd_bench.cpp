@@ -105,6 +105,8 @@ RobotState syntheticStance(const Model& m, const std::vector<int>& contacts) {
 }
 
 int run(const Options& o) {
+  requireInputFile(o.model, "--model", "a URDF file");
+  requireOutputFolder(o.out, "--out");
   const Model model = loadUrdf(o.model);
   const TrotRanges ranges = readTrotRanges(model, o.model);
   const std::vector<int> contacts = frameIndices(model, splitList(o.contacts), "--contacts");

@@ -37,6 +37,7 @@ int run(const Options& o) {
   double speed = o.speed;
   std::string outDir = o.out;
   if (!o.best.empty()) {
+    requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
     const tune::BestFile best = tune::loadBest(o.best);
     const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
     int stage = o.stage;
@@ -58,6 +59,7 @@ int run(const Options& o) {
     if (outDir.empty()) outDir = (std::filesystem::path(o.best).parent_path() / "cycle").string();
   } else {
     if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
+    requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
     params = ControllerParams::load(o.params);
     modelPath = o.model;
     configPath = sim::robotConfigPathFor(o.model);
@@ -65,6 +67,7 @@ int run(const Options& o) {
     if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
     if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
   }
+  requireOutputFolder(outDir, "--out");
   const StanceMode mode = TrotController::modeFromName(controller);
   const sim::LoadedRobot robot = sim::loadRobot(modelPath, configPath);
   const Model& model = robot.model;

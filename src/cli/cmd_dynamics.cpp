@@ -27,6 +27,8 @@ nlohmann::json oscJson(const OperationalSpace& os, const char* jName) {
 }
 
 int run(const Options& o) {
+  requireInputFile(o.model, "--model", "a URDF file");
+  requireInputFile(o.state, "--state", "a state JSON file (include/gaittune/io/state_file.hpp)");
   Model original = loadUrdf(o.model);
   io::StateFile sf = io::readStateFile(o.state, original);
   const std::vector<std::string> contactNames = splitList(o.contacts);

@@ -16,6 +16,8 @@ struct Options {
 
 int run(const Options& o) {
   const tune::ExportFormat f = tune::exportFormat(o.format);
+  requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
+  if (!o.out.empty() && o.out != "-") requireOutputFile(o.out, "-o");
   const std::string text = tune::exportGains(tune::loadBest(o.best), f);
   if (o.out.empty() || o.out == "-")
     std::cout << text;

@@ -37,11 +37,13 @@ int run(const Options& o) {
   if (o.controller != "osc-closed" && o.controller != "osc-open" && o.controller != "hip-torque")
     throw InputError("", "--controller", "osc-closed, osc-open or hip-torque (got '" + o.controller + "')");
   if (o.budget < 10 || o.budget > 100000) throw InputError("", "--budget", "10 to 100000 evaluations");
+  requireYamlFile(o.robot, "--robot", "a robot YAML (gaittune robot init writes one)");
+  const std::string out = o.out.empty() ? "problem.yaml" : o.out;
+  if (out != "-") requireOutputFile(out, "-o");
   const sim::LoadedRobot robot = sim::loadRobotYaml(o.robot);
   if (robot.config.legs.size() != 4) throw InputError(o.robot, "feet", "a quadruped (" + robot.config.legsError + ")");
   const double reach = sim::robotScale(robot).reach;
   const double froude = o.speed * o.speed / (9.81 * reach);
-  const std::string out = o.out.empty() ? "problem.yaml" : o.out;
   if (out != "-" && std::filesystem::exists(out) && !o.force)
     throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
   namespace fs = std::filesystem;

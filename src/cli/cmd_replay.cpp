@@ -21,6 +21,7 @@ struct Options {
 };
 
 int run(const Options& o) {
+  requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
   const tune::BestFile best = tune::loadBest(o.best);
   tune::ReplayOptions ro;
   ro.stage = o.stage;
@@ -36,6 +37,7 @@ int run(const Options& o) {
     if (o.perturbSeed >= 0) name += "_seed" + std::to_string(o.perturbSeed);
     ro.outDir = (std::filesystem::path(o.best).parent_path() / name).string();
   }
+  requireOutputFolder(ro.outDir, "--out");
   const tune::ReplayResult r = tune::replayBest(best, o.best, ro);
   std::cout << r.report << "\n-> " << ro.outDir << "\n";
   if (r.checked && !r.reproduced) {

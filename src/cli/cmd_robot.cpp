@@ -30,8 +30,9 @@ int runInit(const InitOptions& o) {
     throw InputError("", "--foot-radius", "a radius in (0, 0.5) m");
   if (o.knee != "direct" && o.knee != "spring")
     throw InputError("", "--knee", "direct or spring (got '" + o.knee + "')");
-  if (!std::filesystem::is_regular_file(o.urdf)) throw InputError(o.urdf, "", "an existing URDF file");
+  requireInputFile(o.urdf, "urdf", "an existing URDF file");
   const std::string out = o.out.empty() ? std::filesystem::path(o.urdf).replace_extension(".yaml").string() : o.out;
+  if (out != "-") requireOutputFile(out, "-o");
   if (out != "-" && std::filesystem::exists(out) && !o.force)
     throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
   sim::RobotInitOptions io;
@@ -59,6 +60,7 @@ struct CheckOptions {
 
 int runCheck(const CheckOptions& o) {
   if (!(o.duration > 0 && o.duration <= 600)) throw InputError("", "--duration", "a duration in (0, 600] s");
+  requireYamlFile(o.yaml, "robot", "a robot YAML (gaittune robot init writes one)");
   const sim::LoadedRobot robot = sim::loadRobotYaml(o.yaml);
   const ControllerContext ctx{robot.model, robot.config, 1000, "", 0};
   auto stand = makeController("stand", ctx);

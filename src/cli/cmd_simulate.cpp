@@ -1,6 +1,7 @@
 // gaittune simulate: run a controller in the Bullet simulation, write trajectory.csv and summary.json.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -30,13 +31,21 @@ struct Options {
 int run(const Options& o) {
   if (!o.robot.empty() && (!o.model.empty() || !o.config.empty()))
     throw InputError("", "--robot", "either --robot (a robot YAML naming its URDF) or --model [--robot-config]");
+  if (!o.robot.empty()) requireYamlFile(o.robot, "--robot", "a robot YAML (gaittune robot init writes one)");
+  if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
+  if (!o.config.empty()) requireYamlFile(o.config, "--robot-config", "a robot YAML");
+  if (!o.params.empty())
+    requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
+  if (o.out.empty()) throw InputError("", "--out", "an output folder");
+  requireOutputFolder(o.out, "--out");
   const std::string modelPath = !o.robot.empty()  ? sim::urdfOfRobotYaml(o.robot)
                                 : o.model.empty() ? defaultModelPath()
                                                   : o.model;
+  if (o.robot.empty() && o.config.empty() && std::filesystem::exists(sim::robotConfigPathFor(modelPath)))
+    requireYamlFile(sim::robotConfigPathFor(modelPath), "--robot-config", "the robot YAML beside the URDF");
   const sim::LoadedRobot robot = sim::loadRobot(modelPath, o.robot.empty() ? o.config : o.robot);
   const Model& model = robot.model;
   const RobotConfig& cfg = robot.config;
-  if (o.out.empty()) throw InputError("", "--out", "an output folder");
 
   ControllerContext ctx{model, cfg, o.rate, o.params, o.speed};
   std::unique_ptr<Controller> controller;  // before the world is built: bad names fail fast

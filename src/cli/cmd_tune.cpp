@@ -66,8 +66,10 @@ std::string clock(double s) {
 int run(const Options& o) {
   if (o.threads < 0) throw InputError("", "--threads", "0 (all cores) or a positive number of threads");
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
+  requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
   const tune::Problem problem = tune::loadProblem(o.problem);
   const std::string out = o.out.empty() ? sourceDir() + "/outputs/" + problem.name : o.out;
+  requireOutputFolder(out, "--out");
   const std::string store = out + "/study.sqlite";
   // A study is never replaced or moved aside silently: --resume needs one, a new run needs none (or --fresh).
   if (o.resume && !std::filesystem::exists(store))

@@ -61,6 +61,8 @@ RobotState midStance(const Model& model, DynamicsWorkspace& ws, const TrotRanges
 }
 
 int run(const Options& o) {
+  requireInputFile(o.model, "--model", "a URDF file");
+  requireOutputFolder(o.out, "--out");
   const Model model = loadUrdf(o.model);
   const TrotRanges ranges = readTrotRanges(model, o.model);
   const std::vector<int> contacts = frameIndices(model, splitList(o.contacts), "--contacts");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/strict_yaml.hpp"
 #include "gaittune/model/model.hpp"
 
 namespace gaittune::cli {
@@ -64,7 +65,9 @@ inline TrotRanges readTrotRanges(const Model& model, const std::string& urdf) {
   TrotRanges r{Eigen::VectorXd::Zero(nj), Eigen::VectorXd::Zero(nj), Eigen::VectorXd::Zero(nj)};
   YAML::Node root;
   try {
-    root = YAML::LoadFile(yaml);
+    root = io::loadYamlFile(yaml);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError(yaml, "", std::string("cannot read the model's YAML (trot_ranges, stand_pose): ") + e.what());
   }

@@ -43,6 +43,8 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
 }
 
 std::string readFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, "", "a file (this is a directory)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot read file (missing or unreadable)");
   std::ostringstream ss;

@@ -1,7 +1,10 @@
 #include "gaittune/io/state_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
@@ -51,13 +54,47 @@ void jointField(const json& j, const std::string& src, const std::string& field,
 }  // namespace
 
 StateFile parseStateJson(const std::string& text, const std::string& src, const Model& model) {
+  // nlohmann keeps the last of a repeated key silently: the parse callback refuses a key seen twice in one object,
+  // and remembers where the parser is (a number overflow, 1e400, carries no position of its own).
+  struct Level {
+    std::set<std::string> keys;
+    std::string key;
+  };
+  std::vector<Level> levels;
+  auto path = [&]() {
+    std::string p;
+    for (const Level& l : levels)
+      if (!l.key.empty()) p += (p.empty() ? "" : ".") + l.key;
+    return p;
+  };
+  const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
+    if (ev == json::parse_event_t::object_start || ev == json::parse_event_t::array_start) {
+      levels.emplace_back();
+    } else if (ev == json::parse_event_t::object_end || ev == json::parse_event_t::array_end) {
+      if (!levels.empty()) levels.pop_back();
+    } else if (ev == json::parse_event_t::key && !levels.empty()) {
+      const std::string k = parsed.get<std::string>();
+      levels.back().key = k;
+      if (!levels.back().keys.insert(k).second)
+        throw InputError(src, path(), "each key once in an object (it repeats)");
+    }
+    return true;
+  };
   json j;
   try {
-    j = json::parse(text);
+    j = json::parse(text, cb);
   } catch (const json::parse_error& e) {
-    throw InputError(src, "", std::string("not valid JSON: ") + e.what());
+    const size_t at = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const long long line = 1 + std::count(text.begin(), text.begin() + static_cast<long long>(at), '\n');
+    const size_t nl = at > 0 ? text.rfind('\n', at - 1) : std::string::npos;
+    const long long column = nl == std::string::npos ? static_cast<long long>(at) + 1 : static_cast<long long>(at - nl);
+    throw InputError(src, "line " + std::to_string(line) + ", column " + std::to_string(column),
+                     std::string("valid JSON (") + e.what() + ")");
+  } catch (const json::exception& e) {
+    throw InputError(src, path().empty() ? "(top level)" : path(),
+                     std::string("a finite number within double range (") + e.what() + ")");
   }
-  if (!j.is_object()) throw InputError(src, "", "expected a JSON object");
+  if (!j.is_object()) throw InputError(src, "(top level)", "a JSON object");
   static const char* known[] = {"base_position",   "base_orientation_wxyz", "base_velocity_body",
                                 "joint_positions", "joint_velocities",      "contact_forces_world"};
   for (auto it = j.begin(); it != j.end(); ++it) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/common/utf8.hpp"
 
 namespace gaittune {
 namespace {
@@ -392,6 +393,7 @@ class Builder {
 }  // namespace
 
 Model loadUrdfString(const std::string& xml, const std::string& sourceName) {
+  requireUtf8(xml, sourceName);  // TinyXML would report "Error reading Attributes" without a line
   std::vector<std::string> messages;
   const urdf::ModelInterfaceSharedPtr parsed = parseCaptured(xml, messages);
   const XmlScan scan = scanXml(xml);

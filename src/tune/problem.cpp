@@ -10,6 +10,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/strict_yaml.hpp"
 #include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/robot_init.hpp"
@@ -293,13 +294,9 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   p.dir = std::filesystem::path(p.file).parent_path().string();
   p.text = text;
   Reader r{path};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    r.fail("", std::string("valid YAML (") + e.what() + ")");
-  }
-  if (!root || !root.IsMap()) r.fail("", "a map with name, model, controller, parameters, scenarios, ...");
+  // UTF-8, no key twice, no alias bomb, YAML syntax: InputError naming the line or the field.
+  const YAML::Node root = io::loadYaml(text, path);
+  if (!root || !root.IsMap()) r.fail("(top level)", "a map with name, model, controller, parameters, scenarios, ...");
   r.keys(root, "", kTopKeys);
 
   p.name = r.string(root["name"], "name", "a problem name (letters, digits, '.', '_', '-'), used as outputs/<name>");
@@ -316,17 +313,19 @@ Problem parseProblem(const std::string& text, const std::string& path) {
         resolve(p.dir, r.string(root["robot"], "robot", "the robot YAML (path relative to the problem file)"));
     if (!std::filesystem::is_regular_file(p.robotConfig))
       r.fail("robot", "an existing robot YAML, relative to the problem file (no file " + p.robotConfig + ")");
+    io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
     p.model = sim::urdfOfRobotYaml(p.robotConfig);
   } else {
     p.model = resolve(p.dir, r.string(root["model"], "model",
                                       "the robot's URDF, or robot: a robot YAML (paths relative to the problem file)"));
-    if (!std::filesystem::exists(p.model))
+    if (!std::filesystem::is_regular_file(p.model))
       r.fail("model", "an existing URDF file, relative to the problem file (no file " + p.model + ")");
     p.robotConfig = root["robot_config"]
                         ? resolve(p.dir, r.string(root["robot_config"], "robot_config", "the robot's YAML"))
                         : sim::robotConfigPathFor(p.model);
-    if (!std::filesystem::exists(p.robotConfig))
+    if (!std::filesystem::is_regular_file(p.robotConfig))
       r.fail("robot_config", "an existing robot YAML, relative to the problem file (no file " + p.robotConfig + ")");
+    io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
   }
   // scaling: robot -- parameter values and bounds are written for the reference robot (the built-in quadruped) and
   // scaled to this robot by mass, leg reach and stand height (ControllerParams::scaledTo).
@@ -358,8 +357,9 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   if (root["simulation"]) readSimulation(r, root["simulation"], p);
   if (root["base_params"]) {
     p.baseParamsFile = resolve(p.dir, r.string(root["base_params"], "base_params", "a controller parameter file"));
-    if (!std::filesystem::exists(p.baseParamsFile))
+    if (!std::filesystem::is_regular_file(p.baseParamsFile))
       r.fail("base_params", "an existing controller parameter file (no file " + p.baseParamsFile + ")");
+    io::checkYamlText(io::readFile(p.baseParamsFile), p.baseParamsFile);
     p.base = ControllerParams::load(p.baseParamsFile);
   }
   // base_values: parameters fixed at a value (not tuned) on top of base_params.

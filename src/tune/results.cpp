@@ -14,6 +14,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
+#include "gaittune/io/strict_yaml.hpp"
 #include "gaittune/sim/run_output.hpp"
 
 namespace gaittune::tune {
@@ -186,13 +187,8 @@ std::string bestToYaml(const BestFile& b) {
 }
 
 BestFile loadBest(const std::string& path) {
-  const std::string text = io::readFile(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("valid YAML (") + e.what() + ")");
-  }
+  // UTF-8, no key twice, no alias bomb, YAML syntax: InputError naming the line or the field.
+  const YAML::Node root = io::loadYamlFile(path);
   auto req = [&](const YAML::Node& n, const std::string& field) {
     if (!n) throw InputError(path, field, "present (a best.yaml written by gaittune tune)");
     return n;
@@ -231,9 +227,17 @@ BestFile loadBest(const std::string& path) {
     b.projectVersion = req(root["project_version"], "project_version").as<std::string>();
     b.seed = req(root["seed"], "seed").as<std::uint64_t>();
     b.controller = req(root["controller"], "controller").as<std::string>();
+    if (b.controller != "osc-closed" && b.controller != "osc-open" && b.controller != "hip-torque")
+      throw InputError(path, "controller", "osc-closed, osc-open or hip-torque (got '" + b.controller + "')");
     b.algorithm = root["algorithm"] ? root["algorithm"].as<std::string>() : "";
     b.created = root["created_utc"] ? root["created_utc"].as<std::string>() : "";
     b.problemText = req(root["problem_text"], "problem_text").as<std::string>();
+    // The embedded problem is read again by replay, cycle and export: its text must be strict YAML too.
+    try {
+      io::checkYamlText(b.problemText, "problem_text");
+    } catch (const InputError& e) {
+      throw InputError(path, "problem_text", std::string("the problem's text as tune wrote it: ") + e.what());
+    }
     const YAML::Node stages = req(root["stages"], "stages");
     if (!stages.IsSequence() || stages.size() == 0) throw InputError(path, "stages", "a non-empty list");
     for (size_t i = 0; i < stages.size(); ++i) {

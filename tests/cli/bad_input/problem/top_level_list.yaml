@@ -1,0 +1,2 @@
+- name: tiny
+- controller: osc-closed
