@@ -14,6 +14,7 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/tune/results.hpp"
+#include "gaittune/tune/study_store.hpp"
 #include "gaittune/tune/tuner.hpp"
 
 namespace gaittune::cli {
@@ -21,12 +22,14 @@ namespace gaittune::cli {
 namespace {
 
 std::atomic<bool> gStop{false};
+std::atomic<int> gSignal{0};  // the signal that stopped the run (SIGINT: Ctrl-C, SIGTERM: kill, a service manager)
 extern "C" void onSignal(int sig) {
-  if (gStop.load()) {  // a second Ctrl-C: leave now (the store is consistent after every commit)
+  if (gStop.load()) {  // a second signal: leave now (the store is consistent after every commit)
     std::signal(sig, SIG_DFL);
     std::raise(sig);
     return;
   }
+  gSignal.store(sig);
   gStop.store(true);
 }
 
@@ -71,24 +74,29 @@ int run(const Options& o) {
   const std::string out = o.out.empty() ? sourceDir() + "/outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
   const std::string store = out + "/study.sqlite";
+  // One tune per study (tune::StudyLock): a study in use is refused before anything else is looked at.
+  tune::StudyLock::refuseIfInUse(store);
   // A study is never replaced or moved aside silently: --resume needs one, a new run needs none (or --fresh).
   if (o.resume && !std::filesystem::exists(store))
     throw InputError(store, "--resume",
                      "an existing study store to continue (none there: check --out, or run without --resume to start "
                      "a new study)");
-  if (!o.resume && std::filesystem::exists(store)) {
-    if (!o.fresh)
-      throw InputError(store, "--resume",
-                       "no study here for a new run: pass --resume to continue it, --out DIR for a new study "
-                       "elsewhere, or --fresh to move it to a numbered backup and start again");
+  if (!o.resume && std::filesystem::exists(store) && !o.fresh)
+    throw InputError(store, "--resume",
+                     "no study here for a new run: pass --resume to continue it, --out DIR for a new study "
+                     "elsewhere, or --fresh to move it to a numbered backup and start again");
+  // Held until this process ends, however it ends; taken before --fresh moves anything. A tune that started
+  // between the check above and here makes this throw the same "in use" error.
+  const tune::StudyLock lock(store);
+  if (!o.resume && o.fresh && std::filesystem::exists(store)) {
     const std::string backup = backupName(store);
     std::filesystem::rename(store, backup);
     for (const char* ext : {"-wal", "-shm"})
       if (std::filesystem::exists(store + ext)) std::filesystem::rename(store + ext, backup + ext);
     std::cerr << "tune: --fresh: moved the previous study " << store << " to " << backup << "\n";
   }
-  std::filesystem::create_directories(out);
   gStop.store(false);
+  gSignal.store(0);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
@@ -122,11 +130,24 @@ int run(const Options& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   const tune::BestFile best = tune::makeBest(problem, sum, GAITTUNE_VERSION);
-  tune::writeTuneOutputs(problem, sum, best, out);
+  try {
+    tune::writeTuneOutputs(problem, sum, best, out);
+  } catch (const std::exception& e) {
+    // Every evaluation is already committed: say so, and how to get the outputs once the folder is fixed.
+    std::cerr << "gaittune: error: cannot write the outputs in " << out << ": " << e.what()
+              << "\ntune: the study store " << store << " is intact (every evaluation committed); once " << out
+              << " can be written, write the outputs without simulating again: " << continueCommand(o, out) << "\n";
+    return 1;
+  }
   std::cout << sum.briefReport() << "\n-> " << out << "/best.yaml, summary.md, convergence.csv\n";
   if (sum.interrupted) {
-    std::cerr << "tune: interrupted; everything so far is saved. Continue with: " << continueCommand(o, out) << "\n";
-    return 130;
+    const int sig = gSignal.load();
+    std::cerr << "tune: interrupted"
+              << (sig == SIGTERM  ? " (SIGTERM)"
+                  : sig == SIGINT ? " (Ctrl-C)"
+                                  : "")
+              << "; everything so far is saved. Continue with: " << continueCommand(o, out) << "\n";
+    return 128 + (sig > 0 ? sig : SIGINT);  // 130 for Ctrl-C, 143 for SIGTERM
   }
   if (!sum.error.empty()) throw std::runtime_error("an evaluation failed: " + sum.error);
   return 0;

@@ -1,7 +1,11 @@
 #include "gaittune/tune/study_store.hpp"
 
 #include <SQLiteCpp/SQLiteCpp.h>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -143,6 +147,58 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
 }
 
 StudyStore::~StudyStore() = default;
+
+namespace {
+
+// Tries the lock on an open descriptor: true if taken, false if another process holds it.
+bool tryLock(int fd, const std::string& path) {
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return true;
+  const int err = errno;
+  if (err != EWOULDBLOCK) throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
+  return false;
+}
+
+[[noreturn]] void inUse(int fd, const std::string& storePath, const std::string& path) {
+  char buf[32] = {};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  ::close(fd);
+  std::string pid = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string();
+  while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+  throw InputError(storePath, "--out",
+                   "a study no other tune is using (it is in use: another gaittune tune" +
+                       (pid.empty() ? "" : " (pid " + pid + ")") + " holds " + path +
+                       "; wait for it to finish, or use another --out)");
+}
+
+}  // namespace
+
+StudyLock::StudyLock(const std::string& storePath) {
+  const std::string path = lockPath(storePath);
+  io::ensureDirectory(std::filesystem::path(path).parent_path().string());
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open the study lock " + path + ": " + std::strerror(errno));
+  if (!tryLock(fd_, path)) {
+    const int fd = fd_;
+    fd_ = -1;
+    inUse(fd, storePath, path);
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) == 0) {
+    [[maybe_unused]] const ssize_t w = ::pwrite(fd_, pid.data(), pid.size(), 0);
+  }
+}
+
+void StudyLock::refuseIfInUse(const std::string& storePath) {
+  const std::string path = lockPath(storePath);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // no lock file: nobody has ever tuned here
+  if (!tryLock(fd, path)) inUse(fd, storePath, path);
+  ::close(fd);  // it was free (closing releases the probe's lock)
+}
+
+StudyLock::~StudyLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the flock
+}
 
 std::string StudyStore::meta(const std::string& k) const {
   SQLite::Statement q(*db_, "SELECT value FROM study WHERE key = ?");

@@ -9,7 +9,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <cstring>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -261,6 +263,126 @@ TEST(TuneCli, MalformedProblemExitsTwoWithTheField) {
   EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --out " + d + "/out > " + d + "/log 2>&1"), 2);
   const std::string log = readText(d + "/log");
   EXPECT_NE(log.find(d + "/p.yaml: parameters[0].scale: linear or log"), std::string::npos) << log;
+}
+
+// A second tune on a study in use is refused (exit 2, "in use", the holder's pid) without touching it: neither
+// --resume nor --fresh (which would move the store) gets past the lock; the first run completes undisturbed.
+TEST(TuneCli, SecondTuneOnAStudyInUseIsRefusedAndTheFirstCompletes) {
+  const std::string d = freshDir("lock");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 14"}}));
+  const pid_t first = startTune(d + "/p.yaml", d + "/out", {"--threads", "1"});
+  ASSERT_TRUE(waitForEvaluations(first, d + "/out/study.sqlite", 1)) << readText(d + "/out.log");
+  for (const char* mode : {"--resume", "--fresh"}) {
+    const std::string log = d + "/second.log";
+    const auto t0 = std::chrono::steady_clock::now();
+    const int code = run(kBin + " tune " + d + "/p.yaml --out " + d + "/out " + mode + " --quiet > " + log + " 2>&1");
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    int st = 0;
+    ASSERT_EQ(waitpid(first, &st, WNOHANG), 0) << "the first tune ended before the second was tried: test nothing";
+    EXPECT_EQ(code, 2) << mode << ": " << readText(log);
+    EXPECT_NE(readText(log).find(d + "/out/study.sqlite: --out: a study no other tune is using (it is in use"),
+              std::string::npos)
+        << readText(log);
+    EXPECT_NE(readText(log).find("pid " + std::to_string(first)), std::string::npos) << readText(log);
+    EXPECT_LT(s, 5) << "refused at once";
+  }
+  EXPECT_FALSE(std::filesystem::exists(d + "/out/study.sqlite.1")) << "--fresh moved the study in use";
+  EXPECT_EQ(waitExit(first), 0) << readText(d + "/out.log");
+  // Undisturbed: every evaluation simulated once by the first tune and stored once.
+  const long long n = storedEvaluations(d + "/out/study.sqlite");
+  EXPECT_GT(n, 6);
+  EXPECT_EQ(simulatedCalls(d + "/out/convergence.csv"), n);
+  // The lock dies with its holder: once the first has ended, a resume is accepted (and simulates nothing).
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out", {"--resume", "--threads", "1"})), 0)
+      << readText(d + "/out.log");
+  EXPECT_EQ(simulatedCalls(d + "/out/convergence.csv"), 0);
+}
+
+// best.yaml from "stages:" on (the header has the creation time) without the lines of the four wall-clock timings of
+// each run's summary (real_time_factor, wall_s, bullet/controller_us_per_step): what was simulated, not how fast.
+std::string stagesWithoutTimings(const std::string& path) {
+  const std::string t = fileBytes(path);
+  std::istringstream in(t.substr(std::min(t.size(), t.find("stages:"))));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    const auto k = line.find_first_not_of(' ');
+    bool timing = false;
+    for (const char* key : {"real_time_factor:", "wall_s:", "bullet_us_per_step:", "controller_us_per_step:"})
+      timing |= k != std::string::npos && line.compare(k, std::strlen(key), key) == 0;
+    if (!timing) out += line + "\n";
+  }
+  return out;
+}
+
+// SIGTERM (kill, a service manager, a CI timeout) is Ctrl-C: the evaluation in progress finishes, everything is saved,
+// the hint to continue is printed, exit 143 (128 + SIGTERM); --resume then ends on the uninterrupted run's best.
+TEST(TuneCli, SigtermSavesPrintsTheHintAndResumesToTheSameBest) {
+  const std::string d = freshDir("sigterm");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 14"}}));
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/ref", {"--threads", "1"})), 0) << readText(d + "/ref.log");
+  const long long total = storedEvaluations(d + "/ref/study.sqlite");
+
+  const pid_t pid = startTune(d + "/p.yaml", d + "/run", {"--threads", "1"});
+  ASSERT_TRUE(waitForEvaluations(pid, d + "/run/study.sqlite", 3)) << readText(d + "/run.log");
+  kill(pid, SIGTERM);
+  EXPECT_EQ(waitExit(pid), 143) << readText(d + "/run.log");
+  const std::string log = readText(d + "/run.log");
+  EXPECT_NE(log.find("interrupted (SIGTERM); everything so far is saved. Continue with: gaittune tune " + d +
+                     "/p.yaml --resume --out " + d + "/run --threads 1\n"),
+            std::string::npos)
+      << log;
+  const long long before = storedEvaluations(d + "/run/study.sqlite");
+  EXPECT_GE(before, 3);
+  EXPECT_LT(before, total) << "terminated too late to test anything";
+  EXPECT_EQ(simulatedCalls(d + "/run/convergence.csv"), before) << "every finished evaluation logged and stored";
+
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", {"--resume", "--threads", "1"})), 0)
+      << readText(d + "/run.log");
+  EXPECT_EQ(storedEvaluations(d + "/run/study.sqlite"), total);
+  EXPECT_EQ(simulatedCalls(d + "/run/convergence.csv"), total - before) << "nothing simulated twice";
+  const Best ra = readBest(d + "/ref/best.yaml"), rb = readBest(d + "/run/best.yaml");
+  EXPECT_EQ(ra.objective, rb.objective);
+  EXPECT_EQ(ra.call, rb.call);
+  EXPECT_EQ(ra.tuned, rb.tuned);
+  EXPECT_EQ(stagesWithoutTimings(d + "/ref/best.yaml"), stagesWithoutTimings(d + "/run/best.yaml"))
+      << "best.yaml's stages are bit-identical (but for the wall-clock timings of each run)";
+}
+
+// An output folder that cannot be made is refused before anything runs; outputs that cannot be written after the
+// search leave the store intact, say so, and the hinted --resume writes them without simulating anything again.
+TEST(TuneCli, UnwritableOutputsLeaveTheStoreIntact) {
+  const std::string d = freshDir("unwritable");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 4"}}));
+  writeText(d + "/file", "a regular file\n");
+  // Tests run as root, which ignores a read-only mode: a folder under a regular file cannot be made by anyone.
+  EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --out " + d + "/file/out > " + d + "/log 2>&1"), 2);
+  EXPECT_NE(readText(d + "/log").find(d + "/file/out: --out: an output folder that can be created"), std::string::npos)
+      << readText(d + "/log");
+  EXPECT_EQ(fileBytes(d + "/file"), "a regular file\n");
+
+  // best.yaml's temporary is a folder: the search runs, every evaluation is committed, writing best.yaml fails.
+  std::filesystem::create_directories(d + "/out/best.yaml.tmp");
+  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out", {"--threads", "1"})), 1) << readText(d + "/out.log");
+  const std::string log = readText(d + "/out.log");
+  EXPECT_NE(log.find("cannot write the outputs in " + d + "/out"), std::string::npos) << log;
+  EXPECT_NE(log.find("the study store " + d + "/out/study.sqlite is intact"), std::string::npos) << log;
+  EXPECT_NE(log.find("gaittune tune " + d + "/p.yaml --resume --out " + d + "/out --threads 1"), std::string::npos)
+      << log;
+  const long long n = storedEvaluations(d + "/out/study.sqlite");
+  EXPECT_GE(n, 3);
+  {
+    SQLite::Database db(d + "/out/study.sqlite", SQLite::OPEN_READONLY);
+    SQLite::Statement q(db, "PRAGMA integrity_check");
+    ASSERT_TRUE(q.executeStep());
+    EXPECT_EQ(q.getColumn(0).getString(), "ok");
+  }
+  EXPECT_FALSE(std::filesystem::exists(d + "/out/best.yaml"));
+  std::filesystem::remove(d + "/out/best.yaml.tmp");
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/out", {"--resume", "--threads", "1"})), 0)
+      << readText(d + "/out.log");
+  EXPECT_TRUE(std::filesystem::exists(d + "/out/best.yaml"));
+  EXPECT_EQ(simulatedCalls(d + "/out/convergence.csv"), 0) << "the outputs came from the store alone";
+  EXPECT_EQ(storedEvaluations(d + "/out/study.sqlite"), n);
 }
 
 }  // namespace

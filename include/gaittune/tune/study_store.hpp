@@ -31,6 +31,26 @@ class Database;
 
 namespace gaittune::tune {
 
+// An advisory lock (flock(2)) on <store>.lock beside the store, held while one tune uses the study: a second tune
+// on the same study is refused (InputError, exit 2) before it reads, moves or writes anything, instead of
+// interleaving its commits with the first's. The kernel drops the lock with the descriptor, so it is released
+// however the holder ends (kill -9 included) and a stale lock file never blocks anyone. The file keeps the
+// holder's pid for the message; it is left in place (removing it could race with a new holder).
+class StudyLock {
+ public:
+  explicit StudyLock(const std::string& storePath);  // creates the folder and <store>.lock if needed
+  ~StudyLock();
+  StudyLock(const StudyLock&) = delete;
+  StudyLock& operator=(const StudyLock&) = delete;
+  static std::string lockPath(const std::string& storePath) { return storePath + ".lock"; }
+  // Throws the same InputError when another process holds the lock, creating nothing (for the checks that come
+  // before the lock is taken and must write nothing when they refuse).
+  static void refuseIfInUse(const std::string& storePath);
+
+ private:
+  int fd_ = -1;
+};
+
 class StudyStore {
  public:
   // Opens (creating if needed) the database. meta: key/values written on creation; an existing store whose
