@@ -149,6 +149,11 @@ foreach(dir ${test_dirs})
   endif()
 endforeach()
 
+# kill -9 at 5 seeded random moments of a small tune, resumed each time: the final best.yaml must be bit-identical.
+add_test(NAME kill9_resume COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill9_resume.sh --bin $<TARGET_FILE:gaittune>
+                                   --trials 5 --seed 1)
+set_tests_properties(kill9_resume PROPERTIES TIMEOUT 180)
+
 file(GLOB bench_srcs CONFIGURE_DEPENDS bench/*.cpp)
 if(bench_srcs)
   add_executable(gaittune_bench ${bench_srcs})

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# kill -9 a small tune at N random moments (seeded), resuming it each time, and check that the final best.yaml is
+# bit-identical to an uninterrupted run's (its stages, minus the wall-clock timings of each run: see stages()) and
+# that the
+# search made exactly the uninterrupted run's calls, in the same order, with the same objectives (convergence.csv).
+# Usage: scripts/kill9_resume.sh [--bin build/gaittune] [--trials N (5)] [--seed S (1)] [--evaluations E (30)]
+# Exit 0: every trial identical; 1: a difference (printed); 2: bad usage.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+src=$PWD
+bin=build/gaittune trials=5 seed=1 evals=30
+while (($#)); do
+  case "$1" in
+    --bin) bin="$2"; shift ;;
+    --trials) trials="$2"; shift ;;
+    --seed) seed="$2"; shift ;;
+    --evaluations) evals="$2"; shift ;;
+    *) echo "kill9_resume: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[[ -x "$bin" ]] || { echo "kill9_resume: no binary $bin (build it, or pass --bin)" >&2; exit 2; }
+[[ "$trials" =~ ^[0-9]+$ && "$seed" =~ ^[0-9]+$ && "$evals" =~ ^[0-9]+$ ]] || { echo "kill9_resume: numbers" >&2; exit 2; }
+bin=$(realpath "$bin")
+work=$(mktemp -d "${TMPDIR:-/tmp}/gaittune_kill9_XXXXXX")
+[[ -n "${GAITTUNE_KEEP_TEST_DIRS:-}" ]] || trap 'rm -rf "$work"' EXIT
+
+# The tests' tiny problem (problems/tiny.yaml) with absolute paths and E evaluations.
+sed -e "s|\.\./models/quadruped.urdf|$src/models/quadruped.urdf|" -e "s|params/hand.yaml|$src/problems/params/hand.yaml|" \
+  -e "s|max_evaluations: 6|max_evaluations: $evals|" problems/tiny.yaml >"$work/p.yaml"
+
+stored() {  # evaluations in the store (sqlite3's shell if installed; only for the log)
+  if [[ -f "$1" ]] && command -v sqlite3 >/dev/null; then
+    sqlite3 "file:$1?mode=ro" "SELECT count(*) FROM evaluations" 2>/dev/null || echo "?"
+  else
+    echo "?"
+  fi
+}
+calls() { cut -d, -f1-7 "$1"; }  # convergence.csv without the cached and wall_s columns
+# best.yaml from its stages on, without the four wall-clock measurements of each run's summary (real_time_factor,
+# wall_s, bullet/controller_us_per_step: how fast this machine was, not what was simulated). Everything else
+# (parameters, objectives, terms, every other metric) must match bit for bit.
+stages() {
+  sed -n '/^stages:/,$p' "$1" | grep -Ev '^ *(real_time_factor|wall_s|bullet_us_per_step|controller_us_per_step):'
+}
+
+t0=$(date +%s.%N)
+"$bin" tune "$work/p.yaml" --out "$work/ref" --quiet --threads 1 >/dev/null 2>"$work/ref.log" ||
+  { echo "kill9_resume: the uninterrupted run failed:"; cat "$work/ref.log"; exit 1; }
+ref_s=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+ref_calls=$(($(wc -l <"$work/ref/convergence.csv") - 1))
+ref_n=$(stored "$work/ref/study.sqlite")  # distinct points (a call at a point already evaluated is not stored again)
+[[ "$ref_n" =~ ^[0-9]+$ ]] || ref_n=$ref_calls
+echo "kill9_resume: uninterrupted: $ref_calls calls, $ref_n evaluations stored, in ${ref_s} s; $trials kill -9 trials (seed $seed)"
+
+RANDOM=$seed
+kills=0
+for ((k = 1; k <= trials; ++k)); do
+  mode=()
+  [[ -f "$work/run/study.sqlite" ]] && mode=(--resume)
+  "$bin" tune "$work/p.yaml" --out "$work/run" --quiet --threads 1 "${mode[@]}" >/dev/null 2>>"$work/run.log" &
+  pid=$!
+  # A moment within what is left of the run (the reference's duration scaled by the evaluations not yet stored,
+  # plus 0.5 s for the outputs): before the store exists, mid-search, or while the outputs are written are all fair
+  # game. $RANDOM is drawn here, not in a subshell (bash reseeds it in subshells).
+  r=$RANDOM
+  have=$(stored "$work/run/study.sqlite")
+  [[ "$have" =~ ^[0-9]+$ ]] || have=0
+  delay=$(awk -v t="$ref_s" -v n="$ref_n" -v h="$have" -v r="$r" \
+    'BEGIN { left = t * (n - h) / n; if (left < 0) left = 0; printf "%.3f", 0.05 + (left + 0.5) * r / 32768 }')
+  sleep "$delay"
+  if kill -9 "$pid" 2>/dev/null; then
+    kills=$((kills + 1))
+    wait "$pid" 2>/dev/null || true
+    echo "  trial $k: kill -9 after ${delay} s, $(stored "$work/run/study.sqlite") evaluations stored"
+  else
+    wait "$pid" || { echo "kill9_resume: trial $k: the tune failed:"; tail -5 "$work/run.log"; exit 1; }
+    echo "  trial $k: finished before the kill at ${delay} s"
+  fi
+done
+mode=()
+[[ -f "$work/run/study.sqlite" ]] && mode=(--resume)
+"$bin" tune "$work/p.yaml" --out "$work/run" --quiet --threads 1 "${mode[@]}" >/dev/null 2>>"$work/run.log" ||
+  { echo "kill9_resume: the final resume failed:"; tail -5 "$work/run.log"; exit 1; }
+
+fail=0
+if ! diff <(stages "$work/ref/best.yaml") <(stages "$work/run/best.yaml") >"$work/best.diff"; then
+  echo "kill9_resume: best.yaml differs from the uninterrupted run's:"; head -20 "$work/best.diff"; fail=1
+fi
+if ! diff <(calls "$work/ref/convergence.csv") <(calls "$work/run/convergence.csv") >"$work/calls.diff"; then
+  echo "kill9_resume: the evaluations (convergence.csv) differ:"; head -10 "$work/calls.diff"; fail=1
+fi
+((fail == 0)) && echo "kill9_resume: $kills kill -9 of $trials trials, final best.yaml bit-identical, $ref_calls calls identical"
+exit $fail
