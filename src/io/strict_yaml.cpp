@@ -31,13 +31,13 @@ class Checker : public YAML::EventHandler {
       throw InputError(file_, where(m), "one YAML document (a second '---' document would be ignored)");
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override { leaf(m, anchor, "", 1); }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override { leaf(m, anchor, "", 1, false); }
   void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
-    leaf(m, anchor, value, 1);
+    leaf(m, anchor, value, 1, false);
   }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) override {
     const auto it = sizes_.find(anchor);
-    leaf(m, 0, "(alias)", it == sizes_.end() ? 1 : it->second);
+    leaf(m, 0, "(alias)", it == sizes_.end() ? 1 : it->second, true);
   }
   void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
@@ -104,9 +104,10 @@ class Checker : public YAML::EventHandler {
     if (!stack_.empty()) stack_.back().size = std::min(stack_.back().size + n, kMaxYamlNodes + 1);
   }
 
-  void leaf(const YAML::Mark& m, YAML::anchor_t anchor, const std::string& value, long long n) {
+  // A scalar, null or alias node of n expanded nodes. An alias used as a key is not checked for repeats.
+  void leaf(const YAML::Mark& m, YAML::anchor_t anchor, const std::string& value, long long n, bool alias) {
     const bool isKey = !stack_.empty() && stack_.back().map && stack_.back().keyNext;
-    child(m, isKey ? &value : nullptr);
+    child(m, isKey && !alias ? &value : nullptr);
     add(m, n);
     if (anchor) sizes_[anchor] = n;
   }
