@@ -6,9 +6,9 @@
 //
 // Cases: truncated and non-UTF-8 files, YAML alias bombs (and an XML entity bomb), duplicate keys, huge numbers
 // (1e400), NaN/Inf as text, negative durations, unknown enum values, unknown keys, paths that are folders, outputs
-// under a regular file. Kinds: problem (tune), best (replay, cycle, export), params (simulate --params, cycle
-// --params), robot (simulate --robot, robot check, problem init), urdf (simulate --model, robot init, verify,
-// dynamics), state (dynamics), and command-line values.
+// under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), params (simulate
+// --params, cycle --params, robustness --params), robot (simulate --robot, robot check, problem init), urdf
+// (simulate --model, robot init, verify, dynamics), state (dynamics), and command-line values.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -90,6 +90,9 @@ const Case kCases[] = {
     {"best schema", "cycle {C}/best/schema_2.yaml --out {O}/cycle", "best/schema_2.yaml", "schema", "1 (got 2)"},
     {"best missing stages", "export {C}/best/no_stages.yaml", "best/no_stages.yaml", "stages", "present"},
     {"best bad embedded problem", "replay {C}/best/bad_problem_text.yaml --out {O}/replay", "best/bad_problem_text.yaml", "problem_text", "each key once"},
+    {"robustness best duplicate key", "robustness {C}/best/duplicate_key.yaml --out {O}/robustness", "best/duplicate_key.yaml", "stages[0].objective", "each key once"},
+    {"robustness --params alias bomb", "robustness --params {C}/params/alias_bomb.yaml --speed 1 --out {O}/robustness", "params/alias_bomb.yaml", "line", "alias"},
+    {"robustness --out under a file", "robustness {O}/best.yaml --out {O}/best.yaml/robustness", "best.yaml/robustness", "--out", "is a file"},
     {"replay best is a folder", "replay {C}/best --out {O}/replay", "bad_input/best", "best", "directory"},
     {"replay --out under a file", "replay {O}/best.yaml --out {O}/best.yaml/replay", "best.yaml/replay", "--out", "is a file"},
     {"cycle --out under a file", "cycle {O}/best.yaml --out {O}/summary.md/cycle", "summary.md/cycle", "--out", "is a file"},
