@@ -57,6 +57,7 @@ int run(const Options& o) {
   std::string outDir = o.out;
   if (!o.best.empty()) {
     if (!o.params.empty()) throw InputError("", "--params", "either a best.yaml or --params, not both");
+    requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
     const tune::BestFile best = tune::loadBest(o.best);
     problem = tune::parseProblem(best.problemText, best.problemFile);
     int stage = o.stage;
@@ -78,6 +79,8 @@ int run(const Options& o) {
     if (!std::isfinite(o.speed)) throw InputError("", "--speed", "a commanded speed with --params");
     if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
     TrotController::modeFromName(o.controller);  // a trot controller, else exit 2
+    requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
+    if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
     params = ControllerParams::load(o.params);
     problem.name = "robustness";
     problem.model = o.model.empty() ? defaultModelPath() : o.model;
@@ -90,6 +93,7 @@ int run(const Options& o) {
     nominal.seeds = {0};
     problem.scenarios = {nominal};
   }
+  requireOutputFolder(outDir, "--out");  // before the probes (minutes of simulation)
   if (std::isfinite(o.warmup)) nominal.warmup = o.warmup;
 
   auto progress = [](const tune::RobustnessKindResult& k) {
