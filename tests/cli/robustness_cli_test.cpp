@@ -22,23 +22,23 @@ using gaittune::tune::testing::readText;
 TEST(RobustnessCli, HandSetTrotLimitsAreWrittenWithTheirBrackets) {
   const std::string out = freshTempDir("robustness") + "/out";
   const auto r = runCli("robustness --params " + kSrc + "/problems/params/hand.yaml --speed 1.5 --warmup 2 " +
-                        "--duration 2 --tolerance 0.2 --kinds friction,uphill --threads 2 --no-plots --out " + out);
+                        "--duration 2 --tolerance 0.2 --kinds rough,uphill --threads 2 --no-plots --out " + out);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("robustness: friction: limit"), std::string::npos) << "progress per kind\n" << r.out;
+  EXPECT_NE(r.out.find("robustness: rough: limit"), std::string::npos) << "progress per kind\n" << r.out;
   EXPECT_NE(r.out.find("| uphill |"), std::string::npos) << r.out;
-  for (const char* f : {"robustness.json", "robustness.md", "probes_friction.csv", "probes_uphill.csv"})
+  for (const char* f : {"robustness.json", "robustness.md", "probes_rough.csv", "probes_uphill.csv"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   const auto j = nlohmann::json::parse(readText(out + "/robustness.json"));
   EXPECT_FALSE(j["nominal_fell"].get<bool>());
   ASSERT_EQ(j["kinds"].size(), 2u);
-  EXPECT_EQ(j["kinds"][0]["kind"], "friction");
+  EXPECT_EQ(j["kinds"][0]["kind"], "rough");
   EXPECT_EQ(j["kinds"][1]["kind"], "uphill");
   EXPECT_EQ(j["kinds"][1]["unit"], "rad");
   EXPECT_NEAR(j["kinds"][1]["limit_deg"].get<double>(), j["kinds"][1]["limit"].get<double>() * 180 / M_PI, 1e-9);
   for (const auto& k : j["kinds"]) {
     SCOPED_TRACE(k["kind"].get<std::string>());
     EXPECT_GT(k["evaluations"].get<int>(), 2);
-    ASSERT_FALSE(k["survived_max"].get<bool>()) << "neither maximum (friction 0.1, 0.5 rad) is survivable";
+    ASSERT_FALSE(k["survived_max"].get<bool>()) << "neither maximum (0.1 m rough ground, 0.5 rad) is survivable";
     const double lo = k["bracket"][0], hi = k["bracket"][1];
     EXPECT_EQ(k["limit"].get<double>(), lo);
     bool survivedLo = false, fellHi = false;
@@ -62,7 +62,8 @@ TEST(RobustnessCli, BestYamlDefaultsBesideItAndANominalThatFallsExitsThree) {
   EXPECT_TRUE(fs::exists(dir + "/study/robustness/robustness.json")) << r.out;
 
   const std::string out = dir + "/lateral";
-  const auto f = runCli("robustness --params " + kSrc + "/problems/params/hand_lateral.yaml --speed 1.5 " +
+  // The 3.6 m/s tuning problems' start falls after 4 steps (2.7 s).
+  const auto f = runCli("robustness --params " + kSrc + "/problems/params/trot-3.6-start.yaml --speed 3.6 " +
                         "--warmup 2 --duration 2 --out " + out);
   EXPECT_EQ(f.code, 3) << f.out;
   EXPECT_NE(f.out.find("the nominal trot (no disturbance) falls"), std::string::npos) << f.out;

@@ -84,9 +84,10 @@ TEST(RobustnessScenarios, MassScale) {
   EXPECT_TRUE(falls(line("mass_scale", 2)));
 }
 
-// Lighter is where this trot is least monotonic (measured, 1.5 m/s): 0.875 of the mass falls after 6.2 s, 0.75
-// and 0.5 trot on through 8 s. The fall needs the longer run (8 s).
-TEST(RobustnessScenarios, LighterFallsLaterAndNotMonotonically) {
+// Lighter (measured, 1.5 m/s, with the contact-point stance model): no mass scale from 0.9 down to 0.5 falls
+// within 8 s (before that model, 0.875 fell after 6.2 s while 0.75 and 0.5 trotted on), so the lighter axis reports
+// ">= max" for this trot; what this guards is that a lighter robot is simulated lighter and still trots.
+TEST(RobustnessScenarios, LighterSurvivesDownToHalfTheMass) {
   const std::string eight = "duration_s: 8\n";
   auto fallsIn8 = [&](double m) {
     std::string t = problemText(line("mass_scale", m));
@@ -98,13 +99,16 @@ TEST(RobustnessScenarios, LighterFallsLaterAndNotMonotonically) {
     return ev.runOne(hand(), ev.runs().at(0)).summary.fell;
   };
   EXPECT_FALSE(fallsIn8(0.98));
-  EXPECT_TRUE(fallsIn8(0.875));
-  EXPECT_FALSE(fallsIn8(0.5)) << "if the half-mass robot falls now, the docs' non-monotonic example is stale";
+  EXPECT_FALSE(fallsIn8(0.875));
+  EXPECT_FALSE(fallsIn8(0.5));
 }
 
+// Measured with the contact-point stance model: 0.15 and 0.2 of the friction fall at 3.1-3.3 s, 0.3 and 0.1 do
+// not: at 0.1 (static 0.075) the feet slide and the trot stalls without any fall criterion firing (height,
+// attitude, body contact), so "survives" there does not mean "trots" (docs/robustness.md).
 TEST(RobustnessScenarios, Friction) {
   EXPECT_FALSE(falls(line("friction_scale", 0.98)));
-  EXPECT_TRUE(falls(line("friction_scale", 0.1)));
+  EXPECT_TRUE(falls(line("friction_scale", 0.2)));
 }
 
 TEST(RobustnessScenarios, Slopes) {
@@ -155,8 +159,7 @@ TEST(Robustness, EachLimitIsBracketedBySurvivedAndFallenProbesAndIndependentOfTh
   const Scenario nominal = robustnessNominal(p);
   ASSERT_EQ(nominal.warmup, kWarmup);
   ASSERT_EQ(nominal.speed, 1.5);
-  const std::vector<DisturbanceKind> kinds{DisturbanceKind::LateralPush, DisturbanceKind::Friction,
-                                           DisturbanceKind::Downhill};
+  const std::vector<DisturbanceKind> kinds{DisturbanceKind::Uphill, DisturbanceKind::Rough, DisturbanceKind::Downhill};
   int finished = 0;
   const RobustnessSummary a =
       analyseRobustness(p, hand(), nominal, quickOptions(kinds, 2), [&](const RobustnessKindResult&) { ++finished; });
@@ -183,18 +186,15 @@ TEST(Robustness, EachLimitIsBracketedBySurvivedAndFallenProbesAndIndependentOfTh
       EXPECT_TRUE(falls(probeLines(k.axis.kind, s.bracketHi))) << "at " << s.bracketHi;
     }
   }
-  // The lateral push is reported for the weaker side, as a magnitude.
+  // (The two-sided pushes are not in this list: with the contact-point stance model this trot survives a 2000 N
+  // push on one side for the 2 s that follow it here, so no bracket; tests/cli covers a push's report.)
   const RobustnessKindResult& lat = a.kinds[0];
-  ASSERT_EQ(lat.sides.size(), 2u);
-  EXPECT_EQ(lat.limit(), std::min(std::abs(lat.sides[0].limit), std::abs(lat.sides[1].limit)) *
-                             (lat.sides[lat.worst].limit < 0 ? -1 : 1));
-  EXPECT_GT(lat.sides[0].limit, 0);
-  EXPECT_LT(lat.sides[1].limit, 0);
 
   // One thread: the same probes, bit for bit.
-  const RobustnessSummary b = analyseRobustness(p, hand(), nominal, quickOptions({DisturbanceKind::LateralPush}, 1));
+  const RobustnessSummary b = analyseRobustness(p, hand(), nominal, quickOptions({DisturbanceKind::Uphill}, 1));
   ASSERT_EQ(b.kinds.size(), 1u);
-  for (size_t s = 0; s < 2; ++s) {
+  ASSERT_EQ(b.kinds[0].sides.size(), lat.sides.size());
+  for (size_t s = 0; s < lat.sides.size(); ++s) {
     ASSERT_EQ(b.kinds[0].sides[s].probes.size(), lat.sides[s].probes.size());
     for (size_t i = 0; i < lat.sides[s].probes.size(); ++i) {
       EXPECT_EQ(b.kinds[0].sides[s].probes[i].value, lat.sides[s].probes[i].value);
@@ -207,8 +207,8 @@ TEST(Robustness, EachLimitIsBracketedBySurvivedAndFallenProbesAndIndependentOfTh
 
 TEST(Robustness, ANominalThatFallsIsReportedAndNothingIsBracketed) {
   // The trot on ice from the start: the nominal of this problem falls.
-  const Problem p = parseProblem(problemText(line("friction_scale", 0.1)), "/tmp/robustness_test.yaml");
-  Scenario nominal = p.scenarios.at(0);  // keeps the friction: a nominal that falls
+  const Problem p = parseProblem(problemText(line("friction_scale", 0.2)), "/tmp/robustness_test.yaml");
+  Scenario nominal = p.scenarios.at(0);  // keeps the friction: a nominal that falls (at 3.1 s, measured)
   const RobustnessSummary s = analyseRobustness(p, hand(), nominal, quickOptions({DisturbanceKind::Heavier}, 1));
   EXPECT_TRUE(s.nominalFell);
   EXPECT_FALSE(s.nominal.survived);
