@@ -25,18 +25,19 @@ find_package(Threads REQUIRED)
 # TBB: the robustness analysis runs its independent bisections (and their seeds) as nested parallel tasks.
 find_package(TBB REQUIRED)
 
-# Bullet in double precision: the define must match the *-float64 libraries or memory is silently corrupted.
-find_path(BULLET_INCLUDE_DIR btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)
-foreach(lib BulletDynamics BulletCollision LinearMath BulletInverseDynamics BulletInverseDynamicsUtils)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Bullet in double precision (gaittune::bullet_float64); the installed package defines it the same way.
+include(${CMAKE_SOURCE_DIR}/cmake/gaittuneBullet.cmake)
+if(NOT gaittune_BULLET_FOUND)
+  message(FATAL_ERROR "Bullet in double precision not found (Debian: libbullet-dev, libbullet-extras-dev)")
+endif()
+foreach(lib BulletInverseDynamics BulletInverseDynamicsUtils)
   find_library(BULLET_${lib}_LIBRARY NAMES ${lib}-float64 REQUIRED)
 endforeach()
-add_library(bullet_float64 INTERFACE)
-target_include_directories(bullet_float64 SYSTEM INTERFACE ${BULLET_INCLUDE_DIR})
-target_compile_definitions(bullet_float64 INTERFACE BT_USE_DOUBLE_PRECISION)
-target_link_libraries(bullet_float64 INTERFACE ${BULLET_BulletDynamics_LIBRARY} ${BULLET_BulletCollision_LIBRARY}
-                                               ${BULLET_LinearMath_LIBRARY})
 add_library(bullet_inverse_dynamics INTERFACE)
-target_link_libraries(bullet_inverse_dynamics INTERFACE bullet_float64 ${BULLET_BulletInverseDynamicsUtils_LIBRARY}
+target_link_libraries(bullet_inverse_dynamics INTERFACE gaittune::bullet_float64 ${BULLET_BulletInverseDynamicsUtils_LIBRARY}
                                                         ${BULLET_BulletInverseDynamics_LIBRARY})
 
 find_package(NLopt QUIET)
@@ -53,7 +54,8 @@ if(GAITTUNE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Layers, each a static library that only links the layers below it (see ../shared/design.md).
+# Layers, each a static library that only links the layers below it (CONTRIBUTING.md). Installed and exported
+# as gaittune::<layer> (gaittune::dynamics, ...); the same names work inside this build as aliases.
 function(gaittune_layer name)
   set(srcs)
   foreach(dir ${ARGN})
@@ -61,7 +63,13 @@ function(gaittune_layer name)
     list(APPEND srcs ${s})
   endforeach()
   add_library(${name} STATIC ${srcs})
-  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  string(REPLACE "gaittune_" "" short ${name})
+  add_library(gaittune::${short} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${short})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  # the public headers use C++20 (std::span, concepts): a consumer gets the standard with the target
+  target_compile_features(${name} PUBLIC cxx_std_20)
   target_compile_options(${name} PRIVATE ${GAITTUNE_WARNINGS} ${GAITTUNE_OPT_FLAGS})
   target_compile_options(${name} PUBLIC ${GAITTUNE_OPT_FLAGS})
 endfunction()
@@ -76,7 +84,7 @@ set(GAITTUNE_LIBS gaittune_dynamics gaittune_io)
 file(GLOB_RECURSE _sim_srcs CONFIGURE_DEPENDS src/sim/*.cpp)
 if(_sim_srcs)
   gaittune_layer(gaittune_sim sim)
-  target_link_libraries(gaittune_sim PUBLIC gaittune_dynamics gaittune_io bullet_float64 yaml-cpp)
+  target_link_libraries(gaittune_sim PUBLIC gaittune_dynamics gaittune_io gaittune::bullet_float64 yaml-cpp)
   list(APPEND GAITTUNE_LIBS gaittune_sim)
 endif()
 file(GLOB_RECURSE _control_srcs CONFIGURE_DEPENDS src/control/*.cpp)
@@ -115,13 +123,38 @@ add_executable(gaittune ${cli_srcs})
 add_dependencies(gaittune code_hash)
 target_include_directories(gaittune PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(gaittune PRIVATE ${GAITTUNE_WARNINGS})
+# An installed gaittune finds its models from its own location (bin/../share/gaittune); the build-tree binary,
+# which has no such folder beside it, uses the source tree.
+set(GAITTUNE_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/gaittune)
+file(RELATIVE_PATH GAITTUNE_DATA_FROM_BINDIR /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${GAITTUNE_INSTALL_DATADIR})
 target_compile_definitions(gaittune PRIVATE GAITTUNE_VERSION="${PROJECT_VERSION}"
-                                            GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                            GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                            GAITTUNE_DATA_FROM_BINDIR="${GAITTUNE_DATA_FROM_BINDIR}")
 target_link_libraries(gaittune PRIVATE gaittune_lib CLI11::CLI11)
 if(TARGET bullet_inverse_dynamics)
   target_link_libraries(gaittune PRIVATE benchmark::benchmark)
 endif()
 set_target_properties(gaittune PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# cmake --install build --prefix P: the binary, the layers' static libraries and headers, the CMake package
+# (find_package(gaittune) -> gaittune::dynamics ...), gaittune.pc (the dynamics layer), and the data the binary
+# and a new user need (models, problem templates with their parameter files, docs) under P/share/gaittune.
+install(TARGETS gaittune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${GAITTUNE_LIBS} EXPORT gaittuneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/gaittune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(GAITTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaittune)
+install(EXPORT gaittuneTargets NAMESPACE gaittune:: DESTINATION ${GAITTUNE_CMAKE_DIR})
+configure_package_config_file(cmake/gaittuneConfig.cmake.in ${CMAKE_BINARY_DIR}/gaittuneConfig.cmake
+                              INSTALL_DESTINATION ${GAITTUNE_CMAKE_DIR} PATH_VARS GAITTUNE_INSTALL_DATADIR)
+# 0.x: a minor version may change the API
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/gaittuneConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/gaittuneConfig.cmake ${CMAKE_BINARY_DIR}/gaittuneConfigVersion.cmake
+              cmake/gaittuneBullet.cmake DESTINATION ${GAITTUNE_CMAKE_DIR})
+file(RELATIVE_PATH GAITTUNE_PC_PREFIX_FROM_PCDIR /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+configure_file(cmake/gaittune.pc.in ${CMAKE_BINARY_DIR}/gaittune.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/gaittune.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(DIRECTORY models problems docs DESTINATION ${GAITTUNE_INSTALL_DATADIR} PATTERN test EXCLUDE)
+install(FILES README.md DESTINATION ${GAITTUNE_INSTALL_DATADIR})
 
 enable_testing()
 find_package(GTest REQUIRED)

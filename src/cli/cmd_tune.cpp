@@ -93,7 +93,7 @@ int run(const Options& o) {
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
   const tune::Problem problem = tune::loadProblem(o.problem);
-  const std::string out = o.out.empty() ? sourceDir() + "/outputs/" + problem.name : o.out;
+  const std::string out = o.out.empty() ? dataDir() + "/outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
   const std::string store = out + "/study.sqlite";
   // One tune per study (tune::StudyLock): a study in use is refused before anything else is looked at.

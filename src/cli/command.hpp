@@ -117,8 +117,9 @@ inline void requireOutputFile(const std::string& path, const std::string& option
     throw InputError(path, option, "an output file in a writable folder (" + e.string() + " is not writable)");
 }
 
-// Where the project's files live (models/, problems/): the source tree the binary was built from.
-std::string sourceDir();
+// Where the project's data lives (models/, problems/, docs/): $GAITTUNE_HOME if set, else the install's
+// share/gaittune beside the binary (bin/../share/gaittune), else the source tree the binary was built from.
+std::string dataDir();
 std::string defaultModelPath();
 
 }  // namespace gaittune::cli

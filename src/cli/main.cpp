@@ -1,6 +1,7 @@
 // gaittune: the command line. Each verb lives in its own cmd_<verb>.cpp and registers itself (command.hpp).
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -14,12 +15,20 @@ std::vector<Verb>& verbs() {
   return v;
 }
 
-std::string sourceDir() {
+std::string dataDir() {
   if (const char* env = std::getenv("GAITTUNE_HOME")) return env;
+  // An installed binary: its data is at a fixed place relative to itself, wherever the prefix was put. The
+  // build-tree binary has no such folder beside it and falls through to the source tree.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = (exe.parent_path() / GAITTUNE_DATA_FROM_BINDIR).lexically_normal();
+    if (std::filesystem::is_directory(installed / "models", ec)) return installed.string();
+  }
   return GAITTUNE_SOURCE_DIR;
 }
 
-std::string defaultModelPath() { return sourceDir() + "/models/quadruped.urdf"; }
+std::string defaultModelPath() { return dataDir() + "/models/quadruped.urdf"; }
 
 }  // namespace gaittune::cli
 
