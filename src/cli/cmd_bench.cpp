@@ -211,7 +211,7 @@ const Registrar reg("bench", "Time the operational-space algorithms (paper Sec. 
   o->model = defaultModelPath();
   app.add_option("--model", o->model, "URDF model")->capture_default_str();
   app.add_option("--contacts", o->contacts, "stance contact frames")->capture_default_str();
-  app.add_option("--out", o->out, "output folder")->capture_default_str();
+  app.add_option("--out", o->out, "output folder (relative: to the current directory)")->capture_default_str();
   app.add_option("--seconds", o->seconds, "measuring time per function")->capture_default_str();
   app.add_flag("!--no-family", o->family, "skip the Fig. 8 family");
   app.add_flag("--json", o->json, "print one JSON object");

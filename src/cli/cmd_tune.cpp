@@ -93,7 +93,8 @@ int run(const Options& o) {
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
   const tune::Problem problem = tune::loadProblem(o.problem);
-  const std::string out = o.out.empty() ? dataDir() + "/outputs/" + problem.name : o.out;
+  // Outputs belong where the user works, not in the installation or the source tree.
+  const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
   const std::string store = out + "/study.sqlite";
   // One tune per study (tune::StudyLock): a study in use is refused before anything else is looked at.
@@ -183,7 +184,7 @@ const Registrar reg(
       app.add_option("problem", o->problem, "problem file (problems/*.yaml)")->required();
       app.add_flag("--resume", o->resume, "continue the study in <out>/study.sqlite (must exist)");
       app.add_flag("--fresh", o->fresh, "start a new study where one exists, moving the old store to study.sqlite.N");
-      app.add_option("--out", o->out, "output folder (default outputs/<problem name>)");
+      app.add_option("--out", o->out, "output folder (default ./outputs/<problem name>, in the current directory)");
       auto* th = app.add_option("--threads", o->threads, "threads for the runs of one evaluation (0: all cores)")
                      ->capture_default_str();
       app.add_flag("--quiet", o->quiet, "no progress line");

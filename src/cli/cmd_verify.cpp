@@ -185,7 +185,7 @@ const Registrar reg("verify", "Reproduce the paper's Sec. 6.1 accuracy study (Fi
   o->model = defaultModelPath();
   app.add_option("--model", o->model, "URDF model (its .yaml beside it gives trot_ranges)")->capture_default_str();
   app.add_option("--contacts", o->contacts, "stance contact frames")->capture_default_str();
-  app.add_option("--out", o->out, "output folder")->capture_default_str();
+  app.add_option("--out", o->out, "output folder (relative: to the current directory)")->capture_default_str();
   app.add_option("--points", o->points, "ground masses in the Fig. 7 sweep (>= 25)")->capture_default_str();
   app.add_option("--configs", o->configs, "random trot stances for Eq. 59")->capture_default_str();
   app.add_option("--per-decade", o->perDecade, "ground-mass grid points per decade for Eq. 59")->capture_default_str();
