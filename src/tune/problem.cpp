@@ -98,6 +98,17 @@ std::string resolve(const std::string& dir, const std::string& p) {
   return path.lexically_normal().string();
 }
 
+// A path field of the problem file that names no file. A problem copied elsewhere without its model is the
+// usual cause, so the message gives the path as written, where it led and what it is relative to.
+void requireRelativeFile(const Reader& r, const std::string& field, const std::string& written,
+                         const std::string& resolved, const std::string& dir, const std::string& expected) {
+  if (std::filesystem::is_regular_file(resolved)) return;
+  const std::string what = std::filesystem::is_directory(resolved) ? "a folder, not a file" : "no such file";
+  if (std::filesystem::path(written).is_absolute()) r.fail(field, expected + " (" + resolved + ": " + what + ")");
+  r.fail(field, expected + ": '" + written + "' is relative to the problem file's folder " + dir + ", which makes it " +
+                    resolved + ": " + what + " (copy it there, or write the path from " + dir + " or an absolute one)");
+}
+
 const std::set<std::string> kTopKeys = {
     "name",        "model",      "robot_config", "controller",      "base_params", "robot",
     "scaling",     "parameters", "scenarios",    "speeds",          "aggregation", "objective",
@@ -309,22 +320,26 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     // The robot YAML names its URDF.
     if (root["model"] || root["robot_config"])
       r.fail("robot", "either robot (a robot YAML naming its URDF) or model [+ robot_config], not both");
-    p.robotConfig =
-        resolve(p.dir, r.string(root["robot"], "robot", "the robot YAML (path relative to the problem file)"));
-    if (!std::filesystem::is_regular_file(p.robotConfig))
-      r.fail("robot", "an existing robot YAML, relative to the problem file (no file " + p.robotConfig + ")");
+    const std::string written = r.string(root["robot"], "robot", "the robot YAML (path relative to the problem file)");
+    p.robotConfig = resolve(p.dir, written);
+    requireRelativeFile(r, "robot", written, p.robotConfig, p.dir, "an existing robot YAML");
     io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
     p.model = sim::urdfOfRobotYaml(p.robotConfig);
   } else {
-    p.model = resolve(p.dir, r.string(root["model"], "model",
-                                      "the robot's URDF, or robot: a robot YAML (paths relative to the problem file)"));
-    if (!std::filesystem::is_regular_file(p.model))
-      r.fail("model", "an existing URDF file, relative to the problem file (no file " + p.model + ")");
-    p.robotConfig = root["robot_config"]
-                        ? resolve(p.dir, r.string(root["robot_config"], "robot_config", "the robot's YAML"))
-                        : sim::robotConfigPathFor(p.model);
-    if (!std::filesystem::is_regular_file(p.robotConfig))
-      r.fail("robot_config", "an existing robot YAML, relative to the problem file (no file " + p.robotConfig + ")");
+    const std::string written = r.string(
+        root["model"], "model", "the robot's URDF, or robot: a robot YAML (paths relative to the problem file)");
+    p.model = resolve(p.dir, written);
+    requireRelativeFile(r, "model", written, p.model, p.dir, "an existing URDF file");
+    if (root["robot_config"]) {
+      const std::string rc = r.string(root["robot_config"], "robot_config", "the robot's YAML");
+      p.robotConfig = resolve(p.dir, rc);
+      requireRelativeFile(r, "robot_config", rc, p.robotConfig, p.dir, "an existing robot YAML");
+    } else {
+      p.robotConfig = sim::robotConfigPathFor(p.model);
+      if (!std::filesystem::is_regular_file(p.robotConfig))
+        r.fail("robot_config", "a robot YAML: none given, and none beside the model (no file " + p.robotConfig +
+                                   "; gaittune robot init " + p.model + " writes one)");
+    }
     io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
   }
   // scaling: robot -- parameter values and bounds are written for the reference robot (the built-in quadruped) and
@@ -356,9 +371,9 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   if (root["control_rate_hz"]) p.controlRate = r.number(root["control_rate_hz"], "control_rate_hz", 50, 20000, "Hz");
   if (root["simulation"]) readSimulation(r, root["simulation"], p);
   if (root["base_params"]) {
-    p.baseParamsFile = resolve(p.dir, r.string(root["base_params"], "base_params", "a controller parameter file"));
-    if (!std::filesystem::is_regular_file(p.baseParamsFile))
-      r.fail("base_params", "an existing controller parameter file (no file " + p.baseParamsFile + ")");
+    const std::string written = r.string(root["base_params"], "base_params", "a controller parameter file");
+    p.baseParamsFile = resolve(p.dir, written);
+    requireRelativeFile(r, "base_params", written, p.baseParamsFile, p.dir, "an existing controller parameter file");
     io::checkYamlText(io::readFile(p.baseParamsFile), p.baseParamsFile);
     p.base = ControllerParams::load(p.baseParamsFile);
   }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "gaittune/common/error.hpp"
 #include "tune_test_support.hpp"
 
@@ -117,6 +119,35 @@ TEST(Problem, BaseParameterFileErrorsNameThatFile) {
     EXPECT_EQ(e.file(), d + "/base.yaml");
     EXPECT_EQ(e.field(), "step.k_vx");
   }
+}
+
+// Issue 14: a problem file copied elsewhere without its model must say where the model path led and that it is
+// relative to the problem file; with the model put where that says, the same file loads (from any working
+// directory: the path is never relative to the current one).
+TEST(Problem, CopiedProblemNamesTheResolvedModelPathRelativeToTheProblemFile) {
+  namespace fs = std::filesystem;
+  const std::string d = freshDir("copied");
+  fs::create_directories(d + "/work/params");
+  fs::copy_file(kSrc + "/problems/tiny.yaml", d + "/work/tiny.yaml");
+  fs::copy_file(kSrc + "/problems/params/hand.yaml", d + "/work/params/hand.yaml");
+  const std::string resolved = d + "/models/quadruped.urdf";  // tiny.yaml says ../models/quadruped.urdf
+  try {
+    loadProblem(d + "/work/tiny.yaml");
+    FAIL() << "a problem whose model is missing loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), d + "/work/tiny.yaml");
+    EXPECT_EQ(e.field(), "model");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'../models/quadruped.urdf'"), std::string::npos) << what;
+    EXPECT_NE(what.find("relative to the problem file's folder " + d + "/work"), std::string::npos) << what;
+    EXPECT_NE(what.find(resolved), std::string::npos) << what;
+  }
+  fs::create_directories(d + "/models");
+  fs::copy_file(kSrc + "/models/quadruped.urdf", resolved);
+  fs::copy_file(kSrc + "/models/quadruped.yaml", d + "/models/quadruped.yaml");
+  const Problem p = loadProblem(d + "/work/tiny.yaml");
+  EXPECT_EQ(p.model, resolved);
+  EXPECT_EQ(p.baseParamsFile, d + "/work/params/hand.yaml");
 }
 
 TEST(Problem, HashChangesWithTheText) {
