@@ -72,6 +72,10 @@ function(gaittune_layer name)
   target_compile_features(${name} PUBLIC cxx_std_20)
   target_compile_options(${name} PRIVATE ${GAITTUNE_WARNINGS} ${GAITTUNE_OPT_FLAGS})
   target_compile_options(${name} PUBLIC ${GAITTUNE_OPT_FLAGS})
+  if(GAITTUNE_SANITIZE)
+    # a consumer of the installed sanitized libraries needs the sanitizer runtimes at its link
+    target_link_options(${name} INTERFACE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 gaittune_layer(gaittune_dynamics common spatial model dynamics)
@@ -189,6 +193,11 @@ endforeach()
 add_test(NAME kill9_resume COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill9_resume.sh --bin $<TARGET_FILE:gaittune>
                                    --trials 5 --seed 1)
 set_tests_properties(kill9_resume PROPERTIES TIMEOUT 180)
+
+# Installs this build into a fresh temporary prefix, builds examples/table2 against it with find_package and runs
+# it, and runs the installed gaittune on a copied problem from another folder.
+add_test(NAME install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install_check.sh --build ${CMAKE_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS bench/*.cpp)
 if(bench_srcs)
