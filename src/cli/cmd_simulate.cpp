@@ -105,7 +105,9 @@ const Registrar reg(
     "simulate", "Run a controller in the Bullet simulation (trajectory.csv, summary.json, gait plots)",
     [](CLI::App& app) {
       auto o = std::make_shared<Options>();
-      app.add_option("--model", o->model, "URDF of the robot (default models/quadruped.urdf)");
+      app.add_option(
+          "--model", o->model,
+          "URDF of the robot (default: models/quadruped.urdf of gaittune's data, share/gaittune when installed)");
       app.add_option("--robot-config", o->config, "robot YAML (default: the URDF's path with .yaml)");
       app.add_option("--robot", o->robot, "robot YAML naming its URDF (instead of --model)");
       app.add_flag("--scale", o->scale,
