@@ -25,7 +25,7 @@ namespace gaittune::cli {
 namespace {
 
 struct Options {
-  std::string best, params, controller = "osc-closed", model = "models/quadruped.urdf", out;
+  std::string best, params, controller = "osc-closed", model, out;
   double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN;
   int stage = -1, iterations = 15, pairs = 0;
   bool json = false, plots = true, quick = false, settleGiven = false;
@@ -61,8 +61,10 @@ int run(const Options& o) {
     if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
     requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
     params = ControllerParams::load(o.params);
-    modelPath = o.model;
-    configPath = sim::robotConfigPathFor(o.model);
+    // The built-in robot from the data folder, so the default works from any working directory.
+    modelPath = o.model.empty() ? defaultModelPath() : o.model;
+    if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
+    configPath = sim::robotConfigPathFor(modelPath);
     controller = o.controller;
     if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
     if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
@@ -218,7 +220,7 @@ const Registrar reg(
       app.add_option("--params", o->params, "a controller parameter file instead of a best.yaml");
       app.add_option("--controller", o->controller, "with --params: osc-closed, osc-open, hip-torque")
           ->capture_default_str();
-      app.add_option("--model", o->model, "with --params: the URDF")->capture_default_str();
+      app.add_option("--model", o->model, "with --params: the URDF (default the built-in quadruped)");
       app.add_option("--speed", o->speed, "commanded speed (m/s; default the tuned one)");
       app.add_option("--stage", o->stage, "gain-schedule stage (default: by --speed, else 0)");
       auto* settle =
