@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/strict_yaml.hpp"
 
 namespace gaittune {
 
@@ -115,12 +116,8 @@ void ControllerParams::taskWeights(double w[6]) const {
 }
 
 ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "", std::string("valid YAML (") + e.what() + ")");
-  }
+  // The strict reader (UTF-8, keys once, text keys, small aliases), as for every other input file.
+  const YAML::Node root = io::loadYaml(text, file);
   ControllerParams p;
   if (!root || root.IsNull()) return p;
   if (!root.IsMap())

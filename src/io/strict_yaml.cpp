@@ -83,8 +83,11 @@ class Checker : public YAML::EventHandler {
       return;
     }
     if (f.keyNext) {
-      f.key = scalarKey ? *scalarKey : "(complex key)";
-      if (scalarKey) {
+      // Every reader takes keys as text: a sequence, map or alias as a key would throw yaml-cpp's conversion
+      // error deep in a reader instead of saying where the file is wrong (found by fuzz/params_fuzz.cpp).
+      if (!scalarKey) throw InputError(file_, where(m), "a plain text key (a sequence, map or alias is used as a key)");
+      f.key = *scalarKey;
+      {
         const auto [it, fresh] = f.keys.emplace(*scalarKey, m.line + 1);
         if (!fresh)
           throw InputError(file_, path(),

@@ -39,7 +39,7 @@ TEST(ControllerParams, WrongKeysAndValuesFailClearly) {
   expectError("stance:\n  k_roll: .nan\n", "stance.k_roll", "a value in");
   expectError("stance: 3\n", "stance", "a map");
   expectError("[1, 2]\n", "", "a map of parameter groups");
-  expectError("stance: {w_wx: 1\n", "", "valid YAML");
+  expectError("stance: {w_wx: 1\n", "line 2, column 1", "valid YAML");  // the strict reader names where
 }
 
 TEST(ControllerParams, WrongFileFailsThroughTheFactory) {

@@ -55,6 +55,17 @@ TEST(StrictYaml, RefusesARepeatedKeyNamingItsPath) {
       << refusal("x: 1\ny: 2\nx: 3\n");
 }
 
+TEST(StrictYaml, RefusesKeysThatAreNotTextWithLineAndColumn) {
+  // yaml-cpp accepts them; every reader's as<std::string>() on the key then threw a conversion error that was
+  // not an InputError (exit 1, no field named). Found by fuzz/params_fuzz.cpp; fuzz/regressions/ keeps them.
+  for (const char* text : {"? [a, b]\n: 1\n", "gait:\n  ? {x: 1}\n  : 1\n", "gait:\n  &k accel: 1\n  *k : 2\n"}) {
+    SCOPED_TRACE(text);
+    EXPECT_NE(refusal(text).find("a plain text key"), std::string::npos) << refusal(text);
+    EXPECT_NE(refusal(text).find("line "), std::string::npos) << refusal(text);
+  }
+  EXPECT_EQ(refusal("a: &v 1\nb: *v\n<<: {c: 2}\n"), "") << "aliases as values and the merge key stay accepted";
+}
+
 TEST(StrictYaml, RefusesAliasBombsByTheirExpandedSize) {
   // 10^5 nodes at level 4 plus the levels below: just past kMaxYamlNodes; level 8 would be 10^9.
   for (int levels : {4, 8}) {

@@ -1,0 +1,3 @@
+gait:
+  &k accel: 1
+  *k : 2
