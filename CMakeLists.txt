@@ -99,6 +99,30 @@ if(_cycle_srcs)
   list(APPEND GAITTUNE_LIBS gaittune_cycle)
 endif()
 
+# The browser report (report.hpp): above tune and cycle, it reads what they write. Its page is share/report/
+# (HTML and JavaScript), embedded at build time; three.js is Debian's libjs-three, read where
+# GAITTUNE_THREEJS_DIR says when a report is written (the environment variable of that name overrides it).
+set(GAITTUNE_THREEJS_DIR "/usr/share/javascript/three" CACHE PATH
+    "three.js (Debian libjs-three: three.min.js, examples/js/controls/OrbitControls.js) inlined into report.html")
+file(GLOB_RECURSE _report_srcs CONFIGURE_DEPENDS src/report/*.cpp)
+if(_report_srcs)
+  set(_report_assets ${CMAKE_SOURCE_DIR}/share/report/report.html ${CMAKE_SOURCE_DIR}/share/report/report.js)
+  set(_report_gen ${CMAKE_BINARY_DIR}/generated/report_assets.cpp)
+  add_custom_command(
+    OUTPUT ${_report_gen}
+    COMMAND ${CMAKE_COMMAND} -DNAMES=kReportTemplate,kReportJs
+            -DFILES=${CMAKE_SOURCE_DIR}/share/report/report.html,${CMAKE_SOURCE_DIR}/share/report/report.js
+            -DNS=gaittune::report -DOUT=${_report_gen} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${_report_assets} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "embedding the report page")
+  gaittune_layer(gaittune_report report)
+  target_sources(gaittune_report PRIVATE ${_report_gen})
+  target_include_directories(gaittune_report PRIVATE ${CMAKE_SOURCE_DIR}/src/report)
+  target_compile_definitions(gaittune_report PRIVATE GAITTUNE_THREEJS_DIR="${GAITTUNE_THREEJS_DIR}")
+  target_link_libraries(gaittune_report PUBLIC ${GAITTUNE_LIBS} nlohmann_json::nlohmann_json)
+  list(APPEND GAITTUNE_LIBS gaittune_report)
+endif()
+
 # One umbrella library the tests, benchmarks and the binary link.
 add_library(gaittune_lib INTERFACE)
 target_link_libraries(gaittune_lib INTERFACE ${GAITTUNE_LIBS} yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,5 +1,5 @@
 // gaittune replay: re-simulate a tuned best.yaml, check that it reproduces the stored metrics exactly, and
-// write trajectory.csv, summary.json (simulate's keys) and the gait plots.
+// write trajectory.csv, summary.json (simulate's keys), the gait plots and report.html (the browser report).
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +7,7 @@
 
 #include "command.hpp"
 #include "gaittune/tune/results.hpp"
+#include "report_hook.hpp"
 
 namespace gaittune::cli {
 
@@ -17,7 +18,7 @@ struct Options {
   double duration = -1, speed = NAN;
   long long perturbSeed = -1;
   int run = 0, stage = -1, threads = 0;
-  bool plots = true;
+  bool plots = true, report = true;
 };
 
 int run(const Options& o) {
@@ -40,6 +41,10 @@ int run(const Options& o) {
   requireOutputFolder(ro.outDir, "--out");
   const tune::ReplayResult r = tune::replayBest(best, o.best, ro);
   std::cout << r.report << "\n-> " << ro.outDir << "\n";
+  if (o.report) {
+    const std::filesystem::path folder = std::filesystem::path(o.best).parent_path();
+    writeReportOrWarn(folder.empty() ? "." : folder.string(), ro.outDir);
+  }
   if (r.checked && !r.reproduced) {
     std::cerr << "gaittune: error: the replay does not reproduce the stored metrics\n";
     return 1;
@@ -60,6 +65,7 @@ const Registrar reg(
       app.add_option("--threads", o->threads, "threads (0: all cores)");
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, replay*/)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
+      app.add_flag("!--no-report", o->report, "skip report.html (the replay in 3D with the tuning's plots)");
       return [o, &app]() {
         const Options& v = *o;
         checkNumbers(app, {{"--duration", v.duration, v.duration > 0 && v.duration <= 1e6, "a duration in (0, 1e6] s"},

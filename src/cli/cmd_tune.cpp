@@ -16,6 +16,7 @@
 #include "gaittune/tune/results.hpp"
 #include "gaittune/tune/study_store.hpp"
 #include "gaittune/tune/tuner.hpp"
+#include "report_hook.hpp"
 
 namespace gaittune::cli {
 
@@ -164,6 +165,7 @@ int run(const Options& o) {
   std::cout << sum.briefReport() << "\n";
   if (problem.weights.limitCycle > 0 || problem.constraints.maxMultiplier > 0) printCycleVerdict(sum, out);
   std::cout << "-> " << out << "/best.yaml, summary.md, convergence.csv\n";
+  if (!best.stages.empty()) writeReportOrWarn(out);
   if (sum.interrupted) {
     const int sig = gSignal.load();
     std::cerr << "tune: interrupted"

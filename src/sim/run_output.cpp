@@ -71,7 +71,7 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
   const int cT = t.column("time_s"), cVx = t.column("world_vx_m_s"), cVy = t.column("world_vy_m_s"),
             cZ = t.column("base_z_m"), cR = t.column("roll_deg"), cP = t.column("pitch_deg"),
             cRd = t.column("roll_des_rad"), cPd = t.column("pitch_des_rad"), cTorso = t.column("torso_control"),
-            cCmd = t.column("speed_cmd_m_s"), cSteps = t.column("steps"), cPair = t.column("pair0_phase");
+            cCmd = t.column("speed_cmd_m_s"), cPair = t.column("pair0_phase");
   if (cT < 0 || cVx < 0 || cZ < 0 || cR < 0 || cP < 0 || t.rows() == 0) return false;
   // the LF+RH ground reaction forces, for Fig. 11
   std::vector<int> cGrf;
@@ -138,7 +138,29 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
         panel("pitch", "pitch (deg)",
               {series("pitch_deg", "pitch"), series("pitch_des_deg", "desired (stance)", "lw 2")}, range)};
   };
-  // Fig. 9 shows the last 2.5 steps (touchdowns counted by the trot controller), else the last zoomSeconds.
+  char range[96];
+  const TimeWindow w9 = fig9Window(t, zoomSeconds);
+  std::snprintf(range, sizeof range, "[%.6f:%.6f]", w9.t0, w9.t1);
+  bool ok = io::renderPlot(dir + "/gait.png", panels("", " (whole run)"), 1000, 1100, 1);
+  ok = io::renderPlot(dir + "/fig9.png", panels(range, " (last 2.5 steps, cf. paper Fig. 9)"), 1000, 1100, 1) && ok;
+  // Fig. 11: the GRFs of the last complete stance of pair 0 (LF+RH: touchdown phase 2 entered, then swing 0).
+  if (!haveGrf || cPair < 0) return ok;
+  const TimeWindow w11 = fig11Window(t);
+  if (!w11.valid) return ok;
+  std::snprintf(range, sizeof range, "[%.4f:%.4f]", w11.t0 - 0.01, w11.t1 + 0.01);
+  std::vector<io::PlotPanel> fig11;
+  for (const std::string a : {"x", "y", "z"}) {
+    const std::string lf = "lf_grf_" + a + "_n", rh = "rh_grf_" + a + "_n";
+    fig11.push_back(panel("GRF " + a + " over one stance of LF+RH (cf. paper Fig. 11)", "F_" + a + " (N)",
+                          {series(lf.c_str(), "LF"), series(rh.c_str(), "RH", "dt 2")}, range));
+  }
+  return io::renderPlot(dir + "/fig11.png", fig11, 900, 900) && ok;
+}
+
+TimeWindow fig9Window(const Trajectory& t, double zoomSeconds) {
+  TimeWindow w;
+  const int cT = t.column("time_s"), cSteps = t.column("steps");
+  if (cT < 0 || t.rows() == 0) return w;
   const double tEnd = t.at(t.rows() - 1, cT), tStart = t.at(0, cT);
   double window = zoomSeconds;
   if (cSteps >= 0) {
@@ -147,27 +169,27 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
       if (t.at(r, cSteps) > t.at(r - 1, cSteps)) td.push_back(t.at(r, cT));
     if (td.size() >= 4) window = 2.5 * (td.back() - td[td.size() - 4]) / 3;
   }
-  char range[96];
-  std::snprintf(range, sizeof range, "[%.6f:%.6f]", std::max(tStart, tEnd - window), tEnd);
-  bool ok = io::renderPlot(dir + "/gait.png", panels("", " (whole run)"), 1000, 1100, 1);
-  ok = io::renderPlot(dir + "/fig9.png", panels(range, " (last 2.5 steps, cf. paper Fig. 9)"), 1000, 1100, 1) && ok;
-  // Fig. 11: the GRFs of the last complete stance of pair 0 (LF+RH: touchdown phase 2 entered, then swing 0).
-  if (!haveGrf || cPair < 0) return ok;
+  w.t0 = std::max(tStart, tEnd - window);
+  w.t1 = tEnd;
+  w.valid = true;
+  return w;
+}
+
+TimeWindow fig11Window(const Trajectory& t) {
+  TimeWindow w;
+  const int cT = t.column("time_s"), cPair = t.column("pair0_phase");
+  if (cT < 0 || cPair < 0) return w;
   double t0 = -1, t1 = -1;
   for (int r = t.rows() - 1; r > 0 && t0 < 0; --r) {
     const double ph = t.at(r, cPair), prev = t.at(r - 1, cPair);
     if (t1 < 0 && ph == 0 && prev >= 2) t1 = t.at(r, cT);
     if (t1 > 0 && ph == 2 && prev < 2) t0 = t.at(r, cT);
   }
-  if (t0 < 0) return ok;
-  std::snprintf(range, sizeof range, "[%.4f:%.4f]", t0 - 0.01, t1 + 0.01);
-  std::vector<io::PlotPanel> fig11;
-  for (const std::string a : {"x", "y", "z"}) {
-    const std::string lf = "lf_grf_" + a + "_n", rh = "rh_grf_" + a + "_n";
-    fig11.push_back(panel("GRF " + a + " over one stance of LF+RH (cf. paper Fig. 11)", "F_" + a + " (N)",
-                          {series(lf.c_str(), "LF"), series(rh.c_str(), "RH", "dt 2")}, range));
-  }
-  return io::renderPlot(dir + "/fig11.png", fig11, 900, 900) && ok;
+  if (t0 < 0) return w;
+  w.t0 = t0;
+  w.t1 = t1;
+  w.valid = true;
+  return w;
 }
 
 }  // namespace gaittune::sim

@@ -21,4 +21,15 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& summary, double comman
 bool writeGaitPlots(const std::string& dir, const Trajectory& trajectory, double commandedSpeed,
                     double zoomSeconds = 0.75);
 
+// The time windows of those plots, shared with the browser report so both show the same strides.
+struct TimeWindow {
+  double t0 = 0, t1 = 0;
+  bool valid = false;
+};
+// Fig. 9: the last 2.5 steps (touchdowns counted in the `steps` column), else the last zoomSeconds.
+TimeWindow fig9Window(const Trajectory& trajectory, double zoomSeconds = 0.75);
+// Fig. 11: the last complete stance of pair 0 (LF+RH: `pair0_phase` enters 2 (touchdown), later returns to 0
+// (swing)); invalid when the run has none or the columns are missing.
+TimeWindow fig11Window(const Trajectory& trajectory);
+
 }  // namespace gaittune::sim

@@ -1,0 +1,495 @@
+#include "gaittune/report/report.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "gaittune/common/error.hpp"
+#include "gaittune/control/controller_params.hpp"
+#include "gaittune/dynamics/kinematics.hpp"
+#include "gaittune/dynamics/workspace.hpp"
+#include "gaittune/io/files.hpp"
+#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_output.hpp"
+#include "gaittune/sim/simulation.hpp"
+#include "gaittune/tune/results.hpp"
+#include "report_assets.hpp"
+
+#ifndef GAITTUNE_THREEJS_DIR
+#define GAITTUNE_THREEJS_DIR "/usr/share/javascript/three"
+#endif
+
+namespace gaittune::report {
+
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+// Rounded to `digits` decimals: the JSON then prints short numbers (the writer prints the shortest text that reads
+// back the same double, and k / 10^digits reads back from its digits). The report shows what a viewer can see, so
+// 0.1 mm and 1e-4 of a quaternion are plenty and keep the file small. NaN -> null.
+double rnd(double v, int digits) {
+  if (!std::isfinite(v)) return NAN;
+  const double s = std::pow(10.0, digits);
+  return std::round(v * s) / s;
+}
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+std::string readText(const fs::path& p) { return io::readFile(p.string()); }
+
+sim::Trajectory readTrajectory(const std::string& path) {
+  io::CsvTable t = io::readCsv(path);
+  sim::Trajectory tr;
+  tr.columns = t.header;
+  tr.data.reserve(t.rows.size() * t.header.size());
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.rows[r].size() != t.header.size())
+      throw InputError(path, "line " + std::to_string(r + 2), std::to_string(t.header.size()) + " numbers");
+    tr.data.insert(tr.data.end(), t.rows[r].begin(), t.rows[r].end());
+  }
+  if (tr.rows() == 0) throw InputError(path, "", "a trajectory with at least one row");
+  return tr;
+}
+
+int requireColumn(const sim::Trajectory& t, const std::string& name, const std::string& path) {
+  const int c = t.column(name);
+  if (c < 0) throw InputError(path, name, "a column of the replay's trajectory (written by gaittune replay)");
+  return c;
+}
+
+// The replay to animate: the one named, else the stage-0 replay tune writes (best_replay or best_replay_<v>mps,
+// the lowest speed first).
+fs::path findReplay(const fs::path& dir, const std::string& given) {
+  if (!given.empty()) {
+    if (!fs::exists(fs::path(given) / "trajectory.csv"))
+      throw InputError(given, "--replay", "a replay folder with trajectory.csv (gaittune replay writes one)");
+    return given;
+  }
+  std::vector<fs::path> found;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && e.path().filename().string().rfind("best_replay", 0) == 0 &&
+        fs::exists(e.path() / "trajectory.csv"))
+      found.push_back(e.path());
+  if (found.empty())
+    throw InputError(dir.string(), "best_replay/trajectory.csv",
+                     "the best's replay that gaittune tune writes (or name one with --replay)");
+  std::sort(found.begin(), found.end());
+  return found.front();
+}
+
+// Shapes of the robot in body coordinates: the URDF collisions, a sphere per foot, and a thin cylinder from a body
+// to each child (and foot) where the URDF gives the body no shape, as the simulator derives its capsules.
+json robotShapes(const Model& model, const RobotConfig& config) {
+  json shapes = json::array();
+  auto pose = [](json& s, const Mat3& R_body_shape, const Vec3& p) {
+    const Eigen::Quaterniond q(R_body_shape);
+    s["p"] = {rnd(p.x(), 5), rnd(p.y(), 5), rnd(p.z(), 5)};
+    s["q"] = {rnd(q.x(), 6), rnd(q.y(), 6), rnd(q.z(), 6), rnd(q.w(), 6)};  // three.js order x, y, z, w
+  };
+  auto cylinderBetween = [&](int body, const Vec3& a, const Vec3& b, double radius) {
+    const Vec3 d = b - a;
+    if (d.norm() < 1e-6) return;
+    json s{{"b", body}, {"type", "cylinder"}, {"radius", radius}, {"length", rnd(d.norm(), 5)}, {"part", "link"}};
+    // the cylinder's axis is its frame's z
+    pose(s, Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix(), 0.5 * (a + b));
+    shapes.push_back(s);
+  };
+  for (int i = 0; i < model.numBodies(); ++i) {
+    const Body& b = model.bodies[i];
+    for (const Collision& c : b.collisions) {
+      json s{{"b", i}, {"part", i == 0 ? "torso" : "link"}};
+      switch (c.shape) {
+        case Collision::Shape::Box:
+          s["type"] = "box";
+          s["size"] = {rnd(c.size.x(), 5), rnd(c.size.y(), 5), rnd(c.size.z(), 5)};
+          break;
+        case Collision::Shape::Sphere:
+          s["type"] = "sphere";
+          s["radius"] = rnd(c.radius, 5);
+          break;
+        case Collision::Shape::Cylinder:
+        case Collision::Shape::Capsule:
+          s["type"] = c.shape == Collision::Shape::Cylinder ? "cylinder" : "capsule";
+          s["radius"] = rnd(c.radius, 5);
+          s["length"] = rnd(c.length, 5);
+          break;
+      }
+      // X_body is shapeX_body: E = shape <- body, r = the shape's origin in body coordinates.
+      pose(s, c.X_body.E.transpose(), c.X_body.r);
+      shapes.push_back(s);
+    }
+    if (b.collisions.empty() && i > 0) {
+      for (int c = i + 1; c < model.numBodies(); ++c)
+        if (model.bodies[c].parent == i) cylinderBetween(i, Vec3::Zero(), model.bodies[c].Xtree.r, 0.02);
+      for (int f : config.feet)
+        if (model.frames[f].body == i) cylinderBetween(i, Vec3::Zero(), model.frames[f].position(), 0.02);
+    }
+  }
+  for (int f : config.feet) {
+    json s{{"b", model.frames[f].body}, {"type", "sphere"}, {"radius", config.footRadius}, {"part", "foot"}};
+    pose(s, Mat3::Identity(), model.frames[f].position());
+    shapes.push_back(s);
+  }
+  return shapes;
+}
+
+// The ground under the part of the world the robot crossed: flat or a slope as a plane; steps as one height per
+// cell (boxes); noise as heights at the lattice points (a triangulated surface, as the simulator builds it).
+json terrainJson(const sim::Terrain& terrain, double xMin, double xMax, double yMin, double yMax) {
+  json j{{"spec", terrain.describe()}};
+  using K = sim::Terrain::Kind;
+  xMin -= 2, xMax += 2, yMin -= 1.5, yMax += 1.5;
+  j["x"] = {rnd(xMin, 3), rnd(xMax, 3)};
+  j["y"] = {rnd(yMin, 3), rnd(yMax, 3)};
+  if (terrain.kind == K::Flat) {
+    j["kind"] = "flat";
+    return j;
+  }
+  if (terrain.kind == K::Slope) {
+    j["kind"] = "slope";
+    j["slope"] = terrain.slope;
+    return j;
+  }
+  j["kind"] = terrain.kind == K::Steps ? "steps" : "noise";
+  double d = terrain.cellSize;
+  // at most about 60 000 heights (a few hundred kB): a coarser grid beyond that
+  while ((xMax - xMin) / d * (yMax - yMin) / d > 6e4) d *= 2;
+  const bool centres = terrain.kind == K::Steps;
+  const long i0 = static_cast<long>(std::floor(xMin / d)), i1 = static_cast<long>(std::ceil(xMax / d));
+  const long j0 = static_cast<long>(std::floor(yMin / d)), j1 = static_cast<long>(std::ceil(yMax / d));
+  json h = json::array();
+  for (long jj = j0; jj <= j1; ++jj)
+    for (long ii = i0; ii <= i1; ++ii) {
+      const double off = centres ? 0.5 : 0.0;
+      h.push_back(rnd(terrain.heightAt((ii + off) * d, (jj + off) * d), 4));
+    }
+  j["cell"] = d;
+  j["i0"] = i0, j["j0"] = j0;
+  j["nx"] = i1 - i0 + 1, j["ny"] = j1 - j0 + 1;
+  j["h"] = h;
+  return j;
+}
+
+std::string htmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string replaceOnce(std::string s, const std::string& token, const std::string& with) {
+  const auto p = s.find(token);
+  if (p == std::string::npos) throw std::logic_error("report template lacks " + token);
+  return s.replace(p, token.size(), with);
+}
+
+// Text for inside a <script> element: "</script" would end it early (the HTML parser does not know JavaScript);
+// "<\/" means "</" inside a JavaScript string or a JSON string, and "</" cannot occur outside them.
+std::string scriptSafe(std::string s) {
+  for (size_t p = 0; (p = s.find("</", p)) != std::string::npos; p += 3) s.replace(p, 2, "<\\/");
+  return s;
+}
+
+std::string readThree(const fs::path& dir, const std::string& rel) {
+  const fs::path p = dir / rel;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec))
+    throw MissingThreeJs(
+        "cannot write the browser report: three.js is missing (" + p.string() +
+        " not found); install Debian's libjs-three (apt-get install libjs-three), or point "
+        "GAITTUNE_THREEJS_DIR at a folder with three.min.js and examples/js/controls/OrbitControls.js");
+  return io::readFile(p.string());
+}
+
+}  // namespace
+
+std::string threeJsDir() {
+  if (const char* env = std::getenv("GAITTUNE_THREEJS_DIR"); env && *env) return env;
+  return GAITTUNE_THREEJS_DIR;
+}
+
+ReportResult writeReport(const ReportOptions& o) {
+  ReportResult res;
+  const fs::path dir = o.dir;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(o.dir, "", "a folder written by gaittune tune (outputs/<problem>/; this is not a folder)");
+  const fs::path bestPath = dir / "best.yaml";
+  if (!fs::exists(bestPath, ec))
+    throw InputError(o.dir, "best.yaml", "a folder written by gaittune tune (it has no best.yaml)");
+  if (!(o.fps > 0 && o.fps <= 240)) throw InputError("", "--fps", "a sample rate in (0, 240] per second");
+  // Read three.js first: a missing package fails before any work.
+  const fs::path three = o.threeDir.empty() ? threeJsDir() : o.threeDir;
+  const std::string threeJs = readThree(three, "three.min.js");
+  const std::string orbitJs = readThree(three, "examples/js/controls/OrbitControls.js");
+
+  const tune::BestFile best = tune::loadBest(bestPath.string());
+  const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
+  const fs::path replay = findReplay(dir, o.replayDir);
+  json summary = json::object();
+  if (fs::exists(replay / "summary.json")) summary = json::parse(readText(replay / "summary.json"), nullptr, false);
+  if (summary.is_discarded() || !summary.is_object())
+    throw InputError((replay / "summary.json").string(), "", "a JSON object written by gaittune replay");
+  int stage = summary.value("stage", 0);
+  if (stage < 0 || stage >= static_cast<int>(best.stages.size())) stage = 0;
+
+  json data;
+  // ---- what was tuned, and the replay
+  {
+    json m;
+    m["problem"] = best.problemName;
+    m["controller"] = best.controller;
+    m["algorithm"] = best.algorithm;
+    m["created_utc"] = best.created;
+    m["project_version"] = best.projectVersion;
+    m["generated_utc"] = io::utcNow();
+    m["folder"] = fs::absolute(dir).lexically_normal().filename().string();
+    m["replay"] = fs::relative(fs::absolute(replay), fs::absolute(dir), ec).string();
+    m["stage"] = stage;
+    m["stages"] = best.stages.size();
+    m["stage_speed_m_s"] = num(best.stages[stage].speed);
+    m["objective"] = num(best.stages[stage].objective);
+    m["feasible"] = best.stages[stage].feasible;
+    json s;
+    for (const char* k : {"scenario", "perturb_seed", "duration_s", "commanded_speed_m_s", "fell", "fall_reason",
+                          "survived_s", "steps", "mean_speed_x", "stance_roll_err_rms_deg", "stance_pitch_err_rms_deg",
+                          "tof_height_mean_m", "reproduced", "run_score"})
+      if (summary.contains(k)) s[k] = summary[k];
+    m["run"] = s;
+    data["meta"] = m;
+  }
+
+  // ---- the animation: every body's world pose from the stored base pose and joint angles
+  const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
+  const Model& model = robot.model;
+  const RobotConfig& config = robot.config;
+  const std::string trajPath = (replay / "trajectory.csv").string();
+  const sim::Trajectory traj = readTrajectory(trajPath);
+  {
+    json r;
+    r["name"] = model.name;
+    json names = json::array();
+    for (const Body& b : model.bodies) names.push_back(b.name);
+    r["bodies"] = names;
+    json feet = json::array();
+    for (int f : config.feet) feet.push_back(model.frames[f].name);
+    r["feet"] = feet;
+    r["foot_radius"] = config.footRadius;
+    r["mass_kg"] = rnd(model.totalMass(), 3);
+    r["shapes"] = robotShapes(model, config);
+    data["robot"] = r;
+  }
+  const int cT = requireColumn(traj, "time_s", trajPath);
+  const int cPos = requireColumn(traj, "base_x_m", trajPath);
+  const int cQuat = requireColumn(traj, "quat_w", trajPath);
+  if (traj.column("base_y_m") != cPos + 1 || traj.column("base_z_m") != cPos + 2 ||
+      traj.column("quat_x") != cQuat + 1 || traj.column("quat_y") != cQuat + 2 || traj.column("quat_z") != cQuat + 3)
+    throw InputError(trajPath, "header", "base_x_m, base_y_m, base_z_m and quat_w, quat_x, quat_y, quat_z in order");
+  std::vector<int> cJoint(model.numBodies(), -1);
+  for (int i = 1; i < model.numBodies(); ++i)
+    cJoint[i] = requireColumn(traj, "q_" + model.bodies[i].jointName + "_rad", trajPath);
+  const int nf = static_cast<int>(config.feet.size());
+  std::vector<int> cGrf(nf), cContact(nf);
+  for (int k = 0; k < nf; ++k) {
+    const std::string f = model.frames[config.feet[k]].name;
+    cGrf[k] = traj.column(f + "_grf_x_n");
+    cContact[k] = traj.column(f + "_contact");
+  }
+  const int cCmd = traj.column("speed_cmd_m_s"), cVx = traj.column("world_vx_m_s");
+  const double cmdDefault = summary.value("commanded_speed_m_s", 0.0);
+  {
+    const double t0 = traj.at(0, cT), t1 = traj.at(traj.rows() - 1, cT);
+    const int n = std::max(1, static_cast<int>(std::floor((t1 - t0) * o.fps)) + 1);
+    json t = json::array(), poses = json::array(), foot = json::array(), grf = json::array(), contact = json::array(),
+         cmd = json::array(), vx = json::array();
+    DynamicsWorkspace ws(model);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
+    double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
+    int row = 0;
+    for (int k = 0; k < n; ++k) {
+      const double tk = t0 + k / o.fps;
+      while (row + 1 < traj.rows() && std::abs(traj.at(row + 1, cT) - tk) <= std::abs(traj.at(row, cT) - tk)) ++row;
+      for (int c = 0; c < 3; ++c) q[c] = traj.at(row, cPos + c);
+      Eigen::Vector4d quat(traj.at(row, cQuat), traj.at(row, cQuat + 1), traj.at(row, cQuat + 2),
+                           traj.at(row, cQuat + 3));
+      if (!(quat.norm() > 0.5))
+        throw InputError(trajPath, "quat_w", "a unit quaternion (row " + std::to_string(row) + ")");
+      q.segment<4>(3) = quat.normalized();
+      for (int i = 1; i < model.numBodies(); ++i) q[model.bodies[i].qIndex] = traj.at(row, cJoint[i]);
+      forwardKinematics(model, ws, q);
+      t.push_back(rnd(traj.at(row, cT), 4));
+      for (int i = 0; i < model.numBodies(); ++i) {
+        const Vec3 p = ws.X0[i].translation();
+        Eigen::Quaterniond qi(ws.X0[i].rotation());
+        qi.normalize();
+        for (double v : {p.x(), p.y(), p.z()}) poses.push_back(rnd(v, 4));
+        for (double v : {qi.x(), qi.y(), qi.z(), qi.w()}) poses.push_back(rnd(v, 4));
+      }
+      for (int f = 0; f < nf; ++f) {
+        const Vec3 p = framePositionWorld(model, ws, config.feet[f]);
+        for (double v : {p.x(), p.y(), p.z()}) foot.push_back(rnd(v, 4));
+        for (int a = 0; a < 3; ++a) grf.push_back(cGrf[f] >= 0 ? rnd(traj.at(row, cGrf[f] + a), 1) : 0.0);
+        contact.push_back(cContact[f] >= 0 && traj.at(row, cContact[f]) > 0.5 ? 1 : 0);
+      }
+      cmd.push_back(rnd(cCmd >= 0 ? traj.at(row, cCmd) : cmdDefault, 3));
+      vx.push_back(cVx >= 0 ? num(rnd(traj.at(row, cVx), 3)) : json(nullptr));
+      xMin = std::min(xMin, q[0]), xMax = std::max(xMax, q[0]);
+      yMin = std::min(yMin, q[1]), yMax = std::max(yMax, q[1]);
+    }
+    data["anim"] = {{"fps", o.fps},       {"n", n},     {"t", t},  {"pose", poses}, {"foot", foot}, {"grf", grf},
+                    {"contact", contact}, {"cmd", cmd}, {"vx", vx}};
+    res.frames = n;
+    res.duration = t1 - t0;
+    // the terrain of the recorded run's scenario
+    sim::Terrain terrain;
+    const std::string scenario = summary.value("scenario", std::string());
+    const auto scs = problem.stageScenarios(stage < problem.stageCount() ? stage : 0);
+    for (const auto& sc : scs)
+      if (sc.name == scenario || scenario.empty()) {
+        terrain = sim::Terrain::parse(sc.terrain);
+        break;
+      }
+    data["terrain"] = terrainJson(terrain, xMin, xMax, yMin, yMax);
+  }
+
+  // ---- Fig. 9 (roll/pitch with their stance set-points) and Fig. 11 (LF+RH GRFs over one stance), the windows
+  // of the PNGs the replay wrote, at the control rate
+  {
+    json figs;
+    const int cR = traj.column("roll_deg"), cP = traj.column("pitch_deg"), cRd = traj.column("roll_des_rad"),
+              cPd = traj.column("pitch_des_rad"), cTorso = traj.column("torso_control");
+    const sim::TimeWindow w9 = sim::fig9Window(traj);
+    if (w9.valid && cR >= 0 && cP >= 0) {
+      json t = json::array(), r = json::array(), rd = json::array(), p = json::array(), pd = json::array();
+      for (int i = 0; i < traj.rows(); ++i) {
+        const double ti = traj.at(i, cT);
+        if (ti < w9.t0 || ti > w9.t1) continue;
+        const bool on = cTorso >= 0 && traj.at(i, cTorso) > 0.5;  // set-points only in stance, as fig9.png
+        t.push_back(rnd(ti, 4));
+        r.push_back(rnd(traj.at(i, cR), 3));
+        p.push_back(rnd(traj.at(i, cP), 3));
+        rd.push_back(on && cRd >= 0 ? num(rnd(traj.at(i, cRd) * 180 / M_PI, 3)) : json(nullptr));
+        pd.push_back(on && cPd >= 0 ? num(rnd(traj.at(i, cPd) * 180 / M_PI, 3)) : json(nullptr));
+      }
+      figs["fig9"] = {{"t", t}, {"roll", r}, {"roll_des", rd}, {"pitch", p}, {"pitch_des", pd}};
+    } else {
+      res.notes.push_back("no Fig. 9 panel: the trajectory has no roll/pitch columns");
+    }
+    const sim::TimeWindow w11 = sim::fig11Window(traj);
+    const int cLf = traj.column("lf_foot_grf_x_n"), cRh = traj.column("rh_foot_grf_x_n");
+    if (w11.valid && cLf >= 0 && cRh >= 0) {
+      json t = json::array(), lf = json::array(), rh = json::array();
+      for (int i = 0; i < traj.rows(); ++i) {
+        const double ti = traj.at(i, cT);
+        if (ti < w11.t0 - 0.01 || ti > w11.t1 + 0.01) continue;
+        t.push_back(rnd(ti, 4));
+        for (int a = 0; a < 3; ++a) {
+          lf.push_back(rnd(traj.at(i, cLf + a), 2));
+          rh.push_back(rnd(traj.at(i, cRh + a), 2));
+        }
+      }
+      figs["fig11"] = {{"t", t}, {"lf", lf}, {"rh", rh}, {"t0", w11.t0}, {"t1", w11.t1}};
+    } else {
+      res.notes.push_back("no Fig. 11 panel: the replay has no complete stance of LF+RH");
+    }
+    data["figs"] = figs;
+  }
+
+  // ---- the tuning: convergence and the parameters against their bounds
+  {
+    const fs::path conv = dir / "convergence.csv";
+    if (fs::exists(conv)) {
+      const io::CsvTable c = io::readCsv(conv.string());
+      const int ce = c.column("evaluation"), cs = c.column("stage"), co = c.column("objective"),
+                cb = c.column("best_so_far"), cf = c.column("feasible");
+      if (ce < 0 || co < 0 || cb < 0) throw InputError(conv.string(), "header", "evaluation, objective, best_so_far");
+      json e = json::array(), ob = json::array(), bs = json::array(), fe = json::array(), st = json::array();
+      for (const auto& row : c.rows) {
+        e.push_back(row.at(ce));
+        ob.push_back(num(row.at(co)));
+        bs.push_back(num(row.at(cb)));
+        fe.push_back(cf >= 0 ? static_cast<int>(row.at(cf)) : 1);
+        st.push_back(cs >= 0 ? static_cast<int>(row.at(cs)) : 0);
+      }
+      data["convergence"] = {{"evaluation", e}, {"objective", ob}, {"best", bs}, {"feasible", fe}, {"stage", st}};
+    } else {
+      res.notes.push_back("no convergence plot: the folder has no convergence.csv");
+    }
+    json params = json::array();
+    const std::vector<double> initial = problem.initialValues();
+    for (size_t s = 0; s < best.stages.size(); ++s) {
+      const tune::BestStage& bs = best.stages[s];
+      for (size_t i = 0; i < problem.params.size(); ++i) {
+        const tune::TunedParam& tp = problem.params[i];
+        const auto it = std::find(bs.names.begin(), bs.names.end(), tp.name);
+        if (it == bs.names.end()) continue;
+        params.push_back({{"stage", s},
+                          {"speed", num(bs.speed)},
+                          {"name", tp.name},
+                          {"unit", ControllerParams::spec(tp.name).unit},
+                          {"lo", tp.lo},
+                          {"hi", tp.hi},
+                          {"log", tp.scale == tune::Scale::Log},
+                          {"initial", i < initial.size() ? num(initial[i]) : json(nullptr)},
+                          {"best", bs.values[it - bs.names.begin()]}});
+      }
+    }
+    data["params"] = params;
+  }
+
+  // ---- the limit cycle, when `gaittune cycle` has been run on this folder's best
+  {
+    const fs::path cyc = dir / "cycle" / "cycle.json";
+    if (fs::exists(cyc)) {
+      const json c = json::parse(readText(cyc), nullptr, false);
+      if (c.is_discarded() || !c.is_object())
+        throw InputError(cyc.string(), "", "a JSON object written by gaittune cycle");
+      json m = json::array();
+      for (const auto& mu : c.value("multipliers", json::array()))
+        m.push_back({rnd(mu.value("re", NAN), 6), rnd(mu.value("im", NAN), 6)});
+      data["cycle"] = {{"cycle", c.value("cycle", false)},
+                       {"stable", c.value("stable", false)},
+                       {"verdict", c.value("verdict", std::string())},
+                       {"speed_m_s", c.contains("speed_m_s") ? c["speed_m_s"] : json(nullptr)},
+                       {"max", c.contains("max_multiplier_magnitude") ? c["max_multiplier_magnitude"] : json(nullptr)},
+                       {"multipliers", m}};
+    } else {
+      res.notes.push_back("no limit-cycle panel: run gaittune cycle " + bestPath.string() +
+                          " (writes cycle/cycle.json), then gaittune report again");
+    }
+  }
+
+  std::string html = kReportTemplate;
+  html = replaceOnce(html, "@@TITLE@@", htmlEscape("gaittune report: " + best.problemName));
+  html = replaceOnce(html, "@@THREE_JS@@", scriptSafe(threeJs));
+  html = replaceOnce(html, "@@ORBIT_CONTROLS_JS@@", scriptSafe(orbitJs));
+  html = replaceOnce(html, "@@REPORT_JS@@", scriptSafe(kReportJs));
+  html = replaceOnce(html, "@@REPORT_DATA@@", scriptSafe(data.dump()));
+  res.path = !o.out.empty() ? o.out : ((o.replayDir.empty() ? dir : replay) / "report.html").string();
+  io::writeFileAtomic(res.path, html);
+  res.bytes = html.size();
+  return res;
+}
+
+}  // namespace gaittune::report
