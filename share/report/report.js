@@ -8,7 +8,8 @@
 //   figs        fig9 {t, roll, roll_des, pitch, pitch_des} (deg), fig11 {t, lf, rh (xyz flattened, N)}
 //   convergence {evaluation, objective, best, feasible, stage}; params [{name, unit, lo, hi, log, initial, best}]
 //   cycle       {stable, verdict, max, multipliers [[re, im]]} when a cycle analysis was in the folder
-// URL options (report.html?t=5&rate=0.5): t start time (s), rate, paused=1, probe=1 (the test's pixel read-back).
+// URL options (report.html?t=5&rate=0.5): t start time (s), rate, paused=1, loop=0 (stop at the end), probe=1
+// (the test's pixel read-back).
 (function () {
   'use strict';
 
@@ -18,11 +19,21 @@
   const statusEl = document.getElementById('status');
   function writeStatus() { statusEl.textContent = JSON.stringify(status); }
   function fail(msg) {
-    status.errors.push(String(msg));
+    console.error('report: ' + msg);  // recorded in status.errors by the hook below
     writeStatus();
-    console.error('report: ' + msg);
   }
   window.addEventListener('error', function (e) { fail(e.message || e); });
+  // three.js reports shader and API problems on the console: count them as the page's errors and warnings.
+  status.warnings = [];
+  const consoleError = console.error.bind(console), consoleWarn = console.warn.bind(console);
+  console.error = function () {
+    status.errors.push(Array.prototype.join.call(arguments, ' '));
+    consoleError.apply(null, arguments);
+  };
+  console.warn = function () {
+    status.warnings.push(Array.prototype.join.call(arguments, ' '));
+    consoleWarn.apply(null, arguments);
+  };
 
   const D = JSON.parse(document.getElementById('report-data').textContent);
   const url = new URLSearchParams(location.search);
@@ -90,7 +101,7 @@
     const span = hi - lo;
     if (!(span > 0)) return [lo];
     const step0 = span / n, mag = Math.pow(10, Math.floor(Math.log10(step0)));
-    const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => s >= step0);
+    const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => s >= 0.75 * step0);  // a little denser than asked
     const out = [];
     for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) out.push(Math.abs(v) < 1e-12 * span ? 0 : v);
     return out;
@@ -166,7 +177,7 @@
       ctx.fillText(fmt(v, 3), X(v), m.t + ph + 12);
     }
     ctx.textAlign = 'right';
-    for (const v of niceTicks(ymin, ymax, Math.max(2, ph / 40))) {
+    for (const v of niceTicks(ymin, ymax, Math.max(3, ph / 32))) {
       const p = Y.lin(v);
       ctx.beginPath(); ctx.moveTo(m.l, p); ctx.lineTo(m.l + pw, p); ctx.stroke();
       ctx.fillText(spec.logy ? fmt(Math.pow(10, v), 2) : fmt(v, 3), m.l - 4, p + 4);
@@ -514,6 +525,7 @@
   if (url.has('t')) play.t = Math.min(t1, Math.max(t0, parseFloat(url.get('t')) || t0));
   if (url.has('rate')) play.rate = parseFloat(url.get('rate')) || 1;
   if (url.get('paused') === '1') play.playing = false;
+  const loop = url.get('loop') !== '0';
   const qa = new THREE.Quaternion(), qb = new THREE.Quaternion(), va = new THREE.Vector3(), vb = new THREE.Vector3();
   const basePos = new THREE.Vector3(), lastBase = new THREE.Vector3();
   function sampleAt(t) {
@@ -566,13 +578,14 @@
 
   // Camera: from the front left, looking at the torso; "follow" carries the camera along with the torso.
   // The distance scales with the robot: its reach is the farthest body origin or foot from the torso.
-  poseBodies(play.t);
+  // (measured on the first sample: the robot's size, whatever the moment shown)
   let reach = 0.3;
-  for (let i = 0; i < nb; i++) reach = Math.max(reach, bodies[i].position.distanceTo(basePos));
-  for (let f = 0; f < nf; f++) {
-    const j = 3 * f;
-    reach = Math.max(reach, basePos.distanceTo(new THREE.Vector3(A.foot[j], A.foot[j + 1], A.foot[j + 2])));
-  }
+  const base0 = new THREE.Vector3(A.pose[0], A.pose[1], A.pose[2]);
+  for (let i = 0; i < nb; i++)
+    reach = Math.max(reach, base0.distanceTo(new THREE.Vector3(A.pose[7 * i], A.pose[7 * i + 1], A.pose[7 * i + 2])));
+  for (let f = 0; f < nf; f++)
+    reach = Math.max(reach, base0.distanceTo(new THREE.Vector3(A.foot[3 * f], A.foot[3 * f + 1], A.foot[3 * f + 2])));
+  poseBodies(play.t);
   camera.position.set(basePos.x + 1.4 * reach, basePos.y - 3.2 * reach, basePos.z + 0.9 * reach);
   const controls = new THREE.OrbitControls(camera, renderer.domElement);
   controls.target.copy(basePos);
@@ -628,7 +641,8 @@
       }
     const p = basePos.clone().project(camera);
     status.pixels = { width: w, height: h, step: 2, cols: grid.cols, rows: grid.rows, robot: total, grid: counts,
-                      torso_screen: [(p.x + 1) / 2, (1 - p.y) / 2] };
+                      torso_screen: [(p.x + 1) / 2, (1 - p.y) / 2], time: play.t };
+    if (!status.first_pixels) status.first_pixels = status.pixels;  // the first frame's, to compare with the last
   }
 
   let lastTs = null, lastPlotDraw = -1e9;
@@ -638,7 +652,10 @@
     try {
       if (lastTs !== null && play.playing) {
         play.t += (ts - lastTs) / 1000 * play.rate;
-        if (play.t > t1) play.t = t0 + (play.t - t1);  // loop
+        if (play.t > t1) {
+          if (loop) play.t = t0 + (play.t - t1);
+          else { play.t = t1; setPlaying(false); }
+        }
       }
       lastTs = ts;
       const n = poseBodies(play.t);
@@ -652,6 +669,7 @@
       renderer.render(scene, camera);
       status.frames++;
       status.time = Math.round(play.t * 1e4) / 1e4;
+      status.clock_ms = Math.round(ts);  // the frame's timestamp (virtual time in the test)
       if (probe) readBack();
       scrub.value = play.t;
       clock.textContent = 't = ' + play.t.toFixed(2) + ' / ' + t1.toFixed(2) + ' s';
