@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package gaittune needs (idempotent: quick when all is present) and builds it.
-# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize] [--targets "t1 t2"]
+# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize] [--targets "t1 t2"] [--with-browser]
+#   --with-browser  also Debian's chromium (about 300 MB), which the browser test of report.html needs
+#                   (scripts/test.sh passes it); gaittune itself needs only libjs-three to write reports.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,7 +19,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev
   gnuplot-nox
+  libjs-three
 )
+
+for a in "$@"; do
+  [ "$a" = --with-browser ] && packages+=(chromium)
+done
 
 missing=()
 for p in "${packages[@]}"; do
@@ -38,6 +45,7 @@ while (($#)); do
     --build-dir) build_dir="$2"; shift ;;
     --sanitize) sanitize=ON ;;
     --targets) targets="$2"; shift ;;
+    --with-browser) ;;  # handled with the package list above
     *) echo "setup: unknown option $1" >&2; exit 2 ;;
   esac
   shift

@@ -8,7 +8,7 @@
 //   figs        fig9 {t, roll, roll_des, pitch, pitch_des} (deg), fig11 {t, lf, rh (xyz flattened, N)}
 //   convergence {evaluation, objective, best, feasible, stage}; params [{name, unit, lo, hi, log, initial, best}]
 //   cycle       {stable, verdict, max, multipliers [[re, im]]} when a cycle analysis was in the folder
-// URL options (report.html?t=5&rate=0.5): t start time (s), rate, paused=1, loop=0 (stop at the end), probe=1
+// URL options (report.html?t=5&rate=0.5#fig9, the hash a panel to show): t start time (s), rate, paused=1, loop=0 (stop at the end), probe=1
 // (the test's pixel read-back).
 (function () {
   'use strict';
@@ -106,6 +106,17 @@
     for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) out.push(Math.abs(v) < 1e-12 * span ? 0 : v);
     return out;
   }
+  // Ticks of a log axis (lo, hi: log10 of the range): 1, 2, 5 times the powers of ten, or the powers alone when
+  // the range spans many decades.
+  function logTicks(lo, hi) {
+    const out = [], mult = hi - lo > 3 ? [1] : [1, 2, 5];
+    for (let e = Math.floor(lo); e <= Math.ceil(hi); e++)
+      for (const m of mult) {
+        const v = e + Math.log10(m);
+        if (v >= lo && v <= hi) out.push(v);
+      }
+    return out.length >= 2 ? out : niceTicks(lo, hi, 3);
+  }
   Plot.prototype.draw = function () {
     const spec = this.spec, c = this.canvas, dpr = window.devicePixelRatio || 1;
     const W = c.clientWidth || 400, H = this.height;
@@ -177,10 +188,10 @@
       ctx.fillText(fmt(v, 3), X(v), m.t + ph + 12);
     }
     ctx.textAlign = 'right';
-    for (const v of niceTicks(ymin, ymax, Math.max(3, ph / 32))) {
+    for (const v of spec.logy ? logTicks(ymin, ymax) : niceTicks(ymin, ymax, Math.max(3, ph / 32))) {
       const p = Y.lin(v);
       ctx.beginPath(); ctx.moveTo(m.l, p); ctx.lineTo(m.l + pw, p); ctx.stroke();
-      ctx.fillText(spec.logy ? fmt(Math.pow(10, v), 2) : fmt(v, 3), m.l - 4, p + 4);
+      ctx.fillText(spec.logy ? fmt(Math.pow(10, v), 3) : fmt(v, 3), m.l - 4, p + 4);
     }
     ctx.strokeStyle = '#999';
     ctx.strokeRect(m.l, m.t, pw, ph);
@@ -275,15 +286,15 @@
   // ---------------------------------------------------------------------------------------------------------
   // The right column: what was tuned, then the plots.
   const right = document.getElementById('right');
-  function panel(title, note) {
-    const p = el('div', { class: 'panel' }, right);
+  function panel(id, title, note) {
+    const p = el('div', { class: 'panel', id: id }, right);
     el('h2', { text: title }, p);
     if (note) el('p', { class: 'note', text: note }, p);
     return p;
   }
   const meta = D.meta || {}, run = meta.run || {};
   {
-    const p = panel('gaittune report: ' + meta.problem);
+    const p = panel('summary', 'gaittune report: ' + meta.problem);
     const t = el('table', { class: 'kv' }, p);
     const row = (k, v) => { const r = el('tr', {}, t); el('td', { text: k }, r); el('td', { text: v }, r); };
     row('controller / algorithm', meta.controller + ' / ' + meta.algorithm);
@@ -300,7 +311,7 @@
   const A = D.anim, nf = D.robot.feet.length, nb = D.robot.bodies.length;
   const timePlots = [];
   {
-    const p = panel('Speed over the replay', 'The torso\'s world v_x against the command; click a plot with a time axis to move the animation there, drag to zoom, double-click to reset.');
+    const p = panel('speed', 'Speed over the replay', 'The torso\'s world v_x against the command; click a plot with a time axis to move the animation there, drag to zoom, double-click to reset.');
     timePlots.push(new Plot(p, 'speed', {
       xlabel: 'time (s)', ylabel: 'v_x (m/s)', time: true, height: 170,
       series: [{ x: A.t, y: A.vx, label: 'world v_x', color: '#1f77b4' },
@@ -308,7 +319,7 @@
   }
   if (D.figs && D.figs.fig9) {
     const f = D.figs.fig9;
-    const p = panel('Fig. 9: roll and pitch tracking (last 2.5 steps)', 'Desired values exist only in stance, when the torso controller acts (cf. the paper\'s Fig. 9; fig9.png of the replay).');
+    const p = panel('fig9', 'Fig. 9: roll and pitch tracking (last 2.5 steps)', 'Desired values exist only in stance, when the torso controller acts (cf. the paper\'s Fig. 9; fig9.png of the replay).');
     timePlots.push(new Plot(p, 'fig9_roll', { xlabel: 'time (s)', ylabel: 'roll (deg)', time: true, height: 160,
       series: [{ x: f.t, y: f.roll, label: 'roll', color: '#1f77b4' },
                { x: f.t, y: f.roll_des, label: 'desired (stance)', color: '#d62728', width: 2.5 }] }));
@@ -318,7 +329,7 @@
   }
   if (D.figs && D.figs.fig11) {
     const f = D.figs.fig11;
-    const p = panel('Fig. 11: ground reaction forces over one stance of LF+RH', 'The last complete stance of the pair (cf. the paper\'s Fig. 11; fig11.png of the replay).');
+    const p = panel('fig11', 'Fig. 11: ground reaction forces over one stance of LF+RH', 'The last complete stance of the pair (cf. the paper\'s Fig. 11; fig11.png of the replay).');
     ['x', 'y', 'z'].forEach(function (a, k) {
       const lf = f.t.map((_, i) => f.lf[3 * i + k]), rh = f.t.map((_, i) => f.rh[3 * i + k]);
       timePlots.push(new Plot(p, 'fig11_' + a, { xlabel: k === 2 ? 'time (s)' : '', ylabel: 'F_' + a + ' (N)', time: true, height: 130,
@@ -327,7 +338,7 @@
   }
   if (D.convergence) {
     const c = D.convergence;
-    const p = panel('Convergence of the tuning', 'Each evaluation\'s objective (log scale) and the best so far' +
+    const p = panel('convergence', 'Convergence of the tuning', 'Each evaluation\'s objective (log scale) and the best so far' +
         (c.feasible.some((v) => !v) ? '; hollow: infeasible (a run fell, penalised)' : '') + '.');
     const feas = (want) => c.objective.map((v, i) => (!!c.feasible[i] === want ? v : NaN));
     new Plot(p, 'convergence', { xlabel: 'evaluation', ylabel: 'objective', logy: true, height: 200,
@@ -336,7 +347,7 @@
                { x: c.evaluation, y: c.best, label: 'best so far', color: '#222', mode: 'steps', width: 2 }] });
   }
   if (D.params && D.params.length) {
-    const p = panel('Tuned parameters against their bounds', 'Each bar spans the search bounds (log-scaled parameters on a log axis); hollow: the initial value, filled: the best.');
+    const p = panel('params', 'Tuned parameters against their bounds', 'Each bar spans the search bounds (log-scaled parameters on a log axis); hollow: the initial value, filled: the best.');
     const c = el('canvas', { class: 'plot' }, p);
     const rowH = 26, H = 14 + rowH * D.params.length;
     c.style.height = H + 'px';
@@ -367,7 +378,7 @@
         ctx.fillStyle = '#1f77b4';
         ctx.beginPath(); ctx.arc(pos(q.best), y, 4.5, 0, 2 * Math.PI); ctx.fill(); drawn++;
         ctx.fillStyle = '#222'; ctx.textAlign = 'left';
-        ctx.fillText(fmt(q.best, 4) + ' ' + (q.unit || ''), x1 + 10, y + 4);
+        ctx.fillText(fmt(q.best, 4) + (q.unit && q.unit !== '1' ? ' ' + q.unit : ''), x1 + 10, y + 4);  // '1': no unit
       });
       status.plots.params = drawn;
     };
@@ -375,7 +386,7 @@
   }
   {
     const cy = D.cycle;
-    const p = panel('Limit cycle: Floquet multipliers', cy ? (cy.verdict || '') :
+    const p = panel('cycle', 'Limit cycle: Floquet multipliers', cy ? (cy.verdict || '') :
         'No cycle analysis in this folder: run gaittune cycle on its best.yaml, then gaittune report again.');
     if (cy) {
       const re = cy.multipliers.map((m) => m[0]), im = cy.multipliers.map((m) => m[1]);
@@ -504,10 +515,29 @@
   const arrows = [], trails = [];
   const trailColors = [0x1f77b4, 0x17a2b8, 0x2c6fbb, 0x3aa0a0];
   const trailSamples = Math.max(2, Math.round(1.5 * A.fps));  // the last 1.5 s
+  // An arrow with a visible shaft (a WebGL line is one pixel wide), drawn over everything: a stance force points
+  // along the leg and would otherwise hide inside it.
+  function Arrow(color, radius) {
+    const mat = new THREE.MeshBasicMaterial({ color: color, depthTest: false, transparent: true, opacity: 0.9 });
+    this.group = new THREE.Group();
+    this.shaft = new THREE.Mesh(new THREE.CylinderBufferGeometry(radius, radius, 1, 10), mat);
+    this.head = new THREE.Mesh(new THREE.ConeBufferGeometry(2.6 * radius, 1, 14), mat);
+    this.group.add(this.shaft, this.head);
+    this.group.renderOrder = this.shaft.renderOrder = this.head.renderOrder = 10;
+    scene.add(this.group);
+  }
+  // from origin along dir (unit), len long; three.js cylinders and cones run along y
+  Arrow.prototype.set = function (origin, dir, len) {
+    const head = Math.min(0.3 * len, 0.07);
+    this.group.position.copy(origin);
+    this.group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), dir);
+    this.shaft.scale.set(1, Math.max(1e-3, len - head), 1);
+    this.shaft.position.y = (len - head) / 2;
+    this.head.scale.set(1, head, 1);
+    this.head.position.y = len - head / 2;
+  };
   for (let f = 0; f < nf; f++) {
-    const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, 0x7a3cc8, 0.06, 0.035);
-    scene.add(a);
-    arrows.push(a);
+    arrows.push(new Arrow(0x7a3cc8, 0.009));
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * (trailSamples + 1)), 3));
     const l = new THREE.Line(g, new THREE.LineBasicMaterial({ color: trailColors[f % 4] }));
@@ -549,12 +579,10 @@
     for (let f = 0; f < nf; f++) {
       const j = 3 * (n * nf + f), F = new THREE.Vector3(A.grf[j], A.grf[j + 1], A.grf[j + 2]);
       const on = A.contact[n * nf + f] && F.length() > 1 && showF;
-      arrows[f].visible = !!on;
+      arrows[f].group.visible = !!on;
       if (on) {
-        arrows[f].position.set(A.foot[j], A.foot[j + 1], A.foot[j + 2] - r);
         const len = F.length() * forceScale;
-        arrows[f].setDirection(F.normalize());
-        arrows[f].setLength(len, Math.min(0.08, 0.3 * len), Math.min(0.045, 0.18 * len));
+        arrows[f].set(new THREE.Vector3(A.foot[j], A.foot[j + 1], A.foot[j + 2] - r), F.normalize(), len);
       }
       trails[f].visible = showT;
       const attr = trails[f].geometry.attributes.position, first = Math.max(0, n - trailSamples);
@@ -688,6 +716,9 @@
   }
   try {
     resize();
+    // report.html#cycle opens with that panel in view (ids: summary speed fig9 fig11 convergence params cycle)
+    const target = location.hash && document.getElementById(location.hash.slice(1));
+    if (target) right.scrollTop = target.offsetTop - right.offsetTop;
     status.ready = true;
     writeStatus();
     requestAnimationFrame(frame);
