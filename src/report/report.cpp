@@ -234,7 +234,7 @@ ReportResult writeReport(const ReportOptions& o) {
   const fs::path dir = o.dir;
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(o.dir, "", "a folder written by gaittune tune (outputs/<problem>/; this is not a folder)");
+    throw InputError(o.dir, "dir", "a folder written by gaittune tune (outputs/<problem>/; this is not a folder)");
   const fs::path bestPath = dir / "best.yaml";
   if (!fs::exists(bestPath, ec))
     throw InputError(o.dir, "best.yaml", "a folder written by gaittune tune (it has no best.yaml)");

@@ -6,9 +6,9 @@
 //
 // Cases: truncated and non-UTF-8 files, YAML alias bombs (and an XML entity bomb), duplicate keys, huge numbers
 // (1e400), NaN/Inf as text, negative durations, unknown enum values, unknown keys, paths that are folders, outputs
-// under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), params (simulate
-// --params, cycle --params, robustness --params), robot (simulate --robot, robot check, problem init), urdf
-// (simulate --model, robot init, verify, dynamics), state (dynamics), and command-line values.
+// under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), report (a tuned folder),
+// params (simulate --params, cycle --params, robustness --params), robot (simulate --robot, robot check, problem
+// init), urdf (simulate --model, robot init, verify, dynamics), state (dynamics), and command-line values.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -99,6 +99,16 @@ const Case kCases[] = {
     {"export -o under a file", "export {O}/best.yaml -o {O}/best.yaml/gains.yaml", "best.yaml/gains.yaml", "-o", "is a file"},
     {"export -o is a folder", "export {O}/best.yaml -o {O}/best_replay", "best_replay", "-o", "folder"},
     {"export unknown format", "export {O}/best.yaml --format xml -o {O}/gains.yaml", "input", "--format", "xml"},
+
+    // ---- report: a tuned folder
+    {"report folder without best.yaml", "report {C}/best", "bad_input/best", "best.yaml", "a folder written by gaittune tune"},
+    {"report not a folder", "report {C}/best/truncated.yaml", "best/truncated.yaml", "dir", "a folder written by gaittune tune"},
+    {"report best truncated", "report {C}/report", "report/best.yaml", "line", "valid YAML"},
+    {"report --fps 0", "report {O} --fps 0", "input", "--fps", "a sample rate"},
+    {"report --fps nan", "report {O} --fps nan", "input", "--fps", "a sample rate"},
+    {"report --replay missing", "report {O} --replay {O}/no_such_replay", "no_such_replay", "--replay", "trajectory.csv"},
+    {"report --out under a file", "report {O} --out {O}/best.yaml/report.html", "best.yaml/report.html", "--out", "is a file"},
+    {"report --out is a folder", "report {O} --out {O}/best_replay", "best_replay", "--out", "folder"},
 
     // ---- simulate --params (and cycle --params): controller parameter files
     {"params truncated", "simulate --controller osc-closed --params {C}/params/truncated.yaml --out {O}/sim", "params/truncated.yaml", "line", "valid YAML"},
@@ -284,7 +294,12 @@ TEST(BadInputCorpusFiles, EveryFileIsACase) {
     if (!e.is_regular_file()) continue;
     const std::string rel = fs::relative(e.path(), kCorpus).string();
     if (rel == "README.md") continue;
-    EXPECT_NE(all.find("{C}/" + rel), std::string::npos) << rel << " is in the corpus but no case runs it";
+    // report reads a folder: its best.yaml is run by a case naming the folder
+    const std::string folder = "{C}/" + fs::path(rel).parent_path().string();
+    const bool asFolder = e.path().filename() == "best.yaml" &&
+                          (all.find(folder + "\n") != std::string::npos || all.find(folder + " ") != std::string::npos);
+    EXPECT_TRUE(all.find("{C}/" + rel) != std::string::npos || asFolder)
+        << rel << " is in the corpus but no case runs it";
   }
 }
 
