@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -62,24 +63,27 @@ int requireColumn(const sim::Trajectory& t, const std::string& name, const std::
   return c;
 }
 
-// The replay to animate: the one named, else the stage-0 replay tune writes (best_replay or best_replay_<v>mps,
-// the lowest speed first).
-fs::path findReplay(const fs::path& dir, const std::string& given) {
+// The folder tune writes stage s's replay into (tune/results.cpp): best_replay, or best_replay_<v>mps per stage of
+// a gain schedule.
+std::string stageReplayName(const tune::BestFile& b, size_t s) {
+  if (b.stages.size() <= 1 && std::isnan(b.stages.at(s).speed)) return "best_replay";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "best_replay_%gmps", b.stages[s].speed);
+  return buf;
+}
+
+// The replay to animate: the one named, else the stage-0 replay tune writes.
+fs::path findReplay(const fs::path& dir, const std::string& given, const tune::BestFile& best) {
   if (!given.empty()) {
     if (!fs::exists(fs::path(given) / "trajectory.csv"))
       throw InputError(given, "--replay", "a replay folder with trajectory.csv (gaittune replay writes one)");
     return given;
   }
-  std::vector<fs::path> found;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory() && e.path().filename().string().rfind("best_replay", 0) == 0 &&
-        fs::exists(e.path() / "trajectory.csv"))
-      found.push_back(e.path());
-  if (found.empty())
-    throw InputError(dir.string(), "best_replay/trajectory.csv",
+  const fs::path p = dir / stageReplayName(best, 0);
+  if (!fs::exists(p / "trajectory.csv"))
+    throw InputError(p.string(), "trajectory.csv",
                      "the best's replay that gaittune tune writes (or name one with --replay)");
-  std::sort(found.begin(), found.end());
-  return found.front();
+  return p;
 }
 
 // Shapes of the robot in body coordinates: the URDF collisions, a sphere per foot, and a thin cylinder from a body
@@ -245,13 +249,18 @@ ReportResult writeReport(const ReportOptions& o) {
   const std::string orbitJs = readThree(three, "examples/js/controls/OrbitControls.js");
 
   const tune::BestFile best = tune::loadBest(bestPath.string());
+  if (best.stages.empty()) throw InputError(bestPath.string(), "stages", "at least one tuned stage");
   const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
-  const fs::path replay = findReplay(dir, o.replayDir);
+  const fs::path replay = findReplay(dir, o.replayDir, best);
   json summary = json::object();
   if (fs::exists(replay / "summary.json")) summary = json::parse(readText(replay / "summary.json"), nullptr, false);
   if (summary.is_discarded() || !summary.is_object())
     throw InputError((replay / "summary.json").string(), "", "a JSON object written by gaittune replay");
-  int stage = summary.value("stage", 0);
+  // replay writes the stage into its summary; tune's replays are named by it
+  int stage = 0;
+  for (size_t st = 0; st < best.stages.size(); ++st)
+    if (replay.filename() == stageReplayName(best, st)) stage = static_cast<int>(st);
+  if (summary.contains("stage") && summary["stage"].is_number_integer()) stage = summary["stage"];
   if (stage < 0 || stage >= static_cast<int>(best.stages.size())) stage = 0;
 
   json data;
