@@ -12,9 +12,6 @@ parameters:
   - {name: step.neutral_gain, bounds: [0.3, 1.6]}
   - {name: step.k_vx, bounds: [0.0, 0.3]}
   - {name: step.ki_vx, bounds: [0.0, 0.3]}
-  # The integral's clamp: at 3.6 m/s the start's 0.4 m saturates after about 30 steps and leaves the trot
-  # 0.3 m/s slow whatever the other gains (measured on a feasible trot: 3.30 m/s at 0.4 m, 3.58 m/s at 1.2 m).
-  - {name: step.i_vx_max, bounds: [0.2, 1.2]}
   - {name: step.leg_length_td, bounds: [0.50, 0.62]}
   - {name: step.max_td_angle, bounds: [0.3, 0.9]}
   - {name: step.thrust_energy, bounds: [4, 120], scale: log}
@@ -57,8 +54,8 @@ scenarios:
 aggregation: mean
 objective:
   survival: 100
-  speed_error: 50
-  roll_pitch: 20
+  speed_error: 20
+  roll_pitch: 2
   tof_height: 5
   lateral_drift: 1
   yaw: 1
@@ -70,6 +67,6 @@ constraints:
 optimizer:
   algorithm: LN_SBPLX
   max_evaluations: 300
-  max_time_s: 3600
+  max_time_s: 1800
   initial_step: 0.1
   seed: 1
