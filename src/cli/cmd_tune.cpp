@@ -13,6 +13,10 @@
 #include "code_hash.hpp"
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
+#include "gaittune/mpi/launch.hpp"
+#if GAITTUNE_HAVE_MPI
+#include "gaittune/mpi/mpi_farm.hpp"
+#endif
 #include "gaittune/tune/results.hpp"
 #include "gaittune/tune/study_store.hpp"
 #include "gaittune/tune/tuner.hpp"
@@ -88,11 +92,25 @@ void printCycleVerdict(const tune::TuneSummary& sum, const std::string& out) {
   }
 }
 
-int run(const Options& o) {
+// What every rank checks before anything else (an MPI worker: the same checks, rank 0 reports them).
+tune::Problem checkAndLoad(const Options& o) {
   if (o.threads < 0) throw InputError("", "--threads", "0 (all cores) or a positive number of threads");
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
-  const tune::Problem problem = tune::loadProblem(o.problem);
+  return tune::loadProblem(o.problem);
+}
+
+// session: an MPI job's (rank 0 here), null for a single process.
+int runTune(const Options& o, const mpi::Session* session) {
+  const tune::Problem problem = checkAndLoad(o);
+#if GAITTUNE_HAVE_MPI
+  // Right after the problem, before any check that only rank 0 makes: the workers wait for this handshake, and
+  // the farm's destructor releases them however this function ends.
+  std::unique_ptr<mpi::Farm> farm;
+  if (session && session->size() > 1)
+    farm =
+        std::make_unique<mpi::Farm>(*session, problem, mpi::Identity{tune::problemHash(problem), GAITTUNE_CODE_HASH});
+#endif
   const std::string out = o.out.empty() ? sourceDir() + "/outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
   const std::string store = out + "/study.sqlite";
@@ -127,6 +145,13 @@ int run(const Options& o) {
   to.studyPath = store;
   to.resume = o.resume;
   to.threads = o.threads;
+#if GAITTUNE_HAVE_MPI
+  if (session) to.threads = session->threadsPerRank(o.threads);
+  to.farm = farm.get();
+  if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
+#else
+  (void)session;
+#endif
   to.projectVersion = GAITTUNE_VERSION;
   to.codeHash = GAITTUNE_CODE_HASH;
   to.cancel = &gStop;
@@ -175,6 +200,26 @@ int run(const Options& o) {
   }
   if (!sum.error.empty()) throw std::runtime_error("an evaluation failed: " + sum.error);
   return 0;
+}
+
+int run(const Options& o) {
+  const int ranks = mpi::launchedSize();
+#if GAITTUNE_HAVE_MPI
+  if (ranks > 0) {
+    const mpi::Session session;  // MPI_Finalize when this returns, however it returns
+    if (session.rank() > 0)
+      return mpi::serve(
+          session, [&] { return checkAndLoad(o); }, GAITTUNE_CODE_HASH, session.threadsPerRank(o.threads));
+    return runTune(o, &session);
+  }
+#else
+  if (ranks > 1)
+    throw InputError("", "mpirun -np " + std::to_string(ranks),
+                     "a gaittune built with Open MPI (cmake -DGAITTUNE_MPI=ON, libopenmpi-dev): this one has no MPI, "
+                     "so each of the " +
+                         std::to_string(ranks) + " copies would run the whole study");
+#endif
+  return runTune(o, nullptr);
 }
 
 const Registrar reg(

@@ -10,6 +10,7 @@
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"
+#include "gaittune/tune/run_farm.hpp"
 
 namespace gaittune::tune {
 
@@ -150,21 +151,32 @@ Evaluation Evaluator::combine(std::vector<RunResult> runs) const {
 }
 
 Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel) const {
-  Evaluation e = evaluateParams(problem_.paramsAt(values), cancel);
+  if (!farm_) {
+    Evaluation e = evaluateParams(problem_.paramsAt(values), cancel);
+    e.values = values;
+    return e;
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  const size_t n = runs_.size();
+  std::vector<RunResult> results(n);
+  std::vector<std::exception_ptr> errors(n);
+  farm_->runAll(*this, values, results, errors, cancel);
+  Evaluation e = finish(std::move(results), errors);
   e.values = values;
+  e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;
 }
 
-Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel) const {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const int n = static_cast<int>(runs_.size());
-  std::vector<RunResult> results(n);
-  std::vector<std::exception_ptr> errors(n);
+void Evaluator::runSubset(const ControllerParams& params, const std::vector<int>& indices,
+                          std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,
+                          const std::atomic<bool>* cancel) const {
+  const int n = static_cast<int>(indices.size());
   std::atomic<int> next{0};
   auto worker = [&]() {
-    for (int i; (i = next.fetch_add(1)) < n;) {
+    for (int k; (k = next.fetch_add(1)) < n;) {
+      const int i = indices[k];
       try {
-        results[i] = runOne(params, runs_[i], nullptr, {}, cancel);
+        results[i] = runOne(params, runs_.at(i), nullptr, {}, cancel);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -178,6 +190,10 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
     for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
+}
+
+Evaluation Evaluator::finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const {
+  const int n = static_cast<int>(results.size());
   // An interruption wins over other errors (they may be its consequence); otherwise the first in run order.
   for (int i = 0; i < n; ++i)
     if (errors[i]) try {
@@ -188,7 +204,18 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
       }
   for (int i = 0; i < n; ++i)
     if (errors[i]) std::rethrow_exception(errors[i]);
-  Evaluation e = combine(std::move(results));
+  return combine(std::move(results));
+}
+
+Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel) const {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(runs_.size());
+  std::vector<RunResult> results(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  runSubset(params, all, results, errors, cancel);
+  Evaluation e = finish(std::move(results), errors);
   e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;
 }

@@ -118,7 +118,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     std::vector<TunedParam> tp = problem.params;
     for (int i = 0; i < n; ++i) tp[i].initial = std::clamp(start[i], tp[i].lo, tp[i].hi);
     const ParamSpace space(tp);
-    const Evaluator ev(problem, stage, options.threads, options.cycle);
+    Evaluator ev(problem, stage, options.threads, options.cycle);
+    ev.useFarm(options.farm);
     const std::vector<Scenario>& scen = ev.scenarios();
     const int budget = os.maxEvaluations;
     Stop stop = Stop::None;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,8 @@ struct RunOverrides {
 using CycleHook = std::function<double(const Problem&, const ControllerParams&, const Scenario&)>;
 void installCycleHook(CycleHook hook);
 
+class RunFarm;  // run_farm.hpp
+
 class Evaluator {
  public:
   // stage: which speed of a gain schedule (0 otherwise). threads <= 0: all cores.
@@ -75,6 +78,9 @@ class Evaluator {
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
   const std::vector<RunSpec>& runs() const { return runs_; }
   int threads() const { return threads_; }
+  int stage() const { return stage_; }
+  // The runs of evaluate() go to this farm (null: this evaluator's threads); not owned, must outlive its use.
+  void useFarm(RunFarm* farm) { farm_ = farm; }
 
   // Simulates every run at the tuned values (physical units). cancel (may be null) stops the runs early: then
   // Interrupted is thrown. Exceptions of a run are rethrown (the first in run order).
@@ -83,6 +89,10 @@ class Evaluator {
   Evaluation evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel = nullptr) const;
   // Combines runs into an Evaluation (aggregation, feasibility, objective); used by evaluate() and replay.
   Evaluation combine(std::vector<RunResult> runs) const;
+  // The runs with these indices (into runs()) on this evaluator's threads: results[i] or errors[i] for each listed
+  // i (both sized runs().size() by the caller). What a farm's worker does with its share.
+  void runSubset(const ControllerParams& params, const std::vector<int>& indices, std::vector<RunResult>& results,
+                 std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel = nullptr) const;
 
   // One run, optionally recorded and with overrides (replay).
   RunResult runOne(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record = nullptr,
@@ -96,6 +106,8 @@ class Evaluator {
   std::vector<Scenario> scenarios_;
   std::vector<RunSpec> runs_;
   std::unique_ptr<Robot> robot_;
+  RunFarm* farm_ = nullptr;
+  Evaluation finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const;
 };
 
 }  // namespace gaittune::tune

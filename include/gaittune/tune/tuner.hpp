@@ -16,6 +16,7 @@
 
 #include "gaittune/tune/evaluate.hpp"
 #include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/run_farm.hpp"
 
 namespace gaittune::tune {
 
@@ -56,9 +57,10 @@ struct TuneOptions {
   int threads = 0;        // 0: all cores
   std::string projectVersion;
   std::string codeHash;  // GAITTUNE_CODE_HASH of the build: --resume refuses a study made by other code
-  CycleHook cycle;                            // issue 6: the limit-cycle multiplier (objective.limit_cycle)
+  CycleHook cycle;       // issue 6: the limit-cycle multiplier (objective.limit_cycle)
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop after saving
   std::function<void(const Progress&)> onProgress;
+  RunFarm* farm = nullptr;  // where the runs of each evaluation go (null: this process's threads); not owned
 };
 
 struct TuneSummary {

@@ -1,0 +1,69 @@
+// Open MPI scale-out of `gaittune tune` (built with GAITTUNE_MPI; docs/throughput.md). Every rank loads the same
+// problem; rank 0 alone runs the optimizer and writes the study store, and for each evaluation sends the tuned
+// values to the other ranks. Run i of the evaluation goes to rank i mod K (on that rank's threads); the results
+// come back to rank 0 by run index, so the reduction is the serial one and the study is bit-identical to a
+// single-process run's, on any number of ranks (a study can be resumed on another rank count).
+//
+// A stop (Ctrl-C, SIGTERM: mpirun forwards it, and kills the other ranks when one dies) cancels the evaluation in
+// progress on every rank that is still alive; rank 0 then writes its outputs as a single-process run does, with
+// every finished evaluation already committed, and `tune --resume` continues on any number of ranks.
+//
+// This header does not include <mpi.h>: the MPI types stay inside src/mpi/.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "gaittune/mpi/launch.hpp"
+#include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/run_farm.hpp"
+
+namespace gaittune::mpi {
+
+// MPI_Init_thread (funneled: only the main thread calls MPI) ... MPI_Finalize; one per process.
+class Session {
+ public:
+  Session();
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  int localSize() const { return localSize_; }  // ranks on this node (for the default thread count)
+  // threads <= 0 (all cores): the node's cores shared among its ranks, so ranks do not oversubscribe their node.
+  int threadsPerRank(int threads) const;
+
+ private:
+  int rank_ = 0, size_ = 1, localSize_ = 1;
+};
+
+// What every rank checks of itself before work starts (rank 0 compares the workers' with its own).
+struct Identity {
+  std::string problemHash, codeHash;
+};
+
+// Rank 0's side. The constructor waits for every worker's handshake (its problem loaded, or why not) and throws
+// InputError if one failed, loaded a different problem or runs different code, or if there are more ranks than
+// runs in an evaluation (the extra ranks would idle). The destructor tells the workers to stop.
+class Farm : public tune::RunFarm {
+ public:
+  Farm(const Session& s, const tune::Problem& problem, const Identity& id);
+  ~Farm() override;
+  void runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
+              std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) override;
+
+ private:
+  const Session& s_;
+  bool stopped_ = false;
+  void stopWorkers();
+};
+
+// The problem's rank-count check, the same on every rank: throws InputError for more ranks than runs.
+void checkRankCount(const tune::Problem& problem, int ranks);
+
+// A worker's side (rank > 0): load() failed -> report it to rank 0 (why) and return 2; else serve evaluations until
+// rank 0 says stop, return 0. threads: per rank (Session::threadsPerRank).
+int serve(const Session& s, const std::function<tune::Problem()>& load, const std::string& codeHash, int threads);
+
+}  // namespace gaittune::mpi

@@ -1,0 +1,25 @@
+// Where the runs of one evaluation execute. By default an Evaluator runs them on its own threads; a RunFarm given
+// to it (TuneOptions::farm) takes over, e.g. the MPI farm (src/mpi/) that spreads them over the ranks of an
+// mpirun job. Whatever the farm, each result lands at its run's index, so Evaluator::combine reduces in the serial
+// order and the evaluation is bit-identical to a single-process one (each run is deterministic for its seed).
+#pragma once
+
+#include <atomic>
+#include <exception>
+#include <vector>
+
+#include "gaittune/tune/evaluate.hpp"
+
+namespace gaittune::tune {
+
+class RunFarm {
+ public:
+  virtual ~RunFarm() = default;
+  // Every run of ev (ev.runs()) at the tuned values (physical units, as Evaluator::evaluate takes them): results[i]
+  // or errors[i] for run i (both sized ev.runs().size() by the caller). cancel (may be null): stop early; the
+  // stopped runs' errors are Interrupted.
+  virtual void runAll(const Evaluator& ev, const std::vector<double>& values, std::vector<RunResult>& results,
+                      std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) = 0;
+};
+
+}  // namespace gaittune::tune

@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# The MPI run farm against the single-process run (ctest mpi_identity; docs/throughput.md):
+#  1. the tests' tiny problem (three runs per evaluation) tuned by the plain process and by mpirun -np 2: the stored
+#     evaluations (objective, score, terms, every run's score and terms, bit for bit), convergence.csv and best.yaml
+#     must be identical;
+#  2. mpirun -np 3 with one worker rank killed (kill -9) mid-search: the job must stop, rank 0 gracefully (its
+#     outputs written, the resume command printed), the study store intact (integrity_check) with the evaluations
+#     finished before the kill; resumed on 2 ranks it must end with the same store, best.yaml and calls as the
+#     single-process run;
+#  3. more ranks than runs per evaluation: exit 2 with a message.
+# Usage: scripts/mpi_identity.sh --bin build/gaittune [--mpirun mpirun] [--evaluations E (16)]
+# Exit 0: all identical; 1: a difference (printed); 2: bad usage.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+src=$PWD
+bin=build/gaittune mpirun=mpirun evals=16
+while (($#)); do
+  case "$1" in
+    --bin) bin="$2"; shift ;;
+    --mpirun) mpirun="$2"; shift ;;
+    --evaluations) evals="$2"; shift ;;
+    *) echo "mpi_identity: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[[ -x "$bin" ]] || { echo "mpi_identity: no binary $bin (build it, or pass --bin)" >&2; exit 2; }
+command -v "$mpirun" >/dev/null || { echo "mpi_identity: no $mpirun (openmpi-bin)" >&2; exit 2; }
+command -v sqlite3 >/dev/null || { echo "mpi_identity: no sqlite3 (the sqlite3 package) to read the stores" >&2; exit 2; }
+[[ "$evals" =~ ^[0-9]+$ ]] || { echo "mpi_identity: --evaluations: a number" >&2; exit 2; }
+bin=$(realpath "$bin")
+work=$(mktemp -d "${TMPDIR:-/tmp}/gaittune_mpi_XXXXXX")
+[[ -n "${GAITTUNE_KEEP_TEST_DIRS:-}" ]] || trap 'rm -rf "$work"' EXIT
+# Root in a container, and more ranks than cores on a small CI machine: both are refused by default.
+mpi=("$mpirun" --allow-run-as-root --oversubscribe)
+
+sed -e "s|\.\./models/quadruped.urdf|$src/models/quadruped.urdf|" -e "s|params/hand.yaml|$src/problems/params/hand.yaml|" \
+  -e "s|max_evaluations: 6|max_evaluations: $evals|" -e "s|perturb_seeds: \[0, 1\]|perturb_seeds: [0, 1, 2]|" \
+  problems/tiny.yaml >"$work/p.yaml"
+grep -q "perturb_seeds: \[0, 1, 2\]" "$work/p.yaml" || { echo "mpi_identity: problems/tiny.yaml changed"; exit 1; }
+
+# Everything stored that the search computed, doubles printed with 17 digits (exact); not the wall-clock columns.
+evaluations() {
+  sqlite3 "file:$1?mode=ro" "SELECT id, stage, x_key, printf('%!.17g', objective), printf('%!.17g', score), feasible,
+    terms FROM evaluations ORDER BY id"
+  sqlite3 "file:$1?mode=ro" "SELECT evaluation, run, scenario, seed, fell, printf('%!.17g', score), terms FROM runs
+    ORDER BY evaluation, run"
+}
+count() { sqlite3 "file:$1?mode=ro" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0; }
+calls() { cut -d, -f1-7 "$1"; }
+stages() { sed -n '/^stages:/,$p' "$1" | grep -Ev '^ *(real_time_factor|wall_s|bullet_us_per_step|controller_us_per_step):'; }
+fail=0
+same() {  # label, file a, file b
+  if ! diff "$2" "$3" >"$work/diff"; then
+    echo "mpi_identity: $1 differ:"; head -20 "$work/diff"; fail=1
+  fi
+}
+
+t0=$(date +%s.%N)
+"$bin" tune "$work/p.yaml" --out "$work/ref" --quiet --threads 1 >/dev/null 2>"$work/ref.log" ||
+  { echo "mpi_identity: the single-process run failed:"; cat "$work/ref.log"; exit 1; }
+ref_s=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+ref_n=$(count "$work/ref/study.sqlite")
+echo "mpi_identity: single process: $ref_n evaluations in $ref_s s"
+evaluations "$work/ref/study.sqlite" >"$work/ref.evals"
+stages "$work/ref/best.yaml" >"$work/ref.best"
+calls "$work/ref/convergence.csv" >"$work/ref.calls"
+
+# 1. Two ranks, one thread each.
+t0=$(date +%s.%N)
+"${mpi[@]}" -np 2 "$bin" tune "$work/p.yaml" --out "$work/np2" --quiet --threads 1 >/dev/null 2>"$work/np2.log" ||
+  { echo "mpi_identity: mpirun -np 2 failed:"; cat "$work/np2.log"; exit 1; }
+np2_s=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+grep -q "2 MPI ranks" "$work/np2.log" || { echo "mpi_identity: -np 2 did not run on 2 ranks:"; cat "$work/np2.log"; exit 1; }
+evaluations "$work/np2/study.sqlite" >"$work/np2.evals"
+same "the stored evaluations (-np 2)" "$work/ref.evals" "$work/np2.evals"
+stages "$work/np2/best.yaml" >"$work/np2.best"
+same "best.yaml (-np 2)" "$work/ref.best" "$work/np2.best"
+calls "$work/np2/convergence.csv" >"$work/np2.calls"
+same "convergence.csv (-np 2)" "$work/ref.calls" "$work/np2.calls"
+echo "mpi_identity: -np 2: $(count "$work/np2/study.sqlite") evaluations in $np2_s s, compared"
+
+# 2. Three ranks, rank 1 killed once a few evaluations are stored; resumed on two ranks.
+# mpirun sends SIGTERM to the other ranks when one dies and SIGKILL odls_base_sigkill_timeout seconds later
+# (default 1): with 20 s, rank 0 has the time to stop gracefully and write its outputs.
+"${mpi[@]}" --mca odls_base_sigkill_timeout 20 -np 3 "$bin" tune "$work/p.yaml" --out "$work/kill" --quiet \
+  --threads 1 >/dev/null 2>"$work/kill.log" &
+job=$!
+victim=""
+for ((k = 0; k < 600; ++k)); do  # up to 60 s
+  if (($(count "$work/kill/study.sqlite") >= 3)); then
+    for p in $(pgrep -P "$job" || true); do  # mpirun's children: the ranks
+      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then victim=$p; fi
+    done
+    break
+  fi
+  kill -0 "$job" 2>/dev/null || break
+  sleep 0.1
+done
+[[ -n "$victim" ]] || { echo "mpi_identity: no rank 1 to kill (did the job end early?)"; cat "$work/kill.log"; exit 1; }
+before=$(count "$work/kill/study.sqlite")
+kill -9 "$victim"
+rc=0
+wait "$job" || rc=$?
+after=$(count "$work/kill/study.sqlite")
+echo "mpi_identity: -np 3: rank 1 killed with $before evaluations stored; mpirun exit $rc, $after stored"
+((rc != 0)) || { echo "mpi_identity: the job with a dead rank exited 0"; fail=1; }
+((after >= before && after < ref_n)) || { echo "mpi_identity: $after stored after the kill ($before before, $ref_n in all)"; fail=1; }
+grep -q "tune: interrupted (SIGTERM); everything so far is saved. Continue with: " "$work/kill.log" &&
+  [[ -f "$work/kill/best.yaml" ]] || { echo "mpi_identity: rank 0 did not stop gracefully:"; cat "$work/kill.log"; fail=1; }
+[[ "$(sqlite3 "$work/kill/study.sqlite" "PRAGMA integrity_check")" == ok ]] ||
+  { echo "mpi_identity: the store is damaged after the kill"; fail=1; }
+"${mpi[@]}" -np 2 "$bin" tune "$work/p.yaml" --out "$work/kill" --resume --quiet --threads 1 >/dev/null \
+  2>>"$work/kill.log" || { echo "mpi_identity: the resume on 2 ranks failed:"; tail -20 "$work/kill.log"; exit 1; }
+stages "$work/kill/best.yaml" >"$work/kill.best"
+same "best.yaml (killed on 3 ranks, resumed on 2)" "$work/ref.best" "$work/kill.best"
+calls "$work/kill/convergence.csv" >"$work/kill.calls"
+same "convergence.csv (killed on 3 ranks, resumed on 2)" "$work/ref.calls" "$work/kill.calls"
+# The lost evaluation was never committed, so the resume redoes it under the next id: the stores are the same.
+evaluations "$work/kill/study.sqlite" >"$work/kill.evals"
+same "the stored evaluations (killed on 3 ranks, resumed on 2)" "$work/ref.evals" "$work/kill.evals"
+
+# 3. Four ranks for three runs per evaluation: refused.
+rc=0
+"${mpi[@]}" -np 4 "$bin" tune "$work/p.yaml" --out "$work/np4" --quiet >"$work/np4.log" 2>&1 || rc=$?
+if ((rc != 2)) || ! grep -q "at most 3 ranks" "$work/np4.log"; then
+  echo "mpi_identity: -np 4 for 3 runs: exit $rc (2 expected) with:"; cat "$work/np4.log"; fail=1
+fi
+
+((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; killed on 3 ranks and resumed on 2 bit-identical; -np 4 refused"
+exit $fail
