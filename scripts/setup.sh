@@ -17,6 +17,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev
   gnuplot-nox
+  # Open MPI: `mpirun -np K gaittune tune` (GAITTUNE_MPI); sqlite3 reads the stores in its ctest (mpi_identity)
+  openmpi-bin libopenmpi-dev sqlite3
 )
 
 missing=()
