@@ -3,6 +3,7 @@
 #  1. the tests' tiny problem (three runs per evaluation) tuned by the plain process and by mpirun -np 2: the stored
 #     evaluations (objective, score, terms, every run's score and terms, bit for bit), convergence.csv and best.yaml
 #     must be identical;
+#     the same with the limit-cycle score in the objective, on 3 ranks;
 #  2. mpirun -np 3 with one worker rank killed (kill -9) mid-search: the job must stop, rank 0 gracefully (its
 #     outputs written, the resume command printed), the study store intact (integrity_check) with the evaluations
 #     finished before the kill; resumed on 2 ranks it must end with the same store, best.yaml and calls as the
@@ -78,6 +79,21 @@ same "best.yaml (-np 2)" "$work/ref.best" "$work/np2.best"
 calls "$work/np2/convergence.csv" >"$work/np2.calls"
 same "convergence.csv (-np 2)" "$work/ref.calls" "$work/np2.calls"
 echo "mpi_identity: -np 2: $(count "$work/np2/study.sqlite") evaluations in $np2_s s, compared"
+
+# 1b. The limit-cycle score (computed once per speed by one rank and sent to the others): a few evaluations of the
+# same problem scoring it, on 1 process and on 3 ranks.
+sed -e "s|max_evaluations: $evals|max_evaluations: 3|" -e "s|  tof_height: 1|  tof_height: 1\n  limit_cycle: 1|" \
+  "$work/p.yaml" >"$work/cycle.yaml"
+grep -q "limit_cycle: 1" "$work/cycle.yaml" || { echo "mpi_identity: no limit_cycle in the cycle problem"; exit 1; }
+"$bin" tune "$work/cycle.yaml" --out "$work/cref" --quiet --threads 1 >/dev/null 2>"$work/cref.log" ||
+  { echo "mpi_identity: the single-process cycle run failed:"; cat "$work/cref.log"; exit 1; }
+"${mpi[@]}" -np 3 "$bin" tune "$work/cycle.yaml" --out "$work/cnp3" --quiet --threads 1 >/dev/null \
+  2>"$work/cnp3.log" || { echo "mpi_identity: the cycle run on 3 ranks failed:"; cat "$work/cnp3.log"; exit 1; }
+evaluations "$work/cref/study.sqlite" >"$work/cref.evals"
+evaluations "$work/cnp3/study.sqlite" >"$work/cnp3.evals"
+grep -Eq '"limit_cycle":(0\.0*[1-9]|[1-9])' "$work/cref.evals" || { echo "mpi_identity: the cycle score was not computed"; fail=1; }
+same "the stored evaluations with the cycle score (-np 3)" "$work/cref.evals" "$work/cnp3.evals"
+echo "mpi_identity: limit cycle on 3 ranks: $(count "$work/cnp3/study.sqlite") evaluations, compared"
 
 # 2. Three ranks, rank 1 killed once a few evaluations are stored; resumed on two ranks.
 # mpirun sends SIGTERM to the other ranks when one dies and SIGKILL odls_base_sigkill_timeout seconds later

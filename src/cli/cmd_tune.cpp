@@ -148,6 +148,7 @@ int runTune(const Options& o, const mpi::Session* session) {
 #if GAITTUNE_HAVE_MPI
   if (session) to.threads = session->threadsPerRank(o.threads);
   to.farm = farm.get();
+  if (farm) to.cycle = farm->cycleHook();
   if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
 #else
   (void)session;

@@ -3,10 +3,14 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
+#include <future>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -22,9 +26,10 @@ namespace {
 using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-// Message tags. Commands (rank 0 -> worker) are arrays of doubles: {kStop} or {kEval, sequence, stage, values...};
-// a cancel carries the sequence number of the evaluation it stops, so a late one never stops the next.
-enum Tag : int { kHello = 1, kCommand = 2, kResult = 3, kCancel = 4 };
+// Message tags. Commands (rank 0 -> worker) are arrays of doubles: {kStop} or {kEval, sequence, stage, N, N values,
+// G, G cycle owners, n, n run owners}; a cancel carries the sequence number of the evaluation it stops, so a late
+// one never stops the next; a cycle score is {sequence, group, value, ok}.
+enum Tag : int { kHello = 1, kCommand = 2, kResult = 3, kCancel = 4, kCycle = 5 };
 constexpr double kStop = 0, kEval = 1;
 // After a stop, how long rank 0 waits for the workers' answers before it gives up on them and writes its outputs:
 // a live worker answers within a simulation step of the cancel, a dead one never (mpirun is then tearing the job
@@ -71,10 +76,208 @@ MPI_Status waitFor(int source, int tag) {
 
 json recvJson(int source, int tag) { return recvJson(source, tag, waitFor(source, tag)); }
 
-std::vector<int> share(int runs, int rank, int ranks) {
+std::vector<int> mine(const std::vector<int>& owner, int rank) {
   std::vector<int> idx;
-  for (int i = rank; i < runs; i += ranks) idx.push_back(i);
+  for (int i = 0; i < static_cast<int>(owner.size()); ++i)
+    if (owner[i] == rank) idx.push_back(i);
   return idx;
+}
+
+// The cycle score depends on the parameters and the speed only, not on a run's seed (cmd_cycle.cpp's hook computes
+// it once per process for all runs that share them). Spread over ranks, every rank would compute it again, and in
+// trot-2 it costs as much as five runs: so each distinct speed of an evaluation is a "cycle group" computed by one
+// rank, which sends the value to the others; their runs wait for it.
+std::vector<double> cycleGroups(const tune::Evaluator& ev) {
+  std::vector<double> speeds;
+  if (!tune::wantsCycle(ev.problem())) return speeds;
+  for (const tune::RunSpec& r : ev.runs()) {
+    const double v = ev.scenarios()[r.scenario].speed;
+    if (std::find(speeds.begin(), speeds.end(), v) == speeds.end()) speeds.push_back(v);
+  }
+  return speeds;
+}
+
+// Greedy longest-first placement on the estimated costs (cycle groups first, then the runs): each item to the
+// least-loaded rank. Where work goes never changes a value (each is deterministic, and rank 0 reduces in run order),
+// so the placement may follow measured times.
+void place(int ranks, int groups, int runs, double cycleCost, double runCost, std::vector<int>& groupOwner,
+           std::vector<int>& runOwner) {
+  std::vector<double> load(ranks, 0.0);
+  auto least = [&] { return static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin()); };
+  groupOwner.assign(groups, 0);
+  runOwner.assign(runs, 0);
+  for (int g = 0; g < groups; ++g) load[groupOwner[g] = least()] += cycleCost;
+  for (int i = 0; i < runs; ++i) load[runOwner[i] = least()] += runCost;
+}
+
+// One process's side of the cycle groups of the evaluation in progress. The run threads call hook(); the main
+// thread (the only one that calls MPI) calls pump() while they run.
+class CycleShare {
+ public:
+  CycleShare(int rank, int ranks) : rank_(rank), ranks_(ranks), inner_(tune::installedCycleHook()) {}
+  ~CycleShare() { finish(); }
+
+  tune::CycleHook hook() {
+    return [this](const tune::Problem& p, const ControllerParams& params, const tune::Scenario& sc) {
+      return value(p, params, sc);
+    };
+  }
+
+  // Main thread, before the runs start: the owned groups are computed on their own threads at once.
+  void begin(double seq, const tune::Evaluator& ev, const ControllerParams& params, const std::vector<double>& speeds,
+             const std::vector<int>& owner) {
+    finish();
+    std::lock_guard<std::mutex> lock(mutex_);
+    seq_ = seq;
+    aborted_.store(false);
+    computeSeconds_ = 0;
+    groups_.clear();
+    groups_.resize(speeds.size());
+    for (size_t g = 0; g < speeds.size(); ++g) {
+      Group& gr = groups_[g];
+      gr.speed = speeds[g];
+      gr.owner = owner[g];
+      gr.future = gr.promise.get_future().share();
+    }
+    active_ = !speeds.empty();
+    for (size_t g = 0; g < speeds.size(); ++g) {
+      if (owner[g] != rank_) continue;
+      const tune::Scenario* sc = nullptr;
+      for (const tune::RunSpec& r : ev.runs())
+        if (ev.scenarios()[r.scenario].speed == speeds[g]) {
+          sc = &ev.scenarios()[r.scenario];
+          break;
+        }
+      const tune::Problem* problem = &ev.problem();
+      threads_.emplace_back([this, g, sc, problem, params] {
+        const auto t0 = Clock::now();
+        double v = NAN;
+        bool ok = true;
+        std::exception_ptr err;
+        try {
+          v = inner_(*problem, params, *sc);
+        } catch (...) {
+          ok = false;
+          err = std::current_exception();
+        }
+        std::lock_guard<std::mutex> lock(mutex_);
+        computeSeconds_ = std::max(computeSeconds_, std::chrono::duration<double>(Clock::now() - t0).count());
+        Group& gr = groups_[g];
+        if (ok)
+          gr.promise.set_value(v);
+        else
+          gr.promise.set_exception(err);
+        outbox_.push_back({static_cast<double>(g), v, ok ? 1.0 : 0.0});
+      });
+    }
+  }
+
+  // Main thread: sends the scores this rank computed to every other rank, takes in the others'.
+  void pump() {
+    std::vector<std::array<double, 3>> out;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      out.swap(outbox_);
+    }
+    for (const auto& o : out) {
+      const double msg[4] = {seq_, o[0], o[1], o[2]};
+      for (int w = 0; w < ranks_; ++w)
+        if (w != rank_) MPI_Send(msg, 4, MPI_DOUBLE, w, kCycle, MPI_COMM_WORLD);
+    }
+    for (int flag = 1; flag;) {
+      MPI_Status st;
+      MPI_Iprobe(MPI_ANY_SOURCE, kCycle, MPI_COMM_WORLD, &flag, &st);
+      if (!flag) break;
+      double msg[4];
+      MPI_Recv(msg, 4, MPI_DOUBLE, st.MPI_SOURCE, kCycle, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::lock_guard<std::mutex> lock(mutex_);
+      const size_t g = static_cast<size_t>(msg[1]);
+      if (msg[0] != seq_ || g >= groups_.size() || groups_[g].owner == rank_ || groups_[g].received) continue;
+      groups_[g].received = true;
+      if (msg[3] != 0)
+        groups_[g].promise.set_value(msg[2]);
+      else
+        groups_[g].promise.set_exception(std::make_exception_ptr(
+            std::runtime_error("the cycle score failed on rank " + std::to_string(st.MPI_SOURCE))));
+    }
+  }
+
+  void abort() { aborted_.store(true); }  // a stop: the runs waiting for a score give up (Interrupted)
+
+  // Main thread, after the runs: waits for the owned computations and sends their scores; the longest one's seconds.
+  double finish() {
+    for (auto& t : threads_) t.join();
+    threads_.clear();
+    if (active_) pump();
+    active_ = false;
+    return computeSeconds_;
+  }
+
+ private:
+  struct Group {
+    double speed = 0;
+    int owner = 0;
+    bool received = false;
+    std::promise<double> promise;
+    std::shared_future<double> future;
+  };
+
+  double value(const tune::Problem& p, const ControllerParams& params, const tune::Scenario& sc) {
+    std::shared_future<double> f;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const Group& g : groups_)
+        if (active_ && g.speed == sc.speed) f = g.future;
+    }
+    if (!f.valid()) return inner_(p, params, sc);  // not an evaluation of the farm (cannot happen in tune)
+    while (f.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready)
+      if (aborted_.load()) throw tune::Interrupted();
+    return f.get();
+  }
+
+  const int rank_, ranks_;
+  tune::CycleHook inner_;
+  std::mutex mutex_;
+  double seq_ = 0;
+  bool active_ = false;
+  std::atomic<bool> aborted_{false};
+  double computeSeconds_ = 0;
+  std::vector<Group> groups_;
+  std::vector<std::array<double, 3>> outbox_;
+  std::vector<std::thread> threads_;
+};
+
+// The command of one evaluation, and its parts as a worker reads them.
+struct Command {
+  double seq = 0;
+  int stage = 0;
+  std::vector<double> values, speeds;  // speeds: the cycle groups, recomputed by the worker from its evaluator
+  std::vector<int> groupOwner, runOwner;
+};
+
+std::vector<double> encode(const Command& c) {
+  std::vector<double> m{kEval, c.seq, static_cast<double>(c.stage), static_cast<double>(c.values.size())};
+  m.insert(m.end(), c.values.begin(), c.values.end());
+  m.push_back(static_cast<double>(c.groupOwner.size()));
+  for (int o : c.groupOwner) m.push_back(o);
+  m.push_back(static_cast<double>(c.runOwner.size()));
+  for (int o : c.runOwner) m.push_back(o);
+  return m;
+}
+
+Command decode(const std::vector<double>& m) {
+  Command c;
+  size_t k = 1;
+  c.seq = m.at(k++);
+  c.stage = static_cast<int>(m.at(k++));
+  const size_t nv = static_cast<size_t>(m.at(k++));
+  c.values.assign(m.begin() + k, m.begin() + k + nv);
+  k += nv;
+  const size_t ng = static_cast<size_t>(m.at(k++));
+  for (size_t g = 0; g < ng; ++g) c.groupOwner.push_back(static_cast<int>(m.at(k++)));
+  const size_t nr = static_cast<size_t>(m.at(k++));
+  for (size_t i = 0; i < nr; ++i) c.runOwner.push_back(static_cast<int>(m.at(k++)));
+  return c;
 }
 
 json resultJson(const std::vector<int>& idx, const std::vector<tune::RunResult>& results,
@@ -171,7 +374,15 @@ void checkRankCount(const tune::Problem& problem, int ranks) {
                          " ranks would leave " + std::to_string(ranks - most) + " idle");
 }
 
-Farm::Farm(const Session& s, const tune::Problem& problem, const Identity& id) : s_(s) {
+struct Farm::State {
+  CycleShare cycles;
+  double runCost = 1, cycleCost = 1;  // seconds, measured on the previous evaluation (a first guess before)
+  std::uint64_t sequence = 0;
+  State(int rank, int ranks) : cycles(rank, ranks) {}
+};
+
+Farm::Farm(const Session& s, const tune::Problem& problem, const Identity& id)
+    : s_(s), state_(std::make_unique<State>(s.rank(), s.size())) {
   // The workers make the same check and stop after their handshake, which is then never read.
   checkRankCount(problem, s.size());
   std::string failed;
@@ -201,6 +412,8 @@ Farm::~Farm() {
   }
 }
 
+tune::CycleHook Farm::cycleHook() { return state_->cycles.hook(); }
+
 void Farm::stopWorkers() {
   if (stopped_) return;
   stopped_ = true;
@@ -210,49 +423,76 @@ void Farm::stopWorkers() {
 
 void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
                   std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) {
-  static std::uint64_t sequence = 0;
-  const double seq = static_cast<double>(++sequence);
+  State& st = *state_;
   const int ranks = s_.size();
   const int n = static_cast<int>(ev.runs().size());
-  std::vector<double> cmd{kEval, seq, static_cast<double>(ev.stage())};
-  cmd.insert(cmd.end(), values.begin(), values.end());
+  Command c;
+  c.seq = static_cast<double>(++st.sequence);
+  c.stage = ev.stage();
+  c.values = values;
+  c.speeds = cycleGroups(ev);
+  place(ranks, static_cast<int>(c.speeds.size()), n, st.cycleCost, st.runCost, c.groupOwner, c.runOwner);
+  const std::vector<double> cmd = encode(c);
   for (int w = 1; w < ranks; ++w)
     check(MPI_Send(cmd.data(), static_cast<int>(cmd.size()), MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD),
           "send an evaluation");
-  // Rank 0's own share while the others work on theirs.
-  ev.runSubset(ev.problem().paramsAt(values), share(n, 0, ranks), results, errors, cancel);
+  const ControllerParams params = ev.problem().paramsAt(values);
+  st.cycles.begin(c.seq, ev, params, c.speeds, c.groupOwner);
+  // Rank 0's own share on a thread, so that this one can answer the workers (cycle scores) while it runs.
+  std::atomic<bool> ownDone{false};
+  std::thread own([&] {
+    ev.runSubset(params, mine(c.runOwner, 0), results, errors, cancel);
+    ownDone.store(true);
+  });
 
   std::vector<bool> pending(ranks, true);
   pending[0] = false;
   int left = ranks - 1;
   bool cancelled = false;
+  double cycleSeconds = 0;
   Clock::time_point giveUp;
-  while (left > 0) {
+  while (left > 0 || !ownDone.load()) {
+    st.cycles.pump();
     for (int w = 1; w < ranks; ++w) {
       if (!pending[w]) continue;
       int flag = 0;
-      MPI_Status st;
-      check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &st), "probe for results");
+      MPI_Status ps;
+      check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
       if (!flag) continue;
-      readResults(recvJson(w, kResult, st), results, errors);
+      const json r = recvJson(w, kResult, ps);
+      readResults(r.at("runs"), results, errors);
+      cycleSeconds = std::max(cycleSeconds, r.at("cycle_s").get<double>());
       pending[w] = false;
       --left;
     }
-    if (left == 0) break;
+    if (left == 0 && ownDone.load()) break;
     if (!cancelled && cancel && cancel->load()) {
       cancelled = true;
+      st.cycles.abort();
       giveUp = Clock::now() +
                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCancelGraceSeconds));
       for (int w = 1; w < ranks; ++w)
-        if (pending[w]) MPI_Send(&seq, 1, MPI_DOUBLE, w, kCancel, MPI_COMM_WORLD);  // a dead one: ignored
+        if (pending[w]) MPI_Send(&c.seq, 1, MPI_DOUBLE, w, kCancel, MPI_COMM_WORLD);  // a dead one: ignored
     }
-    if (cancelled && Clock::now() > giveUp) break;
+    if (cancelled && ownDone.load() && Clock::now() > giveUp) break;
     // Polling, not a blocking receive, so that a stop is seen while the workers simulate; 1 ms costs nothing.
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  own.join();
+  cycleSeconds = std::max(cycleSeconds, st.cycles.finish());
   for (int w = 1; w < ranks; ++w)
     if (pending[w])
-      for (int i : share(n, w, ranks)) errors[i] = std::make_exception_ptr(tune::Interrupted());
+      for (int i : mine(c.runOwner, w)) errors[i] = std::make_exception_ptr(tune::Interrupted());
+  // The next placement's costs: the mean simulated run and the longest cycle score of this evaluation.
+  double sum = 0;
+  int count = 0;
+  for (int i = 0; i < n; ++i)
+    if (!errors[i] && results[i].summaryJson.contains("wall_s")) {
+      sum += results[i].summaryJson["wall_s"].get<double>();
+      ++count;
+    }
+  if (count > 0 && sum > 0) st.runCost = sum / count;
+  if (cycleSeconds > 0) st.cycleCost = cycleSeconds;
 }
 
 int serve(const Session& s, const std::function<tune::Problem()>& load, const std::string& codeHash, int threads) {
@@ -271,27 +511,31 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
 
   std::signal(SIGTERM, onWorkerSignal);
   std::signal(SIGINT, onWorkerSignal);
+  CycleShare cycles(s.rank(), s.size());
   std::map<int, std::unique_ptr<tune::Evaluator>> evaluators;  // by stage, built on first use
   for (;;) {
     const MPI_Status st = waitFor(0, kCommand);
     int count = 0;
     MPI_Get_count(&st, MPI_DOUBLE, &count);
-    std::vector<double> cmd(count);
-    check(MPI_Recv(cmd.data(), count, MPI_DOUBLE, 0, kCommand, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "receive");
-    if (cmd.empty() || cmd[0] == kStop) return 0;
-    const double seq = cmd[1];
-    const int stage = static_cast<int>(cmd[2]);
-    const std::vector<double> values(cmd.begin() + 3, cmd.end());
-    auto& ev = evaluators[stage];
-    if (!ev) ev = std::make_unique<tune::Evaluator>(*problem, stage, threads);
+    std::vector<double> msg(count);
+    check(MPI_Recv(msg.data(), count, MPI_DOUBLE, 0, kCommand, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "receive");
+    if (msg.empty() || msg[0] == kStop) return 0;
+    const Command c = decode(msg);
+    auto& ev = evaluators[c.stage];
+    if (!ev) ev = std::make_unique<tune::Evaluator>(*problem, c.stage, threads, cycles.hook());
     const int n = static_cast<int>(ev->runs().size());
-    const std::vector<int> idx = share(n, s.rank(), s.size());
+    if (static_cast<int>(c.runOwner.size()) != n)
+      throw std::runtime_error("MPI: rank 0 sent " + std::to_string(c.runOwner.size()) + " runs for stage " +
+                               std::to_string(c.stage) + ", this rank has " + std::to_string(n));
+    const std::vector<int> idx = mine(c.runOwner, s.rank());
     std::vector<tune::RunResult> results(n);
     std::vector<std::exception_ptr> errors(n);
     std::atomic<bool> cancel{false}, done{false};
+    const ControllerParams params = problem->paramsAt(c.values);
+    cycles.begin(c.seq, *ev, params, cycleGroups(*ev), c.groupOwner);
     std::thread t([&] {
       try {
-        ev->runSubset(problem->paramsAt(values), idx, results, errors, &cancel);
+        ev->runSubset(params, idx, results, errors, &cancel);
       } catch (...) {
         for (int i : idx)
           if (!errors[i]) errors[i] = std::current_exception();
@@ -299,19 +543,22 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
       done.store(true);
     });
     while (!done.load()) {
+      cycles.pump();
       int flag = 0;
       MPI_Status cs;
       MPI_Iprobe(0, kCancel, MPI_COMM_WORLD, &flag, &cs);
       if (flag) {
         double which = 0;
         MPI_Recv(&which, 1, MPI_DOUBLE, 0, kCancel, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (which == seq) cancel.store(true);
+        if (which == c.seq) cancel.store(true);
       }
       if (gWorkerSignal.load()) cancel.store(true);
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (cancel.load()) cycles.abort();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     t.join();
-    sendJson(0, kResult, resultJson(idx, results, errors));
+    const double cycleSeconds = cycles.finish();
+    sendJson(0, kResult, json{{"runs", resultJson(idx, results, errors)}, {"cycle_s", cycleSeconds}});
   }
 }
 

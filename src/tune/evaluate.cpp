@@ -33,12 +33,10 @@ Model scaledMass(const Model& m, double s) {
 }
 }  // namespace
 
-namespace {
 CycleHook& installedCycleHook() {
   static CycleHook hook;
   return hook;
 }
-}  // namespace
 
 void installCycleHook(CycleHook hook) { installedCycleHook() = std::move(hook); }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "gaittune/common/error.hpp"
 #include "tune_test_support.hpp"
 
@@ -13,7 +15,8 @@ namespace {
 using namespace gaittune::tune::testing;
 
 TEST(Problem, CommittedProblemsLoad) {
-  for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml"}) {
+  for (const char* f :
+       {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml", "farm-64.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_FALSE(p.params.empty());
@@ -24,6 +27,22 @@ TEST(Problem, CommittedProblemsLoad) {
       EXPECT_LE(t.initial, t.hi);
     }
   }
+}
+
+// docs/throughput.md measures the MPI farm on it as "64 runs per evaluation": 4 speeds x 4 disturbances x 4 seeds.
+TEST(Problem, FarmProblemHasSixtyFourRunsPerEvaluation) {
+  const Problem p = loadProblem(kSrc + "/problems/farm-64.yaml");
+  ASSERT_EQ(p.stageCount(), 1);
+  size_t runs = 0, pushed = 0;
+  std::set<double> speeds;
+  for (const Scenario& sc : p.stageScenarios(0)) {
+    runs += sc.seeds.size();
+    pushed += sc.pushes.empty() ? 0 : 1;
+    speeds.insert(sc.speed);
+  }
+  EXPECT_EQ(runs, 64u);
+  EXPECT_EQ(speeds.size(), 4u);
+  EXPECT_EQ(pushed, 12u);  // three pushed scenarios per speed, one calm
 }
 
 TEST(Problem, TinyFieldsAsWritten) {

@@ -1,8 +1,10 @@
 // Open MPI scale-out of `gaittune tune` (built with GAITTUNE_MPI; docs/throughput.md). Every rank loads the same
 // problem; rank 0 alone runs the optimizer and writes the study store, and for each evaluation sends the tuned
-// values to the other ranks. Run i of the evaluation goes to rank i mod K (on that rank's threads); the results
-// come back to rank 0 by run index, so the reduction is the serial one and the study is bit-identical to a
-// single-process run's, on any number of ranks (a study can be resumed on another rank count).
+// values and where each run goes to the other ranks (placed on the previous evaluation's measured costs, on each
+// rank's threads); the results come back to rank 0 by run index, so the reduction is the serial one and the study
+// is bit-identical to a single-process run's, on any number of ranks (a study can be resumed on another rank
+// count). The limit-cycle score, which depends on the parameters and speed but not on a run's seed, is computed by
+// one rank per speed and sent to the others.
 //
 // A stop (Ctrl-C, SIGTERM: mpirun forwards it, and kills the other ranks when one dies) cancels the evaluation in
 // progress on every rank that is still alive; rank 0 then writes its outputs as a single-process run does, with
@@ -52,9 +54,14 @@ class Farm : public tune::RunFarm {
   ~Farm() override;
   void runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
               std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) override;
+  // The cycle-score hook rank 0's evaluators must use (TuneOptions::cycle): each speed's score is computed once,
+  // by one rank, and shared (the workers' evaluators use the same kind of hook).
+  tune::CycleHook cycleHook();
 
  private:
+  struct State;
   const Session& s_;
+  std::unique_ptr<State> state_;
   bool stopped_ = false;
   void stopWorkers();
 };

@@ -66,6 +66,9 @@ struct RunOverrides {
 // the installed one.
 using CycleHook = std::function<double(const Problem&, const ControllerParams&, const Scenario&)>;
 void installCycleHook(CycleHook hook);
+CycleHook& installedCycleHook();  // empty when none is installed
+// Whether a problem's objective or constraints use the cycle score (then every run asks the hook).
+inline bool wantsCycle(const Problem& p) { return p.weights.limitCycle > 0 || p.constraints.maxMultiplier > 0; }
 
 class RunFarm;  // run_farm.hpp
 
