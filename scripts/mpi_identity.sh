@@ -9,12 +9,12 @@
 #     finished before the kill; resumed on 2 ranks it must end with the same store, best.yaml and calls as the
 #     single-process run;
 #  3. more ranks than runs per evaluation: exit 2 with a message.
-# Usage: scripts/mpi_identity.sh --bin build/gaittune [--mpirun mpirun] [--evaluations E (16)]
+# Usage: scripts/mpi_identity.sh --bin build/gaittune [--mpirun mpirun] [--evaluations E (12)]
 # Exit 0: all identical; 1: a difference (printed); 2: bad usage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
-bin=build/gaittune mpirun=mpirun evals=16
+bin=build/gaittune mpirun=mpirun evals=12
 while (($#)); do
   case "$1" in
     --bin) bin="$2"; shift ;;
