@@ -445,38 +445,46 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
     ownDone.store(true);
   });
 
+  // Declared out here: the loop below is in a try block, and rank 0's thread must be joined whatever happens (a
+  // joinable std::thread destroyed by an exception ends the process).
   std::vector<bool> pending(ranks, true);
-  pending[0] = false;
-  int left = ranks - 1;
-  bool cancelled = false;
   double cycleSeconds = 0;
-  Clock::time_point giveUp;
-  while (left > 0 || !ownDone.load()) {
-    st.cycles.pump();
-    for (int w = 1; w < ranks; ++w) {
-      if (!pending[w]) continue;
-      int flag = 0;
-      MPI_Status ps;
-      check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
-      if (!flag) continue;
-      const json r = recvJson(w, kResult, ps);
-      readResults(r.at("runs"), results, errors);
-      cycleSeconds = std::max(cycleSeconds, r.at("cycle_s").get<double>());
-      pending[w] = false;
-      --left;
+  try {
+    pending[0] = false;
+    int left = ranks - 1;
+    bool cancelled = false;
+    Clock::time_point giveUp;
+    while (left > 0 || !ownDone.load()) {
+      st.cycles.pump();
+      for (int w = 1; w < ranks; ++w) {
+        if (!pending[w]) continue;
+        int flag = 0;
+        MPI_Status ps;
+        check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
+        if (!flag) continue;
+        const json r = recvJson(w, kResult, ps);
+        readResults(r.at("runs"), results, errors);
+        cycleSeconds = std::max(cycleSeconds, r.at("cycle_s").get<double>());
+        pending[w] = false;
+        --left;
+      }
+      if (left == 0 && ownDone.load()) break;
+      if (!cancelled && cancel && cancel->load()) {
+        cancelled = true;
+        st.cycles.abort();
+        giveUp = Clock::now() +
+                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCancelGraceSeconds));
+        for (int w = 1; w < ranks; ++w)
+          if (pending[w]) MPI_Send(&c.seq, 1, MPI_DOUBLE, w, kCancel, MPI_COMM_WORLD);  // a dead one: ignored
+      }
+      if (cancelled && ownDone.load() && Clock::now() > giveUp) break;
+      // Polling, not a blocking receive, so that a stop is seen while the workers simulate; 1 ms costs nothing.
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    if (left == 0 && ownDone.load()) break;
-    if (!cancelled && cancel && cancel->load()) {
-      cancelled = true;
-      st.cycles.abort();
-      giveUp = Clock::now() +
-               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCancelGraceSeconds));
-      for (int w = 1; w < ranks; ++w)
-        if (pending[w]) MPI_Send(&c.seq, 1, MPI_DOUBLE, w, kCancel, MPI_COMM_WORLD);  // a dead one: ignored
-    }
-    if (cancelled && ownDone.load() && Clock::now() > giveUp) break;
-    // Polling, not a blocking receive, so that a stop is seen while the workers simulate; 1 ms costs nothing.
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  } catch (...) {
+    st.cycles.abort();
+    own.join();
+    throw;
   }
   own.join();
   cycleSeconds = std::max(cycleSeconds, st.cycles.finish());
