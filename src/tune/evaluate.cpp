@@ -45,7 +45,7 @@ Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleHook c
       stage_(stage),
       cycle_(cycle ? std::move(cycle) : installedCycleHook()),
       robot_(std::make_unique<Robot>()) {
-  if ((problem.weights.limitCycle > 0 || problem.constraints.maxMultiplier > 0) && !cycle_)
+  if (wantsCycle(problem) && !cycle_)
     throw InputError(problem.file, "objective.limit_cycle",
                      "0: no limit-cycle hook is installed (the gaittune CLI installs one; see cycle/)");
   threads_ = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
@@ -119,8 +119,7 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
   out.context.commandedSpeed = speed;
   out.context.tofTarget = params.heightTof;
   out.context.controlRate = problem_.controlRate;
-  const bool wantCycle = problem_.weights.limitCycle > 0 || problem_.constraints.maxMultiplier > 0;
-  out.context.limitCycle = wantCycle && cycle_ ? cycle_(problem_, params, sc) : 0.0;
+  out.context.limitCycle = wantsCycle(problem_) && cycle_ ? cycle_(problem_, params, sc) : 0.0;
   out.summaryJson = sim::summaryJson(out.summary, speed);
   out.terms = computeTerms(out.summary, out.context);
   out.score = weightedSum(out.terms, problem_.weights);
