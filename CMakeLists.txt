@@ -145,6 +145,30 @@ if(_report_srcs)
   list(APPEND GAITTUNE_LIBS gaittune_report)
 endif()
 
+# Open MPI scale-out of `gaittune tune` (src/mpi/, docs/throughput.md): AUTO builds it when MPI is found, ON
+# requires it, OFF leaves it out. Only the binary links it: the libraries and their tests are the same either way.
+set(GAITTUNE_MPI AUTO CACHE STRING "Build the MPI run farm of gaittune tune: AUTO (if MPI is found), ON, OFF")
+set_property(CACHE GAITTUNE_MPI PROPERTY STRINGS AUTO ON OFF)
+string(TOUPPER "${GAITTUNE_MPI}" _mpi_mode)
+set(GAITTUNE_HAVE_MPI OFF)
+if(_mpi_mode STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(GAITTUNE_HAVE_MPI ON)
+elseif(_mpi_mode STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+  set(GAITTUNE_HAVE_MPI ${MPI_CXX_FOUND})
+elseif(NOT _mpi_mode STREQUAL "OFF")
+  message(FATAL_ERROR "GAITTUNE_MPI: AUTO, ON or OFF, not ${GAITTUNE_MPI}")
+endif()
+if(GAITTUNE_HAVE_MPI AND TARGET gaittune_tune)
+  gaittune_layer(gaittune_mpi mpi)
+  target_link_libraries(gaittune_mpi PUBLIC gaittune_tune PRIVATE MPI::MPI_CXX)
+  message(STATUS "gaittune: MPI run farm on (${MPIEXEC_EXECUTABLE})")
+else()
+  set(GAITTUNE_HAVE_MPI OFF)
+  message(STATUS "gaittune: MPI run farm off (GAITTUNE_MPI=${GAITTUNE_MPI})")
+endif()
+
 # One umbrella library the tests, benchmarks and the binary link.
 add_library(gaittune_lib INTERFACE)
 target_link_libraries(gaittune_lib INTERFACE ${GAITTUNE_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
@@ -169,6 +193,10 @@ target_compile_definitions(gaittune PRIVATE GAITTUNE_VERSION="${PROJECT_VERSION}
                                             GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                             GAITTUNE_DATA_FROM_BINDIR="${GAITTUNE_DATA_FROM_BINDIR}")
 target_link_libraries(gaittune PRIVATE gaittune_lib CLI11::CLI11)
+if(GAITTUNE_HAVE_MPI)
+  target_link_libraries(gaittune PRIVATE gaittune_mpi)
+  target_compile_definitions(gaittune PRIVATE GAITTUNE_HAVE_MPI=1)
+endif()
 if(TARGET bullet_inverse_dynamics)
   target_link_libraries(gaittune PRIVATE benchmark::benchmark)
 endif()
@@ -275,4 +303,11 @@ if(bench_srcs)
   target_compile_options(gaittune_bench PRIVATE ${GAITTUNE_WARNINGS})
   target_compile_definitions(gaittune_bench PRIVATE GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(gaittune_bench PRIVATE gaittune_lib benchmark::benchmark)
+endif()
+
+# The MPI run farm against the single-process run: bit-identical on 2 ranks, a rank killed on 3 and resumed on 2.
+if(GAITTUNE_HAVE_MPI)
+  add_test(NAME mpi_identity COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/mpi_identity.sh --bin $<TARGET_FILE:gaittune>
+                                     --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi_identity PROPERTIES TIMEOUT 120)
 endif()

@@ -20,6 +20,8 @@ packages=(
   libtbb-dev
   gnuplot-nox
   libjs-three
+  # Open MPI: `mpirun -np K gaittune tune` (GAITTUNE_MPI); sqlite3 reads the stores in its ctest (mpi_identity)
+  openmpi-bin libopenmpi-dev sqlite3
 )
 
 for a in "$@"; do
