@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/robot_config.hpp"
 
@@ -25,11 +26,7 @@ struct Options {
   bool force = false;
 };
 
-std::string num(double v) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
+std::string num(double v) { return io::significant(v, 4); }
 
 int run(const Options& o) {
   if (!std::isfinite(o.speed) || o.speed < 0 || o.speed > 10)

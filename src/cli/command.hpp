@@ -20,6 +20,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/io/strict_yaml.hpp"
 
 namespace gaittune::cli {
@@ -52,10 +53,7 @@ struct NumberRule {
 inline void checkNumbers(const CLI::App& app, std::initializer_list<NumberRule> rules) {
   for (const NumberRule& r : rules) {
     if (app.count(r.option) == 0 || (std::isfinite(r.value) && r.ok)) continue;
-    std::ostringstream got;
-    got.precision(17);
-    got << r.value;
-    throw InputError("", r.option, std::string(r.expected) + " (got " + got.str() + ")");
+    throw InputError("", r.option, std::string(r.expected) + " (got " + io::shortest(r.value) + ")");
   }
 }
 

@@ -14,7 +14,7 @@ namespace {
 std::unique_ptr<Controller> makeTrot(const ControllerContext& c, const ControllerParams* given, StanceMode mode) {
   const ControllerParams p = given                  ? *given
                              : c.paramsFile.empty() ? ControllerParams{}
-                                                    : ControllerParams::load(c.paramsFile);
+                                                    : ControllerParams::load(c.paramsFile, c.speed);
   return std::make_unique<TrotController>(c.model, c.config, p, mode, c.speed, c.controlRate);
 }
 using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&, const ControllerParams*)>;

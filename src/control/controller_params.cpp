@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/number_format.hpp"
 
 namespace gaittune {
 
@@ -24,7 +25,7 @@ const std::array kSpecs = {
     P::Spec{"gait.stance_time", &P::stanceTime, 0.08, 0.6, "s", "nominal expected stance time"},
     P::Spec{"gait.stance_time_adapt", &P::stanceTimeAdapt, 0, 1, "1", "weight of the last measured stance"},
     P::Spec{"phase.debounce", &P::debounce, 0, 0.03, "s", "contact flag debounce"},
-    P::Spec{"phase.continuous_events", &P::continuousEvents, 0, 1, "1", "event times interpolated in the step"},
+    P::Spec{"phase.continuous_events", &P::continuousEvents, 0, 1, "1", "event times interpolated in the step", true},
     P::Spec{"phase.firm_slip_speed", &P::firmSlipSpeed, 0.001, 1, "m/s", "slip speed of a firm foothold"},
     P::Spec{"phase.firm_time", &P::firmTime, 0, 0.05, "s", "how long the feet must hold"},
     P::Spec{"phase.firm_max_time", &P::firmMaxTime, 0, 0.2, "s", "torso control engages after this at latest"},
@@ -46,7 +47,7 @@ const std::array kSpecs = {
     P::Spec{"swing.retract", &P::retract, 0, 0.5, "m", "leg shortening in swing"},
     P::Spec{"swing.retract_time", &P::retractTime, 0.005, 0.3, "s", "time to retract"},
     P::Spec{"swing.extend_time", &P::extendTime, 0.005, 0.2, "s", "time to extend for touchdown"},
-    P::Spec{"swing.extend_at_tof", &P::extendAtTof, 0, 1, "1", "extend for touchdown at TOF"},
+    P::Spec{"swing.extend_at_tof", &P::extendAtTof, 0, 1, "1", "extend for touchdown at TOF", true},
     P::Spec{"swing.extend_lead", &P::extendLead, 0, 0.3, "s", "extension starts before expected liftoff"},
     P::Spec{"swing.swing_fraction", &P::swingFraction, 0.2, 2, "1", "leg angle reaches target after this * T_st"},
     P::Spec{"swing.kp_hip", &P::kpHip, 0, 5000, "N*m/rad", "swing hip PD"},
@@ -66,7 +67,7 @@ const std::array kSpecs = {
     P::Spec{"stance.k_pitch", &P::kPitch, 0, 1e4, "1/s^2", "Eq. 52 k_beta"},
     P::Spec{"stance.kd_pitch", &P::kdPitch, 0, 300, "1/s", "Eq. 52 k_betadot"},
     P::Spec{"stance.k_yaw_rate", &P::kYawRate, 0, 100, "1/s", "yaw-rate damping added to passive yaw"},
-    P::Spec{"stance.yaw_passive", &P::yawPassive, 0, 1, "1", "keep the passive yaw acceleration (Eq. 53)"},
+    P::Spec{"stance.yaw_passive", &P::yawPassive, 0, 1, "1", "keep the passive yaw acceleration (Eq. 53)", true},
     P::Spec{"stance.sigma_cut", &P::sigmaCut, 0, 0.5, "1", "relative singular value cut-off (Eq. 55)"},
     P::Spec{"stance.ground_mass", &P::groundMass, 0, 1e12, "kg", "big ground mass, 0 = Eq. 58"},
     P::Spec{"stance.pitch_centre", &P::pitchCentre, 0, 1, "1", "pitch spline centring"},
@@ -79,11 +80,7 @@ const std::array kSpecs = {
     P::Spec{"hip.k_yaw", &P::hipKYaw, 0, 1000, "N*m/(rad/s)", "fore/hind ab/ad yaw damping"},
 };
 
-std::string fmt(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string fmt(double v) { return io::shortest(v); }
 }  // namespace
 
 std::span<const ControllerParams::Spec> ControllerParams::specs() { return kSpecs; }
@@ -114,7 +111,50 @@ void ControllerParams::taskWeights(double w[6]) const {
   w[0] = wWx, w[1] = wWy, w[2] = wWz, w[3] = wVx, w[4] = wVy, w[5] = wVz;
 }
 
-ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file) {
+namespace {
+bool isBest(const YAML::Node& root) { return root.IsMap() && root["schema"] && root["stages"]; }
+
+// The `params:` of a best.yaml's stage, as parameter-file text: one stage, or the one nearest to speed.
+std::string bestStageParams(const YAML::Node& root, const std::string& file, double speed) {
+  const YAML::Node stages = root["stages"];
+  if (!stages.IsSequence() || stages.size() == 0)
+    throw InputError(file, "stages", "a non-empty list (a best.yaml written by gaittune tune)");
+  size_t pick = 0;
+  if (stages.size() > 1) {
+    std::string speeds;
+    for (const auto& s : stages) speeds += (speeds.empty() ? "" : ", ") + s["speed_m_s"].as<std::string>("?");
+    if (!std::isfinite(speed))
+      throw InputError(file, "stages",
+                       "one stage, or a speed to choose among this gain schedule's " + speeds + " m/s (--speed)");
+    double best = INFINITY;
+    for (size_t i = 0; i < stages.size(); ++i) {
+      double v = NAN;
+      try {
+        v = stages[i]["speed_m_s"].as<double>();
+      } catch (const YAML::Exception&) {
+      }
+      if (std::abs(v - speed) < best) best = std::abs(v - speed), pick = i;
+    }
+  }
+  const YAML::Node params = stages[pick]["params"];
+  const std::string field = "stages[" + std::to_string(pick) + "].params";
+  if (!params || !params.IsMap())
+    throw InputError(file, field, "the stage's parameter groups (a best.yaml written by gaittune tune)");
+  YAML::Emitter em;
+  em << params;
+  return em.c_str();
+}
+}  // namespace
+
+bool ControllerParams::isBestFile(const std::string& text) {
+  try {
+    return isBest(YAML::Load(text));
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file, double speed) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -123,6 +163,8 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
   }
   ControllerParams p;
   if (!root || root.IsNull()) return p;
+  // A tune result fed back (simulate --params best.yaml, base_params: best.yaml): its stage's full parameter set.
+  if (isBest(root)) return fromYamlString(bestStageParams(root, file, speed), file);
   if (!root.IsMap())
     throw InputError(file, "", "a map of parameter groups (gait:, phase:, step:, swing:, stance:, hip:)");
   for (const auto& g : root) {
@@ -154,12 +196,12 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
   return p;
 }
 
-ControllerParams ControllerParams::load(const std::string& path) {
+ControllerParams ControllerParams::load(const std::string& path, double speed) {
   std::ifstream f(path);
   if (!f) throw InputError(path, "", "a readable controller parameter file");
   std::stringstream ss;
   ss << f.rdbuf();
-  return fromYamlString(ss.str(), path);
+  return fromYamlString(ss.str(), path, speed);
 }
 
 std::string ControllerParams::toYaml() const {
@@ -171,7 +213,8 @@ std::string ControllerParams::toYaml() const {
       out += g + ":\n";
       group = g;
     }
-    out += "  " + n.substr(n.find('.') + 1) + ": " + fmt(this->*(s.field)) + "  # " + s.unit + ", " + s.what + "\n";
+    out += "  " + n.substr(n.find('.') + 1) + ": " + io::yamlNumber(this->*(s.field)) + "  # " + s.unit + ", " +
+           s.what + "\n";
   }
   return out;
 }

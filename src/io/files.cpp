@@ -1,13 +1,17 @@
 #include "gaittune/io/files.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/number_format.hpp"
 
 namespace gaittune::io {
 
@@ -59,7 +63,6 @@ CsvWriter::CsvWriter(std::string path, std::vector<std::string> header)
   if (!out_) throw std::runtime_error("cannot write " + tmp_);
   for (size_t i = 0; i < header_.size(); ++i) out_ << (i ? "," : "") << header_[i];
   out_ << '\n';
-  out_ << std::setprecision(17);
 }
 
 CsvWriter::~CsvWriter() {
@@ -72,7 +75,7 @@ CsvWriter::~CsvWriter() {
 void CsvWriter::row(std::span<const double> values) {
   for (size_t i = 0; i < values.size(); ++i) {
     if (i) out_ << ',';
-    out_ << values[i];
+    out_ << shortest(values[i]);
   }
   out_ << '\n';
 }
@@ -104,11 +107,15 @@ CsvTable readCsv(const std::string& path) {
     std::vector<double> row;
     std::stringstream ls(line);
     for (std::string cell; std::getline(ls, cell, ',');) {
-      try {
-        row.push_back(std::stod(cell));
-      } catch (...) {
+      // strtod, not std::stod: stod refuses subnormals (ERANGE on underflow), which CsvWriter writes exactly.
+      errno = 0;
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      while (end && (*end == ' ' || *end == '\r' || *end == '\t')) ++end;
+      const bool overflow = errno == ERANGE && std::isinf(v);
+      if (end == cell.c_str() || *end != 0 || overflow)
         throw InputError(path, "line " + std::to_string(lineNo), "numbers, got '" + cell + "'");
-      }
+      row.push_back(v);
     }
     t.rows.push_back(std::move(row));
   }

@@ -8,6 +8,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
+#include "gaittune/io/number_format.hpp"
 
 namespace gaittune::sim {
 
@@ -289,7 +290,7 @@ void writeTrajectoryCsv(const std::string& path, const Trajectory& t) {
     std::fputc('\n', f);
     const size_t nc = t.columns.size();
     for (int r = 0; r < t.rows(); ++r) {
-      for (size_t i = 0; i < nc; ++i) std::fprintf(f, "%s%.17g", i ? "," : "", t.data[r * nc + i]);
+      for (size_t i = 0; i < nc; ++i) std::fprintf(f, "%s%s", i ? "," : "", io::shortest(t.data[r * nc + i]).c_str());
       std::fputc('\n', f);
     }
     if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);

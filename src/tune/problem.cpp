@@ -10,6 +10,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/io/strict_yaml.hpp"
 #include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/robot_config.hpp"
@@ -19,11 +20,7 @@ namespace gaittune::tune {
 
 namespace {
 
-std::string fmt(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string fmt(double v) { return io::shortest(v); }
 
 // Strict reading of one YAML file: every accessor names the field in its error.
 struct Reader {

@@ -14,6 +14,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/tune/evaluate.hpp"
@@ -24,17 +25,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string exact(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
-std::string sig4(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
+// Terrain strings read back exactly; people read 4 significant digits (io/number_format.hpp).
+std::string exact(double v) { return io::shortest(v); }
+std::string sig4(double v) { return io::significant(v, 4); }
 
 bool twoSided(const DisturbanceAxis& a) { return a.sides.size() > 1; }
 

@@ -9,6 +9,7 @@
 // (get/set/names/spec), so a new tunable only needs a row in the table in controller_params.cpp.
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,10 +18,10 @@ namespace gaittune {
 
 struct ControllerParams {
   // gait: command shaping and nominal timing
-  double accel = 1.0;            // gait.accel, m/s^2: ramp of the commanded forward speed from rest
-  double heightTof = 0.62;       // gait.height_tof, m: desired top-of-flight base height h_d
-  double stanceTime = 0.30;      // gait.stance_time, s: nominal expected stance duration T_st
-  double stanceTimeAdapt = 0;    // gait.stance_time_adapt, 1: weight of the last measured stance in T_st
+  double accel = 1.0;          // gait.accel, m/s^2: ramp of the commanded forward speed from rest
+  double heightTof = 0.62;     // gait.height_tof, m: desired top-of-flight base height h_d
+  double stanceTime = 0.30;    // gait.stance_time, s: nominal expected stance duration T_st
+  double stanceTimeAdapt = 0;  // gait.stance_time_adapt, 1: weight of the last measured stance in T_st
   // phase: contact debouncing and foothold detection
   double debounce = 0.003;      // phase.debounce, s: a contact flag change must persist this long
   double firmSlipSpeed = 0.05;  // phase.firm_slip_speed, m/s: feet slower than this hold firmly
@@ -75,6 +76,7 @@ struct ControllerParams {
     double lo, hi;
     const char* unit;
     const char* what;
+    bool flag = false;  // an on/off switch: the controller reads value > 0.5 (exported as a bool)
   };
   static std::span<const Spec> specs();
   static std::vector<std::string> names();
@@ -86,8 +88,12 @@ struct ControllerParams {
   void taskWeights(double w[6]) const;
 
   // Defaults overlaid with the file's values; throws InputError(path, "group.key", expected) on bad input.
-  static ControllerParams load(const std::string& path);
-  static ControllerParams fromYamlString(const std::string& text, const std::string& sourceName);
+  // A best.yaml written by `gaittune tune` is accepted too (its stage's `params:`, every parameter): the one stage,
+  // or for a gain schedule the stage whose speed is nearest to `speed` (InputError without a finite speed).
+  static ControllerParams load(const std::string& path, double speed = NAN);
+  static ControllerParams fromYamlString(const std::string& text, const std::string& sourceName, double speed = NAN);
+  // True if the text is a tune result (best.yaml: schema + stages), not a parameter file.
+  static bool isBestFile(const std::string& text);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString
 
   // Dimensional scaling to another robot (problems/README.md "Scaling"): every parameter by its unit, with mass

@@ -17,8 +17,9 @@ void ensureDirectory(const std::string& dir);
 // The current time as ISO 8601 UTC ("2026-12-14T18:00:00Z"), for provenance records.
 std::string utcNow();
 
-// A CSV with a header row (units in the column names, e.g. "time_s", "roll_deg"); rows are doubles printed with
-// 17 significant digits (bit-exact round trip). Written to path.tmp and renamed on close().
+// A CSV with a header row (units in the column names, e.g. "time_s", "roll_deg"); rows are doubles printed as the
+// shortest text that reads back bit for bit (io/number_format.hpp; "nan", "inf"). Written to path.tmp and renamed on
+// close().
 class CsvWriter {
  public:
   CsvWriter(std::string path, std::vector<std::string> header);
