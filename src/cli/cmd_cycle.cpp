@@ -16,6 +16,7 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/results.hpp"
@@ -60,11 +61,11 @@ int run(const Options& o) {
   } else {
     if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
     requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
-    params = ControllerParams::load(o.params);
+    if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
+    params = ControllerParams::load(o.params, speed);
     modelPath = o.model;
     configPath = sim::robotConfigPathFor(o.model);
     controller = o.controller;
-    if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
     if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
   }
   requireOutputFolder(outDir, "--out");
@@ -94,36 +95,39 @@ int run(const Options& o) {
   if (o.json) {
     std::cout << a.toJson().dump(2) << "\n";
   } else {
-    std::cout << "cycle: " << controller << " at " << speed << " m/s: " << a.verdict << "\n";
+    // The plain first line, then the details; 4 significant digits, and what was not measured said so (no nan).
+    auto v = [](double x) { return std::isnan(x) ? std::string("not measured") : io::significant(x); };
+    std::cout << "cycle: " << a.headline << "\n";
+    std::cout << "  " << controller << " at " << v(speed) << " m/s: " << a.verdict << "\n";
     if (a.quick) {
-      std::cout << "  cycle score (the tuning hook's value) " << a.cycleScore << "; rho " << a.settledRho
+      std::cout << "  cycle score (the tuning hook's value) " << v(a.cycleScore) << "; rho " << v(a.settledRho)
                 << " over the last " << a.convergenceWindow << " of " << a.settledStrides
-                << " strides from the settled point, " << a.settledRhoFirst << " over the first, "
-                << (a.converging ? "converging" : "not converging") << " (tolerance " << a.periodicTolerance
-                << ", contraction " << a.contraction << ")";
-      if (a.cycle) std::cout << "; max |lambda| " << a.floquet.maxMagnitude << " at the last iterate";
+                << " strides from the settled point, " << v(a.settledRhoFirst) << " over the first, "
+                << (a.converging ? "converging" : "not converging") << " (tolerance " << v(a.periodicTolerance)
+                << ", contraction " << v(a.contraction) << ")";
+      if (a.cycle) std::cout << "; max |lambda| " << v(a.floquet.maxMagnitude) << " at the last iterate";
       std::cout << "\n";
     } else if (a.cycle) {
       const auto& fp = a.fixedPoint;
-      std::cout << "  from the settled point: rho " << a.settledRho << " over the last " << a.convergenceWindow
-                << " of " << a.settledStrides << " strides, " << a.settledRhoFirst << " over the first, "
-                << (a.converging ? "converging" : "not converging") << " (tolerance " << a.periodicTolerance
-                << ", contraction " << a.contraction << ")\n";
-      std::cout << "  fixed point: scaled residual " << fp.residualScaledMax << " (start "
-                << fp.residualScaledMaxInitial << "), " << fp.iterations << " Ceres iterations, " << fp.mapEvaluations
-                << " strides simulated, " << fp.seconds << " s; step " << fp.strideDuration
+      std::cout << "  from the settled point: rho " << v(a.settledRho) << " over the last " << a.convergenceWindow
+                << " of " << a.settledStrides << " strides, " << v(a.settledRhoFirst) << " over the first, "
+                << (a.converging ? "converging" : "not converging") << " (tolerance " << v(a.periodicTolerance)
+                << ", contraction " << v(a.contraction) << ")\n";
+      std::cout << "  fixed point: scaled residual " << v(fp.residualScaledMax) << " (start "
+                << v(fp.residualScaledMaxInitial) << "), " << fp.iterations << " Ceres iterations, "
+                << fp.mapEvaluations << " strides simulated, " << v(fp.seconds) << " s; step " << v(fp.strideDuration)
                 << " s\n  multipliers (largest first):";
       for (size_t i = 0; i < a.floquet.multipliers.size() && i < 6; ++i) {
         const auto& m = a.floquet.multipliers[i];
-        std::cout << "\n    |" << m.value.real() << (m.value.imag() >= 0 ? " +" : " -") << std::abs(m.value.imag())
-                  << "i| = " << m.magnitude << "   mostly";
-        for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << w << ")";
+        std::cout << "\n    |" << v(m.value.real()) << (m.value.imag() >= 0 ? " + " : " - ")
+                  << v(std::abs(m.value.imag())) << "i| = " << v(m.magnitude) << "   mostly";
+        for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << v(w) << ")";
       }
       std::cout << "\n  step check: ";
       if (a.stepChecked)
-        std::cout << "max |lambda| " << a.floquet.maxMagnitude << " at step " << a.stepFraction << ", "
-                  << a.maxMagnitudeStepOver10
-                  << " at step/10; ||J_h - J_h/10|| / ||J_h|| = " << a.stepRelativeDifference
+        std::cout << "max |lambda| " << v(a.floquet.maxMagnitude) << " at step " << v(a.stepFraction) << ", "
+                  << v(a.maxMagnitudeStepOver10)
+                  << " at step/10; ||J_h - J_h/10|| / ||J_h|| = " << v(a.stepRelativeDifference)
                   << (a.smooth ? " (smooth)" : " (WARNING: the map is not smooth at this step)")
                   << "; columns across a jump (retried at h/10, one-sided): " << a.jacobianInfo.shrunk << ", "
                   << a.jacobianInfo.oneSided << " at step, " << a.jacobianInfoStepOver10.shrunk << ", "
@@ -131,20 +135,29 @@ int run(const Options& o) {
       else
         std::cout << "not done";
       std::cout << "\n  reproduction over " << a.reproduce.size() << " strides from x*: max scaled distance "
-                << a.reproduceMax << " (band of the iterates, mean " << a.band << "), linear bound " << a.reproduceBound
-                << " from residual " << a.residualScaled << ": "
+                << v(a.reproduceMax) << " (band of the iterates, mean " << v(a.band) << ")";
+      if (std::isfinite(a.reproduceBound)) std::cout << ", linear bound " << v(a.reproduceBound);
+      std::cout << " from residual " << v(a.residualScaled) << ": "
                 << (a.reproduces ? "reproduces" : "does not reproduce");
       if (!a.reproduceFailure.empty()) std::cout << " (" << a.reproduceFailure << ")";
       const double rate = std::isfinite(a.decayRateMeasured) ? a.decayRateMeasured : a.floquet.maxMagnitude;
       std::cout << "\n  perturbation " << (rate < 1 ? "decay" : "growth") << " per stride (linear regime, "
                 << (a.decay.empty() ? 0 : a.decay.size() - 1) << " strides, " << a.decayStarts << " starts of "
-                << a.perturbation << "): measured " << a.decayRateMeasured << ", linear prediction "
-                << a.decayRatePredicted << ", max |lambda| " << a.floquet.maxMagnitude << "\n  orbit: ";
-      if (a.orbit.ok)
-        std::cout << "period " << a.orbit.period << " s, order " << a.orbit.order << ", stride length "
-                  << a.strideLength << " m, duty factor " << a.dutyFactor << "\n";
+                << v(a.perturbation) << "): ";
+      if (std::isfinite(a.decayRateMeasured))
+        std::cout << "measured " << v(a.decayRateMeasured) << ", ";
       else
+        std::cout << "not measured (no strides stayed in the linear regime), ";
+      if (std::isfinite(a.decayRatePredicted)) std::cout << "linear prediction " << v(a.decayRatePredicted) << ", ";
+      std::cout << "max |lambda| " << v(a.floquet.maxMagnitude) << "\n  orbit: ";
+      if (a.orbit.ok) {
+        std::cout << "period " << v(a.orbit.period) << " s, order " << a.orbit.order;
+        if (std::isfinite(a.strideLength)) std::cout << ", stride length " << v(a.strideLength) << " m";
+        if (std::isfinite(a.dutyFactor)) std::cout << ", duty factor " << v(a.dutyFactor);
+        std::cout << "\n";
+      } else {
         std::cout << a.orbit.message << "\n";
+      }
     }
     std::cout << "-> " << outDir << "\n";
   }
@@ -181,8 +194,7 @@ double quickMultiplierUncached(const tune::Problem& problem, const ControllerPar
 double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
   static std::mutex mutex;
   static std::map<std::string, std::shared_future<double>> cache;
-  char speed[32];
-  std::snprintf(speed, sizeof speed, "%.17g", sc.speed);
+  const std::string speed = io::shortest(sc.speed);
   const std::string key =
       problem.model + "|" + problem.robotConfig + "|" + problem.controller + "|" + speed + "|" + params.toYaml();
   std::promise<double> mine;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -42,12 +43,56 @@ std::string modeKind(const Multiplier& m, bool stable) {
   return stable ? "real, monotone" : "real, monotone divergence";
 }
 
+// printf of one number; a NaN (a quantity that was not measured) reads "not measured", never "nan".
 std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
+  std::string format = f;
+  if (std::isnan(v)) {
+    const auto p = format.find('%');
+    const auto e = format.find_first_of("aAeEfFgGdi", p);
+    if (p != std::string::npos && e != std::string::npos) return format.replace(p, e - p + 1, "not measured");
+  }
+  char b[128];
+  std::snprintf(b, sizeof b, format.c_str(), v);
   return b;
 }
 }  // namespace
+
+double multiplierPlotHalfWidth(const FloquetResult& f) {
+  double m = 0;
+  for (const auto& x : f.multipliers)
+    if (std::isfinite(x.magnitude)) m = std::max(m, x.magnitude);
+  return std::max(1.2, 1.1 * m);
+}
+
+std::string plainVerdict(const CycleAnalysis& a) {
+  const std::string tryNext =
+      "try a lower speed, or tune for a cycle (objective.limit_cycle or constraints.max_multiplier: 1 in the problem; "
+      "gaittune tune --resume --budget N for a longer search)";
+  if (!a.cycle) {
+    std::string why = a.verdict;
+    for (const char* p : {"no stable cycle (quick): ", "no stable cycle: "})
+      if (why.rfind(p, 0) == 0) why = why.substr(std::string(p).size());
+    return "not a stable cycle: " + (why.empty() ? std::string("no cycle could be measured") : why) + "; " + tryNext;
+  }
+  const double lmax = a.floquet.maxMagnitude;
+  if (a.stable) {
+    // The measured decay of small perturbations if there is one, else the multiplier that predicts it.
+    const double rate = std::isfinite(a.decayRateMeasured) && a.decayRateMeasured > 0 ? a.decayRateMeasured : lmax;
+    std::string s =
+        "stable: a push that changes the stride dies out by a factor " + io::significant(rate, 3) + " per stride";
+    if (rate > 0 && rate < 1)
+      s += " (half of it is gone after " + std::to_string(static_cast<int>(std::ceil(std::log(0.5) / std::log(rate)))) +
+           (std::log(0.5) / std::log(rate) > 1 ? " strides)" : " stride)");
+    return s;
+  }
+  // A stride that failed (the trot fell from x* or from the settled point) is said as it is.
+  const std::string failure = !a.reproduceFailure.empty() ? a.reproduceFailure : a.settledFailure;
+  std::string s = failure.empty() ? "not a stable cycle: the trot does not fall, but its strides never repeat"
+                                  : "not a stable cycle: a stride fails (" + failure + ")";
+  if (std::isfinite(lmax) && lmax >= 1)
+    s += " (a small change of a stride grows by a factor " + io::significant(lmax, 3) + " per stride)";
+  return s + "; " + tryNext;
+}
 
 CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, const ControllerParams& params,
                                StanceMode mode, double speed, const CycleAnalysisOptions& o) {
@@ -64,6 +109,7 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     map = std::make_unique<TrotStrideMap>(model, config, params, mode, speed, o.trot);
   } catch (const NoCycle& e) {
     a.verdict = std::string("no stable cycle: ") + e.what();
+    a.headline = plainVerdict(a);
     return a;
   }
   a.names = map->names();
@@ -120,6 +166,7 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     if (!cs.ok) {
       a.verdict = "no stable cycle (quick): " + cs.message;
       a.floquet.message = cs.message;
+      a.headline = plainVerdict(a);
       return a;
     }
     a.cycle = true;
@@ -295,7 +342,9 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     const double rate = std::isfinite(a.decayRateMeasured) ? a.decayRateMeasured : lmax;
     say(std::string(rate < 1 ? "decay" : "growth") + " per stride (linear regime, " +
         std::to_string(a.decay.empty() ? 0 : a.decay.size() - 1) + " strides, " + std::to_string(a.decayStarts) +
-        " starts): measured " + fmt("%.4f", a.decayRateMeasured) + ", predicted " + fmt("%.4f", a.decayRatePredicted));
+        " starts): " +
+        (std::isfinite(a.decayRateMeasured) ? "measured " + fmt("%.4f", a.decayRateMeasured) : "not measured") +
+        (std::isfinite(a.decayRatePredicted) ? ", predicted " + fmt("%.4f", a.decayRatePredicted) : ""));
   }
   // The orbit: a continuous run of four full gait cycles (eight steps) from x*.
   if (o.orbit) {
@@ -367,6 +416,7 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
                  fmt("%.1e", o.stepFraction) +
                  " (||J_h - J_h/10|| / ||J_h|| = " + fmt("%.2f", a.stepRelativeDifference) +
                  "): the multipliers are not the local ones";
+  a.headline = plainVerdict(a);
   return a;
 }
 
@@ -382,6 +432,7 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   J j;
   j["cycle"] = cycle;
   j["stable"] = stable;
+  j["headline"] = headline;
   j["verdict"] = verdict;
   j["speed_m_s"] = speed;
   j["settled_speed_m_s"] = settledSpeed;
@@ -504,7 +555,7 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
     const Eigen::MatrixXd Js = a.scale.cwiseInverse().asDiagonal() * a.floquet.J * a.scale.asDiagonal();
     for (int r = 0; r < Js.rows(); ++r) {
       j << a.names[r];
-      for (int c = 0; c < Js.cols(); ++c) j << "," << Js(r, c);
+      for (int c = 0; c < Js.cols(); ++c) j << "," << io::shortest(Js(r, c));
       j << "\n";
     }
   }
@@ -534,7 +585,9 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
   u.title = "Floquet multipliers (max |lambda| " + fmt("%.3f", a.floquet.maxMagnitude) + ")";
   u.xlabel = "Re";
   u.ylabel = "Im";
-  u.xrange = u.yrange = "[-1.2:1.2]";
+  // Scaled to the data: an unstable pair at |lambda| 1.78 must be on the picture, not off it.
+  const double h = multiplierPlotHalfWidth(a.floquet);
+  u.xrange = u.yrange = "[" + io::shortest(-h) + ":" + io::shortest(h) + "]";
   u.raw = "set size square";
   u.series = {{dir + "/unit_circle.csv", "re", "im", "unit circle", "lines", "lc rgb '#888888'"},
               {dir + "/multipliers.csv", "re", "im", "multipliers", "points", "pt 7 ps 1.2 lc rgb '#cc0000'"}};
@@ -542,9 +595,10 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
   if (!a.decay.empty()) {
     io::PlotPanel p;
     p.title = std::string(a.decayRateMeasured < 1 ? "Decay" : "Growth") +
-              " of a small perturbation in the linear regime (measured rate " + fmt("%.3f", a.decayRateMeasured) +
-              ", predicted " + fmt("%.3f", a.decayRatePredicted) + ", max |lambda| " +
-              fmt("%.3f", a.floquet.maxMagnitude) + ")";
+              " of a small perturbation in the linear regime (" +
+              (std::isfinite(a.decayRateMeasured) ? "measured rate " + fmt("%.3f", a.decayRateMeasured) + ", " : "") +
+              (std::isfinite(a.decayRatePredicted) ? "predicted " + fmt("%.3f", a.decayRatePredicted) + ", " : "") +
+              "max |lambda| " + fmt("%.3f", a.floquet.maxMagnitude) + ")";
     p.xlabel = "stride (step)";
     p.ylabel = "distance from P^k(x*) / initial (mean of " + std::to_string(a.decayStarts) + " starts)";
     p.logy = true;
@@ -569,8 +623,9 @@ void writeCycleOutputs(const CycleAnalysis& a, const std::string& dir, bool plot
       ps.push_back(p);
     }
     ps.front().title = "Steady orbit: period " + fmt("%.4f", a.orbit.period) + " s, order " +
-                       std::to_string(a.orbit.order) + ", stride " + fmt("%.3f", a.strideLength) + " m, duty " +
-                       fmt("%.3f", a.dutyFactor);
+                       std::to_string(a.orbit.order) +
+                       (std::isfinite(a.strideLength) ? ", stride " + fmt("%.3f", a.strideLength) + " m" : "") +
+                       (std::isfinite(a.dutyFactor) ? ", duty " + fmt("%.3f", a.dutyFactor) : "");
     io::renderPlot(dir + "/orbit.png", ps, 900, 1200);
   }
 }

@@ -40,6 +40,16 @@ TEST(CliCycle, TrotReportsMultipliersAndTheVerdictDecidesTheExitCode) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     for (const char* f : {"multipliers.png", "decay.png", "orbit.png"}) EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
   }
+  // The plain first line (issue 14), and the multiplier plot's axes holding every multiplier and the unit circle.
+  const std::string headline = j["headline"].get<std::string>();
+  EXPECT_EQ(headline.rfind("stable: a push that changes the stride dies out by a factor ", 0), 0u) << headline;
+  EXPECT_EQ(headline.find("nan"), std::string::npos) << headline;
+  std::ifstream script(d + "/multipliers.png.gnuplot");
+  double h = NAN;
+  for (std::string line; std::getline(script, line);)
+    if (line.rfind("set xrange [", 0) == 0) h = std::stod(line.substr(line.find(':') + 1));
+  EXPECT_GE(h, 1.2);
+  for (const auto& x : j["multipliers"]) EXPECT_GT(h, x["magnitude"].get<double>());
 }
 
 TEST(CliCycle, FallingParametersHaveNoStableCycle) {
@@ -49,6 +59,10 @@ TEST(CliCycle, FallingParametersHaveNoStableCycle) {
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("no stable cycle"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("fell"), std::string::npos) << r.out;
+  // The plain first line says it, and what to try; nothing unmeasured is printed as nan.
+  EXPECT_NE(r.out.find("cycle: not a stable cycle: the trot fell"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; try a lower speed"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(std::ifstream(d + "/cycle.json"));
   EXPECT_FALSE(j["cycle"].get<bool>());
   EXPECT_TRUE(j["max_multiplier_magnitude"].is_null());

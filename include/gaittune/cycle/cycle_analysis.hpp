@@ -53,10 +53,11 @@ struct CycleAnalysisOptions {
 };
 
 struct CycleAnalysis {
-  bool cycle = false;   // a periodic orbit was found (fixed point usable)
-  bool stable = false;  // and every multiplier inside the unit circle (quick: and converging)
-  std::string verdict;  // one line for people
-  bool quick = false;   // the quick analysis (then cycleScore is set)
+  bool cycle = false;    // a periodic orbit was found (fixed point usable)
+  bool stable = false;   // and every multiplier inside the unit circle (quick: and converging)
+  std::string headline;  // the first line for people: stable or not, what it means for the robot, what to try
+  std::string verdict;   // the details behind it (multipliers, residual, reproduction)
+  bool quick = false;    // the quick analysis (then cycleScore is set)
   // From the settled point: strides iterated, the window, rhoFirst and rho (max d_k over the first and the last
   // window), converging (rho <= the tolerance or <= contraction * rhoFirst; false if a stride failed).
   int settledStrides = 0, convergenceWindow = 0;
@@ -91,6 +92,14 @@ struct CycleAnalysis {
   std::vector<StrideSample> orbitSamples;       // two steps from x* (plots)
   nlohmann::ordered_json toJson() const;
 };
+
+// The plain first line of a verdict (issue 14): "stable: a push that changes the stride dies out by a factor x per
+// stride ..." or "not a stable cycle: ...; try ...". No NaN is printed: what was not measured is left out.
+std::string plainVerdict(const CycleAnalysis& a);
+
+// Half-width of the multiplier plot's square axes: the unit circle and every multiplier in view,
+// max(1.2, 1.1 max |lambda|).
+double multiplierPlotHalfWidth(const FloquetResult& f);
 
 // Throws nothing for a gait that falls: then cycle = false and the verdict says why.
 CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, const ControllerParams& params,
