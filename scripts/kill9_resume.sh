@@ -36,7 +36,10 @@ stored() {  # evaluations in the store (sqlite3's shell if installed; only for t
     echo "?"
   fi
 }
-calls() { cut -d, -f1-7 "$1"; }  # convergence.csv without the cached and wall_s columns
+calls() {  # convergence.csv without the cached and wall_s columns (found by name: the columns vary by problem)
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i != "cached" && $i != "wall_s" }
+           { s = ""; for (i = 1; i <= NF; i++) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' "$1"
+}
 # best.yaml from its stages on, without the four wall-clock measurements of each run's summary (real_time_factor,
 # wall_s, bullet/controller_us_per_step: how fast this machine was, not what was simulated). Everything else
 # (parameters, objectives, terms, every other metric) must match bit for bit.

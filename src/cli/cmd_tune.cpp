@@ -13,6 +13,7 @@
 #include "code_hash.hpp"
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/tune/results.hpp"
 #include "gaittune/tune/study_store.hpp"
 #include "gaittune/tune/tuner.hpp"
@@ -38,7 +39,23 @@ struct Options {
   bool resume = false, fresh = false, quiet = false;
   int threads = 0;
   bool threadsGiven = false;
+  std::string budget, seed;  // --budget / --seed as typed: checked here so the error names the option
 };
+
+// A whole number in [lo, hi] typed for option, else InputError naming it (exit 2).
+long long wholeNumber(const std::string& text, const std::string& option, long long lo, long long hi,
+                      const std::string& what) {
+  size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || v < lo || v > hi)
+    throw InputError("", option, what + " (got '" + text + "')");
+  return v;
+}
 
 // The first unused numbered backup name (study.sqlite.1, .2, ...): an older backup is never overwritten.
 std::string backupName(const std::string& store) {
@@ -74,15 +91,14 @@ void printCycleVerdict(const tune::TuneSummary& sum, const std::string& out) {
     const double v = st.best.terms[tune::kLimitCycle];
     std::cout << "  cycle" << (sum.stages.size() > 1 ? " (stage " + std::to_string(st.stage) + ")" : std::string())
               << ": ";
-    char b[64];
-    std::snprintf(b, sizeof b, "%.4g", v);
+    const std::string b = io::significant(v, 4);
     if (v < 1)
       std::cout << "stable period-1 cycle, max |lambda| " << b << " (quick analysis; the full one: gaittune cycle "
                 << out << "/best.yaml)\n";
     else
       std::cout << "NO stable cycle found: the best's cycle score is " << b
                 << (std::isfinite(v) ? " (> 1: its strides do not settle on a period-1 cycle)" : " (no cycle)")
-                << "; try more evaluations (raise optimizer.max_evaluations, then tune --resume), a lower speed, or "
+                << "; try more evaluations (tune --resume --budget N, N above this run's budget), a lower speed, or "
                    "gaittune cycle "
                 << out << "/best.yaml for the multipliers\n";
   }
@@ -92,7 +108,14 @@ int run(const Options& o) {
   if (o.threads < 0) throw InputError("", "--threads", "0 (all cores) or a positive number of threads");
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
-  const tune::Problem problem = tune::loadProblem(o.problem);
+  tune::Problem problem = tune::loadProblem(o.problem);
+  // --budget / --seed override the problem's optimizer (problems/README.md "Command-line overrides").
+  const bool budgetGiven = !o.budget.empty(), seedGiven = !o.seed.empty();
+  const int budget = budgetGiven ? static_cast<int>(wholeNumber(o.budget, "--budget", 1, 1000000,
+                                                                "a number of evaluations per stage in [1, 1000000]"))
+                                 : 0;
+  const std::uint64_t seed =
+      seedGiven ? static_cast<std::uint64_t>(wholeNumber(o.seed, "--seed", 0, 1LL << 62, "a seed in [0, 2^62]")) : 0;
   const std::string out = o.out.empty() ? sourceDir() + "/outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
   const std::string store = out + "/study.sqlite";
@@ -107,6 +130,24 @@ int run(const Options& o) {
     throw InputError(store, "--resume",
                      "no study here for a new run: pass --resume to continue it, --out DIR for a new study "
                      "elsewhere, or --fresh to move it to a numbered backup and start again");
+  if (o.resume) {
+    // A resumed search is the one that was started: the seed (and, unless --budget raises it, the budget) the
+    // study recorded, whatever the problem file says; another seed would be another search. Read before the lock
+    // is taken (a refusal writes nothing, not even the lock file's pid).
+    const auto meta = tune::StudyStore::readMeta(store);
+    if (const auto it = meta.find("seed"); it != meta.end() && !it->second.empty()) {
+      const std::uint64_t was = std::stoull(it->second);
+      if (seedGiven && seed != was)
+        throw InputError(
+            store, "--seed",
+            "the study's own seed " + it->second + " on --resume (another seed is another search: --fresh starts one)");
+      problem.optimizer.seed = was;
+    }
+    if (const auto it = meta.find("max_evaluations"); it != meta.end() && !it->second.empty() && !budgetGiven)
+      problem.optimizer.maxEvaluations = std::stoi(it->second);
+  }
+  if (budgetGiven) problem.optimizer.maxEvaluations = budget;
+  if (seedGiven) problem.optimizer.seed = seed;
   // Held until this process ends, however it ends; taken before --fresh moves anything. A tune that started
   // between the check above and here makes this throw the same "in use" error.
   const tune::StudyLock lock(store);
@@ -134,10 +175,11 @@ int run(const Options& o) {
     to.onProgress = [tty](const tune::Progress& p) {
       char b[256];
       std::snprintf(
-          b, sizeof b, "tune%s: %d/%d evals | best %.6g%s | current %.6g | %s elapsed, ~%s left | %s",
+          b, sizeof b, "tune%s: %d/%d evals | best %s%s | current %s | %s elapsed, ~%s left | %s",
           p.stages > 1 ? (" [stage " + std::to_string(p.stage + 1) + "/" + std::to_string(p.stages) + "]").c_str() : "",
-          p.calls, p.budget, p.best, p.bestFeasible ? "" : " (infeasible)", p.current, clock(p.elapsed).c_str(),
-          clock(p.remaining).c_str(), p.algorithm.c_str());
+          p.calls, p.budget, io::significant(p.best).c_str(), p.bestFeasible ? "" : " (infeasible)",
+          io::significant(p.current).c_str(), clock(p.elapsed).c_str(), clock(p.remaining).c_str(),
+          p.algorithm.c_str());
       if (tty)
         std::fprintf(stderr, "\r%s\033[K", b);
       else
@@ -187,6 +229,9 @@ const Registrar reg(
       auto* th = app.add_option("--threads", o->threads, "threads for the runs of one evaluation (0: all cores)")
                      ->capture_default_str();
       app.add_flag("--quiet", o->quiet, "no progress line");
+      app.add_option("--budget", o->budget,
+                     "evaluations per stage, instead of optimizer.max_evaluations (on --resume: raise it to go on)");
+      app.add_option("--seed", o->seed, "optimizer seed, instead of optimizer.seed (a resumed study keeps its own)");
       return [o, th]() {
         o->threadsGiven = th->count() > 0;
         return run(*o);

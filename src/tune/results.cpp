@@ -13,6 +13,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/io/strict_yaml.hpp"
 #include "gaittune/sim/run_output.hpp"
@@ -22,18 +23,9 @@ namespace gaittune::tune {
 namespace {
 using json = nlohmann::ordered_json;
 
-std::string num(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-std::string fixed1(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
+// YAML numbers: the shortest exact text (io/number_format.hpp); people's numbers: 4 significant digits.
+std::string num(double v) { return io::yamlNumber(v); }
+std::string sig(double v) { return io::significant(v); }
 std::string quoted(const std::string& s) { return json(s).dump(); }  // JSON escapes are YAML double-quoted escapes
 
 // A JSON value as block YAML at the given indentation (numbers exact, strings double-quoted).
@@ -291,13 +283,26 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
 
   // Convergence: every call in order, the best so far per stage.
   {
-    io::CsvWriter w(out + "/convergence.csv", {"evaluation", "stage", "speed_m_s", "call", "objective", "best_so_far",
-                                               "feasible", "cached", "wall_s"});
+    // The speed column only for a gain schedule: without one every stage is the problem's own scenarios (which may
+    // have several speeds), and a column of NaN tells nobody anything. Then each tuned parameter, by its name.
+    const bool schedule = !problem.speeds.empty();
+    std::vector<std::string> header{"evaluation", "stage"};
+    if (schedule) header.push_back("speed_m_s");
+    for (const char* c : {"call", "objective", "best_so_far", "feasible", "cached", "wall_s"}) header.push_back(c);
+    for (const auto& t : problem.params) header.push_back(t.name);
+    io::CsvWriter w(out + "/convergence.csv", header);
     int k = 0;
+    std::vector<double> row;
     for (const StageResult& st : sum.stages)
-      for (const CallRecord& c : st.log)
-        w.row({static_cast<double>(++k), static_cast<double>(st.stage), st.speed, static_cast<double>(c.call),
-               c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0, c.cached ? 1.0 : 0.0, c.wallSeconds});
+      for (const CallRecord& c : st.log) {
+        row = {static_cast<double>(++k), static_cast<double>(st.stage)};
+        if (schedule) row.push_back(st.speed);
+        for (double v : {static_cast<double>(c.call), c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0,
+                         c.cached ? 1.0 : 0.0, c.wallSeconds})
+          row.push_back(v);
+        for (size_t i = 0; i < problem.params.size(); ++i) row.push_back(i < c.values.size() ? c.values[i] : NAN);
+        w.row(row);
+      }
     w.close();
     io::PlotPanel p;
     p.title = "convergence: " + problem.name;
@@ -338,10 +343,10 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     io::writeFileAtomic(ro.outDir + "/summary.json", j.dump(2) + "\n");
     sim::writeGaitPlots(ro.outDir, traj, r.context.commandedSpeed);
     const bool same = !bs.runs.empty() && r.score == bs.runs[0].score;
-    replayNotes.push_back(
-        ro.outDir + ": run 0 score " + num(r.score) +
-        (same ? " (reproduced bit for bit)"
-              : " (DIFFERS from the search: " + (bs.runs.empty() ? std::string("?") : num(bs.runs[0].score)) + ")"));
+    replayNotes.push_back(ro.outDir + ": run 0 score " + (same ? sig(r.score) : io::shortest(r.score)) +
+                          (same ? " (reproduced bit for bit)"
+                                : " (DIFFERS from the search: " +
+                                      (bs.runs.empty() ? std::string("?") : io::shortest(bs.runs[0].score)) + ")"));
   }
 
   // summary.md
@@ -352,7 +357,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
   m << "- algorithm: " << best.algorithm << ", budget " << problem.optimizer.maxEvaluations
     << " evaluations per stage, seed " << problem.optimizer.seed << ", restarts " << problem.optimizer.restarts << "\n";
   m << "- " << sum.calls << " calls: " << sum.simulated << " simulated, " << sum.cached
-    << " from the study store; wall " << fixed1(sum.wallSeconds) << " s";
+    << " from the study store; wall " << sig(sum.wallSeconds) << " s";
   if (sum.interrupted) m << "; **interrupted** (resume with `gaittune tune --resume`)";
   if (!sum.error.empty()) m << "; **stopped by an error**: " << sum.error;
   if (sum.timeLimited) m << "; cut by max_time_s";
@@ -363,7 +368,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     << (problem.aggregation == Aggregation::Mean ? "mean" : "worst") << "\n\n";
   for (const StageResult& st : sum.stages) {
     m << "## Stage " << st.stage;
-    if (std::isfinite(st.speed)) m << ": " << st.speed << " m/s";
+    if (std::isfinite(st.speed)) m << ": " << sig(st.speed) << " m/s";
     m << "\n\n";
     for (const auto& a : st.algorithmResults) m << "- " << a << "\n";
     if (!st.hasBest) {
@@ -371,24 +376,22 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
       continue;
     }
     m << "\n| | initial | best (call " << st.bestCall << " of " << st.calls << ") |\n|---|---|---|\n";
-    m << "| objective | " << num(st.initial.objective) << " | " << num(st.best.objective) << " |\n";
+    m << "| objective | " << sig(st.initial.objective) << " | " << sig(st.best.objective) << " |\n";
     m << "| feasible (no run fell) | " << (st.initial.feasible ? "yes" : "no") << " | "
       << (st.best.feasible ? "yes" : "no") << " |\n";
     for (int k = 0; k < kTermCount; ++k)
       if (termWeight(problem.weights, k) != 0)
-        m << "| term " << termName(k) << " (weight " << num(termWeight(problem.weights, k)) << ") | "
-          << num(st.initial.terms[k]) << " | " << num(st.best.terms[k]) << " |\n";
+        m << "| term " << termName(k) << " (weight " << sig(termWeight(problem.weights, k)) << ") | "
+          << sig(st.initial.terms[k]) << " | " << sig(st.best.terms[k]) << " |\n";
     m << "\nPer run (scenario / seed): survived s, steps, mean v_x m/s, stance roll / pitch error RMS deg, TOF height "
          "m\n\n";
     m << "| run | initial | best |\n|---|---|---|\n";
     auto cell = [](const RunResult& r) {
       const json& s = r.summaryJson;
-      char b[256];
-      std::snprintf(b, sizeof b, "%.2f%s, %d, %.3f, %.3f / %.3f, %.3f", metric(s, "survived_s"),
-                    s.value("fell", false) ? " (fell)" : "", static_cast<int>(metric(s, "steps")),
-                    metric(s, "mean_speed_x"), metric(s, "stance_roll_err_rms_deg"),
-                    metric(s, "stance_pitch_err_rms_deg"), metric(s, "tof_height_mean_m"));
-      return std::string(b);
+      return sig(metric(s, "survived_s")) + (s.value("fell", false) ? " (fell)" : "") + ", " +
+             std::to_string(static_cast<int>(metric(s, "steps"))) + ", " + sig(metric(s, "mean_speed_x")) + ", " +
+             sig(metric(s, "stance_roll_err_rms_deg")) + " / " + sig(metric(s, "stance_pitch_err_rms_deg")) + ", " +
+             sig(metric(s, "tof_height_mean_m"));
     };
     const Evaluator ev(problem, st.stage, 1);
     for (size_t r = 0; r < st.best.runs.size(); ++r) {
@@ -399,8 +402,8 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     m << "\n| parameter | unit | initial | best | bounds | scale |\n|---|---|---|---|---|---|\n";
     for (size_t i = 0; i < problem.params.size(); ++i) {
       const TunedParam& t = problem.params[i];
-      m << "| " << t.name << " | " << ControllerParams::spec(t.name).unit << " | " << num(st.initialValues[i]) << " | "
-        << num(st.best.values[i]) << " | [" << num(t.lo) << ", " << num(t.hi) << "] | "
+      m << "| " << t.name << " | " << ControllerParams::spec(t.name).unit << " | " << sig(st.initialValues[i]) << " | "
+        << sig(st.best.values[i]) << " | [" << sig(t.lo) << ", " << sig(t.hi) << "] | "
         << (t.scale == Scale::Log ? "log" : "linear") << " |\n";
     }
     m << "\n";
@@ -454,8 +457,10 @@ ReplayResult replayBest(const BestFile& best, const std::string& bestPath, const
                                    now.dump());
       }
     res.reproduced = e.objective == bs.objective && res.mismatches.empty();
-    rep << "replay: stage " << stage << ", " << e.runs.size() << " runs, objective " << num(e.objective)
-        << (res.reproduced ? " = stored (bit for bit)" : " != stored " + num(bs.objective));
+    // Equal: 4 digits say enough; different: both exact, so the reader sees where they part.
+    rep << "replay: stage " << stage << ", " << e.runs.size() << " runs, objective "
+        << (res.reproduced ? sig(e.objective) + " = stored (bit for bit)"
+                           : io::shortest(e.objective) + " != stored " + io::shortest(bs.objective));
     for (const auto& mm : res.mismatches) rep << "\n  mismatch: " << mm;
   }
   sim::Trajectory traj;
@@ -483,17 +488,12 @@ ReplayResult replayBest(const BestFile& best, const std::string& bestPath, const
     if (o.plots) sim::writeGaitPlots(o.outDir, traj, res.recorded.context.commandedSpeed);
   }
   if (res.checked) rep << "\n";
-  char b[512];
-  std::snprintf(b, sizeof b,
-                "replay run: scenario %s, seed %llu, %.1f s at %.2f m/s: survived %.2f s%s, mean v_x %.3f m/s, "
-                "roll/pitch err RMS %.3f/%.3f deg, steps %d",
-                ev.scenarios()[res.recorded.spec.scenario].name.c_str(),
-                static_cast<unsigned long long>(res.recorded.spec.seed), res.recorded.context.duration,
-                res.recorded.context.commandedSpeed, metric(s, "survived_s"),
-                s.value("fell", false) ? (" (fell: " + s.value("fall_reason", std::string()) + ")").c_str() : "",
-                metric(s, "mean_speed_x"), metric(s, "stance_roll_err_rms_deg"), metric(s, "stance_pitch_err_rms_deg"),
-                static_cast<int>(metric(s, "steps")));
-  rep << b;
+  rep << "replay run: scenario " << ev.scenarios()[res.recorded.spec.scenario].name << ", seed "
+      << res.recorded.spec.seed << ", " << sig(res.recorded.context.duration) << " s at "
+      << sig(res.recorded.context.commandedSpeed) << " m/s: survived " << sig(metric(s, "survived_s")) << " s"
+      << (s.value("fell", false) ? " (fell: " + s.value("fall_reason", std::string()) + ")" : "") << ", mean v_x "
+      << sig(metric(s, "mean_speed_x")) << " m/s, roll/pitch err RMS " << sig(metric(s, "stance_roll_err_rms_deg"))
+      << "/" << sig(metric(s, "stance_pitch_err_rms_deg")) << " deg, steps " << static_cast<int>(metric(s, "steps"));
   res.report = rep.str();
   return res;
 }

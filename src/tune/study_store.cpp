@@ -206,6 +206,56 @@ std::string StudyStore::meta(const std::string& k) const {
   return q.executeStep() ? q.getColumn(0).getString() : std::string();
 }
 
+void StudyStore::setMeta(const std::string& k, const std::string& v) {
+  SQLite::Statement ins(*db_, "INSERT OR REPLACE INTO study(key, value) VALUES(?, ?)");
+  ins.bind(1, k);
+  ins.bind(2, v);
+  ins.exec();
+}
+
+std::map<std::string, std::string> StudyStore::readMeta(const std::string& path) {
+  std::map<std::string, std::string> m;
+  try {
+    SQLite::Database db(path, SQLite::OPEN_READONLY);
+    SQLite::Statement q(db, "SELECT key, value FROM study");
+    while (q.executeStep()) m[q.getColumn(0).getString()] = q.getColumn(1).getString();
+  } catch (const std::exception&) {
+    m.clear();  // not a store (the tuner's own open reports that)
+  }
+  return m;
+}
+
+std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
+  std::vector<StudyRow> rows;
+  try {
+    SQLite::Database db(path, SQLite::OPEN_READONLY);
+    // The same order as the tuner's "better": a feasible point beats any infeasible one.
+    SQLite::Statement q(db,
+                        "SELECT id, stage, speed_m_s, objective, score, feasible, params, terms FROM evaluations "
+                        "ORDER BY feasible DESC, objective ASC, id ASC" +
+                            std::string(top > 0 ? " LIMIT " + std::to_string(top) : ""));
+    while (q.executeStep()) {
+      StudyRow r;
+      r.id = q.getColumn(0).getInt64();
+      r.stage = q.getColumn(1).getInt();
+      r.speed = q.getColumn(2).isNull() ? NAN : q.getColumn(2).getDouble();
+      r.objective = q.getColumn(3).getDouble();
+      r.score = q.getColumn(4).getDouble();
+      r.feasible = q.getColumn(5).getInt() != 0;
+      // Parsed into named values first: items() of a temporary would outlive it.
+      const json params = json::parse(q.getColumn(6).getString()), terms = json::parse(q.getColumn(7).getString());
+      for (const auto& [k, v] : params.items()) r.params.emplace_back(k, v.is_number() ? v.get<double>() : NAN);
+      for (const auto& [k, v] : terms.items()) r.terms.emplace_back(k, v.is_number() ? v.get<double>() : NAN);
+      rows.push_back(std::move(r));
+    }
+  } catch (const SQLite::Exception& e) {
+    throw InputError(path, "study", std::string("a study store written by gaittune tune (") + e.what() + ")");
+  } catch (const json::exception& e) {
+    throw InputError(path, "evaluations", std::string("the JSON columns gaittune tune writes (") + e.what() + ")");
+  }
+  return rows;
+}
+
 long long StudyStore::count() const { return static_cast<long long>(cache_.size()); }
 
 std::optional<Evaluation> StudyStore::find(int stage, const std::vector<double>& unit) const {

@@ -10,6 +10,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/tune/param_space.hpp"
 #include "gaittune/tune/study_store.hpp"
 
@@ -71,16 +72,16 @@ std::string problemHash(const Problem& p) {
 
 std::string TuneSummary::briefReport() const {
   std::ostringstream s;
-  s << "tune: " << calls << " calls (" << simulated << " simulated, " << cached << " from the store) in " << wallSeconds
-    << " s";
+  s << "tune: " << calls << " calls (" << simulated << " simulated, " << cached << " from the store) in "
+    << io::significant(wallSeconds) << " s";
   if (interrupted) s << ", interrupted";
   if (!error.empty()) s << ", stopped by an error: " << error;
   for (const auto& st : stages) {
     s << "\n  stage " << st.stage;
-    if (std::isfinite(st.speed)) s << " (" << st.speed << " m/s)";
+    if (std::isfinite(st.speed)) s << " (" << io::significant(st.speed) << " m/s)";
     if (st.hasBest)
-      s << ": best " << st.best.objective << (st.best.feasible ? " (feasible)" : " (INFEASIBLE)") << " at call "
-        << st.bestCall << " of " << st.calls << ", initial " << st.initial.objective;
+      s << ": best " << io::significant(st.best.objective) << (st.best.feasible ? " (feasible)" : " (INFEASIBLE)")
+        << " at call " << st.bestCall << " of " << st.calls << ", initial " << io::significant(st.initial.objective);
     else
       s << ": no evaluation";
   }
@@ -102,7 +103,14 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
                                        {"problem_hash", hash},
                                        {"project_version", options.projectVersion},
                                        {"code_hash", options.codeHash},
-                                       {"seed", std::to_string(problem.optimizer.seed)}});
+                                       {"seed", std::to_string(problem.optimizer.seed)},
+                                       {"max_evaluations", std::to_string(problem.optimizer.maxEvaluations)}});
+  // A resumed search keeps its seed (the command line reads it from the store); the budget may grow.
+  if (const std::string was = store.meta("seed");
+      options.resume && !was.empty() && was != std::to_string(problem.optimizer.seed))
+    throw InputError(options.studyPath, "seed",
+                     "the study's own seed " + was + " (got " + std::to_string(problem.optimizer.seed) + ")");
+  store.setMeta("max_evaluations", std::to_string(problem.optimizer.maxEvaluations));
   std::vector<std::string> names;
   for (const auto& t : problem.params) names.push_back(t.name);
   const OptimizerSpec& os = problem.optimizer;
@@ -174,7 +182,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         st.bestCall = st.calls;
         st.hasBest = true;
       }
-      CallRecord rec{st.calls, stage, algorithm, e.objective, st.best.objective, e.feasible, e.cached, e.wallSeconds};
+      CallRecord rec{st.calls,   stage,    algorithm,     e.objective, st.best.objective,
+                     e.feasible, e.cached, e.wallSeconds, e.values};
       st.log.push_back(rec);
       if (options.onProgress) {
         Progress p;

@@ -94,8 +94,13 @@ long long simulatedCalls(const std::string& path) {
 // The convergence columns that do not depend on the wall clock or on what came from the store.
 std::vector<std::vector<double>> convergence(const std::string& path) {
   const io::CsvTable t = io::readCsv(path);
+  std::vector<int> c;
+  for (const char* name : {"evaluation", "call", "objective", "best_so_far", "feasible"}) {
+    c.push_back(t.column(name));
+    EXPECT_GE(c.back(), 0) << path << " has no column " << name;
+  }
   std::vector<std::vector<double>> rows;
-  for (const auto& r : t.rows) rows.push_back({r[0], r[3], r[4], r[5], r[6]});
+  for (const auto& r : t.rows) rows.push_back({r.at(c[0]), r.at(c[1]), r.at(c[2]), r.at(c[3]), r.at(c[4])});
   return rows;
 }
 
@@ -118,6 +123,53 @@ TEST(TuneCli, SmallProblemTunesEndToEndAndReplaysBitForBit) {
   EXPECT_LE(b.objective, conv[0][2]) << "no worse than the initial point";
   EXPECT_EQ(storedEvaluations(d + "/out/study.sqlite"), simulatedCalls(d + "/out/convergence.csv"))
       << "every simulated call stored, no point twice";
+  {
+    // Issue 14: one speed, so no speed column (it was all NaN); each tuned parameter has its column, and the best
+    // call's row holds exactly best.yaml's values; no "nan" anywhere.
+    const io::CsvTable t = io::readCsv(d + "/out/convergence.csv");
+    EXPECT_EQ(t.column("speed_m_s"), -1);
+    const int kr = t.column("stance.k_roll"), kv = t.column("step.k_vx"), call = t.column("call");
+    ASSERT_GE(kr, 0);
+    ASSERT_GE(kv, 0);
+    ASSERT_EQ(b.tuned.size(), 2u);
+    for (const auto& r : t.rows) {
+      EXPECT_TRUE(r[kr] >= 100 && r[kr] <= 5000) << r[kr];
+      EXPECT_TRUE(r[kv] >= 0 && r[kv] <= 0.3) << r[kv];
+      if (r[call] == b.call) EXPECT_EQ((std::vector<double>{r[kr], r[kv]}), b.tuned);
+    }
+    EXPECT_EQ(t.rows.at(0)[kv], 0.1) << "the initial point first";
+    EXPECT_EQ(readText(d + "/out/convergence.csv").find("nan"), std::string::npos);
+    // Numbers for people: shortest exact text in best.yaml (hand.yaml's spline_min is 0.05, not 0.0500000000000003),
+    // 4 significant digits in summary.md (the bounds as the problem wrote them).
+    const std::string by = readText(d + "/out/best.yaml");
+    EXPECT_NE(by.find("\n        spline_min: 0.05\n"), std::string::npos) << by.substr(0, 2000);
+    EXPECT_NE(by.find("\n        td_preload: 0.3\n"), std::string::npos);
+    const std::string md = readText(d + "/out/summary.md");
+    EXPECT_NE(md.find("| [100, 5000] | log |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| [0, 0.3] | linear |"), std::string::npos) << md;
+    EXPECT_EQ(md.find("nan"), std::string::npos) << md;
+    // Every number in the parameter table has at most 4 significant digits.
+    std::istringstream lines(md);
+    int rows = 0;
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("| stance.k_roll |", 0) == 0 || line.rfind("| step.k_vx |", 0) == 0) {
+        ++rows;
+        std::istringstream cells(line);
+        std::vector<std::string> c;
+        for (std::string x; std::getline(cells, x, '|');) c.push_back(x);
+        for (int i : {3, 4}) {
+          std::string digits;
+          for (char ch : c.at(i)) {
+            if (ch == 'e') break;
+            if (std::isdigit(static_cast<unsigned char>(ch))) digits += ch;
+          }
+          const auto nz = digits.find_first_not_of('0');
+          const auto last = digits.find_last_not_of('0');
+          EXPECT_LE(nz == std::string::npos ? 0 : last - nz + 1, 4u) << line;
+        }
+      }
+    EXPECT_EQ(rows, 2);
+  }
   {
     // Every stored row has its metrics and one runs row per (scenario, seed).
     SQLite::Database db(d + "/out/study.sqlite", SQLite::OPEN_READONLY);

@@ -4,7 +4,8 @@
 //
 // Schema (version 1; problems/README.md repeats it):
 //   study(key TEXT PRIMARY KEY, value TEXT)            schema_version, problem_name, problem_file, problem_hash,
-//                                                      project_version, code_hash, seed, created_utc
+//                                                      project_version, code_hash, seed, created_utc,
+//                                                      max_evaluations (the budget per stage in force: --budget)
 //   evaluations(id INTEGER PRIMARY KEY,                1, 2, ... in the order evaluations finished
 //               stage INTEGER, speed_m_s REAL,         gain-schedule stage and its speed (NULL: no schedule)
 //               x_key TEXT,                            the unit-box point, bit-exact: hex of the IEEE-754 doubles
@@ -17,6 +18,7 @@
 //                                                      (objective, score, feasible, term.*); NULL for NaN
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -51,6 +53,21 @@ class StudyLock {
   int fd_ = -1;
 };
 
+// One stored evaluation as `gaittune study` lists it.
+struct StudyRow {
+  long long id = 0;    // evaluations.id: 1, 2, ... in the order they finished
+  int stage = 0;       // gain-schedule stage
+  double speed = NAN;  // the stage's speed, NaN without a schedule
+  double objective = 0, score = 0;
+  bool feasible = false;
+  std::vector<std::pair<std::string, double>> params;  // tuned parameters, problem order, physical units
+  std::vector<std::pair<std::string, double>> terms;   // objective terms (mean over runs), NaN for null
+};
+
+// The best `top` evaluations of a store (all if top <= 0), opened read-only: feasible before infeasible, then by
+// objective, then by id. InputError(path, "study", ...) when the file is not a study store.
+std::vector<StudyRow> topEvaluations(const std::string& path, int top);
+
 class StudyStore {
  public:
   // Opens (creating if needed) the database. meta: key/values written on creation; an existing store whose
@@ -70,6 +87,9 @@ class StudyStore {
                 const std::vector<Scenario>& scenarios);
   long long count() const;
   std::string meta(const std::string& key) const;
+  void setMeta(const std::string& key, const std::string& value);  // committed at once
+  // The study table of an existing store, opened read-only (nothing written, no lock taken); {} if unreadable.
+  static std::map<std::string, std::string> readMeta(const std::string& path);
 
  private:
   std::unique_ptr<SQLite::Database> db_;

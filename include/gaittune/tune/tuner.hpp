@@ -36,6 +36,7 @@ struct CallRecord {
   double objective = 0, bestSoFar = 0;
   bool feasible = false, cached = false;
   double wallSeconds = 0;
+  std::vector<double> values;  // the evaluated parameters (physical units, problem order)
 };
 
 struct StageResult {
@@ -56,7 +57,7 @@ struct TuneOptions {
   int threads = 0;        // 0: all cores
   std::string projectVersion;
   std::string codeHash;  // GAITTUNE_CODE_HASH of the build: --resume refuses a study made by other code
-  CycleHook cycle;                            // issue 6: the limit-cycle multiplier (objective.limit_cycle)
+  CycleHook cycle;       // issue 6: the limit-cycle multiplier (objective.limit_cycle)
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop after saving
   std::function<void(const Progress&)> onProgress;
 };
