@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/tune/export.hpp"
 
@@ -11,14 +12,16 @@ namespace gaittune::cli {
 namespace {
 
 struct Options {
-  std::string best, format = "yaml", out;
+  std::string best, format = "yaml", out, node;
 };
 
 int run(const Options& o) {
   const tune::ExportFormat f = tune::exportFormat(o.format);
   requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
   if (!o.out.empty() && o.out != "-") requireOutputFile(o.out, "-o");
-  const std::string text = tune::exportGains(tune::loadBest(o.best), f);
+  if (!o.node.empty() && f != tune::ExportFormat::Yaml)
+    throw InputError("", "--node", "only with --format yaml (the ROS 2 parameter file)");
+  const std::string text = tune::exportGains(tune::loadBest(o.best), f, o.node);
   if (o.out.empty() || o.out == "-")
     std::cout << text;
   else
@@ -31,6 +34,7 @@ const Registrar reg("export", "Write the gain tables of a best.yaml (yaml, json,
   app.add_option("best", o->best, "outputs/<problem>/best.yaml")->required();
   app.add_option("--format", o->format, "yaml, json, csv or cpp")->capture_default_str();
   app.add_option("-o,--output", o->out, "output file (default: standard output)");
+  app.add_option("--node", o->node, "ROS 2 node name of the yaml format (default: the problem name, as a ROS name)");
   return [o]() { return run(*o); };
 });
 

@@ -81,7 +81,7 @@ int run(const Options& o) {
     TrotController::modeFromName(o.controller);  // a trot controller, else exit 2
     requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
     if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
-    params = ControllerParams::load(o.params);
+    params = ControllerParams::load(o.params, o.speed);
     problem.name = "robustness";
     problem.model = o.model.empty() ? defaultModelPath() : o.model;
     problem.robotConfig = sim::robotConfigPathFor(problem.model);

@@ -1,4 +1,6 @@
 // gaittune simulate: run a controller in the Bullet simulation, write trajectory.csv and summary.json.
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +11,9 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
+#include "gaittune/control/controller_params.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/robot_config.hpp"
@@ -26,16 +30,44 @@ struct Options {
   double duration = 5, dt = 1e-3, rate = 1000, speed = 0, dropHeight = 0;
   int iterations = -1;
   bool rigid = false, plots = true, scale = false;
+  bool controllerGiven = false, speedGiven = false;
 };
 
-int run(const Options& o) {
+// Without --controller: the standing controller, unless the command asks for a gait (--params or --speed, which
+// only the trot controllers take): then the trot that best.yaml was tuned for, else osc-closed. A standing robot
+// for 10 s and exit 0 when the user asked for 2.5 m/s was the surprise of issue 14.
+std::string chooseController(const Options& o) {
+  if (o.controllerGiven || (o.params.empty() && !o.speedGiven)) return o.controller;
+  std::string c = "osc-closed";
+  if (!o.params.empty()) {
+    const std::string text = io::readFile(o.params);
+    if (ControllerParams::isBestFile(text)) {
+      const YAML::Node n = YAML::Load(text)["controller"];
+      if (n && n.IsScalar() && controllerTakesParams(n.Scalar())) c = n.Scalar();
+    }
+  }
+  std::cerr << "simulate: no --controller: running " << c << " (the trot, since "
+            << (o.params.empty() ? "--speed" : "--params") << " was given; --controller stand to stand)\n";
+  return c;
+}
+
+int run(Options o) {
   if (!o.robot.empty() && (!o.model.empty() || !o.config.empty()))
     throw InputError("", "--robot", "either --robot (a robot YAML naming its URDF) or --model [--robot-config]");
   if (!o.robot.empty()) requireYamlFile(o.robot, "--robot", "a robot YAML (gaittune robot init writes one)");
   if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
   if (!o.config.empty()) requireYamlFile(o.config, "--robot-config", "a robot YAML");
   if (!o.params.empty())
-    requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
+    requireYamlFile(o.params, "--params",
+                    "a controller parameter file (problems/params/README.md) or a best.yaml from gaittune tune");
+  o.controller = chooseController(o);
+  if (!controllerTakesParams(o.controller)) {
+    // The standing controller neither walks nor reads parameters: asking it to is a mistake, not a run.
+    if (o.speedGiven && o.speed != 0)
+      throw InputError("", "--speed", "no --speed with --controller " + o.controller + " (it stands; a trot walks)");
+    if (!o.params.empty())
+      throw InputError("", "--params", "no --params with --controller " + o.controller + " (it takes none)");
+  }
   if (o.out.empty()) throw InputError("", "--out", "an output folder");
   requireOutputFolder(o.out, "--out");
   const std::string modelPath = !o.robot.empty()  ? sim::urdfOfRobotYaml(o.robot)
@@ -52,7 +84,7 @@ int run(const Options& o) {
   if (o.scale && controllerTakesParams(o.controller)) {
     // The parameter set is written for the reference robot: scale it to this one (ControllerParams::scaledTo).
     const sim::RobotScale sc = sim::robotScale(robot);
-    const ControllerParams base = o.params.empty() ? ControllerParams{} : ControllerParams::load(o.params);
+    const ControllerParams base = o.params.empty() ? ControllerParams{} : ControllerParams::load(o.params, o.speed);
     controller = makeController(o.controller, ctx, base.scaledTo(sc.mass, sc.length, sc.height));
   } else {
     controller = makeController(o.controller, ctx);
@@ -93,11 +125,12 @@ int run(const Options& o) {
   if (!o.params.empty()) j["params"] = o.params;
   io::writeFileAtomic(o.out + "/summary.json", j.dump(2) + "\n");
   if (o.plots) sim::writeGaitPlots(o.out, traj, o.speed);
-  std::cout << "simulate: " << o.controller << " " << s.survivedSeconds << " s"
-            << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << s.footDriftMax * 1e3 << " mm, GRF/mg "
-            << s.grfZOverMg << ", steps " << s.steps << ", vx " << s.meanSpeedX << ", roll/pitch err rms "
-            << s.stanceRollErrRmsDeg << "/" << s.stancePitchErrRmsDeg << " deg, " << s.realTimeFactor
-            << "x real time -> " << o.out << "\n";
+  auto v = [](double x) { return io::significant(x); };
+  std::cout << "simulate: " << o.controller << " " << v(s.survivedSeconds) << " s"
+            << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << v(s.footDriftMax * 1e3)
+            << " mm, GRF/mg " << v(s.grfZOverMg) << ", steps " << s.steps << ", vx " << v(s.meanSpeedX)
+            << ", roll/pitch err rms " << v(s.stanceRollErrRmsDeg) << "/" << v(s.stancePitchErrRmsDeg) << " deg, "
+            << v(s.realTimeFactor) << "x real time -> " << o.out << "\n";
   return 0;
 }
 
@@ -126,7 +159,9 @@ const Registrar reg(
       app.add_option("--speed", o->speed, "commanded forward speed (m/s)")->capture_default_str();
       app.add_flag("!--no-plots", o->plots, "skip gait.png / fig9.png / fig11.png");
       return [o, &app]() {
-        const Options& v = *o;
+        Options v = *o;
+        v.controllerGiven = app.count("--controller") > 0;
+        v.speedGiven = app.count("--speed") > 0;
         checkNumbers(app, {{"--duration", v.duration, v.duration > 0 && v.duration <= 1e6, "a duration in (0, 1e6] s"},
                            {"--dt", v.dt, v.dt > 0 && v.dt <= 0.1, "a time step in (0, 0.1] s"},
                            {"--rate", v.rate, v.rate > 0 && v.rate <= 1e6, "a control rate in (0, 1e6] Hz"},

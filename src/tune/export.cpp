@@ -1,24 +1,21 @@
 #include "gaittune/tune/export.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/number_format.hpp"
 
 namespace gaittune::tune {
 
 namespace {
 using json = nlohmann::ordered_json;
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  std::string s = b;
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";  // a double literal in C++ and YAML alike
-  return s;
-}
+// A double literal in C++ and YAML alike ("100.0": ROS 2 reads "100" as an integer), exact and shortest.
+std::string num(double v) { return io::doubleLiteral(v); }
 
 struct PartInfo {
   const char* part;
@@ -106,7 +103,14 @@ std::vector<double> exportSpeeds(const BestFile& b) {
   return v;
 }
 
-std::string exportGains(const BestFile& b, ExportFormat format) {
+std::string rosNodeName(const std::string& problemName) {
+  std::string n;
+  for (char c : problemName) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) n = "gaittune_" + n;
+  return n;
+}
+
+std::string exportGains(const BestFile& b, ExportFormat format, const std::string& node) {
   const std::vector<double> speeds = exportSpeeds(b);
   const auto& entries = exportEntries();
   const size_t ns = b.stages.size();
@@ -145,41 +149,62 @@ std::string exportGains(const BestFile& b, ExportFormat format) {
       break;
     }
     case ExportFormat::Yaml: {
-      o << "# gaittune gain table (export schema " << kExportSchemaVersion << "), ROS 2 parameter file.\n";
-      o << "# problem " << b.problemName << " (hash " << b.problemHash << "), gaittune " << b.projectVersion
-        << ", seed " << b.seed << ", controller " << b.controller << ".\n";
-      o << "# "
-        << (ns > 1 ? "Gain schedule: each value is a list, one entry per speed in speeds_m_s."
+      // A ROS 2 parameter file: nested maps are dotted parameter names, so `step: k_vx:` is `step.k_vx`, the name
+      // the gaittune parameter files use. rcl's YAML reader types a value by its text: "100" is an integer and
+      // "0.0" a double, so every double carries a point and the on/off flags are written true/false.
+      const std::string nodeName = node.empty() ? rosNodeName(b.problemName) : node;
+      bool valid = !nodeName.empty() && !std::isdigit(static_cast<unsigned char>(nodeName[0]));
+      for (char c : nodeName) valid &= std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      if (!valid)
+        throw InputError(
+            "", "--node",
+            "a ROS 2 node name: letters, digits and '_', not starting with a digit (got '" + nodeName + "')");
+      auto str = [](const std::string& x) { return json(x).dump(); };
+      o << "# gaittune gains (export schema " << kExportSchemaVersion << "): a ROS 2 parameter file, e.g.\n";
+      o << "#   ros2 run <package> <executable> --ros-args -r __node:=" << nodeName << " --params-file <this file>\n";
+      o << "# Names as in gaittune's parameter files (problems/params/README.md); units in the comments; \"tuned\"\n";
+      o << "# marks the values the tuner chose (the others are the problem's base parameters). "
+        << (ns > 1 ? "A gain schedule: each value is a list, one entry per speed in gaittune.speeds_m_s."
                    : "One speed: plain values.")
         << "\n";
-      o << "gaittune_gains:\n  ros__parameters:\n";
-      o << "    schema_version: " << kExportSchemaVersion << "\n";
-      o << "    controller: \"" << b.controller << "\"\n";
-      o << "    provenance:\n      problem: \"" << b.problemName << "\"\n      problem_hash: \"" << b.problemHash
-        << "\"\n      project_version: \"" << b.projectVersion << "\"\n      seed: " << b.seed << "\n";
-      auto values = [&](const std::string& param) {
-        if (ns == 1) return num(valueOf(stageAt(b, 0), param));
-        std::string s = "[";
-        for (size_t k = 0; k < ns; ++k) s += (k ? ", " : "") + num(valueOf(stageAt(b, k), param));
-        return s + "]";
-      };
-      o << "    speeds_m_s: [";
+      o << nodeName << ":\n  ros__parameters:\n";
+      o << "    gaittune:\n";
+      o << "      schema_version: " << kExportSchemaVersion << "\n";
+      o << "      controller: " << str(b.controller) << "\n";
+      o << "      problem: " << str(b.problemName) << "\n";
+      o << "      problem_hash: " << str(b.problemHash) << "\n";
+      o << "      project_version: " << str(b.projectVersion) << "\n";
+      o << "      seed: " << b.seed << "\n";
+      o << "      speeds_m_s: [";
       for (size_t k = 0; k < ns; ++k) o << (k ? ", " : "") << num(speeds[k]);
       o << "]\n";
-      for (const PartInfo& p : kParts) {
-        o << "    " << p.part << ":  # " << p.what << "\n";
-        std::string sub;
-        for (const auto& e : entries) {
-          if (e.part != p.part) continue;
-          const auto dot = e.field.find('.');
-          if (dot != std::string::npos) {
-            const std::string s = e.field.substr(0, dot);
-            if (s != sub) o << "      " << s << ":\n", sub = s;
-            o << "        " << e.field.substr(dot + 1) << ": " << values(e.param) << "  # " << e.unit << "\n";
-          } else {
-            o << "      " << e.field << ": " << values(e.param) << "  # " << e.unit << "\n";
-          }
+      std::string group;
+      for (const auto& spec : ControllerParams::specs()) {
+        const std::string name = spec.name;
+        const std::string g = name.substr(0, name.find('.')), key = name.substr(name.find('.') + 1);
+        if (g != group) o << "    " << g << ":\n", group = g;
+        auto one = [&](size_t k) {
+          const double v = valueOf(stageAt(b, k), name);
+          return spec.flag ? std::string(v > 0.5 ? "true" : "false") : num(v);
+        };
+        std::string value;
+        if (ns == 1) {
+          value = one(0);
+        } else {
+          value = "[";
+          for (size_t k = 0; k < ns; ++k) value += (k ? ", " : "") + one(k);
+          value += "]";
         }
+        bool t = false, fractional = false;
+        for (size_t k = 0; k < ns; ++k) {
+          t |= tuned(stageAt(b, k), name);
+          const double v = valueOf(stageAt(b, k), name);
+          fractional |= spec.flag && v != 0 && v != 1;
+        }
+        o << "      " << key << ": " << value << "  # " << (spec.flag ? "on/off" : spec.unit);
+        if (t) o << ", tuned";
+        if (fractional) o << " (the tuner's value is not 0 or 1: the controller reads it as > 0.5)";
+        o << "\n";
       }
       break;
     }

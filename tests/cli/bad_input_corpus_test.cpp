@@ -6,7 +6,8 @@
 //
 // Cases: truncated and non-UTF-8 files, YAML alias bombs (and an XML entity bomb), duplicate keys, huge numbers
 // (1e400), NaN/Inf as text, negative durations, unknown enum values, unknown keys, paths that are folders, outputs
-// under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), params (simulate
+// under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), study (study), params
+// (simulate
 // --params, cycle --params, robustness --params), robot (simulate --robot, robot check, problem init), urdf
 // (simulate --model, robot init, verify, dynamics), state (dynamics), and command-line values.
 #include <gtest/gtest.h>
@@ -74,6 +75,18 @@ const Case kCases[] = {
     {"tune problem is a folder", "tune {C}/problem --out {O}", "bad_input/problem", "problem", "directory"},
     {"tune --out under a file", "tune {S}/problems/tiny.yaml --out {O}/best.yaml/study", "best.yaml/study", "--out", "is a file"},
     {"tune --out is a file", "tune {S}/problems/tiny.yaml --out {O}/summary.md", "summary.md", "--out", "existing file"},
+    {"tune --budget 0", "tune {S}/problems/tiny.yaml --out {O} --budget 0", "input", "--budget", "[1, 1000000]"},
+    {"tune --budget text", "tune {S}/problems/tiny.yaml --out {O} --budget lots", "input", "--budget", "lots"},
+    {"tune --budget 1e400", "tune {S}/problems/tiny.yaml --out {O} --budget 1e400", "input", "--budget", "1e400"},
+    {"tune --seed negative", "tune {S}/problems/tiny.yaml --out {O} --seed -1", "input", "--seed", "-1"},
+    {"tune --seed 2.5", "tune {S}/problems/tiny.yaml --out {O} --seed 2.5", "input", "--seed", "2.5"},
+    {"tune --resume --seed of another search", "tune {O}/problem.yaml --out {O} --resume --seed 999", "{O}/study.sqlite", "--seed", "the study's own seed"},
+
+    // ---- study: a tune output folder or its study.sqlite
+    {"study --top 0", "study {O} --top 0", "input", "--top", "at least 1"},
+    {"study --json and --csv", "study {O} --json --csv", "input", "--csv", "not both"},
+    {"study folder without a store", "study {C}/params", "bad_input/params/study.sqlite", "study", "study.sqlite"},
+    {"study not a store", "study {O}/best.yaml", "best.yaml", "study", "a study store"},
 
     // ---- replay, cycle, export: best.yaml
     {"best truncated", "replay {C}/best/truncated.yaml --out {O}/replay", "best/truncated.yaml", "line", "valid YAML"},
@@ -99,6 +112,8 @@ const Case kCases[] = {
     {"export -o under a file", "export {O}/best.yaml -o {O}/best.yaml/gains.yaml", "best.yaml/gains.yaml", "-o", "is a file"},
     {"export -o is a folder", "export {O}/best.yaml -o {O}/best_replay", "best_replay", "-o", "folder"},
     {"export unknown format", "export {O}/best.yaml --format xml -o {O}/gains.yaml", "input", "--format", "xml"},
+    {"export --node not a ROS name", "export {O}/best.yaml --node 9lives -o {O}/gains2.yaml", "input", "--node", "9lives"},
+    {"export --node with json", "export {O}/best.yaml --format json --node n -o {O}/gains2.json", "input", "--node", "--format yaml"},
 
     // ---- simulate --params (and cycle --params): controller parameter files
     {"params truncated", "simulate --controller osc-closed --params {C}/params/truncated.yaml --out {O}/sim", "params/truncated.yaml", "line", "valid YAML"},
@@ -114,6 +129,9 @@ const Case kCases[] = {
     {"params unknown group", "simulate --controller osc-closed --params {C}/params/unknown_group.yaml --out {O}/sim", "params/unknown_group.yaml", "turbo", "a parameter group"},
     {"params is a folder", "simulate --controller osc-closed --params {C}/params --out {O}/sim", "bad_input/params", "--params", "directory"},
     {"simulate unknown controller", "simulate --controller turbo --out {O}/sim", "input", "--controller", "turbo"},
+    {"simulate stand with a speed", "simulate --controller stand --speed 2.5 --out {O}/sim", "input", "--speed", "it stands"},
+    {"simulate stand with params", "simulate --controller stand --params {S}/problems/params/hand.yaml --out {O}/sim", "input", "--params", "takes none"},
+    {"simulate --params unknown controller", "simulate --controller turbo --params {S}/problems/params/hand.yaml --out {O}/sim", "input", "--controller", "turbo"},
     {"simulate unknown terrain", "simulate --controller stand --terrain lava:1 --out {O}/sim", "input", "--terrain", "lava:1"},
     {"simulate terrain nan", "simulate --controller stand --terrain slope:nan --out {O}/sim", "input", "--terrain", "nan"},
     {"simulate terrain 1e400", "simulate --controller stand --terrain slope:1e400 --out {O}/sim", "input", "--terrain", "1e400"},

@@ -71,29 +71,65 @@ TEST(Export, JsonParsesBackWithTheSameNumbers) {
   EXPECT_TRUE(j["parts"]["stance_task"]["gains"]["k_roll"]["tuned"].get<bool>());
 }
 
-TEST(Export, YamlIsRosParametersWithTheSameNumbers) {
-  const BestFile b = scheduleBest();
-  const YAML::Node root = YAML::Load(exportGains(b, ExportFormat::Yaml));
-  const YAML::Node p = root["gaittune_gains"]["ros__parameters"];
+// The ROS 2 parameter file (issue 14): a node named for the problem (or --node), the parameter names of the
+// gaittune parameter files (step.k_vx), on/off flags as bool, every double with a point (rcl reads "0" as an integer
+// and refuses it for a double parameter), the tuned values marked.
+TEST(Export, YamlIsRosParametersNamedAsTheParamsFile) {
+  BestFile b = scheduleBest();
+  b.stages[0].params.continuousEvents = 1, b.stages[1].params.continuousEvents = 0;
+  b.stages[0].params.yawPassive = 0, b.stages[1].params.yawPassive = 1;
+  b.stages[0].params.groundMass = 0;  // an integral double: must still read as a double
+  const std::string text = exportGains(b, ExportFormat::Yaml);
+  const YAML::Node root = YAML::Load(text);
+  ASSERT_TRUE(root["schedule_test"]) << "the node name from the problem name 'schedule-test'\n" << text;
+  const YAML::Node p = root["schedule_test"]["ros__parameters"];
   ASSERT_TRUE(p);
-  EXPECT_EQ(p["schema_version"].as<int>(), kExportSchemaVersion);
-  EXPECT_EQ(p["speeds_m_s"].size(), 2u);
-  for (const auto& e : exportEntries()) {
-    // (yaml-cpp's Node::operator= writes into the tree: look up into a fresh node.)
-    const YAML::Node part = p[e.part];
-    const auto dot = e.field.find('.');
-    const YAML::Node n =
-        dot == std::string::npos ? part[e.field] : part[e.field.substr(0, dot)][e.field.substr(dot + 1)];
-    ASSERT_TRUE(n.IsSequence()) << e.param << ": one value per speed";
-    for (size_t s = 0; s < 2; ++s) EXPECT_EQ(n[s].as<double>(), valueOf(b, s, e)) << e.param;
+  EXPECT_EQ(p["gaittune"]["schema_version"].as<int>(), kExportSchemaVersion);
+  EXPECT_EQ(p["gaittune"]["seed"].Scalar(), "42");
+  EXPECT_EQ(p["gaittune"]["speeds_m_s"].size(), 2u);
+  EXPECT_FALSE(p["step_gains"]) << "no renamed groups";
+  for (const auto& spec : ControllerParams::specs()) {
+    const std::string name = spec.name;
+    const YAML::Node n = p[name.substr(0, name.find('.'))][name.substr(name.find('.') + 1)];
+    ASSERT_TRUE(n && n.IsSequence() && n.size() == 2) << name << ": one value per speed";
+    for (size_t s = 0; s < 2; ++s) {
+      const double v = b.stages[s].params.get(name);
+      if (spec.flag) {
+        EXPECT_EQ(n[s].Scalar(), v > 0.5 ? "true" : "false") << name;
+      } else {
+        EXPECT_NE(n[s].Scalar().find('.'), std::string::npos) << name << " '" << n[s].Scalar() << "' reads as an int";
+        EXPECT_EQ(n[s].as<double>(), v) << name;
+      }
+    }
   }
-  // A single stage gives plain scalars (ROS double parameters).
+  EXPECT_EQ(p["stance"]["ground_mass"][0].Scalar(), "0.0");
+  EXPECT_EQ(p["phase"]["continuous_events"][0].Scalar(), "true");
+  EXPECT_EQ(p["stance"]["yaw_passive"][0].Scalar(), "false");
+  // "tuned" on exactly the tuned parameter's line (stance.k_roll, not hip.k_roll).
+  std::istringstream lines(text);
+  std::string group;
+  int marked = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("    ", 0) == 0 && line.size() > 4 && line[4] != ' ' && line.back() == ':') group = line.substr(4);
+    const bool t = line.find(", tuned") != std::string::npos;
+    marked += t;
+    EXPECT_EQ(t, group == "stance:" && line.rfind("      k_roll: ", 0) == 0) << line;
+  }
+  EXPECT_EQ(marked, 1);
+
+  // One stage: plain scalars; --node names the node; a name ROS 2 refuses is an input error.
   BestFile one = b;
   one.stages.resize(1);
-  const YAML::Node q = YAML::Load(exportGains(one, ExportFormat::Yaml))["gaittune_gains"]["ros__parameters"];
-  EXPECT_TRUE(q["stance_task"]["k_roll"].IsScalar());
-  EXPECT_EQ(q["stance_task"]["k_roll"].as<double>(), one.stages[0].params.kRoll);
-  EXPECT_EQ(q["swing_servo"]["hip"]["kp"].as<double>(), one.stages[0].params.kpHip);
+  const YAML::Node q = YAML::Load(exportGains(one, ExportFormat::Yaml, "trot_gains"))["trot_gains"]["ros__parameters"];
+  ASSERT_TRUE(q);
+  EXPECT_TRUE(q["stance"]["k_roll"].IsScalar());
+  EXPECT_EQ(q["stance"]["k_roll"].as<double>(), one.stages[0].params.kRoll);
+  EXPECT_EQ(q["step"]["k_vx"].as<double>(), one.stages[0].params.kVx);
+  EXPECT_EQ(q["phase"]["continuous_events"].as<bool>(), true);
+  for (const char* bad : {"9lives", "a-b", "my node", "x.y"})
+    EXPECT_THROW(exportGains(one, ExportFormat::Yaml, bad), InputError) << bad;
+  EXPECT_EQ(rosNodeName("trot-3.6"), "trot_3_6");
+  EXPECT_EQ(rosNodeName("3d"), "gaittune_3d");
 }
 
 TEST(Export, CsvHasOneRowPerSpeedWithTheSameNumbers) {
