@@ -213,10 +213,32 @@ void StudyStore::setMeta(const std::string& k, const std::string& v) {
   ins.exec();
 }
 
+namespace {
+// A store opened only to be read, leaving its folder as it was. SQLite in WAL mode creates -wal and -shm files
+// even for a read-only connection and a reader cannot remove them; without a -wal file every committed page is in
+// the main file (tune's last connection checkpointed it), so it is opened immutable: no locks, no side files.
+// With a -wal (a tune running, or one killed) it is read the ordinary way, which sees the WAL's commits.
+std::unique_ptr<SQLite::Database> openForReading(const std::string& path) {
+  if (std::filesystem::exists(path + "-wal")) return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READONLY);
+  std::string uri = "file:";
+  for (char c : std::filesystem::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char b[4];
+      std::snprintf(b, sizeof b, "%%%02X", static_cast<unsigned char>(c));
+      uri += b;
+    } else {
+      uri += c;
+    }
+  }
+  return std::make_unique<SQLite::Database>(uri + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI);
+}
+}  // namespace
+
 std::map<std::string, std::string> StudyStore::readMeta(const std::string& path) {
   std::map<std::string, std::string> m;
   try {
-    SQLite::Database db(path, SQLite::OPEN_READONLY);
+    const auto dbp = openForReading(path);
+    SQLite::Database& db = *dbp;
     SQLite::Statement q(db, "SELECT key, value FROM study");
     while (q.executeStep()) m[q.getColumn(0).getString()] = q.getColumn(1).getString();
   } catch (const std::exception&) {
@@ -228,7 +250,8 @@ std::map<std::string, std::string> StudyStore::readMeta(const std::string& path)
 std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
   std::vector<StudyRow> rows;
   try {
-    SQLite::Database db(path, SQLite::OPEN_READONLY);
+    const auto dbp = openForReading(path);
+    SQLite::Database& db = *dbp;
     // The same order as the tuner's "better": a feasible point beats any infeasible one.
     SQLite::Statement q(db,
                         "SELECT id, stage, speed_m_s, objective, score, feasible, params, terms FROM evaluations "

@@ -123,9 +123,15 @@ TEST(FirstHour, SimulateWithASpeedTrotsAndStandRefusesASpeed) {
   EXPECT_FALSE(std::filesystem::exists(d + "/stand"));
 }
 
+// The test's own reads of a finished store leave no -wal / -shm beside it (immutable: nothing is writing it), so
+// that the study verb's reads can be checked for that.
+SQLite::Database readOnly(const std::string& db) {
+  return SQLite::Database("file:" + db + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI);
+}
+
 std::map<std::string, std::string> studyMeta(const std::string& db) {
   std::map<std::string, std::string> m;
-  SQLite::Database d(db, SQLite::OPEN_READONLY);
+  SQLite::Database d = readOnly(db);
   SQLite::Statement q(d, "SELECT key, value FROM study");
   while (q.executeStep()) m[q.getColumn(0).getString()] = q.getColumn(1).getString();
   return m;
@@ -176,12 +182,13 @@ TEST(FirstHour, BudgetAndSeedOverridesAreKeptByTheStudy) {
   // The study holds each distinct point once (a call the store answered is no new evaluation).
   long long stored = 0;
   {
-    SQLite::Database db(d + "/run/study.sqlite", SQLite::OPEN_READONLY);
+    SQLite::Database db = readOnly(d + "/run/study.sqlite");
     SQLite::Statement q(db, "SELECT count(*) FROM evaluations");
     ASSERT_TRUE(q.executeStep());
     stored = q.getColumn(0).getInt64();
   }
   ASSERT_GE(stored, 3);
+  ASSERT_FALSE(std::filesystem::exists(d + "/run/study.sqlite-wal")) << "tune's last close checkpoints the WAL";
   ASSERT_EQ(run(kBin + " study " + d + "/run --top 3 > " + d + "/table 2>&1"), 0) << readText(d + "/table");
   const std::string table = readText(d + "/table");
   EXPECT_NE(table.find("top 3 of " + std::to_string(stored) + " evaluations"), std::string::npos) << table;
@@ -206,6 +213,9 @@ TEST(FirstHour, BudgetAndSeedOverridesAreKeptByTheStudy) {
   EXPECT_EQ(t.rows[0][t.column("step.k_vx")], best["tuned"]["step.k_vx"].as<double>());
   EXPECT_EQ(t.column("speed_m_s"), -1) << "one speed";
 
+  // Reading a study leaves its folder as it was (no -wal / -shm beside a finished store).
+  for (const char* side : {"-wal", "-shm"})
+    EXPECT_FALSE(std::filesystem::exists(d + "/run/study.sqlite" + side)) << side;
   EXPECT_EQ(run(kBin + " study " + d + "/run --top 0 > " + d + "/bad 2>&1"), 2);
   EXPECT_NE(readText(d + "/bad").find("--top"), std::string::npos);
   EXPECT_EQ(run(kBin + " study " + d + " > " + d + "/bad2 2>&1"), 2) << "no study.sqlite in the folder";

@@ -135,7 +135,9 @@ TEST(TuneCli, SmallProblemTunesEndToEndAndReplaysBitForBit) {
     for (const auto& r : t.rows) {
       EXPECT_TRUE(r[kr] >= 100 && r[kr] <= 5000) << r[kr];
       EXPECT_TRUE(r[kv] >= 0 && r[kv] <= 0.3) << r[kv];
-      if (r[call] == b.call) EXPECT_EQ((std::vector<double>{r[kr], r[kv]}), b.tuned);
+      if (r[call] == b.call) {
+        EXPECT_EQ((std::vector<double>{r[kr], r[kv]}), b.tuned);
+      }
     }
     EXPECT_EQ(t.rows.at(0)[kv], 0.1) << "the initial point first";
     EXPECT_EQ(readText(d + "/out/convergence.csv").find("nan"), std::string::npos);
