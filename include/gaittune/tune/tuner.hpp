@@ -37,6 +37,7 @@ struct CallRecord {
   double objective = 0, bestSoFar = 0;
   bool feasible = false, cached = false;
   double wallSeconds = 0;
+  std::vector<double> values;  // the evaluated parameters (physical units, problem order)
 };
 
 struct StageResult {
