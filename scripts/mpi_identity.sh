@@ -47,7 +47,12 @@ evaluations() {
     ORDER BY evaluation, run"
 }
 count() { sqlite3 "file:$1?mode=ro" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0; }
-calls() { cut -d, -f1-7 "$1"; }
+# convergence.csv without the columns that may differ between identical searches: cached (a resumed run reads its
+# calls from the store) and wall_s; by name, so added columns (the parameters) are compared too.
+calls() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = ($i != "cached" && $i != "wall_s") }
+    { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line (line == "" ? "" : ",") $i; print line }' "$1"
+}
 stages() { sed -n '/^stages:/,$p' "$1" | grep -Ev '^ *(real_time_factor|wall_s|bullet_us_per_step|controller_us_per_step):'; }
 fail=0
 same() {  # label, file a, file b
