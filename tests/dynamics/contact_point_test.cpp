@@ -121,7 +121,7 @@ void contactJacobians(const Model& m, const DynamicsWorkspace& ws, const Case& c
 }
 
 // A random state with the contact points (not the frame origins) at rest, its contact legs well conditioned (the
-// big-ground-inertia error grows without bound at a leg singularity: shared/seed/README.md).
+// big-ground-inertia error grows without bound at a leg singularity: docs/dynamics.md).
 RobotState pinnedAtContactPoints(const Case& c, std::mt19937& rng) {
   const Model& m = c.model;
   DynamicsWorkspace ws(m);

@@ -45,7 +45,7 @@ std::vector<Case> cases() {
 }
 
 // Smallest over the contact legs of sigma_min/sigma_max of the leg's own 3x3 foot Jacobian: the
-// big-ground-inertia error grows without bound at a leg singularity (shared/seed/README.md), so the accuracy
+// big-ground-inertia error grows without bound at a leg singularity (docs/dynamics.md), so the accuracy
 // tests sample well-conditioned stances, as the paper's trot ranges do.
 double legConditioning(const Model& m, DynamicsWorkspace& ws, const std::vector<int>& contacts) {
   double worst = 1e300;

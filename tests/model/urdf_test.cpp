@@ -66,7 +66,7 @@ TEST(QuadrupedModel, StructureMatchesThePaper) {
     EXPECT_EQ(foot.body, hip + 2);
     EXPECT_TRUE(foot.X_body.r.isApprox(Vec3(0, 0, -0.32)));
     EXPECT_TRUE(foot.X_body.E.isApprox(Mat3::Identity()));
-    // Limits: knee stops 0.15 .. 2.3 rad, hip swing effort >= 300 N m (shared/notes/trot.md).
+    // Limits: knee stops 0.15 .. 2.3 rad, hip swing effort >= 300 N m (what the 3.6 m/s trot needs, models/README.md).
     EXPECT_DOUBLE_EQ(m.bodies[hip + 2].limits.lower, 0.15);
     EXPECT_DOUBLE_EQ(m.bodies[hip + 2].limits.upper, 2.3);
     EXPECT_GE(m.bodies[hip + 1].limits.effort, 300.0);

@@ -4,8 +4,8 @@
 // Legend: IA articulated inertia (ends as Lambda_t), betaA articulated bias force (ends in b_t via Eq. 41),
 // B[i] the torque-force couplings B_ik of Eq. 32 (the last row of B[0] is J-bar^T's joint columns),
 // D_i = (Phi^T IA Phi)^-1, K_i = Phi D Phi^T, L_i^T = 1 - IA K (Eq. 37), zeta_i = v_i x Phi_i qd_i.
-// Correction to the printed paper (see shared/seed/README.md): the contact force enters as
-// f_i^e = +^{c_i}X_i^T f^e_{c_i}.
+// Correction to the printed paper (docs/dynamics.md): the contact force enters as f_i^e = +^{c_i}X_i^T f^e_{c_i};
+// the printed minus makes b_t wrong by O(1) (tests/dynamics/operational_space_test.cpp checks it).
 #pragma once
 
 #include "gaittune/dynamics/operational_space.hpp"

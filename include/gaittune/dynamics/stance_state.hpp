@@ -19,7 +19,7 @@ double maxContactSpeed(const Model& model, DynamicsWorkspace& ws, const RobotSta
                        std::span<const int> contactFrames);
 
 // Smallest over the stance legs of sigma_min/sigma_max of the leg's own foot Jacobian (a leg singularity
-// makes the big-ground-inertia error grow without bound: shared/seed/README.md).
+// makes the big-ground-inertia error grow without bound: docs/dynamics.md).
 double stanceLegConditioning(const Model& model, DynamicsWorkspace& ws, const RobotState& state,
                              std::span<const int> contactFrames);
 
