@@ -210,9 +210,13 @@ TEST(RefusalFixtures, LoadWithTheirDocumentedFigures) {
     EXPECT_EQ(boxes, 1 + (meshFeet ? 4 : 0)) << f.file;
     const std::string text = log.str();
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), meshFeet ? 4 : 0) << f.file;
-    if (meshFeet)
-      for (const Collision& c : m.bodies[m.bodyIndex("lf_shank")].collisions)
-        if (c.shape == Collision::Shape::Box) EXPECT_TRUE(c.size.isApprox(Vec3::Constant(std::sqrt(6 * 8e-6 / 0.05))));
+    if (meshFeet) {
+      for (const Collision& c : m.bodies[m.bodyIndex("lf_shank")].collisions) {
+        if (c.shape == Collision::Shape::Box) {
+          EXPECT_TRUE(c.size.isApprox(Vec3::Constant(std::sqrt(6 * 8e-6 / 0.05))));
+        }
+      }
+    }
   }
 }
 
