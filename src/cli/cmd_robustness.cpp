@@ -60,16 +60,9 @@ int run(const Options& o) {
     requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
     const tune::BestFile best = tune::loadBest(o.best);
     problem = tune::parseProblem(best.problemText, best.problemFile);
-    int stage = o.stage;
-    if (stage < 0) {
-      stage = 0;
-      if (std::isfinite(o.speed))
-        for (size_t s = 0; s < best.stages.size(); ++s)
-          if (std::abs(best.stages[s].speed - o.speed) < std::abs(best.stages[stage].speed - o.speed))
-            stage = static_cast<int>(s);
-    }
-    if (stage >= static_cast<int>(best.stages.size()) || stage >= problem.stageCount())
-      throw InputError(o.best, "stages", "a stage " + std::to_string(stage) + " (--stage)");
+    const int stage = tune::chooseStage(best, o.stage, o.speed, o.best);
+    if (stage >= problem.stageCount())
+      throw InputError(o.best, "stages", "a stage of the problem (it has " + std::to_string(problem.stageCount()) + ")");
     params = best.stages[stage].params;
     nominal = tune::robustnessNominal(problem, stage);
     if (std::isfinite(o.speed)) nominal.speed = o.speed;

@@ -415,21 +415,25 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
   io::writeFileAtomic(out + "/summary.md", m.str());
 }
 
+int chooseStage(const BestFile& best, int stage, double speed, const std::string& path) {
+  if (stage < 0) {
+    stage = 0;
+    if (!std::isnan(speed))
+      for (size_t s = 1; s < best.stages.size(); ++s)
+        if (std::abs(best.stages[s].speed - speed) < std::abs(best.stages[stage].speed - speed))
+          stage = static_cast<int>(s);
+  }
+  if (stage >= static_cast<int>(best.stages.size()))
+    throw InputError(path, "stages",
+                     "a stage " + std::to_string(stage) + " (--stage; this file has " +
+                         std::to_string(best.stages.size()) + ")");
+  return stage;
+}
+
 ReplayResult replayBest(const BestFile& best, const std::string& bestPath, const ReplayOptions& o) {
   ReplayResult res;
   const Problem problem = parseProblem(best.problemText, best.problemFile);
-  int stage = o.stage;
-  if (stage < 0) {
-    stage = 0;
-    if (!std::isnan(o.overrides.speed) && best.stages.size() > 1) {
-      double d = 1e300;
-      for (size_t s = 0; s < best.stages.size(); ++s)
-        if (std::abs(best.stages[s].speed - o.overrides.speed) < d)
-          d = std::abs(best.stages[s].speed - o.overrides.speed), stage = static_cast<int>(s);
-    }
-  }
-  if (stage >= static_cast<int>(best.stages.size()))
-    throw InputError(bestPath, "stages", "a stage " + std::to_string(stage));
+  const int stage = chooseStage(best, o.stage, o.overrides.speed, bestPath);
   res.stage = stage;
   const BestStage& bs = best.stages[stage];
   res.storedObjective = bs.objective;

@@ -42,6 +42,9 @@ struct BestFile {
 BestFile makeBest(const Problem& problem, const TuneSummary& summary, const std::string& projectVersion);
 std::string bestToYaml(const BestFile& best);
 BestFile loadBest(const std::string& path);  // InputError(path, field, ...) on a malformed file
+// The stage of a best file a command means: `stage` when >= 0, else the one whose speed is nearest `speed` (the
+// first on a tie; stage 0 when speed is NaN). InputError(path, "stages", ...) when there is no such stage.
+int chooseStage(const BestFile& best, int stage, double speed, const std::string& path);
 
 // Writes best.yaml, convergence.csv/.png, summary.md and the best's replay (best_replay[_<speed>]/) into outDir.
 void writeTuneOutputs(const Problem& problem, const TuneSummary& summary, const BestFile& best,
