@@ -514,8 +514,10 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
     hello = {{"ok", false}, {"error", e.what()}};
   }
   sendJson(0, kHello, hello);
-  // Rank 0 reports the error (it meets the same one, or hears of it in the handshake).
-  if (!problem || !hello.at("ok").get<bool>()) return 2;
+  // Rank 0 reports the error (it meets the same one, or hears of it in the handshake) and exits 2. This rank exits
+  // 0: mpirun kills every rank when the first one exits non-zero, and that could be this one, before rank 0 has
+  // printed why.
+  if (!problem || !hello.at("ok").get<bool>()) return 0;
 
   std::signal(SIGTERM, onWorkerSignal);
   std::signal(SIGINT, onWorkerSignal);
