@@ -251,10 +251,15 @@ foreach(dir ${test_dirs})
   endif()
 endforeach()
 
-# kill -9 at 5 seeded random moments of a small tune, resumed each time: the final best.yaml must be bit-identical.
+# kill -9 at 20 seeded random moments of a small tune, resumed each time: the final best.yaml must be bit-identical.
+# The same for a two-stage gain schedule and for a tune that scores the limit cycle (Ceres inside the evaluation).
 add_test(NAME kill9_resume COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill9_resume.sh --bin $<TARGET_FILE:gaittune>
-                                   --trials 5 --seed 1)
-set_tests_properties(kill9_resume PROPERTIES TIMEOUT 180)
+                                   --trials 20 --seed 1)
+add_test(NAME kill9_resume_schedule COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill9_resume.sh
+                                            --bin $<TARGET_FILE:gaittune> --kind schedule --evaluations 12 --trials 20 --seed 2)
+add_test(NAME kill9_resume_cycle COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill9_resume.sh
+                                         --bin $<TARGET_FILE:gaittune> --kind cycle --evaluations 5 --trials 20 --seed 3)
+set_tests_properties(kill9_resume kill9_resume_schedule kill9_resume_cycle PROPERTIES TIMEOUT 300)
 
 # Fuzz targets (fuzz/*_fuzz.cpp, fuzz/fuzz_target.hpp): libFuzzer programs with GAITTUNE_FUZZ, else replay
 # programs that ctest runs over each target's seed corpus (the project's own input files, the bad-input corpus and

@@ -62,10 +62,15 @@ std::string StudyStore::key(const std::vector<double>& unit) {
   return k;
 }
 
-StudyStore::StudyStore(const std::string& path, const std::map<std::string, std::string>& meta) {
+// How long a connection waits for another's lock before SQLITE_BUSY: a reader (`gaittune study`, sqlite3's shell)
+// holds the store's locks for milliseconds, and the first open after a crash recovers the WAL under an exclusive
+// lock; without a wait either one makes the other fail with "database is locked" (seen with kill -9 and a reader).
+constexpr int kBusyTimeoutMs = 30000;
+
+StudyStore::StudyStore(const std::string& path, const std::map<std::string, std::string>& meta) try : path_(path) {
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  db_ = std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+  db_ = std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE, kBusyTimeoutMs);
   db_->exec("PRAGMA journal_mode=WAL");
   db_->exec("PRAGMA synchronous=FULL");  // a commit is on disk before the next evaluation begins
   db_->exec("PRAGMA foreign_keys=ON");
@@ -144,6 +149,8 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
     qr.reset();
     cache_[{stage, k}] = std::move(e);
   }
+} catch (const SQLite::Exception& e) {
+  throw std::runtime_error("the study store " + path + ": " + e.what());
 }
 
 StudyStore::~StudyStore() = default;
@@ -219,7 +226,8 @@ namespace {
 // the main file (tune's last connection checkpointed it), so it is opened immutable: no locks, no side files.
 // With a -wal (a tune running, or one killed) it is read the ordinary way, which sees the WAL's commits.
 std::unique_ptr<SQLite::Database> openForReading(const std::string& path) {
-  if (std::filesystem::exists(path + "-wal")) return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READONLY);
+  if (std::filesystem::exists(path + "-wal"))
+    return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READONLY, kBusyTimeoutMs);
   std::string uri = "file:";
   for (char c : std::filesystem::absolute(path).string()) {
     if (c == '%' || c == '?' || c == '#') {
@@ -288,7 +296,7 @@ std::optional<Evaluation> StudyStore::find(int stage, const std::vector<double>&
 }
 
 long long StudyStore::add(int stage, double speed, const Evaluation& e, const std::vector<std::string>& names,
-                          const std::vector<Scenario>& scenarios) {
+                          const std::vector<Scenario>& scenarios) try {
   const std::string k = key(e.unit);
   if (cache_.count({stage, k})) return -1;
   json params = json::object(), unit = json::array();
@@ -357,6 +365,8 @@ long long StudyStore::add(int stage, double speed, const Evaluation& e, const st
   c.cached = true;
   cache_[{stage, k}] = std::move(c);
   return id;
+} catch (const SQLite::Exception& x) {
+  throw std::runtime_error("the study store " + path_ + ": " + x.what());
 }
 
 }  // namespace gaittune::tune

@@ -1,10 +1,13 @@
 // The tune layer in-process: objective terms, thread-count independence, an exception inside an evaluation
 // stopping NLopt cleanly, a gain schedule warm-starting each speed from its neighbour's best.
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <map>
+#include <thread>
 #include <vector>
 
 #include "gaittune/common/error.hpp"
@@ -190,6 +193,32 @@ TEST(StudyStore, RefusesAStudyOfAnotherProblemOrOtherCode) {
       EXPECT_EQ(e.file(), path);
     }
   }
+}
+
+// Another connection holding the store's write lock (a reader such as `gaittune study` or sqlite3's shell upgrading,
+// or the WAL recovery after a crash) makes the tune wait for it, not fail with "database is locked".
+TEST(StudyStore, WaitsForAnotherConnectionsLockInsteadOfFailing) {
+  const std::string path = freshDir("busy") + "/study.sqlite";
+  StudyStore s(path, {{"problem_hash", "p1"}});
+  SQLite::Database other(path, SQLite::OPEN_READWRITE);
+  other.exec("BEGIN EXCLUSIVE");
+  std::thread release([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    other.exec("COMMIT");
+  });
+  Evaluation e;
+  e.unit = {0.5};
+  e.values = {1.0};
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    EXPECT_GT(s.add(0, NAN, e, {"x"}, {}), 0);
+  } catch (const std::exception& x) {
+    ADD_FAILURE() << "the store did not wait for the lock: " << x.what();
+  }
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  release.join();
+  EXPECT_GT(waited, 0.2);  // the lock was real: the add waited for most of the 300 ms
+  EXPECT_EQ(StudyStore(path, {}).count(), 1);
 }
 
 }  // namespace

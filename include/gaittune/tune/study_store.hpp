@@ -92,6 +92,7 @@ class StudyStore {
   static std::map<std::string, std::string> readMeta(const std::string& path);
 
  private:
+  std::string path_;  // for errors
   std::unique_ptr<SQLite::Database> db_;
   std::map<std::pair<int, std::string>, Evaluation> cache_;  // everything stored, loaded at open
 };
