@@ -221,6 +221,14 @@ int runTune(const Options& o, const mpi::Session* session) {
   if (tty && !o.quiet) std::fprintf(stderr, "\n");
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (!sum.storeError.empty()) {
+    // Outputs from an unfinished search would look like a result (and on a full disk they fail too).
+    std::cerr << "gaittune: error: cannot commit evaluation " << sum.simulated + sum.cached + 1 << ": "
+              << sum.storeError << "\ntune: the search stopped there; every evaluation before it is committed to "
+              << store << " and the outputs in " << out
+              << " are as they were. Once there is room, continue with: " << continueCommand(o, out) << "\n";
+    return 1;
+  }
   const tune::BestFile best = tune::makeBest(problem, sum, GAITTUNE_VERSION);
   try {
     tune::writeTuneOutputs(problem, sum, best, out);

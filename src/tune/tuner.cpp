@@ -170,7 +170,13 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
           throw nlopt::forced_stop();
         }
         e.unit = x;
-        store.add(stage, st.speed, e, names, scen);
+        try {
+          store.add(stage, st.speed, e, names, scen);
+        } catch (const std::exception& ex) {
+          stop = Stop::Error;
+          sum.storeError = ex.what();
+          throw nlopt::forced_stop();
+        }
         ++sum.simulated;
         ++st.simulated;
         simulatedWall += e.wallSeconds;

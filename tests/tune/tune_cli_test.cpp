@@ -4,6 +4,7 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -35,7 +36,10 @@ long long storedEvaluations(const std::string& db) {
 }
 
 // Starts `gaittune tune problem --out out --quiet [extra...]` as a child (stderr in out.log); returns its pid.
-pid_t startTune(const std::string& problem, const std::string& out, std::vector<std::string> extra = {}) {
+// fileSizeLimit > 0: no file the child writes may grow past that many bytes (RLIMIT_FSIZE, with SIGXFSZ ignored so
+// that a write past it fails with EFBIG, as a write to a full disk fails with ENOSPC).
+pid_t startTune(const std::string& problem, const std::string& out, std::vector<std::string> extra = {},
+                rlim_t fileSizeLimit = 0) {
   std::vector<std::string> args{kBin, "tune", problem, "--out", out, "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   const pid_t pid = fork();
@@ -43,6 +47,11 @@ pid_t startTune(const std::string& problem, const std::string& out, std::vector<
     const std::string log = out + ".log";
     freopen(log.c_str(), "w", stderr);
     freopen("/dev/null", "w", stdout);
+    if (fileSizeLimit > 0) {
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{fileSizeLimit, fileSizeLimit};
+      setrlimit(RLIMIT_FSIZE, &limit);
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -437,6 +446,42 @@ TEST(TuneCli, UnwritableOutputsLeaveTheStoreIntact) {
   EXPECT_TRUE(std::filesystem::exists(d + "/out/best.yaml"));
   EXPECT_EQ(simulatedCalls(d + "/out/convergence.csv"), 0) << "the outputs came from the store alone";
   EXPECT_EQ(storedEvaluations(d + "/out/study.sqlite"), n);
+}
+
+// A disk that fills up mid-search (here a file-size limit: the store's write-ahead log cannot grow) stops the search
+// with an error naming the store, leaves every evaluation committed before it intact and the outputs unwritten; the
+// hinted --resume, with room again, ends on the uninterrupted run's best bit for bit.
+TEST(TuneCli, FullDiskStopsTheSearchWithTheStoreIntactAndResumeFinishesIt) {
+  const std::string d = freshDir("full");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 12"}}));
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/ref", {"--threads", "1"})), 0) << readText(d + "/ref.log");
+  const long long total = storedEvaluations(d + "/ref/study.sqlite");
+
+  // 120 kB: the store takes a few evaluations (each writes some 30 kB of WAL with its runs' metrics), not twelve.
+  EXPECT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", {"--threads", "1"}, 120 * 1024)), 1)
+      << readText(d + "/run.log");
+  const std::string log = readText(d + "/run.log");
+  EXPECT_NE(log.find("cannot commit evaluation"), std::string::npos) << log;
+  EXPECT_NE(log.find("the study store " + d + "/run/study.sqlite: "), std::string::npos) << log;
+  EXPECT_NE(log.find("gaittune tune " + d + "/p.yaml --resume --out " + d + "/run --threads 1"), std::string::npos)
+      << log;
+  EXPECT_FALSE(std::filesystem::exists(d + "/run/best.yaml")) << "no outputs from an unfinished search";
+  const long long before = storedEvaluations(d + "/run/study.sqlite");
+  EXPECT_GE(before, 1);
+  EXPECT_LT(before, total) << "the limit did not bite";
+  {
+    SQLite::Database db(d + "/run/study.sqlite", SQLite::OPEN_READONLY);
+    SQLite::Statement q(db, "PRAGMA integrity_check");
+    ASSERT_TRUE(q.executeStep());
+    EXPECT_EQ(q.getColumn(0).getString(), "ok");
+  }
+
+  ASSERT_EQ(waitExit(startTune(d + "/p.yaml", d + "/run", {"--resume", "--threads", "1"})), 0)
+      << readText(d + "/run.log");
+  EXPECT_EQ(storedEvaluations(d + "/run/study.sqlite"), total);
+  EXPECT_EQ(simulatedCalls(d + "/run/convergence.csv"), total - before) << "nothing committed was simulated again";
+  EXPECT_EQ(convergence(d + "/ref/convergence.csv"), convergence(d + "/run/convergence.csv"));
+  EXPECT_EQ(stagesWithoutTimings(d + "/ref/best.yaml"), stagesWithoutTimings(d + "/run/best.yaml"));
 }
 
 }  // namespace

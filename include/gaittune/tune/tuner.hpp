@@ -68,6 +68,9 @@ struct TuneSummary {
   std::vector<StageResult> stages;
   bool interrupted = false;
   std::string error;  // an exception inside an evaluation stopped the search with this message
+  // Committing an evaluation to the study store failed (a full disk, an I/O error): the search stopped there, every
+  // evaluation before it is committed, and the outputs are not written (they would show an unfinished search).
+  std::string storeError;
   double wallSeconds = 0;
   int calls = 0, simulated = 0, cached = 0;
   bool timeLimited = false;  // max_time_s cut a stage (a resume may then differ)
