@@ -41,7 +41,7 @@ int run(const Options& o) {
   if (robot.config.legs.size() != 4) throw InputError(o.robot, "feet", "a quadruped (" + robot.config.legsError + ")");
   const double reach = sim::robotScale(robot).reach;
   const double froude = o.speed * o.speed / (9.81 * reach);
-  if (out != "-" && std::filesystem::exists(out) && !o.force)
+  if (out != "-" && io::pathExists(out) && !o.force)
     throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
   namespace fs = std::filesystem;
   const fs::path dir = fs::absolute(fs::path(out == "-" ? "problem.yaml" : out)).parent_path();

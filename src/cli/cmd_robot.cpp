@@ -33,7 +33,7 @@ int runInit(const InitOptions& o) {
   requireInputFile(o.urdf, "urdf", "an existing URDF file");
   const std::string out = o.out.empty() ? std::filesystem::path(o.urdf).replace_extension(".yaml").string() : o.out;
   if (out != "-") requireOutputFile(out, "-o");
-  if (out != "-" && std::filesystem::exists(out) && !o.force)
+  if (out != "-" && io::pathExists(out) && !o.force)
     throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
   sim::RobotInitOptions io;
   io.standHeight = o.height;

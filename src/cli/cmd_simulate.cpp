@@ -73,7 +73,7 @@ int run(Options o) {
   const std::string modelPath = !o.robot.empty()  ? sim::urdfOfRobotYaml(o.robot)
                                 : o.model.empty() ? defaultModelPath()
                                                   : o.model;
-  if (o.robot.empty() && o.config.empty() && std::filesystem::exists(sim::robotConfigPathFor(modelPath)))
+  if (o.robot.empty() && o.config.empty() && io::isFile(sim::robotConfigPathFor(modelPath)))
     requireYamlFile(sim::robotConfigPathFor(modelPath), "--robot-config", "the robot YAML beside the URDF");
   const sim::LoadedRobot robot = sim::loadRobot(modelPath, o.robot.empty() ? o.config : o.robot);
   const Model& model = robot.model;

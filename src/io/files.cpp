@@ -17,6 +17,26 @@ namespace gaittune::io {
 
 namespace fs = std::filesystem;
 
+bool isFile(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+bool pathExists(const std::string& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+std::string whyNotAFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return "no such file";
+  if (ec) return ec.message();
+  if (st.type() == fs::file_type::directory) return "a folder, not a file";
+  if (st.type() == fs::file_type::regular) return "a file";
+  return "not a regular file";
+}
+
 void ensureDirectory(const std::string& dir) {
   if (dir.empty()) return;
   std::error_code ec;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/files.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
 
@@ -252,8 +253,9 @@ std::string urdfOfRobotYaml(const std::string& yamlPath) {
   const auto p = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel)
                                                           : std::filesystem::path(yamlPath).parent_path() / rel;
   const std::string urdf = p.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(urdf))
-    throw InputError(yamlPath, "urdf", "an existing URDF file, relative to this file (no file " + urdf + ")");
+  if (!io::isFile(urdf))
+    throw InputError(yamlPath, "urdf",
+                     "an existing URDF file, relative to this file (" + urdf + ": " + io::whyNotAFile(urdf) + ")");
   return urdf;
 }
 
@@ -265,8 +267,8 @@ RobotScale robotScale(const LoadedRobot& r) {
   RobotScale s;
   s.reach = 1e300;
   for (const auto& L : c.legs) s.reach = std::min(s.reach, L.reach);
-  const double h = c.standHeight > 0 ? c.standHeight
-                                     : -c.legs[0].root.z() + kReferenceStandReach * s.reach + c.footRadius;
+  const double h =
+      c.standHeight > 0 ? c.standHeight : -c.legs[0].root.z() + kReferenceStandReach * s.reach + c.footRadius;
   s.mass = r.model.totalMass() / kReferenceMass;
   s.length = s.reach / kReferenceReach;
   s.height = h / kReferenceStandHeight;

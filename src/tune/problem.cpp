@@ -99,8 +99,8 @@ std::string resolve(const std::string& dir, const std::string& p) {
 // usual cause, so the message gives the path as written, where it led and what it is relative to.
 void requireRelativeFile(const Reader& r, const std::string& field, const std::string& written,
                          const std::string& resolved, const std::string& dir, const std::string& expected) {
-  if (std::filesystem::is_regular_file(resolved)) return;
-  const std::string what = std::filesystem::is_directory(resolved) ? "a folder, not a file" : "no such file";
+  if (io::isFile(resolved)) return;
+  const std::string what = io::whyNotAFile(resolved);
   if (std::filesystem::path(written).is_absolute()) r.fail(field, expected + " (" + resolved + ": " + what + ")");
   r.fail(field, expected + ": '" + written + "' is relative to the problem file's folder " + dir + ", which makes it " +
                     resolved + ": " + what + " (copy it there, or write the path from " + dir + " or an absolute one)");
@@ -333,7 +333,7 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       requireRelativeFile(r, "robot_config", rc, p.robotConfig, p.dir, "an existing robot YAML");
     } else {
       p.robotConfig = sim::robotConfigPathFor(p.model);
-      if (!std::filesystem::is_regular_file(p.robotConfig))
+      if (!io::isFile(p.robotConfig))
         r.fail("robot_config", "a robot YAML: none given, and none beside the model (no file " + p.robotConfig +
                                    "; gaittune robot init " + p.model + " writes one)");
     }

@@ -68,6 +68,7 @@ const Case kCases[] = {
     {"problem unknown key", "tune {C}/problem/unknown_key.yaml --out {O}", "problem/unknown_key.yaml", "optimizer.sede", "a known key"},
     {"problem model is a folder", "tune {C}/problem/model_is_directory.yaml --out {O}", "problem/model_is_directory.yaml", "model", "URDF"},
     {"problem base_params is a folder", "tune {C}/problem/base_params_is_directory.yaml --out {O}", "problem/base_params_is_directory.yaml", "base_params", "parameter file"},
+    {"problem base_params name too long", "tune {C}/problem/base_params_name_too_long.yaml --out {O}", "problem/base_params_name_too_long.yaml", "base_params", "File name too long"},
     {"problem empty", "tune {C}/problem/empty.yaml --out {O}", "problem/empty.yaml", "(top level)", "a map"},
     {"problem top-level list", "tune {C}/problem/top_level_list.yaml --out {O}", "problem/top_level_list.yaml", "(top level)", "a map"},
     {"problem two documents", "tune {C}/problem/two_documents.yaml --out {O}", "problem/two_documents.yaml", "line", "one YAML document"},

@@ -14,6 +14,14 @@ void writeFileAtomic(const std::string& path, const std::string& content);
 // Reads a whole file; throws InputError(path, "", "cannot read file") when it cannot.
 std::string readFile(const std::string& path);
 void ensureDirectory(const std::string& dir);
+// Whether a path names a regular file (true) or anything else (false), never throwing: std::filesystem's plain
+// forms throw on a name too long or a folder that cannot be searched, which escaped the input checks as exit 1.
+bool isFile(const std::string& path);
+// Whether anything is at path (false when it cannot be told: see whyNotAFile).
+bool pathExists(const std::string& path);
+// Why path is not a regular file, for an error message: "a folder, not a file", "no such file", or the system's
+// reason ("File name too long").
+std::string whyNotAFile(const std::string& path);
 // The current time as ISO 8601 UTC ("2026-12-14T18:00:00Z"), for provenance records.
 std::string utcNow();
 
