@@ -46,7 +46,7 @@ find_package(SQLiteCpp QUIET)
 
 set(GAITTUNE_WARNINGS -Wall -Wextra)
 set(GAITTUNE_OPT_FLAGS)
-if(GAITTUNE_NATIVE AND NOT GAITTUNE_SANITIZE)
+if(GAITTUNE_NATIVE)
   list(APPEND GAITTUNE_OPT_FLAGS -march=x86-64-v3)
 endif()
 option(GAITTUNE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
@@ -174,11 +174,16 @@ add_library(gaittune_lib INTERFACE)
 target_link_libraries(gaittune_lib INTERFACE ${GAITTUNE_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
 
 # GAITTUNE_CODE_HASH (generated/code_hash.hpp) on every build: the study store refuses to resume other code's study.
+# The build's flavour is part of it: -march=x86-64-v3 lets the compiler fuse multiply-adds (FMA), which changes the
+# last bits of every trajectory, so a native build's evaluations are not an SSE2 build's.
+string(JOIN " " GAITTUNE_BUILD_FLAVOUR ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}
+       ${GAITTUNE_OPT_FLAGS} sanitize=${GAITTUNE_SANITIZE})
 add_custom_target(code_hash
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/code_hash.hpp
-          -P ${CMAKE_SOURCE_DIR}/cmake/code_hash.cmake
+          "-DFLAVOUR=${GAITTUNE_BUILD_FLAVOUR}" -P ${CMAKE_SOURCE_DIR}/cmake/code_hash.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/code_hash.hpp
-  COMMENT "code hash")
+  COMMENT "code hash"
+  VERBATIM)
 
 file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(gaittune ${cli_srcs})

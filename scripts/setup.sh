@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs every Debian package gaittune needs (idempotent: quick when all is present) and builds it.
-# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize] [--targets "t1 t2"] [--with-browser]
+# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--sanitize] [--native] [--targets "t1 t2"]
+#                         [--with-browser] [--with-fuzz]
 #   --with-browser  also Debian's chromium (about 300 MB), which the browser test of report.html needs
 #                   (scripts/test.sh passes it); gaittune itself needs only libjs-three to write reports.
+#   --with-fuzz     also clang and its libFuzzer runtime, for scripts/fuzz.sh
+#   --native        build with -march=x86-64-v3 (GAITTUNE_NATIVE: AVX2/FMA; docs/dynamics.md, "The native build")
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,6 +29,7 @@ packages=(
 
 for a in "$@"; do
   [ "$a" = --with-browser ] && packages+=(chromium)
+  [ "$a" = --with-fuzz ] && packages+=(clang libclang-rt-14-dev)
 done
 
 missing=()
@@ -40,14 +44,15 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-build=1 build_dir=build sanitize=OFF targets=""
+build=1 build_dir=build sanitize=OFF native=OFF targets=""
 while (($#)); do
   case "$1" in
     --no-build) build=0 ;;
     --build-dir) build_dir="$2"; shift ;;
     --sanitize) sanitize=ON ;;
+    --native) native=ON ;;
     --targets) targets="$2"; shift ;;
-    --with-browser) ;;  # handled with the package list above
+    --with-browser | --with-fuzz) ;;  # handled with the package list above
     *) echo "setup: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -62,6 +67,6 @@ export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 build_type=Release
 [ "$sanitize" = ON ] && build_type=RelWithDebInfo
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
-  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" >/dev/null
+  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" -DGAITTUNE_NATIVE="$native" >/dev/null
 # shellcheck disable=SC2086
 cmake --build "$build_dir" -j"$(nproc)" ${targets:+--target $targets}
