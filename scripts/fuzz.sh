@@ -41,8 +41,14 @@ for t in $targets; do
   [ -d "fuzz/regressions/$t" ] && dirs+=("fuzz/regressions/$t")
   echo "fuzz: $t for ${seconds} s" >&2
   # -max_len: the largest seed (a URDF of ~60 kB) plus room to grow; -timeout: a hang is a finding too.
-  if ! ./build-fuzz/"${t}_fuzz" -max_total_time="$seconds" -max_len=131072 -timeout=10 -jobs="$jobs" \
-      -workers="$jobs" -artifact_prefix="$findings/" -print_final_stats=1 "${dirs[@]}" 2> "build-fuzz/$t.log"; then
+  # With several jobs libFuzzer forks workers that log to fuzz-N.log in the current folder: build-fuzz/$t/.
+  parallel=()
+  ((jobs > 1)) && parallel=(-jobs="$jobs" -workers="$jobs")
+  abs=()
+  for d in "${dirs[@]}"; do abs+=("$PWD/$d"); done
+  if ! (mkdir -p "build-fuzz/$t" && cd "build-fuzz/$t" && "../${t}_fuzz" -max_total_time="$seconds" -max_len=131072 \
+      -timeout=10 "${parallel[@]}" -artifact_prefix="$OLDPWD/$findings/" -print_final_stats=1 "${abs[@]}") \
+      2> "build-fuzz/$t.log"; then
     echo "fuzz: $t FOUND A FAILURE (build-fuzz/$t.log, inputs in $findings/)" >&2
     tail -n 40 "build-fuzz/$t.log" >&2
     status=1
