@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "gaittune/common/error.hpp"
 #include "tune_test_support.hpp"
@@ -172,6 +175,104 @@ TEST(Problem, HashChangesWithTheText) {
   EXPECT_EQ(textHash("abc"), textHash("abc"));
   EXPECT_NE(textHash("abc"), textHash("abd"));
   EXPECT_EQ(textHash(""), "cbf29ce484222325");  // the FNV-1a 64 offset basis: nothing hashed
+}
+
+// The docs describe the committed problems by their figures (problems/README.md's file table and "Robust by
+// default" table, README.md's main job): the test holds the files to those figures, so that editing a problem
+// without its documentation fails here instead of leaving the docs behind.
+TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
+  auto runs = [](const Problem& p) {
+    size_t n = 0;
+    for (const Scenario& sc : p.stageScenarios(0)) n += sc.seeds.size();
+    return n;
+  };
+  {
+    const Problem p = loadProblem(kSrc + "/problems/trot-2.yaml");
+    EXPECT_EQ(p.params.size(), 11u);
+    EXPECT_EQ(p.optimizer.algorithms, std::vector<std::string>{"LN_SBPLX"});
+    EXPECT_EQ(p.optimizer.maxEvaluations, 150);
+    EXPECT_EQ(runs(p), 4u);
+    ASSERT_EQ(p.scenarios.size(), 1u);
+    EXPECT_EQ(p.scenarios[0].speed, 2.0);
+  }
+  {
+    const Problem p = loadProblem(kSrc + "/problems/tiny.yaml");
+    EXPECT_EQ(p.params.size(), 2u);
+    EXPECT_EQ(runs(p), 2u);
+    EXPECT_EQ(p.scenarios[0].duration, 1.5);
+    EXPECT_EQ(p.optimizer.maxEvaluations, 6);
+  }
+  {
+    const Problem p = loadProblem(kSrc + "/problems/schedule.yaml");
+    EXPECT_EQ(p.speeds, (std::vector<double>{1.0, 2.0, 3.0}));
+  }
+  // README: "every default problem scores the cycle (limit_cycle, max_multiplier: 1)".
+  for (const char* f : {"trot-2.yaml", "trot-3.6.yaml", "trot-3.6-hip.yaml", "schedule.yaml"}) {
+    SCOPED_TRACE(f);
+    const Problem p = loadProblem(kSrc + "/problems/" + f);
+    EXPECT_GT(p.weights.limitCycle, 0);
+    EXPECT_EQ(p.constraints.maxMultiplier, 1);
+    EXPECT_TRUE(p.constraints.mustNotFall);
+  }
+  // trot-3.6 and its hip-torque twin: 22 parameters, 300 Sbplx evaluations, four perturbed cruise runs and the ten
+  // disturbances of problems/README.md "Robust by default", each after a 6 s warm-up: 14 runs.
+  for (const char* f : {"trot-3.6.yaml", "trot-3.6-hip.yaml"}) {
+    SCOPED_TRACE(f);
+    const Problem p = loadProblem(kSrc + "/problems/" + f);
+    EXPECT_EQ(p.optimizer.algorithms, std::vector<std::string>{"LN_SBPLX"});
+    EXPECT_EQ(p.optimizer.maxEvaluations, 300);
+    EXPECT_EQ(runs(p), 14u);
+    std::map<std::string, const Scenario*> by;
+    for (const Scenario& sc : p.scenarios) {
+      by[sc.name] = &sc;
+      EXPECT_EQ(sc.speed, 3.6);
+      EXPECT_EQ(sc.warmup, 6);
+    }
+    ASSERT_EQ(by.size(), 11u);
+    EXPECT_EQ(by.at("cruise")->seeds.size(), 4u);
+    const std::map<std::string, std::pair<double, Vec3>> pushes{{"push-left", {8, Vec3(0, 150, 0)}},
+                                                                {"push-right", {8.13, Vec3(0, -150, 0)}},
+                                                                {"push-back", {8, Vec3(-150, 0, 0)}},
+                                                                {"push-forward", {8.13, Vec3(150, 0, 0)}}};
+    for (const auto& [name, push] : pushes) {
+      SCOPED_TRACE(name);
+      ASSERT_EQ(by.at(name)->pushes.size(), 1u);
+      const sim::Push& u = by.at(name)->pushes[0];
+      EXPECT_EQ(u.time, push.first);
+      EXPECT_EQ(u.duration, 0.1);
+      EXPECT_EQ(u.force_W, push.second);
+    }
+    EXPECT_EQ(by.at("payload")->massScale, 1.15);
+    EXPECT_EQ(by.at("lighter")->massScale, 0.9);
+    EXPECT_EQ(by.at("wet")->frictionScale, 0.7);
+    EXPECT_EQ(by.at("uphill")->terrain, "slope:0.01");
+    EXPECT_EQ(by.at("downhill")->terrain, "slope:-0.01");
+    EXPECT_EQ(by.at("rough")->terrain, "noise:0.01:0.3:7");
+  }
+  EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6.yaml").params.size(), 22u);
+  EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6.yaml").controller, "osc-closed");
+  EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6-hip.yaml").controller, "hip-torque");
+  // farm-64: "64 runs of 6 s per evaluation" (the count is FarmProblemHasSixtyFourRunsPerEvaluation's).
+  for (const Scenario& sc : loadProblem(kSrc + "/problems/farm-64.yaml").scenarios) EXPECT_EQ(sc.duration, 6);
+}
+
+// problems/README.md's schema: warmup_s "default min(3, duration/3)"; the simulation block's defaults (dt 1 ms, 30
+// solver iterations, soft contact 3e5 N/m and 5e3 N s/m, friction 0.75 / 0.6; also docs/simulation.md "Contact").
+TEST(Problem, DocumentedDefaults) {
+  const std::string cut = "    duration_s: 1.5\n    warmup_s: 0.5\n";
+  for (const auto& [duration, warmup] : {std::pair{"12", 3.0}, std::pair{"6", 2.0}}) {
+    const std::string text = tinyProblemText({{cut, std::string("    duration_s: ") + duration + "\n"}});
+    ASSERT_NE(text, tinyProblemText()) << "the substitution must change the file";
+    EXPECT_EQ(parseProblem(text, "/tmp/x/tiny.yaml").scenarios[0].warmup, warmup) << duration << " s";
+  }
+  const Problem p = parseProblem(tinyProblemText(), "/tmp/x/tiny.yaml");
+  EXPECT_EQ(p.controlRate, 1000);
+  EXPECT_EQ(p.simOptions.dt, 0.001);
+  EXPECT_EQ(p.simOptions.solverIterations, 30);
+  EXPECT_EQ(p.simOptions.contactStiffness, 3e5);
+  EXPECT_EQ(p.simOptions.contactDamping, 5e3);
+  EXPECT_EQ(p.simOptions.frictionStatic, 0.75);
+  EXPECT_EQ(p.simOptions.frictionKinetic, 0.6);
 }
 
 }  // namespace
