@@ -4,6 +4,9 @@
 // renumbering may change.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_closed_form.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
@@ -102,6 +105,17 @@ TEST(QuadrupedOperationalSpace, ClosedChainWithinBoundsOverTrotStances) {
     EXPECT_LT(relErr(rec.JbarT, ref.JbarT), 1e-5);
     EXPECT_LT(relErr(rec.b, ref.b), 1e-4);
   }
+}
+
+// docs/dynamics.md "Sec. 6.1 reproduced": Eq. 58's ground mass for the quadruped is 6.71e7 kg, m_min = 1.0 kg,
+// 8.8e5 x the total mass. m_min is the lightest moving body of models/README.md's mass table (the hip link and the
+// merged shank, 1.0 kg each), so the figure is m_min / sqrt(eps) worked out by hand, not read from the code.
+TEST(QuadrupedOperationalSpace, EqFiftyEightGroundMassIsTheDocumentedFigure) {
+  const Model quad = loadUrdf(kQuadruped);
+  const double M = groundMassHeuristic(quad);
+  EXPECT_NEAR(M, 1.0 / std::sqrt(std::numeric_limits<double>::epsilon()), 1e-6 * M);
+  EXPECT_NEAR(M, 6.71e7, 0.005e7);
+  EXPECT_NEAR(M / quad.totalMass(), 8.8e5, 0.05e5);
 }
 
 }  // namespace
