@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -190,6 +191,37 @@ TEST(TuneCli, SmallProblemTunesEndToEndAndReplaysBitForBit) {
     ASSERT_TRUE(q.executeStep());
     EXPECT_EQ(q.getColumn(0).getInt(), 2 * q.getColumn(1).getInt());
     EXPECT_GT(q.getColumn(2).getInt(), 30);
+  }
+
+  {
+    // gaittune study (README's command table): every stored evaluation, feasible first and then by objective, with
+    // exact numbers in JSON and CSV. The reference is the convergence log, which tune writes apart from the store.
+    ASSERT_EQ(run(kBin + " study " + d + "/out --top 100 --json > " + d + "/study.json 2> " + d + "/study.err"), 0)
+        << readText(d + "/study.err");
+    const auto sj = nlohmann::json::parse(readText(d + "/study.json"));
+    const auto& ev = sj["evaluations"];
+    ASSERT_EQ(static_cast<long long>(ev.size()), storedEvaluations(d + "/out/study.sqlite"));
+    std::multiset<double> fromStudy, fromLog;
+    for (size_t k = 0; k < ev.size(); ++k) {
+      fromStudy.insert(ev[k]["objective"].get<double>());
+      if (k == 0) continue;
+      const bool before = ev[k - 1]["feasible"].get<bool>(), here = ev[k]["feasible"].get<bool>();
+      EXPECT_TRUE(before || !here) << "feasible first, rank " << k + 1;
+      if (before == here)
+        EXPECT_LE(ev[k - 1]["objective"].get<double>(), ev[k]["objective"].get<double>()) << "rank " << k + 1;
+    }
+    const io::CsvTable log = io::readCsv(d + "/out/convergence.csv");
+    for (const auto& r : log.rows)
+      if (r.at(log.column("cached")) == 0) fromLog.insert(r.at(log.column("objective")));
+    EXPECT_EQ(fromStudy, fromLog) << "the same doubles, bit for bit";
+    // problems/README.md: the reported best is the best feasible point (this one is feasible), the lowest objective.
+    EXPECT_EQ(ev[0]["objective"].get<double>(), b.objective);
+    ASSERT_EQ(run(kBin + " study " + d + "/out --top 2 --csv > " + d + "/study.csv 2> " + d + "/study.err"), 0)
+        << readText(d + "/study.err");
+    const io::CsvTable csv = io::readCsv(d + "/study.csv");
+    ASSERT_EQ(csv.rows.size(), 2u) << "--top 2";
+    for (size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(csv.rows[k].at(csv.column("objective")), ev[k]["objective"].get<double>()) << "rank " << k + 1;
   }
 
   // Replay: every run re-simulated, the objective identical to the stored one.
