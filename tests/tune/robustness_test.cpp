@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/tune/evaluate.hpp"
@@ -229,4 +230,39 @@ TEST(Robustness, KindNamesAndBadOptions) {
 }
 
 }  // namespace
+// docs/robustness.md's axis table and README's command table name each kind's unit, nominal and maximum (2000 N
+// pushes in both directions, 2x / 0.5x mass, friction 0.1, 0.5 rad slopes, 0.1 m rough ground) and the defaults
+// (6 s after the warm-up, 5 % tolerance, pushes of 0.1 s, seed 0): the table in the code must say the same.
+TEST(Robustness, AxesAndDefaultsAreTheDocumentedOnes) {
+  struct Row {
+    const char* name;
+    const char* unit;
+    double nominal, extreme;  // the magnitude at the maximum distance
+    size_t sides;
+  };
+  const std::vector<Row> doc{{"lateral_push", "N", 0, 2000, 2},
+                             {"fore_aft_push", "N", 0, 2000, 2},
+                             {"heavier", "mass scale", 1, 2, 1},
+                             {"lighter", "mass scale", 1, 0.5, 1},
+                             {"friction", "friction scale", 1, 0.1, 1},
+                             {"uphill", "rad", 0, 0.5, 1},
+                             {"downhill", "rad", 0, 0.5, 1},
+                             {"rough", "m", 0, 0.1, 1}};
+  const auto& axes = disturbanceAxes();
+  ASSERT_EQ(axes.size(), doc.size());
+  for (size_t k = 0; k < doc.size(); ++k) {
+    SCOPED_TRACE(doc[k].name);
+    EXPECT_STREQ(axes[k].name, doc[k].name);
+    EXPECT_STREQ(axes[k].unit, doc[k].unit);
+    EXPECT_EQ(axes[k].nominal, doc[k].nominal);
+    EXPECT_NEAR(std::abs(doc[k].extreme - doc[k].nominal), axes[k].maxDistance, 1e-12);
+    EXPECT_EQ(axes[k].sides.size(), doc[k].sides);
+  }
+  const RobustnessOptions o;
+  EXPECT_EQ(o.duration, 6);
+  EXPECT_EQ(o.tolerance, 0.05);
+  EXPECT_EQ(o.pushDuration, 0.1);
+  EXPECT_EQ(o.seeds, (std::vector<std::uint64_t>{0}));
+}
+
 }  // namespace gaittune::tune
