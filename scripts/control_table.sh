@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Regenerates the "Measured (30 s, ...)" table of docs/control.md: the hand-set trot (problems/params/hand.yaml,
+# osc-closed) at each speed, then the baselines (hand_baselines.yaml: osc-open and hip-torque), each a 30 s
+# `gaittune simulate`, printed as the doc's Markdown rows. Usage: bash scripts/control_table.sh [--bin BUILD/gaittune]
+set -euo pipefail
+src="$(cd "$(dirname "$0")/.." && pwd)"
+bin="$src/build/gaittune"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --bin) bin="$2"; shift 2 ;;
+    *) echo "control_table: unknown option $1 (usage: [--bin BUILD/gaittune])" >&2; exit 2 ;;
+  esac
+done
+[ -x "$bin" ] || { echo "control_table: $bin: not built" >&2; exit 2; }
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# run PARAMS CONTROLLER SPEED: one 30 s trot; its summary.json in $tmp/<controller>-<speed>/
+run() {
+  "$bin" simulate --params "$src/problems/params/$1" --controller "$2" --speed "$3" --duration 30 --no-plots \
+    --out "$tmp/$2-$3" >/dev/null 2>&1
+}
+# field CONTROLLER SPEED EXPR: a Python expression over the summary j
+field() {
+  python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($3)" "$tmp/$1-$2/summary.json"
+}
+
+echo "| V (m/s) | mean v_x | stance roll / pitch err RMS (deg) | steps | slips |"
+echo "|---|---|---|---|---|"
+for v in 1.5 3.6 4.0 4.5; do
+  run hand.yaml osc-closed "$v"
+  if [ "$(field osc-closed "$v" "j['fell']")" = True ]; then
+    echo "| $v | fell ($(field osc-closed "$v" "j['fall_reason']")) at $(field osc-closed "$v" "'%.3g' % j['survived_s']") s | | | |"
+  else
+    field osc-closed "$v" "'| $v | %.3f | %.3f / %.3f | %d | %.0f %% |' % (j['mean_speed_x'], \
+      j['stance_roll_err_rms_deg'], j['stance_pitch_err_rms_deg'], j['steps'], 100 * j['friction_slip_fraction'])"
+  fi
+done
+line="Baselines with hand_baselines.yaml:"
+for c in osc-open hip-torque; do
+  line+=" $c"
+  for v in 1.5 2.5 3.6; do
+    run hand_baselines.yaml "$c" "$v"
+    if [ "$(field "$c" "$v" "j['fell']")" = True ]; then
+      line+=" $v fell at $(field "$c" "$v" "'%.2g' % j['survived_s']") s,"
+    else
+      line+=" $v → $(field "$c" "$v" "'%.3f' % j['mean_speed_x']") (30 s),"
+    fi
+  done
+  line="${line%,};"
+done
+echo "${line%;}."
