@@ -20,20 +20,21 @@ run() {
   "$bin" simulate --params "$src/problems/params/$1" --controller "$2" --speed "$3" --duration 30 --no-plots \
     --out "$tmp/$2-$3" >/dev/null 2>&1
 }
-# field CONTROLLER SPEED EXPR: a Python expression over the summary j
-field() {
-  python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($3)" "$tmp/$1-$2/summary.json"
+# get CONTROLLER SPEED KEY: one top-level value of the run's summary.json (written one key per line)
+get() {
+  sed -n "s/^  \"$3\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}\$/\1/p" "$tmp/$1-$2/summary.json"
 }
 
 echo "| V (m/s) | mean v_x | stance roll / pitch err RMS (deg) | steps | slips |"
 echo "|---|---|---|---|---|"
 for v in 1.5 3.6 4.0 4.5; do
   run hand.yaml osc-closed "$v"
-  if [ "$(field osc-closed "$v" "j['fell']")" = True ]; then
-    echo "| $v | fell ($(field osc-closed "$v" "j['fall_reason']")) at $(field osc-closed "$v" "'%.3g' % j['survived_s']") s | | | |"
+  if [ "$(get osc-closed "$v" fell)" = true ]; then
+    printf '| %s | fell (%s) at %.3g s | | | |\n' "$v" "$(get osc-closed "$v" fall_reason)" "$(get osc-closed "$v" survived_s)"
   else
-    field osc-closed "$v" "'| $v | %.3f | %.3f / %.3f | %d | %.0f %% |' % (j['mean_speed_x'], \
-      j['stance_roll_err_rms_deg'], j['stance_pitch_err_rms_deg'], j['steps'], 100 * j['friction_slip_fraction'])"
+    printf '| %s | %.3f | %.3f / %.3f | %d | %.0f %% |\n' "$v" "$(get osc-closed "$v" mean_speed_x)" \
+      "$(get osc-closed "$v" stance_roll_err_rms_deg)" "$(get osc-closed "$v" stance_pitch_err_rms_deg)" \
+      "$(get osc-closed "$v" steps)" "$(awk "BEGIN {print 100 * $(get osc-closed "$v" friction_slip_fraction)}")"
   fi
 done
 line="Baselines with hand_baselines.yaml:"
@@ -41,10 +42,10 @@ for c in osc-open hip-torque; do
   line+=" $c"
   for v in 1.5 2.5 3.6; do
     run hand_baselines.yaml "$c" "$v"
-    if [ "$(field "$c" "$v" "j['fell']")" = True ]; then
-      line+=" $v fell at $(field "$c" "$v" "'%.2g' % j['survived_s']") s,"
+    if [ "$(get "$c" "$v" fell)" = true ]; then
+      line+=" $v fell at $(printf '%.2g' "$(get "$c" "$v" survived_s)") s,"
     else
-      line+=" $v → $(field "$c" "$v" "'%.3f' % j['mean_speed_x']") (30 s),"
+      line+=" $v → $(printf '%.3f' "$(get "$c" "$v" mean_speed_x)") (30 s),"
     fi
   done
   line="${line%,};"
