@@ -129,4 +129,40 @@ TEST(CliDynamics, BadInputsNameFileFieldAndExpectation) {
   EXPECT_NE(r.out.find("lf_tail"), std::string::npos) << r.out;
 }
 
+// README's command table: bench reports the medians of every algorithm it names and writes the Fig. 8 family
+// (CSV + PNG). The times are measurements (docs/dynamics.md "Timing"), so only their presence is asserted; the
+// Fig. 8 FLOP estimates are deterministic, and docs/dynamics.md says the closed form grows faster than the
+// recursive O(nd) algorithm in both families: their ratio must grow with the links.
+TEST(CliBench, ReportsEveryMedianAndTheFigureEightFamily) {
+  const std::string dir = tempDir("bench");
+  const Result b = gaittune::testing::runCli("bench --json --seconds 0.02 --out " + dir, false);
+  ASSERT_EQ(b.code, 0) << b.out;
+  const auto j = nlohmann::json::parse(b.out);
+  EXPECT_EQ(j["n"], 18);
+  EXPECT_EQ(j["bodies"], 13);
+  EXPECT_EQ(j["depth"], 4);
+  for (const char* k : {"recursive_open", "recursive_closed", "closed_form_open", "closed_form_closed", "direct_open",
+                        "direct_closed", "aba", "crba"}) {
+    ASSERT_TRUE(j.contains(k)) << k;
+    EXPECT_GT(j[k].get<double>(), 0) << k;
+  }
+  for (const char* f : {"bench.json", "fig8_scaling.csv", "fig8_scaling.png"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  ASSERT_EQ(j["fig8"].size(), 14u);
+  for (const char* family : {"links_in_legs", "legs_in_contact"}) {
+    SCOPED_TRACE(family);
+    double links = 0, ratio = 0;
+    int points = 0;
+    for (const auto& p : j["fig8"]) {
+      if (p["family"] != family) continue;
+      ++points;
+      EXPECT_GT(p["links"].get<double>(), links);
+      const double r = p["closed_form_flops"].get<double>() / p["recursive_flops"].get<double>();
+      EXPECT_GT(r, ratio) << "links " << p["links"];
+      links = p["links"].get<double>(), ratio = r;
+    }
+    EXPECT_EQ(points, 7);
+  }
+}
+
 }  // namespace
