@@ -58,4 +58,15 @@ TEST(FiguresCli, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir + "/a") || fs::exists(dir + "/b") || fs::exists(dir + "/missing/figures"));
 }
 
+// README's command table: "exit 3 when a run falls". trot-3.6-start.yaml falls at 3.6 m/s (tests/cli/cycle_cli_test
+// uses it as the falling trot); the outputs are still written, with the fall said.
+TEST(FiguresCli, AFallingRunExitsThree) {
+  const std::string out = freshTempDir("figures_fall") + "/out";
+  const auto r = runCli("figures --params " + kSrc + "/problems/params/trot-3.6-start.yaml --speed 3.6 --duration 6 " +
+                        "--score-after 3 --no-plots --out " + out);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("fell"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out + "/figures.json"));
+}
+
 }  // namespace
