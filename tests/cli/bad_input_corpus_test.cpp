@@ -264,7 +264,7 @@ std::string* BadInputCorpus::out_ = nullptr;
 
 TEST_F(BadInputCorpus, EveryCaseExitsTwoNamingFileAndFieldAndChangesNothing) {
   const std::string out = *out_;
-  ASSERT_GE(std::size(kCases), 60u);
+  ASSERT_GT(std::size(kCases), 100u) << "README.md promises a corpus of over 100 cases";
   const auto outBefore = snapshot(out);
   const auto corpusBefore = snapshot(kCorpus);
   ASSERT_TRUE(outBefore.count(out + "/best_replay")) << "the tuned study has no replay folder";
