@@ -152,6 +152,72 @@ TEST(QuadrupedModel, StandPoseStandsAtSixtyCentimetresWithFeetUnderTheHips) {
   EXPECT_GT(com.x(), -0.05);
 }
 
+// models/README.md "Poses" works the stand out by hand: knee = 2 acos(0.575 / 0.64) = 0.909197 rad, hip = knee / 2,
+// each knee (shank link origin) at hip x - 0.1405, z 0.3125, and the whole-robot COM at (-0.0144, 0, 0.5538). The
+// expectations are that derivation, from the mass table (torso 56 kg at the hips' height; per leg a 1.0 kg hip link
+// on the ab/ad axis, a 3.0 kg thigh with its COM mid-length, a 1.0 kg shank body with its COM 0.176 m from the knee
+// towards the foot), not the loader's numbers.
+TEST(QuadrupedModel, StandPoseKneesAndComAreWhereTheReadmeWorksThemOut) {
+  const Model m = loadUrdf(kModels + "quadruped.urdf");
+  const YAML::Node cfg = YAML::LoadFile(kModels + "quadruped.yaml");
+  const double h = 0.60, knee = 2 * std::acos(0.575 / 0.64), hip = knee / 2;
+  EXPECT_NEAR(knee, 0.909197, 1e-6);
+  RobotState s = RobotState::neutral(m);
+  s.q[2] = h;
+  for (const auto& kv : cfg["stand_pose"]) {
+    const Body& b = m.bodies[m.jointBody(kv.first.as<std::string>())];
+    const double q = kv.second.as<double>();
+    const std::string role = b.jointName.substr(b.jointName.find('_') + 1);
+    EXPECT_NEAR(q, role == "knee" ? knee : role == "hip" ? hip : 0.0, 1e-6) << b.jointName;
+    s.q[b.qIndex] = q;
+  }
+  DynamicsWorkspace ws(m);
+  forwardKinematics(m, ws, s.q);
+  // Thigh from the hip at angle `hip` behind the vertical; the shank from the knee straight to the foot below the hip.
+  const Vec3 kneeOffset(-0.32 * std::sin(hip), 0, -0.32 * std::cos(hip));
+  EXPECT_NEAR(kneeOffset.x(), -0.1405, 1e-4);
+  EXPECT_NEAR(h + kneeOffset.z(), 0.3125, 1e-4);
+  const Vec3 footOffset(0, 0, -0.575);
+  Vec3 mc = 56.0 * Vec3(0, 0, h);
+  for (const char* leg : {"lf", "rf", "lh", "rh"}) {
+    const Vec3 hipW = framePositionWorld(m, ws, m.frameIndex(std::string(leg) + "_hip_link"));
+    // "hip (ab/ad joint) positions in the torso frame (±0.50, ±0.225, 0) m"
+    EXPECT_LT((hipW - Vec3(leg[1] == 'f' ? 0.5 : -0.5, leg[0] == 'l' ? 0.225 : -0.225, h)).norm(), 1e-12) << leg;
+    const Vec3 kneeW = framePositionWorld(m, ws, m.frameIndex(std::string(leg) + "_shank_link"));
+    // 1e-6 m: quadruped.yaml writes the angles to 6 decimals.
+    EXPECT_LT((kneeW - hipW - kneeOffset).norm(), 1e-6) << leg << ": " << kneeW.transpose();
+    mc += 1.0 * hipW + 3.0 * (hipW + kneeOffset / 2) +
+          1.0 * (hipW + kneeOffset + 0.176 / 0.32 * (footOffset - kneeOffset));
+  }
+  const Vec3 com = centerOfMassWorld(m, ws);
+  EXPECT_LT((com - mc / 76.0).norm(), 1e-6) << com.transpose() << " against " << (mc / 76.0).transpose();
+  EXPECT_NEAR(com.x(), -0.0144, 1e-4);
+  EXPECT_NEAR(com.z(), 0.5538, 1e-4);
+}
+
+// models/README.md's "Limits" table and the trot_ranges it derives, as the URDF and quadruped.yaml hold them.
+TEST(QuadrupedModel, LimitsAndTrotRangesAreTheReadmesTables) {
+  const Model m = loadUrdf(kModels + "quadruped.urdf");
+  const YAML::Node ranges = YAML::LoadFile(kModels + "quadruped.yaml")["trot_ranges"];
+  struct Row {
+    const char* role;
+    double lower, upper, effort, velocity, trotLo, trotHi;
+  };
+  for (const Row& r : {Row{"abad", -0.5, 0.5, 200, 15, -0.15, 0.15}, Row{"hip", -1.2, 2.2, 350, 20, -0.3, 1.4},
+                       Row{"knee", 0.15, 2.3, 400, 25, 0.7, 1.8}})
+    for (const char* leg : {"lf", "rf", "lh", "rh"}) {
+      const std::string joint = std::string(leg) + "_" + r.role;
+      SCOPED_TRACE(joint);
+      const JointLimits& l = m.bodies[m.jointBody(joint)].limits;
+      EXPECT_EQ(l.lower, r.lower);
+      EXPECT_EQ(l.upper, r.upper);
+      EXPECT_EQ(l.effort, r.effort);
+      EXPECT_EQ(l.velocity, r.velocity);
+      EXPECT_EQ(ranges[joint][0].as<double>(), r.trotLo);
+      EXPECT_EQ(ranges[joint][1].as<double>(), r.trotHi);
+    }
+}
+
 TEST(QuadrupedModel, JointSignConventions) {
   // abad > 0 moves the foot to +y, hip > 0 moves the foot to -x, knee > 0 flexes (moves the foot forward
   // and up from the straight leg).
