@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/sim/robot_config.hpp"
@@ -196,4 +199,59 @@ TEST(TrotCycle, QuickScoreOfTheContinuousEventTrotIsItsMultiplier) {
   // The last iterate is close to the cycle: one more stride moves it by no more than the last window did.
   ASSERT_EQ(a.fixedPoint.residual.size(), a.scale.size());
   EXPECT_LE(a.fixedPoint.residual.cwiseQuotient(a.scale).norm(), a.settledRho + 1e-12);
+}
+
+// docs/cycle.md "The stride map": 70 coordinates for the quadruped, z, roll, pitch, omega, the forward and lateral
+// velocity, 12 joint angles, 12 joint rates, 4 knee actuator positions and 34 values of the controller's memory;
+// "Fixed point and multipliers" gives their scales (1 cm, 0.01 rad, 0.1 rad/s, 0.05 m/s, 0.01 rad for joints, 0.2
+// rad/s for joint rates, 0.02 s for the clocks' ages, 1 J for the energy, 0.01 for the rest of the memory).
+TEST(TrotStrideMap, CoordinatesAndScalesAreTheDocumentedOnes) {
+  const TrotStrideMap map(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5);
+  const auto names = map.names();
+  const Eigen::VectorXd s = map.scale();
+  ASSERT_EQ(map.dimension(), 70);
+  ASSERT_EQ(static_cast<int>(names.size()), 70);
+  ASSERT_EQ(s.size(), 70);
+  const std::vector<std::pair<std::string, double>> torso{{"z_m", 0.01},     {"roll_rad", 0.01}, {"pitch_rad", 0.01},
+                                                          {"wx_rad_s", 0.1}, {"wy_rad_s", 0.1},  {"wz_rad_s", 0.1},
+                                                          {"vx_m_s", 0.05},  {"vy_m_s", 0.05}};
+  for (size_t i = 0; i < torso.size(); ++i) {
+    EXPECT_EQ(names[i], torso[i].first);
+    EXPECT_EQ(s[i], torso[i].second) << names[i];
+  }
+  int joints = 0, rates = 0, deltas = 0, memory = 0, clocks = 0, energies = 0;
+  for (size_t i = torso.size(); i < names.size(); ++i) {
+    const std::string& n = names[i];
+    if (n.rfind("q.", 0) == 0) {
+      ++joints;
+      EXPECT_EQ(s[i], 0.01) << n;
+    } else if (n.rfind("qd.", 0) == 0) {
+      ++rates;
+      EXPECT_EQ(s[i], 0.2) << n;
+    } else if (n.rfind("delta.", 0) == 0) {
+      ++deltas;
+      EXPECT_EQ(s[i], 0.01) << n;
+    } else {
+      ++memory;
+      if (n.find("energy") != std::string::npos) {
+        ++energies;
+        EXPECT_EQ(s[i], 1.0) << n;
+      } else if (n.size() > 6 && n.compare(n.size() - 6, 6, "_age_s") == 0) {
+        ++clocks;
+        EXPECT_EQ(s[i], 0.02) << n;
+      } else if (n.size() > 13 && n.compare(n.size() - 13, 13, "last_stance_s") == 0) {
+        // A slip docs/cycle.md states: the code picks 0.02 by the name's first "_s", here "_stance". If it is
+        // fixed, this becomes 0.02 and the doc's exception goes.
+        EXPECT_EQ(s[i], 0.01) << n;
+      } else {
+        EXPECT_EQ(s[i], 0.01) << n << ": lengths, angles and the speed integral at 1 cm / 0.01 rad";
+      }
+    }
+  }
+  EXPECT_EQ(joints, 12);
+  EXPECT_EQ(rates, 12);
+  EXPECT_EQ(deltas, 4);
+  EXPECT_EQ(memory, 34);
+  EXPECT_GE(energies, 1) << "the thrust energy is remembered";
+  EXPECT_GE(clocks, 1) << "the phase clocks are remembered as ages";
 }
