@@ -302,6 +302,9 @@ endforeach()
 add_test(NAME install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install_check.sh --build ${CMAKE_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
 
+# docs/claims.md, the audit of the docs' claims: every quoted claim still on its cited line, every named test there.
+add_test(NAME docs_claims COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_claims.sh)
+
 file(GLOB bench_srcs CONFIGURE_DEPENDS bench/*.cpp)
 if(bench_srcs)
   add_executable(gaittune_bench ${bench_srcs})
