@@ -304,6 +304,8 @@ set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
 
 # docs/claims.md, the audit of the docs' claims: every quoted claim still on its cited line, every named test there.
 add_test(NAME docs_claims COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_claims.sh)
+# CONTRIBUTING.md's layer rule: each layer includes only the layers below it; Bullet only in sim, <mpi.h> in mpi.
+add_test(NAME layers COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/layer_check.sh)
 
 file(GLOB bench_srcs CONFIGURE_DEPENDS bench/*.cpp)
 if(bench_srcs)
