@@ -107,3 +107,11 @@ TEST(CliCycle, QuickReportsTheCycleScoreAndRho) {
   EXPECT_EQ(r.code, j["stable"].get<bool>() ? 0 : 3);
   EXPECT_FALSE(j.contains("jacobian_step_check"));  // quick: nothing else
 }
+
+// docs/cycle.md: the Floquet Jacobian's step is h_i = 1e-3 s_i by default (`--step-fraction`); the help shows the
+// default in force.
+TEST(CliCycle, DefaultStepFractionIsOneThousandth) {
+  const auto r = runCli("cycle --help");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("--step-fraction FLOAT=0.001 "), std::string::npos) << r.out;
+}

@@ -69,4 +69,13 @@ TEST(FiguresCli, AFallingRunExitsThree) {
   EXPECT_TRUE(fs::exists(out + "/figures.json"));
 }
 
+// docs/control.md "Paper figures": 20 s each, scored after 10 s. The help shows the defaults in force (CLI11 prints
+// the option's value), so this fails if either changes without the doc.
+TEST(FiguresCli, DefaultsAreTwentySecondsScoredAfterTen) {
+  const auto r = runCli("figures --help");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("--duration FLOAT=20 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--score-after FLOAT=10 "), std::string::npos) << r.out;
+}
+
 }  // namespace
