@@ -11,7 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(GAITTUNE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(GAITTUNE_NATIVE "Optimise for AVX2/FMA CPUs (x86-64-v3); off: GCC 12 + Eigen 3.4 miscompiled our kinematics with it" OFF)
+option(GAITTUNE_NATIVE "Optimise for AVX2/FMA CPUs (-march=x86-64-v3): 4-17 % faster, not portable, other bits (docs/dynamics.md)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -255,6 +255,11 @@ foreach(dir ${test_dirs})
     endif()
   endif()
 endforeach()
+
+# The code hash changes with the build flavour (tests/cmake/code_hash_flavour.cmake).
+add_test(NAME code_hash_flavour COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
+                                        -DWORK=${CMAKE_BINARY_DIR}/code_hash_flavour
+                                        -P ${CMAKE_SOURCE_DIR}/tests/cmake/code_hash_flavour.cmake)
 
 # kill -9 at 20 seeded random moments of a small tune, resumed each time: the final best.yaml must be bit-identical.
 # The same for a two-stage gain schedule and for a tune that scores the limit cycle (Ceres inside the evaluation).

@@ -127,7 +127,9 @@ void oscOpenDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<c
   Eigen::MatrixXd Jt = Eigen::MatrixXd::Zero(6, n);
   Jt.leftCols(6).setIdentity();
   Eigen::VectorXd JtdotNu = Eigen::VectorXd::Zero(6);
-  JtdotNu.tail(3) = ws.v[0].head<3>().cross(ws.v[0].tail<3>());
+  // Blocks of compile-time size 3: copied into a run-time-sized block, a 3-vector makes GCC 12 with AVX warn
+  // (-Warray-bounds) about Eigen's 4-wide packet loop, which never runs for 3 elements (docs/dynamics.md).
+  JtdotNu.tail<3>() = ws.v[0].head<3>().cross(ws.v[0].tail<3>());
   const Eigen::MatrixXd Lambda = (Jt * Hinv * Jt.transpose()).inverse();
   const Eigen::MatrixXd JbarT = Lambda * Jt * Hinv;
   Eigen::MatrixXd Jc(3 * contacts.frames.size(), n);
@@ -137,7 +139,7 @@ void oscOpenDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<c
     const Vec3 c = framePointOnBody(model, ws, contacts.frames[k], contacts.offset(k));
     bodyPointJacobianWorld(model, ws, model.frames[contacts.frames[k]].body, c, J);
     Jc.middleRows(3 * k, 3) = J;
-    Fc.segment(3 * k, 3) = contacts.forcesWorld[k];
+    Fc.segment<3>(3 * k) = contacts.forcesWorld[k];
   }
   const Eigen::VectorXd mu = JbarT * CG - Lambda * JtdotNu;  // mu_t + rho_t (Eqs. 12-13)
   out.Lambda = Lambda;
@@ -156,7 +158,7 @@ void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref
   Eigen::MatrixXd Jt = Eigen::MatrixXd::Zero(6, n);
   Jt.leftCols(6).setIdentity();
   Eigen::VectorXd JtdotNu = Eigen::VectorXd::Zero(6);
-  JtdotNu.tail(3) = ws.v[0].head<3>().cross(ws.v[0].tail<3>());
+  JtdotNu.tail<3>() = ws.v[0].head<3>().cross(ws.v[0].tail<3>());
   Eigen::MatrixXd Jc(m, n);
   Eigen::VectorXd JcdotNu(m);
   for (int k = 0; k < static_cast<int>(contactFrames.size()); ++k) {
@@ -165,7 +167,7 @@ void oscClosedDirect(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref
     const Vec3 c = framePointOnBody(model, ws, contactFrames[k], contacts.offset(k));
     bodyPointJacobianWorld(model, ws, body, c, J);
     Jc.middleRows(3 * k, 3) = J;
-    JcdotNu.segment(3 * k, 3) = bodyPointBiasAccelerationWorld(model, ws, body, c);
+    JcdotNu.segment<3>(3 * k) = bodyPointBiasAccelerationWorld(model, ws, body, c);
   }
   const Eigen::MatrixXd LambdaC = (Jc * Hinv * Jc.transpose()).inverse();
   const Eigen::MatrixXd JbarCT = LambdaC * Jc * Hinv;                                     // Eq. 11 for contacts

@@ -48,7 +48,11 @@ TEST(HeapCounter, SeesEigenAndVectorAllocations) {
     escape(v.data());
     count.stop();
     EXPECT_GE(count.calls().allocations(), 1) << count.calls().str();
-    EXPECT_EQ(count.calls().firstSize, 100 * sizeof(double)) << count.calls().str();
+    // The data, plus Eigen's alignment slack where malloc's 16 bytes are not enough: with AVX (-march=x86-64-v3)
+    // Eigen aligns to 32 bytes by hand, asking malloc for 32 more (832 here in the native build, 800 otherwise).
+    const std::size_t slack = EIGEN_MAX_ALIGN_BYTES > 16 ? EIGEN_MAX_ALIGN_BYTES : 0;
+    EXPECT_GE(count.calls().firstSize, 100 * sizeof(double)) << count.calls().str();
+    EXPECT_LE(count.calls().firstSize, 100 * sizeof(double) + slack) << count.calls().str();
   }
   {
     std::vector<int> v;
