@@ -95,6 +95,18 @@ void run(benchmark::State& state, bool trot) {
   state.counters["pen_mm"] = pen * 1e3;
 }
 
+// What every run of a tuning evaluation pays before its first step: a Bullet world with the robot, its colliders
+// and the ground (the tiny and trot problems build one per run, 4 to 64 per evaluation).
+void BM_SimulationConstruction(benchmark::State& state) {
+  const sim::LoadedRobot& q = quadruped();
+  const sim::SimOptions opt;
+  for (auto _ : state) {
+    sim::Simulation sim(q.model, q.config, opt);
+    benchmark::DoNotOptimize(&sim);
+  }
+}
+BENCHMARK(BM_SimulationConstruction)->Unit(benchmark::kMicrosecond);
+
 void BM_RealTimeFactorStanding(benchmark::State& s) { run(s, false); }
 void BM_RealTimeFactorTrotting(benchmark::State& s) { run(s, true); }
 BENCHMARK(BM_RealTimeFactorStanding)
