@@ -140,6 +140,50 @@ same "convergence.csv (killed on 3 ranks, resumed on 2)" "$work/ref.calls" "$wor
 evaluations "$work/kill/study.sqlite" >"$work/kill.evals"
 same "the stored evaluations (killed on 3 ranks, resumed on 2)" "$work/ref.evals" "$work/kill.evals"
 
+# 2b. SIGTERM to rank 0 (what Slurm sends at a time limit, docs/slurm/tune.sbatch) once a few evaluations are
+# stored: it finishes the evaluation in progress, releases the workers, writes the outputs and exits 143 with the
+# command to continue; the resume, here without MPI, ends on the uninterrupted study.
+"${mpi[@]}" -np 2 "$bin" tune "$work/p.yaml" --out "$work/term" --quiet --threads 1 >/dev/null 2>"$work/term.log" &
+job=$!
+root=""
+for ((k = 0; k < 600; ++k)); do
+  if (($(count "$work/term/study.sqlite") >= 3)); then
+    for p in $(pgrep -P "$job" || true); do
+      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0"; then root=$p; fi
+    done
+    break
+  fi
+  kill -0 "$job" 2>/dev/null || break
+  sleep 0.1
+done
+[[ -n "$root" ]] || { echo "mpi_identity: no rank 0 to signal (did the job end early?)"; cat "$work/term.log"; exit 1; }
+kill -TERM "$root"
+rc=0
+wait "$job" || rc=$?
+echo "mpi_identity: -np 2: SIGTERM to rank 0 with $(count "$work/term/study.sqlite") stored; mpirun exit $rc"
+((rc == 143)) || { echo "mpi_identity: SIGTERM to rank 0: exit $rc (143 expected)"; cat "$work/term.log"; fail=1; }
+grep -q "tune: interrupted (SIGTERM); everything so far is saved. Continue with: " "$work/term.log" &&
+  [[ -f "$work/term/best.yaml" ]] || { echo "mpi_identity: rank 0 did not stop gracefully:"; cat "$work/term.log"; fail=1; }
+"$bin" tune "$work/p.yaml" --out "$work/term" --resume --quiet --threads 1 >/dev/null 2>>"$work/term.log" ||
+  { echo "mpi_identity: the resume after SIGTERM failed:"; tail -20 "$work/term.log"; exit 1; }
+stages "$work/term/best.yaml" >"$work/term.best"
+same "best.yaml (SIGTERM to rank 0, resumed without MPI)" "$work/ref.best" "$work/term.best"
+calls "$work/term/convergence.csv" >"$work/term.calls"
+same "convergence.csv (SIGTERM to rank 0, resumed without MPI)" "$work/ref.calls" "$work/term.calls"
+
+# 2c. A rank that loaded another problem (mpirun's MPMD form gives rank 1 a copy with one bound changed): refused
+# with exit 2 naming the rank and the two hashes, before anything is stored.
+sed -e "s|bounds: \[100, 5000\]|bounds: [100, 4000]|" "$work/p.yaml" >"$work/other.yaml"
+cmp -s "$work/p.yaml" "$work/other.yaml" && { echo "mpi_identity: problems/tiny.yaml changed (no [100, 5000])"; exit 1; }
+rc=0
+"${mpi[@]}" -np 1 "$bin" tune "$work/p.yaml" --out "$work/mix" --quiet --threads 1 : \
+  -np 1 "$bin" tune "$work/other.yaml" --out "$work/mix" --quiet --threads 1 >"$work/mix.log" 2>&1 || rc=$?
+if ((rc != 2)) || ! grep -q "rank 1: it loaded a different problem" "$work/mix.log"; then
+  echo "mpi_identity: a rank with another problem: exit $rc (2 expected) with:"; cat "$work/mix.log"; fail=1
+fi
+[[ "$(count "$work/mix/study.sqlite")" == 0 ]] || { echo "mpi_identity: evaluations stored with mismatched ranks"; fail=1; }
+echo "mpi_identity: a rank with another problem: exit $rc"
+
 # 3. Four ranks for three runs per evaluation: refused.
 rc=0
 "${mpi[@]}" -np 4 "$bin" tune "$work/p.yaml" --out "$work/np4" --quiet >"$work/np4.log" 2>&1 || rc=$?
@@ -147,5 +191,5 @@ if ((rc != 2)) || ! grep -q "at most 3 ranks" "$work/np4.log"; then
   echo "mpi_identity: -np 4 for 3 runs: exit $rc (2 expected) with:"; cat "$work/np4.log"; fail=1
 fi
 
-((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; killed on 3 ranks and resumed on 2 bit-identical; -np 4 refused"
+((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; killed on 3 ranks and resumed on 2 bit-identical; SIGTERM to rank 0 resumed bit-identical; a rank with another problem refused; -np 4 refused"
 exit $fail
