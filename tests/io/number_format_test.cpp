@@ -102,7 +102,9 @@ TEST(NumberFormat, ShortestIsTheShortest) {
     ASSERT_LE(m, 17);
     const std::string s = shortest(v);
     EXPECT_LE(s.size(), std::string(sci).size()) << s << " is longer than " << sci;
-    if (s.find_first_of(".e") != std::string::npos) EXPECT_EQ(significantDigits(s), m) << s << " vs " << sci;
+    if (s.find_first_of(".e") != std::string::npos) {  // braces: gtest's macro is an if/else (-Wdangling-else)
+      EXPECT_EQ(significantDigits(s), m) << s << " vs " << sci;
+    }
     ++checked;
   }
   EXPECT_GT(checked, 20000);

@@ -207,8 +207,9 @@ TEST(TuneCli, SmallProblemTunesEndToEndAndReplaysBitForBit) {
       if (k == 0) continue;
       const bool before = ev[k - 1]["feasible"].get<bool>(), here = ev[k]["feasible"].get<bool>();
       EXPECT_TRUE(before || !here) << "feasible first, rank " << k + 1;
-      if (before == here)
+      if (before == here) {  // braces: gtest's macro is an if/else (GCC's -Wdangling-else)
         EXPECT_LE(ev[k - 1]["objective"].get<double>(), ev[k]["objective"].get<double>()) << "rank " << k + 1;
+      }
     }
     const io::CsvTable log = io::readCsv(d + "/out/convergence.csv");
     for (const auto& r : log.rows)
