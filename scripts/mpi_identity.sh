@@ -54,6 +54,21 @@ calls() {
     { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line (line == "" ? "" : ",") $i; print line }' "$1"
 }
 stages() { sed -n '/^stages:/,$p' "$1" | grep -Ev '^ *(real_time_factor|wall_s|bullet_us_per_step|controller_us_per_step):'; }
+# The pid of rank R of the mpirun job J, once the store S holds N evaluations (empty if the job ends first; up to
+# 60 s). mpirun's children are the ranks; each knows its rank from its environment.
+rank_pid() {
+  local job=$1 rank=$2 store=$3 n=$4 k p
+  for ((k = 0; k < 600; ++k)); do
+    if (($(count "$store") >= n)); then
+      for p in $(pgrep -P "$job" || true); do
+        if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$rank"; then echo "$p"; fi
+      done
+      return
+    fi
+    kill -0 "$job" 2>/dev/null || return
+    sleep 0.1
+  done
+}
 fail=0
 same() {  # label, file a, file b
   if ! diff "$2" "$3" >"$work/diff"; then
@@ -106,17 +121,7 @@ echo "mpi_identity: limit cycle on 3 ranks: $(count "$work/cnp3/study.sqlite") e
 "${mpi[@]}" --mca odls_base_sigkill_timeout 20 -np 3 "$bin" tune "$work/p.yaml" --out "$work/kill" --quiet \
   --threads 1 >/dev/null 2>"$work/kill.log" &
 job=$!
-victim=""
-for ((k = 0; k < 600; ++k)); do  # up to 60 s
-  if (($(count "$work/kill/study.sqlite") >= 3)); then
-    for p in $(pgrep -P "$job" || true); do  # mpirun's children: the ranks
-      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then victim=$p; fi
-    done
-    break
-  fi
-  kill -0 "$job" 2>/dev/null || break
-  sleep 0.1
-done
+victim=$(rank_pid "$job" 1 "$work/kill/study.sqlite" 3)
 [[ -n "$victim" ]] || { echo "mpi_identity: no rank 1 to kill (did the job end early?)"; cat "$work/kill.log"; exit 1; }
 before=$(count "$work/kill/study.sqlite")
 kill -9 "$victim"
@@ -145,17 +150,7 @@ same "the stored evaluations (killed on 3 ranks, resumed on 2)" "$work/ref.evals
 # command to continue; the resume, here without MPI, ends on the uninterrupted study.
 "${mpi[@]}" -np 2 "$bin" tune "$work/p.yaml" --out "$work/term" --quiet --threads 1 >/dev/null 2>"$work/term.log" &
 job=$!
-root=""
-for ((k = 0; k < 600; ++k)); do
-  if (($(count "$work/term/study.sqlite") >= 3)); then
-    for p in $(pgrep -P "$job" || true); do
-      if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0"; then root=$p; fi
-    done
-    break
-  fi
-  kill -0 "$job" 2>/dev/null || break
-  sleep 0.1
-done
+root=$(rank_pid "$job" 0 "$work/term/study.sqlite" 3)
 [[ -n "$root" ]] || { echo "mpi_identity: no rank 0 to signal (did the job end early?)"; cat "$work/term.log"; exit 1; }
 kill -TERM "$root"
 rc=0
