@@ -270,6 +270,11 @@ add_test(NAME kill9_resume_schedule COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kil
 add_test(NAME kill9_resume_cycle COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/kill9_resume.sh
                                          --bin $<TARGET_FILE:gaittune> --kind cycle --evaluations 5 --trials 20 --seed 3)
 set_tests_properties(kill9_resume kill9_resume_schedule kill9_resume_cycle PROPERTIES TIMEOUT 300)
+# COST: the seconds each took on a 2-core machine, so that ctest -j starts the long script tests first (a fresh
+# build has no timing history, and the longest one started last would run alone at the end).
+set_tests_properties(kill9_resume PROPERTIES COST 13)
+set_tests_properties(kill9_resume_schedule PROPERTIES COST 12)
+set_tests_properties(kill9_resume_cycle PROPERTIES COST 29)
 
 # Fuzz targets (fuzz/*_fuzz.cpp, fuzz/fuzz_target.hpp): libFuzzer programs with GAITTUNE_FUZZ, else replay
 # programs that ctest runs over each target's seed corpus (the project's own input files, the bad-input corpus and
@@ -310,7 +315,7 @@ endforeach()
 # Installs this build into a fresh temporary prefix, builds examples/table2 against it with find_package and runs
 # it, and runs the installed gaittune on a copied problem from another folder.
 add_test(NAME install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install_check.sh --build ${CMAKE_BINARY_DIR})
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 COST 11)
 
 # docs/claims.md, the audit of the docs' claims: every quoted claim still on its cited line, every named test there.
 add_test(NAME docs_claims COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_claims.sh)
@@ -329,5 +334,5 @@ endif()
 if(GAITTUNE_HAVE_MPI)
   add_test(NAME mpi_identity COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/mpi_identity.sh --bin $<TARGET_FILE:gaittune>
                                      --mpirun ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(mpi_identity PROPERTIES TIMEOUT 120)
+  set_tests_properties(mpi_identity PROPERTIES TIMEOUT 120 COST 64)
 endif()

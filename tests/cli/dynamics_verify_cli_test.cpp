@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "gaittune/io/files.hpp"
 #include "support/cli.hpp"
 
 namespace {
@@ -31,6 +32,29 @@ TEST(CliDynamics, MidStanceStateFromVerifyGivesConsistentJson) {
   const auto vj = nlohmann::json::parse(v.out);
   EXPECT_EQ(vj["configs"], 20);
   EXPECT_TRUE(fs::exists(dir + "/fig7_ground_mass_sweep.csv"));
+  // docs/dynamics.md, Fig. 7: the Lambda~ and b~ errors fall as 1/M to their minimum near Eq. 58 (about 1e6 x the
+  // robot's mass), then rounding takes over; the J~^T error keeps falling to 1e8 x the mass.
+  {
+    const auto csv = gaittune::io::readCsv(dir + "/fig7_ground_mass_sweep.csv");
+    const int cM = csv.column("normalized_ground_mass"), cL = csv.column("lambda_rel_err"),
+              cJ = csv.column("jtildeT_rel_err"), cB = csv.column("b_rel_err");
+    ASSERT_TRUE(cM >= 0 && cL >= 0 && cJ >= 0 && cB >= 0);
+    auto argmin = [&](int col) {
+      size_t best = 0;
+      for (size_t r = 1; r < csv.rows.size(); ++r)
+        if (csv.rows[r][col] < csv.rows[best][col]) best = r;
+      return csv.rows[best][cM];
+    };
+    EXPECT_GT(argmin(cL), 1e4);
+    EXPECT_LT(argmin(cL), 1e7) << "Lambda~: rounding takes over past Eq. 58";
+    EXPECT_LT(argmin(cB), 1e7) << "b~: rounding takes over past Eq. 58";
+    EXPECT_GE(argmin(cJ), 1e7) << "J~^T keeps falling to about 1e8 x the mass";
+    // the 1/M regime: one decade of ground mass, one decade of error, below 1e3 x the mass
+    for (size_t r = 1; r < csv.rows.size(); ++r)
+      if (csv.rows[r][cM] < 1e3) {
+        EXPECT_LT(csv.rows[r][cL], csv.rows[r - 1][cL]) << "row " << r;
+      }
+  }
   const Result d = run("dynamics --state " + dir + "/mid_stance_state.json --contacts lf_foot,rh_foot --json");
   ASSERT_EQ(d.code, 0) << d.out;
   const auto j = nlohmann::json::parse(d.out);

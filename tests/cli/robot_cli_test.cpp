@@ -146,5 +146,25 @@ TEST(CliRobot, CheckSaysWhenTheRobotCannotStand) {
   EXPECT_EQ(r.out.rfind("cannot stand", 0), 0u) << r.out;
 }
 
+// README: `simulate --robot R.yaml --scale` reads the parameter file as the reference robot's and scales it. On the
+// reference robot itself the scaling is the identity (the same trajectory bit for bit); on the second quadruped
+// (another mass, leg length and stand height) it changes the run.
+TEST(CliRobot, SimulateScaleIsTheIdentityOnTheReferenceRobotAndScalesOnAnother) {
+  const std::string d = testing::freshTempDir("simulate_scale");
+  auto sim = [&](const std::string& robot, bool scale, const std::string& out) {
+    const auto r = runCli("simulate --robot " + kSrc + "/models/" + robot + " --params " + kSrc +
+                          "/problems/params/hand.yaml --controller osc-closed --speed 1 --duration 1 --no-plots" +
+                          (scale ? " --scale" : "") + " --out " + d + "/" + out);
+    EXPECT_EQ(r.code, 0) << r.out;
+    return slurp(d + "/" + out + "/trajectory.csv");
+  };
+  const std::string a = sim("quadruped.yaml", false, "a"), aScaled = sim("quadruped.yaml", true, "a_scaled");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == aScaled) << "scaling the reference robot's parameters to itself changes nothing";
+  const std::string b = sim("quadruped_b.yaml", false, "b"), bScaled = sim("quadruped_b.yaml", true, "b_scaled");
+  EXPECT_GT(b.size(), 1000u);
+  EXPECT_FALSE(b == bScaled) << "another robot's run uses the scaled parameters";
+}
+
 }  // namespace
 }  // namespace gaittune

@@ -74,6 +74,41 @@ TEST(Report, TuneWritesItAndItIsSelfContained) {
   EXPECT_NE(html.find("REVISION=\"111\""), std::string::npos) << "Debian's three.js r111 inlined";
   EXPECT_NE(html.find("THREE.OrbitControls"), std::string::npos);
   EXPECT_FALSE(std::regex_search(html, std::regex("@@[A-Z_]+@@"))) << "every slot of the template filled";
+  // docs/report.md: "</" is written "<\/" in everything inlined, so nothing ends a script element early: inside
+  // each script element there is no "</" before its end tag, and the inlined text did have some to escape.
+  size_t scripts = 0;
+  for (size_t p = 0; (p = html.find("<script", p)) != std::string::npos; ++scripts) {
+    const size_t open = html.find('>', p), close = html.find("</script>", p);
+    ASSERT_NE(close, std::string::npos);
+    EXPECT_EQ(html.substr(open, close - open).find("</"), std::string::npos) << "script element " << scripts;
+    p = close;
+  }
+  EXPECT_GE(scripts, 3u) << "three.js, OrbitControls, the data and report.js inlined";
+}
+
+// A text that would end the data's script element: the replay folder's path relative to the study goes into the
+// page, and a folder "x<" holding "script" makes it "x</script". The page keeps it as data: every script element
+// still ends at its own end tag, and the path reads back from the JSON.
+TEST(Report, TextThatWouldEndAScriptElementIsEscaped) {
+  const Folder& f = folder();
+  namespace fs = std::filesystem;
+  const std::string evil = f.out + "/x<";
+  fs::create_directories(evil);
+  fs::copy(f.out + "/replay4", evil + "/script", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const std::string page = f.dir + "/escaped.html";
+  ASSERT_EQ(run(kBin + " report " + f.out + " --replay '" + evil + "/script' --out " + page + " > " + f.dir +
+                "/escaped.log 2>&1"),
+            0)
+      << readText(f.dir + "/escaped.log");
+  const std::string html = readText(page);
+  EXPECT_NE(html.find("x<\\/script"), std::string::npos) << "written <\\/ in the inlined JSON";
+  for (size_t p = 0; (p = html.find("<script", p)) != std::string::npos;) {
+    const size_t open = html.find('>', p), close = html.find("</script>", p);
+    ASSERT_NE(close, std::string::npos);
+    EXPECT_EQ(html.substr(open, close - open).find("</"), std::string::npos);
+    p = close;
+  }
+  EXPECT_EQ(reportData(html)["meta"]["replay"], "x</script");
   // Small: three.js (0.85 MB) and a few hundred kB of data at most for a 1.5 s replay.
   EXPECT_LT(html.size(), 1'500'000u);
 }
@@ -116,6 +151,18 @@ TEST(Report, AnimationAgreesWithTheReplayTrajectory) {
       }
   }
   EXPECT_GT(inContact, n) << "the trot has feet on the ground most of the time";
+  // docs/report.md: numbers rounded to what can be seen, 0.1 mm, 1e-4 of a quaternion, 0.1 N (short JSON).
+  auto onGrid = [](const json& values, double step) {
+    for (const json& v : values)
+      if (const double k = v.get<double>() / step; std::abs(k - std::round(k)) > 1e-6) return v.get<double>();
+    return 0.0;
+  };
+  EXPECT_EQ(onGrid(a["pose"], 1e-4), 0) << "positions to 0.1 mm, quaternions to 1e-4";
+  EXPECT_EQ(onGrid(a["foot"], 1e-4), 0) << "foot positions to 0.1 mm";
+  EXPECT_EQ(onGrid(a["grf"], 0.1), 0) << "forces to 0.1 N";
+  // Not every value is on a coarser grid: the rounding is to these steps, not coarser.
+  EXPECT_NE(onGrid(a["pose"], 1e-3), 0);
+  EXPECT_NE(onGrid(a["grf"], 1.0), 0);
   // Plots' data: every evaluation, both tuned parameters, the cycle's multipliers.
   EXPECT_EQ(d["convergence"]["evaluation"].size(), io::readCsv(f.out + "/convergence.csv").rows.size());
   EXPECT_EQ(d["params"].size(), 2u);

@@ -297,6 +297,101 @@ TEST(Simulation, SetStateIsExactAndRepeatable) {
   for (size_t k = 0; k < a.size(); ++k) ASSERT_TRUE(a[k] == b[k]) << "step " << k;
 }
 
+// models/README.md "Knee spring": knee torque = k (theta0 + delta - theta) - c theta_dot in flexion coordinates
+// (+ the controller's knee torque), clipped to the URDF effort limit, with delta moving toward its command at
+// most delta_rate_max per second. The table's values, and the torque Bullet is given in one step.
+TEST(Simulation, KneeSpringTorqueIsTheSeriesElasticLawAtTheDocumentedValues) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  const RobotConfig& cfg = r.config;
+  ASSERT_EQ(cfg.knees.size(), 4u);
+  EXPECT_EQ(cfg.spring.stiffness, 280);
+  EXPECT_EQ(cfg.spring.damping, 6);
+  EXPECT_EQ(cfg.spring.deltaRateMax, 10);
+  for (double f0 : cfg.kneeRest) EXPECT_EQ(f0, 0.9);
+  sim::Simulation sim(r.model, r.config);
+  const Model& m = sim.model();
+  const int nj = m.numJoints();
+  RobotState x = RobotState::neutral(m);
+  x.q.tail(nj) = cfg.standPose;
+  x.q[2] = 2;  // in the air: the knee torque does not depend on contact
+  // Knee k: flexion 0.9 + 0.05 (k - 1.5) around the rest angle, flexion rate 0.3 k rad/s.
+  for (int k = 0; k < 4; ++k) {
+    const int j = cfg.knees[k] - 1;
+    x.q[7 + j] = cfg.kneeStraight[k] + cfg.kneeSign[k] * (0.9 + 0.05 * (k - 1.5));
+    x.nu[6 + j] = cfg.kneeSign[k] * 0.3 * k;
+  }
+  sim.setState(x);
+  const Eigen::VectorXd delta0 = Eigen::VectorXd::Constant(4, 0.02);
+  sim.setKneeDelta(delta0);
+  Commands c;
+  c.resize(m, sim.config());
+  c.tau.setZero();
+  c.kneeDelta = Eigen::VectorXd::Constant(4, 1.0);  // far above: delta moves at its rate limit
+  c.tau[cfg.knees[3] - 1] = 7;                      // the controller's own knee torque adds
+  sim.step(c);
+  const double dDelta = 10 * sim.dt();
+  for (int k = 0; k < 4; ++k) {
+    const int j = cfg.knees[k] - 1;
+    EXPECT_NEAR(sim.kneeDelta()[k], 0.02 + dDelta, 1e-15) << "knee " << k;
+    const double flex = 0.9 + 0.05 * (k - 1.5), flexRate = 0.3 * k;
+    const double springFlexion = 280 * (0.9 + (0.02 + dDelta) - flex) - 6 * flexRate;  // N*m along flexion
+    const double expected = cfg.kneeSign[k] * springFlexion + (k == 3 ? 7 : 0);
+    EXPECT_NEAR(sim.appliedTorques()[j], expected, 1e-9) << "knee " << k;
+  }
+  // Spring and controller torque together past the URDF's effort limit (400 N*m): clipped to it.
+  const int j0 = cfg.knees[0] - 1;
+  x.q[7 + j0] = cfg.kneeStraight[0] + cfg.kneeSign[0] * 0.3;
+  x.nu.setZero();
+  sim.setState(x);
+  sim.setKneeDelta(delta0);
+  c.kneeDelta = delta0;
+  c.tau.setZero();
+  c.tau[j0] = cfg.kneeSign[0] * 300;
+  const double limit = m.bodies[j0 + 1].limits.effort;
+  ASSERT_LT(limit, 300 + 280 * (0.9 + 0.02 - 0.3)) << "the test needs a torque past the limit";
+  sim.step(c);
+  EXPECT_EQ(sim.appliedTorques()[j0], cfg.kneeSign[0] * limit);
+}
+
+// docs/robustness.md: a fall is body contact with the ground, |roll| or |pitch| beyond 30 degrees, or the torso
+// below half its initial height above the ground; each criterion alone, with the others switched off.
+TEST(Simulation, FallCriteriaAreBodyContactTiltAndHalfTheHeight) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  const Model& m = r.model;
+  auto run = [&](double roll, double height, double fallAngle, double heightFraction, double duration) {
+    sim::Simulation sim(r.model, r.config);
+    Passive ctl(Eigen::VectorXd::Zero(static_cast<int>(r.config.knees.size())));
+    RobotState x = RobotState::neutral(m);
+    x.q.tail(m.numJoints()) = r.config.standPose;
+    x.q[2] = height;
+    x.setBaseOrientation(Quat(Eigen::AngleAxisd(roll, Vec3::UnitX())));
+    sim.setState(x);
+    sim::SimulateOptions opt;
+    opt.duration = duration;
+    opt.record = false;
+    opt.fallAngle = fallAngle;
+    opt.fallHeightFraction = heightFraction;
+    return sim::simulate(sim, ctl, opt);
+  };
+  const double deg30 = 30 * M_PI / 180;
+  // Tilt: 31 degrees in the air is a fall at the first control step, 29 degrees is not.
+  const auto tilted = run(31 * M_PI / 180, 3, deg30, 0, 0.05);
+  EXPECT_TRUE(tilted.fell);
+  EXPECT_EQ(tilted.fallReason, "roll/pitch");
+  EXPECT_LE(tilted.survivedSeconds, 0.0011);
+  EXPECT_FALSE(run(29 * M_PI / 180, 3, deg30, 0, 0.05).fell);
+  // Height: level, dropped from 2 m with nothing below for 1.5 m: below 1 m after sqrt(2 * 1 m / g) of free fall.
+  const auto dropped = run(0, 2, deg30, 0.5, 1);
+  EXPECT_TRUE(dropped.fell);
+  EXPECT_EQ(dropped.fallReason, "height");
+  EXPECT_NEAR(dropped.survivedSeconds, std::sqrt(2 * 1.0 / 9.81), 0.003);
+  // Body contact: upside down from 1 m (tilt and height criteria off) lands on its back.
+  const auto flipped = run(M_PI, 1, 4, 0, 1.5);
+  EXPECT_TRUE(flipped.fell);
+  EXPECT_EQ(flipped.fallReason, "body contact");
+  EXPECT_GT(flipped.survivedSeconds, 0.2);
+}
+
 TEST(Simulation, BadInputIsAClearError) {
   Robot r = loadRobot("quadruped.urdf", true);
   sim::Simulation sim(r.model, r.config);
