@@ -62,6 +62,20 @@ json reportData(const std::string& html) {
   return json::parse(between(html, "<script type=\"application/json\" id=\"report-data\">", "</script>"));
 }
 
+// The script elements of a page, each checked to hold no "</" before its own end tag (docs/report.md: "</" is
+// written "<\/" in everything inlined).
+size_t scriptElementsWithoutEndTagInside(const std::string& html) {
+  size_t n = 0;
+  for (size_t p = 0; (p = html.find("<script", p)) != std::string::npos; ++n) {
+    const size_t open = html.find('>', p), close = html.find("</script>", p);
+    EXPECT_NE(close, std::string::npos);
+    if (close == std::string::npos) break;
+    EXPECT_EQ(html.substr(open, close - open).find("</"), std::string::npos) << "script element " << n;
+    p = close;
+  }
+  return n;
+}
+
 TEST(Report, TuneWritesItAndItIsSelfContained) {
   const Folder& f = folder();
   EXPECT_TRUE(f.tunedReport) << "tune writes report.html at its end\n" << f.tuneLog;
@@ -74,16 +88,11 @@ TEST(Report, TuneWritesItAndItIsSelfContained) {
   EXPECT_NE(html.find("REVISION=\"111\""), std::string::npos) << "Debian's three.js r111 inlined";
   EXPECT_NE(html.find("THREE.OrbitControls"), std::string::npos);
   EXPECT_FALSE(std::regex_search(html, std::regex("@@[A-Z_]+@@"))) << "every slot of the template filled";
-  // docs/report.md: "</" is written "<\/" in everything inlined, so nothing ends a script element early: inside
-  // each script element there is no "</" before its end tag, and the inlined text did have some to escape.
-  size_t scripts = 0;
-  for (size_t p = 0; (p = html.find("<script", p)) != std::string::npos; ++scripts) {
-    const size_t open = html.find('>', p), close = html.find("</script>", p);
-    ASSERT_NE(close, std::string::npos);
-    EXPECT_EQ(html.substr(open, close - open).find("</"), std::string::npos) << "script element " << scripts;
-    p = close;
-  }
+  // Nothing ends a script element early (Report.TextThatWouldEndAScriptElementIsEscaped provokes it).
+  const size_t scripts = scriptElementsWithoutEndTagInside(html);
   EXPECT_GE(scripts, 3u) << "three.js, OrbitControls, the data and report.js inlined";
+  // Small: three.js (0.85 MB) and a few hundred kB of data at most for a 1.5 s replay.
+  EXPECT_LT(html.size(), 1'500'000u);
 }
 
 // A text that would end the data's script element: the replay folder's path relative to the study goes into the
@@ -102,15 +111,8 @@ TEST(Report, TextThatWouldEndAScriptElementIsEscaped) {
       << readText(f.dir + "/escaped.log");
   const std::string html = readText(page);
   EXPECT_NE(html.find("x<\\/script"), std::string::npos) << "written <\\/ in the inlined JSON";
-  for (size_t p = 0; (p = html.find("<script", p)) != std::string::npos;) {
-    const size_t open = html.find('>', p), close = html.find("</script>", p);
-    ASSERT_NE(close, std::string::npos);
-    EXPECT_EQ(html.substr(open, close - open).find("</"), std::string::npos);
-    p = close;
-  }
+  EXPECT_GE(scriptElementsWithoutEndTagInside(html), 3u);
   EXPECT_EQ(reportData(html)["meta"]["replay"], "x</script");
-  // Small: three.js (0.85 MB) and a few hundred kB of data at most for a 1.5 s replay.
-  EXPECT_LT(html.size(), 1'500'000u);
 }
 
 TEST(Report, AnimationAgreesWithTheReplayTrajectory) {
