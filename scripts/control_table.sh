@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the "Measured (30 s, ...)" table of docs/control.md: the hand-set trot (problems/params/hand.yaml,
-# osc-closed) at each speed, then the baselines (hand_baselines.yaml: osc-open and hip-torque), each a 30 s
-# `gaittune simulate`, printed as the doc's Markdown rows. Usage: bash scripts/control_table.sh [--bin BUILD/gaittune]
+# osc-closed) at each speed, then the baselines (osc-open with hand_baselines.yaml, hip-torque with hand_hip.yaml),
+# each a 30 s `gaittune simulate`, printed as the doc's Markdown rows. Usage: bash scripts/control_table.sh [--bin BUILD/gaittune]
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$src/build/gaittune"
@@ -37,11 +37,13 @@ for v in 1.5 3.6 4.0 4.5; do
       "$(get osc-closed "$v" steps)" "$(awk "BEGIN {print 100 * $(get osc-closed "$v" friction_slip_fraction)}")"
   fi
 done
-line="Baselines with hand_baselines.yaml:"
+line="Baselines:"
 for c in osc-open hip-torque; do
-  line+=" $c"
+  params=hand_baselines.yaml
+  [ "$c" = hip-torque ] && params=hand_hip.yaml
+  line+=" $c ($params)"
   for v in 1.5 2.5 3.6; do
-    run hand_baselines.yaml "$c" "$v"
+    run "$params" "$c" "$v"
     if [ "$(get "$c" "$v" fell)" = true ]; then
       line+=" $v fell at $(printf '%.2g' "$(get "$c" "$v" survived_s)") s,"
     else

@@ -349,5 +349,23 @@ TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
   EXPECT_LT(sum.stanceRollErrRmsDeg, 1.0);
 }
 
+// The paper's hip-torque baseline (Eqs. 56-57) with its hand-set gains, problems/params/hand_hip.yaml (the grid
+// phase logic): 30 s at 1.5 and 2.5 m/s within 0.1 m/s of the command (docs/control.md's baselines line).
+TEST(HipTorqueBaseline, HandSetGainsTrotThirtySecondsAtOneAndAHalfAndTwoAndAHalf) {
+  const sim::LoadedRobot& r = robot();
+  for (double v : {1.5, 2.5}) {
+    sim::Simulation s(r.model, r.config);
+    TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand_hip.yaml"),
+                     StanceMode::HipTorque, v);
+    placeStanding(s, c);
+    sim::SimulateOptions opt;
+    opt.duration = 30;
+    opt.commandedSpeed = v;
+    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    EXPECT_FALSE(sum.fell) << v << " m/s: " << sum.fallReason << " at " << sum.survivedSeconds << " s";
+    EXPECT_NEAR(sum.meanSpeedX, v, 0.1) << v << " m/s";
+  }
+}
+
 }  // namespace
 }  // namespace gaittune
