@@ -67,6 +67,6 @@ constraints:
 optimizer:
   algorithm: LN_SBPLX
   max_evaluations: 300
-  max_time_s: 1800
+  max_time_s: 0
   initial_step: 0.1
   seed: 1
