@@ -1,6 +1,6 @@
 # Starting point of the 3.6 m/s tuning problems (trot-3.6.yaml, trot-3.6-hip.yaml): params/hand.yaml with the
 # step controller's forward-speed feedback step.k_vx cut from 0.08 to 0.02, a plausible first guess that fails:
-# at 3.6 m/s osc-closed falls after 4 steps (2.67 s), hip-torque after 4 steps (2.51 s). (With k_vx 0.04, the
+# at 3.6 m/s osc-closed falls after 3 steps (2.72 s), hip-torque after 5 steps (2.50 s) (`gaittune simulate --speed 3.6`, issue 12). (With k_vx 0.04, the
 # start before the limit-cycle defaults, osc-closed now trots at 3.1 m/s.) Units and meaning: params/README.md.
 gait:
   accel: 1.0
