@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the "Measured (30 s, ...)" table of docs/control.md: the hand-set trot (problems/params/hand.yaml,
 # osc-closed) at each speed, then the baselines (osc-open with hand_baselines.yaml, hip-torque with hand_hip.yaml),
-# each a 30 s `gaittune simulate`, printed as the doc's Markdown rows. Usage: bash scripts/control_table.sh [--bin BUILD/gaittune]
+# each a 30 s `gaittune simulate`, printed as the doc's Markdown rows.
+# Usage: bash scripts/control_table.sh [--bin BUILD/gaittune]
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$src/build/gaittune"

@@ -49,7 +49,7 @@ TEST(CliDynamics, MidStanceStateFromVerifyGivesConsistentJson) {
     EXPECT_LT(argmin(cL), 1e7) << "Lambda~: rounding takes over past Eq. 58";
     EXPECT_LT(argmin(cB), 1e7) << "b~: rounding takes over past Eq. 58";
     EXPECT_GE(argmin(cJ), 1e7) << "J~^T keeps falling to about 1e8 x the mass";
-    // the 1/M regime: one decade of ground mass, one decade of error, below 1e3 x the mass
+    // the 1/M regime: below 1e3 x the mass the Lambda~ error falls at every step of the sweep
     for (size_t r = 1; r < csv.rows.size(); ++r)
       if (csv.rows[r][cM] < 1e3) {
         EXPECT_LT(csv.rows[r][cL], csv.rows[r - 1][cL]) << "row " << r;
