@@ -173,6 +173,14 @@ endif()
 add_library(gaittune_lib INTERFACE)
 target_link_libraries(gaittune_lib INTERFACE ${GAITTUNE_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
 
+# GAITTUNE_SOURCE_DIR and GAITTUNE_BINARY for the build-tree programs (cmake/build_paths.hpp says why functions).
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/build_paths.cpp
+     CONTENT "extern \"C\" const char* gaittune_source_dir() { return \"${CMAKE_SOURCE_DIR}\"; }
+extern \"C\" const char* gaittune_binary_path() { return \"$<TARGET_FILE:gaittune>\"; }
+")
+add_library(gaittune_build_paths STATIC ${CMAKE_BINARY_DIR}/generated/build_paths.cpp)
+target_compile_options(gaittune_build_paths INTERFACE -include ${CMAKE_SOURCE_DIR}/cmake/build_paths.hpp)
+
 # GAITTUNE_CODE_HASH (generated/code_hash.hpp) on every build: the study store refuses to resume other code's study.
 # The build's flavour is part of it: -march=x86-64-v3 lets the compiler fuse multiply-adds (FMA), which changes the
 # last bits of every trajectory, so a native build's evaluations are not an SSE2 build's.
@@ -195,9 +203,8 @@ target_compile_options(gaittune PRIVATE ${GAITTUNE_WARNINGS})
 set(GAITTUNE_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/gaittune)
 file(RELATIVE_PATH GAITTUNE_DATA_FROM_BINDIR /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${GAITTUNE_INSTALL_DATADIR})
 target_compile_definitions(gaittune PRIVATE GAITTUNE_VERSION="${PROJECT_VERSION}"
-                                            GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                             GAITTUNE_DATA_FROM_BINDIR="${GAITTUNE_DATA_FROM_BINDIR}")
-target_link_libraries(gaittune PRIVATE gaittune_lib CLI11::CLI11)
+target_link_libraries(gaittune PRIVATE gaittune_lib gaittune_build_paths CLI11::CLI11)
 if(GAITTUNE_HAVE_MPI)
   target_link_libraries(gaittune PRIVATE gaittune_mpi)
   target_compile_definitions(gaittune PRIVATE GAITTUNE_HAVE_MPI=1)
@@ -241,8 +248,7 @@ foreach(dir ${test_dirs})
       add_executable(test_${layer} ${tsrcs})
       target_compile_options(test_${layer} PRIVATE ${GAITTUNE_WARNINGS})
       target_include_directories(test_${layer} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-      target_compile_definitions(test_${layer} PRIVATE GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                                       GAITTUNE_BINARY="$<TARGET_FILE:gaittune>")
+      target_link_libraries(test_${layer} PRIVATE gaittune_build_paths)
       if(layer STREQUAL "model" OR layer STREQUAL "dynamics" OR layer STREQUAL "spatial")
         # the lower layers' tests link only those layers (quick sanitizer builds)
         target_link_libraries(test_${layer} PRIVATE gaittune_dynamics yaml-cpp bullet_inverse_dynamics GTest::gtest_main
@@ -308,8 +314,7 @@ foreach(src ${fuzz_srcs})
     add_test(NAME fuzz_corpus_${kind} COMMAND ${name} ${corpus})
   endif()
   target_compile_options(${name} PRIVATE ${GAITTUNE_WARNINGS})
-  target_compile_definitions(${name} PRIVATE GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(${name} PRIVATE ${fuzz_libs_${kind}})
+  target_link_libraries(${name} PRIVATE ${fuzz_libs_${kind}} gaittune_build_paths)
 endforeach()
 
 # Installs this build into a fresh temporary prefix, builds examples/table2 against it with find_package and runs
@@ -326,8 +331,7 @@ file(GLOB bench_srcs CONFIGURE_DEPENDS bench/*.cpp)
 if(bench_srcs)
   add_executable(gaittune_bench ${bench_srcs})
   target_compile_options(gaittune_bench PRIVATE ${GAITTUNE_WARNINGS})
-  target_compile_definitions(gaittune_bench PRIVATE GAITTUNE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(gaittune_bench PRIVATE gaittune_lib benchmark::benchmark)
+  target_link_libraries(gaittune_bench PRIVATE gaittune_lib gaittune_build_paths benchmark::benchmark)
 endif()
 
 # The MPI run farm against the single-process run: bit-identical on 2 ranks, a rank killed on 3 and resumed on 2.

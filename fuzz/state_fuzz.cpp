@@ -5,7 +5,7 @@
 
 namespace {
 void readState(const std::string& text) {
-  static const gaittune::Model model = gaittune::loadUrdf(GAITTUNE_SOURCE_DIR "/models/quadruped.urdf");
+  static const gaittune::Model model = gaittune::loadUrdf(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   gaittune::io::parseStateJson(text, "fuzz.json", model);
 }
 }  // namespace
