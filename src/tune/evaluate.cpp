@@ -167,11 +167,25 @@ Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::ato
 void Evaluator::runSubset(const ControllerParams& params, const std::vector<int>& indices,
                           std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,
                           const std::atomic<bool>* cancel) const {
-  const int n = static_cast<int>(indices.size());
+  runTasks(params, {}, indices, results, errors, cancel);
+}
+
+void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>& groups,
+                         const std::vector<int>& indices, std::vector<RunResult>& results,
+                         std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) const {
+  const int g = static_cast<int>(groups.size()), tasks = g + static_cast<int>(indices.size());
   std::atomic<int> next{0};
   auto worker = [&]() {
-    for (int k; (k = next.fetch_add(1)) < n;) {
-      const int i = indices[k];
+    for (int k; (k = next.fetch_add(1)) < tasks;) {
+      if (k < g) {
+        // The value lands in the hook's cache; an exception there reaches the runs that ask for it.
+        if (!(cancel && cancel->load(std::memory_order_relaxed))) try {
+            cycle_(problem_, params, scenarios_[groups[k]]);
+          } catch (...) {
+          }
+        continue;
+      }
+      const int i = indices[k - g];
       try {
         results[i] = runOne(params, runs_.at(i), nullptr, {}, cancel);
       } catch (...) {
@@ -179,7 +193,7 @@ void Evaluator::runSubset(const ControllerParams& params, const std::vector<int>
       }
     }
   };
-  const int nt = std::min(threads_, n);
+  const int nt = std::min(threads_, tasks);
   if (nt <= 1) {
     worker();
   } else {
@@ -209,9 +223,20 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   const int n = static_cast<int>(runs_.size());
   std::vector<RunResult> results(n);
   std::vector<std::exception_ptr> errors(n);
+  // The cycle score is computed once per speed and shared by the runs at that speed (the hook caches it), and it
+  // costs several runs (trot-2: about five). Given to whichever run asks first, the other threads' runs wait for it
+  // at their end: 2 threads were 1.2x one. So with threads to spare each speed's score is a task of its own, put
+  // first (longest first), and the runs fill the other threads meanwhile. Where work goes never changes a value.
+  std::vector<int> groups;  // one scenario per distinct speed
+  if (wantsCycle(problem_) && cycle_ && threads_ > 1 && n > 1)
+    for (const RunSpec& r : runs_) {
+      bool seen = false;
+      for (int g : groups) seen = seen || scenarios_[g].speed == scenarios_[r.scenario].speed;
+      if (!seen) groups.push_back(r.scenario);
+    }
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
-  runSubset(params, all, results, errors, cancel);
+  runTasks(params, groups, all, results, errors, cancel);
   Evaluation e = finish(std::move(results), errors);
   e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -96,6 +97,50 @@ TEST(Evaluator, ResultDoesNotDependOnTheThreadCount) {
   // The perturbed runs really differ from the unperturbed one (the average is over distinct runs).
   EXPECT_NE(a.runs[0].summary.meanSpeedX, a.runs[1].summary.meanSpeedX);
   EXPECT_NE(a.runs[1].summary.meanSpeedX, a.runs[2].summary.meanSpeedX);
+}
+
+// The cycle score is shared by the runs at one speed and costs several runs; with threads to spare it is a task of
+// its own, started first, instead of being computed by whichever run ends first while the others wait for it.
+TEST(Evaluator, WithThreadsToSpareTheCycleScoreStartsBeforeAnyRunEnds) {
+  const Problem p = parseProblem(tinyProblemText({{"tof_height: 1", "tof_height: 1\n  limit_cycle: 1"},
+                                                  {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
+                                                  {"duration_s: 1.5", "duration_s: 1.0"}}),
+                                 "/tmp/tiny.yaml");
+  const std::vector<double> x = {1500, 0.12};
+  struct Measured {
+    Evaluation e;
+    double firstAskS;
+    int computed;
+  };
+  auto measure = [&](int threads) {
+    std::once_flag once;
+    std::atomic<int> computed{0};
+    std::atomic<double> firstAsk{-1};
+    const auto t0 = std::chrono::steady_clock::now();
+    // A caching hook as the CLI's: the first caller computes (here: waits 0.2 s), concurrent callers wait for it.
+    CycleHook hook = [&](const Problem&, const ControllerParams&, const Scenario&) {
+      double none = -1;
+      firstAsk.compare_exchange_strong(none,
+                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::call_once(once, [&] {
+        ++computed;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      });
+      return 0.5;
+    };
+    Evaluation e = Evaluator(p, 0, threads, hook).evaluate(x);
+    return Measured{std::move(e), firstAsk.load(), computed.load()};
+  };
+  const Measured one = measure(1), two = measure(2);
+  ASSERT_EQ(two.e.runs.size(), 3u);
+  double shortestRun = 1e9;
+  for (const RunResult& r : two.e.runs) shortestRun = std::min(shortestRun, r.summary.wallSeconds);
+  EXPECT_LT(two.firstAskS, shortestRun) << "2 threads: asked before any run could have ended";
+  EXPECT_GE(one.firstAskS, one.e.runs[0].summary.wallSeconds) << "1 thread: asked at the end of the first run";
+  EXPECT_EQ(one.computed, 1);
+  EXPECT_EQ(two.computed, 1) << "computed once, shared by the three runs";
+  EXPECT_EQ(one.e.objective, two.e.objective);
+  for (size_t r = 0; r < 3; ++r) EXPECT_EQ(one.e.runs[r].terms[kLimitCycle], 0.5);
 }
 
 TEST(Evaluator, PushActsFromItsTimeOnAndMovesTheRobotSideways) {

@@ -63,7 +63,8 @@ struct RunOverrides {
 // The cycle score of a parameter set in a scenario (NaN: no cycle): the largest Floquet multiplier magnitude if
 // the trot is a period-1 cycle, else a value > 1 that grows with its stride-to-stride band (src/cli/cmd_cycle.cpp,
 // cycle/cycle_score.hpp). The cycle layer sits above tuning, so the CLI installs it; an Evaluator given none uses
-// the installed one.
+// the installed one. It should cache by (problem, parameters, speed), as the installed one does: with threads to
+// spare, evaluate() asks it once per speed as a task of its own before the runs ask.
 using CycleHook = std::function<double(const Problem&, const ControllerParams&, const Scenario&)>;
 void installCycleHook(CycleHook hook);
 CycleHook& installedCycleHook();  // empty when none is installed
@@ -111,6 +112,11 @@ class Evaluator {
   std::unique_ptr<Robot> robot_;
   RunFarm* farm_ = nullptr;
   Evaluation finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const;
+  // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the hook
+  // before the runs (which then find it cached).
+  void runTasks(const ControllerParams& params, const std::vector<int>& groups, const std::vector<int>& indices,
+                std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,
+                const std::atomic<bool>* cancel) const;
 };
 
 }  // namespace gaittune::tune
