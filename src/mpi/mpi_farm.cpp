@@ -89,11 +89,7 @@ std::vector<int> mine(const std::vector<int>& owner, int rank) {
 // rank, which sends the value to the others; their runs wait for it.
 std::vector<double> cycleGroups(const tune::Evaluator& ev) {
   std::vector<double> speeds;
-  if (!tune::wantsCycle(ev.problem())) return speeds;
-  for (const tune::RunSpec& r : ev.runs()) {
-    const double v = ev.scenarios()[r.scenario].speed;
-    if (std::find(speeds.begin(), speeds.end(), v) == speeds.end()) speeds.push_back(v);
-  }
+  for (int s : ev.cycleGroups()) speeds.push_back(ev.scenarios()[s].speed);
   return speeds;
 }
 

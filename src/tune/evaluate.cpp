@@ -164,6 +164,17 @@ Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::ato
   return e;
 }
 
+std::vector<int> Evaluator::cycleGroups() const {
+  std::vector<int> groups;
+  if (!wantsCycle(problem_)) return groups;
+  for (const RunSpec& r : runs_) {
+    bool seen = false;
+    for (int g : groups) seen = seen || scenarios_[g].speed == scenarios_[r.scenario].speed;
+    if (!seen) groups.push_back(r.scenario);
+  }
+  return groups;
+}
+
 void Evaluator::runSubset(const ControllerParams& params, const std::vector<int>& indices,
                           std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,
                           const std::atomic<bool>* cancel) const {
@@ -227,13 +238,8 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   // costs several runs (trot-2: about five). Given to whichever run asks first, the other threads' runs wait for it
   // at their end: 2 threads were 1.2x one. So with threads to spare each speed's score is a task of its own, put
   // first (longest first), and the runs fill the other threads meanwhile. Where work goes never changes a value.
-  std::vector<int> groups;  // one scenario per distinct speed
-  if (wantsCycle(problem_) && cycle_ && threads_ > 1 && n > 1)
-    for (const RunSpec& r : runs_) {
-      bool seen = false;
-      for (int g : groups) seen = seen || scenarios_[g].speed == scenarios_[r.scenario].speed;
-      if (!seen) groups.push_back(r.scenario);
-    }
+  std::vector<int> groups;
+  if (cycle_ && threads_ > 1 && n > 1) groups = cycleGroups();
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   runTasks(params, groups, all, results, errors, cancel);

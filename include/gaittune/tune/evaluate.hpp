@@ -98,6 +98,10 @@ class Evaluator {
   void runSubset(const ControllerParams& params, const std::vector<int>& indices, std::vector<RunResult>& results,
                  std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel = nullptr) const;
 
+  // The cycle score's units of work: one scenario per distinct speed of the runs (the runs at that speed share the
+  // score); empty when the problem scores no cycle.
+  std::vector<int> cycleGroups() const;
+
   // One run, optionally recorded and with overrides (replay).
   RunResult runOne(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record = nullptr,
                    const RunOverrides& overrides = {}, const std::atomic<bool>* cancel = nullptr) const;
