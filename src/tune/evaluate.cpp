@@ -70,6 +70,20 @@ Evaluator::~Evaluator() = default;
 
 RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
                             const RunOverrides& ov, const std::atomic<bool>* cancel) const {
+  RunResult out = runWithoutCycle(params, spec, record, ov, cancel);
+  addCycleScore(params, out);
+  return out;
+}
+
+void Evaluator::addCycleScore(const ControllerParams& params, RunResult& out) const {
+  if (!(wantsCycle(problem_) && cycle_)) return;
+  out.context.limitCycle = cycle_(problem_, params, scenarios_.at(out.spec.scenario));
+  out.terms = computeTerms(out.summary, out.context);
+  out.score = weightedSum(out.terms, problem_.weights);
+}
+
+RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
+                                     const RunOverrides& ov, const std::atomic<bool>* cancel) const {
   const Robot& r = *robot_;
   const Scenario& sc = scenarios_.at(spec.scenario);
   const double speed = std::isnan(ov.speed) ? sc.speed : ov.speed;
@@ -119,7 +133,6 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
   out.context.commandedSpeed = speed;
   out.context.tofTarget = params.heightTof;
   out.context.controlRate = problem_.controlRate;
-  out.context.limitCycle = wantsCycle(problem_) && cycle_ ? cycle_(problem_, params, sc) : 0.0;
   out.summaryJson = sim::summaryJson(out.summary, speed);
   out.terms = computeTerms(out.summary, out.context);
   out.score = weightedSum(out.terms, problem_.weights);
@@ -198,7 +211,9 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       }
       const int i = indices[k - g];
       try {
-        results[i] = runOne(params, runs_.at(i), nullptr, {}, cancel);
+        // The runs do not wait for the cycle score in their thread (another thread or rank may still be computing
+        // it, and the thread's next run could go on meanwhile): it is added after the join.
+        results[i] = runWithoutCycle(params, runs_.at(i), nullptr, {}, cancel);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -212,6 +227,12 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
     for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
+  for (int i : indices)
+    if (!errors[i]) try {
+        addCycleScore(params, results[i]);  // the hook's cached value (or the exception it cached)
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
 }
 
 Evaluation Evaluator::finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const {

@@ -116,6 +116,10 @@ class Evaluator {
   std::unique_ptr<Robot> robot_;
   RunFarm* farm_ = nullptr;
   Evaluation finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const;
+  // runOne in two parts: the simulation and its terms without the cycle score, and the score added to them.
+  RunResult runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
+                            const RunOverrides& overrides, const std::atomic<bool>* cancel) const;
+  void addCycleScore(const ControllerParams& params, RunResult& out) const;
   // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the hook
   // before the runs (which then find it cached).
   void runTasks(const ControllerParams& params, const std::vector<int>& groups, const std::vector<int>& indices,
