@@ -86,7 +86,7 @@ std::vector<int> mine(const std::vector<int>& owner, int rank) {
 // The cycle score depends on the parameters and the speed only, not on a run's seed (cmd_cycle.cpp's hook computes
 // it once per process for all runs that share them). Spread over ranks, every rank would compute it again, and in
 // trot-2 it costs as much as five runs: so each distinct speed of an evaluation is a "cycle group" computed by one
-// rank, which sends the value to the others; their runs wait for it.
+// rank, which sends the value to the others; their runs add it to their terms when it comes (Evaluator::runSubset).
 std::vector<double> cycleGroups(const tune::Evaluator& ev) {
   std::vector<double> speeds;
   for (int s : ev.cycleGroups()) speeds.push_back(ev.scenarios()[s].speed);

@@ -228,7 +228,10 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
     for (auto& t : pool) t.join();
   }
   for (int i : indices)
-    if (!errors[i]) try {
+    if (!errors[i] && cancel && cancel->load(std::memory_order_relaxed))
+      errors[i] = std::make_exception_ptr(Interrupted());  // a stop does not wait for a score still to compute
+    else if (!errors[i])
+      try {
         addCycleScore(params, results[i]);  // the hook's cached value (or the exception it cached)
       } catch (...) {
         errors[i] = std::current_exception();
@@ -256,9 +259,10 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   std::vector<RunResult> results(n);
   std::vector<std::exception_ptr> errors(n);
   // The cycle score is computed once per speed and shared by the runs at that speed (the hook caches it), and it
-  // costs several runs (trot-2: about five). Given to whichever run asks first, the other threads' runs wait for it
-  // at their end: 2 threads were 1.2x one. So with threads to spare each speed's score is a task of its own, put
-  // first (longest first), and the runs fill the other threads meanwhile. Where work goes never changes a value.
+  // costs several runs (trot-2: about five). With threads to spare each speed's score is a task of its own, put
+  // first (longest first), and the runs, which do not wait for it, fill the other threads meanwhile (when the first
+  // run to finish computed it and the others waited, 2 threads were 1.3x one; docs/throughput.md). Where work goes
+  // never changes a value.
   std::vector<int> groups;
   if (cycle_ && threads_ > 1 && n > 1) groups = cycleGroups();
   std::vector<int> all(n);

@@ -99,9 +99,10 @@ TEST(Evaluator, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_NE(a.runs[1].summary.meanSpeedX, a.runs[2].summary.meanSpeedX);
 }
 
-// The cycle score is shared by the runs at one speed and costs several runs; with threads to spare it is a task of
-// its own, started first, instead of being computed by whichever run ends first while the others wait for it.
-TEST(Evaluator, WithThreadsToSpareTheCycleScoreStartsBeforeAnyRunEnds) {
+// The cycle score is shared by the runs at one speed and costs several runs. With threads to spare it is a task of
+// its own, started first, and no run's thread waits for it: the runs ask for it after they have all finished (from
+// the evaluating thread), instead of the first run to end computing it while the others wait in their threads.
+TEST(Evaluator, WithThreadsToSpareTheCycleScoreIsATaskOfItsOwnAndNoRunWaitsForIt) {
   const Problem p = parseProblem(tinyProblemText({{"tof_height: 1", "tof_height: 1\n  limit_cycle: 1"},
                                                   {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
                                                   {"duration_s: 1.5", "duration_s: 1.0"}}),
@@ -109,38 +110,39 @@ TEST(Evaluator, WithThreadsToSpareTheCycleScoreStartsBeforeAnyRunEnds) {
   const std::vector<double> x = {1500, 0.12};
   struct Measured {
     Evaluation e;
-    double firstAskS;
+    std::vector<bool> fromCaller;  // per ask, in order: made by the thread that called evaluate()
     int computed;
   };
   auto measure = [&](int threads) {
     std::once_flag once;
-    std::atomic<int> computed{0};
-    std::atomic<double> firstAsk{-1};
-    const auto t0 = std::chrono::steady_clock::now();
-    // A caching hook as the CLI's: the first caller computes (here: waits 0.2 s), concurrent callers wait for it.
+    std::mutex m;
+    std::vector<bool> fromCaller;
+    int computed = 0;
+    const std::thread::id caller = std::this_thread::get_id();
+    // A caching hook as the CLI's: the first caller computes (here: waits 0.1 s), concurrent callers wait for it.
     CycleHook hook = [&](const Problem&, const ControllerParams&, const Scenario&) {
-      double none = -1;
-      firstAsk.compare_exchange_strong(none,
-                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      {
+        std::lock_guard<std::mutex> lock(m);
+        fromCaller.push_back(std::this_thread::get_id() == caller);
+      }
       std::call_once(once, [&] {
         ++computed;
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
       });
       return 0.5;
     };
     Evaluation e = Evaluator(p, 0, threads, hook).evaluate(x);
-    return Measured{std::move(e), firstAsk.load(), computed.load()};
+    return Measured{std::move(e), fromCaller, computed};
   };
   const Measured one = measure(1), two = measure(2);
   ASSERT_EQ(two.e.runs.size(), 3u);
-  double shortestRun = 1e9;
-  for (const RunResult& r : two.e.runs) shortestRun = std::min(shortestRun, r.summary.wallSeconds);
-  EXPECT_LT(two.firstAskS, shortestRun) << "2 threads: asked before any run could have ended";
-  EXPECT_GE(one.firstAskS, one.e.runs[0].summary.wallSeconds) << "1 thread: asked at the end of the first run";
+  EXPECT_EQ(two.fromCaller, (std::vector<bool>{false, true, true, true}))
+      << "2 threads: the score task on a worker first, then the three runs' asks after the join";
+  EXPECT_EQ(one.fromCaller, (std::vector<bool>{true, true, true})) << "1 thread: the runs' asks, no extra task";
   EXPECT_EQ(one.computed, 1);
   EXPECT_EQ(two.computed, 1) << "computed once, shared by the three runs";
   EXPECT_EQ(one.e.objective, two.e.objective);
-  for (size_t r = 0; r < 3; ++r) EXPECT_EQ(one.e.runs[r].terms[kLimitCycle], 0.5);
+  for (size_t r = 0; r < 3; ++r) EXPECT_EQ(two.e.runs[r].terms[kLimitCycle], 0.5);
 }
 
 TEST(Evaluator, PushActsFromItsTimeOnAndMovesTheRobotSideways) {
