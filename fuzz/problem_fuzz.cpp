@@ -6,7 +6,8 @@
 
 namespace {
 void readProblem(const std::string& text) {
-  const std::string path = std::string(GAITTUNE_SOURCE_DIR) + "/problems/fuzz.yaml";  // never written: only its folder is used
+  const std::string path =
+      std::string(GAITTUNE_SOURCE_DIR) + "/problems/fuzz.yaml";  // never written: only its folder is used
   gaittune::io::checkYamlText(text, path);
   gaittune::tune::parseProblem(text, path);
 }
