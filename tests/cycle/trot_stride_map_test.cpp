@@ -142,6 +142,37 @@ TEST(TrotCycle, DefaultPhaseLogicMakesTheHandSetTrotAStableLimitCycle) {
   EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
 }
 
+// hand_pinned.yaml at the 3.6 m/s command (issue 12): the quick analysis finds a converging, stable cycle, slower
+// than commanded because the speed integral sits at its clamp; the same set with the clamp a little wider (the
+// integral free, the trot faster) or without the swing knee damping is not a stable cycle. What the file's header
+// and problems/README.md say of it.
+TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDoesNot) {
+  const CycleAnalysisOptions o = quickOptions();
+  auto quick = [&](const ControllerParams& p) {
+    return analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, o);
+  };
+  const ControllerParams pinned = params("hand_pinned.yaml");
+  const CycleAnalysis a = quick(pinned);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_TRUE(a.converging) << a.verdict;
+  EXPECT_TRUE(a.stable) << a.verdict;
+  EXPECT_LT(a.cycleScore, 0.9);
+  EXPECT_GT(a.settledSpeed, 3.40);
+  EXPECT_LT(a.settledSpeed, 3.48);
+  ControllerParams freed = pinned;
+  freed.iVxMax = 0.43;
+  const CycleAnalysis b = quick(freed);
+  ASSERT_TRUE(b.cycle) << b.verdict;
+  EXPECT_GT(b.settledSpeed, a.settledSpeed + 0.1);
+  EXPECT_FALSE(b.converging) << b.verdict;
+  EXPECT_GT(b.cycleScore, 1.5);
+  ControllerParams undamped = pinned;
+  undamped.kdKnee = 0;
+  const CycleAnalysis c = quick(undamped);
+  ASSERT_TRUE(c.cycle) << c.verdict;
+  EXPECT_GT(c.cycleScore, 1.5);
+}
+
 // The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot with the grid phase
 // logic (hand_grid.yaml): its strides wander in a
 // chaotic band (docs/cycle.md), so they neither reach the tolerance nor contract between the first and the last
