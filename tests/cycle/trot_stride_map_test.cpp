@@ -173,6 +173,32 @@ TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDo
   EXPECT_GT(c.cycleScore, 1.5);
 }
 
+// The stable cycle of hand_pinned.yaml has a small basin: with step.k_height 320.3 instead of 320.2896 the fixed
+// point and its multipliers barely move (the full analysis: stable, reproduces, max |lambda| as the quick analysis
+// of the pinned point measures it), but the quick analysis's 30 strides from the 8 s settled point do not converge,
+// so the tuning hook scores it above 1 (problems/README.md, issue 12). If the quick analysis learns to find such
+// cycles, the last part must change.
+TEST(TrotCycle, QuickAnalysisCanMissAStableCycleWithASmallBasin) {
+  ControllerParams p = params("hand_pinned.yaml");
+  const CycleAnalysis pinned =
+      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  ASSERT_TRUE(pinned.converging) << pinned.verdict;
+  p.kHeight = 320.3;
+  CycleAnalysisOptions full;
+  full.orbit = false;
+  full.decayStrides = 6;
+  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, full);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_TRUE(a.stable) << a.verdict;
+  EXPECT_TRUE(a.reproduces) << a.verdict;
+  EXPECT_NEAR(a.floquet.maxMagnitude, pinned.floquet.maxMagnitude, 0.01);
+  const CycleAnalysis q =
+      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  ASSERT_TRUE(q.cycle) << q.verdict;
+  EXPECT_FALSE(q.converging) << q.verdict;
+  EXPECT_GT(q.cycleScore, 1.0);
+}
+
 // The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot with the grid phase
 // logic (hand_grid.yaml): its strides wander in a
 // chaotic band (docs/cycle.md), so they neither reach the tolerance nor contract between the first and the last
