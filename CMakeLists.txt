@@ -282,6 +282,12 @@ set_tests_properties(kill9_resume PROPERTIES COST 13)
 set_tests_properties(kill9_resume_schedule PROPERTIES COST 12)
 set_tests_properties(kill9_resume_cycle PROPERTIES COST 29)
 
+# scripts/compare_algorithms.sh on the tiny problem, two algorithms: its table checked against the study stores.
+add_test(NAME compare_algorithms COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/compare_algorithms.sh
+                                         --bin $<TARGET_FILE:gaittune> --problem ${CMAKE_SOURCE_DIR}/problems/tiny.yaml
+                                         --evaluations 6 --algorithms "LN_SBPLX GN_CRS2_LM" --threads 1 --check)
+set_tests_properties(compare_algorithms PROPERTIES TIMEOUT 120)
+
 # Fuzz targets (fuzz/*_fuzz.cpp, fuzz/fuzz_target.hpp): libFuzzer programs with GAITTUNE_FUZZ, else replay
 # programs that ctest runs over each target's seed corpus (the project's own input files, the bad-input corpus and
 # the inputs fuzzing found, fuzz/regressions/<target>/).
