@@ -143,9 +143,9 @@ TEST(TrotCycle, DefaultPhaseLogicMakesTheHandSetTrotAStableLimitCycle) {
 }
 
 // hand_pinned.yaml at the 3.6 m/s command (issue 12): the quick analysis finds a converging, stable cycle, slower
-// than commanded because the speed integral sits at its clamp; the same set with the clamp a little wider (the
-// integral free, the trot faster) or without the swing knee damping is not a stable cycle. What the file's header
-// and problems/README.md say of it.
+// than commanded because the speed integral sits at its clamp; with the clamp a little wider (the integral free, the
+// trot faster) or without the swing knee damping the strides do not converge (the full analysis finds unstable fixed
+// points there, max |lambda| 2.84 and 1.07: problems/README.md). What the file's header and that README say of it.
 TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDoesNot) {
   const CycleAnalysisOptions o = quickOptions();
   auto quick = [&](const ControllerParams& p) {
