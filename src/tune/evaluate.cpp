@@ -227,15 +227,18 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
     for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
-  for (int i : indices)
-    if (!errors[i] && cancel && cancel->load(std::memory_order_relaxed))
+  for (int i : indices) {
+    if (errors[i]) continue;
+    if (cancel && cancel->load(std::memory_order_relaxed)) {
       errors[i] = std::make_exception_ptr(Interrupted());  // a stop does not wait for a score still to compute
-    else if (!errors[i])
-      try {
-        addCycleScore(params, results[i]);  // the hook's cached value (or the exception it cached)
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
+      continue;
+    }
+    try {
+      addCycleScore(params, results[i]);  // the hook's cached value (or the exception it cached)
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  }
 }
 
 Evaluation Evaluator::finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const {
