@@ -85,8 +85,9 @@ int run(const Options& o) {
     << "  - {name: step.k_height, bounds: [50, 5000], scale: log}\n"
     << "  - {name: step.thrust_max, bounds: [20, 300], scale: log}\n"
     << "  - {name: step.thrust_rate, bounds: [1, 60], scale: log}\n"
+    << "  - {name: step.td_preload, bounds: [0.0, 0.3]}\n"
     << "  - {name: swing.retract, bounds: [0.04, 0.20]}\n"
-    << "  - {name: swing.extend_lead, bounds: [0.0, 0.15]}\n"
+    << "  - {name: swing.extend_time, bounds: [0.01, 0.1]}\n"
     << "  - {name: swing.swing_fraction, bounds: [0.3, 1.5]}\n"
     << "  - {name: swing.kp_hip, bounds: [100, 3000], scale: log}\n"
     << "  - {name: swing.kd_hip, bounds: [2, 80], scale: log}\n";
@@ -97,7 +98,8 @@ int run(const Options& o) {
   else
     y << "  - {name: stance.k_pitch, bounds: [100, 5000], scale: log}\n"
       << "  - {name: stance.kd_pitch, bounds: [10, 250], scale: log}\n"
-      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n";
+      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n"
+      << "  - {name: stance.kd_roll, bounds: [10, 250], scale: log}\n";
   y << "scenarios:\n"
     << "  - name: cruise\n"
     << "    froude: " << num(froude) << "  # " << num(o.speed) << " m/s on " << num(reach) << " m legs\n"

@@ -66,6 +66,28 @@ TEST(ProblemScaling, OneTemplateForTwoRobots) {
   EXPECT_EQ(b.base.yawPassive, 0);
 }
 
+// The template is documented as the trot-3.6 parameter set and bounds: written for the built-in robot it tunes the
+// same parameters over the same boxes as problems/trot-3.6.yaml. (It had drifted: after the limit-cycle phase logic
+// became the default, trot-3.6 tuned swing.extend_time, step.td_preload and stance.kd_roll while the template still
+// tuned swing.extend_lead, which only acts without a flight phase; the second quadruped's tune then ended at 2.79
+// m/s against 3.18 asked, and with the trot-3.6 set at 3.18.)
+TEST(ProblemScaling, TemplateTunesTheTrot36ParameterSet) {
+  const std::string d = gaittune::testing::freshTempDir("problem_scaling_set");
+  const auto r = gaittune::testing::runCli("problem init --robot " + kSrc + "/models/quadruped.yaml --speed 3.6 -o " +
+                                           d + "/q.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const Problem q = loadProblem(d + "/q.yaml");
+  const Problem t = loadProblem(kSrc + "/problems/trot-3.6.yaml");
+  ASSERT_EQ(q.params.size(), t.params.size());
+  for (const TunedParam& want : t.params) {
+    const TunedParam& got = param(q, want.name);
+    EXPECT_NEAR(got.lo, want.lo, 1e-12 * want.hi) << want.name;
+    EXPECT_NEAR(got.hi, want.hi, 1e-12 * want.hi) << want.name;
+    EXPECT_EQ(got.scale, want.scale) << want.name;
+  }
+  EXPECT_NEAR(q.scenarios.at(0).speed, 3.6, 1e-3);
+}
+
 TEST(ProblemScaling, BadScalingFieldsNameTheField) {
   const std::string d = gaittune::testing::freshTempDir("problem_scaling_bad");
   const std::string head = "name: x\nrobot: " + kSrc + "/models/quadruped.yaml\ncontroller: osc-closed\n";
