@@ -62,8 +62,11 @@ TEST(ProblemScaling, OneTemplateForTwoRobots) {
   ASSERT_EQ(b.scenarios.size(), 1u);
   EXPECT_NEAR(b.scenarios[0].speed, 3.18, 2e-3);
   EXPECT_NEAR(q.scenarios[0].speed, 3.18 * std::sqrt(0.64 / 0.5), 3e-3);
-  // Fixed values ride along: the yaw is damped rather than passive.
+  // Fixed values ride along, scaled like tuned ones: the yaw is damped rather than passive, at 60 1/s for the
+  // reference robot (a rate: x 1 / T).
   EXPECT_EQ(b.base.yawPassive, 0);
+  EXPECT_NEAR(q.base.kYawRate, 60, 1e-9);
+  EXPECT_NEAR(b.base.kYawRate, 60 / T, 1e-9);
 }
 
 // The template is documented as the trot-3.6 parameter set and bounds: written for the built-in robot it tunes the
