@@ -45,6 +45,7 @@ const std::array kSpecs = {
     P::Spec{"step.thrust_rate", &P::thrustRate, 0, 300, "J/step", "largest step-to-step thrust change"},
     P::Spec{"step.td_preload", &P::tdPreload, 0, 0.6, "rad", "knee spring preload from touchdown"},
     P::Spec{"step.pitch_nominal", &P::pitchNominal, -0.2, 0.2, "rad", "pitch setpoint chosen at TOF"},
+    P::Spec{"step.ground_estimate", &P::groundEstimate, 0, 1, "1", "ground plane from the feet's contacts", true},
     P::Spec{"swing.retract", &P::retract, 0, 0.5, "m", "leg shortening in swing"},
     P::Spec{"swing.retract_time", &P::retractTime, 0.005, 0.3, "s", "time to retract"},
     P::Spec{"swing.extend_time", &P::extendTime, 0.005, 0.2, "s", "time to extend for touchdown"},

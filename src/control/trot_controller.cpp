@@ -107,6 +107,11 @@ TrotController::TrotController(const Model& model, const RobotConfig& config, co
     for (int g = 0; g < 4; ++g)
       if ((legs_[g].hipPos - Vec3(legs_[f].hipPos.x(), -legs_[f].hipPos.y(), legs_[f].hipPos.z())).norm() < 1e-9)
         mirrorFoot_[f] = g;
+  {
+    double front = 0, hind = 0;
+    for (const Leg& L : legs_) (L.front ? front : hind) += L.hipPos.x() / 2;
+    hipSpanX_ = front - hind;
+  }
   groundMass_ = p_.groundMass > 0 ? p_.groundMass : groundMassHeuristic(model);
   tauKnown_ = Eigen::VectorXd::Zero(model.numJoints());
   tauPassive_ = Eigen::VectorXd::Zero(model.numJoints());
@@ -185,6 +190,14 @@ void TrotController::reset(const RobotState& x, double time) {
   energy_ = p_.thrustEnergy;
   hMax_ = lastApex_ = x.q[2];
   betaD_ = p_.pitchNominal;
+  if (groundEstimate()) {
+    // The start stands on its feet: their soles are the first ground contacts.
+    const Mat3 R0 = x.baseOrientation().normalized().toRotationMatrix();
+    const Vec3 e0 = eulerZYX(R0);
+    for (int f = 0; f < 4; ++f) groundZ_[f] = soleHeight(f, x, R0, rotY(e0[1]) * rotX(e0[0]));
+    hMax_ = lastApex_ = x.q[2] - groundUnder();
+    betaD_ = p_.pitchNominal - std::atan(groundSlope());
+  }
   gammaD_ = 0;
   rollDes_ = pitchDes_ = std::nan("");
   speedCmd_ = 0;
@@ -258,6 +271,11 @@ void TrotController::planStep(double apex) {
   const double want = std::clamp(p_.thrustEnergy + p_.kHeight * (p_.heightTof - apex), 0.0, p_.thrustMax);
   energy_ += std::clamp(want - energy_, -p_.thrustRate, p_.thrustRate);
   betaD_ = p_.pitchNominal;
+  // On a slope the torso keeps the ground's pitch (nose up uphill): the legs, placed and extended in the torso's
+  // heading frame, then meet the ground as on flat ground (measured, hand.yaml at 1.5 m/s for 12 s: a level torso
+  // falls at 0.06 rad uphill and -0.03 downhill, half the slope at 0.1 and -0.1; the whole slope trots from -0.06
+  // to 0.1).
+  if (groundEstimate()) betaD_ -= std::atan(groundSlope());
   gammaD_ = 0;
 }
 
@@ -268,6 +286,18 @@ double TrotController::soleHeight(int leg, const RobotState& x, const Mat3& R, c
   legKinematics(leg, x, Rrp, phi, a, r);
   return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;  // root
 }
+
+// step.ground_estimate: the ground as the plane through the feet's latest contacts, level across the heading and
+// sloping along it by the fore-hind difference of those heights over the hips' fore-aft distance. Why the latest
+// contacts: in flight, where the apex is measured, no foot touches, and a trot's four latest contacts surround the
+// torso.
+double TrotController::groundUnder() const { return (groundZ_[0] + groundZ_[1] + groundZ_[2] + groundZ_[3]) / 4; }
+
+double TrotController::groundSlope() const {
+  return ((groundZ_[0] + groundZ_[1]) - (groundZ_[2] + groundZ_[3])) / (2 * hipSpanX_);
+}
+
+double TrotController::groundAt(int leg) const { return groundUnder() + groundSlope() * legs_[leg].hipPos.x(); }
 
 PhaseInput TrotController::phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp,
                                       double vz) const {
@@ -286,7 +316,8 @@ PhaseInput TrotController::phaseInput(double time, const RobotState& x, const Co
       double a = 1;  // fraction of the step before the change
       if (in.contact[f]) {
         // Touchdown: the sole's height crossing zero between the two steps (flat ground).
-        const double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp);
+        double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp);
+        if (groundEstimate()) sole -= groundAt(f);
         a = prevSole_[f] > sole ? prevSole_[f] / (prevSole_[f] - sole) : 1;
       } else {
         // Liftoff: the normal force extrapolated to zero from the last two steps with contact.
@@ -355,16 +386,24 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
   if (!freeze && p_.continuousEvents > 0.5) {
     for (int f = 0; f < 4; ++f) {
       prevSole_[f] = soleHeight(f, x, R, Rrp);
+      if (groundEstimate()) prevSole_[f] -= groundAt(f);
       prevFn2_[f] = prevFn_[f];
       prevFn_[f] = c.feet[f].force_W.z();
       prevContact_[f] = c.feet[f].inContact;
     }
   }
-  hMax_ = std::max(hMax_, x.q[2]);
+  // Heights for the thrust law: above z = 0 (flat ground), or above the feet's latest contacts. Tracked through
+  // the stance, not sampled at touchdown: a sample depends on which 1 ms step the touchdown falls in, which made the
+  // stride map rough (Ceres stalled at 3e-3 on hand.yaml at 1.5 m/s, against a 2.9e-9 fixed point tracked).
+  if (!freeze && groundEstimate())
+    for (int f = 0; f < 4; ++f)
+      if (c.feet[f].inContact) groundZ_[f] = soleHeight(f, x, R, Rrp);
+  const double height = groundEstimate() ? x.q[2] - groundUnder() : x.q[2];
+  hMax_ = std::max(hMax_, height);
   telemetry_[6] = ev.tof ? 1 : 0;
 
   if (ev.tof) {
-    planStep(x.q[2]);
+    planStep(height);
     // Freeze the landing pair's targets: the pair that has swung longer.
     const int landing = phase_.liftoffTime(0) <= phase_.liftoffTime(1) ? 0 : 1;
     planTouchdown(landing, vH, omegaZ);
@@ -374,7 +413,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
     const auto& feet = GaitPhaseMachine::kPairFeet[p];
     if (ev.touchdown[p]) {
       if (ev.noFlight) planStep(hMax_);  // a step without flight: plan now, apex = highest point since last touchdown
-      hMax_ = x.q[2];
+      hMax_ = height;
       iVx_ = std::clamp(iVx_ + p_.kiVx * (vH.x() - speedCmd_), -p_.iVxMax, p_.iVxMax);
       // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
       for (int f : feet) {
@@ -639,11 +678,13 @@ std::vector<std::string> TrotController::memoryNames() const {
   for (const char* p : {"pair0", "pair1"})
     for (const char* k : {".phase_age_s", ".touchdown_age_s", ".liftoff_age_s", ".last_stance_s"})
       n.push_back(std::string("phase.") + p + k);
+  if (groundEstimate())  // only then: the stride maps of the flat-ground controller keep their coordinates
+    for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".ground_m");
   return n;
 }
 
 Eigen::VectorXd TrotController::memory(double time) const {
-  Eigen::VectorXd m(2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize);
+  Eigen::VectorXd m(2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (groundEstimate() ? 4 : 0));
   m[0] = iVx_;
   m[1] = energy_;
   int i = 2;
@@ -653,11 +694,14 @@ Eigen::VectorXd TrotController::memory(double time) const {
   }
   for (int f = 0; f < 4; ++f) m[i++] = deltaEst_[legs_[f].kneeSlot];
   phase_.memory(time, m.data() + i);
+  if (groundEstimate())
+    for (int f = 0; f < 4; ++f) m[i + GaitPhaseMachine::kMemorySize + f] = groundZ_[f];
   return m;
 }
 
 void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m) {
-  if (m.size() != 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize || !m.allFinite())
+  if (m.size() != 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (groundEstimate() ? 4 : 0) ||
+      !m.allFinite())
     throw InputError("", "controller memory", "a finite vector of memoryNames().size() values");
   iVx_ = m[0];
   energy_ = m[1];
@@ -672,6 +716,8 @@ void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::Vector
   }
   for (int f = 0; f < 4; ++f) deltaEst_[legs_[f].kneeSlot] = m[i++];
   phase_.setMemory(time, m.data() + i);
+  if (groundEstimate())
+    for (int f = 0; f < 4; ++f) groundZ_[f] = m[i + GaitPhaseMachine::kMemorySize + f];
 }
 
 void TrotController::mirror() {
@@ -689,8 +735,8 @@ void TrotController::mirror() {
     deltaEst_[legs_[f].kneeSlot] = est[legs_[g].kneeSlot];
     deltaCmd_[legs_[f].kneeSlot] = cmd[legs_[g].kneeSlot];
   }
-  const std::array<double, 4> td = deltaTd_;
-  for (int f = 0; f < 4; ++f) deltaTd_[f] = td[mirrorFoot_[f]];
+  const std::array<double, 4> td = deltaTd_, gz = groundZ_;
+  for (int f = 0; f < 4; ++f) deltaTd_[f] = td[mirrorFoot_[f]], groundZ_[f] = gz[mirrorFoot_[f]];
   std::swap(thrustDelta_[0], thrustDelta_[1]);
   std::swap(compressing_[0], compressing_[1]);
   std::swap(thrustDone_[0], thrustDone_[1]);

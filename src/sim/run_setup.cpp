@@ -3,9 +3,11 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <algorithm>
+#include <array>
 
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
+#include "gaittune/model/leg_kinematics.hpp"
 
 namespace gaittune::sim {
 
@@ -43,6 +45,29 @@ RobotState startState(const Simulation& sim, const StartOptions& o) {
     for (int i = 0; i < 3; ++i) x0.nu[i] += rng.uniform(p.baseAngularRate);
     for (int i = 3; i < 6; ++i) x0.nu[i] += rng.uniform(p.baseVelocity);
     for (int j = 0; j < nj; ++j) x0.nu[6 + j] += rng.uniform(p.jointRate);
+  }
+  // On a slope every foot starts on the surface below it: each leg is lengthened or shortened by inverse kinematics
+  // (the torso level, the legs vertical, as a robot stands on an incline), about the mean. Level legs of equal length
+  // leave the feet at one end 2 x tan(slope) above the surface (1.8 cm at 0.03 rad on the built-in robot, x its hips'
+  // fore-aft offset): the trot's first stance pair then stands on one foot, the controller reads that foot's liftoff
+  // as flight and retracts all four legs, and the torso falls 0.23 m in 0.3 s (measured at 0.03 rad, hand.yaml).
+  if (sim.options().terrain.kind == Terrain::Kind::Slope && sim.options().terrain.slope != 0 && cfg.legs.size() == 4 &&
+      x0.q.segment<4>(3).isApprox(Eigen::Vector4d(1, 0, 0, 0), 0)) {
+    DynamicsWorkspace w(model);
+    forwardKinematics(model, w, x0.q);
+    std::array<double, 4> dz{};
+    double mean = 0;
+    for (int f = 0; f < 4; ++f) {
+      const Vec3 p = framePositionWorld(model, w, cfg.legs[f].chain.foot);
+      dz[f] = sim.groundHeight(p.x(), p.y()) - p.z();  // the surface relative to the foot
+      mean += dz[f] / 4;
+    }
+    for (int f = 0; f < 4; ++f) {
+      const LegDescription& L = cfg.legs[f];
+      const Vec3 q(x0.q[7 + L.joint[0]], x0.q[7 + L.joint[1]], x0.q[7 + L.joint[2]]);
+      const LegInverseResult r = legInverse(L.chain, legFootPosition(L.chain, q) + Vec3(0, 0, dz[f] - mean), q, true);
+      for (int i = 0; i < 3; ++i) x0.q[7 + L.joint[i]] = r.q[i];
+    }
   }
   // Rest the lowest foot sphere on the terrain.
   DynamicsWorkspace ws(model);

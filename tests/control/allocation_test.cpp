@@ -111,16 +111,18 @@ TEST(HeapCounter, SeesEigenAndVectorAllocations) {
 
 struct Case {
   std::string controller;  // stand, osc-closed, osc-open, hip-torque
-  int continuousEvents = 0, extendAtTof = 0;
+  int continuousEvents = 0, extendAtTof = 0, groundEstimate = 0;
 };
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.controller << " continuous_events " << c.continuousEvents << " extend_at_tof " << c.extendAtTof;
+  *os << c.controller << " continuous_events " << c.continuousEvents << " extend_at_tof " << c.extendAtTof
+      << " ground_estimate " << c.groundEstimate;
 }
 std::string caseName(const ::testing::TestParamInfo<Case>& i) {
   std::string n = i.param.controller;
   for (char& ch : n)
     if (ch == '-') ch = '_';
-  return n + "_events" + std::to_string(i.param.continuousEvents) + "_tof" + std::to_string(i.param.extendAtTof);
+  return n + "_events" + std::to_string(i.param.continuousEvents) + "_tof" + std::to_string(i.param.extendAtTof) +
+         (i.param.groundEstimate ? "_ground" : "");
 }
 
 class ControlStepAllocations : public ::testing::TestWithParam<Case> {};
@@ -133,6 +135,7 @@ TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
   ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
   p.continuousEvents = k.continuousEvents;
   p.extendAtTof = k.extendAtTof;
+  p.groundEstimate = k.groundEstimate;
   const ControllerContext ctx{r.model, r.config, 1000, "", 1.5};
   std::unique_ptr<Controller> c = makeController(k.controller, ctx, p);
   sim::Simulation s(r.model, r.config);
@@ -183,6 +186,7 @@ std::vector<Case> allCases() {
   for (const char* n : {"osc-closed", "osc-open", "hip-torque"})
     for (int e = 0; e < 2; ++e)
       for (int t = 0; t < 2; ++t) v.push_back({n, e, t});
+  for (const char* n : {"osc-closed", "osc-open", "hip-torque"}) v.push_back({n, 1, 1, 1});  // step.ground_estimate
   return v;
 }
 INSTANTIATE_TEST_SUITE_P(EveryControllerAndOption, ControlStepAllocations, ::testing::ValuesIn(allCases()), caseName);

@@ -15,6 +15,7 @@
 #include "gaittune/dynamics/osc_recursive.hpp"
 #include "gaittune/model/leg_kinematics.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
 namespace gaittune {
@@ -347,6 +348,37 @@ TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
   EXPECT_FALSE(sum.fell) << sum.fallReason << " at " << sum.survivedSeconds << " s";
   EXPECT_NEAR(sum.meanSpeedX, 1.5, 0.1);
   EXPECT_LT(sum.stanceRollErrRmsDeg, 1.0);
+}
+
+// step.ground_estimate: heights and the pitch set-point from the plane through the feet's latest contacts instead
+// of z = 0. The flat-ground controller falls on these slopes (measured: 0.08 rad uphill at 2.2 s, -0.05 downhill at
+// 2 s, with the start standing every foot on the slope); with the estimate it trots them, tracking its stance
+// attitude as on flat ground.
+TEST(GroundEstimate, TrotsUpAndDownSlopesWhereTheFlatGroundControllerFalls) {
+  const sim::LoadedRobot& r = robot();
+  for (double slope : {0.08, -0.05})
+    for (int estimate = 0; estimate < 2; ++estimate) {
+      sim::SimOptions so;
+      so.terrain = sim::Terrain::parse("slope:" + std::to_string(slope));
+      sim::Simulation s(r.model, r.config, so);
+      ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
+      p.groundEstimate = estimate;
+      TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.5);
+      sim::startRun(s, c, sim::startState(s));
+      sim::SimulateOptions opt;
+      opt.duration = 8;
+      opt.commandedSpeed = 1.5;
+      opt.scoreAfter = 4;
+      const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+      if (!estimate) {
+        EXPECT_TRUE(sum.fell) << "slope " << slope << ": the flat-ground controller survived";
+        continue;
+      }
+      EXPECT_FALSE(sum.fell) << "slope " << slope << ": " << sum.fallReason << " at " << sum.survivedSeconds << " s";
+      EXPECT_NEAR(sum.meanSpeedX, 1.5, 0.1) << slope;  // the controller holds the horizontal speed
+      EXPECT_LT(sum.stanceRollErrRmsDeg, 0.2) << slope;
+      EXPECT_LT(sum.stancePitchErrRmsDeg, 0.2) << slope;
+    }
 }
 
 // The paper's hip-torque baseline (Eqs. 56-57) with its hand-set gains, problems/params/hand_hip.yaml (the grid

@@ -67,21 +67,27 @@ TEST(Terrain, SeedsAreReproducibleAndDistinct) {
   EXPECT_THROW(sim::Terrain::parse("lava"), InputError);
 }
 
-// On a slope the start state is lifted so the lowest foot sphere rests on the surface beneath it.
-TEST(Terrain, StartStateRestsOnTheSlope) {
+// On a slope the start state stands every foot on the surface beneath it (each leg lengthened or shortened, the
+// torso level, the legs vertical): with the level stand pose the feet at one end hung 2 x tan(slope) above it (6 cm
+// here) and the trot's first stance pair stood on one foot (docs/robustness.md).
+TEST(Terrain, StartStateStandsEveryFootOnTheSlope) {
   const sim::LoadedRobot q = quadruped();
-  sim::SimOptions opt;
-  opt.terrain = sim::Terrain::parse("slope:0.1");
-  sim::Simulation s(q.model, q.config, opt);
-  const RobotState x0 = sim::startState(s);
-  DynamicsWorkspace ws(q.model);
-  forwardKinematics(q.model, ws, x0.q);
-  double gap = 1e300;
-  for (const int f : q.config.feet) {
-    const Vec3 p = framePositionWorld(q.model, ws, f);
-    gap = std::min(gap, p.z() - q.config.footRadius - opt.terrain.heightAt(p.x(), p.y()));
+  for (const char* spec : {"slope:0.1", "slope:-0.1"}) {
+    sim::SimOptions opt;
+    opt.terrain = sim::Terrain::parse(spec);
+    sim::Simulation s(q.model, q.config, opt);
+    const RobotState x0 = sim::startState(s);
+    DynamicsWorkspace ws(q.model);
+    forwardKinematics(q.model, ws, x0.q);
+    for (const int f : q.config.feet) {
+      const Vec3 p = framePositionWorld(q.model, ws, f);
+      // The sphere's gap to the plane along its normal (the sphere touches the plane there).
+      const double gap =
+          (p.z() - opt.terrain.heightAt(p.x(), p.y())) * std::cos(opt.terrain.slope) - q.config.footRadius;
+      EXPECT_NEAR(gap, 0.0, 2e-3) << spec << " foot frame " << f;
+    }
+    EXPECT_TRUE(x0.q.segment<4>(3).isApprox(Eigen::Vector4d(1, 0, 0, 0))) << "the torso starts level";
   }
-  EXPECT_NEAR(gap, 0.0, 2e-3);
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ struct ControllerParams {
   double thrustRate = 8;       // step.thrust_rate, J/step: largest change of E from one step to the next
   double tdPreload = 0.1;      // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
   double pitchNominal = 0;     // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
+  double groundEstimate = 0;   // step.ground_estimate, 0/1: heights and pitch from the feet's contacts, not z = 0
   // swing: PD servos in leg angle / leg length
   double retract = 0.12;             // swing.retract, m: leg shortening during swing (ground clearance)
   double retractTime = 0.06;         // swing.retract_time, s

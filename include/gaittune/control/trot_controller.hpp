@@ -138,6 +138,10 @@ class TrotController final : public Controller, private detail::TrotBinding {
   };
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
   double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;
+  bool groundEstimate() const { return p_.groundEstimate > 0.5; }
+  double groundUnder() const;      // the estimated ground height under the torso (step.ground_estimate)
+  double groundSlope() const;      // ... its slope along the heading (rise per metre forward)
+  double groundAt(int leg) const;  // ... under the leg's hip
   double kneeFlexion(int leg, double qKnee) const;
   void planTouchdown(int pair, const Vec3& vH, double omegaZ);
   bool direct_ = false;     // direct-drive knees (RobotConfig::kneeActuation)
@@ -176,6 +180,10 @@ class TrotController final : public Controller, private detail::TrotBinding {
   std::array<bool, 4> prevContact_{};
   std::array<double, 2> prevRate_{};
   std::array<double, 4> deltaTd_{};  // per leg: knee set-point at touchdown (flexion)
+  // step.ground_estimate: each foot's sole height at its latest contact (world z), and the fore-aft distance of the
+  // hips over which the fore-hind difference of those heights is a slope along the heading.
+  std::array<double, 4> groundZ_{};
+  double hipSpanX_ = 1;
   std::array<double, 2> thrustDelta_{};
   std::array<bool, 2> compressing_{}, thrustDone_{};
   std::array<CubicSpline, 2> rollSpline_, pitchSpline_;  // per pair
