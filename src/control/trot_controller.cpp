@@ -315,7 +315,7 @@ PhaseInput TrotController::phaseInput(double time, const RobotState& x, const Co
       if (in.contact[f] == prevContact_[f]) continue;
       double a = 1;  // fraction of the step before the change
       if (in.contact[f]) {
-        // Touchdown: the sole's height crossing zero between the two steps (flat ground).
+        // Touchdown: the sole's height crossing zero between the two steps (flat ground, or the estimated plane).
         double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp);
         if (groundEstimate()) sole -= groundAt(f);
         a = prevSole_[f] > sole ? prevSole_[f] / (prevSole_[f] - sole) : 1;
