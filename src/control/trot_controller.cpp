@@ -383,21 +383,26 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
   const PhaseInput in = phaseInput(time, x, c, Rrp, vW.z());
   static const PhaseEvents kNone{};
   const PhaseEvents& ev = freeze ? kNone : phase_.update(in);
-  if (!freeze && p_.continuousEvents > 0.5) {
-    for (int f = 0; f < 4; ++f) {
-      prevSole_[f] = soleHeight(f, x, R, Rrp);
-      if (groundEstimate()) prevSole_[f] -= groundAt(f);
-      prevFn2_[f] = prevFn_[f];
-      prevFn_[f] = c.feet[f].force_W.z();
-      prevContact_[f] = c.feet[f].inContact;
-    }
+  if (!freeze) {
+    // Each sole's height once, for the next step's event interpolation and the ground estimate.
+    const bool events = p_.continuousEvents > 0.5;
+    std::array<double, 4> sole{};
+    if (events || groundEstimate())
+      for (int f = 0; f < 4; ++f) sole[f] = soleHeight(f, x, R, Rrp);
+    if (events)
+      for (int f = 0; f < 4; ++f) {
+        prevSole_[f] = groundEstimate() ? sole[f] - groundAt(f) : sole[f];  // (the plane before this step's update)
+        prevFn2_[f] = prevFn_[f];
+        prevFn_[f] = c.feet[f].force_W.z();
+        prevContact_[f] = c.feet[f].inContact;
+      }
+    // Heights for the thrust law: above z = 0 (flat ground), or above the feet's latest contacts. Tracked through
+    // the stance, not sampled at touchdown: a sample depends on which 1 ms step the touchdown falls in, which made
+    // the stride map rough (Ceres stalled at 3e-3 on hand.yaml at 1.5 m/s, against a 2.9e-9 fixed point tracked).
+    if (groundEstimate())
+      for (int f = 0; f < 4; ++f)
+        if (c.feet[f].inContact) groundZ_[f] = sole[f];
   }
-  // Heights for the thrust law: above z = 0 (flat ground), or above the feet's latest contacts. Tracked through
-  // the stance, not sampled at touchdown: a sample depends on which 1 ms step the touchdown falls in, which made the
-  // stride map rough (Ceres stalled at 3e-3 on hand.yaml at 1.5 m/s, against a 2.9e-9 fixed point tracked).
-  if (!freeze && groundEstimate())
-    for (int f = 0; f < 4; ++f)
-      if (c.feet[f].inContact) groundZ_[f] = soleHeight(f, x, R, Rrp);
   const double height = groundEstimate() ? x.q[2] - groundUnder() : x.q[2];
   hMax_ = std::max(hMax_, height);
   telemetry_[6] = ev.tof ? 1 : 0;
@@ -667,6 +672,9 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
 namespace {
 constexpr const char* kFootNames[] = {"lf", "rf", "lh", "rh"};
 constexpr int kSwingMemory = 5;  // phi0, a0, r0, rExt0, extension age
+// memory()'s length: speed integral, thrust energy, the swing plans, the knee models, the phase machine, and the
+// ground plane's four heights with step.ground_estimate.
+int memorySize(bool ground) { return 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (ground ? 4 : 0); }
 }  // namespace
 
 std::vector<std::string> TrotController::memoryNames() const {
@@ -684,7 +692,7 @@ std::vector<std::string> TrotController::memoryNames() const {
 }
 
 Eigen::VectorXd TrotController::memory(double time) const {
-  Eigen::VectorXd m(2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (groundEstimate() ? 4 : 0));
+  Eigen::VectorXd m(memorySize(groundEstimate()));
   m[0] = iVx_;
   m[1] = energy_;
   int i = 2;
@@ -700,8 +708,7 @@ Eigen::VectorXd TrotController::memory(double time) const {
 }
 
 void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m) {
-  if (m.size() != 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (groundEstimate() ? 4 : 0) ||
-      !m.allFinite())
+  if (m.size() != memorySize(groundEstimate()) || !m.allFinite())
     throw InputError("", "controller memory", "a finite vector of memoryNames().size() values");
   iVx_ = m[0];
   energy_ = m[1];

@@ -51,14 +51,14 @@ RobotState startState(const Simulation& sim, const StartOptions& o) {
   // leave the feet at one end 2 x tan(slope) above the surface (1.8 cm at 0.03 rad on the built-in robot, x its hips'
   // fore-aft offset): the trot's first stance pair then stands on one foot, the controller reads that foot's liftoff
   // as flight and retracts all four legs, and the torso falls 0.23 m in 0.3 s (measured at 0.03 rad, hand.yaml).
+  DynamicsWorkspace ws(model);
   if (sim.options().terrain.kind == Terrain::Kind::Slope && sim.options().terrain.slope != 0 && cfg.legs.size() == 4 &&
       x0.q.segment<4>(3).isApprox(Eigen::Vector4d(1, 0, 0, 0), 0)) {
-    DynamicsWorkspace w(model);
-    forwardKinematics(model, w, x0.q);
+    forwardKinematics(model, ws, x0.q);
     std::array<double, 4> dz{};
     double mean = 0;
     for (int f = 0; f < 4; ++f) {
-      const Vec3 p = framePositionWorld(model, w, cfg.legs[f].chain.foot);
+      const Vec3 p = framePositionWorld(model, ws, cfg.legs[f].chain.foot);
       dz[f] = sim.groundHeight(p.x(), p.y()) - p.z();  // the surface relative to the foot
       mean += dz[f] / 4;
     }
@@ -70,7 +70,6 @@ RobotState startState(const Simulation& sim, const StartOptions& o) {
     }
   }
   // Rest the lowest foot sphere on the terrain.
-  DynamicsWorkspace ws(model);
   forwardKinematics(model, ws, x0.q);
   double lift = -1e300;
   for (int f : cfg.feet) {
