@@ -101,7 +101,6 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   const int steps = static_cast<int>(std::llround(opt.duration * opt.controlRate));
 
   // Foot drift: anchor at touchdown, largest horizontal excursion while the contact lasts.
-  DynamicsWorkspace ws(model);
   std::vector<Vec3> anchor(nf, Vec3::Zero());
   std::vector<bool> wasInContact(nf, false);
   double grfSum = 0;
@@ -148,9 +147,8 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
 
     const RobotState& x = sim.state();
     const ContactReadings& cr = sim.contacts();
-    forwardKinematics(model, ws, x.q);
     for (int f = 0; f < nf; ++f) {
-      const Vec3 p = framePositionWorld(model, ws, cfg.feet[f]);
+      const Vec3 p = sim.footPositionWorld(f);
       if (cr.feet[f].inContact) {
         if (!wasInContact[f]) anchor[f] = p;
         sum.footDriftMax = std::max(sum.footDriftMax, (p - anchor[f]).head<2>().norm());

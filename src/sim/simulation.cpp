@@ -50,6 +50,65 @@ btQuaternion btQuat(const Mat3& R) {
 }
 Mat3 eigRot(const btQuaternion& q) { return eig(btMatrix3x3(q)); }
 
+// Pools sized for one robot on one ground: Bullet's default (4096 manifolds and algorithms) is zeroed page by
+// page when a world is built, which cost more than a second of trotting (tuning builds a world per run). A pool
+// that runs out falls back to the heap, so the size bounds cost, not behaviour; 512 is 30 times what a
+// quadruped on the step field uses (measured: 17 manifolds on flat ground).
+btDefaultCollisionConstructionInfo poolSizes() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 512;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 512;
+  return info;
+}
+
+// Bullet's broad phase cannot prune a pair with a plane (its box is infinite), so every link meets the ground's
+// narrow phase every step: a compound traversal and a support-point query per child shape, for 13 links of which
+// one or two touch. This callback skips such a pair when the link's broad-phase box (Bullet's bounds of the
+// shape, widened by gContactBreakingThreshold on every axis) lies wholly above the plane, so every point of the
+// shape is farther than the widening from it, hence farther than any of the pair's manifolds' breaking distance,
+// and those manifolds are empty. Bullet would then add no point and remove none (btConvexPlaneCollisionAlgorithm
+// adds one only closer than the breaking distance; perturbation is off in the default configuration; the
+// compound refreshes only manifolds that hold points), so skipping leaves the step bit for bit unchanged. Only
+// pairs processed once already (an algorithm exists) are skipped: the first pass creates every child algorithm
+// and its manifold in Bullet's own order.
+struct CullingDispatcher : btCollisionDispatcher {
+  explicit CullingDispatcher(btCollisionConfiguration* config) : btCollisionDispatcher(config) {
+    manifolds.reserve(64);  // a pair's manifolds, one per child shape: no heap call while stepping
+  }
+  btManifoldArray manifolds;
+};
+
+void cullingNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
+  if (pair.m_algorithm) {
+    const auto* o0 = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+    const auto* o1 = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+    const bool plane0 = o0->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
+    const bool plane1 = o1->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
+    if (plane0 != plane1) {
+      const btCollisionObject* planeObj = plane0 ? o0 : o1;
+      const btBroadphaseProxy* other = plane0 ? pair.m_pProxy1 : pair.m_pProxy0;
+      const auto* plane = static_cast<const btStaticPlaneShape*>(planeObj->getCollisionShape());
+      const btTransform& T = planeObj->getWorldTransform();
+      const btVector3 n = T.getBasis() * plane->getPlaneNormal();
+      const btScalar c = plane->getPlaneConstant() + n.dot(T.getOrigin());
+      // Lowest corner of the box along n.
+      btScalar lowest = -c;
+      for (int a = 0; a < 3; ++a) lowest += n[a] * (n[a] > 0 ? other->m_aabbMin[a] : other->m_aabbMax[a]);
+      const btScalar clearance = lowest + gContactBreakingThreshold * (btFabs(n[0]) + btFabs(n[1]) + btFabs(n[2]));
+      if (lowest > 0) {
+        btManifoldArray& manifolds = static_cast<CullingDispatcher&>(dispatcher).manifolds;
+        manifolds.resize(0);
+        pair.m_algorithm->getAllContactManifolds(manifolds);
+        bool skip = true;
+        for (int k = 0; k < manifolds.size() && skip; ++k)
+          skip = manifolds[k]->getNumContacts() == 0 && manifolds[k]->getContactBreakingThreshold() < clearance;
+        if (skip) return;
+      }
+    }
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
 // A splitmix64 hash: the terrain cell heights are a pure function of (seed, cell), independent of the order
 // of queries, so heightAt() and the Bullet shape agree and a seed names one terrain.
 double cellNoise(std::uint64_t seed, long long i, long long j) {
@@ -168,8 +227,8 @@ double Terrain::heightAt(double x, double y) const {
 // ---------------------------------------------------------------------------------------------------- impl
 
 struct Simulation::Impl {
-  btDefaultCollisionConfiguration collisionConfig;
-  btCollisionDispatcher dispatcher{&collisionConfig};
+  btDefaultCollisionConfiguration collisionConfig{poolSizes()};
+  CullingDispatcher dispatcher{&collisionConfig};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
@@ -220,6 +279,7 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
     throw InputError(config_.sourceFile, "stand_pose", "one value per joint");
 
   I.world = std::make_unique<btMultiBodyDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver, &I.collisionConfig);
+  if (options_.cullDistantPlanePairs) I.dispatcher.setNearCallback(cullingNearCallback);
   I.world->setGravity(btv(m.gravity));
   btContactSolverInfo& si = I.world->getSolverInfo();
   si.m_numIterations = options_.solverIterations;
@@ -648,6 +708,8 @@ void Simulation::readContacts() {
     I.footSlipping[k] = c.inContact && c.slipSpeed > options_.slipSpeedThreshold;
   }
 }
+
+Vec3 Simulation::footPositionWorld(int k) const { return framePositionWorld(model_, impl_->ws, config_.feet[k]); }
 
 double Simulation::maxFootPenetration() const {
   double pen = 0;

@@ -17,6 +17,7 @@
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 #include "support/bullet_inverse_dynamics.hpp"
 #include "support/temp_dir.hpp"
@@ -267,6 +268,46 @@ TEST(Simulation, DeterministicBitForBit) {
   }
   ASSERT_EQ(runs[0].size(), runs[1].size());
   EXPECT_EQ(std::memcmp(runs[0].data(), runs[1].data(), runs[0].size() * sizeof(double)), 0);
+}
+
+// Skipping the narrow phase of links far above a ground plane (SimOptions::cullDistantPlanePairs) must leave
+// the physics bit for bit as Bullet computes it without the skip: the trot at 3.6 m/s on flat ground, on a
+// slope and on the step field (whose catch plane is a plane too) until it falls on the rough ones (body parts
+// touch: contacts on links the skip had left out), and a drop onto the stand controller (every foot lands).
+TEST(Simulation, CullingDistantPlanePairsLeavesTheTrajectoryBitIdentical) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  for (const char* terrain : {"flat", "slope:0.03", "steps:0.02", "drop"}) {
+    SCOPED_TRACE(terrain);
+    const bool drop = std::string(terrain) == "drop";
+    std::vector<double> runs[2];
+    bool fell[2] = {false, false};
+    for (int cull = 0; cull < 2; ++cull) {
+      sim::SimOptions so;
+      so.cullDistantPlanePairs = cull == 1;
+      if (!drop) so.terrain = sim::Terrain::parse(terrain);
+      sim::Simulation sim(r.model, r.config, so);
+      std::unique_ptr<Controller> ctl;
+      if (drop) {
+        ctl = std::make_unique<StandController>(r.model, sim.config());
+      } else {
+        const ControllerContext ctx{r.model, sim.config(), 1000, kSrc + "/problems/params/hand.yaml", 3.6};
+        ctl = makeController("osc-closed", ctx);
+      }
+      sim::StartOptions start;
+      start.dropHeight = drop ? 0.1 : 0.0;
+      sim::startRun(sim, *ctl, sim::startState(sim, start));
+      sim::SimulateOptions opt;
+      opt.duration = drop ? 2 : 6;
+      opt.commandedSpeed = drop ? 0 : 3.6;
+      sim::Trajectory traj;
+      fell[cull] = sim::simulate(sim, *ctl, opt, &traj).fell;
+      runs[cull] = traj.data;
+    }
+    ASSERT_EQ(runs[0].size(), runs[1].size());
+    EXPECT_GT(runs[0].size(), 1000u);
+    EXPECT_EQ(fell[0], fell[1]);
+    EXPECT_EQ(std::memcmp(runs[0].data(), runs[1].data(), runs[0].size() * sizeof(double)), 0);
+  }
 }
 
 TEST(Simulation, SetStateIsExactAndRepeatable) {

@@ -55,6 +55,10 @@ struct SimOptions {
   bool warmStarting = true;
   double linkRadius = 0.02;            // m, capsules derived for links that carry no URDF collision
   double maxCoordinateVelocity = 1e3;  // rad/s or m/s, Bullet's clamp (default 100 would cut a fast swing)
+  // Skip Bullet's narrow phase for a robot link against a ground plane while no point of the link can be within
+  // contact distance of it and the pair holds no contact point: the step then does exactly what it would have
+  // done (trajectories bit-identical, tests/sim/simulation_test.cpp), at a fraction of the collision cost.
+  bool cullDistantPlanePairs = true;
 };
 
 class Simulation {
@@ -89,6 +93,9 @@ class Simulation {
   const SimOptions& options() const { return options_; }
   // Foot penetration into the ground (m, >= 0), largest over feet, of the current state.
   double maxFootPenetration() const;
+  // Foot k's centre (RobotConfig::feet order) in the world, of the current state: the kinematics of state() that
+  // the step computed already, so a caller need not compute them again.
+  Vec3 footPositionWorld(int k) const;
   // Terrain height under a world point (0 without ground on flat).
   double groundHeight(double x, double y) const;
 
