@@ -282,7 +282,7 @@ void readSimulation(const Reader& r, const YAML::Node& n, Problem& p) {
 const std::vector<std::string>& algorithmNames() {
   static const std::vector<std::string> n = {"GN_CRS2_LM",    "GN_ISRES",         "GN_ESCH",   "GN_DIRECT_L",
                                              "GN_DIRECT",     "GN_DIRECT_L_RAND", "LN_BOBYQA", "LN_SBPLX",
-                                             "LN_NELDERMEAD", "LN_COBYLA",        "LN_PRAXIS"};
+                                             "LN_NELDERMEAD", "LN_COBYLA",        "LN_PRAXIS", "ES_ONE_PLUS_ONE"};
   return n;
 }
 

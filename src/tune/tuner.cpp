@@ -11,6 +11,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
+#include "gaittune/tune/one_plus_one_es.hpp"
 #include "gaittune/tune/param_space.hpp"
 #include "gaittune/tune/study_store.hpp"
 
@@ -239,6 +240,32 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         share = (budget - st.calls) / left;
       }
       if (share < 1) continue;
+      std::vector<double> x = st.best.unit.empty() ? uStart : st.best.unit;
+      if (restart) {
+        for (double& v : x) {
+          const double r = static_cast<double>(splitmix(rng) >> 11) * 0x1.0p-53;
+          v = std::clamp(v + os.initialStep * (2 * r - 1), 0.0, 1.0);
+        }
+      }
+      algorithm = restart ? name + " restart " + std::to_string(run - chain + 1) : name;
+      const int before = st.calls;
+      if (name == kOnePlusOneEs) {
+        // gaittune's own search (one_plus_one_es.hpp): the same callback, budget and seed scheme as NLopt's.
+        EsOptions eo;
+        eo.maxCalls = share;
+        eo.initialStep = os.initialStep;
+        eo.seed = os.seed + 7919ULL * stage + 104729ULL * run;
+        std::string result = "MAXEVAL_REACHED";
+        try {
+          const EsSummary es = minimiseOnePlusOneEs(f, x, eo);
+          result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
+        } catch (const nlopt::forced_stop&) {
+          result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
+          if (stop == Stop::Budget) stop = Stop::None;
+        }
+        st.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(st.calls - before) + " calls)");
+        continue;
+      }
       nlopt::opt o(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str())), static_cast<unsigned>(n));
       o.set_lower_bounds(std::vector<double>(n, 0.0));
       o.set_upper_bounds(std::vector<double>(n, 1.0));
@@ -261,22 +288,13 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       if (os.ftolRel > 0) o.set_ftol_rel(os.ftolRel);
       if (os.ftolAbs > 0) o.set_ftol_abs(os.ftolAbs);
       if (os.population > 0) o.set_population(static_cast<unsigned>(os.population));
-      std::vector<double> x = st.best.unit.empty() ? uStart : st.best.unit;
-      if (restart) {
-        for (double& v : x) {
-          const double r = static_cast<double>(splitmix(rng) >> 11) * 0x1.0p-53;
-          v = std::clamp(v + os.initialStep * (2 * r - 1), 0.0, 1.0);
-        }
-      }
       if (name.rfind("LN_", 0) == 0) {
         // Steps that stay inside the box (BOBYQA refuses a step beyond half a range).
         std::vector<double> dx(n);
         for (int i = 0; i < n; ++i) dx[i] = std::min(os.initialStep, 0.5);
         o.set_initial_step(dx);
       }
-      algorithm = restart ? name + " restart " + std::to_string(run - chain + 1) : name;
       nlopt::srand(static_cast<unsigned long>(os.seed + 7919ULL * stage + 104729ULL * run));
-      const int before = st.calls;
       std::string result;
       try {
         double fx = 0;

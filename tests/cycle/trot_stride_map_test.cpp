@@ -173,6 +173,31 @@ TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDo
   EXPECT_GT(c.cycleScore, 1.5);
 }
 
+// trot-3.6-stable.yaml: a stable cycle at the commanded 3.6 m/s (issue 12, problems/README.md "A stable cycle at
+// 3.6 m/s"). The quick analysis (the tuning hook's) converges onto it at the command within 0.05 m/s, so a search
+// scored by the hook sees it as stable; the full analysis finds the fixed point, which reproduces, and a
+// perturbation decays per stride at the rate its largest multiplier predicts (a measurement independent of the
+// Jacobian).
+TEST(TrotCycle, StableThreePointSixTrotRunsAtTheCommandAndDecaysAsItsMultipliersPredict) {
+  const ControllerParams p = params("trot-3.6-stable.yaml");
+  const CycleAnalysis q =
+      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  ASSERT_TRUE(q.cycle) << q.verdict;
+  EXPECT_TRUE(q.converging) << q.verdict;
+  EXPECT_LT(q.cycleScore, 0.9);
+  EXPECT_NEAR(q.settledSpeed, 3.6, 0.05);
+  CycleAnalysisOptions full;
+  full.orbit = false;
+  full.decayStrides = 8;
+  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, full);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_TRUE(a.stable) << a.verdict;
+  EXPECT_TRUE(a.reproduces) << a.verdict;
+  EXPECT_LT(a.floquet.maxMagnitude, 0.9);
+  EXPECT_NEAR(a.decayRateMeasured, a.floquet.maxMagnitude, 0.02);
+  EXPECT_NEAR(a.settledSpeed, 3.6, 0.05);
+}
+
 // The stable cycle of hand_pinned.yaml has a small basin: with step.k_height 320.3 instead of 320.2896 the fixed
 // point and its multipliers barely move (the full analysis: stable, reproduces, max |lambda| as the quick analysis
 // of the pinned point measures it), but the quick analysis's 30 strides from the 8 s settled point do not converge,

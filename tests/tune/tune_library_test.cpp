@@ -225,6 +225,47 @@ TEST(Tuner, GainScheduleWarmStartsEachSpeedFromTheNeighbour) {
   EXPECT_EQ(s.stages[1].best.runs[0].context.commandedSpeed, 1.0);
 }
 
+// optimizer.algorithm ES_ONE_PLUS_ONE runs through the same callback as NLopt's: it moves from the start, stays
+// within its budget, and a study stopped part-way and resumed with the full budget follows the same path to the
+// same best as an uninterrupted one (the stored calls return their stored values, the ES's draws are seeded).
+TEST(Tuner, OnePlusOneEsResumedFollowsTheUninterruptedPath) {
+  auto problem = [](int budget) {
+    Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: ES_ONE_PLUS_ONE"},
+                                              {"duration_s: 1.5", "duration_s: 0.6"},
+                                              {"warmup_s: 0.5", "warmup_s: 0.2"}}),
+                             "/tmp/tiny.yaml");
+    p.optimizer.maxEvaluations = budget;  // as `tune --budget` (the problem's hash does not include it)
+    return p;
+  };
+  TuneOptions o;
+  o.threads = 1;
+  o.studyPath = freshDir("es_whole") + "/study.sqlite";
+  const TuneSummary whole = tune(problem(8), o);
+  ASSERT_EQ(whole.stages.size(), 1u);
+  const StageResult& w = whole.stages[0];
+  EXPECT_EQ(w.calls, 8);
+  ASSERT_EQ(w.algorithmResults.size(), 1u);
+  EXPECT_EQ(w.algorithmResults[0].rfind("ES_ONE_PLUS_ONE: MAXEVAL_REACHED", 0), 0u) << w.algorithmResults[0];
+  int moved = 0;
+  for (const CallRecord& c : w.log) moved += c.values != w.log[0].values;
+  EXPECT_GE(moved, 6) << "the ES probes new points (the first call after the start is the initial point itself)";
+  o.studyPath = freshDir("es_part") + "/study.sqlite";
+  const TuneSummary part = tune(problem(4), o);
+  EXPECT_EQ(part.stages[0].calls, 4);
+  o.resume = true;
+  const TuneSummary resumed = tune(problem(8), o);
+  ASSERT_EQ(resumed.stages.size(), 1u);
+  const StageResult& r = resumed.stages[0];
+  EXPECT_EQ(resumed.cached, 4);
+  EXPECT_EQ(resumed.simulated, 4);
+  ASSERT_EQ(r.log.size(), w.log.size());
+  for (size_t i = 0; i < r.log.size(); ++i) {
+    EXPECT_EQ(r.log[i].values, w.log[i].values) << "call " << i + 1;
+    EXPECT_EQ(r.log[i].objective, w.log[i].objective) << "call " << i + 1;
+  }
+  EXPECT_EQ(r.best.values, w.best.values);
+}
+
 TEST(StudyStore, RefusesAStudyOfAnotherProblemOrOtherCode) {
   const std::string path = freshDir("guard") + "/study.sqlite";
   { StudyStore s(path, {{"problem_hash", "p1"}, {"code_hash", "c1"}}); }

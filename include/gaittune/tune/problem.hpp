@@ -112,7 +112,7 @@ Problem parseProblem(const std::string& text, const std::string& path);
 // 64-bit FNV-1a of a text, as 16 hex digits (provenance; not cryptographic).
 std::string textHash(const std::string& text);
 
-// NLopt algorithm names accepted in optimizer.algorithm.
+// Algorithm names accepted in optimizer.algorithm: NLopt's, and ES_ONE_PLUS_ONE (one_plus_one_es.hpp).
 const std::vector<std::string>& algorithmNames();
 
 }  // namespace gaittune::tune

@@ -1,0 +1,52 @@
+// A (1+1) evolution strategy on the unit box: gaittune's own search beside NLopt's (optimizer.algorithm
+// ES_ONE_PLUS_ONE). Each call perturbs a few coordinates of the current point by a Gaussian step, keeps the
+// candidate when it is no worse (ties accepted, so the search drifts across flat regions), and adapts the step
+// by the success rule in its per-call form (Kern et al. 2004, "Learning probability distributions in continuous
+// evolutionary algorithms", Sec. 3.1: x grow on success, x shrink on failure; with 1.2 and 0.95 the step holds
+// still at a success rate of ln(1/0.95) / ln(1.2 / 0.95) = 0.22, Rechenberg's one fifth).
+//
+// Why it is here: the trot's objective is piecewise (a cycle score that jumps above 1 when the strides stop
+// converging, fall penalties), and the stable cycles at 3.6 m/s have small basins (problems/README.md, issue 12).
+// NLopt's local algorithms build simplices or models from a few points and stall on such plateaus and cliffs; its
+// global ones (CRS2, ISRES, ESCH, DIRECT) spend their budget spread over the box. No Debian package carries an ES
+// or CMA-ES library for C++. A few coordinates at a time keeps each probe near the last success, where the
+// basin is.
+//
+// Determinism: the random draws come from a splitmix64 stream seeded by EsOptions::seed, and the Gaussian from
+// Box-Muller on it, so a seed gives the same path on every platform and a resumed study (whose stored calls
+// return their stored values) follows the same path as an uninterrupted one.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace gaittune::tune {
+
+// Its name in optimizer.algorithm.
+inline constexpr const char* kOnePlusOneEs = "ES_ONE_PLUS_ONE";
+
+struct EsOptions {
+  int maxCalls = 100;         // objective calls, the first (the start point) included
+  double initialStep = 0.04;  // standard deviation of a coordinate's step, in units of the box
+  double minStep = 0.005;     // floor and ceiling of the adapted step
+  double maxStep = 0.3;
+  double grow = 1.2;     // step factor after a success
+  double shrink = 0.95;  // after a failure
+  int coordinates = 5;   // coordinates perturbed per call (all when >= the dimension)
+  std::uint64_t seed = 1;
+};
+
+struct EsSummary {
+  std::vector<double> best;  // the current point at the end (the best, since ties and successes replace it)
+  double bestValue = 0;
+  int calls = 0, successes = 0;
+  double finalStep = 0;
+};
+
+// Minimises f over [0, 1]^n from x0 (clamped into the box). f may throw to stop the search: the exception
+// propagates, and what f saw so far is all there is (the tuner keeps its own best through its callback).
+EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0,
+                               const EsOptions& options);
+
+}  // namespace gaittune::tune
