@@ -3,13 +3,14 @@
 // converges within the tolerance, one 1 m/s off converges by contraction); an affine map contracting by 0.9 per
 // stride converges by the contraction rule, one contracting by 0.97 (0.97^24 = 0.48 > 0.3) does not and scores
 // 1 + 0.25 log10(1 + rho / 0.01) > 1, as does every start of a chaotic map (the logistic map at r = 4, whose local
-// |f'| is < 1 on part of its band); an unstable fixed point scores its multiplier (> 1); a stride that fails
-// scores NaN.
+// |f'| is < 1 on part of its band) and iterates that contract towards an invariant circle; an unstable fixed point
+// scores its multiplier (> 1); a stride that fails scores NaN.
 #include "gaittune/cycle/cycle_score.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -109,17 +110,21 @@ TEST(CycleScore, StartOffAStableCycleConvergesAndScoresItsMultiplier) {
     EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
     EXPECT_NEAR(cs.score, std::max(cf.e, cf.rho), 2e-4);
   }
-  // 1 m/s off in forward speed, the slower mode (0.855 per stride, 0.855^24 = 0.023): the last window is still far
-  // above the tolerance but has contracted well below 0.3 of the first.
+  // 1 m/s off in forward speed, the slower mode (0.855 per stride, 0.855^24 = 0.023): after 30 strides the last
+  // window is still above the tolerance but has contracted well below 0.3 of the first, so the iteration goes on,
+  // 12 strides at a time (each contracting by 0.855^12 = 0.15 < sqrt(0.3)), until it is within the tolerance.
   {
     const Eigen::Vector2d x0(cf.hStar, map.ut + 1.0);
     const CycleScore cs = quickCycleScore(map, x0);
     ASSERT_TRUE(cs.ok) << cs.message;
-    const std::vector<double> d = distances(map, x0, o.strides);
-    EXPECT_NEAR(cs.iterates.rho, windowMax(d, o.strides - o.window, o.window), 1e-12 * cs.iterates.rho);
+    const std::vector<double> d30 = distances(map, x0, o.strides);
+    EXPECT_GT(windowMax(d30, o.strides - o.window, o.window), o.periodicTolerance);
+    EXPECT_EQ(cs.iterates.strides, o.strides + (o.strides - o.window) / 2);
+    const std::vector<double> d = distances(map, x0, cs.iterates.strides);
+    EXPECT_NEAR(cs.iterates.rho, windowMax(d, cs.iterates.strides - o.window, o.window), 1e-12);
     EXPECT_NEAR(cs.iterates.rhoFirst, (1 - cf.rho) * 1.0 / 0.01, 0.02 * cs.iterates.rhoFirst);
-    EXPECT_GT(cs.iterates.rho, o.periodicTolerance);
-    EXPECT_NEAR(cs.iterates.rho / cs.iterates.rhoFirst, std::pow(cf.rho, o.strides - o.window), 0.02);
+    EXPECT_LE(cs.iterates.rho, o.periodicTolerance);
+    EXPECT_NEAR(cs.iterates.rho / cs.iterates.rhoFirst, std::pow(cf.rho, cs.iterates.strides - o.window), 0.02);
     EXPECT_TRUE(cs.iterates.converging);
     EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
     EXPECT_NEAR(cs.score, std::max(cf.e, cf.rho), 2e-4);  // u - u_t = 0.855^30 m/s = 9 mm/s, u's map is linear
@@ -127,7 +132,9 @@ TEST(CycleScore, StartOffAStableCycleConvergesAndScoresItsMultiplier) {
 }
 
 TEST(CycleScore, ContractionRuleSeparatesFastAndSlowConvergence) {
-  // x -> a (x - c) + c: d_k = |a|^(k-1) d_1 exactly, so rho / rhoFirst = |a|^(N - W).
+  // x -> a (x - c) + c: d_k = |a|^(k-1) d_1 exactly, so after n strides rho / rhoFirst = |a|^(n - W). Contracting
+  // fast enough (|a|^12 <= sqrt(0.3) per half), the iteration goes on 12 strides at a time from N = 30 until rho is
+  // within the tolerance: n is the first 30 + 12 m with |a|^(n - W) d_1 <= 0.05.
   const CycleScoreOptions o;
   for (double a : {0.9, -0.9, 0.97}) {
     AffineMap map;
@@ -136,20 +143,72 @@ TEST(CycleScore, ContractionRuleSeparatesFastAndSlowConvergence) {
     const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(1, 0.2 + 10.0);  // d_1 = (1 - a) 10 / 0.5
     const CycleScore cs = quickCycleScore(map, x0);
     ASSERT_TRUE(cs.ok) << cs.message;
+    const double d1 = std::abs(1 - a) * 10 / 0.5;
     const double ratio = std::pow(std::abs(a), o.strides - o.window);
-    EXPECT_NEAR(cs.iterates.rhoFirst, std::abs(1 - a) * 10 / 0.5, 1e-9) << a;
-    EXPECT_NEAR(cs.iterates.rho, ratio * cs.iterates.rhoFirst, 1e-9) << a;
-    EXPECT_GT(cs.iterates.rho, o.periodicTolerance) << a;  // only the contraction rule can accept it
+    EXPECT_NEAR(cs.iterates.rhoFirst, d1, 1e-9) << a;
+    EXPECT_GT(ratio * d1, o.periodicTolerance) << a;  // after 30 strides only the contraction rule can accept it
     EXPECT_NEAR(cs.floquet.maxMagnitude, std::abs(a), 1e-9);
     if (ratio <= o.contraction) {  // 0.9^24 = 0.080
+      int n = o.strides;
+      while (std::pow(std::abs(a), n - o.window) * d1 > o.periodicTolerance) n += (o.strides - o.window) / 2;
+      EXPECT_EQ(cs.iterates.strides, n) << a;  // 42 for 0.9 (d_1 2), 78 for -0.9 (d_1 38)
+      EXPECT_NEAR(cs.iterates.rho, std::pow(std::abs(a), n - o.window) * d1, 1e-9) << a;
       EXPECT_TRUE(cs.iterates.converging) << a;
       EXPECT_EQ(cs.score, cs.floquet.maxMagnitude);
     } else {  // 0.97^24 = 0.48: too slow to tell from a band; conservative
+      EXPECT_EQ(cs.iterates.strides, o.strides);
+      EXPECT_NEAR(cs.iterates.rho, ratio * d1, 1e-9) << a;
       EXPECT_FALSE(cs.iterates.converging) << a;
       EXPECT_NEAR(cs.score, bandScore(cs.iterates.rho), 1e-12);
       EXPECT_GT(cs.score, 1.0);
     }
   }
+}
+
+// x -> R(2 rad) x (1 + 0.92 (|x| - 1)) / |x| in the plane: the radius approaches 1 by 0.92 per stride while the
+// point turns by 2 rad, so there is no fixed point near the iterates, only an invariant circle. From radius 10 the
+// stride-to-stride distances (proportional to the radius) contract by about 0.46 and 0.52 over the two halves of 30
+// strides, which passes the two-halves rule, and the local max |lambda| at x_30 (radius 2.2: the tangential factor
+// (1 + 0.92 (r - 1)) / r = 0.955) is < 1; the next 12 strides contract by only 0.65 (the radius stalls at 1), so the
+// score is the band's, > 1.
+TEST(CycleScore, IteratesApproachingAnInvariantCircleDoNotScoreAsACycle) {
+  class CircleMap final : public StrideMap {
+   public:
+    int dimension() const override { return 2; }
+    std::vector<std::string> names() const override { return {"x", "y"}; }
+    Eigen::VectorXd scale() const override { return Eigen::VectorXd::Ones(2); }
+    StrideStep apply(const Eigen::VectorXd& x) const override {
+      const double r = x.norm(), f = (1 + 0.92 * (r - 1)) / r;
+      StrideStep s;
+      s.ok = true;
+      s.x = Eigen::Rotation2Dd(2.0).toRotationMatrix() * x * f;
+      s.duration = 1;
+      return s;
+    }
+  } map;
+  const CycleScoreOptions o;
+  const Eigen::Vector2d x0(10, 0);
+  const std::vector<double> d = distances(map, x0, o.strides + 12);
+  const double first = windowMax(d, 0, 6), mid = windowMax(d, 12, 6), last = windowMax(d, 24, 6),
+               next = windowMax(d, 36, 6);
+  ASSERT_LT(mid, std::sqrt(o.contraction) * first);  // the case: both halves of 30 strides contract
+  ASSERT_LT(last, std::sqrt(o.contraction) * mid);
+  ASSERT_GT(last, o.periodicTolerance);
+  ASSERT_GT(next, std::sqrt(o.contraction) * last);  // and the next 12 do not
+  const CycleScore cs = quickCycleScore(map, x0);
+  ASSERT_TRUE(cs.ok) << cs.message;
+  EXPECT_EQ(cs.iterates.strides, o.strides + 12);
+  EXPECT_FALSE(cs.iterates.converging);
+  EXPECT_NEAR(cs.iterates.rho, next, 1e-12);
+  EXPECT_NEAR(cs.score, bandScore(next), 1e-12);
+  EXPECT_GT(cs.score, 1.0);
+  // What the 30-stride rule would have scored: the local multiplier at x_30, below 1.
+  CycleScoreOptions thirty;
+  thirty.maxStrides = o.strides;
+  const CycleScore old = quickCycleScore(map, x0, thirty);
+  ASSERT_TRUE(old.ok) << old.message;
+  EXPECT_TRUE(old.iterates.converging);
+  EXPECT_LT(old.score, 1.0);
 }
 
 TEST(CycleScore, ChaoticMapNeverScoresBelowOneWhereTheLocalMultiplierDoes) {

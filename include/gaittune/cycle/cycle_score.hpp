@@ -7,7 +7,9 @@
 // |S^-1 (x_k - x_{k-1})| (Euclidean), k = 1..N; W the window; rhoFirst = max of d_1..d_W, rho = max of
 // d_{N-W+1}..d_N (the last W strides), rhoMid the same over the middle W; converging iff rho <= periodicTolerance
 // (already periodic) or each half contracts, rhoMid <= sqrt(contraction) rhoFirst and rho <= sqrt(contraction)
-// rhoMid (still approaching, but contracting); J the local Jacobian at x_N (central
+// rhoMid (still approaching, but contracting), and then, while rho is above the tolerance, every further (N - W)/2
+// strides (up to maxStrides in all) contract rho by sqrt(contraction) again (rhoMid and rho become the window
+// before and the last window; N the strides done); J the local Jacobian at x_N (central
 // differences, step stepFraction * s, jump-aware: fixed_point.hpp), lambda its eigenvalues. Score = max |lambda|
 // if converging, 1 + 0.25 log10(1 + rho / 0.01) if not (rho of the last window).
 //
@@ -20,7 +22,9 @@
 // 0.888, yet its settled point stays about 2 scaled units from x*, rho 3.4 after 10 s of settling, 2.3 after 30 s).
 // Iterated by the map itself it contracts: with max |lambda| <= 0.95 the last window's distances are
 // 0.95^(N - W) = 0.29 (N = 30, W = 6) of the first's or less (0.54 per half), so contraction = 0.3 accepts it, and x_N
-// is close enough to x* for its local max |lambda| to be the cycle's margin. The non-converging score never satisfies
+// is close enough to x* for its local max |lambda| to be the cycle's margin. Iterates that approach an invariant
+// circle around an unstable x* (a complex pair just outside the unit circle) contract too while far from it, then
+// stall at its size: hence the further halves (cycle_score.cpp). The non-converging score never satisfies
 // max_multiplier <= 1 and still ranks less chaotic trots better (a slope for the optimiser).
 #pragma once
 
@@ -38,6 +42,7 @@ struct CycleScoreOptions {
   int window = 6;                   // W (clamped to N)
   double periodicTolerance = 0.05;  // converging if rho <= this (scaled, Euclidean) ...
   double contraction = 0.3;         // ... or if rho <= contraction * rhoFirst
+  int maxStrides = 120;             // contracting but rho above the tolerance: iterate on, up to this many in all
   double stepFraction = 1e-3;       // the Jacobian's step (fraction of each scale)
 };
 
