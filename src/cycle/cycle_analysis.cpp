@@ -193,9 +193,15 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
             " s");
       };
     // The iterates from the settled point (a few dozen strides, against Ceres' hundreds): do they converge?
-    keepIterates(iterateStrides(*map, a.start, so));
+    const StrideIterates it = iterateStrides(*map, a.start, so);
+    keepIterates(it);
     say(iteratesText());
-    fp = findFixedPoint(*map, a.start, fo);
+    // Converging iterates end near x*: Ceres starts there. From the settled point itself (a few scaled units away,
+    // the free-running settling trot is not synchronised with TOF) it can stall at, or find, another fixed point:
+    // a 3.6 m/s trot of issue 12 converged from its 10 s settled point to rho 0.0067 while Ceres from that point
+    // stalled at residual 0.012 near an unstable point (max |lambda| 1.76); from x_30 it finds the stable cycle the
+    // iterates converge to (max |lambda| 0.855, decay measured 0.856), in 9 s instead of 23.
+    fp = findFixedPoint(*map, it.converging ? it.last : a.start, fo);
   }
   if (!fp.ok) {
     a.verdict = "no stable cycle: the stride map has no usable fixed point (" + fp.message + ")";

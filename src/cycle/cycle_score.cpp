@@ -46,17 +46,21 @@ StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, c
   const double half = std::sqrt(o.contraction);
   out.converging = out.failure.empty() && (out.rho <= o.periodicTolerance ||
                                            (out.rhoMid <= half * out.rhoFirst && out.rho <= half * out.rhoMid));
-  // Contracting but not yet within the tolerance: go on, a half (N - W)/2 strides at a time, each of which must
-  // contract by sqrt(contraction) again, until rho is within the tolerance or maxStrides are done. Why: iterates
-  // that approach an invariant circle (a complex pair just outside the unit circle, whose growth saturates into a
-  // band) contract while they are far from it and stall at the band's size; the 3.6 m/s trot the tool's ES found
-  // from hand_pinned.yaml contracted 8.98 -> 3.41 -> 1.50 over 30 strides and stalls there (the full analysis: max
-  // |lambda| 1.011 at x*, complex, in the knee actuators), and its local multiplier at x_30, 0.818, said nothing
-  // about x*. A stable cycle whose distances contract by sqrt(contraction) per half keeps doing so.
+  // Contracting but not yet within the tolerance: go on, (N - W)/2 strides at a time, until rho is within the
+  // tolerance (converging), or a stretch contracts rho by less than `stall` or maxStrides are done above the
+  // tolerance (not converging). Why: iterates that approach an invariant circle (a complex pair just outside the
+  // unit circle, whose growth saturates into a band) contract while they are far from it and stall at the band's
+  // size; the 3.6 m/s trot the tool's ES found from hand_pinned.yaml contracted 8.98 -> 3.41 -> 1.50 over 30 strides
+  // and stalls there (the full analysis: max |lambda| 1.011 at x*, complex, in the knee actuators), and its local
+  // multiplier at x_30, 0.818, said nothing about x*. A stable cycle reaches the tolerance, however slowly its last
+  // mode contracts once the first halves have (a tiny.yaml trot: rho 0.10 after 30 strides, its slow mode 0.969).
   const int step = std::max(1, (o.strides - out.window) / 2);
-  while (out.converging && out.rho > o.periodicTolerance && out.strides + step <= o.maxStrides) {
-    int done = 0;
-    for (; done < step; ++done) {
+  while (out.converging && out.rho > o.periodicTolerance) {
+    if (out.strides + step > o.maxStrides) {
+      out.converging = false;
+      break;
+    }
+    for (int done = 0; done < step; ++done) {
       const StrideStep st = map.apply(out.last);
       if (!st.ok) {
         out.failure = "stride " + std::to_string(out.strides + done + 1) + " failed (" + st.message + ")";
@@ -65,11 +69,11 @@ StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, c
       d.push_back((st.x - out.last).cwiseQuotient(s).norm());
       out.last = st.x;
     }
-    out.strides += done;
+    out.strides = static_cast<int>(d.size());
     const double previous = out.rho;
     out.rhoMid = previous;
     out.rho = *std::max_element(d.end() - out.window, d.end());
-    out.converging = out.failure.empty() && (out.rho <= o.periodicTolerance || out.rho <= half * previous);
+    if (!out.failure.empty() || (out.rho > o.periodicTolerance && out.rho > o.stall * previous)) out.converging = false;
   }
   return out;
 }

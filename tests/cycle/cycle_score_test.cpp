@@ -168,9 +168,10 @@ TEST(CycleScore, ContractionRuleSeparatesFastAndSlowConvergence) {
 // x -> R(2 rad) x (1 + 0.92 (|x| - 1)) / |x| in the plane: the radius approaches 1 by 0.92 per stride while the
 // point turns by 2 rad, so there is no fixed point near the iterates, only an invariant circle. From radius 10 the
 // stride-to-stride distances (proportional to the radius) contract by about 0.46 and 0.52 over the two halves of 30
-// strides, which passes the two-halves rule, and the local max |lambda| at x_30 (radius 2.2: the tangential factor
-// (1 + 0.92 (r - 1)) / r = 0.955) is < 1; the next 12 strides contract by only 0.65 (the radius stalls at 1), so the
-// score is the band's, > 1.
+// strides, which passes the two-halves rule, and the map's local max |lambda| at x_30 (the tangential factor
+// (1 + 0.92 (r - 1)) / r at r = 2.1) is < 1; but the distances then level off at the circle's chord (2 sin 1 =
+// 1.68), far above the tolerance, so the further strides stop when a stretch of 12 contracts them by less than 0.95,
+// and the score is the band's, > 1.
 TEST(CycleScore, IteratesApproachingAnInvariantCircleDoNotScoreAsACycle) {
   class CircleMap final : public StrideMap {
    public:
@@ -188,27 +189,54 @@ TEST(CycleScore, IteratesApproachingAnInvariantCircleDoNotScoreAsACycle) {
   } map;
   const CycleScoreOptions o;
   const Eigen::Vector2d x0(10, 0);
-  const std::vector<double> d = distances(map, x0, o.strides + 12);
-  const double first = windowMax(d, 0, 6), mid = windowMax(d, 12, 6), last = windowMax(d, 24, 6),
-               next = windowMax(d, 36, 6);
-  ASSERT_LT(mid, std::sqrt(o.contraction) * first);  // the case: both halves of 30 strides contract
-  ASSERT_LT(last, std::sqrt(o.contraction) * mid);
-  ASSERT_GT(last, o.periodicTolerance);
-  ASSERT_GT(next, std::sqrt(o.contraction) * last);  // and the next 12 do not
+  const std::vector<double> d = distances(map, x0, o.maxStrides);
+  ASSERT_LT(windowMax(d, 12, 6), std::sqrt(o.contraction) * windowMax(d, 0, 6));   // the case: both halves of 30
+  ASSERT_LT(windowMax(d, 24, 6), std::sqrt(o.contraction) * windowMax(d, 12, 6));  // strides contract
+  const double r30 = 1 + 9 * std::pow(0.92, 30);
+  ASSERT_LT((1 + 0.92 * (r30 - 1)) / r30, 1.0);  // and the local multipliers at x_30 are inside the unit circle
+  // Where the further strides stop: the first stretch of 12 that contracts the last window by less than 0.95.
+  int n = o.strides;
+  double rho = windowMax(d, n - 6, 6), next = windowMax(d, n + 6, 6);
+  while (next <= o.stall * rho) {
+    n += 12;
+    rho = next;
+    next = windowMax(d, n + 6, 6);
+  }
+  n += 12;
+  ASSERT_LE(n, o.maxStrides);
+  ASSERT_GT(next, 1.0);
   const CycleScore cs = quickCycleScore(map, x0);
   ASSERT_TRUE(cs.ok) << cs.message;
-  EXPECT_EQ(cs.iterates.strides, o.strides + 12);
+  EXPECT_EQ(cs.iterates.strides, n);
   EXPECT_FALSE(cs.iterates.converging);
   EXPECT_NEAR(cs.iterates.rho, next, 1e-12);
   EXPECT_NEAR(cs.score, bandScore(next), 1e-12);
   EXPECT_GT(cs.score, 1.0);
-  // What the 30-stride rule would have scored: the local multiplier at x_30, below 1.
-  CycleScoreOptions thirty;
-  thirty.maxStrides = o.strides;
-  const CycleScore old = quickCycleScore(map, x0, thirty);
-  ASSERT_TRUE(old.ok) << old.message;
-  EXPECT_TRUE(old.iterates.converging);
-  EXPECT_LT(old.score, 1.0);
+}
+
+// A stable fixed point whose slow mode contracts by 0.97 per stride (0.97^12 = 0.69 per stretch, which the
+// two-halves rule alone would not accept), behind a faster transient (0.7 per stride) that makes the two halves of
+// the first 30 strides pass: the further strides go on until rho is within the tolerance, and the score is the
+// slow multiplier.
+TEST(CycleScore, SlowModeAfterAFastTransientIsIteratedToTheTolerance) {
+  AffineMap map;
+  map.A = Eigen::Matrix2d{{0.7, 0}, {0, 0.97}};
+  map.c = Eigen::Vector2d(0.2, -0.1);
+  const Eigen::Vector2d x0(0.2 + 20, -0.1 + 3);  // scale 0.5: the fast part of d_1 12, the slow 0.18
+  const CycleScoreOptions o;
+  const CycleScore cs = quickCycleScore(map, x0);
+  ASSERT_TRUE(cs.ok) << cs.message;
+  const std::vector<double> d = distances(map, x0, o.maxStrides);
+  const double half = std::sqrt(o.contraction);
+  ASSERT_LT(windowMax(d, 12, 6), half * windowMax(d, 0, 6));  // the two halves of 30 strides pass
+  ASSERT_LT(windowMax(d, 24, 6), half * windowMax(d, 12, 6));
+  ASSERT_GT(windowMax(d, 24, 6), o.periodicTolerance);  // not within the tolerance after 30 strides
+  int n = o.strides;
+  while (windowMax(d, n - 6, 6) > o.periodicTolerance) n += 12;
+  EXPECT_EQ(cs.iterates.strides, n);
+  EXPECT_TRUE(cs.iterates.converging);
+  EXPECT_LE(cs.iterates.rho, o.periodicTolerance);
+  EXPECT_NEAR(cs.score, 0.97, 1e-9);
 }
 
 TEST(CycleScore, ChaoticMapNeverScoresBelowOneWhereTheLocalMultiplierDoes) {

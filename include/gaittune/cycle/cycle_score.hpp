@@ -7,9 +7,9 @@
 // |S^-1 (x_k - x_{k-1})| (Euclidean), k = 1..N; W the window; rhoFirst = max of d_1..d_W, rho = max of
 // d_{N-W+1}..d_N (the last W strides), rhoMid the same over the middle W; converging iff rho <= periodicTolerance
 // (already periodic) or each half contracts, rhoMid <= sqrt(contraction) rhoFirst and rho <= sqrt(contraction)
-// rhoMid (still approaching, but contracting), and then, while rho is above the tolerance, every further (N - W)/2
-// strides (up to maxStrides in all) contract rho by sqrt(contraction) again (rhoMid and rho become the window
-// before and the last window; N the strides done); J the local Jacobian at x_N (central
+// rhoMid (still approaching, but contracting) and, if rho is still above the tolerance, then reaches it within
+// maxStrides strides, iterated (N - W)/2 at a time, each stretch contracting rho by at least `stall` (rhoMid and rho
+// become the window before and the last window; N the strides done); J the local Jacobian at x_N (central
 // differences, step stepFraction * s, jump-aware: fixed_point.hpp), lambda its eigenvalues. Score = max |lambda|
 // if converging, 1 + 0.25 log10(1 + rho / 0.01) if not (rho of the last window).
 //
@@ -24,7 +24,7 @@
 // 0.95^(N - W) = 0.29 (N = 30, W = 6) of the first's or less (0.54 per half), so contraction = 0.3 accepts it, and x_N
 // is close enough to x* for its local max |lambda| to be the cycle's margin. Iterates that approach an invariant
 // circle around an unstable x* (a complex pair just outside the unit circle) contract too while far from it, then
-// stall at its size: hence the further halves (cycle_score.cpp). The non-converging score never satisfies
+// stall at its size: hence the further strides (cycle_score.cpp). The non-converging score never satisfies
 // max_multiplier <= 1 and still ranks less chaotic trots better (a slope for the optimiser).
 #pragma once
 
@@ -42,7 +42,8 @@ struct CycleScoreOptions {
   int window = 6;                   // W (clamped to N)
   double periodicTolerance = 0.05;  // converging if rho <= this (scaled, Euclidean) ...
   double contraction = 0.3;         // ... or if rho <= contraction * rhoFirst
-  int maxStrides = 120;             // contracting but rho above the tolerance: iterate on, up to this many in all
+  int maxStrides = 120;             // contracting but rho above the tolerance: iterate on, up to this many in all,
+  double stall = 0.95;              // while each (N - W)/2 strides contract rho by at least this factor
   double stepFraction = 1e-3;       // the Jacobian's step (fraction of each scale)
 };
 
