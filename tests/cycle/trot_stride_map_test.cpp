@@ -10,8 +10,11 @@
 #include <utility>
 #include <vector>
 
+#include "gaittune/control/trot_controller.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/sim/robot_config.hpp"
+#include "gaittune/sim/run_setup.hpp"
+#include "gaittune/sim/simulate.hpp"
 
 using namespace gaittune;
 using namespace gaittune::cycle;
@@ -196,6 +199,35 @@ TEST(TrotCycle, StableThreePointSixTrotRunsAtTheCommandAndDecaysAsItsMultipliers
   EXPECT_LT(a.floquet.maxMagnitude, 0.9);
   EXPECT_NEAR(a.decayRateMeasured, a.floquet.maxMagnitude, 0.02);
   EXPECT_NEAR(a.settledSpeed, 3.6, 0.05);
+}
+
+// trot-3.6-track.yaml (the best of problems/trot-3.6-track.yaml, the tool's ES): a stable cycle at the command
+// whose stance tracks roll and pitch within the paper's 0.1 deg over a 30 s run (the summary's scored window, after
+// 5 s), where trot-3.6-stable.yaml, its start before the stiffer roll gains, tracks roll at 0.117 deg.
+TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTracking) {
+  auto run = [](const ControllerParams& p) {
+    sim::Simulation s(robot().model, robot().config);
+    TrotController c(robot().model, robot().config, p, StanceMode::OscClosed, 3.6);
+    sim::startRun(s, c, sim::startState(s, sim::StartOptions{}));
+    sim::SimulateOptions opt;
+    opt.duration = 30;
+    opt.commandedSpeed = 3.6;
+    return sim::simulate(s, c, opt, nullptr);
+  };
+  const ControllerParams p = params("trot-3.6-track.yaml");
+  const CycleAnalysis q =
+      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  ASSERT_TRUE(q.cycle) << q.verdict;
+  EXPECT_TRUE(q.converging) << q.verdict;
+  EXPECT_LT(q.cycleScore, 0.95);
+  const sim::SimulateSummary t = run(p);
+  ASSERT_FALSE(t.fell) << t.fallReason;
+  EXPECT_NEAR(t.meanSpeedX, 3.6, 0.05);
+  EXPECT_LT(t.stanceRollErrRmsDeg, 0.1);
+  EXPECT_LT(t.stancePitchErrRmsDeg, 0.1);
+  const sim::SimulateSummary u = run(params("trot-3.6-stable.yaml"));
+  ASSERT_FALSE(u.fell) << u.fallReason;
+  EXPECT_GT(u.stanceRollErrRmsDeg, 0.1);
 }
 
 // The stable cycle of hand_pinned.yaml has a small basin: with step.k_height 320.3 instead of 320.2896 the fixed
