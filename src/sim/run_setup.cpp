@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 
+#include "gaittune/common/splitmix.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
 #include "gaittune/model/leg_kinematics.hpp"
@@ -12,20 +13,8 @@
 namespace gaittune::sim {
 
 namespace {
-// splitmix64 (Steele, Lea & Flood 2014): a tiny portable generator, so a perturbation seed means the same
-// state everywhere (std:: distributions are implementation-defined).
-struct SplitMix {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double a) {  // in [-a, a)
-    return a * (2.0 * static_cast<double>(next() >> 11) * 0x1.0p-53 - 1.0);
-  }
-};
+// A draw in [-a, a) (common/splitmix.hpp: a perturbation seed means the same state everywhere).
+double uniform(SplitMix64& rng, double a) { return a * (2.0 * rng.unit() - 1.0); }
 }  // namespace
 
 RobotState startState(const Simulation& sim, const StartOptions& o) {
@@ -36,15 +25,15 @@ RobotState startState(const Simulation& sim, const StartOptions& o) {
   x0.nu.setZero();
   x0.nu[3] = o.forwardSpeed;
   if (o.perturbSeed != 0) {
-    SplitMix rng{o.perturbSeed};
+    SplitMix64 rng{o.perturbSeed};
     const StartPerturbation& p = o.perturbation;
     for (int j = 0; j < nj; ++j) {
       const JointLimits& L = model.bodies[j + 1].limits;
-      x0.q[7 + j] = std::clamp(x0.q[7 + j] + rng.uniform(p.jointAngle), L.lower, L.upper);
+      x0.q[7 + j] = std::clamp(x0.q[7 + j] + uniform(rng, p.jointAngle), L.lower, L.upper);
     }
-    for (int i = 0; i < 3; ++i) x0.nu[i] += rng.uniform(p.baseAngularRate);
-    for (int i = 3; i < 6; ++i) x0.nu[i] += rng.uniform(p.baseVelocity);
-    for (int j = 0; j < nj; ++j) x0.nu[6 + j] += rng.uniform(p.jointRate);
+    for (int i = 0; i < 3; ++i) x0.nu[i] += uniform(rng, p.baseAngularRate);
+    for (int i = 3; i < 6; ++i) x0.nu[i] += uniform(rng, p.baseVelocity);
+    for (int j = 0; j < nj; ++j) x0.nu[6 + j] += uniform(rng, p.jointRate);
   }
   // On a slope every foot starts on the surface below it: each leg is lengthened or shortened by inverse kinematics
   // (the torso level, the legs vertical, as a robot stands on an incline), about the mean. Level legs of equal length

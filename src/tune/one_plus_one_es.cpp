@@ -4,18 +4,14 @@
 #include <cmath>
 #include <numeric>
 
+#include "gaittune/common/splitmix.hpp"
+
 namespace gaittune::tune {
 
 namespace {
 struct Stream {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  SplitMix64 rng;
+  double uniform() { return rng.unit(); }  // [0, 1)
   double gaussian() {
     // Box-Muller; 1 - u is in (0, 1], so the log is finite.
     const double u = 1.0 - uniform(), v = uniform();
@@ -34,7 +30,7 @@ EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<doub
   if (o.maxCalls < 1 || n == 0) return s;
   s.bestValue = f(s.best);
   s.calls = 1;
-  Stream rng{o.seed * 0x2545f4914f6cdd1dULL + 0x6a09e667f3bcc909ULL};
+  Stream rng{{o.seed * 0x2545f4914f6cdd1dULL + 0x6a09e667f3bcc909ULL}};
   const int k = std::clamp(o.coordinates, 1, n);
   std::vector<int> order(n);
   std::vector<double> candidate(n);

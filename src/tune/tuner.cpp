@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/common/splitmix.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/tune/one_plus_one_es.hpp"
@@ -52,12 +53,6 @@ const char* resultName(nlopt::result r) {
 // Why a call stopped the search (an exception thrown through NLopt is always nlopt::forced_stop).
 enum class Stop { None, Budget, Time, Interrupted, Error };
 
-std::uint64_t splitmix(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 }  // namespace
 
 bool better(const Evaluation& a, const Evaluation& b) {
@@ -221,7 +216,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     }
 
     // 2. The chain, then 3. restarts of its last algorithm.
-    std::uint64_t rng = os.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage);
+    SplitMix64 rng{os.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage)};
     const int chain = static_cast<int>(os.algorithms.size());
     double cumulative = 0;
     for (int run = 0; run < chain + os.restarts && stop == Stop::None; ++run) {
@@ -243,7 +238,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       std::vector<double> x = st.best.unit.empty() ? uStart : st.best.unit;
       if (restart) {
         for (double& v : x) {
-          const double r = static_cast<double>(splitmix(rng) >> 11) * 0x1.0p-53;
+          const double r = rng.unit();
           v = std::clamp(v + os.initialStep * (2 * r - 1), 0.0, 1.0);
         }
       }
