@@ -21,15 +21,19 @@ StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, c
   std::vector<double> d;  // d_k, k = 1..strides done
   d.reserve(std::max(o.strides, 0));
   out.last = x0;
-  for (int k = 0; k < o.strides; ++k) {
-    const StrideStep st = map.apply(out.last);
-    if (!st.ok) {
-      out.failure = "stride " + std::to_string(k + 1) + " failed (" + st.message + ")";
-      break;
+  // n strides more from out.last, each d_k recorded; stops at a failing stride (out.failure says which).
+  auto advance = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      const StrideStep st = map.apply(out.last);
+      if (!st.ok) {
+        out.failure = "stride " + std::to_string(d.size() + 1) + " failed (" + st.message + ")";
+        return;
+      }
+      d.push_back((st.x - out.last).cwiseQuotient(s).norm());
+      out.last = st.x;
     }
-    d.push_back((st.x - out.last).cwiseQuotient(s).norm());
-    out.last = st.x;
-  }
+  };
+  advance(o.strides);
   out.strides = static_cast<int>(d.size());
   out.window = std::min(std::max(o.window, 1), out.strides);
   if (out.window > 0) {
@@ -60,15 +64,7 @@ StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, c
       out.converging = false;
       break;
     }
-    for (int done = 0; done < step; ++done) {
-      const StrideStep st = map.apply(out.last);
-      if (!st.ok) {
-        out.failure = "stride " + std::to_string(out.strides + done + 1) + " failed (" + st.message + ")";
-        break;
-      }
-      d.push_back((st.x - out.last).cwiseQuotient(s).norm());
-      out.last = st.x;
-    }
+    advance(step);
     out.strides = static_cast<int>(d.size());
     const double previous = out.rho;
     out.rhoMid = previous;

@@ -37,6 +37,17 @@ CycleAnalysisOptions quickOptions() {
 CycleAnalysis quickAnalysis(const char* file, const CycleAnalysisOptions& o) {
   return analyseTrotCycle(robot().model, robot().config, params(file), StanceMode::OscClosed, 1.5, o);
 }
+// osc-closed at the paper's 3.6 m/s.
+CycleAnalysis at36(const ControllerParams& p, const CycleAnalysisOptions& o) {
+  return analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, o);
+}
+// The full analysis without the orbit fit, decayStrides strides per perturbed start.
+CycleAnalysisOptions fullOptions(int decayStrides) {
+  CycleAnalysisOptions o;
+  o.orbit = false;
+  o.decayStrides = decayStrides;
+  return o;
+}
 }  // namespace
 
 TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
@@ -75,9 +86,7 @@ TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
 TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("trot-3.6-start.yaml"), StanceMode::OscClosed, 3.6),
                NoCycle);
-  CycleAnalysisOptions o;
-  const CycleAnalysis a =
-      analyseTrotCycle(robot().model, robot().config, params("trot-3.6-start.yaml"), StanceMode::OscClosed, 3.6, o);
+  const CycleAnalysis a = at36(params("trot-3.6-start.yaml"), CycleAnalysisOptions{});
   EXPECT_FALSE(a.cycle);
   EXPECT_FALSE(a.stable);
   EXPECT_NE(a.verdict.find("no stable cycle"), std::string::npos) << a.verdict;
@@ -150,10 +159,7 @@ TEST(TrotCycle, DefaultPhaseLogicMakesTheHandSetTrotAStableLimitCycle) {
 // trot faster) or without the swing knee damping the strides do not converge (the full analysis finds unstable fixed
 // points there, max |lambda| 2.84 and 1.07: problems/README.md). What the file's header and that README say of it.
 TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDoesNot) {
-  const CycleAnalysisOptions o = quickOptions();
-  auto quick = [&](const ControllerParams& p) {
-    return analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, o);
-  };
+  auto quick = [](const ControllerParams& p) { return at36(p, quickOptions()); };
   const ControllerParams pinned = params("hand_pinned.yaml");
   const CycleAnalysis a = quick(pinned);
   ASSERT_TRUE(a.cycle) << a.verdict;
@@ -183,16 +189,12 @@ TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDo
 // Jacobian).
 TEST(TrotCycle, StableThreePointSixTrotRunsAtTheCommandAndDecaysAsItsMultipliersPredict) {
   const ControllerParams p = params("trot-3.6-stable.yaml");
-  const CycleAnalysis q =
-      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  const CycleAnalysis q = at36(p, quickOptions());
   ASSERT_TRUE(q.cycle) << q.verdict;
   EXPECT_TRUE(q.converging) << q.verdict;
   EXPECT_LT(q.cycleScore, 0.9);
   EXPECT_NEAR(q.settledSpeed, 3.6, 0.05);
-  CycleAnalysisOptions full;
-  full.orbit = false;
-  full.decayStrides = 8;
-  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, full);
+  const CycleAnalysis a = at36(p, fullOptions(8));
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_TRUE(a.stable) << a.verdict;
   EXPECT_TRUE(a.reproduces) << a.verdict;
@@ -215,8 +217,7 @@ TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTrackin
     return sim::simulate(s, c, opt, nullptr);
   };
   const ControllerParams p = params("trot-3.6-track.yaml");
-  const CycleAnalysis q =
-      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  const CycleAnalysis q = at36(p, quickOptions());
   ASSERT_TRUE(q.cycle) << q.verdict;
   EXPECT_TRUE(q.converging) << q.verdict;
   EXPECT_LT(q.cycleScore, 0.95);
@@ -237,20 +238,15 @@ TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTrackin
 // cycles, the last part must change.
 TEST(TrotCycle, QuickAnalysisCanMissAStableCycleWithASmallBasin) {
   ControllerParams p = params("hand_pinned.yaml");
-  const CycleAnalysis pinned =
-      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  const CycleAnalysis pinned = at36(p, quickOptions());
   ASSERT_TRUE(pinned.converging) << pinned.verdict;
   p.kHeight = 320.3;
-  CycleAnalysisOptions full;
-  full.orbit = false;
-  full.decayStrides = 6;
-  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, full);
+  const CycleAnalysis a = at36(p, fullOptions(6));
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_TRUE(a.stable) << a.verdict;
   EXPECT_TRUE(a.reproduces) << a.verdict;
   EXPECT_NEAR(a.floquet.maxMagnitude, pinned.floquet.maxMagnitude, 0.01);
-  const CycleAnalysis q =
-      analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 3.6, quickOptions());
+  const CycleAnalysis q = at36(p, quickOptions());
   ASSERT_TRUE(q.cycle) << q.verdict;
   EXPECT_FALSE(q.converging) << q.verdict;
   EXPECT_GT(q.cycleScore, 1.0);
