@@ -73,6 +73,7 @@ int run(const Options& o) {
       e["objective"] = r.objective;
       e["score"] = r.score;
       e["feasible"] = r.feasible;
+      e["cut"] = r.cut;  // raced: objective is a lower bound
       for (const auto& [n, v] : r.params) e["params"][n] = v;
       for (const auto& [n, v] : r.terms)
         e["terms"][n] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -82,7 +83,7 @@ int run(const Options& o) {
     return 0;
   }
   if (o.csv) {
-    std::cout << "rank,evaluation,stage" << (schedule ? ",speed_m_s" : "") << ",objective,score,feasible";
+    std::cout << "rank,evaluation,stage" << (schedule ? ",speed_m_s" : "") << ",objective,score,feasible,cut";
     if (!rows.empty())
       for (const auto& [n, v] : rows[0].params) std::cout << "," << n;
     std::cout << "\n";
@@ -90,7 +91,8 @@ int run(const Options& o) {
       const auto& r = rows[k];
       std::cout << k + 1 << "," << r.id << "," << r.stage;
       if (schedule) std::cout << "," << io::shortest(r.speed);
-      std::cout << "," << io::shortest(r.objective) << "," << io::shortest(r.score) << "," << (r.feasible ? 1 : 0);
+      std::cout << "," << io::shortest(r.objective) << "," << io::shortest(r.score) << "," << (r.feasible ? 1 : 0)
+                << "," << (r.cut ? 1 : 0);
       for (const auto& [n, v] : r.params) std::cout << "," << io::shortest(v);
       std::cout << "\n";
     }
@@ -107,8 +109,8 @@ int run(const Options& o) {
     const auto& r = rows[k];
     std::vector<std::string> c{std::to_string(k + 1), std::to_string(r.id), std::to_string(r.stage)};
     if (schedule) c.push_back(io::significant(r.speed));
-    c.push_back(io::significant(r.objective));
-    c.push_back(r.feasible ? "yes" : "no");
+    c.push_back((r.cut ? "> " : "") + io::significant(r.objective));  // raced: a lower bound
+    c.push_back(r.feasible ? "yes" : r.cut ? "no (raced)" : "no");
     for (const auto& [n, v] : r.params) c.push_back(io::significant(v));
     cells.push_back(c);
   }

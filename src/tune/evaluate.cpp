@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
+#include <mutex>
 #include <thread>
 
 #include "gaittune/common/error.hpp"
@@ -21,7 +23,44 @@ struct Evaluator::Robot {
   std::vector<sim::SimOptions> simOptions;
 };
 
+// Racing: the runs' scores summed in run order as the runs complete, in whatever order the threads finish them.
+// The cut is decided on the first prefix 0..k whose bound exceeds the cutoff, so it is the same on any thread count.
+struct Evaluator::Race {
+  double cutoff = std::numeric_limits<double>::infinity();
+  int n = 0;
+  bool mean = true, mustNotFall = true;
+  double penalty = 0;
+  std::mutex m;
+  std::vector<char> done;
+  int frontier = 0;  // runs [0, frontier) are done and summed
+  double sum = 0, worst = -std::numeric_limits<double>::infinity();
+  bool fell = false;
+  int cutAt = -1;  // the last run of the prefix that proved the bound; -1 while none has
+  std::atomic<bool> cut{false};
+  std::vector<const RunResult*> results;  // the evaluation's result slots, read once done
+
+  double score() const { return mean ? sum / n : worst; }
+  double bound() const { return score() + (mustNotFall && fell ? penalty : 0.0); }
+  void finished(int i, const RunResult& r) {
+    std::lock_guard<std::mutex> lock(m);
+    done[i] = 1;
+    for (; cutAt < 0 && frontier < n && done[frontier]; ++frontier) {
+      const RunResult& x = frontier == i ? r : *results[frontier];  // written before its finished() call
+      sum += x.score;
+      worst = std::max(worst, x.score);
+      fell = fell || x.fell();
+      if (bound() > cutoff) {  // NaN never cuts
+        cutAt = frontier;
+        cut.store(true, std::memory_order_relaxed);
+      }
+    }
+  }
+};
+
 namespace {
+// Thrown out of a run stopped because its evaluation was cut (racing); never leaves the evaluator.
+struct RunCut {};
+
 Model scaledMass(const Model& m, double s) {
   Model out = m;
   for (auto& b : out.bodies) {
@@ -83,7 +122,8 @@ void Evaluator::addCycleScore(const ControllerParams& params, RunResult& out) co
 }
 
 RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
-                                     const RunOverrides& ov, const std::atomic<bool>* cancel) const {
+                                     const RunOverrides& ov, const std::atomic<bool>* cancel,
+                                     const std::atomic<bool>* cut) const {
   const Robot& r = *robot_;
   const Scenario& sc = scenarios_.at(spec.scenario);
   const double speed = std::isnan(ov.speed) ? sc.speed : ov.speed;
@@ -106,7 +146,7 @@ RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSp
   opt.scoreAfter = sc.warmup;
   opt.commandedSpeed = speed;
   opt.record = record != nullptr;
-  bool stopped = false;
+  bool stopped = false, wasCut = false;
   const double t0 = sim.time();
   sim::Simulation* simp = &sim;
   const bool pushes = !sc.pushes.empty();
@@ -116,10 +156,14 @@ RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSp
   };
   // Forces act on the next step (Bullet clears them after each): apply for [t, t + dt).
   if (pushes) pushAt(0);
-  if (pushes || cancel)
+  if (pushes || cancel || cut)
     opt.onStep = [&](const sim::Simulation& s) {
       if (cancel && cancel->load(std::memory_order_relaxed)) {
         stopped = true;
+        return false;
+      }
+      if (cut && cut->load(std::memory_order_relaxed)) {
+        wasCut = true;
         return false;
       }
       if (pushes) pushAt(s.time() - t0);
@@ -129,6 +173,7 @@ RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSp
   out.spec = {spec.scenario, seed};
   out.summary = sim::simulate(sim, *controller, opt, record);
   if (stopped) throw Interrupted();
+  if (wasCut) throw RunCut();
   out.context.duration = duration;
   out.context.commandedSpeed = speed;
   out.context.tofTarget = params.heightTof;
@@ -160,9 +205,10 @@ Evaluation Evaluator::combine(std::vector<RunResult> runs) const {
   return e;
 }
 
-Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel) const {
+Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel,
+                               double cutoff) const {
   if (!farm_) {
-    Evaluation e = evaluateParams(problem_.paramsAt(values), cancel);
+    Evaluation e = evaluateParams(problem_.paramsAt(values), cancel, cutoff);
     e.values = values;
     return e;
   }
@@ -196,11 +242,13 @@ void Evaluator::runSubset(const ControllerParams& params, const std::vector<int>
 
 void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>& groups,
                          const std::vector<int>& indices, std::vector<RunResult>& results,
-                         std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) const {
+                         std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, Race* race) const {
   const int g = static_cast<int>(groups.size()), tasks = g + static_cast<int>(indices.size());
   std::atomic<int> next{0};
+  const std::atomic<bool>* cut = race ? &race->cut : nullptr;
   auto worker = [&]() {
     for (int k; (k = next.fetch_add(1)) < tasks;) {
+      if (cut && cut->load(std::memory_order_relaxed)) continue;  // the evaluation is decided: drain the queue
       if (k < g) {
         // The value lands in the hook's cache; an exception there reaches the runs that ask for it.
         if (!(cancel && cancel->load(std::memory_order_relaxed))) try {
@@ -213,7 +261,9 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       try {
         // The runs do not wait for the cycle score in their thread (another thread or rank may still be computing
         // it, and the thread's next run could go on meanwhile): it is added after the join.
-        results[i] = runWithoutCycle(params, runs_.at(i), nullptr, {}, cancel);
+        results[i] = runWithoutCycle(params, runs_.at(i), nullptr, {}, cancel, cut);
+        if (race) race->finished(i, results[i]);
+      } catch (const RunCut&) {
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -227,6 +277,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
     for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
+  if (race && race->cutAt >= 0 && !(cancel && cancel->load(std::memory_order_relaxed))) return;  // no cycle score
   for (int i : indices) {
     if (errors[i]) continue;
     if (cancel && cancel->load(std::memory_order_relaxed)) {
@@ -256,7 +307,8 @@ Evaluation Evaluator::finish(std::vector<RunResult> results, const std::vector<s
   return combine(std::move(results));
 }
 
-Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel) const {
+Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel,
+                                     double cutoff) const {
   const auto wall0 = std::chrono::steady_clock::now();
   const int n = static_cast<int>(runs_.size());
   std::vector<RunResult> results(n);
@@ -270,8 +322,33 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   if (cycle_ && threads_ > 1 && n > 1) groups = cycleGroups();
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
-  runTasks(params, groups, all, results, errors, cancel);
-  Evaluation e = finish(std::move(results), errors);
+  std::unique_ptr<Race> race;
+  if (cutoff < std::numeric_limits<double>::infinity()) {
+    race = std::make_unique<Race>();
+    race->cutoff = cutoff;
+    race->n = n;
+    race->mean = problem_.aggregation == Aggregation::Mean;
+    race->mustNotFall = problem_.constraints.mustNotFall;
+    race->penalty = problem_.constraints.penalty;
+    race->done.assign(n, 0);
+    for (const RunResult& r : results) race->results.push_back(&r);
+  }
+  runTasks(params, groups, all, results, errors, cancel, race.get());
+  Evaluation e;
+  if (race && race->cutAt >= 0 && !(cancel && cancel->load(std::memory_order_relaxed))) {
+    // The proving prefix only: the runs after it, finished or not, depend on the threads' timing.
+    e.cut = true;
+    e.feasible = false;
+    e.terms.fill(0);
+    for (int i = 0; i <= race->cutAt; ++i) {
+      for (int k = 0; k < kTermCount; ++k) e.terms[k] += results[i].terms[k] / n;
+      e.runs.push_back(std::move(results[i]));
+    }
+    e.score = race->score();
+    e.objective = race->bound();
+  } else {
+    e = finish(std::move(results), errors);
+  }
   e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return e;
 }

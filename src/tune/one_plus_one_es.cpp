@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "gaittune/common/splitmix.hpp"
@@ -22,13 +23,18 @@ struct Stream {
 
 EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0,
                                const EsOptions& o) {
+  return minimiseOnePlusOneEs(CutoffObjective([&f](const std::vector<double>& x, double) { return f(x); }),
+                              std::move(x0), o);
+}
+
+EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0, const EsOptions& o) {
   const int n = static_cast<int>(x0.size());
   for (double& v : x0) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
   EsSummary s;
   s.best = x0;
   s.finalStep = std::clamp(o.initialStep, o.minStep, o.maxStep);
   if (o.maxCalls < 1 || n == 0) return s;
-  s.bestValue = f(s.best);
+  s.bestValue = f(s.best, std::numeric_limits<double>::infinity());
   s.calls = 1;
   Stream rng{{o.seed * 0x2545f4914f6cdd1dULL + 0x6a09e667f3bcc909ULL}};
   const int k = std::clamp(o.coordinates, 1, n);
@@ -43,7 +49,7 @@ EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<doub
       double& c = candidate[order[i]];
       c = std::clamp(c + s.finalStep * rng.gaussian(), 0.0, 1.0);
     }
-    const double value = f(candidate);
+    const double value = f(candidate, s.bestValue);
     ++s.calls;
     if (value <= s.bestValue) {  // NaN compares false: a failed call is a failure
       s.best = candidate;

@@ -214,7 +214,7 @@ OptimizerSpec readOptimizer(const Reader& r, const YAML::Node& n) {
   const std::string f = "optimizer";
   r.keys(n, f,
          {"algorithm", "budget_split", "max_evaluations", "max_time_s", "xtol_rel", "ftol_rel", "ftol_abs",
-          "initial_step", "restarts", "population", "seed"});
+          "initial_step", "restarts", "population", "seed", "race"});
   OptimizerSpec o;
   std::string list;
   for (const auto& a : algorithmNames()) list += (list.empty() ? "" : ", ") + a;
@@ -259,6 +259,7 @@ OptimizerSpec readOptimizer(const Reader& r, const YAML::Node& n) {
   if (n["restarts"]) o.restarts = static_cast<int>(r.integer(n["restarts"], f + ".restarts", 0, 100));
   if (n["population"]) o.population = static_cast<int>(r.integer(n["population"], f + ".population", 0, 100000));
   if (n["seed"]) o.seed = static_cast<std::uint64_t>(r.integer(n["seed"], f + ".seed", 0, 1LL << 62));
+  if (n["race"]) o.race = r.boolean(n["race"], f + ".race");
   return o;
 }
 

@@ -288,7 +288,9 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     const bool schedule = !problem.speeds.empty();
     std::vector<std::string> header{"evaluation", "stage"};
     if (schedule) header.push_back("speed_m_s");
-    for (const char* c : {"call", "objective", "best_so_far", "feasible", "cached", "wall_s"}) header.push_back(c);
+    // cut: raced (the objective is the lower bound that proved the call worse than the search's current point).
+    for (const char* c : {"call", "objective", "best_so_far", "feasible", "cached", "cut", "wall_s"})
+      header.push_back(c);
     for (const auto& t : problem.params) header.push_back(t.name);
     io::CsvWriter w(out + "/convergence.csv", header);
     int k = 0;
@@ -298,7 +300,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
         row = {static_cast<double>(++k), static_cast<double>(st.stage)};
         if (schedule) row.push_back(st.speed);
         for (double v : {static_cast<double>(c.call), c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0,
-                         c.cached ? 1.0 : 0.0, c.wallSeconds})
+                         c.cached ? 1.0 : 0.0, c.cut ? 1.0 : 0.0, c.wallSeconds})
           row.push_back(v);
         for (size_t i = 0; i < problem.params.size(); ++i) row.push_back(i < c.values.size() ? c.values[i] : NAN);
         w.row(row);
@@ -361,6 +363,11 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
   if (sum.interrupted) m << "; **interrupted** (resume with `gaittune tune --resume`)";
   if (!sum.error.empty()) m << "; **stopped by an error**: " << sum.error;
   if (sum.timeLimited) m << "; cut by max_time_s";
+  int cut = 0;
+  for (const StageResult& st : sum.stages) cut += st.cut;
+  if (cut > 0)
+    m << "\n- " << cut << " calls raced: their runs stopped once the first of them proved the call worse than the "
+      << "search's current point (optimizer.race; their objective in convergence.csv is that lower bound, cut = 1)";
   m << "\n- runs per evaluation: ";
   int runs = 0;
   for (const auto& sc : problem.scenarios) runs += static_cast<int>(sc.seeds.size());
@@ -424,9 +431,9 @@ int chooseStage(const BestFile& best, int stage, double speed, const std::string
           stage = static_cast<int>(s);
   }
   if (stage >= static_cast<int>(best.stages.size()))
-    throw InputError(path, "stages",
-                     "a stage " + std::to_string(stage) + " (--stage; this file has " +
-                         std::to_string(best.stages.size()) + ")");
+    throw InputError(
+        path, "stages",
+        "a stage " + std::to_string(stage) + " (--stage; this file has " + std::to_string(best.stages.size()) + ")");
   return stage;
 }
 

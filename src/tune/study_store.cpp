@@ -62,6 +62,13 @@ std::string StudyStore::key(const std::vector<double>& unit) {
   return k;
 }
 
+bool hasColumn(SQLite::Database& db, const std::string& table, const std::string& column) {
+  SQLite::Statement q(db, "PRAGMA table_info(" + table + ")");
+  while (q.executeStep())
+    if (q.getColumn(1).getString() == column) return true;
+  return false;
+}
+
 // How long a connection waits for another's lock before SQLITE_BUSY: a reader (`gaittune study`, sqlite3's shell)
 // holds the store's locks for milliseconds, and the first open after a crash recovers the WAL under an exclusive
 // lock; without a wait either one makes the other fail with "database is locked" (seen with kill -9 and a reader).
@@ -79,13 +86,16 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
       "CREATE TABLE IF NOT EXISTS evaluations(id INTEGER PRIMARY KEY, stage INTEGER NOT NULL, speed_m_s REAL,"
       " x_key TEXT NOT NULL, x_unit TEXT NOT NULL, params TEXT NOT NULL, objective REAL NOT NULL, score REAL NOT NULL,"
       " feasible INTEGER NOT NULL, terms TEXT NOT NULL, wall_s REAL NOT NULL, finished_utc TEXT NOT NULL,"
-      " UNIQUE(stage, x_key));"
+      " cut INTEGER NOT NULL DEFAULT 0, UNIQUE(stage, x_key));"
       "CREATE TABLE IF NOT EXISTS runs(evaluation INTEGER NOT NULL REFERENCES evaluations(id), run INTEGER NOT NULL,"
       " scenario_index INTEGER NOT NULL, scenario TEXT NOT NULL, seed INTEGER NOT NULL, fell INTEGER NOT NULL,"
       " fall_reason TEXT NOT NULL, score REAL NOT NULL, terms TEXT NOT NULL, summary TEXT NOT NULL,"
       " PRIMARY KEY(evaluation, run));"
       "CREATE TABLE IF NOT EXISTS metrics(evaluation INTEGER NOT NULL REFERENCES evaluations(id), run INTEGER NOT NULL,"
       " name TEXT NOT NULL, value REAL, PRIMARY KEY(evaluation, run, name));");
+  // A store from before racing has no cut column: none of its evaluations was cut.
+  if (!hasColumn(*db_, "evaluations", "cut"))
+    db_->exec("ALTER TABLE evaluations ADD COLUMN cut INTEGER NOT NULL DEFAULT 0");
   // Meta: written once; a store of another problem, or made by other code, is refused.
   const std::string stored = this->meta("problem_hash");
   for (const char* guarded : {"problem_hash", "code_hash"}) {
@@ -118,8 +128,8 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
     tr.commit();
   }
   // Load everything stored, for the exact-point lookups of a resumed run.
-  SQLite::Statement q(*db_,
-                      "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s FROM evaluations");
+  SQLite::Statement q(
+      *db_, "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s, cut FROM evaluations");
   SQLite::Statement qr(
       *db_, "SELECT run, scenario_index, seed, score, terms, summary FROM runs WHERE evaluation = ? ORDER BY run");
   while (q.executeStep()) {
@@ -135,6 +145,7 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
     e.feasible = q.getColumn(6).getInt() != 0;
     e.terms = termsFrom(json::parse(q.getColumn(7).getString()));
     e.wallSeconds = q.getColumn(8).getDouble();
+    e.cut = q.getColumn(9).getInt() != 0;
     e.cached = true;
     qr.bind(1, id);
     while (qr.executeStep()) {
@@ -261,10 +272,10 @@ std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
     const auto dbp = openForReading(path);
     SQLite::Database& db = *dbp;
     // The same order as the tuner's "better": a feasible point beats any infeasible one.
-    SQLite::Statement q(db,
-                        "SELECT id, stage, speed_m_s, objective, score, feasible, params, terms FROM evaluations "
-                        "ORDER BY feasible DESC, objective ASC, id ASC" +
-                            std::string(top > 0 ? " LIMIT " + std::to_string(top) : ""));
+    const std::string cut = hasColumn(db, "evaluations", "cut") ? "cut" : "0";
+    SQLite::Statement q(db, "SELECT id, stage, speed_m_s, objective, score, feasible, params, terms, " + cut +
+                                " FROM evaluations ORDER BY feasible DESC, objective ASC, id ASC" +
+                                std::string(top > 0 ? " LIMIT " + std::to_string(top) : ""));
     while (q.executeStep()) {
       StudyRow r;
       r.id = q.getColumn(0).getInt64();
@@ -273,6 +284,7 @@ std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
       r.objective = q.getColumn(3).getDouble();
       r.score = q.getColumn(4).getDouble();
       r.feasible = q.getColumn(5).getInt() != 0;
+      r.cut = q.getColumn(8).getInt() != 0;
       // Parsed into named values first: items() of a temporary would outlive it.
       const json params = json::parse(q.getColumn(6).getString()), terms = json::parse(q.getColumn(7).getString());
       for (const auto& [k, v] : params.items()) r.params.emplace_back(k, v.is_number() ? v.get<double>() : NAN);
@@ -305,7 +317,7 @@ long long StudyStore::add(int stage, double speed, const Evaluation& e, const st
   SQLite::Transaction tr(*db_);
   SQLite::Statement ins(*db_,
                         "INSERT INTO evaluations(stage, speed_m_s, x_key, x_unit, params, objective, score, feasible,"
-                        " terms, wall_s, finished_utc) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                        " terms, wall_s, finished_utc, cut) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   ins.bind(1, stage);
   bindNullable(ins, 2, speed);
   ins.bind(3, k);
@@ -317,6 +329,7 @@ long long StudyStore::add(int stage, double speed, const Evaluation& e, const st
   ins.bind(9, termsJson(e.terms).dump());
   ins.bind(10, e.wallSeconds);
   ins.bind(11, io::utcNow());
+  ins.bind(12, e.cut ? 1 : 0);
   ins.exec();
   const int64_t id = db_->getLastInsertRowid();
   SQLite::Statement run(*db_,
@@ -359,12 +372,34 @@ long long StudyStore::add(int stage, double speed, const Evaluation& e, const st
   metric(-1, "objective", e.objective);
   metric(-1, "score", e.score);
   metric(-1, "feasible", e.feasible ? 1 : 0);
+  metric(-1, "cut", e.cut ? 1 : 0);
   for (int t = 0; t < kTermCount; ++t) metric(-1, std::string("term.") + termName(t), e.terms[t]);
   tr.commit();
   Evaluation c = e;
   c.cached = true;
   cache_[{stage, k}] = std::move(c);
   return id;
+} catch (const SQLite::Exception& x) {
+  throw std::runtime_error("the study store " + path_ + ": " + x.what());
+}
+
+void StudyStore::remove(int stage, const std::vector<double>& unit) try {
+  const std::string k = key(unit);
+  SQLite::Transaction tr(*db_);
+  SQLite::Statement id(*db_, "SELECT id FROM evaluations WHERE stage = ? AND x_key = ?");
+  id.bind(1, stage);
+  id.bind(2, k);
+  while (id.executeStep()) {
+    const int64_t e = id.getColumn(0).getInt64();
+    for (const char* sql : {"DELETE FROM metrics WHERE evaluation = ?", "DELETE FROM runs WHERE evaluation = ?",
+                            "DELETE FROM evaluations WHERE id = ?"}) {
+      SQLite::Statement d(*db_, sql);
+      d.bind(1, e);
+      d.exec();
+    }
+  }
+  tr.commit();
+  cache_.erase({stage, k});
 } catch (const SQLite::Exception& x) {
   throw std::runtime_error("the study store " + path_ + ": " + x.what());
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlopt.hpp>
 #include <sstream>
 
@@ -134,7 +135,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       startValues[i] = tp[i].initial;
       uStart[i] = std::clamp(space.toUnit(i, tp[i].initial), 0.0, 1.0);
     }
-    auto f = [&](const std::vector<double>& u) -> double {
+    // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
+    auto f = [&](const std::vector<double>& u, double cutoff) -> double {
       if (options.cancel && options.cancel->load()) {
         stop = Stop::Interrupted;
         throw nlopt::forced_stop();
@@ -149,14 +151,18 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       }
       std::vector<double> x(u);
       for (double& v : x) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
+      if (!os.race) cutoff = std::numeric_limits<double>::infinity();
       Evaluation e;
-      if (auto hit = store.find(stage, x)) {
+      std::optional<Evaluation> hit = store.find(stage, x);
+      // A stored cut only answers a call it also decides (its bound above this cutoff); else it is re-run in full.
+      const bool replace = hit && hit->cut && !(hit->objective > cutoff);
+      if (hit && !replace) {
         e = std::move(*hit);
         ++sum.cached;
       } else {
         try {
           // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
-          e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel);
+          e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel, cutoff);
         } catch (const Interrupted&) {
           stop = Stop::Interrupted;
           throw nlopt::forced_stop();
@@ -167,6 +173,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         }
         e.unit = x;
         try {
+          if (replace) store.remove(stage, x);
           store.add(stage, st.speed, e, names, scen);
         } catch (const std::exception& ex) {
           stop = Stop::Error;
@@ -179,6 +186,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       }
       ++st.calls;
       ++sum.calls;
+      if (e.cut) ++st.cut;
       if (st.calls == 1) st.initial = e;
       if (!st.hasBest || better(e, st.best)) {
         st.best = e;
@@ -186,7 +194,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         st.hasBest = true;
       }
       CallRecord rec{st.calls,   stage,    algorithm,     e.objective, st.best.objective,
-                     e.feasible, e.cached, e.wallSeconds, e.values};
+                     e.feasible, e.cached, e.wallSeconds, e.values,    e.cut};
       st.log.push_back(rec);
       if (options.onProgress) {
         Progress p;
@@ -211,7 +219,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
 
     // 1. The initial point, always first: the study shows where the search started.
     try {
-      f(uStart);
+      f(uStart, std::numeric_limits<double>::infinity());
     } catch (const nlopt::forced_stop&) {
     }
 
@@ -252,7 +260,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         eo.seed = os.seed + 7919ULL * stage + 104729ULL * run;
         std::string result = "MAXEVAL_REACHED";
         try {
-          const EsSummary es = minimiseOnePlusOneEs(f, x, eo);
+          const EsSummary es = minimiseOnePlusOneEs(CutoffObjective(f), x, eo);
           result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
         } catch (const nlopt::forced_stop&) {
           result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
@@ -267,7 +275,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       o.set_min_objective(
           [](unsigned nn, const double* x, double*, void* d) {
             auto& fn = *static_cast<decltype(f)*>(d);
-            return fn(std::vector<double>(x, x + nn));
+            return fn(std::vector<double>(x, x + nn), std::numeric_limits<double>::infinity());
           },
           &f);
       o.set_maxeval(share);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 using namespace gaittune::tune;
@@ -109,4 +110,41 @@ TEST(OnePlusOneEs, StepFollowsTheSuccessRuleAndPerturbsTheRequestedCoordinates) 
   EXPECT_EQ(cliff.successes, 0);
   EXPECT_NEAR(cliff.finalStep, std::max(o.minStep, o.initialStep * std::pow(o.shrink, 39)), 1e-14);
   EXPECT_EQ(cliff.best, std::vector<double>(6, 0.5));
+}
+
+// Racing: the search passes its current value as the cutoff (+inf for the start), and an f that answers a worse
+// candidate with any value above the cutoff, instead of the exact one, leaves every step of the path as it was.
+TEST(OnePlusOneEs, CutoffIsTheCurrentValueAndABoundAboveItLeavesThePathUnchanged) {
+  EsOptions o;
+  o.maxCalls = 120;
+  o.seed = 5;
+  std::vector<std::vector<double>> exactPath, racedPath;
+  const EsSummary exact = minimiseOnePlusOneEs(
+      [&](const std::vector<double>& x) {
+        exactPath.push_back(x);
+        return sphere(x);
+      },
+      std::vector<double>(10, 0.5), o);
+  // Each cutoff must be the value of the last kept candidate (the start's: +inf).
+  double current = std::numeric_limits<double>::infinity();
+  int bounded = 0, wrongCutoffs = 0;
+  const EsSummary raced = minimiseOnePlusOneEs(
+      CutoffObjective([&](const std::vector<double>& x, double cutoff) {
+        racedPath.push_back(x);
+        wrongCutoffs += cutoff != current;
+        const double v = sphere(x);
+        if (v > cutoff) {
+          ++bounded;
+          return cutoff + 1e-9 * (v - cutoff);  // a bound barely above the cutoff: still a rejection
+        }
+        current = v;
+        return v;
+      }),
+      std::vector<double>(10, 0.5), o);
+  EXPECT_EQ(racedPath, exactPath);
+  EXPECT_EQ(raced.best, exact.best);
+  EXPECT_EQ(raced.bestValue, exact.bestValue);
+  EXPECT_EQ(raced.successes, exact.successes);
+  EXPECT_EQ(wrongCutoffs, 0);
+  EXPECT_GT(bounded, 40) << "most candidates are rejected on a sphere: the bound must have been used";
 }

@@ -99,6 +99,50 @@ TEST(Evaluator, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_NE(a.runs[1].summary.meanSpeedX, a.runs[2].summary.meanSpeedX);
 }
 
+// Racing: given a cutoff, the runs stop at the first prefix 0..k (in run order) whose scores, plus the fall penalty
+// if one of them fell, already exceed it. The bound is computed here from the full evaluation's runs.
+TEST(Evaluator, RacingStopsAtTheFirstPrefixAboveTheCutoffOnAnyThreadCount) {
+  const Problem p = parseProblem(tinyProblemText({{"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2, 3]"},
+                                                  {"duration_s: 1.5", "duration_s: 1.0"}}),
+                                 "/tmp/tiny.yaml");
+  const std::vector<double> x = {1500, 0.12};
+  const Evaluation full = Evaluator(p, 0, 1).evaluate(x);
+  ASSERT_EQ(full.runs.size(), 4u);
+  ASSERT_TRUE(full.feasible);
+  const double n = 4, s0 = full.runs[0].score, s1 = full.runs[1].score;
+  ASSERT_GT(s1, 0);
+  const double cutoff = (s0 + 0.5 * s1) / n;  // runs 0 and 1 prove it, run 0 alone does not
+  for (int threads : {1, 3}) {
+    const Evaluation e = Evaluator(p, 0, threads).evaluate(x, nullptr, cutoff);
+    EXPECT_TRUE(e.cut) << threads << " threads";
+    EXPECT_FALSE(e.feasible);
+    ASSERT_EQ(e.runs.size(), 2u) << threads << " threads";
+    EXPECT_EQ(e.runs[0].score, s0);
+    EXPECT_EQ(e.runs[1].score, s1);
+    EXPECT_EQ(e.objective, (s0 + s1) / n);
+    EXPECT_GT(e.objective, cutoff);
+    EXPECT_LE(e.objective, full.objective);
+    // A cutoff the full value does not exceed (a tie is kept by the ES) leaves the evaluation whole.
+    const Evaluation whole = Evaluator(p, 0, threads).evaluate(x, nullptr, full.objective);
+    EXPECT_FALSE(whole.cut);
+    EXPECT_EQ(whole.objective, full.objective);
+    EXPECT_EQ(whole.runs.size(), 4u);
+  }
+  // A fall adds the penalty to the bound: every run is pushed over here, so the first one decides.
+  const Problem pushed = parseProblem(
+      tinyProblemText(
+          {{"perturb_seeds: [0, 1]",
+            "perturb_seeds: [0, 1, 2]\n    pushes: [{time_s: 0.3, duration_s: 0.3, force_n: [0, 5000, 0]}]"}}),
+      "/tmp/tiny.yaml");
+  const Evaluation fallen = Evaluator(pushed, 0, 1).evaluate(x);
+  ASSERT_TRUE(fallen.runs[0].fell());
+  const double f0 = fallen.runs[0].score / 3;
+  const Evaluation e = Evaluator(pushed, 0, 2).evaluate(x, nullptr, f0 + 0.5 * pushed.constraints.penalty);
+  EXPECT_TRUE(e.cut);
+  ASSERT_EQ(e.runs.size(), 1u);
+  EXPECT_EQ(e.objective, f0 + pushed.constraints.penalty);
+}
+
 // The cycle score is shared by the runs at one speed and costs several runs. With threads to spare it is a task of
 // its own, started first, and no run's thread waits for it: the runs ask for it after they have all finished (from
 // the evaluating thread), instead of the first run to end computing it while the others wait in their threads.
@@ -264,6 +308,90 @@ TEST(Tuner, OnePlusOneEsResumedFollowsTheUninterruptedPath) {
     EXPECT_EQ(r.log[i].objective, w.log[i].objective) << "call " << i + 1;
   }
   EXPECT_EQ(r.best.values, w.best.values);
+}
+
+// Racing in the tuner: the ES's path and best with racing are those without; the cut calls are stored as cut with
+// their bound, so a resumed raced search follows the uninterrupted one call for call.
+TEST(Tuner, RacedEsFollowsTheFullPathAndResumesThroughItsCutCalls) {
+  auto problem = [](int budget, bool race) {
+    Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: ES_ONE_PLUS_ONE"},
+                                              {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
+                                              {"duration_s: 1.5", "duration_s: 0.8"},
+                                              {"warmup_s: 0.5", "warmup_s: 0.2"}}),
+                             "/tmp/tiny.yaml");
+    p.optimizer.maxEvaluations = budget;
+    p.optimizer.race = race;
+    return p;
+  };
+  TuneOptions o;
+  o.threads = 2;
+  o.studyPath = freshDir("race_full") + "/study.sqlite";
+  const StageResult full = tune(problem(14, false), o).stages.at(0);
+  o.studyPath = freshDir("race_raced") + "/study.sqlite";
+  const StageResult raced = tune(problem(14, true), o).stages.at(0);
+  ASSERT_EQ(raced.log.size(), full.log.size());
+  EXPECT_EQ(full.cut, 0);
+  EXPECT_GT(raced.cut, 0) << "no call was raced: the test shows nothing";
+  int cut = 0;
+  for (size_t i = 0; i < full.log.size(); ++i) {
+    const CallRecord &a = full.log[i], &b = raced.log[i];
+    EXPECT_EQ(b.values, a.values) << "call " << i + 1;
+    EXPECT_EQ(b.bestSoFar, a.bestSoFar) << "call " << i + 1;
+    if (b.cut) {
+      ++cut;
+      EXPECT_LE(b.objective, a.objective) << "call " << i + 1 << ": a lower bound";
+      EXPECT_GT(b.objective, i > 0 ? raced.log[i - 1].bestSoFar : 0) << "call " << i + 1 << ": above the cutoff";
+    } else {
+      EXPECT_EQ(b.objective, a.objective) << "call " << i + 1;
+    }
+  }
+  EXPECT_EQ(cut, raced.cut);
+  EXPECT_EQ(raced.best.values, full.best.values);
+  EXPECT_EQ(raced.best.objective, full.best.objective);
+  // Resumed on one thread from a raced study of half the budget: the same calls, the cut ones from the store.
+  o.studyPath = freshDir("race_part") + "/study.sqlite";
+  o.threads = 1;
+  tune(problem(7, true), o);
+  o.resume = true;
+  const TuneSummary resumed = tune(problem(14, true), o);
+  const StageResult& r = resumed.stages.at(0);
+  EXPECT_EQ(resumed.cached, 7);
+  ASSERT_EQ(r.log.size(), raced.log.size());
+  for (size_t i = 0; i < r.log.size(); ++i) {
+    EXPECT_EQ(r.log[i].values, raced.log[i].values) << "call " << i + 1;
+    EXPECT_EQ(r.log[i].objective, raced.log[i].objective) << "call " << i + 1;
+    EXPECT_EQ(r.log[i].cut, raced.log[i].cut) << "call " << i + 1;
+  }
+  EXPECT_EQ(r.cut, raced.cut);
+}
+
+// A store written before racing (no cut column) opens, gains the column, and its evaluations read as whole.
+TEST(StudyStore, AStoreWithoutTheCutColumnOpensAndItsEvaluationsAreWhole) {
+  const std::string path = freshDir("old_schema") + "/study.sqlite";
+  {
+    SQLite::Database db(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    db.exec(
+        "CREATE TABLE study(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+        "CREATE TABLE evaluations(id INTEGER PRIMARY KEY, stage INTEGER NOT NULL, speed_m_s REAL,"
+        " x_key TEXT NOT NULL, x_unit TEXT NOT NULL, params TEXT NOT NULL, objective REAL NOT NULL, score REAL NOT "
+        "NULL,"
+        " feasible INTEGER NOT NULL, terms TEXT NOT NULL, wall_s REAL NOT NULL, finished_utc TEXT NOT NULL,"
+        " UNIQUE(stage, x_key));"
+        "INSERT INTO study VALUES('problem_hash', 'p1');");
+    const std::string k = StudyStore::key({0.25, 0.5});
+    db.exec("INSERT INTO evaluations VALUES(1, 0, NULL, '" + k +
+            "', '[0.25,0.5]', '{\"a\":1,\"b\":2}', 3.5, 3.5, 1, '{}', 0.1, 'now')");
+  }
+  const std::vector<StudyRow> before = topEvaluations(path, 0);  // read-only: the column is not there yet
+  ASSERT_EQ(before.size(), 1u);
+  EXPECT_FALSE(before[0].cut);
+  StudyStore s(path, {{"problem_hash", "p1"}});
+  const auto e = s.find(0, {0.25, 0.5});
+  ASSERT_TRUE(e.has_value());
+  EXPECT_FALSE(e->cut);
+  EXPECT_EQ(e->objective, 3.5);
+  SQLite::Database db(path, SQLite::OPEN_READONLY);
+  EXPECT_EQ(db.execAndGet("SELECT cut FROM evaluations WHERE id = 1").getInt(), 0);
 }
 
 TEST(StudyStore, RefusesAStudyOfAnotherProblemOrOtherCode) {

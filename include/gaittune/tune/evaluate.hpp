@@ -6,6 +6,7 @@
 #include <atomic>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -51,6 +52,10 @@ struct Evaluation {
   double objective = 0;  // what NLopt sees: score (+ penalty if infeasible), always finite
   double wallSeconds = 0;
   bool cached = false;  // taken from the study store, not simulated
+  // Raced (evaluate() with a cutoff): stopped once runs[0..k] alone proved the objective above the cutoff. Then
+  // runs holds that prefix only, terms, score and objective are lower bounds from it (the runs' scores are sums of
+  // terms >= 0 with weights >= 0, so a prefix bounds the mean and the worst from below), and feasible is false.
+  bool cut = false;
 };
 
 // Overrides of one run (replay): negative / empty = the scenario's own.
@@ -88,9 +93,16 @@ class Evaluator {
 
   // Simulates every run at the tuned values (physical units). cancel (may be null) stops the runs early: then
   // Interrupted is thrown. Exceptions of a run are rethrown (the first in run order).
-  Evaluation evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel = nullptr) const;
+  //
+  // cutoff (racing): when finite, the runs stop as soon as the runs 0..k, taken in run order, prove the objective
+  // > cutoff (their scores, and the fall penalty if one of them fell); the result is then cut (Evaluation::cut).
+  // The cut point depends on the runs' values only, never on which thread finished first, so a cut evaluation is
+  // the same on any number of threads. A farm (useFarm) evaluates in full: the cutoff is ignored there.
+  Evaluation evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel = nullptr,
+                      double cutoff = std::numeric_limits<double>::infinity()) const;
   // The same for a complete parameter set (replay of a stored best); values stays empty.
-  Evaluation evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel = nullptr) const;
+  Evaluation evaluateParams(const ControllerParams& params, const std::atomic<bool>* cancel = nullptr,
+                            double cutoff = std::numeric_limits<double>::infinity()) const;
   // Combines runs into an Evaluation (aggregation, feasibility, objective); used by evaluate() and replay.
   Evaluation combine(std::vector<RunResult> runs) const;
   // The runs with these indices (into runs()) on this evaluator's threads: results[i] or errors[i] for each listed
@@ -117,14 +129,17 @@ class Evaluator {
   RunFarm* farm_ = nullptr;
   Evaluation finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const;
   // runOne in two parts: the simulation and its terms without the cycle score, and the score added to them.
+  // cut (may be null) stops the run like cancel but throws RunCut (racing: its result is not needed).
   RunResult runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
-                            const RunOverrides& overrides, const std::atomic<bool>* cancel) const;
+                            const RunOverrides& overrides, const std::atomic<bool>* cancel,
+                            const std::atomic<bool>* cut = nullptr) const;
   void addCycleScore(const ControllerParams& params, RunResult& out) const;
   // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the hook
   // before the runs (which then find it cached).
+  struct Race;  // the racing state of one evaluation (evaluate.cpp)
   void runTasks(const ControllerParams& params, const std::vector<int>& groups, const std::vector<int>& indices,
                 std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,
-                const std::atomic<bool>* cancel) const;
+                const std::atomic<bool>* cancel, Race* race = nullptr) const;
 };
 
 }  // namespace gaittune::tune

@@ -49,4 +49,11 @@ struct EsSummary {
 EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0,
                                const EsOptions& options);
 
+// The same search with the current best passed to f as a cutoff (+inf for the start point): a candidate is kept
+// only if its value is <= the cutoff, so f may stop early and return any value > cutoff once it knows the exact
+// value would be above it (racing: the tuner stops an evaluation's runs when their sum already exceeds the
+// best). The path is the one of the exact f: every comparison the search makes comes out the same.
+using CutoffObjective = std::function<double(const std::vector<double>& x, double cutoff)>;
+EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0, const EsOptions& options);
+
 }  // namespace gaittune::tune

@@ -75,6 +75,10 @@ struct OptimizerSpec {
   int restarts = 0;          // local restarts from the best point, perturbed within initialStep
   int population = 0;        // global algorithms' population, 0 = NLopt's default
   std::uint64_t seed = 1;    // nlopt::srand and the restarts
+  // ES_ONE_PLUS_ONE only: stop an evaluation's runs once they prove it worse than the current point (racing,
+  // Evaluator::evaluate's cutoff). The search's path and best are the same either way; a cut evaluation is stored
+  // with the runs that decided it and a lower bound for its objective.
+  bool race = true;
 };
 
 struct Problem {

@@ -11,7 +11,11 @@
 //               x_key TEXT,                            the unit-box point, bit-exact: hex of the IEEE-754 doubles
 //               x_unit TEXT, params TEXT,              JSON: the unit point; {name: value} in physical units
 //               objective REAL, score REAL, feasible INTEGER, terms TEXT (JSON {term: mean over runs}),
-//               wall_s REAL, finished_utc TEXT,        UNIQUE(stage, x_key))
+//               wall_s REAL, finished_utc TEXT,
+//               cut INTEGER,                           1: raced (Evaluation::cut): runs holds the prefix that
+//                                                      decided it, objective a lower bound; added to older stores
+//                                                      as 0 when they are opened for writing
+//               UNIQUE(stage, x_key))
 //   runs(evaluation, run, scenario TEXT, seed INTEGER, fell INTEGER, fall_reason TEXT, score REAL,
 //        terms TEXT, summary TEXT)                     one row per run; summary = simulate's summary.json keys
 //   metrics(evaluation, run, name TEXT, value REAL)    every numeric metric, run = -1 for the aggregates
@@ -60,6 +64,7 @@ struct StudyRow {
   double speed = NAN;  // the stage's speed, NaN without a schedule
   double objective = 0, score = 0;
   bool feasible = false;
+  bool cut = false;                                    // raced: objective is a lower bound (Evaluation::cut)
   std::vector<std::pair<std::string, double>> params;  // tuned parameters, problem order, physical units
   std::vector<std::pair<std::string, double>> terms;   // objective terms (mean over runs), NaN for null
 };
@@ -85,6 +90,8 @@ class StudyStore {
   // Commits one evaluation (a transaction); returns its id. Points already stored are not stored twice.
   long long add(int stage, double speed, const Evaluation& e, const std::vector<std::string>& paramNames,
                 const std::vector<Scenario>& scenarios);
+  // Deletes the evaluation at this point (a cut one about to be re-run in full); nothing if none is stored.
+  void remove(int stage, const std::vector<double>& unit);
   long long count() const;
   std::string meta(const std::string& key) const;
   void setMeta(const std::string& key, const std::string& value);  // committed at once

@@ -38,6 +38,7 @@ struct CallRecord {
   bool feasible = false, cached = false;
   double wallSeconds = 0;
   std::vector<double> values;  // the evaluated parameters (physical units, problem order)
+  bool cut = false;            // raced: objective is a lower bound (Evaluation::cut)
 };
 
 struct StageResult {
@@ -48,6 +49,7 @@ struct StageResult {
   int bestCall = 0;
   bool hasBest = false;
   int calls = 0, simulated = 0;
+  int cut = 0;  // calls answered by a raced evaluation (Evaluation::cut)
   std::vector<CallRecord> log;
   std::vector<std::string> algorithmResults;  // "GN_CRS2_LM: MAXEVAL_REACHED (120 calls)"
 };
