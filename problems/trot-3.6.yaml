@@ -3,7 +3,10 @@
 # pushes, a heavier and a lighter robot, lower friction, up- and down-hill slopes and rough ground, all scored in
 # every evaluation, plus the cycle score (limit_cycle: the local max |lambda| of a converging trot, > 1 otherwise).
 # Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback), with which osc-closed falls
-# within 10 steps when asked for 3.6 m/s.
+# within 10 steps when asked for 3.6 m/s. Searched by the tool's (1+1)-ES (optimizer.algorithm ES_ONE_PLUS_ONE,
+# raced) over 25 values; trot-3.6-sbplx.yaml is the same problem searched by NLopt's Sbplx over 22, which ends on no
+# stable cycle. The box holds the stable 3.6 m/s cycle params/trot-3.6-stable.yaml (step.td_preload to 0.5,
+# swing.extend_time to 0.2). Measured: problems/README.md "A stable cycle at 3.6 m/s".
 name: trot-3.6
 model: ../models/quadruped.urdf
 controller: osc-closed
@@ -15,18 +18,21 @@ parameters:
   - {name: step.neutral_gain, bounds: [0.3, 1.6]}
   - {name: step.k_vx, bounds: [0.0, 0.3]}
   - {name: step.ki_vx, bounds: [0.0, 0.3]}
+  - {name: step.i_vx_max, bounds: [0.2, 1.2]}
   - {name: step.leg_length_td, bounds: [0.50, 0.62]}
   - {name: step.max_td_angle, bounds: [0.3, 0.9]}
   - {name: step.thrust_energy, bounds: [4, 120], scale: log}
   - {name: step.k_height, bounds: [50, 5000], scale: log}
   - {name: step.thrust_max, bounds: [20, 300], scale: log}
   - {name: step.thrust_rate, bounds: [1, 60], scale: log}
-  - {name: step.td_preload, bounds: [0.0, 0.3]}
+  - {name: step.td_preload, bounds: [0.0, 0.5]}
   - {name: swing.retract, bounds: [0.04, 0.20]}
-  - {name: swing.extend_time, bounds: [0.01, 0.1]}
+  - {name: swing.retract_time, bounds: [0.01, 0.1]}
+  - {name: swing.extend_time, bounds: [0.01, 0.2]}
   - {name: swing.swing_fraction, bounds: [0.3, 1.5]}
   - {name: swing.kp_hip, bounds: [100, 3000], scale: log}
   - {name: swing.kd_hip, bounds: [2, 80], scale: log}
+  - {name: swing.kd_knee, bounds: [0, 10]}
   - {name: stance.k_pitch, bounds: [100, 5000], scale: log}
   - {name: stance.kd_pitch, bounds: [10, 250], scale: log}
   - {name: stance.k_roll, bounds: [100, 5000], scale: log}
@@ -68,8 +74,8 @@ constraints:
   penalty: 100
   max_multiplier: 1
 optimizer:
-  algorithm: LN_SBPLX
+  algorithm: ES_ONE_PLUS_ONE
   max_evaluations: 300
   max_time_s: 0
-  initial_step: 0.1
+  initial_step: 0.05
   seed: 1

@@ -6,7 +6,9 @@
 # the browser report of it all (outputs/trot-2/report.html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+# Only the tool: the tests, benchmarks and fuzzers are test.sh's (a cold build of everything takes several times
+# as long on 2 cores).
+bash scripts/setup.sh --targets gaittune
 # --fresh: a re-run tunes again and keeps an earlier study as outputs/trot-2/study.sqlite.N (tune says so).
 ./build/gaittune tune problems/trot-2.yaml --fresh
 ./build/gaittune replay outputs/trot-2/best.yaml

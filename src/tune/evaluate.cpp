@@ -23,37 +23,94 @@ struct Evaluator::Robot {
   std::vector<sim::SimOptions> simOptions;
 };
 
-// Racing: the runs' scores summed in run order as the runs complete, in whatever order the threads finish them.
-// The cut is decided on the first prefix 0..k whose bound exceeds the cutoff, so it is the same on any thread count.
+// Racing: the evaluation's values in a fixed order -- first the cycle scores (one per speed), then the runs in run
+// order -- summed as they complete, in whatever order the threads finish them. The bound after the cycle scores
+// and runs 0..k is (the scores of runs 0..k + the cycle term alone of every later run) / n (for worst: the largest
+// of those), plus the penalty once a run fell or a cycle score breaks max_multiplier; every term is >= 0, so it is
+// a lower bound of the objective. The cut is decided on the first such prefix whose bound exceeds the cutoff, so
+// it is the same on any thread count.
 struct Evaluator::Race {
   double cutoff = std::numeric_limits<double>::infinity();
   int n = 0;
   bool mean = true, mustNotFall = true;
-  double penalty = 0;
+  double penalty = 0, maxMultiplier = 0;
+  const ObjectiveWeights* weights = nullptr;
+  std::vector<int> runGroup;        // per run: its speed's cycle score (index into cycle), -1 for none
+  std::vector<double> cycle;        // per speed: the hook's value, once known
+  std::vector<double> cycleWeight;  // per speed: weight x the capped term of that value
+  int cyclesPending = 0;
+  bool blind = false;  // a cycle score failed: no bound (the runs then report the failure as without racing)
   std::mutex m;
   std::vector<char> done;
-  int frontier = 0;  // runs [0, frontier) are done and summed
-  double sum = 0, worst = -std::numeric_limits<double>::infinity();
-  bool fell = false;
-  int cutAt = -1;  // the last run of the prefix that proved the bound; -1 while none has
+  std::vector<RunResult>* results = nullptr;  // the evaluation's result slots, read once done
+  int frontier = 0;                           // runs [0, frontier) are done and summed
+  double sum = 0, worst = 0;
+  bool fell = false, cycleInfeasible = false, checkedCycles = false;
+  int cutAt = -2;  // the last run of the prefix that proved the bound (-1: the cycle scores alone); -2 while none
   std::atomic<bool> cut{false};
-  std::vector<const RunResult*> results;  // the evaluation's result slots, read once done
 
-  double score() const { return mean ? sum / n : worst; }
-  double bound() const { return score() + (mustNotFall && fell ? penalty : 0.0); }
-  void finished(int i, const RunResult& r) {
-    std::lock_guard<std::mutex> lock(m);
-    done[i] = 1;
-    for (; cutAt < 0 && frontier < n && done[frontier]; ++frontier) {
-      const RunResult& x = frontier == i ? r : *results[frontier];  // written before its finished() call
+  bool decided() const { return cutAt > -2; }
+  // The run's terms and score with its speed's cycle score (Evaluator::addCycleScore without asking the hook).
+  void withCycle(int i) const {
+    const int g = runGroup[i];
+    if (g < 0) return;
+    RunResult& r = (*results)[i];
+    r.context.limitCycle = cycle[g];
+    r.terms = computeTerms(r.summary, r.context);
+    r.score = weightedSum(r.terms, *weights);
+  }
+  double tailFrom(int k) const {  // the cycle terms of runs k.. (sum, or max for worst)
+    double t = 0;
+    for (int i = k; i < n; ++i) {
+      const double w = runGroup[i] < 0 ? 0.0 : cycleWeight[runGroup[i]];
+      t = mean ? t + w : std::max(t, w);
+    }
+    return t;
+  }
+  void check(int k) {
+    const double tail = tailFrom(k + 1);
+    const double score = mean ? (sum + tail) / n : std::max(worst, tail);
+    const double bound = score + ((mustNotFall && fell) || cycleInfeasible ? penalty : 0.0);
+    // The margin keeps a tie (the ES keeps those) from being cut by round-off in the partial sums; NaN never cuts.
+    if (bound > cutoff + 1e-9 * std::max(1.0, std::abs(cutoff))) {
+      cutAt = k;
+      cut.store(true, std::memory_order_relaxed);
+    }
+  }
+  void advance() {  // under the lock
+    if (blind || cyclesPending > 0 || decided()) return;
+    if (!checkedCycles) {
+      checkedCycles = true;
+      check(-1);
+    }
+    for (; !decided() && frontier < n && done[frontier]; ++frontier) {
+      withCycle(frontier);
+      const RunResult& x = (*results)[frontier];
       sum += x.score;
       worst = std::max(worst, x.score);
       fell = fell || x.fell();
-      if (bound() > cutoff) {  // NaN never cuts
-        cutAt = frontier;
-        cut.store(true, std::memory_order_relaxed);
-      }
+      check(frontier);
     }
+  }
+  void cycleDone(int g, double value) {
+    std::lock_guard<std::mutex> lock(m);
+    cycle[g] = value;
+    RunResult probe;  // the capped term of this value (it does not depend on the run)
+    probe.context.limitCycle = value;
+    const double t = computeTerms(probe.summary, probe.context)[kLimitCycle];
+    cycleWeight[g] = weights->limitCycle * t;
+    if (maxMultiplier > 0 && !(t < maxMultiplier)) cycleInfeasible = true;
+    --cyclesPending;
+    advance();
+  }
+  void cycleFailed() {
+    std::lock_guard<std::mutex> lock(m);
+    blind = true;
+  }
+  void finished(int i) {
+    std::lock_guard<std::mutex> lock(m);
+    done[i] = 1;
+    advance();
   }
 };
 
@@ -252,8 +309,10 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       if (k < g) {
         // The value lands in the hook's cache; an exception there reaches the runs that ask for it.
         if (!(cancel && cancel->load(std::memory_order_relaxed))) try {
-            cycle_(problem_, params, scenarios_[groups[k]]);
+            const double v = cycle_(problem_, params, scenarios_[groups[k]]);
+            if (race) race->cycleDone(k, v);
           } catch (...) {
+            if (race) race->cycleFailed();
           }
         continue;
       }
@@ -262,7 +321,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
         // The runs do not wait for the cycle score in their thread (another thread or rank may still be computing
         // it, and the thread's next run could go on meanwhile): it is added after the join.
         results[i] = runWithoutCycle(params, runs_.at(i), nullptr, {}, cancel, cut);
-        if (race) race->finished(i, results[i]);
+        if (race) race->finished(i);
       } catch (const RunCut&) {
       } catch (...) {
         errors[i] = std::current_exception();
@@ -277,7 +336,8 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
     for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
-  if (race && race->cutAt >= 0 && !(cancel && cancel->load(std::memory_order_relaxed))) return;  // no cycle score
+  // Cut: the prefix has its cycle scores (Race::withCycle), and the runs after it are not wanted.
+  if (race && race->decided() && !(cancel && cancel->load(std::memory_order_relaxed))) return;
   for (int i : indices) {
     if (errors[i]) continue;
     if (cancel && cancel->load(std::memory_order_relaxed)) {
@@ -318,24 +378,36 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   // first (longest first), and the runs, which do not wait for it, fill the other threads meanwhile (when the first
   // run to finish computed it and the others waited, 2 threads were 1.3x one; docs/throughput.md). Where work goes
   // never changes a value.
+  const bool racing = cutoff < std::numeric_limits<double>::infinity();
   std::vector<int> groups;
-  if (cycle_ && threads_ > 1 && n > 1) groups = cycleGroups();
+  // Racing puts the cycle scores first on any thread count: they open its fixed order, and a cycle score that
+  // breaks max_multiplier decides the evaluation before any run.
+  if (cycle_ && ((threads_ > 1 && n > 1) || racing)) groups = cycleGroups();
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   std::unique_ptr<Race> race;
-  if (cutoff < std::numeric_limits<double>::infinity()) {
+  if (racing) {
     race = std::make_unique<Race>();
     race->cutoff = cutoff;
     race->n = n;
     race->mean = problem_.aggregation == Aggregation::Mean;
     race->mustNotFall = problem_.constraints.mustNotFall;
     race->penalty = problem_.constraints.penalty;
+    race->maxMultiplier = problem_.constraints.maxMultiplier;
+    race->weights = &problem_.weights;
     race->done.assign(n, 0);
-    for (const RunResult& r : results) race->results.push_back(&r);
+    race->results = &results;
+    race->cycle.assign(groups.size(), NAN);
+    race->cycleWeight.assign(groups.size(), 0.0);
+    race->cyclesPending = static_cast<int>(groups.size());
+    race->runGroup.assign(n, -1);
+    for (int i = 0; i < n; ++i)
+      for (size_t g = 0; g < groups.size(); ++g)
+        if (scenarios_[groups[g]].speed == scenarios_[runs_[i].scenario].speed) race->runGroup[i] = static_cast<int>(g);
   }
   runTasks(params, groups, all, results, errors, cancel, race.get());
   Evaluation e;
-  if (race && race->cutAt >= 0 && !(cancel && cancel->load(std::memory_order_relaxed))) {
+  if (race && race->decided() && !(cancel && cancel->load(std::memory_order_relaxed))) {
     // The proving prefix only: the runs after it, finished or not, depend on the threads' timing.
     e.cut = true;
     e.feasible = false;
@@ -344,8 +416,9 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
       for (int k = 0; k < kTermCount; ++k) e.terms[k] += results[i].terms[k] / n;
       e.runs.push_back(std::move(results[i]));
     }
-    e.score = race->score();
-    e.objective = race->bound();
+    const double tail = race->tailFrom(race->cutAt + 1);
+    e.score = race->mean ? (race->sum + tail) / n : std::max(race->worst, tail);
+    e.objective = e.score + ((race->mustNotFall && race->fell) || race->cycleInfeasible ? race->penalty : 0.0);
   } else {
     e = finish(std::move(results), errors);
   }

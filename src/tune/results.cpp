@@ -366,7 +366,8 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
   int cut = 0;
   for (const StageResult& st : sum.stages) cut += st.cut;
   if (cut > 0)
-    m << "\n- " << cut << " calls raced: their runs stopped once the first of them proved the call worse than the "
+    m << "\n- " << cut
+      << " calls raced: stopped once the cycle score and the first runs proved the call worse than the "
       << "search's current point (optimizer.race; their objective in convergence.csv is that lower bound, cut = 1)";
   m << "\n- runs per evaluation: ";
   int runs = 0;

@@ -427,7 +427,8 @@ std::string RobustnessSummary::markdown() const {
     o << (beyond.empty() ? "–" : beyond) << " |\n";
   }
   o << "\nEach limit is one boundary found by bisection on " << (seeds.size() > 1 ? "these seeds" : "one seed")
-    << ": survival need not be monotonic in the magnitude (the trot is chaotic), so a larger disturbance may "
+    << ": survival need not be monotonic in the magnitude (a disturbance moves the steps' timing and placement, and a "
+       "trot that is no stable cycle is chaotic), so a larger disturbance may "
        "survive (\"larger survived\": probes of the doubling grid above the fallen end that survived) and a smaller "
        "one between the probes may fall. "
     << runs << " simulations, " << sig4(wallSeconds) << " s wall on " << threads << " threads.\n";

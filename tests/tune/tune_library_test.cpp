@@ -143,6 +143,43 @@ TEST(Evaluator, RacingStopsAtTheFirstPrefixAboveTheCutoffOnAnyThreadCount) {
   EXPECT_EQ(e.objective, f0 + pushed.constraints.penalty);
 }
 
+// Racing with the cycle score: it opens the fixed order, so a score that breaks max_multiplier decides the call
+// before any run, and after runs 0..k the bound counts the cycle term of every later run.
+TEST(Evaluator, RacingCountsTheCycleScoreFirstAndInEveryLaterRun) {
+  const Problem p = parseProblem(tinyProblemText({{"tof_height: 1", "tof_height: 1\n  limit_cycle: 2"},
+                                                  {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2, 3]"},
+                                                  {"duration_s: 1.5", "duration_s: 1.0"},
+                                                  {"optimizer:", "constraints:\n  max_multiplier: 1\noptimizer:"}}),
+                                 "/tmp/tiny.yaml");
+  ASSERT_EQ(p.constraints.maxMultiplier, 1);
+  const std::vector<double> x = {1500, 0.12};
+  auto hookOf = [](double v) {
+    return CycleHook([v](const Problem&, const ControllerParams&, const Scenario&) { return v; });
+  };
+  for (int threads : {1, 3}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    // 1.5 is no stable cycle: infeasible whatever the runs do; the bound is the cycle terms alone plus the penalty.
+    const Evaluation none = Evaluator(p, 0, threads, hookOf(1.5)).evaluate(x, nullptr, 50);
+    EXPECT_TRUE(none.cut);
+    EXPECT_TRUE(none.runs.empty());
+    EXPECT_EQ(none.objective, 2 * 1.5 + p.constraints.penalty);
+    // 0.5: stable; the full evaluation's run scores (each with 2 x 0.5) give the bounds after run 0 and run 1.
+    const Evaluation full = Evaluator(p, 0, threads, hookOf(0.5)).evaluate(x);
+    ASSERT_TRUE(full.feasible);
+    ASSERT_EQ(full.runs.size(), 4u);
+    const double c = 2 * 0.5, n = 4;
+    const double b0 = (full.runs[0].score + 3 * c) / n, b1 = (full.runs[0].score + full.runs[1].score + 2 * c) / n;
+    ASSERT_GT(b1, b0);
+    const Evaluation e = Evaluator(p, 0, threads, hookOf(0.5)).evaluate(x, nullptr, 0.5 * (b0 + b1));
+    EXPECT_TRUE(e.cut);
+    ASSERT_EQ(e.runs.size(), 2u);
+    EXPECT_EQ(e.runs[0].score, full.runs[0].score) << "stored with the cycle term, as a full evaluation's runs";
+    EXPECT_EQ(e.runs[1].score, full.runs[1].score);
+    EXPECT_DOUBLE_EQ(e.objective, b1);
+    EXPECT_LE(e.objective, full.objective);
+  }
+}
+
 // The cycle score is shared by the runs at one speed and costs several runs. With threads to spare it is a task of
 // its own, started first, and no run's thread waits for it: the runs ask for it after they have all finished (from
 // the evaluating thread), instead of the first run to end computing it while the others wait in their threads.

@@ -1,9 +1,13 @@
-# trot-3.6.yaml searched by the tool's (1+1)-ES (optimizer.algorithm ES_ONE_PLUS_ONE) over 25 values instead of
-# Sbplx over 22: the box widened to hold the stable 3.6 m/s cycle params/trot-3.6-stable.yaml (step.td_preload to 0.5,
-# swing.extend_time to 0.2) and step.i_vx_max, swing.retract_time, swing.kd_knee added. Same falling start
-# (params/trot-3.6-start.yaml: osc-closed falls within 10 steps at 3.6 m/s), the same 14 runs, objective and
-# constraints. Measured: problems/README.md "A stable cycle at 3.6 m/s".
-name: trot-3.6-es
+# trot-3.6.yaml as it was searched with NLopt's Sbplx over 22 values, kept for the comparison (problems/README.md
+# "A stable cycle at 3.6 m/s": it ends on no stable cycle at 3.6 m/s) and as the parameter set of `problem init`'s
+# template. Otherwise what follows is the same problem:
+# the paper's 3.6 m/s trot with the closed-chain operational-space stance controller (Sec. 5, Fig. 9), tuned to be a
+# stable limit cycle that is robust to what a user will try: four perturbed starts, then lateral and fore-aft
+# pushes, a heavier and a lighter robot, lower friction, up- and down-hill slopes and rough ground, all scored in
+# every evaluation, plus the cycle score (limit_cycle: the local max |lambda| of a converging trot, > 1 otherwise).
+# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback), with which osc-closed falls
+# within 10 steps when asked for 3.6 m/s.
+name: trot-3.6-sbplx
 model: ../models/quadruped.urdf
 controller: osc-closed
 base_params: params/trot-3.6-start.yaml
@@ -14,21 +18,18 @@ parameters:
   - {name: step.neutral_gain, bounds: [0.3, 1.6]}
   - {name: step.k_vx, bounds: [0.0, 0.3]}
   - {name: step.ki_vx, bounds: [0.0, 0.3]}
-  - {name: step.i_vx_max, bounds: [0.2, 1.2]}
   - {name: step.leg_length_td, bounds: [0.50, 0.62]}
   - {name: step.max_td_angle, bounds: [0.3, 0.9]}
   - {name: step.thrust_energy, bounds: [4, 120], scale: log}
   - {name: step.k_height, bounds: [50, 5000], scale: log}
   - {name: step.thrust_max, bounds: [20, 300], scale: log}
   - {name: step.thrust_rate, bounds: [1, 60], scale: log}
-  - {name: step.td_preload, bounds: [0.0, 0.5]}
+  - {name: step.td_preload, bounds: [0.0, 0.3]}
   - {name: swing.retract, bounds: [0.04, 0.20]}
-  - {name: swing.retract_time, bounds: [0.01, 0.1]}
-  - {name: swing.extend_time, bounds: [0.01, 0.2]}
+  - {name: swing.extend_time, bounds: [0.01, 0.1]}
   - {name: swing.swing_fraction, bounds: [0.3, 1.5]}
   - {name: swing.kp_hip, bounds: [100, 3000], scale: log}
   - {name: swing.kd_hip, bounds: [2, 80], scale: log}
-  - {name: swing.kd_knee, bounds: [0, 10]}
   - {name: stance.k_pitch, bounds: [100, 5000], scale: log}
   - {name: stance.kd_pitch, bounds: [10, 250], scale: log}
   - {name: stance.k_roll, bounds: [100, 5000], scale: log}
@@ -70,8 +71,8 @@ constraints:
   penalty: 100
   max_multiplier: 1
 optimizer:
-  algorithm: ES_ONE_PLUS_ONE
+  algorithm: LN_SBPLX
   max_evaluations: 300
   max_time_s: 0
-  initial_step: 0.05
+  initial_step: 0.1
   seed: 1
