@@ -69,8 +69,11 @@ std::string problemHash(const Problem& p) {
 
 std::string TuneSummary::briefReport() const {
   std::ostringstream s;
-  s << "tune: " << calls << " calls (" << simulated << " simulated, " << cached << " from the store) in "
-    << io::significant(wallSeconds) << " s";
+  int raced = 0;
+  for (const auto& st : stages) raced += st.cut;
+  s << "tune: " << calls << " calls (" << simulated << " simulated, " << cached << " from the store";
+  if (raced > 0) s << "; " << raced << " raced";
+  s << ") in " << io::significant(wallSeconds) << " s";
   if (interrupted) s << ", interrupted";
   if (!error.empty()) s << ", stopped by an error: " << error;
   for (const auto& st : stages) {
