@@ -23,6 +23,15 @@ struct Evaluator::Robot {
   std::vector<sim::SimOptions> simOptions;
 };
 
+namespace {
+// A run's terms and score with the cycle score of its speed (the hook's value) in them.
+void applyCycleScore(RunResult& r, double value, const ObjectiveWeights& weights) {
+  r.context.limitCycle = value;
+  r.terms = computeTerms(r.summary, r.context);
+  r.score = weightedSum(r.terms, weights);
+}
+}  // namespace
+
 // Racing: the evaluation's values in a fixed order -- first the cycle scores (one per speed), then the runs in run
 // order -- summed as they complete, in whatever order the threads finish them. The bound after the cycle scores
 // and runs 0..k is (the scores of runs 0..k + the cycle term alone of every later run) / n (for worst: the largest
@@ -52,12 +61,7 @@ struct Evaluator::Race {
   bool decided() const { return cutAt > -2; }
   // The run's terms and score with its speed's cycle score (Evaluator::addCycleScore without asking the hook).
   void withCycle(int i) const {
-    const int g = runGroup[i];
-    if (g < 0) return;
-    RunResult& r = (*results)[i];
-    r.context.limitCycle = cycle[g];
-    r.terms = computeTerms(r.summary, r.context);
-    r.score = weightedSum(r.terms, *weights);
+    if (runGroup[i] >= 0) applyCycleScore((*results)[i], cycle[runGroup[i]], *weights);
   }
   double tailFrom(int k) const {  // the cycle terms of runs k.. (sum, or max for worst)
     double t = 0;
@@ -173,9 +177,7 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
 
 void Evaluator::addCycleScore(const ControllerParams& params, RunResult& out) const {
   if (!(wantsCycle(problem_) && cycle_)) return;
-  out.context.limitCycle = cycle_(problem_, params, scenarios_.at(out.spec.scenario));
-  out.terms = computeTerms(out.summary, out.context);
-  out.score = weightedSum(out.terms, problem_.weights);
+  applyCycleScore(out, cycle_(problem_, params, scenarios_.at(out.spec.scenario)), problem_.weights);
 }
 
 RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
