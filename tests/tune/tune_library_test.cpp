@@ -474,5 +474,44 @@ TEST(StudyStore, WaitsForAnotherConnectionsLockInsteadOfFailing) {
   EXPECT_EQ(StudyStore(path, {}).count(), 1);
 }
 
+// A stored cut that no longer decides its call is re-run in full: remove() takes the cut out of the store (rows of
+// runs and metrics included) so the full evaluation can take its point, and a reopened store finds the full one.
+TEST(StudyStore, ACutEvaluationIsReplacedByTheFullOneAtItsPoint) {
+  const std::string path = freshDir("replace_cut") + "/study.sqlite";
+  RunResult run;
+  run.summaryJson = {{"fell", false}};
+  Evaluation cut;
+  cut.unit = {0.25};
+  cut.values = {1.0};
+  cut.cut = true;
+  cut.objective = 7;
+  cut.runs = {run};
+  Scenario sc;
+  sc.name = "walk";
+  {
+    StudyStore s(path, {{"problem_hash", "p1"}});
+    ASSERT_GT(s.add(0, NAN, cut, {"x"}, {sc}), 0);
+    ASSERT_TRUE(s.find(0, {0.25})->cut);
+    s.remove(0, {0.25});
+    EXPECT_FALSE(s.find(0, {0.25}).has_value());
+    Evaluation full = cut;
+    full.cut = false;
+    full.objective = 9;
+    full.runs = {run, run};
+    EXPECT_GT(s.add(0, NAN, full, {"x"}, {sc}), 0);
+    s.remove(0, {0.75});  // no evaluation there: nothing happens
+  }
+  StudyStore again(path, {{"problem_hash", "p1"}});
+  EXPECT_EQ(again.count(), 1);
+  const auto e = again.find(0, {0.25});
+  ASSERT_TRUE(e.has_value());
+  EXPECT_FALSE(e->cut);
+  EXPECT_EQ(e->objective, 9);
+  EXPECT_EQ(e->runs.size(), 2u);
+  SQLite::Database db(path, SQLite::OPEN_READONLY);
+  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM runs").getInt(), 2) << "the cut's run rows went with it";
+  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM metrics WHERE name = 'cut' AND value = 1").getInt(), 0);
+}
+
 }  // namespace
 }  // namespace gaittune::tune
