@@ -71,10 +71,16 @@ struct Evaluator::Race {
     }
     return t;
   }
-  void check(int k) {
+  // The score's bound after the cycle scores and runs 0..k (summed so far), and the objective's.
+  double scoreAfter(int k) const {
     const double tail = tailFrom(k + 1);
-    const double score = mean ? (sum + tail) / n : std::max(worst, tail);
-    const double bound = score + ((mustNotFall && fell) || cycleInfeasible ? penalty : 0.0);
+    return mean ? (sum + tail) / n : std::max(worst, tail);
+  }
+  double objectiveAfter(int k) const {
+    return scoreAfter(k) + ((mustNotFall && fell) || cycleInfeasible ? penalty : 0.0);
+  }
+  void check(int k) {
+    const double bound = objectiveAfter(k);
     // The margin keeps a tie (the ES keeps those) from being cut by round-off in the partial sums; NaN never cuts.
     if (bound > cutoff + 1e-9 * std::max(1.0, std::abs(cutoff))) {
       cutAt = k;
@@ -418,9 +424,8 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
       for (int k = 0; k < kTermCount; ++k) e.terms[k] += results[i].terms[k] / n;
       e.runs.push_back(std::move(results[i]));
     }
-    const double tail = race->tailFrom(race->cutAt + 1);
-    e.score = race->mean ? (race->sum + tail) / n : std::max(race->worst, tail);
-    e.objective = e.score + ((race->mustNotFall && race->fell) || race->cycleInfeasible ? race->penalty : 0.0);
+    e.score = race->scoreAfter(race->cutAt);
+    e.objective = race->objectiveAfter(race->cutAt);
   } else {
     e = finish(std::move(results), errors);
   }

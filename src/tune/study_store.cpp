@@ -62,12 +62,14 @@ std::string StudyStore::key(const std::vector<double>& unit) {
   return k;
 }
 
+namespace {
 bool hasColumn(SQLite::Database& db, const std::string& table, const std::string& column) {
   SQLite::Statement q(db, "PRAGMA table_info(" + table + ")");
   while (q.executeStep())
     if (q.getColumn(1).getString() == column) return true;
   return false;
 }
+}  // namespace
 
 // How long a connection waits for another's lock before SQLITE_BUSY: a reader (`gaittune study`, sqlite3's shell)
 // holds the store's locks for milliseconds, and the first open after a crash recovers the WAL under an exclusive

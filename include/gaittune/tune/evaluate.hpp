@@ -52,9 +52,9 @@ struct Evaluation {
   double objective = 0;  // what NLopt sees: score (+ penalty if infeasible), always finite
   double wallSeconds = 0;
   bool cached = false;  // taken from the study store, not simulated
-  // Raced (evaluate() with a cutoff): stopped once runs[0..k] alone proved the objective above the cutoff. Then
-  // runs holds that prefix only, terms, score and objective are lower bounds from it (the runs' scores are sums of
-  // terms >= 0 with weights >= 0, so a prefix bounds the mean and the worst from below), and feasible is false.
+  // Raced (evaluate() with a cutoff): stopped once the cycle scores and runs[0..k] proved the objective above the
+  // cutoff. Then runs holds that prefix only (none when the cycle scores decided), terms, score and objective are
+  // lower bounds from it (the runs' scores are sums of terms >= 0 with weights >= 0), and feasible is false.
   bool cut = false;
 };
 
@@ -94,10 +94,11 @@ class Evaluator {
   // Simulates every run at the tuned values (physical units). cancel (may be null) stops the runs early: then
   // Interrupted is thrown. Exceptions of a run are rethrown (the first in run order).
   //
-  // cutoff (racing): when finite, the runs stop as soon as the runs 0..k, taken in run order, prove the objective
-  // > cutoff (their scores, and the fall penalty if one of them fell); the result is then cut (Evaluation::cut).
-  // The cut point depends on the runs' values only, never on which thread finished first, so a cut evaluation is
-  // the same on any number of threads. A farm (useFarm) evaluates in full: the cutoff is ignored there.
+  // cutoff (racing): when finite, the runs stop as soon as the cycle scores (first) and runs 0..k (in run order)
+  // prove the objective > cutoff (their scores, the cycle term of every later run, and the penalty once a run fell
+  // or a cycle score breaks max_multiplier); the result is then cut (Evaluation::cut). The cut point depends on
+  // the values only, never on which thread finished first, so a cut evaluation is the same on any number of
+  // threads. A farm (useFarm) evaluates in full: the cutoff is ignored there.
   Evaluation evaluate(const std::vector<double>& values, const std::atomic<bool>* cancel = nullptr,
                       double cutoff = std::numeric_limits<double>::infinity()) const;
   // The same for a complete parameter set (replay of a stored best); values stays empty.
@@ -134,9 +135,9 @@ class Evaluator {
                             const RunOverrides& overrides, const std::atomic<bool>* cancel,
                             const std::atomic<bool>* cut = nullptr) const;
   void addCycleScore(const ControllerParams& params, RunResult& out) const;
-  // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the hook
-  // before the runs (which then find it cached).
   struct Race;  // the racing state of one evaluation (evaluate.cpp)
+  // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the hook
+  // before the runs (which then find it cached). race (may be null): evaluateParams' cutoff.
   void runTasks(const ControllerParams& params, const std::vector<int>& groups, const std::vector<int>& indices,
                 std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,
                 const std::atomic<bool>* cancel, Race* race = nullptr) const;
