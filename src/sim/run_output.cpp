@@ -28,10 +28,11 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   // Gait scores: means / RMS / maxima over [scored_from_s, end] only (start-up transient not scored).
   j["scored_from_s"] = s.scoreFrom;
   char note[256];
-  std::snprintf(note, sizeof note,
-                "means, RMS and maxima of speeds, TOF heights, stance roll/pitch, slips, cost of transport and "
-                "torque saturation are taken after scored_from_s (the first %g s are not scored)",
-                s.scoreFrom);
+  std::snprintf(
+      note, sizeof note,
+      "means, RMS and maxima of speeds, TOF heights, stance roll/pitch, touchdowns, slips, cost of transport and "
+      "torque saturation are taken after scored_from_s (the first %g s are not scored)",
+      s.scoreFrom);
   j["scoring_note"] = note;
   j["commanded_speed_m_s"] = commandedSpeed;
   j["steps"] = s.steps;
@@ -64,6 +65,10 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   j["torque_saturation_fraction"] = num(s.torqueSaturationFraction);
   j["velocity_limit_fraction"] = num(s.velocityLimitFraction);
   j["distance_x_m"] = num(s.distanceX);
+  j["touchdown_groups"] = s.touchdownGroups;
+  j["touchdown_spread_mean_ms"] = num(s.touchdownSpreadMeanMs);
+  j["touchdown_spread_max_ms"] = num(s.touchdownSpreadMaxMs);
+  j["touchdown_fore_lead_mean_ms"] = num(s.touchdownForeLeadMeanMs);
   return j;
 }
 

@@ -103,6 +103,27 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   // Foot drift: anchor at touchdown, largest horizontal excursion while the contact lasts.
   std::vector<Vec3> anchor(nf, Vec3::Zero());
   std::vector<bool> wasInContact(nf, false);
+  // Touchdown groups, closed as the next group opens (no storage that grows: the loop makes no heap call).
+  struct TouchdownGroup {
+    int n = 0;
+    double first = 0, last = 0;
+    double tA = 0, xA = 0, tB = 0, xB = 0;  // the first two touchdowns: time, torso-frame x of the foot
+  } group;
+  double spreadSum = 0, spreadMax = 0, leadSum = 0;
+  int groups = 0, pairs = 0;
+  auto closeGroup = [&] {
+    if (group.n >= 2) {
+      const double spread = group.last - group.first;
+      ++groups;
+      spreadSum += spread;
+      spreadMax = std::max(spreadMax, spread);
+      if (group.n == 2) {
+        ++pairs;
+        leadSum += group.xA >= group.xB ? group.tB - group.tA : group.tA - group.tB;
+      }
+    }
+    group.n = 0;
+  };
   double grfSum = 0;
   const double t0 = sim.time();
   writeRow(sim);
@@ -147,10 +168,25 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
 
     const RobotState& x = sim.state();
     const ContactReadings& cr = sim.contacts();
+    const bool scored = sim.time() - t0 >= sum.scoreFrom - 1e-12;
     for (int f = 0; f < nf; ++f) {
       const Vec3 p = sim.footPositionWorld(f);
       if (cr.feet[f].inContact) {
         if (!wasInContact[f]) anchor[f] = p;
+        if (!wasInContact[f] && scored) {
+          const double t = sim.time();
+          if (group.n > 0 && t - group.first > opt.touchdownGroupWindow + 1e-9) closeGroup();
+          const double xb = (x.baseOrientation().normalized().conjugate() * (p - x.q.head<3>())).x();
+          if (group.n == 0) {
+            group.first = group.tA = t;
+            group.xA = xb;
+          } else if (group.n == 1) {
+            group.tB = t;
+            group.xB = xb;
+          }
+          group.last = t;
+          ++group.n;
+        }
         sum.footDriftMax = std::max(sum.footDriftMax, (p - anchor[f]).head<2>().norm());
       }
       wasInContact[f] = cr.feet[f].inContact;
@@ -172,7 +208,7 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
         sum.peakGrf = std::max(sum.peakGrf, f.force_W.norm());
         sum.peakGrfZ = std::max(sum.peakGrfZ, f.force_W.z());
       }
-      if (sim.time() - t0 >= sum.scoreFrom - 1e-12) {
+      if (scored) {
         ++scoredSteps;
         const Quat qt = x.baseOrientation().normalized();
         const Mat3 R = qt.toRotationMatrix();
@@ -274,6 +310,13 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   sum.velocityLimitFraction = scoredSteps ? static_cast<double>(velSteps) / scoredSteps : NAN;
   sum.distanceX = std::isnan(xStart) ? NAN : xEnd - xStart;
   sum.costOfTransport = sum.distanceX > 0.01 ? work / (mg * sum.distanceX) : NAN;
+  closeGroup();
+  sum.touchdownGroups = groups;
+  if (groups) {
+    sum.touchdownSpreadMeanMs = 1e3 * spreadSum / groups;
+    sum.touchdownSpreadMaxMs = 1e3 * spreadMax;
+  }
+  if (pairs) sum.touchdownForeLeadMeanMs = 1e3 * leadSum / pairs;
   return sum;
 }
 

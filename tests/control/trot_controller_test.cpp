@@ -350,6 +350,42 @@ TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
   EXPECT_LT(sum.stanceRollErrRmsDeg, 1.0);
 }
 
+// Why the stance roll error of a fast trot is what it is: the two feet of a diagonal pair land a few ms apart, the
+// first takes the impact alone, and its moment rolls the torso about the support diagonal, which the stance pair
+// cannot torque once both feet are down. The torso's pitch at touchdown sets that spread, and step.pitch_nominal
+// sets the pitch: on the stable 3.6 m/s cycle (params/trot-3.6-stable.yaml, set-point 0) a nose-up set-point of
+// 0.005 rad brings the pair down together (measured: 2.0 ms spread, hind foot first, roll RMS 0.037 deg), a
+// nose-down one spreads it (6.7 ms, 0.188 deg) against 3.1 ms and 0.115 deg at 0. The roll error follows the spread.
+TEST(StanceRoll, FollowsThePairsTouchdownSpreadWhichThePitchSetPointSets) {
+  const sim::LoadedRobot& r = robot();
+  double spread[3], roll[3];
+  const double setPoint[3] = {-0.005, 0, 0.005};
+  for (int k = 0; k < 3; ++k) {
+    sim::Simulation s(r.model, r.config);
+    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6-stable.yaml");
+    p.pitchNominal = setPoint[k];
+    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 3.6);
+    sim::startRun(s, c, sim::startState(s));
+    sim::SimulateOptions opt;
+    opt.duration = 12;
+    opt.commandedSpeed = 3.6;
+    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    ASSERT_FALSE(sum.fell) << setPoint[k];
+    EXPECT_NEAR(sum.meanSpeedX, 3.6, 0.05) << setPoint[k];
+    spread[k] = sum.touchdownSpreadMeanMs;
+    roll[k] = sum.stanceRollErrRmsDeg;
+    std::printf("pitch set-point %g rad: touchdown spread %.3g ms (fore lead %.3g), stance roll RMS %.3g deg\n",
+                setPoint[k], spread[k], sum.touchdownForeLeadMeanMs, roll[k]);
+  }
+  EXPECT_LT(spread[0], spread[1]);
+  EXPECT_LT(spread[1], spread[2]);
+  EXPECT_LT(roll[0], roll[1]);
+  EXPECT_LT(roll[1], roll[2]);
+  EXPECT_LT(roll[0], 0.1);   // the paper's Fig. 9 tracking, with the pair landing within about 2 ms
+  EXPECT_GT(roll[2], 0.15);  // and lost when it lands 6-7 ms apart
+  EXPECT_GT(spread[2], 5.0);
+}
+
 // step.ground_estimate: heights and the pitch set-point from the plane through the feet's latest contacts instead
 // of z = 0. The flat-ground controller falls on these slopes (measured: 0.08 rad uphill at 2.2 s, -0.05 downhill at
 // 2 s, with the start standing every foot on the slope); with the estimate it trots them, tracking its stance

@@ -310,6 +310,65 @@ TEST(Simulation, CullingDistantPlanePairsLeavesTheTrajectoryBitIdentical) {
   }
 }
 
+// The touchdown groups of the summary against the recorded contact flags: the same onsets grouped here from the
+// trajectory's columns, the fore foot of each pair told by its name (lf, rf are the fore feet of the built-in robot).
+TEST(Simulation, TouchdownGroupsAreTheRecordedContactOnsets) {
+  Robot r = loadRobot("quadruped.urdf", true);
+  sim::Simulation sim(r.model, r.config);
+  const ControllerContext ctx{r.model, sim.config(), 1000, kSrc + "/problems/params/hand.yaml", 1.5};
+  auto ctl = makeController("osc-closed", ctx);
+  sim::startRun(sim, *ctl, sim::startState(sim));
+  sim::SimulateOptions opt;
+  opt.duration = 8;
+  opt.scoreAfter = 3;
+  opt.commandedSpeed = 1.5;
+  sim::Trajectory traj;
+  const sim::SimulateSummary s = sim::simulate(sim, *ctl, opt, &traj);
+  ASSERT_FALSE(s.fell);
+  const int nf = static_cast<int>(r.config.feet.size());
+  std::vector<int> col(nf);
+  std::vector<bool> fore(nf);
+  for (int f = 0; f < nf; ++f) {
+    const std::string n = r.model.frames[r.config.feet[f]].name;
+    col[f] = traj.column(n + "_contact");
+    ASSERT_GE(col[f], 0) << n;
+    fore[f] = n[1] == 'f';
+  }
+  const int cT = traj.column("time_s");
+  std::vector<std::pair<double, int>> onsets;  // (time, foot), scored window only
+  for (int row = 1; row < traj.rows(); ++row)
+    for (int f = 0; f < nf; ++f)
+      if (traj.at(row, col[f]) > 0.5 && traj.at(row - 1, col[f]) < 0.5 && traj.at(row, cT) >= 3 - 1e-9)
+        onsets.push_back({traj.at(row, cT), f});
+  int groups = 0;
+  double spreadSum = 0, spreadMax = 0, leadSum = 0;
+  int pairs = 0;
+  for (size_t i = 0; i < onsets.size();) {
+    size_t j = i + 1;
+    while (j < onsets.size() && onsets[j].first - onsets[i].first <= 0.03 + 1e-9) ++j;
+    if (j - i >= 2) {
+      ++groups;
+      const double spread = onsets[j - 1].first - onsets[i].first;
+      spreadSum += spread;
+      spreadMax = std::max(spreadMax, spread);
+      if (j - i == 2) {
+        ++pairs;
+        const auto& a = onsets[i];
+        const auto& b = onsets[i + 1];
+        ASSERT_NE(fore[a.second], fore[b.second]) << "a trot pair is a fore and a hind foot";
+        leadSum += fore[a.second] ? b.first - a.first : a.first - b.first;
+      }
+    }
+    i = j;
+  }
+  EXPECT_GT(groups, 15);  // 5 s of a 1.5 m/s trot
+  EXPECT_EQ(s.touchdownGroups, groups);
+  EXPECT_NEAR(s.touchdownSpreadMeanMs, 1e3 * spreadSum / groups, 1e-9);
+  EXPECT_NEAR(s.touchdownSpreadMaxMs, 1e3 * spreadMax, 1e-9);
+  ASSERT_GT(pairs, 0);
+  EXPECT_NEAR(s.touchdownForeLeadMeanMs, 1e3 * leadSum / pairs, 1e-9);
+}
+
 TEST(Simulation, SetStateIsExactAndRepeatable) {
   Robot r = loadRobot("quadruped.urdf", true);
   sim::Simulation sim(r.model, r.config);

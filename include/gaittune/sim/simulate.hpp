@@ -25,6 +25,9 @@ struct SimulateOptions {
   double scoreAfter = 5;
   double commandedSpeed = 0;  // m/s, forward speed the controller was asked for (speed error)
   double slipSpeed = 0.05;    // m/s: a foot in contact sliding faster than this counts as a friction slip
+  // Touchdowns of different feet within this long of a group's first one form one group (a trot's diagonal pair;
+  // the other pair lands a flight and a stance later).
+  double touchdownGroupWindow = 0.03;  // s
   // Called after each control step (progress display, extra checks); may be empty. Return false to stop.
   std::function<bool(const Simulation&)> onStep;
 };
@@ -68,6 +71,14 @@ struct SimulateSummary {
   double torqueSaturationFraction = NAN;  // control steps with some joint at its effort limit
   double velocityLimitFraction = NAN;     // control steps with a motor torque cut by its velocity limit
   double distanceX = NAN;                 // m, scored window
+  // Touchdown groups in the scored window (SimulateOptions::touchdownGroupWindow; groups of one foot not counted).
+  // Why it is measured: a pair whose feet land a few ms apart takes the first foot's impact alone, and its moment
+  // rolls the torso about the support diagonal, an axis the stance pair cannot torque once both feet are down
+  // (every force acts on it): the stance roll error of a trot follows this spread (problems/README.md).
+  int touchdownGroups = 0;
+  double touchdownSpreadMeanMs = NAN, touchdownSpreadMaxMs = NAN;  // last minus first touchdown of a group
+  // Groups of two: the rear foot's touchdown minus the fore foot's (torso x at touchdown), mean; > 0: fore first.
+  double touchdownForeLeadMeanMs = NAN;
 };
 
 // Runs controller on sim from its current state for options.duration. record may be null.
