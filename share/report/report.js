@@ -304,7 +304,9 @@
         fmt(run.duration_s) + ' s at ' + fmt(run.commanded_speed_m_s) + ' m/s');
     row('replay result', (run.fell ? 'fell after ' + fmt(run.survived_s) + ' s (' + run.fall_reason + ')' : 'no fall') +
         ', mean v_x ' + fmt(run.mean_speed_x) + ' m/s, ' + run.steps + ' steps, stance roll/pitch error RMS ' +
-        fmt(run.stance_roll_err_rms_deg, 3) + '/' + fmt(run.stance_pitch_err_rms_deg, 3) + ' deg');
+        fmt(run.stance_roll_err_rms_deg, 3) + '/' + fmt(run.stance_pitch_err_rms_deg, 3) + ' deg' +
+        (finite(run.touchdown_spread_mean_ms) ? ', a pair\'s feet land ' + fmt(run.touchdown_spread_mean_ms, 3) +
+         ' ms apart (mean)' : ''));
     row('robot', D.robot.name + ', ' + fmt(D.robot.mass_kg) + ' kg, ' + D.robot.bodies.length + ' bodies; terrain ' + D.terrain.spec);
     row('written', meta.generated_utc + ' (tuned ' + meta.created_utc + ', gaittune ' + meta.project_version + ')');
   }

@@ -283,7 +283,7 @@ ReportResult writeReport(const ReportOptions& o) {
     json s;
     for (const char* k : {"scenario", "perturb_seed", "duration_s", "commanded_speed_m_s", "fell", "fall_reason",
                           "survived_s", "steps", "mean_speed_x", "stance_roll_err_rms_deg", "stance_pitch_err_rms_deg",
-                          "tof_height_mean_m", "reproduced", "run_score"})
+                          "touchdown_spread_mean_ms", "tof_height_mean_m", "reproduced", "run_score"})
       if (summary.contains(k)) s[k] = summary[k];
     m["run"] = s;
     data["meta"] = m;

@@ -27,12 +27,13 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   j["base_height_max_m"] = s.maxBodyHeight;
   // Gait scores: means / RMS / maxima over [scored_from_s, end] only (start-up transient not scored).
   j["scored_from_s"] = s.scoreFrom;
+  // The note's words stay as they are (the touchdown fields below are of the scored window too): `replay` compares
+  // every stored key, so a changed note would make every earlier best.yaml fail to reproduce.
   char note[256];
-  std::snprintf(
-      note, sizeof note,
-      "means, RMS and maxima of speeds, TOF heights, stance roll/pitch, touchdowns, slips, cost of transport and "
-      "torque saturation are taken after scored_from_s (the first %g s are not scored)",
-      s.scoreFrom);
+  std::snprintf(note, sizeof note,
+                "means, RMS and maxima of speeds, TOF heights, stance roll/pitch, slips, cost of transport and "
+                "torque saturation are taken after scored_from_s (the first %g s are not scored)",
+                s.scoreFrom);
   j["scoring_note"] = note;
   j["commanded_speed_m_s"] = commandedSpeed;
   j["steps"] = s.steps;
