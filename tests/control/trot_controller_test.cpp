@@ -353,9 +353,10 @@ TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
 // Why the stance roll error of a fast trot is what it is: the two feet of a diagonal pair land a few ms apart, the
 // first takes the impact alone, and its moment rolls the torso about the support diagonal, which the stance pair
 // cannot torque once both feet are down. The torso's pitch at touchdown sets that spread, and step.pitch_nominal
-// sets the pitch: on the stable 3.6 m/s cycle (params/trot-3.6-stable.yaml, set-point 0) a nose-up set-point of
-// 0.005 rad brings the pair down together (measured: 2.0 ms spread, hind foot first, roll RMS 0.037 deg), a
-// nose-down one spreads it (6.7 ms, 0.188 deg) against 3.1 ms and 0.115 deg at 0. The roll error follows the spread.
+// sets the pitch: on the stable 3.6 m/s cycle (params/trot-3.6-stable.yaml, set-point 0) the set-point -0.005 rad
+// (nose up; positive pitch is nose down) brings the pair down together (measured: 2.0 ms spread, hind foot first,
+// roll RMS 0.037 deg), +0.005 spreads it (6.7 ms, 0.188 deg), against 3.1 ms and 0.115 deg at 0. The roll error
+// follows the spread.
 TEST(StanceRoll, FollowsThePairsTouchdownSpreadWhichThePitchSetPointSets) {
   const sim::LoadedRobot& r = robot();
   double spread[3], roll[3];
