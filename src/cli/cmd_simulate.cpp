@@ -129,8 +129,11 @@ int run(Options o) {
   std::cout << "simulate: " << o.controller << " " << v(s.survivedSeconds) << " s"
             << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << v(s.footDriftMax * 1e3)
             << " mm, GRF/mg " << v(s.grfZOverMg) << ", steps " << s.steps << ", vx " << v(s.meanSpeedX)
-            << ", roll/pitch err rms " << v(s.stanceRollErrRmsDeg) << "/" << v(s.stancePitchErrRmsDeg) << " deg, "
-            << v(s.realTimeFactor) << "x real time -> " << o.out << "\n";
+            << ", roll/pitch err rms " << v(s.stanceRollErrRmsDeg) << "/" << v(s.stancePitchErrRmsDeg) << " deg"
+            << (s.steps > 0 && std::isfinite(s.touchdownSpreadMeanMs)
+                    ? " (pairs land " + v(s.touchdownSpreadMeanMs) + " ms apart)"
+                    : "")
+            << ", " << v(s.realTimeFactor) << "x real time -> " << o.out << "\n";
   return 0;
 }
 
