@@ -106,14 +106,14 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
   // Touchdown groups, closed as the next group opens (no storage that grows: the loop makes no heap call).
   struct TouchdownGroup {
     int n = 0;
-    double first = 0, last = 0;
     double tA = 0, xA = 0, tB = 0, xB = 0;  // the first two touchdowns: time, torso-frame x of the foot
+    double last = 0;                        // the latest touchdown's time
   } group;
   double spreadSum = 0, spreadMax = 0, leadSum = 0;
   int groups = 0, pairs = 0;
   auto closeGroup = [&] {
     if (group.n >= 2) {
-      const double spread = group.last - group.first;
+      const double spread = group.last - group.tA;
       ++groups;
       spreadSum += spread;
       spreadMax = std::max(spreadMax, spread);
@@ -175,10 +175,10 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
         if (!wasInContact[f]) anchor[f] = p;
         if (!wasInContact[f] && scored) {
           const double t = sim.time();
-          if (group.n > 0 && t - group.first > opt.touchdownGroupWindow + 1e-9) closeGroup();
+          if (group.n > 0 && t - group.tA > opt.touchdownGroupWindow + 1e-9) closeGroup();
           const double xb = (x.baseOrientation().normalized().conjugate() * (p - x.q.head<3>())).x();
           if (group.n == 0) {
-            group.first = group.tA = t;
+            group.tA = t;
             group.xA = xb;
           } else if (group.n == 1) {
             group.tB = t;
