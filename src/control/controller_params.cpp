@@ -38,6 +38,7 @@ const std::array kSpecs = {
     P::Spec{"step.k_vy", &P::kVy, 0, 0.5, "m/(m/s)", "lateral placement per lateral speed"},
     P::Spec{"step.k_yaw", &P::kYaw, 0, 0.3, "m/(rad/s)", "fore/hind lateral scissoring per yaw rate"},
     P::Spec{"step.leg_length_td", &P::legLengthTd, 0.1, 1.2, "m", "leg length at touchdown"},
+    P::Spec{"step.td_length_split", &P::tdLengthSplit, -0.05, 0.05, "m", "touchdown leg length, hind minus fore"},
     P::Spec{"step.max_td_angle", &P::maxTdAngle, 0.1, 0.9, "rad", "clamp of touchdown leg angles"},
     P::Spec{"step.thrust_energy", &P::thrustEnergy, 0, 500, "J", "nominal knee thrust per stance pair"},
     P::Spec{"step.k_height", &P::kHeight, 0, 20000, "J/m", "thrust per TOF height error"},

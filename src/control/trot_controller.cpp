@@ -246,13 +246,12 @@ void TrotController::reset(const RobotState& x, double time) {
 // on the forward speed error, lateral speed and fore/hind lateral scissoring on yaw rate.
 void TrotController::planTouchdown(int pair, const Vec3& vH, double omegaZ) {
   const double T = expectedStance();
-  const double r = p_.legLengthTd;
   const double x = p_.neutralGain * vH.x() * T / 2 + p_.kVx * (vH.x() - speedCmd_) + iVx_;
   const double yBase = p_.neutralGain * vH.y() * T / 2 + p_.kVy * vH.y();
   for (int f : GaitPhaseMachine::kPairFeet[pair]) {
     SwingPlan& s = swing_[f];
     const double y = yBase + (legs_[f].front ? 1 : -1) * p_.kYaw * omegaZ;
-    touchdownAngles(x, y, r, p_.maxTdAngle, s.phiTd, s.aTd);
+    touchdownAngles(x, y, touchdownLength(f), p_.maxTdAngle, s.phiTd, s.aTd);
   }
   telemetry_[14] = x;
 }
@@ -423,7 +422,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
       for (int f : feet) {
         double qa, qh, qk;
-        legInverse(f, Mat3::Identity(), 0, 0, p_.legLengthTd, qa, qh, qk);
+        legInverse(f, Mat3::Identity(), 0, 0, touchdownLength(f), qa, qh, qk);
         deltaTd_[f] = kneeFlexion(f, qk) - config_.kneeRest[legs_[f].kneeSlot] - p_.tdPreload;
       }
       thrustDelta_[p] = 0;
@@ -464,11 +463,12 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       const Leg& L = legs_[f];
       const double phi = sp.phi0 + (sp.phiTd - sp.phi0) * s;
       const double a = sp.a0 + (sp.aTd - sp.a0) * s;
-      const double rRet = p_.legLengthTd - p_.retract;
+      const double rTd = touchdownLength(f);
+      const double rRet = rTd - p_.retract;
       if (phase_.pair(p) == PairPhase::Swing)
         sp.rCmd = sp.r0 + (rRet - sp.r0) * smooth((time - tLo) / p_.retractTime);
       else
-        sp.rCmd = sp.rExt0 + (p_.legLengthTd - sp.rExt0) * smooth((time - sp.tExtend) / p_.extendTime);
+        sp.rCmd = sp.rExt0 + (rTd - sp.rExt0) * smooth((time - sp.tExtend) / p_.extendTime);
       double qa, qh, qk;
       legInverse(f, Rrp, phi, a, sp.rCmd, qa, qh, qk, &x);
       out.tau[L.abad] = p_.kpAbad * (qa - x.q[7 + L.abad]) - p_.kdAbad * x.nu[6 + L.abad];

@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
@@ -97,6 +100,34 @@ TEST(ControllerParams, CommittedFilesLoadAndRoundTrip) {
   const ControllerParams back = ControllerParams::fromYamlString(p.toYaml(), "roundtrip");
   for (const auto& n : ControllerParams::names()) EXPECT_EQ(back.get(n), p.get(n)) << n;
   EXPECT_THROW(ControllerParams::load(kSrc + "/problems/params/none.yaml"), InputError);
+}
+
+// problems/params/README.md's parameter table is the user's reference for names, units, defaults and the box the
+// tuner and the file reader enforce: every parameter once, each column as the code has it.
+TEST(ControllerParams, TheReadmeTableListsEveryParameterWithItsUnitDefaultAndBounds) {
+  std::ifstream in(kSrc + "/problems/params/README.md");
+  ASSERT_TRUE(in.good());
+  const std::regex row(R"(^\| `([a-z_]+\.[a-z_]+)` \| ([^|]+) \| ([^|]+) \| \[([^,]+), ([^\]]+)\] \|)");
+  std::map<std::string, int> seen;
+  const ControllerParams defaults;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (!std::regex_search(line, m, row)) continue;
+    const std::string name = m[1];
+    ++seen[name];
+    const auto& s = ControllerParams::spec(name);  // throws on a documented name the code does not know
+    auto trim = [](std::string v) {
+      while (!v.empty() && v.back() == ' ') v.pop_back();
+      while (!v.empty() && v.front() == ' ') v.erase(v.begin());
+      return v;
+    };
+    EXPECT_EQ(trim(m[2]), s.unit) << name;
+    EXPECT_EQ(std::stod(m[3]), defaults.get(name)) << name;
+    EXPECT_EQ(std::stod(m[4]), s.lo) << name;
+    EXPECT_EQ(std::stod(m[5]), s.hi) << name;
+  }
+  for (const auto& n : ControllerParams::names()) EXPECT_EQ(seen[n], 1) << n << " rows in problems/params/README.md";
 }
 
 }  // namespace

@@ -387,6 +387,42 @@ TEST(StanceRoll, FollowsThePairsTouchdownSpreadWhichThePitchSetPointSets) {
   EXPECT_GT(spread[2], 5.0);
 }
 
+// step.td_length_split: shorter fore legs and longer hind ones at touchdown move the pair's landing order without
+// tilting the torso. The feet come down at about 1 m/s, so each millimetre of split moves the fore foot's lead by
+// about a millisecond, through zero (measured on trot-3.6-stable.yaml for 12 s: -8, -4, 0, 4, 8 mm give fore leads
+// 9.8, 6.6, 3.1, -1.3, -4.7 ms; 12 mm falls), and the stance roll tracking follows the spread as it does for the
+// pitch set-point above.
+TEST(StanceRoll, ShorterForeLegsAtTouchdownLandThePairsHindFootFirst) {
+  const sim::LoadedRobot& r = robot();
+  double lead[3], roll[3];
+  const double split[3] = {-0.004, 0, 0.004};
+  for (int k = 0; k < 3; ++k) {
+    sim::Simulation s(r.model, r.config);
+    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6-stable.yaml");
+    p.tdLengthSplit = split[k];
+    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 3.6);
+    sim::startRun(s, c, sim::startState(s));
+    sim::SimulateOptions opt;
+    opt.duration = 12;
+    opt.commandedSpeed = 3.6;
+    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    ASSERT_FALSE(sum.fell) << split[k];
+    lead[k] = sum.touchdownForeLeadMeanMs;
+    roll[k] = sum.stanceRollErrRmsDeg;
+    std::printf("touchdown length split %g m: fore lead %.3g ms, stance roll RMS %.3g deg\n", split[k], lead[k],
+                roll[k]);
+  }
+  EXPECT_GT(lead[0], lead[1]);
+  EXPECT_GT(lead[1], 0);  // as set, the fore foot lands first
+  EXPECT_LT(lead[2], 0);  // 4 mm shorter fore legs: the hind foot first
+  // About a millisecond per millimetre (the feet's fall speed of about 1 m/s): 8 mm move it by 4 to 16 ms.
+  EXPECT_GT(lead[0] - lead[2], 4.0);
+  EXPECT_LT(lead[0] - lead[2], 16.0);
+  EXPECT_GT(roll[0], roll[1]);
+  EXPECT_GT(roll[1], 0.1);
+  EXPECT_LT(roll[2], 0.1);  // the pair within about 2 ms of each other: the paper's Fig. 9 tracking
+}
+
 // step.ground_estimate: heights and the pitch set-point from the plane through the feet's latest contacts instead
 // of z = 0. The flat-ground controller falls on these slopes (measured: 0.08 rad uphill at 2.2 s, -0.05 downhill at
 // 2 s, with the start standing every foot on the slope); with the estimate it trots them, tracking its stance

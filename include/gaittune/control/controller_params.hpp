@@ -37,14 +37,18 @@ struct ControllerParams {
   double kVy = 0.08;           // step.k_vy, m/(m/s): lateral placement per lateral speed error
   double kYaw = 0.03;          // step.k_yaw, m/(rad/s): lateral scissoring fore vs hind per yaw-rate error
   double legLengthTd = 0.575;  // step.leg_length_td, m: hip-to-foot-centre length at touchdown
-  double maxTdAngle = 0.6;     // step.max_td_angle, rad: clamp of the touchdown leg angles
-  double thrustEnergy = 15;    // step.thrust_energy, J: nominal knee thrust energy E per stance pair
-  double kHeight = 400;        // step.k_height, J/m: thrust change per TOF height error
-  double thrustMax = 80;       // step.thrust_max, J
-  double thrustRate = 8;       // step.thrust_rate, J/step: largest change of E from one step to the next
-  double tdPreload = 0.1;      // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
-  double pitchNominal = 0;     // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
-  double groundEstimate = 0;   // step.ground_estimate, 0/1: heights and pitch from the feet's contacts, not z = 0
+  // step.td_length_split, m: the hind legs land d/2 longer and the fore legs d/2 shorter than leg_length_td, so
+  // that a pair lands together when the torso comes down with its fore hips lower (problems/README.md, "Where the
+  // roll error comes from").
+  double tdLengthSplit = 0;
+  double maxTdAngle = 0.6;    // step.max_td_angle, rad: clamp of the touchdown leg angles
+  double thrustEnergy = 15;   // step.thrust_energy, J: nominal knee thrust energy E per stance pair
+  double kHeight = 400;       // step.k_height, J/m: thrust change per TOF height error
+  double thrustMax = 80;      // step.thrust_max, J
+  double thrustRate = 8;      // step.thrust_rate, J/step: largest change of E from one step to the next
+  double tdPreload = 0.1;     // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
+  double pitchNominal = 0;    // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
+  double groundEstimate = 0;  // step.ground_estimate, 0/1: heights and pitch from the feet's contacts, not z = 0
   // swing: PD servos in leg angle / leg length
   double retract = 0.12;             // swing.retract, m: leg shortening during swing (ground clearance)
   double retractTime = 0.06;         // swing.retract_time, s

@@ -150,6 +150,8 @@ class TrotController final : public Controller, private detail::TrotBinding {
   void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
   void stanceHip(int pair, const RobotState& x, Commands& out);
   double expectedStance() const;
+  // Leg f's touchdown length: step.leg_length_td, the fore legs step.td_length_split / 2 shorter, the hind longer.
+  double touchdownLength(int f) const { return p_.legLengthTd + (legs_[f].front ? -0.5 : 0.5) * p_.tdLengthSplit; }
   PhaseInput phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp, double vz) const;
   void computeLaw(double time, const RobotState& state, const ContactReadings& contacts, Commands& out, bool freeze);
 
