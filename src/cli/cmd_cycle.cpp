@@ -27,7 +27,8 @@ namespace {
 
 struct Options {
   std::string best, params, controller = "osc-closed", model, out;
-  double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN;
+  double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN,
+         muTransition = NAN;
   int stage = -1, iterations = 15, pairs = 0;
   bool json = false, plots = true, quick = false, settleGiven = false;
 };
@@ -78,6 +79,7 @@ int run(const Options& o) {
     if (!(v > 0 && v <= 2)) throw InputError("", name, "a friction coefficient in (0, 2]");
     *dst = v;
   }
+  if (!std::isnan(o.muTransition)) co.trot.sim.frictionTransitionSpeed = o.muTransition;
   co.stepFraction = o.stepFraction;
   co.perturbation = o.perturbation;
   co.jacobianPairs = o.pairs;
@@ -241,6 +243,8 @@ const Registrar reg(
           ->capture_default_str();
       app.add_option("--mu-static", o->muStatic, "diagnostic: static friction coefficient (default 0.75)");
       app.add_option("--mu-kinetic", o->muKinetic, "diagnostic: kinetic friction coefficient (default 0.6)");
+      app.add_option("--mu-transition", o->muTransition,
+                     "diagnostic: slip speed of a smooth static-to-kinetic friction blend (m/s; 0 = the switch)");
       app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
       app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
@@ -259,6 +263,7 @@ const Registrar reg(
              {"--pairs", double(v.pairs), v.pairs >= 0, "a number of pairs >= 0"},
              {"--mu-static", v.muStatic, v.muStatic > 0 && v.muStatic <= 10, "a coefficient in (0, 10]"},
              {"--mu-kinetic", v.muKinetic, v.muKinetic > 0 && v.muKinetic <= 10, "a coefficient in (0, 10]"},
+             {"--mu-transition", v.muTransition, v.muTransition >= 0 && v.muTransition <= 1, "a speed in [0, 1] m/s"},
              {"--iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"}});
         return run(v);
       };

@@ -187,6 +187,7 @@ void TrotController::reset(const RobotState& x, double time) {
   prevContact_.fill(true);
   prevRate_.fill(0);
   iVx_ = 0;
+  stepDistance_ = 0;
   energy_ = p_.thrustEnergy;
   hMax_ = lastApex_ = x.q[2];
   betaD_ = p_.pitchNominal;
@@ -402,6 +403,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       for (int f = 0; f < 4; ++f)
         if (c.feet[f].inContact) groundZ_[f] = sole[f];
   }
+  if (!freeze && speedMean()) stepDistance_ += vH.x() * dt_;  // the integral of the forward speed, per step
   const double height = groundEstimate() ? x.q[2] - groundUnder() : x.q[2];
   hMax_ = std::max(hMax_, height);
   telemetry_[6] = ev.tof ? 1 : 0;
@@ -418,7 +420,15 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
     if (ev.touchdown[p]) {
       if (ev.noFlight) planStep(hMax_);  // a step without flight: plan now, apex = highest point since last touchdown
       hMax_ = height;
-      iVx_ = std::clamp(iVx_ + p_.kiVx * (vH.x() - speedCmd_), -p_.iVxMax, p_.iVxMax);
+      double v = vH.x();
+      if (speedMean()) {
+        // The distance since the previous touchdown (of either pair) up to this one's time inside the step.
+        const double tTd = phase_.touchdownTime(p), tPrev = std::max(phase_.touchdownTime(1 - p), t0_);
+        const double d = stepDistance_ - vH.x() * (time - tTd);
+        if (tTd - tPrev > 1e-3) v = d / (tTd - tPrev);
+        stepDistance_ = vH.x() * (time - tTd);
+      }
+      iVx_ = std::clamp(iVx_ + p_.kiVx * (v - speedCmd_), -p_.iVxMax, p_.iVxMax);
       // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
       for (int f : feet) {
         double qa, qh, qk;
@@ -461,18 +471,42 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
     for (int f : GaitPhaseMachine::kPairFeet[p]) {
       SwingPlan& sp = swing_[f];
       const Leg& L = legs_[f];
-      const double phi = sp.phi0 + (sp.phiTd - sp.phi0) * s;
+      double phi = sp.phi0 + (sp.phiTd - sp.phi0) * s;
       const double a = sp.a0 + (sp.aTd - sp.a0) * s;
       const double rTd = touchdownLength(f);
       const double rRet = rTd - p_.retract;
-      if (phase_.pair(p) == PairPhase::Swing)
+      const bool extending = phase_.pair(p) != PairPhase::Swing;
+      if (!extending)
         sp.rCmd = sp.r0 + (rRet - sp.r0) * smooth((time - tLo) / p_.retractTime);
       else
         sp.rCmd = sp.rExt0 + (rTd - sp.rExt0) * smooth((time - sp.tExtend) / p_.extendTime);
+      // Swing-leg retraction: phi ahead by the sweep still to come, phiRate the sweep (foot speed -k v_x).
+      // The offset comes in with the swing (s), so that the target does not jump when the extension begins.
+      double phiRate = 0;
+      if (p_.retraction > 0) {
+        double tau = p_.retractionTime;  // before the extension: the whole sweep still to come
+        if (extending) {
+          // Time to touchdown: the sole, at the touchdown length, falling with the torso's vertical speed.
+          double h = soleHeight(f, x, R, Rrp) - (rTd - sp.rCmd) * std::cos(sp.phiTd) * std::cos(sp.aTd);
+          if (groundEstimate()) h -= groundAt(f);
+          const double g = -model_.gravity.z(), vz = vW.z();
+          tau = (vz + std::sqrt(std::max(0.0, vz * vz + 2 * g * std::max(h, 0.0)))) / g;
+        }
+        const double rate = p_.retraction * vH.x() / (rTd * std::cos(sp.phiTd));
+        phi += s * rate * std::min(tau, p_.retractionTime);
+        if (tau < p_.retractionTime) phiRate = -s * rate;
+      }
       double qa, qh, qk;
       legInverse(f, Rrp, phi, a, sp.rCmd, qa, qh, qk, &x);
       out.tau[L.abad] = p_.kpAbad * (qa - x.q[7 + L.abad]) - p_.kdAbad * x.nu[6 + L.abad];
       out.tau[L.hip] = p_.kpHip * (qh - x.q[7 + L.hip]) - p_.kdHip * x.nu[6 + L.hip];
+      if (phiRate != 0) {
+        // The hip rate that sweeps phi at phiRate (the joint's sign and scale from the leg inverse).
+        constexpr double kEps = 1e-4;
+        double qa2, qh2, qk2;
+        legInverse(f, Rrp, phi + kEps, a, sp.rCmd, qa2, qh2, qk2, &x);
+        out.tau[L.hip] += p_.kdHip * phiRate * (qh2 - qh) / kEps;
+      }
       out.tau[L.knee] = p_.kpKnee * (qk - x.q[7 + L.knee]) - p_.kdKnee * x.nu[6 + L.knee];
       deltaCmd_[L.kneeSlot] = kneeFlexion(f, qk) - config_.kneeRest[L.kneeSlot];
     }
@@ -674,7 +708,9 @@ constexpr const char* kFootNames[] = {"lf", "rf", "lh", "rh"};
 constexpr int kSwingMemory = 5;  // phi0, a0, r0, rExt0, extension age
 // memory()'s length: speed integral, thrust energy, the swing plans, the knee models, the phase machine, and the
 // ground plane's four heights with step.ground_estimate.
-int memorySize(bool ground) { return 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (ground ? 4 : 0); }
+int memorySize(bool ground, bool mean) {
+  return 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (ground ? 4 : 0) + (mean ? 1 : 0);
+}
 }  // namespace
 
 std::vector<std::string> TrotController::memoryNames() const {
@@ -688,11 +724,12 @@ std::vector<std::string> TrotController::memoryNames() const {
       n.push_back(std::string("phase.") + p + k);
   if (groundEstimate())  // only then: the stride maps of the flat-ground controller keep their coordinates
     for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".ground_m");
+  if (speedMean()) n.push_back("ctrl.step_distance_m");
   return n;
 }
 
 Eigen::VectorXd TrotController::memory(double time) const {
-  Eigen::VectorXd m(memorySize(groundEstimate()));
+  Eigen::VectorXd m(memorySize(groundEstimate(), speedMean()));
   m[0] = iVx_;
   m[1] = energy_;
   int i = 2;
@@ -704,11 +741,12 @@ Eigen::VectorXd TrotController::memory(double time) const {
   phase_.memory(time, m.data() + i);
   if (groundEstimate())
     for (int f = 0; f < 4; ++f) m[i + GaitPhaseMachine::kMemorySize + f] = groundZ_[f];
+  if (speedMean()) m[m.size() - 1] = stepDistance_;
   return m;
 }
 
 void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m) {
-  if (m.size() != memorySize(groundEstimate()) || !m.allFinite())
+  if (m.size() != memorySize(groundEstimate(), speedMean()) || !m.allFinite())
     throw InputError("", "controller memory", "a finite vector of memoryNames().size() values");
   iVx_ = m[0];
   energy_ = m[1];
@@ -725,6 +763,7 @@ void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::Vector
   phase_.setMemory(time, m.data() + i);
   if (groundEstimate())
     for (int f = 0; f < 4; ++f) groundZ_[f] = m[i + GaitPhaseMachine::kMemorySize + f];
+  if (speedMean()) stepDistance_ = m[m.size() - 1];
 }
 
 void TrotController::mirror() {

@@ -249,9 +249,9 @@ struct Simulation::Impl {
   // Per foot: body, centre in C coordinates, collider friction in use.
   std::vector<int> footBody;
   std::vector<Vec3> footCenterC;
-  std::vector<bool> footSlipping;
-  std::vector<double> effort;  // per joint
-  std::vector<int> kneeJoint;  // joint index (body - 1) of each knee
+  std::vector<double> footFriction;  // per foot, for the next step (SimOptions: static, kinetic or blended)
+  std::vector<double> effort;        // per joint
+  std::vector<int> kneeJoint;        // joint index (body - 1) of each knee
 
   DynamicsWorkspace ws;
   explicit Impl(const Model& m) : ws(m) {}
@@ -334,7 +334,7 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
     const int b = m.frames[f].body;
     I.footBody.push_back(b);
     I.footCenterC.push_back(I.Rc[b].transpose() * (m.frames[f].position() - I.com[b]));
-    I.footSlipping.push_back(false);
+    I.footFriction.push_back(options_.frictionStatic);
   }
   for (int k : config_.knees) {
     if (k < 1 || k >= nb) throw InputError(config_.sourceFile, "knee_spring.joints", "moving joints of the model");
@@ -546,7 +546,7 @@ void Simulation::setState(const RobotState& s) {
   for (auto& c : I.colliders)
     if (c->getBroadphaseHandle())
       I.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(c->getBroadphaseHandle(), &I.dispatcher);
-  for (size_t k = 0; k < I.footSlipping.size(); ++k) I.footSlipping[k] = false;
+  for (double& mu : I.footFriction) mu = options_.frictionStatic;
   for (auto& c : contacts_.feet) c = ContactReading{};
   contacts_.bodyContact = false;
   forwardKinematics(m, I.ws, state_.q, state_.nu);
@@ -558,8 +558,7 @@ void Simulation::step(const Commands& cmd) {
   const int nj = m.numJoints();
   const double dt = options_.dt;
   // Friction per foot: kinetic while the foot slips, static otherwise (pair coefficient = foot x ground 1.0).
-  for (size_t k = 0; k < I.footBody.size(); ++k)
-    I.colliders[I.footBody[k]]->setFriction(I.footSlipping[k] ? options_.frictionKinetic : options_.frictionStatic);
+  for (size_t k = 0; k < I.footBody.size(); ++k) I.colliders[I.footBody[k]]->setFriction(I.footFriction[k]);
   // Knee actuators: delta follows its command at the speed limit.
   const double maxStep = config_.spring.deltaRateMax * dt;
   for (int k = 0; k < delta_.size(); ++k) {
@@ -705,7 +704,13 @@ void Simulation::readContacts() {
     c.point_W = weight[k] > 0 ? Vec3(pointSum[k] / weight[k]) : centre[k];
     c.normal_W = n;
     if (!c.inContact) c.slipSpeed = 0;
-    I.footSlipping[k] = c.inContact && c.slipSpeed > options_.slipSpeedThreshold;
+    const double muS = options_.frictionStatic, muK = options_.frictionKinetic, vt = options_.frictionTransitionSpeed;
+    if (!c.inContact)
+      I.footFriction[k] = muS;
+    else if (vt > 0)
+      I.footFriction[k] = muK + (muS - muK) * std::exp(-(c.slipSpeed / vt) * (c.slipSpeed / vt));
+    else
+      I.footFriction[k] = c.slipSpeed > options_.slipSpeedThreshold ? muK : muS;
   }
 }
 

@@ -423,6 +423,71 @@ TEST(StanceRoll, ShorterForeLegsAtTouchdownLandThePairsHindFootFirst) {
   EXPECT_LT(roll[2], 0.1);  // the pair within about 2 ms of each other: the paper's Fig. 9 tracking
 }
 
+// swing.retraction: the swing leg sweeps back before touchdown so that the foot meets the ground at k times the
+// torso's speed less its own. Without it the feet of hand.yaml at 1.5 m/s land skidding at 0.66 m/s on average
+// (the tuned 3.6 m/s trots at 2-3.4 m/s) and the skid ends in a stick whose timing makes the strides wander; the
+// foot's tangential speed at its first contact step (recorded, not the controller's estimate) falls as 1 - k.
+TEST(SwingRetraction, TheFootMeetsTheGroundAtTheSpeedLeftAfterTheSweep) {
+  const sim::LoadedRobot& r = robot();
+  const double k[3] = {0, 0.5, 1};
+  double slip[3];
+  for (int j = 0; j < 3; ++j) {
+    sim::Simulation s(r.model, r.config);
+    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
+    p.retraction = k[j];
+    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.5);
+    sim::startRun(s, c, sim::startState(s));
+    sim::SimulateOptions opt;
+    opt.duration = 12;
+    opt.commandedSpeed = 1.5;
+    sim::Trajectory tr;
+    const sim::SimulateSummary sum = sim::simulate(s, c, opt, &tr);
+    ASSERT_FALSE(sum.fell) << k[j];
+    double total = 0;
+    int n = 0;
+    const int time = tr.column("time_s");
+    for (const char* f : {"lf", "rf", "lh", "rh"}) {
+      const int contact = tr.column(std::string(f) + "_foot_contact"),
+                speed = tr.column(std::string(f) + "_foot_slip_m_s");
+      ASSERT_GE(contact, 0);
+      ASSERT_GE(speed, 0);
+      for (int i = 1; i < tr.rows(); ++i)
+        if (tr.at(i, time) > 5 && tr.at(i, contact) > 0.5 && tr.at(i - 1, contact) < 0.5) total += tr.at(i, speed), ++n;
+    }
+    ASSERT_GT(n, 30);
+    slip[j] = total / n;
+    std::printf("swing.retraction %g: mean slip speed at touchdown %.3g m/s over %d touchdowns\n", k[j], slip[j], n);
+  }
+  EXPECT_GT(slip[0], 0.4);
+  EXPECT_GT(slip[1], 0.3 * slip[0]);
+  EXPECT_LT(slip[1], 0.7 * slip[0]);
+  EXPECT_LT(slip[2], 0.2 * slip[0]);
+}
+
+// step.speed_mean: a trot's forward speed dips and recovers within each step, so an integral that drives the speed
+// at touchdown to the command leaves the mean off it (hand.yaml at 1.5 m/s: 1.479 m/s); on the mean speed since
+// the previous touchdown it leaves none.
+TEST(SpeedMean, TheIntegralOnTheStepsMeanSpeedRemovesTheMeanSpeedError) {
+  const sim::LoadedRobot& r = robot();
+  double v[2];
+  for (int mean = 0; mean < 2; ++mean) {
+    sim::Simulation s(r.model, r.config);
+    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
+    p.speedMean = mean;
+    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.5);
+    sim::startRun(s, c, sim::startState(s));
+    sim::SimulateOptions opt;
+    opt.duration = 12;
+    opt.commandedSpeed = 1.5;
+    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    ASSERT_FALSE(sum.fell) << mean;
+    v[mean] = sum.meanSpeedX;
+    std::printf("step.speed_mean %d: mean speed %.4g m/s\n", mean, v[mean]);
+  }
+  EXPECT_LT(v[0], 1.5 - 0.015);
+  EXPECT_NEAR(v[1], 1.5, 0.005);
+}
+
 // step.ground_estimate: heights and the pitch set-point from the plane through the feet's latest contacts instead
 // of z = 0. The flat-ground controller falls on these slopes (measured: 0.08 rad uphill at 2.2 s, -0.05 downhill at
 // 2 s, with the start standing every foot on the slope); with the estimate it trots them, tracking its stance

@@ -30,8 +30,12 @@ struct ControllerParams {
   double minStance = 0.04;      // phase.min_stance, s: no compression / liftoff detection before this
   double continuousEvents = 1;  // phase.continuous_events, 0/1: event times inside the step, laws switched there
   // step: Raibert-style step controller at TOF
-  double neutralGain = 1.0;    // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
-  double kVx = 0.08;           // step.k_vx, m/(m/s): fore-aft placement per forward speed error
+  double neutralGain = 1.0;  // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
+  double kVx = 0.08;         // step.k_vx, m/(m/s): fore-aft placement per forward speed error
+  // step.speed_mean, 0/1: the integral sees the mean forward speed since the previous touchdown, not the speed at
+  // this one (a trot's speed dips and recovers within a step, so regulating the touchdown sample leaves the mean
+  // off the command: 0.09 m/s slow with swing.retraction 1 on the tuned 3.6 m/s trot).
+  double speedMean = 0;
   double kiVx = 0.05;          // step.ki_vx, m/(m/s)/step: integral on forward speed error (per step)
   double iVxMax = 0.4;         // step.i_vx_max, m: clamp of the integral term
   double kVy = 0.08;           // step.k_vy, m/(m/s): lateral placement per lateral speed error
@@ -50,12 +54,18 @@ struct ControllerParams {
   double pitchNominal = 0;    // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
   double groundEstimate = 0;  // step.ground_estimate, 0/1: heights and pitch from the feet's contacts, not z = 0
   // swing: PD servos in leg angle / leg length
-  double retract = 0.12;             // swing.retract, m: leg shortening during swing (ground clearance)
-  double retractTime = 0.06;         // swing.retract_time, s
-  double extendTime = 0.04;          // swing.extend_time, s: extension to the touchdown length
-  double extendAtTof = 1;            // swing.extend_at_tof, 0/1: extend at TOF (extend_lead: the no-flight fallback)
-  double extendLead = 0.05;          // swing.extend_lead, s: start extending this long before the expected liftoff
-  double swingFraction = 0.8;        // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
+  double retract = 0.12;       // swing.retract, m: leg shortening during swing (ground clearance)
+  double retractTime = 0.06;   // swing.retract_time, s
+  double extendTime = 0.04;    // swing.extend_time, s: extension to the touchdown length
+  double extendAtTof = 1;      // swing.extend_at_tof, 0/1: extend at TOF (extend_lead: the no-flight fallback)
+  double extendLead = 0.05;    // swing.extend_lead, s: start extending this long before the expected liftoff
+  double swingFraction = 0.8;  // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
+  // swing.retraction, 1: in the last swing.retraction_time s before the expected touchdown the swing leg sweeps
+  // back at this fraction of the torso's forward speed (1: the foot lands at rest on the ground), held that far
+  // ahead before. Why: a foot that lands sliding (2.2 m/s on the tuned 3.6 m/s trot) skids for 6 ms and sticks,
+  // and that stick-slip makes the stride map wander (problems/README.md).
+  double retraction = 0;
+  double retractionTime = 0.03;      // swing.retraction_time, s
   double kpHip = 400, kdHip = 15;    // swing.kp_hip N*m/rad, swing.kd_hip N*m*s/rad
   double kpAbad = 300, kdAbad = 12;  // swing.kp_abad, swing.kd_abad
   double kpKnee = 0, kdKnee = 0;     // swing.kp_knee, swing.kd_knee: direct knee torque added to the spring

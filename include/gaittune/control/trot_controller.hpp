@@ -139,6 +139,7 @@ class TrotController final : public Controller, private detail::TrotBinding {
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
   double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;
   bool groundEstimate() const { return p_.groundEstimate > 0.5; }
+  bool speedMean() const { return p_.speedMean > 0.5; }
   double groundUnder() const;      // the estimated ground height under the torso (step.ground_estimate)
   double groundSlope() const;      // ... its slope along the heading (rise per metre forward)
   double groundAt(int leg) const;  // ... under the leg's hip
@@ -168,6 +169,7 @@ class TrotController final : public Controller, private detail::TrotBinding {
   StanceMode mode_;
   double speed_, dt_;
   std::array<Leg, 4> legs_;
+  double stepDistance_ = 0;  // step.speed_mean: forward distance since the last touchdown (per-step sum)
   GaitPhaseMachine phase_;
   std::array<SwingPlan, 4> swing_;             // per leg
   std::array<int, 4> mirrorFoot_{1, 0, 3, 2};  // the foot on the other side (same hip x, opposite y)

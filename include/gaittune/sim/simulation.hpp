@@ -48,8 +48,13 @@ struct SimOptions {
   double frictionStatic = 0.75;  // paper Sec. 5
   double frictionKinetic = 0.6;
   double slipSpeedThreshold = 0.01;  // m/s: a foot slipping faster than this gets the kinetic coefficient
-  double contactStiffness = 3e5;     // N/m; <= 0: rigid contact
-  double contactDamping = 5e3;       // N*s/m
+  // > 0: instead of that switch, a foot in contact gets mu_k + (mu_s - mu_k) exp(-(v / v_t)^2) at its last slip
+  // speed v (a Stribeck-like blend, m/s). Why: the switch is a jump in the force law at a threshold, so whether a
+  // slipping foot's step falls on one side or the other makes the stride map jump, and a trot whose strides
+  // contract wanders in a band instead of converging (problems/README.md).
+  double frictionTransitionSpeed = 0;
+  double contactStiffness = 3e5;  // N/m; <= 0: rigid contact
+  double contactDamping = 5e3;    // N*s/m
   int solverIterations = 30;
   double residualThreshold = 1e-9;  // solver early exit (least-squares residual)
   bool warmStarting = true;
