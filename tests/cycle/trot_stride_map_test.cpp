@@ -231,6 +231,44 @@ TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTrackin
   EXPECT_GT(u.stanceRollErrRmsDeg, 0.1);
 }
 
+// trot-3.6-retract.yaml: the tuned trot (problems/trot-3.6.yaml's best) with its feet landing at rest
+// (swing.retraction 1, step.speed_mean 1, step.i_vx_max 1.0). The feet of the tuned trot land skidding at 2.2 m/s;
+// with the sweep at 0.6 m/s, and the pair's stance then tracks roll within the paper's 0.1 deg, on a stable cycle
+// that a perturbation leaves at the rate its largest multiplier predicts. The same file without the sweep skids and
+// tracks roll at 0.166 deg. (problems/README.md "Landing at rest".)
+TEST(TrotCycle, LandingAtRestTheTunedTrotIsAStableCycleWithinTheFigureNineTracking) {
+  auto run = [](const ControllerParams& p) {
+    sim::Simulation s(robot().model, robot().config);
+    TrotController c(robot().model, robot().config, p, StanceMode::OscClosed, 3.6);
+    sim::startRun(s, c, sim::startState(s, sim::StartOptions{}));
+    sim::SimulateOptions opt;
+    opt.duration = 30;
+    opt.commandedSpeed = 3.6;
+    return sim::simulate(s, c, opt, nullptr);
+  };
+  const ControllerParams p = params("trot-3.6-retract.yaml");
+  CycleAnalysisOptions o = fullOptions(15);
+  o.trot.settleTime = 8;  // its basin is small: from the default 10 s the strides have not reached it
+  const CycleAnalysis a = at36(p, o);
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_TRUE(a.stable) << a.verdict;
+  EXPECT_TRUE(a.reproduces) << a.verdict;
+  EXPECT_LT(a.floquet.maxMagnitude, 0.95);
+  ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
+  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.02);  // the multipliers' prediction over those strides
+  EXPECT_LT(a.decayRateMeasured, 1.0);
+  const sim::SimulateSummary t = run(p);
+  ASSERT_FALSE(t.fell) << t.fallReason;
+  EXPECT_NEAR(t.meanSpeedX, 3.6, 0.05);
+  EXPECT_LT(t.stanceRollErrRmsDeg, 0.1);
+  EXPECT_LT(t.stancePitchErrRmsDeg, 0.1);
+  ControllerParams skidding = p;
+  skidding.retraction = 0;
+  const sim::SimulateSummary u = run(skidding);
+  ASSERT_FALSE(u.fell) << u.fallReason;
+  EXPECT_GT(u.stanceRollErrRmsDeg, 0.15);
+}
+
 // The stable cycle of hand_pinned.yaml has a small basin: with step.k_height 320.3 instead of 320.2896 the fixed
 // point and its multipliers barely move (the full analysis: stable, reproduces, max |lambda| as the quick analysis
 // of the pinned point measures it), but the quick analysis's 30 strides from the 8 s settled point do not converge,
