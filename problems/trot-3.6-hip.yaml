@@ -1,21 +1,26 @@
 # The 3.6 m/s problem of trot-3.6.yaml with the hip-torque baseline (Sec. 5.2, Eqs. 56-57) and its own stance
 # gains (hip.*, over the boxes of the Sbplx problem before it) in place of the OSC's: the same 21 other values and
-# boxes, start, runs, objective, constraints, algorithm, step and budget. The paper found this controller cannot
-# trot at 3.6 m/s. Starts from params/trot-3.6-start.yaml, with which hip-torque falls within 10 steps at 3.6 m/s.
+# boxes, start and feet landing at rest, runs, objective, constraints, algorithm, step and budget. The paper found
+# this controller cannot trot at 3.6 m/s. Starts from params/trot-3.6-start.yaml, with which hip-torque falls within
+# 10 steps at 3.6 m/s.
 name: trot-3.6-hip
 model: ../models/quadruped.urdf
 controller: hip-torque
 base_params: params/trot-3.6-start.yaml
+base_values:            # the feet land at rest (problems/README.md "Landing at rest"); the speed integral unclamped
+  swing.retraction: 1
+  step.speed_mean: 1
+  step.i_vx_max: 1.2
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}
   - {name: gait.stance_time, bounds: [0.10, 0.40]}
   - {name: step.neutral_gain, bounds: [0.3, 1.6]}
   - {name: step.k_vx, bounds: [0.0, 0.3]}
-  - {name: step.ki_vx, bounds: [0.0, 0.3]}
-  - {name: step.i_vx_max, bounds: [0.2, 1.2]}
+  - {name: step.ki_vx, bounds: [0.02, 0.3]}
   - {name: step.leg_length_td, bounds: [0.50, 0.62]}
   - {name: step.max_td_angle, bounds: [0.3, 0.9]}
+  - {name: step.td_length_split, bounds: [-0.01, 0.01]}
   - {name: step.thrust_energy, bounds: [4, 120], scale: log}
   - {name: step.k_height, bounds: [50, 5000], scale: log}
   - {name: step.thrust_max, bounds: [20, 300], scale: log}
@@ -58,8 +63,8 @@ scenarios:
 aggregation: mean
 objective:
   survival: 100
-  speed_error: 20
-  roll_pitch: 2
+  speed_error: 100
+  roll_pitch: 20
   tof_height: 5
   lateral_drift: 1
   yaw: 1

@@ -2,25 +2,30 @@
 # stable limit cycle that is robust to what a user will try: four perturbed starts, then lateral and fore-aft
 # pushes, a heavier and a lighter robot, lower friction, up- and down-hill slopes and rough ground, all scored in
 # every evaluation, plus the cycle score (limit_cycle: the local max |lambda| of a converging trot, > 1 otherwise).
-# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback), with which osc-closed falls
-# within 10 steps when asked for 3.6 m/s. Searched by the tool's (1+1)-ES (optimizer.algorithm ES_ONE_PLUS_ONE,
-# raced) over 25 values; trot-3.6-sbplx.yaml is the same problem searched by NLopt's Sbplx over 22, which ends on no
-# stable cycle. The box holds the stable 3.6 m/s cycle params/trot-3.6-stable.yaml (step.td_preload to 0.5,
-# swing.extend_time to 0.2). Measured: problems/README.md "A stable cycle at 3.6 m/s".
+# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback) with the feet landing at
+# rest (base_values), with which osc-closed falls within 10 steps when asked for 3.6 m/s. Searched by the tool's
+# (1+1)-ES (optimizer.algorithm ES_ONE_PLUS_ONE, raced) over 25 values; the speed term weighs 100 so that a stable
+# trot off the command does not win. trot-3.6-skidding.yaml is this problem before the feet landed at rest;
+# trot-3.6-sbplx.yaml is that one searched by NLopt's Sbplx over 22 values, which ends on no stable cycle. Measured:
+# problems/README.md "Landing at rest".
 name: trot-3.6
 model: ../models/quadruped.urdf
 controller: osc-closed
 base_params: params/trot-3.6-start.yaml
+base_values:            # the feet land at rest (problems/README.md "Landing at rest"); the speed integral unclamped
+  swing.retraction: 1
+  step.speed_mean: 1
+  step.i_vx_max: 1.2
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}
   - {name: gait.stance_time, bounds: [0.10, 0.40]}
   - {name: step.neutral_gain, bounds: [0.3, 1.6]}
   - {name: step.k_vx, bounds: [0.0, 0.3]}
-  - {name: step.ki_vx, bounds: [0.0, 0.3]}
-  - {name: step.i_vx_max, bounds: [0.2, 1.2]}
+  - {name: step.ki_vx, bounds: [0.02, 0.3]}
   - {name: step.leg_length_td, bounds: [0.50, 0.62]}
   - {name: step.max_td_angle, bounds: [0.3, 0.9]}
+  - {name: step.td_length_split, bounds: [-0.01, 0.01]}
   - {name: step.thrust_energy, bounds: [4, 120], scale: log}
   - {name: step.k_height, bounds: [50, 5000], scale: log}
   - {name: step.thrust_max, bounds: [20, 300], scale: log}
@@ -63,8 +68,8 @@ scenarios:
 aggregation: mean
 objective:
   survival: 100
-  speed_error: 20
-  roll_pitch: 2
+  speed_error: 100
+  roll_pitch: 20
   tof_height: 5
   lateral_drift: 1
   yaw: 1

@@ -1,4 +1,4 @@
-# The tuned 3.6 m/s trot (`gaittune tune problems/trot-3.6.yaml`: its best.yaml's parameters, best 15.22) with
+# The tuned 3.6 m/s trot (`gaittune tune problems/trot-3.6-skidding.yaml`: its best.yaml's parameters, best 15.22) with
 # its feet landing at rest: swing.retraction 1 (the swing leg sweeps back before touchdown: the feet landed skidding
 # at 2.2 m/s), step.speed_mean 1 (the speed integral on the step's mean speed) and step.i_vx_max 1.0 (was 0.507,
 # where the integral sat). Nothing re-tuned. 30 s at 3.602 m/s, stance roll / pitch tracking RMS 0.095 / 0.005 deg

@@ -231,7 +231,7 @@ TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTrackin
   EXPECT_GT(u.stanceRollErrRmsDeg, 0.1);
 }
 
-// trot-3.6-retract.yaml: the tuned trot (problems/trot-3.6.yaml's best) with its feet landing at rest
+// trot-3.6-retract.yaml: the tuned trot (problems/trot-3.6-skidding.yaml's best) with its feet landing at rest
 // (swing.retraction 1, step.speed_mean 1, step.i_vx_max 1.0). The feet of the tuned trot land skidding at 2.2 m/s;
 // with the sweep at 0.6 m/s, and the pair's stance then tracks roll within the paper's 0.1 deg, on a stable cycle
 // that a perturbation leaves at the rate its largest multiplier predicts. The same file without the sweep skids and

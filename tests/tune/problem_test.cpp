@@ -20,7 +20,7 @@ using namespace gaittune::tune::testing;
 
 TEST(Problem, CommittedProblemsLoad) {
   for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "trot-3.6-sbplx.yaml",
-                        "schedule.yaml", "farm-64.yaml"}) {
+                        "trot-3.6-skidding.yaml", "schedule.yaml", "farm-64.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_FALSE(p.params.empty());
@@ -251,6 +251,29 @@ TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
     EXPECT_EQ(by.at("uphill")->terrain, "slope:0.01");
     EXPECT_EQ(by.at("downhill")->terrain, "slope:-0.01");
     EXPECT_EQ(by.at("rough")->terrain, "noise:0.01:0.3:7");
+  }
+  // trot-3.6 and its twin land the feet at rest with the speed integral unclamped, weigh the speed 100 and the
+  // tracking 20 (problems/README.md "The default search"); trot-3.6-skidding is the problem before that.
+  for (const char* f : {"trot-3.6.yaml", "trot-3.6-hip.yaml"}) {
+    SCOPED_TRACE(f);
+    const Problem p = loadProblem(kSrc + "/problems/" + f);
+    EXPECT_EQ(p.base.retraction, 1);
+    EXPECT_EQ(p.base.speedMean, 1);
+    EXPECT_EQ(p.base.iVxMax, 1.2);
+    EXPECT_EQ(p.weights.speedError, 100);
+    EXPECT_EQ(p.weights.rollPitch, 20);
+    bool split = false, clamp = false;
+    for (const auto& t : p.params) split |= t.name == "step.td_length_split", clamp |= t.name == "step.i_vx_max";
+    EXPECT_TRUE(split);
+    EXPECT_FALSE(clamp);
+  }
+  {
+    const Problem p = loadProblem(kSrc + "/problems/trot-3.6-skidding.yaml");
+    EXPECT_EQ(p.base.retraction, 0);
+    EXPECT_EQ(p.base.speedMean, 0);
+    EXPECT_EQ(p.weights.speedError, 20);
+    EXPECT_EQ(p.params.size(), 25u);
+    EXPECT_EQ(runs(p), 14u);
   }
   EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6.yaml").controller, "osc-closed");
   EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6-sbplx.yaml").controller, "osc-closed");

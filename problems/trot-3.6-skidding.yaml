@@ -1,0 +1,78 @@
+# trot-3.6.yaml as it was before its feet landed at rest: the same start, runs, ES and budget, with the speed
+# integral's clamp step.i_vx_max tuned in [0.2, 1.2] and step.ki_vx in [0, 0.3], no swing retraction, the integral on
+# the speed at touchdown, and speed_error 20, roll_pitch 2. Its best is a stable cycle at 3.592 m/s whose feet land
+# skidding at 2.2 m/s and whose roll tracking is 0.168 deg; kept because the measurements of problems/README.md
+# "From the falling start to a stable cycle at the command" and "Where the roll error comes from", and
+# params/trot-3.6-retract.yaml, start from its best.yaml.
+name: trot-3.6-skidding
+model: ../models/quadruped.urdf
+controller: osc-closed
+base_params: params/trot-3.6-start.yaml
+parameters:
+  - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
+  - {name: gait.height_tof, bounds: [0.55, 0.70]}
+  - {name: gait.stance_time, bounds: [0.10, 0.40]}
+  - {name: step.neutral_gain, bounds: [0.3, 1.6]}
+  - {name: step.k_vx, bounds: [0.0, 0.3]}
+  - {name: step.ki_vx, bounds: [0.0, 0.3]}
+  - {name: step.i_vx_max, bounds: [0.2, 1.2]}
+  - {name: step.leg_length_td, bounds: [0.50, 0.62]}
+  - {name: step.max_td_angle, bounds: [0.3, 0.9]}
+  - {name: step.thrust_energy, bounds: [4, 120], scale: log}
+  - {name: step.k_height, bounds: [50, 5000], scale: log}
+  - {name: step.thrust_max, bounds: [20, 300], scale: log}
+  - {name: step.thrust_rate, bounds: [1, 60], scale: log}
+  - {name: step.td_preload, bounds: [0.0, 0.5]}
+  - {name: swing.retract, bounds: [0.04, 0.20]}
+  - {name: swing.retract_time, bounds: [0.01, 0.1]}
+  - {name: swing.extend_time, bounds: [0.01, 0.2]}
+  - {name: swing.swing_fraction, bounds: [0.3, 1.5]}
+  - {name: swing.kp_hip, bounds: [100, 3000], scale: log}
+  - {name: swing.kd_hip, bounds: [2, 80], scale: log}
+  - {name: swing.kd_knee, bounds: [0, 10]}
+  - {name: stance.k_pitch, bounds: [100, 5000], scale: log}
+  - {name: stance.kd_pitch, bounds: [10, 250], scale: log}
+  - {name: stance.k_roll, bounds: [100, 5000], scale: log}
+  - {name: stance.kd_roll, bounds: [10, 250], scale: log}
+scenarios:
+  # Perturbed starts (survival is chaotic: one run is luck).
+  - name: cruise
+    speed_m_s: 3.6
+    duration_s: 14
+    warmup_s: 6
+    perturb_seeds: [1, 2, 3, 4]
+  # What a user will try (magnitudes and why: problems/README.md "Robust by default"). Each disturbance comes
+  # after the 6 s warm-up, on the unperturbed start; they are scored like the cruise runs.
+  - {name: push-left, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8, duration_s: 0.1, force_n: [0, 150, 0]}]}
+  - {name: push-right, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8.13, duration_s: 0.1, force_n: [0, -150, 0]}]}
+  - {name: push-back, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8, duration_s: 0.1, force_n: [-150, 0, 0]}]}
+  - {name: push-forward, speed_m_s: 3.6, duration_s: 12, warmup_s: 6,
+     pushes: [{time_s: 8.13, duration_s: 0.1, force_n: [150, 0, 0]}]}
+  - {name: payload, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, mass_scale: 1.15}
+  - {name: lighter, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, mass_scale: 0.9}
+  - {name: wet, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, friction_scale: 0.7}
+  - {name: uphill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:0.01"}
+  - {name: downhill, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "slope:-0.01"}
+  - {name: rough, speed_m_s: 3.6, duration_s: 12, warmup_s: 6, terrain: "noise:0.01:0.3:7"}
+aggregation: mean
+objective:
+  survival: 100
+  speed_error: 20
+  roll_pitch: 2
+  tof_height: 5
+  lateral_drift: 1
+  yaw: 1
+  limit_cycle: 20
+constraints:
+  must_not_fall: true
+  penalty: 100
+  max_multiplier: 1
+optimizer:
+  algorithm: ES_ONE_PLUS_ONE
+  max_evaluations: 300
+  max_time_s: 0
+  initial_step: 0.05
+  seed: 1
