@@ -424,9 +424,9 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
       if (speedMean()) {
         // The distance since the previous touchdown (of either pair) up to this one's time inside the step.
         const double tTd = phase_.touchdownTime(p), tPrev = std::max(phase_.touchdownTime(1 - p), t0_);
-        const double d = stepDistance_ - vH.x() * (time - tTd);
-        if (tTd - tPrev > 1e-3) v = d / (tTd - tPrev);
-        stepDistance_ = vH.x() * (time - tTd);
+        const double afterTouchdown = vH.x() * (time - tTd);  // this step's part after the event: the next step's
+        if (tTd - tPrev > 1e-3) v = (stepDistance_ - afterTouchdown) / (tTd - tPrev);
+        stepDistance_ = afterTouchdown;
       }
       iVx_ = std::clamp(iVx_ + p_.kiVx * (v - speedCmd_), -p_.iVxMax, p_.iVxMax);
       // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).

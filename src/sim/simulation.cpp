@@ -557,7 +557,8 @@ void Simulation::step(const Commands& cmd) {
   Impl& I = *impl_;
   const int nj = m.numJoints();
   const double dt = options_.dt;
-  // Friction per foot: kinetic while the foot slips, static otherwise (pair coefficient = foot x ground 1.0).
+  // Friction per foot, set by the last contact reading: kinetic while the foot slips, static otherwise, or the
+  // blend of SimOptions::frictionTransitionSpeed (pair coefficient = foot x ground 1.0).
   for (size_t k = 0; k < I.footBody.size(); ++k) I.colliders[I.footBody[k]]->setFriction(I.footFriction[k]);
   // Knee actuators: delta follows its command at the speed limit.
   const double maxStep = config_.spring.deltaRateMax * dt;

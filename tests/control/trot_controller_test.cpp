@@ -46,6 +46,19 @@ void placeStanding(sim::Simulation& s, Controller& c) {
   if (first.kneeDelta.size()) s.setKneeDelta(first.kneeDelta);
 }
 
+// A trot of osc-closed with p from the simulation's start state (sim::startState), as simulate/tune run it.
+sim::SimulateSummary trotFromStart(const ControllerParams& p, double speed, double duration,
+                                   sim::Trajectory* record = nullptr) {
+  const sim::LoadedRobot& r = robot();
+  sim::Simulation s(r.model, r.config);
+  TrotController c(r.model, r.config, p, StanceMode::OscClosed, speed);
+  sim::startRun(s, c, sim::startState(s));
+  sim::SimulateOptions opt;
+  opt.duration = duration;
+  opt.commandedSpeed = speed;
+  return sim::simulate(s, c, opt, record);
+}
+
 class ThreeControllers : public testing::TestWithParam<StanceMode> {};
 
 TEST_P(ThreeControllers, TrotFiveSecondsWithoutError) {
@@ -358,19 +371,12 @@ TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
 // roll RMS 0.037 deg), +0.005 spreads it (6.7 ms, 0.188 deg), against 3.1 ms and 0.115 deg at 0. The roll error
 // follows the spread.
 TEST(StanceRoll, FollowsThePairsTouchdownSpreadWhichThePitchSetPointSets) {
-  const sim::LoadedRobot& r = robot();
   double spread[3], roll[3];
   const double setPoint[3] = {-0.005, 0, 0.005};
   for (int k = 0; k < 3; ++k) {
-    sim::Simulation s(r.model, r.config);
     ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6-stable.yaml");
     p.pitchNominal = setPoint[k];
-    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 3.6);
-    sim::startRun(s, c, sim::startState(s));
-    sim::SimulateOptions opt;
-    opt.duration = 12;
-    opt.commandedSpeed = 3.6;
-    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    const sim::SimulateSummary sum = trotFromStart(p, 3.6, 12);
     ASSERT_FALSE(sum.fell) << setPoint[k];
     EXPECT_NEAR(sum.meanSpeedX, 3.6, 0.05) << setPoint[k];
     spread[k] = sum.touchdownSpreadMeanMs;
@@ -393,19 +399,12 @@ TEST(StanceRoll, FollowsThePairsTouchdownSpreadWhichThePitchSetPointSets) {
 // 9.8, 6.6, 3.1, -1.3, -4.7 ms; 12 mm falls), and the stance roll tracking follows the spread as it does for the
 // pitch set-point above.
 TEST(StanceRoll, ShorterForeLegsAtTouchdownLandThePairsHindFootFirst) {
-  const sim::LoadedRobot& r = robot();
   double lead[3], roll[3];
   const double split[3] = {-0.004, 0, 0.004};
   for (int k = 0; k < 3; ++k) {
-    sim::Simulation s(r.model, r.config);
     ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6-stable.yaml");
     p.tdLengthSplit = split[k];
-    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 3.6);
-    sim::startRun(s, c, sim::startState(s));
-    sim::SimulateOptions opt;
-    opt.duration = 12;
-    opt.commandedSpeed = 3.6;
-    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    const sim::SimulateSummary sum = trotFromStart(p, 3.6, 12);
     ASSERT_FALSE(sum.fell) << split[k];
     lead[k] = sum.touchdownForeLeadMeanMs;
     roll[k] = sum.stanceRollErrRmsDeg;
@@ -428,20 +427,13 @@ TEST(StanceRoll, ShorterForeLegsAtTouchdownLandThePairsHindFootFirst) {
 // (the tuned 3.6 m/s trots at 2-3.4 m/s) and the skid ends in a stick whose timing makes the strides wander; the
 // foot's tangential speed at its first contact step (recorded, not the controller's estimate) falls as 1 - k.
 TEST(SwingRetraction, TheFootMeetsTheGroundAtTheSpeedLeftAfterTheSweep) {
-  const sim::LoadedRobot& r = robot();
   const double k[3] = {0, 0.5, 1};
   double slip[3];
   for (int j = 0; j < 3; ++j) {
-    sim::Simulation s(r.model, r.config);
     ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
     p.retraction = k[j];
-    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.5);
-    sim::startRun(s, c, sim::startState(s));
-    sim::SimulateOptions opt;
-    opt.duration = 12;
-    opt.commandedSpeed = 1.5;
     sim::Trajectory tr;
-    const sim::SimulateSummary sum = sim::simulate(s, c, opt, &tr);
+    const sim::SimulateSummary sum = trotFromStart(p, 1.5, 12, &tr);
     ASSERT_FALSE(sum.fell) << k[j];
     double total = 0;
     int n = 0;
@@ -468,18 +460,11 @@ TEST(SwingRetraction, TheFootMeetsTheGroundAtTheSpeedLeftAfterTheSweep) {
 // at touchdown to the command leaves the mean off it (hand.yaml at 1.5 m/s: 1.479 m/s); on the mean speed since
 // the previous touchdown it leaves none.
 TEST(SpeedMean, TheIntegralOnTheStepsMeanSpeedRemovesTheMeanSpeedError) {
-  const sim::LoadedRobot& r = robot();
   double v[2];
   for (int mean = 0; mean < 2; ++mean) {
-    sim::Simulation s(r.model, r.config);
     ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
     p.speedMean = mean;
-    TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.5);
-    sim::startRun(s, c, sim::startState(s));
-    sim::SimulateOptions opt;
-    opt.duration = 12;
-    opt.commandedSpeed = 1.5;
-    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    const sim::SimulateSummary sum = trotFromStart(p, 1.5, 12);
     ASSERT_FALSE(sum.fell) << mean;
     v[mean] = sum.meanSpeedX;
     std::printf("step.speed_mean %d: mean speed %.4g m/s\n", mean, v[mean]);

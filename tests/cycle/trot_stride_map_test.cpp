@@ -48,6 +48,16 @@ CycleAnalysisOptions fullOptions(int decayStrides) {
   o.decayStrides = decayStrides;
   return o;
 }
+// A 30 s osc-closed trot at 3.6 m/s from the start state; scored after the summary's default 5 s.
+sim::SimulateSummary run30(const ControllerParams& p) {
+  sim::Simulation s(robot().model, robot().config);
+  TrotController c(robot().model, robot().config, p, StanceMode::OscClosed, 3.6);
+  sim::startRun(s, c, sim::startState(s, sim::StartOptions{}));
+  sim::SimulateOptions opt;
+  opt.duration = 30;
+  opt.commandedSpeed = 3.6;
+  return sim::simulate(s, c, opt, nullptr);
+}
 }  // namespace
 
 TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
@@ -207,26 +217,17 @@ TEST(TrotCycle, StableThreePointSixTrotRunsAtTheCommandAndDecaysAsItsMultipliers
 // whose stance tracks roll and pitch within the paper's 0.1 deg over a 30 s run (the summary's scored window, after
 // 5 s), where trot-3.6-stable.yaml, its start before the stiffer roll gains, tracks roll at 0.117 deg.
 TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTracking) {
-  auto run = [](const ControllerParams& p) {
-    sim::Simulation s(robot().model, robot().config);
-    TrotController c(robot().model, robot().config, p, StanceMode::OscClosed, 3.6);
-    sim::startRun(s, c, sim::startState(s, sim::StartOptions{}));
-    sim::SimulateOptions opt;
-    opt.duration = 30;
-    opt.commandedSpeed = 3.6;
-    return sim::simulate(s, c, opt, nullptr);
-  };
   const ControllerParams p = params("trot-3.6-track.yaml");
   const CycleAnalysis q = at36(p, quickOptions());
   ASSERT_TRUE(q.cycle) << q.verdict;
   EXPECT_TRUE(q.converging) << q.verdict;
   EXPECT_LT(q.cycleScore, 0.95);
-  const sim::SimulateSummary t = run(p);
+  const sim::SimulateSummary t = run30(p);
   ASSERT_FALSE(t.fell) << t.fallReason;
   EXPECT_NEAR(t.meanSpeedX, 3.6, 0.05);
   EXPECT_LT(t.stanceRollErrRmsDeg, 0.1);
   EXPECT_LT(t.stancePitchErrRmsDeg, 0.1);
-  const sim::SimulateSummary u = run(params("trot-3.6-stable.yaml"));
+  const sim::SimulateSummary u = run30(params("trot-3.6-stable.yaml"));
   ASSERT_FALSE(u.fell) << u.fallReason;
   EXPECT_GT(u.stanceRollErrRmsDeg, 0.1);
 }
@@ -237,15 +238,6 @@ TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTrackin
 // that a perturbation leaves at the rate its largest multiplier predicts. The same file without the sweep skids and
 // tracks roll at 0.166 deg. (problems/README.md "Landing at rest".)
 TEST(TrotCycle, LandingAtRestTheTunedTrotIsAStableCycleWithinTheFigureNineTracking) {
-  auto run = [](const ControllerParams& p) {
-    sim::Simulation s(robot().model, robot().config);
-    TrotController c(robot().model, robot().config, p, StanceMode::OscClosed, 3.6);
-    sim::startRun(s, c, sim::startState(s, sim::StartOptions{}));
-    sim::SimulateOptions opt;
-    opt.duration = 30;
-    opt.commandedSpeed = 3.6;
-    return sim::simulate(s, c, opt, nullptr);
-  };
   const ControllerParams p = params("trot-3.6-retract.yaml");
   CycleAnalysisOptions o = fullOptions(15);
   o.trot.settleTime = 8;  // its basin is small: from the default 10 s the strides have not reached it
@@ -257,14 +249,14 @@ TEST(TrotCycle, LandingAtRestTheTunedTrotIsAStableCycleWithinTheFigureNineTracki
   ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
   EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.02);  // the multipliers' prediction over those strides
   EXPECT_LT(a.decayRateMeasured, 1.0);
-  const sim::SimulateSummary t = run(p);
+  const sim::SimulateSummary t = run30(p);
   ASSERT_FALSE(t.fell) << t.fallReason;
   EXPECT_NEAR(t.meanSpeedX, 3.6, 0.05);
   EXPECT_LT(t.stanceRollErrRmsDeg, 0.1);
   EXPECT_LT(t.stancePitchErrRmsDeg, 0.1);
   ControllerParams skidding = p;
   skidding.retraction = 0;
-  const sim::SimulateSummary u = run(skidding);
+  const sim::SimulateSummary u = run30(skidding);
   ASSERT_FALSE(u.fell) << u.fallReason;
   EXPECT_GT(u.stanceRollErrRmsDeg, 0.15);
 }
