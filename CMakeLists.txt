@@ -117,7 +117,7 @@ endif()
 file(GLOB_RECURSE _cycle_srcs CONFIGURE_DEPENDS src/cycle/*.cpp)
 if(_cycle_srcs)
   gaittune_layer(gaittune_cycle cycle)
-  target_link_libraries(gaittune_cycle PUBLIC ${GAITTUNE_LIBS} Ceres::ceres)
+  target_link_libraries(gaittune_cycle PUBLIC ${GAITTUNE_LIBS} Ceres::ceres TBB::tbb)
   list(APPEND GAITTUNE_LIBS gaittune_cycle)
 endif()
 

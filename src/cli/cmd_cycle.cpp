@@ -3,6 +3,9 @@
 // x*, the measured growth or decay of a small perturbation, the Fourier fit of the steady orbit; cycle.json and plots.
 // Exit 0: a stable cycle; 3: no stable cycle (the reason is printed). --quick: the tuning hook's analysis instead
 // (the cycle score; exit 0 iff the iterates converge with max |lambda| < 1 at the last one).
+
+#include <tbb/global_control.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <tuple>
 
 #include "command.hpp"
@@ -29,11 +33,14 @@ struct Options {
   std::string best, params, controller = "osc-closed", model, out;
   double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN,
          muTransition = NAN;
-  int stage = -1, iterations = 15, pairs = 0;
+  int stage = -1, iterations = 15, pairs = 0, threads = 0;
   bool json = false, plots = true, quick = false, settleGiven = false;
 };
 
 int run(const Options& o) {
+  // The Jacobians' columns (the analysis' cost) go to TBB's threads; --threads caps them.
+  std::optional<tbb::global_control> threadLimit;
+  if (o.threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
   ControllerParams params;
   std::string modelPath, configPath, controller;
   double speed = o.speed;
@@ -178,6 +185,7 @@ double quickMultiplierUncached(const tune::Problem& problem, const ControllerPar
   const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
   cycle::CycleAnalysisOptions co;
   co.quick = true;
+  co.quickMultipliersWhenNotConverging = false;  // the score does not use them
   co.trot.settleTime = 8;
   const cycle::CycleAnalysis a = cycle::analyseTrotCycle(
       robot.model, robot.config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
@@ -246,6 +254,8 @@ const Registrar reg(
       app.add_option("--mu-transition", o->muTransition,
                      "diagnostic: slip speed of a smooth static-to-kinetic friction blend (m/s; 0 = the switch)");
       app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
+      app.add_option("--threads", o->threads,
+                     "threads for the Jacobians' columns (0: all cores; the result is the same on any number)");
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
       app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
@@ -264,7 +274,8 @@ const Registrar reg(
              {"--mu-static", v.muStatic, v.muStatic > 0 && v.muStatic <= 10, "a coefficient in (0, 10]"},
              {"--mu-kinetic", v.muKinetic, v.muKinetic > 0 && v.muKinetic <= 10, "a coefficient in (0, 10]"},
              {"--mu-transition", v.muTransition, v.muTransition >= 0 && v.muTransition <= 1, "a speed in [0, 1] m/s"},
-             {"--iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"}});
+             {"--iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"},
+             {"--threads", double(v.threads), v.threads >= 0, "0 (all cores) or a number of threads"}});
         return run(v);
       };
     });

@@ -1,5 +1,7 @@
 // gaittune tune: search controller parameters for a problem file (NLopt), every evaluation committed to the
 // study store; --resume continues a killed run. Ctrl-C stops gracefully with everything saved (exit 130).
+
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -9,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "code_hash.hpp"
 #include "command.hpp"
@@ -196,6 +199,10 @@ int runTune(const Options& o, const mpi::Session* session) {
 #else
   (void)session;
 #endif
+  // Every parallel part of the command within the thread count (the evaluations' arenas, and the Jacobian of the
+  // best's limit-cycle check after the search, which runs outside them).
+  std::optional<tbb::global_control> threadLimit;
+  if (to.threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, to.threads);
   to.projectVersion = GAITTUNE_VERSION;
   to.codeHash = GAITTUNE_CODE_HASH;
   to.cancel = &gStop;

@@ -129,6 +129,7 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
   so.periodicTolerance = o.periodicTolerance;
   so.contraction = o.contraction;
   so.stepFraction = o.stepFraction;
+  so.multipliersWhenNotConverging = o.quickMultipliersWhenNotConverging;
   auto keepIterates = [&](const StrideIterates& it) {
     a.settledStrides = it.strides;
     a.convergenceWindow = it.window;
@@ -174,6 +175,13 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     a.jacobianInfo = cs.jacobianInfo;
     a.floquetSeconds = std::chrono::duration<double>(Clock::now() - tf).count();
     a.cycleScore = cs.score;
+    if (!a.floquet.ok) {  // not converging, multipliers not asked for
+      a.verdict = "no stable cycle (quick): " + iteratesText() + "; multipliers not computed; cycle score " +
+                  fmt("%.4f", a.cycleScore);
+      say("quick: " + iteratesText() + ", cycle score " + fmt("%.4f", a.cycleScore));
+      a.headline = plainVerdict(a);
+      return a;
+    }
     const double lmax = a.floquet.maxMagnitude;
     a.stable = a.converging && lmax < 1;
     say("quick: " + iteratesText() + "; max |lambda| " + fmt("%.4f", lmax) + " at the last iterate, cycle score " +

@@ -89,6 +89,12 @@ CycleScore quickCycleScore(const StrideMap& map, const Eigen::VectorXd& x0, cons
   }
   out.residual = next.x - x;
   out.strideDuration = next.duration;
+  if (!out.iterates.converging && !o.multipliersWhenNotConverging) {
+    out.score = cycleScore(false, out.iterates.rho, NAN);
+    out.ok = std::isfinite(out.score);
+    if (!out.ok) out.message = "non-finite score";
+    return out;
+  }
   Eigen::MatrixXd J;
   std::string why;
   if (!mapJacobianSteps(map, x, o.stepFraction * map.scale(), J, &why, &out.jacobianInfo)) {

@@ -1,9 +1,13 @@
 #include "gaittune/cycle/fixed_point.hpp"
 
 #include <ceres/ceres.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -83,7 +87,13 @@ bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eige
     if (message) *message = "stride map failed at the point itself: " + p0.message;
     return false;
   }
-  for (int j = 0; j < n; ++j) {
+  // Column j from its own map evaluations only, so the columns may run in any order, on any thread: J is the same
+  // bits on any number of threads. The first failing column (in j order) decides the message, as a serial loop.
+  std::vector<std::string> failed(n);
+  std::vector<JacobianInfo> counts(n);
+  std::atomic<int> firstFailure{n};
+  auto column = [&](int j) {
+    if (j > firstFailure.load(std::memory_order_relaxed)) return;  // a column before it failed: not needed
     double h = steps[j];
     for (int shrink = 0;; ++shrink) {
       // A step that changes the gait's mode (or falls) is halved, up to three times: near a mode boundary the
@@ -98,10 +108,11 @@ bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eige
         if (a.ok && b.ok) break;
       }
       if (!a.ok || !b.ok) {
-        if (message)
-          *message =
-              "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
-        return false;
+        failed[j] =
+            "stride map failed at the difference step of " + map.names()[j] + ": " + (a.ok ? b.message : a.message);
+        for (int f = firstFailure.load(); j < f && !firstFailure.compare_exchange_weak(f, j);) {
+        }
+        return;
       }
       // Forward and backward differences agree on a smooth map (to O(h) curvature); a discontinuity within the
       // step (an event moving across a 1 ms control tick) puts jump / h into one of them only.
@@ -110,17 +121,40 @@ bool mapJacobianSteps(const StrideMap& map, const Eigen::VectorXd& x, const Eige
       const double gap = (fwd - bwd).cwiseQuotient(s).norm() * s[j];
       if (!detectJumps || !(gap > 0.25 * (nf + nb) && gap > 1.0)) {
         J.col(j) = (a.x - b.x) / (2 * h);
-        break;
+        return;
       }
       if (shrink < 2) {
         h *= 0.1;  // a jump between h / 10 and h of x: a smaller step may stay clear of it
-        if (info) ++info->shrunk;
+        ++counts[j].shrunk;
         continue;
       }
       J.col(j) = nf <= nb ? fwd : bwd;  // x lies within h of the jump: the side without it
-      if (info) ++info->oneSided;
-      break;
+      ++counts[j].oneSided;
+      return;
     }
+  };
+  if (map.concurrentApply() && n > 1)
+    // Isolated: while this thread waits for the columns it takes only columns, never an unrelated task of the
+    // caller's arena (a whole tuning run, say) that would hold the Jacobian up until it ends.
+    tbb::this_task_arena::isolate([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, n, 1),
+          [&](const tbb::blocked_range<int>& r) {
+            for (int j = r.begin(); j < r.end(); ++j) column(j);
+          },
+          tbb::simple_partitioner());
+    });
+  else
+    for (int j = 0; j < n && firstFailure.load() == n; ++j) column(j);
+  const int bad = firstFailure.load();
+  if (info)
+    for (int j = 0; j <= std::min(bad, n - 1); ++j) {
+      info->shrunk += counts[j].shrunk;
+      info->oneSided += counts[j].oneSided;
+    }
+  if (bad < n) {
+    if (message) *message = failed[bad];
+    return false;
   }
   return true;
 }

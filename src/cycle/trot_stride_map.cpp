@@ -205,12 +205,12 @@ const char* TrotStrideMap::fallReason(const sim::Simulation& sim, double height)
   return nullptr;
 }
 
-TrotController TrotStrideMap::startAt(const Eigen::VectorXd& x) const {
+TrotController TrotStrideMap::startAt(const Eigen::VectorXd& x, sim::Simulation& sim) const {
   Eigen::VectorXd delta(config_.numKneeActuators());
   for (int f = 0; f < nDelta_; ++f) delta[kneeSlot_[f]] = x[8 + 2 * nj_ + f];
-  sim_->setState(robotState(x));
-  sim_->setKneeDelta(delta);
-  sim_->setTime(tRef_);
+  sim.setState(robotState(x));
+  sim.setKneeDelta(delta);
+  sim.setTime(tRef_);
   TrotController c(*refCtrl_);
   c.setMemory(tRef_, x.tail(nMemory_));
   return c;
@@ -219,7 +219,7 @@ TrotController TrotStrideMap::startAt(const Eigen::VectorXd& x) const {
 bool TrotStrideMap::run(const Eigen::VectorXd& x, double duration, std::vector<StrideSample>& record) const {
   if (x.size() != dimension() || !x.allFinite()) return false;
   sim::Simulation& sim = *sim_;
-  TrotController c = startAt(x);
+  TrotController c = startAt(x, sim);
   Commands cmd;
   cmd.resize(model_, config_);
   const long steps = std::lround(duration / sim.dt());
@@ -239,8 +239,11 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
     out.message = "not a finite point of the stride map";
     return out;
   }
-  sim::Simulation& sim = *sim_;
-  TrotController c = startAt(x);
+  // A simulation of its own: apply is safe to call from several threads at once (the Jacobian's columns), and
+  // its result depends on x alone, not on what an earlier call left in a reused world (which joint-limit rows
+  // Bullet holds, in which order). Building one costs about 40 us against a stride's 0.3 s of simulation.
+  sim::Simulation sim(model_, config_, options_.sim);
+  TrotController c = startAt(x, sim);
   Commands cmd;
   cmd.resize(model_, config_);
   const double dt = sim.dt();

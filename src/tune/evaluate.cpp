@@ -1,5 +1,8 @@
 #include "gaittune/tune/evaluate.hpp"
 
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -336,14 +339,18 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       }
     }
   };
+  // The workers are tasks of an arena with this evaluator's threads: a thread whose queue is drained stays in the
+  // arena and helps with the columns of a limit-cycle score's Jacobian still running on another (mapJacobianSteps
+  // runs them on the current arena), so the score no longer bounds an evaluation's wall time by itself.
+  // One thread: an arena of one, so that the Jacobian too stays on the caller's thread (--threads 1).
   const int nt = std::min(threads_, tasks);
-  if (nt <= 1) {
+  tbb::task_arena arena(std::max(1, threads_));
+  arena.execute([&] {
+    tbb::task_group pool;
+    for (int t = 1; t < nt; ++t) pool.run(worker);
     worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+    pool.wait();
+  });
   // Cut: the prefix has its cycle scores (Race::withCycle), and the runs after it are not wanted.
   if (race && race->decided() && !(cancel && cancel->load(std::memory_order_relaxed))) return;
   for (int i : indices) {

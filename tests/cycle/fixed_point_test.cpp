@@ -4,9 +4,12 @@
 #include "gaittune/cycle/fixed_point.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "cycle/test_maps.hpp"
 
@@ -95,6 +98,67 @@ TEST(FixedPoint, JacobianStepsAroundAJump) {
     EXPECT_LT((aware - map.affine.A).cwiseAbs().maxCoeff(), 1e-8) << aware;
     EXPECT_GE(info.shrunk, 1);
     EXPECT_EQ(info.oneSided, gap < 1e-5 ? 1 : 0);
+  }
+}
+
+// A map that may run on threads: affine with a jump beside x in x0 (as JumpMap), and failing wherever a listed
+// coordinate moves up by more than 0.1 scale: the threaded Jacobian must report what a serial loop reports.
+class ThreadedMap final : public StrideMap {
+ public:
+  AffineMap affine;
+  double threshold = 1e9;
+  std::vector<int> failing;  // coordinates whose + step fails
+  Eigen::VectorXd at;        // the point the Jacobian is taken at
+  int dimension() const override { return affine.dimension(); }
+  std::vector<std::string> names() const override { return affine.names(); }
+  Eigen::VectorXd scale() const override { return affine.scale(); }
+  bool concurrentApply() const override { return true; }
+  StrideStep apply(const Eigen::VectorXd& x) const override {
+    StrideStep s = affine.apply(x);
+    if (x[0] > threshold) s.x.array() += 0.25;
+    for (int j : failing)
+      if (x[j] > at[j]) {
+        s.ok = false;
+        s.message = "no stride at coordinate " + std::to_string(j);
+      }
+    return s;
+  }
+};
+
+TEST(FixedPoint, JacobianColumnsOnThreadsGiveWhatOneThreadGives) {
+  const int n = 12;
+  ThreadedMap map;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  map.affine.A = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return 0.3 * g(rng); });
+  map.affine.c = Eigen::VectorXd::NullaryExpr(n, [&] { return g(rng); });
+  map.at = Eigen::VectorXd::NullaryExpr(n, [&] { return g(rng); });
+  map.threshold = map.at[0] + 2e-6;  // column 0 ends one-sided after two shrinks
+  auto jacobian = [&](int threads, Eigen::MatrixXd& J, std::string& why, JacobianInfo& info) {
+    tbb::task_arena arena(threads);
+    return arena.execute([&] { return mapJacobian(map, map.at, 1e-3, J, &why, &info); });
+  };
+  Eigen::MatrixXd J1, J3;
+  std::string w1, w3;
+  JacobianInfo i1, i3;
+  ASSERT_TRUE(jacobian(1, J1, w1, i1));
+  ASSERT_TRUE(jacobian(3, J3, w3, i3));
+  EXPECT_EQ(std::memcmp(J1.data(), J3.data(), sizeof(double) * n * n), 0) << "the same bits";
+  EXPECT_LT((J1 - map.affine.A).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_EQ(i1.shrunk, 2);
+  EXPECT_EQ(i1.oneSided, 1);
+  EXPECT_EQ(i3.shrunk, i1.shrunk);
+  EXPECT_EQ(i3.oneSided, i1.oneSided);
+  // Columns 7 and 4 fail: the message names 4, the first in column order, on any thread count.
+  map.failing = {7, 4};
+  for (int threads : {1, 2, 3}) {
+    Eigen::MatrixXd J;
+    std::string why;
+    JacobianInfo info;
+    EXPECT_FALSE(jacobian(threads, J, why, info));
+    EXPECT_NE(why.find("difference step of x4: no stride at coordinate 4"), std::string::npos)
+        << threads << ": " << why;
+    EXPECT_EQ(info.shrunk, 2) << "counted up to the failing column, as a serial loop does";
   }
 }
 

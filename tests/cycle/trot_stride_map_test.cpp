@@ -4,14 +4,17 @@
 #include "gaittune/cycle/trot_stride_map.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
+#include "gaittune/cycle/fixed_point.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
@@ -91,6 +94,30 @@ TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
   // Deterministic.
   const StrideStep s2 = map.apply(x);
   EXPECT_EQ((s2.x - s.x).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The Jacobian's columns on threads (each stride in a world of its own): the same bits as on one thread, and as
+// the one world reused stride after stride before (the cycle.json of hand.yaml and hand_grid.yaml compared leaf
+// by leaf when the change was made).
+TEST(TrotStrideMap, JacobianOnThreadsIsTheSameBitsAsOnOneThread) {
+  const TrotStrideMap map(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5);
+  auto jacobian = [&](int threads) {
+    Eigen::MatrixXd J;
+    std::string why;
+    tbb::task_arena arena(threads);
+    EXPECT_TRUE(arena.execute([&] { return mapJacobian(map, map.reference(), 1e-3, J, &why); })) << why;
+    return J;
+  };
+  const Eigen::MatrixXd one = jacobian(1), two = jacobian(2);
+  ASSERT_EQ(one.rows(), map.dimension());
+  ASSERT_EQ(two.rows(), map.dimension());
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), sizeof(double) * one.size()), 0);
+  // And apply itself is history-free: the reference's stride is the same bits before and after the Jacobian.
+  const StrideStep a = map.apply(map.reference());
+  jacobian(2);
+  const StrideStep b = map.apply(map.reference());
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), sizeof(double) * a.x.size()), 0);
 }
 
 TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
@@ -190,6 +217,28 @@ TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDo
   const CycleAnalysis c = quick(undamped);
   ASSERT_TRUE(c.cycle) << c.verdict;
   EXPECT_GT(c.cycleScore, 1.5);
+}
+
+// The tuning hook skips the multipliers where its score does not use them (iterates not converging): the score is
+// the same bits with and without them, and a converging trot still gets its multipliers.
+TEST(TrotCycle, TheHooksQuickScoreSkipsTheMultipliersOnlyWhereTheScoreDoesNotUseThem) {
+  CycleAnalysisOptions skip = quickOptions();
+  skip.quickMultipliersWhenNotConverging = false;
+  ControllerParams freed = params("hand_pinned.yaml");
+  freed.iVxMax = 0.43;  // not converging (the test above)
+  const CycleAnalysis full = at36(freed, quickOptions()), skipped = at36(freed, skip);
+  ASSERT_TRUE(full.cycle && skipped.cycle) << skipped.verdict;
+  ASSERT_FALSE(full.converging);
+  EXPECT_TRUE(full.floquet.ok);
+  EXPECT_FALSE(skipped.floquet.ok) << "no Jacobian";
+  EXPECT_EQ(std::memcmp(&full.cycleScore, &skipped.cycleScore, sizeof(double)), 0)
+      << full.cycleScore << " vs " << skipped.cycleScore;
+  EXPECT_FALSE(skipped.stable);
+  const CycleAnalysis converging = at36(params("hand_pinned.yaml"), skip);
+  ASSERT_TRUE(converging.converging) << converging.verdict;
+  EXPECT_TRUE(converging.floquet.ok);
+  EXPECT_TRUE(converging.stable);
+  EXPECT_EQ(converging.cycleScore, converging.floquet.maxMagnitude);
 }
 
 // trot-3.6-stable.yaml: a stable cycle at the commanded 3.6 m/s (issue 12, problems/README.md "A stable cycle at

@@ -217,8 +217,11 @@ TEST(Evaluator, WithThreadsToSpareTheCycleScoreIsATaskOfItsOwnAndNoRunWaitsForIt
   };
   const Measured one = measure(1), two = measure(2);
   ASSERT_EQ(two.e.runs.size(), 3u);
-  EXPECT_EQ(two.fromCaller, (std::vector<bool>{false, true, true, true}))
-      << "2 threads: the score task on a worker first, then the three runs' asks after the join";
+  // 2 threads: the score's own task first (on whichever thread of the arena takes it: the caller works in the
+  // arena too), then the three runs' asks from the caller after the join.
+  ASSERT_EQ(two.fromCaller.size(), 4u) << "2 threads: the score task and the three runs' asks";
+  EXPECT_EQ(std::vector<bool>(two.fromCaller.begin() + 1, two.fromCaller.end()), (std::vector<bool>{true, true, true}))
+      << "the runs ask after the join, on the calling thread: none waited for the score in its worker";
   EXPECT_EQ(one.fromCaller, (std::vector<bool>{true, true, true})) << "1 thread: the runs' asks, no extra task";
   EXPECT_EQ(one.computed, 1);
   EXPECT_EQ(two.computed, 1) << "computed once, shared by the three runs";

@@ -49,6 +49,7 @@ struct CycleAnalysisOptions {
   // Tuning: no Ceres solve, nothing else: the convergenceStrides iterates, the local multipliers at the last one (step
   // stepFraction, central differences; jacobianPairs is not used) and the cycle score (cycle_score.hpp).
   bool quick = false;
+  bool quickMultipliersWhenNotConverging = true;  // CycleScoreOptions::multipliersWhenNotConverging
   std::function<void(const std::string&)> progress;
 };
 

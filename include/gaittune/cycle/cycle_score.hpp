@@ -45,6 +45,10 @@ struct CycleScoreOptions {
   int maxStrides = 120;             // contracting but rho above the tolerance: iterate on, up to this many in all,
   double stall = 0.95;              // while each (N - W)/2 strides contract rho by at least this factor
   double stepFraction = 1e-3;       // the Jacobian's step (fraction of each scale)
+  // The multipliers at the last iterate also when the iterates do not converge (the score does not use them
+  // then: it is the band's). The tuning hook skips them: most candidates of a search from a falling start do not
+  // converge, and their Jacobian (2 n strides) was most of their evaluation (docs/throughput.md).
+  bool multipliersWhenNotConverging = true;
 };
 
 // N strides from x_0: rhoFirst, rho, converging, x_N (fewer strides and a failure message if one fails; the windows

@@ -27,6 +27,8 @@ class StrideMap {
   virtual Eigen::VectorXd scale() const = 0;
   // Deterministic: the same x always gives the same result.
   virtual StrideStep apply(const Eigen::VectorXd& x) const = 0;
+  // True when apply may run on several threads at once (the Jacobian's columns then go to the current TBB arena).
+  virtual bool concurrentApply() const { return false; }
 };
 
 }  // namespace gaittune::cycle

@@ -63,6 +63,7 @@ class TrotStrideMap final : public StrideMap {
   std::vector<std::string> names() const override { return names_; }
   Eigen::VectorXd scale() const override { return scale_; }
   StrideStep apply(const Eigen::VectorXd& x) const override { return apply(x, nullptr); }
+  bool concurrentApply() const override { return true; }  // each call simulates in a world of its own
   // The same, recording every control step (world frame of the stride's start: x = y = yaw = 0).
   StrideStep apply(const Eigen::VectorXd& x, std::vector<StrideSample>* record) const;
 
@@ -81,7 +82,7 @@ class TrotStrideMap final : public StrideMap {
  private:
   Eigen::VectorXd reduce(const RobotState& s, const Eigen::VectorXd& kneeDelta) const;
   // Sets the simulation to x (time tRef_) and returns the reference controller carrying x's memory.
-  TrotController startAt(const Eigen::VectorXd& x) const;
+  TrotController startAt(const Eigen::VectorXd& x, sim::Simulation& sim) const;
   // Why the simulation's current state is a fall (body contact, tilt, height below the fraction of `height`).
   const char* fallReason(const sim::Simulation& sim, double height) const;
   void mirrorRobot(Eigen::Ref<Eigen::VectorXd> r) const;
