@@ -28,6 +28,31 @@ EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<doub
 }
 
 EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0, const EsOptions& o) {
+  return minimiseOnePlusOneEs(f, std::move(x0), o, EsLookahead{});
+}
+
+namespace {
+// The search's random state between calls: what a candidate is drawn from.
+struct Walk {
+  Stream rng;
+  double step;
+  // The next candidate from `best` (k distinct coordinates, the first k of a partial Fisher-Yates shuffle, each
+  // moved by a Gaussian step), advancing the stream.
+  void draw(const std::vector<double>& best, int k, std::vector<int>& order, std::vector<double>& candidate) {
+    const int n = static_cast<int>(best.size());
+    std::iota(order.begin(), order.end(), 0);
+    for (int i = 0; i < k; ++i) std::swap(order[i], order[i + static_cast<int>(rng.uniform() * (n - i))]);
+    candidate = best;
+    for (int i = 0; i < k; ++i) {
+      double& c = candidate[order[i]];
+      c = std::clamp(c + step * rng.gaussian(), 0.0, 1.0);
+    }
+  }
+};
+}  // namespace
+
+EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0, const EsOptions& o,
+                               const EsLookahead& look) {
   const int n = static_cast<int>(x0.size());
   for (double& v : x0) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
   EsSummary s;
@@ -36,29 +61,36 @@ EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0,
   if (o.maxCalls < 1 || n == 0) return s;
   s.bestValue = f(s.best, std::numeric_limits<double>::infinity());
   s.calls = 1;
-  Stream rng{{o.seed * 0x2545f4914f6cdd1dULL + 0x6a09e667f3bcc909ULL}};
+  Walk walk{Stream{{o.seed * 0x2545f4914f6cdd1dULL + 0x6a09e667f3bcc909ULL}}, s.finalStep};
   const int k = std::clamp(o.coordinates, 1, n);
   std::vector<int> order(n);
   std::vector<double> candidate(n);
+  std::vector<std::vector<double>> ahead;
   while (s.calls < o.maxCalls) {
-    // k distinct coordinates: the first k of a partial Fisher-Yates shuffle.
-    std::iota(order.begin(), order.end(), 0);
-    for (int i = 0; i < k; ++i) std::swap(order[i], order[i + static_cast<int>(rng.uniform() * (n - i))]);
-    candidate = s.best;
-    for (int i = 0; i < k; ++i) {
-      double& c = candidate[order[i]];
-      c = std::clamp(c + s.finalStep * rng.gaussian(), 0.0, 1.0);
+    if (look.depth > 0 && look.prefetch) {
+      // This call's candidate and the reject path after it, from a copy of the walk (the real one draws the same).
+      Walk w = walk;
+      const int m = std::min(look.depth + 1, o.maxCalls - s.calls);
+      ahead.resize(m);
+      for (int j = 0; j < m; ++j) {
+        w.draw(s.best, k, order, ahead[j]);
+        w.step = std::max(o.minStep, w.step * o.shrink);
+      }
+      look.prefetch(ahead, s.bestValue);
     }
+    walk.draw(s.best, k, order, candidate);
     const double value = f(candidate, s.bestValue);
     ++s.calls;
     if (value <= s.bestValue) {  // NaN compares false: a failed call is a failure
       s.best = candidate;
       s.bestValue = value;
       ++s.successes;
-      s.finalStep = std::min(o.maxStep, s.finalStep * o.grow);
+      walk.step = std::min(o.maxStep, walk.step * o.grow);
+      if (look.discard) look.discard();
     } else {
-      s.finalStep = std::max(o.minStep, s.finalStep * o.shrink);
+      walk.step = std::max(o.minStep, walk.step * o.shrink);
     }
+    s.finalStep = walk.step;
   }
   return s;
 }

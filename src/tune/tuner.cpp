@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <cstring>
+#include <deque>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <nlopt.hpp>
 #include <sstream>
+#include <thread>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/common/splitmix.hpp"
@@ -53,6 +59,127 @@ const char* resultName(nlopt::result r) {
 
 // Why a call stopped the search (an exception thrown through NLopt is always nlopt::forced_stop).
 enum class Stop { None, Budget, Time, Interrupted, Error };
+
+// The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread (an evaluator of one
+// thread: its runs and its cycle score's Jacobian stay on it), taken in the order the search passed them. A call's
+// evaluation depends on its values and cutoff only, so the one the search later asks for is the one it would have
+// computed itself. Only the tuner's thread touches the study store; the workers only evaluate.
+class Lookahead {
+ public:
+  Lookahead(const Evaluator& ev, int workers) : ev_(ev) {
+    for (int t = 0; t < workers; ++t) threads_.emplace_back([this] { work(); });
+  }
+  ~Lookahead() {
+    discard();
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  bool has(const std::vector<double>& unit, double cutoff) {
+    std::lock_guard<std::mutex> lock(m_);
+    return find(unit, cutoff) != nullptr;
+  }
+  void add(const std::vector<double>& unit, double cutoff, std::vector<double> values) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (find(unit, cutoff)) return;
+      auto j = std::make_unique<Job>();
+      j->unit = unit;
+      j->cutoff = cutoff;
+      j->values = std::move(values);
+      jobs_.push_back(std::move(j));
+    }
+    cv_.notify_all();
+  }
+  // Waits for the call's evaluation and returns it (rethrows its exception); false if it was never passed. A stop
+  // (cancel) reaches every running evaluation.
+  bool take(const std::vector<double>& unit, double cutoff, const std::atomic<bool>* cancel, Evaluation& out) {
+    std::unique_lock<std::mutex> lock(m_);
+    Job* j = find(unit, cutoff);
+    if (!j) return false;
+    while (!j->done) {
+      if (cancel && cancel->load())
+        for (auto& x : jobs_) x->cancel.store(true);
+      cv_.wait_for(lock, std::chrono::milliseconds(20));
+    }
+    std::unique_ptr<Job> mine;
+    for (auto it = jobs_.begin(); it != jobs_.end(); ++it)
+      if (it->get() == j) {
+        mine = std::move(*it);
+        jobs_.erase(it);
+        break;
+      }
+    lock.unlock();
+    if (mine->error) std::rethrow_exception(mine->error);
+    out = std::move(mine->result);
+    return true;
+  }
+  // After an accepted call: every passed call is stale. Running ones are stopped and waited for.
+  void discard() {
+    std::unique_lock<std::mutex> lock(m_);
+    for (auto& x : jobs_) x->cancel.store(true);
+    cv_.wait(lock, [this] {
+      for (auto& x : jobs_)
+        if (x->started && !x->done) return false;
+      return true;
+    });
+    jobs_.clear();
+  }
+
+ private:
+  struct Job {
+    std::vector<double> unit, values;
+    double cutoff = 0;
+    std::atomic<bool> cancel{false};
+    bool started = false, done = false;
+    Evaluation result;
+    std::exception_ptr error;
+  };
+  Job* find(const std::vector<double>& unit, double cutoff) {  // under the lock; exact bits
+    for (auto& j : jobs_)
+      if (j->unit == unit && std::memcmp(&j->cutoff, &cutoff, sizeof cutoff) == 0) return j.get();
+    return nullptr;
+  }
+  void work() {
+    std::unique_lock<std::mutex> lock(m_);
+    for (;;) {
+      Job* j = nullptr;
+      cv_.wait(lock, [&] {
+        if (quit_) return true;
+        for (auto& x : jobs_)
+          if (!x->started) {
+            j = x.get();
+            return true;
+          }
+        return false;
+      });
+      if (!j) return;  // quit
+      j->started = true;
+      lock.unlock();
+      Evaluation e;
+      std::exception_ptr err;
+      try {
+        e = ev_.evaluate(j->values, &j->cancel, j->cutoff);
+      } catch (...) {
+        err = std::current_exception();
+      }
+      lock.lock();
+      j->result = std::move(e);
+      j->error = err;
+      j->done = true;
+      cv_.notify_all();
+    }
+  }
+  const Evaluator& ev_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<std::unique_ptr<Job>> jobs_;
+  std::vector<std::thread> threads_;
+  bool quit_ = false;
+};
 
 }  // namespace
 
@@ -138,6 +265,9 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       startValues[i] = tp[i].initial;
       uStart[i] = std::clamp(space.toUnit(i, tp[i].initial), 0.0, 1.0);
     }
+    // The ES's look-ahead (set while the ES runs with 2 or more threads): f takes a passed call's evaluation.
+    std::unique_ptr<Evaluator> aheadEv;
+    std::unique_ptr<Lookahead> ahead;
     // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
     auto f = [&](const std::vector<double>& u, double cutoff) -> double {
       if (options.cancel && options.cancel->load()) {
@@ -165,7 +295,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       } else {
         try {
           // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
-          e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel, cutoff);
+          if (!(ahead && ahead->take(x, cutoff, options.cancel, e)))
+            e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel, cutoff);
         } catch (const Interrupted&) {
           stop = Stop::Interrupted;
           throw nlopt::forced_stop();
@@ -262,13 +393,32 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         eo.initialStep = os.initialStep;
         eo.seed = os.seed + 7919ULL * stage + 104729ULL * run;
         std::string result = "MAXEVAL_REACHED";
+        EsLookahead look;
+        if (options.esLookahead && !options.farm && ev.threads() > 1) {
+          aheadEv = std::make_unique<Evaluator>(problem, stage, 1, options.cycle);
+          ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
+          look.depth = ev.threads();
+          look.prefetch = [&](const std::vector<std::vector<double>>& calls, double cutoff) {
+            if (!os.race) cutoff = std::numeric_limits<double>::infinity();
+            for (std::vector<double> c : calls) {
+              for (double& v : c) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;  // as f does
+              // f answers a stored call from the store (a stored cut that does not decide it is re-run).
+              const std::optional<Evaluation> hit = store.find(stage, c);
+              if (hit && !(hit->cut && !(hit->objective > cutoff))) continue;
+              ahead->add(c, cutoff, c == uStart ? startValues : space.fromUnit(c));
+            }
+          };
+          look.discard = [&] { ahead->discard(); };
+        }
         try {
-          const EsSummary es = minimiseOnePlusOneEs(CutoffObjective(f), x, eo);
+          const EsSummary es = minimiseOnePlusOneEs(CutoffObjective(f), x, eo, look);
           result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
         } catch (const nlopt::forced_stop&) {
           result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
           if (stop == Stop::Budget) stop = Stop::None;
         }
+        ahead.reset();  // stops and joins the look-ahead's calls beyond the end
+        aheadEv.reset();
         st.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(st.calls - before) + " calls)");
         continue;
       }

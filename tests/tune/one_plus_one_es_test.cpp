@@ -148,3 +148,65 @@ TEST(OnePlusOneEs, CutoffIsTheCurrentValueAndABoundAboveItLeavesThePathUnchanged
   EXPECT_EQ(wrongCutoffs, 0);
   EXPECT_GT(bounded, 40) << "most candidates are rejected on a sphere: the bound must have been used";
 }
+
+// The look-ahead (EsLookahead): the candidates passed before a call are that call's and, while the calls fail, the
+// next ones in order; an accepted call is followed by a discard; and the search's calls and result are the same
+// bits as without it.
+TEST(OnePlusOneEs, LookAheadPassesTheCandidatesTheSearchThenAsksForAndLeavesItsPathAlone) {
+  EsOptions o;
+  o.maxCalls = 400;
+  o.coordinates = 3;
+  o.seed = 11;
+  std::vector<std::pair<std::vector<double>, double>> plain, looked;
+  const EsSummary a = minimiseOnePlusOneEs(CutoffObjective([&](const std::vector<double>& x, double c) {
+                                             plain.emplace_back(x, c);
+                                             return sphere(x);
+                                           }),
+                                           std::vector<double>(10, 0.9), o);
+  struct Pass {
+    int call;  // the number of f calls made when it was passed
+    std::vector<std::vector<double>> candidates;
+    double cutoff;
+  };
+  std::vector<Pass> passes;
+  std::vector<int> discards;  // f calls made when discard came
+  EsLookahead look;
+  look.depth = 3;
+  look.prefetch = [&](const std::vector<std::vector<double>>& c, double cutoff) {
+    passes.push_back({static_cast<int>(looked.size()), c, cutoff});
+  };
+  look.discard = [&] { discards.push_back(static_cast<int>(looked.size())); };
+  const EsSummary b = minimiseOnePlusOneEs(CutoffObjective([&](const std::vector<double>& x, double c) {
+                                             looked.emplace_back(x, c);
+                                             return sphere(x);
+                                           }),
+                                           std::vector<double>(10, 0.9), o, look);
+  ASSERT_EQ(plain.size(), looked.size());
+  for (size_t k = 0; k < plain.size(); ++k) {
+    ASSERT_EQ(plain[k].first, looked[k].first) << "call " << k;
+    ASSERT_EQ(plain[k].second, looked[k].second) << "call " << k;
+  }
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.bestValue, b.bestValue);
+  EXPECT_EQ(a.successes, b.successes);
+  ASSERT_GT(a.successes, 10) << "the test needs accepted calls";
+  EXPECT_EQ(static_cast<int>(discards.size()), b.successes);
+  ASSERT_EQ(passes.size(), looked.size() - 1) << "one pass before every call after the start point";
+  int checked = 0;
+  for (const Pass& p : passes) {
+    ASSERT_FALSE(p.candidates.empty());
+    ASSERT_LE(p.candidates.size(), 4u);
+    EXPECT_EQ(p.cutoff, looked[p.call].second);
+    // Entry j is call p.call + j's candidate unless an accepted call came between (a discard at or after p.call + 1).
+    for (size_t j = 0; j < p.candidates.size() && p.call + static_cast<int>(j) < static_cast<int>(looked.size()); ++j) {
+      const bool acceptedBetween = std::any_of(discards.begin(), discards.end(),
+                                               [&](int d) { return d > p.call && d <= p.call + static_cast<int>(j); });
+      if (acceptedBetween) break;
+      EXPECT_EQ(p.candidates[j], looked[p.call + j].first) << "pass before call " << p.call << ", entry " << j;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 2 * static_cast<int>(passes.size())) << "most passes name several calls that came";
+  // The last passes stop at the budget.
+  EXPECT_EQ(passes.back().candidates.size(), 1u);
+}

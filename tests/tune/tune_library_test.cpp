@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -403,6 +404,65 @@ TEST(Tuner, RacedEsFollowsTheFullPathAndResumesThroughItsCutCalls) {
     EXPECT_EQ(r.log[i].cut, raced.log[i].cut) << "call " << i + 1;
   }
   EXPECT_EQ(r.cut, raced.cut);
+}
+
+// The ES's look-ahead on threads (TuneOptions::esLookahead): the calls of the reject path are evaluated ahead, one
+// per thread, and the study is call for call the one of the search without it; a stop in the middle stores only
+// the calls made (none of the look-ahead's), and resuming it reaches the same end.
+TEST(Tuner, EsLookAheadOnThreadsStoresTheStudyOfTheSearchWithoutIt) {
+  auto problem = [](int budget) {
+    Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: ES_ONE_PLUS_ONE"},
+                                              {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
+                                              {"duration_s: 1.5", "duration_s: 0.8"},
+                                              {"warmup_s: 0.5", "warmup_s: 0.2"}}),
+                             "/tmp/tiny.yaml");
+    p.optimizer.maxEvaluations = budget;
+    p.optimizer.race = true;
+    return p;
+  };
+  TuneOptions o;
+  o.threads = 2;
+  o.esLookahead = false;
+  o.studyPath = freshDir("ahead_off") + "/study.sqlite";
+  const StageResult off = tune(problem(24), o).stages.at(0);
+  o.esLookahead = true;
+  o.studyPath = freshDir("ahead_on") + "/study.sqlite";
+  const StageResult on = tune(problem(24), o).stages.at(0);
+  ASSERT_EQ(on.log.size(), off.log.size());
+  int accepted = 0;
+  for (size_t i = 0; i < off.log.size(); ++i) {
+    const CallRecord &a = off.log[i], &b = on.log[i];
+    EXPECT_EQ(b.values, a.values) << "call " << i + 1;
+    EXPECT_EQ(std::memcmp(&a.objective, &b.objective, sizeof(double)), 0) << "call " << i + 1;
+    EXPECT_EQ(b.cut, a.cut) << "call " << i + 1;
+    accepted += i > 1 && a.bestSoFar < off.log[i - 1].bestSoFar;
+  }
+  EXPECT_GT(accepted, 0) << "no call was accepted: the look-ahead was never discarded";
+  EXPECT_GT(off.cut, 0) << "no call was raced";
+  EXPECT_EQ(on.best.values, off.best.values);
+  // Stopped after 9 calls (the look-ahead's calls then running are stopped, not stored), then resumed.
+  std::atomic<bool> cancel{false};
+  o.cancel = &cancel;
+  o.onProgress = [&](const Progress& p) {
+    if (p.calls >= 9) cancel.store(true);
+  };
+  o.studyPath = freshDir("ahead_stop") + "/study.sqlite";
+  const TuneSummary stopped = tune(problem(24), o);
+  EXPECT_TRUE(stopped.interrupted);
+  {
+    SQLite::Database db(o.studyPath, SQLite::OPEN_READONLY);
+    EXPECT_EQ(db.execAndGet("SELECT count(*) FROM evaluations").getInt(), stopped.simulated)
+        << "only the calls made are stored";
+  }
+  cancel.store(false);
+  o.onProgress = nullptr;
+  o.resume = true;
+  const StageResult resumed = tune(problem(24), o).stages.at(0);
+  ASSERT_EQ(resumed.log.size(), off.log.size());
+  for (size_t i = 0; i < off.log.size(); ++i) {
+    EXPECT_EQ(resumed.log[i].values, off.log[i].values) << "call " << i + 1;
+    EXPECT_EQ(resumed.log[i].objective, off.log[i].objective) << "call " << i + 1;
+  }
 }
 
 // A store written before racing (no cut column) opens, gains the column, and its evaluations read as whole.

@@ -56,4 +56,19 @@ EsSummary minimiseOnePlusOneEs(const std::function<double(const std::vector<doub
 using CutoffObjective = std::function<double(const std::vector<double>& x, double cutoff)>;
 EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0, const EsOptions& options);
 
+// Look-ahead for evaluating calls in parallel: a failure changes only the step (by the known factor shrink) and the
+// draws come from the stream whatever the outcome, so the candidates of the next calls are known in advance as long
+// as the pending ones fail (the reject path; an accepted call is the exception, about 1 in 40 in the tuning
+// searches). Before each call the search passes `prefetch` that call's candidate followed by up to `depth` further
+// ones of the reject path, all with the current cutoff, so that they can be evaluated meanwhile; after an accepted
+// call it calls `discard` (the passed candidates after it will not be asked for). f is still called for every
+// candidate in order, and the path is the one without look-ahead.
+struct EsLookahead {
+  int depth = 0;
+  std::function<void(const std::vector<std::vector<double>>& candidates, double cutoff)> prefetch;
+  std::function<void()> discard;
+};
+EsSummary minimiseOnePlusOneEs(const CutoffObjective& f, std::vector<double> x0, const EsOptions& options,
+                               const EsLookahead& lookahead);
+
 }  // namespace gaittune::tune

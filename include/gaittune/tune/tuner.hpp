@@ -64,6 +64,10 @@ struct TuneOptions {
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop after saving
   std::function<void(const Progress&)> onProgress;
   RunFarm* farm = nullptr;  // where the runs of each evaluation go (null: this process's threads); not owned
+  // ES_ONE_PLUS_ONE with 2 or more threads and no farm: the calls of the reject path ahead are evaluated in
+  // parallel, one thread each (EsLookahead, one_plus_one_es.hpp); the study is the same, only sooner. False: each
+  // call's runs on the threads, one call at a time.
+  bool esLookahead = true;
 };
 
 struct TuneSummary {
