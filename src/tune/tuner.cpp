@@ -397,6 +397,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
         if (options.esLookahead && !options.farm && ev.threads() > 1) {
           aheadEv = std::make_unique<Evaluator>(problem, stage, 1, options.cycle);
           ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
+          // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
+          // the calls an accepted one discards.
           look.depth = ev.threads();
           look.prefetch = [&](const std::vector<std::vector<double>>& calls, double cutoff) {
             if (!os.race) cutoff = std::numeric_limits<double>::infinity();
