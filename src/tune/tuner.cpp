@@ -78,10 +78,6 @@ class Lookahead {
     cv_.notify_all();
     for (auto& t : threads_) t.join();
   }
-  bool has(const std::vector<double>& unit, double cutoff) {
-    std::lock_guard<std::mutex> lock(m_);
-    return find(unit, cutoff) != nullptr;
-  }
   void add(const std::vector<double>& unit, double cutoff, std::vector<double> values) {
     {
       std::lock_guard<std::mutex> lock(m_);
