@@ -351,19 +351,22 @@ TEST(Tuner, OnePlusOneEsResumedFollowsTheUninterruptedPath) {
   EXPECT_EQ(r.best.values, w.best.values);
 }
 
+// The tiny problem searched by the (1+1)-ES: three short runs per call, so racing has runs to cut.
+Problem esProblem(int budget, bool race) {
+  Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: ES_ONE_PLUS_ONE"},
+                                            {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
+                                            {"duration_s: 1.5", "duration_s: 0.8"},
+                                            {"warmup_s: 0.5", "warmup_s: 0.2"}}),
+                           "/tmp/tiny.yaml");
+  p.optimizer.maxEvaluations = budget;
+  p.optimizer.race = race;
+  return p;
+}
+
 // Racing in the tuner: the ES's path and best with racing are those without; the cut calls are stored as cut with
 // their bound, so a resumed raced search follows the uninterrupted one call for call.
 TEST(Tuner, RacedEsFollowsTheFullPathAndResumesThroughItsCutCalls) {
-  auto problem = [](int budget, bool race) {
-    Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: ES_ONE_PLUS_ONE"},
-                                              {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
-                                              {"duration_s: 1.5", "duration_s: 0.8"},
-                                              {"warmup_s: 0.5", "warmup_s: 0.2"}}),
-                             "/tmp/tiny.yaml");
-    p.optimizer.maxEvaluations = budget;
-    p.optimizer.race = race;
-    return p;
-  };
+  const auto problem = esProblem;
   TuneOptions o;
   o.threads = 2;
   o.studyPath = freshDir("race_full") + "/study.sqlite";
@@ -410,16 +413,7 @@ TEST(Tuner, RacedEsFollowsTheFullPathAndResumesThroughItsCutCalls) {
 // per thread, and the study is call for call the one of the search without it; a stop in the middle stores only
 // the calls made (none of the look-ahead's), and resuming it reaches the same end.
 TEST(Tuner, EsLookAheadOnThreadsStoresTheStudyOfTheSearchWithoutIt) {
-  auto problem = [](int budget) {
-    Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: ES_ONE_PLUS_ONE"},
-                                              {"perturb_seeds: [0, 1]", "perturb_seeds: [0, 1, 2]"},
-                                              {"duration_s: 1.5", "duration_s: 0.8"},
-                                              {"warmup_s: 0.5", "warmup_s: 0.2"}}),
-                             "/tmp/tiny.yaml");
-    p.optimizer.maxEvaluations = budget;
-    p.optimizer.race = true;
-    return p;
-  };
+  auto problem = [](int budget) { return esProblem(budget, true); };
   TuneOptions o;
   o.threads = 2;
   o.esLookahead = false;
