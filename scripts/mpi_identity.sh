@@ -4,6 +4,7 @@
 #     evaluations (objective, score, terms, every run's score and terms, bit for bit), convergence.csv and best.yaml
 #     must be identical;
 #     the same with the limit-cycle score in the objective, on 3 ranks;
+#     the same problem as two independent searches (optimizer.starts: 2) on groups of ranks, on 2 and 3 ranks;
 #  2. mpirun -np 3 with one worker rank killed (kill -9) mid-search: the job must stop, rank 0 gracefully (its
 #     outputs written, the resume command printed), the study store intact (integrity_check) with the evaluations
 #     finished before the kill; resumed on 2 ranks it must end with the same store, best.yaml and calls as the
@@ -45,6 +46,13 @@ evaluations() {
     terms FROM evaluations ORDER BY id"
   sqlite3 "file:$1?mode=ro" "SELECT evaluation, run, scenario, seed, fell, printf('%!.17g', score), terms FROM runs
     ORDER BY evaluation, run"
+}
+# The same, by point instead of id: independent searches on groups of ranks commit in the order their calls finish.
+by_point() {
+  sqlite3 "file:$1?mode=ro" "SELECT stage, x_key, printf('%!.17g', objective), printf('%!.17g', score), feasible,
+    terms FROM evaluations ORDER BY stage, x_key"
+  sqlite3 "file:$1?mode=ro" "SELECT e.stage, e.x_key, r.run, r.scenario, r.seed, r.fell, printf('%!.17g', r.score),
+    r.terms FROM runs r JOIN evaluations e ON r.evaluation = e.id ORDER BY e.stage, e.x_key, r.run"
 }
 count() { sqlite3 "file:$1?mode=ro" "SELECT count(*) FROM evaluations" 2>/dev/null || echo 0; }
 # convergence.csv without the columns that may differ between identical searches: cached (a resumed run reads its
@@ -114,6 +122,33 @@ evaluations "$work/cnp3/study.sqlite" >"$work/cnp3.evals"
 grep -Eq '"limit_cycle":(0\.0*[1-9]|[1-9])' "$work/cref.evals" || { echo "mpi_identity: the cycle score was not computed"; fail=1; }
 same "the stored evaluations with the cycle score (-np 3)" "$work/cref.evals" "$work/cnp3.evals"
 echo "mpi_identity: limit cycle on 3 ranks: $(count "$work/cnp3/study.sqlite") evaluations, compared"
+
+# 1c. Two independent searches (optimizer.starts: 2) on groups of ranks: on 2 ranks one rank each (rank 0 simulates
+# the first search's runs while rank 1 simulates the second's), on 3 ranks {0} and {1, 2}; against one process on
+# one thread, where they run one after the other.
+sed -e "s|  seed: 3|  seed: 3\n  starts: 2|" "$work/p.yaml" >"$work/starts.yaml"
+grep -q "starts: 2" "$work/starts.yaml" || { echo "mpi_identity: no starts in the two-search problem"; exit 1; }
+"$bin" tune "$work/starts.yaml" --out "$work/sref" --quiet --threads 1 >/dev/null 2>"$work/sref.log" ||
+  { echo "mpi_identity: the single-process two-search run failed:"; cat "$work/sref.log"; exit 1; }
+by_point "$work/sref/study.sqlite" >"$work/sref.evals"
+stages "$work/sref/best.yaml" >"$work/sref.best"
+calls "$work/sref/convergence.csv" >"$work/sref.calls"
+starts=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "start") c = i; next } c { print $c }' \
+  "$work/sref/convergence.csv" | sort -u | tr '\n' ' ')
+[[ "$starts" == "1 2 " ]] || { echo "mpi_identity: the two-search run logged starts '$starts' (1 2 expected)"; fail=1; }
+for np in 2 3; do
+  "${mpi[@]}" -np $np "$bin" tune "$work/starts.yaml" --out "$work/snp$np" --quiet --threads 1 >/dev/null \
+    2>"$work/snp$np.log" || { echo "mpi_identity: two searches on $np ranks failed:"; cat "$work/snp$np.log"; exit 1; }
+  grep -q "2 independent searches, 2 at a time on 2 groups of ranks" "$work/snp$np.log" ||
+    { echo "mpi_identity: -np $np did not run the searches on 2 groups:"; cat "$work/snp$np.log"; fail=1; }
+  by_point "$work/snp$np/study.sqlite" >"$work/snp$np.evals"
+  same "the stored evaluations of two searches (-np $np)" "$work/sref.evals" "$work/snp$np.evals"
+  stages "$work/snp$np/best.yaml" >"$work/snp$np.best"
+  same "best.yaml of two searches (-np $np)" "$work/sref.best" "$work/snp$np.best"
+  calls "$work/snp$np/convergence.csv" >"$work/snp$np.calls"
+  same "convergence.csv of two searches (-np $np)" "$work/sref.calls" "$work/snp$np.calls"
+  echo "mpi_identity: two searches on $np ranks: $(count "$work/snp$np/study.sqlite") evaluations, compared"
+done
 
 # 2. Three ranks, rank 1 killed once a few evaluations are stored; resumed on two ranks.
 # mpirun sends SIGTERM to the other ranks when one dies and SIGKILL odls_base_sigkill_timeout seconds later
@@ -186,5 +221,5 @@ if ((rc != 2)) || ! grep -q "at most 3 ranks" "$work/np4.log"; then
   echo "mpi_identity: -np 4 for 3 runs: exit $rc (2 expected) with:"; cat "$work/np4.log"; fail=1
 fi
 
-((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; killed on 3 ranks and resumed on 2 bit-identical; SIGTERM to rank 0 resumed bit-identical; a rank with another problem refused; -np 4 refused"
+((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; two searches on groups of 2 and 3 ranks bit-identical; killed on 3 ranks and resumed on 2 bit-identical; SIGTERM to rank 0 resumed bit-identical; a rank with another problem refused; -np 4 refused"
 exit $fail

@@ -47,7 +47,7 @@ struct Options {
   bool resume = false, fresh = false, quiet = false;
   int threads = 0;
   bool threadsGiven = false;
-  std::string budget, seed;  // --budget / --seed as typed: checked here so the error names the option
+  std::string budget, seed, starts;  // --budget / --seed / --starts as typed: checked here so errors name the option
 };
 
 // A whole number in [lo, hi] typed for option, else InputError naming it (exit 2).
@@ -138,6 +138,10 @@ int runTune(const Options& o, const mpi::Session* session) {
                                  : 0;
   const std::uint64_t seed =
       seedGiven ? static_cast<std::uint64_t>(wholeNumber(o.seed, "--seed", 0, 1LL << 62, "a seed in [0, 2^62]")) : 0;
+  const bool startsGiven = !o.starts.empty();
+  const int starts = startsGiven ? static_cast<int>(wholeNumber(o.starts, "--starts", 1, 1000,
+                                                                "a number of independent searches in [1, 1000]"))
+                                 : 0;
   // Outputs belong where the user works, not in the installation or the source tree.
   const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
@@ -166,11 +170,25 @@ int runTune(const Options& o, const mpi::Session* session) {
             "the study's own seed " + it->second + " on --resume (another seed is another search: --fresh starts one)");
       problem.optimizer.seed = was;
     }
+    if (const auto it = meta.find("starts"); it != meta.end() && !it->second.empty()) {
+      if (startsGiven && std::to_string(starts) != it->second)
+        throw InputError(
+            store, "--starts",
+            "the study's own " + it->second +
+                " independent searches on --resume (other searches are another study: --fresh starts one)");
+      problem.optimizer.starts = std::stoi(it->second);
+    }
     if (const auto it = meta.find("max_evaluations"); it != meta.end() && !it->second.empty() && !budgetGiven)
       problem.optimizer.maxEvaluations = std::stoi(it->second);
   }
   if (budgetGiven) problem.optimizer.maxEvaluations = budget;
   if (seedGiven) problem.optimizer.seed = seed;
+  if (startsGiven) problem.optimizer.starts = starts;
+  if (problem.optimizer.starts > problem.optimizer.maxEvaluations)
+    throw InputError(budgetGiven ? "" : problem.file, budgetGiven ? "--budget" : "--starts",
+                     "at least as many evaluations per stage (" + std::to_string(problem.optimizer.maxEvaluations) +
+                         ") as independent searches (" + std::to_string(problem.optimizer.starts) +
+                         "): each search needs one");
   // Held until this process ends, however it ends; taken before --fresh moves anything. A tune that started
   // between the check above and here makes this throw the same "in use" error.
   const tune::StudyLock lock(store);
@@ -196,6 +214,16 @@ int runTune(const Options& o, const mpi::Session* session) {
   to.farm = farm.get();
   if (farm) to.cycle = farm->cycleHook();
   if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
+  if (farm && problem.optimizer.starts > 1) {
+    // The tuner asks for the same groups again (the same answer); asked here to say what the job does.
+    const int groups = farm->useGroups(problem.optimizer.starts);
+    if (groups > 1)
+      std::cerr << "tune: " << problem.optimizer.starts << " independent searches, " << groups << " at a time on "
+                << groups << " groups of ranks\n";
+    else
+      std::cerr << "tune: " << problem.optimizer.starts
+                << " independent searches one after the other on all ranks (this MPI has no MPI_THREAD_SERIALIZED)\n";
+  }
 #else
   (void)session;
 #endif
@@ -296,6 +324,8 @@ const Registrar reg(
       app.add_option("--budget", o->budget,
                      "evaluations per stage, instead of optimizer.max_evaluations (on --resume: raise it to go on)");
       app.add_option("--seed", o->seed, "optimizer seed, instead of optimizer.seed (a resumed study keeps its own)");
+      app.add_option("--starts", o->starts,
+                     "independent searches per stage, instead of optimizer.starts (a resumed study keeps its own)");
       return [o, th]() {
         o->threadsGiven = th->count() > 0;
         return run(*o);

@@ -27,8 +27,8 @@ using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
 // Message tags. Commands (rank 0 -> worker) are arrays of doubles: {kStop} or {kEval, sequence, stage, N, N values,
-// G, G cycle owners, n, n run owners}; a cancel carries the sequence number of the evaluation it stops, so a late
-// one never stops the next; a cycle score is {sequence, group, value, ok}.
+// G, G cycle owners, n, n run owners, m, m member ranks}; a cancel carries the sequence number of the evaluation it
+// stops, so a late one never stops the next; a cycle score is {sequence, group, value, ok}, sent to the members.
 enum Tag : int { kHello = 1, kCommand = 2, kResult = 3, kCancel = 4, kCycle = 5 };
 constexpr double kStop = 0, kEval = 1;
 // After a stop, how long rank 0 waits for the workers' answers before it gives up on them and writes its outputs:
@@ -41,6 +41,11 @@ constexpr double kCancelGraceSeconds = 3;
 std::atomic<bool> gWorkerSignal{false};
 extern "C" void onWorkerSignal(int) { gWorkerSignal.store(true); }
 
+// Rank 0's searches (optimizer.starts on groups of ranks) call MPI from their own threads, one call at a time
+// (MPI_THREAD_SERIALIZED): every MPI call of this file holds this lock.
+std::mutex gMpi;
+#define GAITTUNE_MPI_LOCKED std::lock_guard<std::mutex> mpiLock(gMpi)
+
 void check(int rc, const char* what) {
   if (rc == MPI_SUCCESS) return;
   char msg[MPI_MAX_ERROR_STRING];
@@ -52,14 +57,19 @@ void check(int rc, const char* what) {
 // Binary MessagePack keeps every double bit for bit (JSON text would too, but costs more to print and parse).
 void sendJson(int dest, int tag, const json& j) {
   const std::vector<std::uint8_t> b = json::to_msgpack(j);
+  GAITTUNE_MPI_LOCKED;
   check(MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "send");
 }
 
 json recvJson(int source, int tag, const MPI_Status& probed) {
   int count = 0;
-  MPI_Get_count(&probed, MPI_BYTE, &count);
-  std::vector<std::uint8_t> b(count);
-  check(MPI_Recv(b.data(), count, MPI_BYTE, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "receive");
+  std::vector<std::uint8_t> b;
+  {
+    GAITTUNE_MPI_LOCKED;
+    MPI_Get_count(&probed, MPI_BYTE, &count);
+    b.resize(count);
+    check(MPI_Recv(b.data(), count, MPI_BYTE, source, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "receive");
+  }
   return json::from_msgpack(b);
 }
 
@@ -68,7 +78,10 @@ json recvJson(int source, int tag, const MPI_Status& probed) {
 MPI_Status waitFor(int source, int tag) {
   MPI_Status st;
   for (int flag = 0;;) {
-    check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st), "probe");
+    {
+      GAITTUNE_MPI_LOCKED;
+      check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st), "probe");
+    }
     if (flag) return st;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -110,7 +123,7 @@ void place(int ranks, int groups, int runs, double cycleCost, double runCost, st
 // thread (the only one that calls MPI) calls pump() while they run.
 class CycleShare {
  public:
-  CycleShare(int rank, int ranks) : rank_(rank), ranks_(ranks), inner_(tune::installedCycleHook()) {}
+  explicit CycleShare(int rank) : rank_(rank), inner_(tune::installedCycleHook()) {}
   ~CycleShare() { finish(); }
 
   tune::CycleHook hook() {
@@ -119,12 +132,14 @@ class CycleShare {
     };
   }
 
-  // Main thread, before the runs start: the owned groups are computed on their own threads at once.
+  // Main thread, before the runs start: the owned groups are computed on their own threads at once. members: the
+  // ranks of this evaluation (the scores go to them).
   void begin(double seq, const tune::Evaluator& ev, const ControllerParams& params, const std::vector<double>& speeds,
-             const std::vector<int>& owner) {
+             const std::vector<int>& owner, const std::vector<int>& members) {
     finish();
     std::lock_guard<std::mutex> lock(mutex_);
     seq_ = seq;
+    members_ = members;
     aborted_.store(false);
     computeSeconds_ = 0;
     groups_.clear();
@@ -168,7 +183,7 @@ class CycleShare {
     }
   }
 
-  // Main thread: sends the scores this rank computed to every other rank, takes in the others'.
+  // Main thread: sends the scores this rank computed to the evaluation's other members, takes in theirs.
   void pump() {
     std::vector<std::array<double, 3>> out;
     {
@@ -177,15 +192,21 @@ class CycleShare {
     }
     for (const auto& o : out) {
       const double msg[4] = {seq_, o[0], o[1], o[2]};
-      for (int w = 0; w < ranks_; ++w)
-        if (w != rank_) MPI_Send(msg, 4, MPI_DOUBLE, w, kCycle, MPI_COMM_WORLD);
+      for (int w : members_)
+        if (w != rank_) {
+          GAITTUNE_MPI_LOCKED;
+          MPI_Send(msg, 4, MPI_DOUBLE, w, kCycle, MPI_COMM_WORLD);
+        }
     }
     for (int flag = 1; flag;) {
       MPI_Status st;
-      MPI_Iprobe(MPI_ANY_SOURCE, kCycle, MPI_COMM_WORLD, &flag, &st);
-      if (!flag) break;
       double msg[4];
-      MPI_Recv(msg, 4, MPI_DOUBLE, st.MPI_SOURCE, kCycle, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      {
+        GAITTUNE_MPI_LOCKED;
+        MPI_Iprobe(MPI_ANY_SOURCE, kCycle, MPI_COMM_WORLD, &flag, &st);
+        if (flag) MPI_Recv(msg, 4, MPI_DOUBLE, st.MPI_SOURCE, kCycle, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      }
+      if (!flag) break;
       std::lock_guard<std::mutex> lock(mutex_);
       const size_t g = static_cast<size_t>(msg[1]);
       if (msg[0] != seq_ || g >= groups_.size() || groups_[g].owner == rank_ || groups_[g].received) continue;
@@ -231,7 +252,8 @@ class CycleShare {
     return f.get();
   }
 
-  const int rank_, ranks_;
+  const int rank_;
+  std::vector<int> members_;
   tune::CycleHook inner_;
   std::mutex mutex_;
   double seq_ = 0;
@@ -249,6 +271,7 @@ struct Command {
   int stage = 0;
   std::vector<double> values, speeds;  // speeds: the cycle groups, recomputed by the worker from its evaluator
   std::vector<int> groupOwner, runOwner;
+  std::vector<int> members;  // the ranks that evaluate it (a group of the farm's, RunFarm::useGroups)
 };
 
 std::vector<double> encode(const Command& c) {
@@ -258,6 +281,8 @@ std::vector<double> encode(const Command& c) {
   for (int o : c.groupOwner) m.push_back(o);
   m.push_back(static_cast<double>(c.runOwner.size()));
   for (int o : c.runOwner) m.push_back(o);
+  m.push_back(static_cast<double>(c.members.size()));
+  for (int o : c.members) m.push_back(o);
   return m;
 }
 
@@ -273,6 +298,8 @@ Command decode(const std::vector<double>& m) {
   for (size_t g = 0; g < ng; ++g) c.groupOwner.push_back(static_cast<int>(m.at(k++)));
   const size_t nr = static_cast<size_t>(m.at(k++));
   for (size_t i = 0; i < nr; ++i) c.runOwner.push_back(static_cast<int>(m.at(k++)));
+  const size_t nm = static_cast<size_t>(m.at(k++));
+  for (size_t i = 0; i < nm; ++i) c.members.push_back(static_cast<int>(m.at(k++)));
   return c;
 }
 
@@ -341,8 +368,9 @@ int maxRuns(const tune::Problem& p) {
 
 Session::Session() {
   int provided = 0;
-  // Funneled: the simulation threads never call MPI, only the main thread does.
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  // Serialized: the simulation threads never call MPI; rank 0's searches on groups of ranks do, one at a time (gMpi).
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+  serialized_ = provided >= MPI_THREAD_SERIALIZED;
   // Errors come back as codes (then exceptions) instead of aborting this rank mid-commit.
   MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
@@ -371,10 +399,17 @@ void checkRankCount(const tune::Problem& problem, int ranks) {
 }
 
 struct Farm::State {
-  CycleShare cycles;
-  double runCost = 1, cycleCost = 1;  // seconds, measured on the previous evaluation (a first guess before)
-  std::uint64_t sequence = 0;
-  State(int rank, int ranks) : cycles(rank, ranks) {}
+  CycleShare cycles;  // rank 0's share of the cycle scores: group 0's evaluations (the group with rank 0)
+  struct Group {
+    std::vector<int> members;           // ranks; group 0 begins with rank 0
+    double runCost = 1, cycleCost = 1;  // seconds, measured on its previous evaluation (a first guess before)
+  };
+  std::vector<Group> groups;
+  std::atomic<std::uint64_t> sequence{0};
+  State(int rank, int ranks) : cycles(rank) {
+    groups.resize(1);
+    for (int r = 0; r < ranks; ++r) groups[0].members.push_back(r);
+  }
 };
 
 Farm::Farm(const Session& s, const tune::Problem& problem, const Identity& id)
@@ -410,83 +445,120 @@ Farm::~Farm() {
 
 tune::CycleHook Farm::cycleHook() { return state_->cycles.hook(); }
 
+int Farm::useGroups(int wanted) {
+  // Contiguous blocks of ranks, as even as they go: on a cluster a group then tends to share a node.
+  const int ranks = s_.size();
+  const int g = s_.serialized() ? std::clamp(wanted, 1, ranks) : 1;
+  state_->groups.assign(g, {});
+  for (int k = 0; k < g; ++k)
+    for (int r = k * ranks / g; r < (k + 1) * ranks / g; ++r) state_->groups[k].members.push_back(r);
+  return g;
+}
+
 void Farm::stopWorkers() {
   if (stopped_) return;
   stopped_ = true;
   const double stop = kStop;
+  GAITTUNE_MPI_LOCKED;
   for (int w = 1; w < s_.size(); ++w) MPI_Send(&stop, 1, MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD);
 }
 
 void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
-                  std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) {
+                  std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) {
   State& st = *state_;
-  const int ranks = s_.size();
+  State::Group& gr = st.groups.at(group);
+  const std::vector<int>& members = gr.members;
+  const int ranks = static_cast<int>(members.size());
+  // Rank 0 simulates and shares cycle scores for group 0 only: its other groups are evaluated by their ranks alone.
+  const bool withRoot = members.front() == 0;
   const int n = static_cast<int>(ev.runs().size());
   Command c;
-  c.seq = static_cast<double>(++st.sequence);
+  c.seq = static_cast<double>(st.sequence.fetch_add(1) + 1);
   c.stage = ev.stage();
   c.values = values;
   c.speeds = cycleGroups(ev);
-  place(ranks, static_cast<int>(c.speeds.size()), n, st.cycleCost, st.runCost, c.groupOwner, c.runOwner);
+  c.members = members;
+  place(ranks, static_cast<int>(c.speeds.size()), n, gr.cycleCost, gr.runCost, c.groupOwner, c.runOwner);
+  for (int& o : c.groupOwner) o = members[o];
+  for (int& o : c.runOwner) o = members[o];
   const std::vector<double> cmd = encode(c);
-  for (int w = 1; w < ranks; ++w)
-    check(MPI_Send(cmd.data(), static_cast<int>(cmd.size()), MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD),
-          "send an evaluation");
+  for (int w : members)
+    if (w != 0) {
+      GAITTUNE_MPI_LOCKED;
+      check(MPI_Send(cmd.data(), static_cast<int>(cmd.size()), MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD),
+            "send an evaluation");
+    }
   const ControllerParams params = ev.problem().paramsAt(values);
-  st.cycles.begin(c.seq, ev, params, c.speeds, c.groupOwner);
+  if (withRoot) st.cycles.begin(c.seq, ev, params, c.speeds, c.groupOwner, members);
   // Rank 0's own share on a thread, so that this one can answer the workers (cycle scores) while it runs.
-  std::atomic<bool> ownDone{false};
-  std::thread own([&] {
-    ev.runSubset(params, mine(c.runOwner, 0), results, errors, cancel);
-    ownDone.store(true);
-  });
+  std::atomic<bool> ownDone{!withRoot};
+  std::thread own;
+  if (withRoot)
+    own = std::thread([&] {
+      ev.runSubset(params, mine(c.runOwner, 0), results, errors, cancel);
+      ownDone.store(true);
+    });
+  auto joinOwn = [&] {
+    if (own.joinable()) own.join();
+  };
 
   // Declared out here: the loop below is in a try block, and rank 0's thread must be joined whatever happens (a
   // joinable std::thread destroyed by an exception ends the process).
   std::vector<bool> pending(ranks, true);
   double cycleSeconds = 0;
   try {
-    pending[0] = false;
-    int left = ranks - 1;
+    int left = 0;
+    for (int m = 0; m < ranks; ++m)
+      if (members[m] == 0)
+        pending[m] = false;
+      else
+        ++left;
     bool cancelled = false;
     Clock::time_point giveUp;
     while (left > 0 || !ownDone.load()) {
-      st.cycles.pump();
-      for (int w = 1; w < ranks; ++w) {
-        if (!pending[w]) continue;
+      if (withRoot) st.cycles.pump();
+      for (int m = 0; m < ranks; ++m) {
+        if (!pending[m]) continue;
+        const int w = members[m];
         int flag = 0;
         MPI_Status ps;
-        check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
+        {
+          GAITTUNE_MPI_LOCKED;
+          check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
+        }
         if (!flag) continue;
         const json r = recvJson(w, kResult, ps);
         readResults(r.at("runs"), results, errors);
         cycleSeconds = std::max(cycleSeconds, r.at("cycle_s").get<double>());
-        pending[w] = false;
+        pending[m] = false;
         --left;
       }
       if (left == 0 && ownDone.load()) break;
       if (!cancelled && cancel && cancel->load()) {
         cancelled = true;
-        st.cycles.abort();
+        if (withRoot) st.cycles.abort();
         giveUp = Clock::now() +
                  std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCancelGraceSeconds));
-        for (int w = 1; w < ranks; ++w)
-          if (pending[w]) MPI_Send(&c.seq, 1, MPI_DOUBLE, w, kCancel, MPI_COMM_WORLD);  // a dead one: ignored
+        for (int m = 0; m < ranks; ++m)
+          if (pending[m]) {
+            GAITTUNE_MPI_LOCKED;
+            MPI_Send(&c.seq, 1, MPI_DOUBLE, members[m], kCancel, MPI_COMM_WORLD);  // a dead one: ignored
+          }
       }
       if (cancelled && ownDone.load() && Clock::now() > giveUp) break;
       // Polling, not a blocking receive, so that a stop is seen while the workers simulate; 1 ms costs nothing.
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   } catch (...) {
-    st.cycles.abort();
-    own.join();
+    if (withRoot) st.cycles.abort();
+    joinOwn();
     throw;
   }
-  own.join();
-  cycleSeconds = std::max(cycleSeconds, st.cycles.finish());
-  for (int w = 1; w < ranks; ++w)
-    if (pending[w])
-      for (int i : mine(c.runOwner, w)) errors[i] = std::make_exception_ptr(tune::Interrupted());
+  joinOwn();
+  if (withRoot) cycleSeconds = std::max(cycleSeconds, st.cycles.finish());
+  for (int m = 0; m < ranks; ++m)
+    if (pending[m])
+      for (int i : mine(c.runOwner, members[m])) errors[i] = std::make_exception_ptr(tune::Interrupted());
   // The next placement's costs: the mean simulated run and the longest cycle score of this evaluation.
   double sum = 0;
   int count = 0;
@@ -495,8 +567,8 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
       sum += results[i].summaryJson["wall_s"].get<double>();
       ++count;
     }
-  if (count > 0 && sum > 0) st.runCost = sum / count;
-  if (cycleSeconds > 0) st.cycleCost = cycleSeconds;
+  if (count > 0 && sum > 0) gr.runCost = sum / count;
+  if (cycleSeconds > 0) gr.cycleCost = cycleSeconds;
 }
 
 int serve(const Session& s, const std::function<tune::Problem()>& load, const std::string& codeHash, int threads) {
@@ -517,7 +589,7 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
 
   std::signal(SIGTERM, onWorkerSignal);
   std::signal(SIGINT, onWorkerSignal);
-  CycleShare cycles(s.rank(), s.size());
+  CycleShare cycles(s.rank());
   std::map<int, std::unique_ptr<tune::Evaluator>> evaluators;  // by stage, built on first use
   for (;;) {
     const MPI_Status st = waitFor(0, kCommand);
@@ -538,7 +610,7 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
     std::vector<std::exception_ptr> errors(n);
     std::atomic<bool> cancel{false}, done{false};
     const ControllerParams params = problem->paramsAt(c.values);
-    cycles.begin(c.seq, *ev, params, cycleGroups(*ev), c.groupOwner);
+    cycles.begin(c.seq, *ev, params, cycleGroups(*ev), c.groupOwner, c.members);
     std::thread t([&] {
       try {
         ev->runSubset(params, idx, results, errors, &cancel);

@@ -284,7 +284,7 @@ Evaluation Evaluator::evaluate(const std::vector<double>& values, const std::ato
   const size_t n = runs_.size();
   std::vector<RunResult> results(n);
   std::vector<std::exception_ptr> errors(n);
-  farm_->runAll(*this, values, results, errors, cancel);
+  farm_->runAll(*this, values, results, errors, cancel, farmGroup_);
   Evaluation e = finish(std::move(results), errors);
   e.values = values;
   e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -214,7 +214,7 @@ OptimizerSpec readOptimizer(const Reader& r, const YAML::Node& n) {
   const std::string f = "optimizer";
   r.keys(n, f,
          {"algorithm", "budget_split", "max_evaluations", "max_time_s", "xtol_rel", "ftol_rel", "ftol_abs",
-          "initial_step", "restarts", "population", "seed", "race"});
+          "initial_step", "restarts", "population", "seed", "race", "starts", "start_spread"});
   OptimizerSpec o;
   std::string list;
   for (const auto& a : algorithmNames()) list += (list.empty() ? "" : ", ") + a;
@@ -260,6 +260,12 @@ OptimizerSpec readOptimizer(const Reader& r, const YAML::Node& n) {
   if (n["population"]) o.population = static_cast<int>(r.integer(n["population"], f + ".population", 0, 100000));
   if (n["seed"]) o.seed = static_cast<std::uint64_t>(r.integer(n["seed"], f + ".seed", 0, 1LL << 62));
   if (n["race"]) o.race = r.boolean(n["race"], f + ".race");
+  if (n["starts"]) o.starts = static_cast<int>(r.integer(n["starts"], f + ".starts", 1, 1000));
+  o.startSpread =
+      r.number(n, "start_spread", f + ".", 1e-3, 1, "(unit box: the half-width around the start)", o.startSpread);
+  if (o.starts > o.maxEvaluations)
+    r.fail(f + ".starts", "at most max_evaluations (" + std::to_string(o.maxEvaluations) +
+                              ") starts: each search needs a call (got " + std::to_string(o.starts) + ")");
   return o;
 }
 

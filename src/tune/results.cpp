@@ -288,6 +288,9 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     const bool schedule = !problem.speeds.empty();
     std::vector<std::string> header{"evaluation", "stage"};
     if (schedule) header.push_back("speed_m_s");
+    // start: which independent search made the call (only with optimizer.starts).
+    const bool starts = problem.optimizer.starts > 1;
+    if (starts) header.push_back("start");
     // cut: raced (the objective is the lower bound that proved the call worse than the search's current point).
     for (const char* c : {"call", "objective", "best_so_far", "feasible", "cached", "cut", "wall_s"})
       header.push_back(c);
@@ -299,6 +302,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
       for (const CallRecord& c : st.log) {
         row = {static_cast<double>(++k), static_cast<double>(st.stage)};
         if (schedule) row.push_back(st.speed);
+        if (starts) row.push_back(c.start + 1);
         for (double v : {static_cast<double>(c.call), c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0,
                          c.cached ? 1.0 : 0.0, c.cut ? 1.0 : 0.0, c.wallSeconds})
           row.push_back(v);

@@ -58,7 +58,18 @@ const char* resultName(nlopt::result r) {
 }
 
 // Why a call stopped the search (an exception thrown through NLopt is always nlopt::forced_stop).
-enum class Stop { None, Budget, Time, Interrupted, Error };
+// Halted: another search of the stage stopped (optimizer.starts).
+enum class Stop { None, Budget, Time, Interrupted, Error, Halted };
+
+// One independent search of a stage (optimizer.starts): its own first point, budget, evaluator and best; r holds
+// its calls numbered within it. The stage's result gathers the searches in start order.
+struct Search {
+  int start = 0, budget = 0;
+  std::vector<double> uFirst;  // the unit point of its first call
+  Stop stop = Stop::None;
+  StageResult r;
+  std::string error, storeError;
+};
 
 // The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread (an evaluator of one
 // thread: its runs and its cycle score's Jacobian stay on it), taken in the order the search passed them. A call's
@@ -215,6 +226,11 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   const auto wall0 = Clock::now();
   TuneSummary sum;
   const std::string hash = problemHash(problem);
+  // --budget may have lowered max_evaluations below the starts (the problem file's own are checked on reading).
+  if (problem.optimizer.starts > problem.optimizer.maxEvaluations)
+    throw InputError(problem.file, "optimizer.starts",
+                     "at most the budget (" + std::to_string(problem.optimizer.maxEvaluations) +
+                         ") starts: each search needs a call (got " + std::to_string(problem.optimizer.starts) + ")");
   // A study is never replaced silently: a new study needs a path without one (the command line's --fresh moves an
   // old one to a numbered backup first), a resumed one needs it to exist.
   if (!options.resume && std::filesystem::exists(options.studyPath))
@@ -227,12 +243,19 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
                                        {"project_version", options.projectVersion},
                                        {"code_hash", options.codeHash},
                                        {"seed", std::to_string(problem.optimizer.seed)},
+                                       {"starts", std::to_string(problem.optimizer.starts)},
                                        {"max_evaluations", std::to_string(problem.optimizer.maxEvaluations)}});
   // A resumed search keeps its seed (the command line reads it from the store); the budget may grow.
   if (const std::string was = store.meta("seed");
       options.resume && !was.empty() && was != std::to_string(problem.optimizer.seed))
     throw InputError(options.studyPath, "seed",
                      "the study's own seed " + was + " (got " + std::to_string(problem.optimizer.seed) + ")");
+  // A store from before optimizer.starts has no key: it was one search.
+  if (const std::string was = store.meta("starts");
+      options.resume && (was.empty() ? 1 : std::stoi(was)) != problem.optimizer.starts)
+    throw InputError(options.studyPath, "starts",
+                     "the study's own " + (was.empty() ? std::string("1") : was) + " independent searches (got " +
+                         std::to_string(problem.optimizer.starts) + ")");
   store.setMeta("max_evaluations", std::to_string(problem.optimizer.maxEvaluations));
   std::vector<std::string> names;
   for (const auto& t : problem.params) names.push_back(t.name);
@@ -241,6 +264,14 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   double simulatedWall = 0;  // for the time estimate
 
   std::vector<double> start = problem.initialValues();
+  // The independent searches of a stage (optimizer.starts) run at once: one per thread with its share of the
+  // threads, or on a farm one per group of ranks (as many groups as the farm can make, at most one per search).
+  const int starts = os.starts;
+  const int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int concurrent =
+      options.farm ? std::clamp(options.farm->useGroups(starts), 1, starts) : std::min(starts, threads);
+  const int searchThreads = concurrent == 1 || options.farm ? options.threads : std::max(1, threads / concurrent);
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
     StageResult st;
     st.stage = stage;
@@ -249,231 +280,339 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     std::vector<TunedParam> tp = problem.params;
     for (int i = 0; i < n; ++i) tp[i].initial = std::clamp(start[i], tp[i].lo, tp[i].hi);
     const ParamSpace space(tp);
-    Evaluator ev(problem, stage, options.threads, options.cycle);
-    ev.useFarm(options.farm);
-    const std::vector<Scenario>& scen = ev.scenarios();
     const int budget = os.maxEvaluations;
-    Stop stop = Stop::None;
-    std::string algorithm = "initial";
 
     std::vector<double> uStart(n), startValues(n);
     for (int i = 0; i < n; ++i) {
       startValues[i] = tp[i].initial;
       uStart[i] = std::clamp(space.toUnit(i, tp[i].initial), 0.0, 1.0);
     }
-    // The ES's look-ahead (set while the ES runs with 2 or more threads): f takes a passed call's evaluation.
-    std::unique_ptr<Evaluator> aheadEv;
-    std::unique_ptr<Lookahead> ahead;
-    // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
-    auto f = [&](const std::vector<double>& u, double cutoff) -> double {
-      if (options.cancel && options.cancel->load()) {
-        stop = Stop::Interrupted;
-        throw nlopt::forced_stop();
+    // Search k's budget (the stage's split evenly, the first ones taking the remainder) and first point: the stage's
+    // start for the first, else a point drawn uniformly in the box of half-width start_spread around it.
+    std::vector<Search> searches(starts);
+    for (int k = 0; k < starts; ++k) {
+      Search& s = searches[k];
+      s.start = k;
+      s.budget = budget / starts + (k < budget % starts ? 1 : 0);
+      s.uFirst = uStart;
+      if (k == 0) continue;
+      SplitMix64 draw{os.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(stage) +
+                      static_cast<std::uint64_t>(k)};
+      for (double& v : s.uFirst) {
+        const double lo = std::max(0.0, v - os.startSpread), hi = std::min(1.0, v + os.startSpread);
+        v = lo + (hi - lo) * draw.unit();
       }
-      if (st.calls >= budget) {
-        stop = Stop::Budget;
-        throw nlopt::forced_stop();
-      }
-      if (os.maxTime > 0 && std::chrono::duration<double>(Clock::now() - wall0).count() > os.maxTime) {
-        stop = Stop::Time;
-        throw nlopt::forced_stop();
-      }
-      std::vector<double> x(u);
-      for (double& v : x) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
-      if (!os.race) cutoff = std::numeric_limits<double>::infinity();
-      Evaluation e;
-      std::optional<Evaluation> hit = store.find(stage, x);
-      // A stored cut only answers a call it also decides (its bound above this cutoff); else it is re-run in full.
-      const bool replace = hit && hit->cut && !(hit->objective > cutoff);
-      if (hit && !replace) {
-        e = std::move(*hit);
-        ++sum.cached;
-      } else {
-        try {
-          // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
-          if (!(ahead && ahead->take(x, cutoff, options.cancel, e)))
-            e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel, cutoff);
-        } catch (const Interrupted&) {
-          stop = Stop::Interrupted;
-          throw nlopt::forced_stop();
-        } catch (const std::exception& ex) {
-          stop = Stop::Error;
-          sum.error = ex.what();
-          throw nlopt::forced_stop();
-        }
-        e.unit = x;
-        try {
-          if (replace) store.remove(stage, x);
-          store.add(stage, st.speed, e, names, scen);
-        } catch (const std::exception& ex) {
-          stop = Stop::Error;
-          sum.storeError = ex.what();
-          throw nlopt::forced_stop();
-        }
-        ++sum.simulated;
-        ++st.simulated;
-        simulatedWall += e.wallSeconds;
-      }
-      ++st.calls;
-      ++sum.calls;
-      if (e.cut) ++st.cut;
-      if (st.calls == 1) st.initial = e;
-      if (!st.hasBest || better(e, st.best)) {
-        st.best = e;
-        st.bestCall = st.calls;
-        st.hasBest = true;
-      }
-      CallRecord rec{st.calls,   stage,    algorithm,     e.objective, st.best.objective,
-                     e.feasible, e.cached, e.wallSeconds, e.values,    e.cut};
-      st.log.push_back(rec);
-      if (options.onProgress) {
-        Progress p;
-        p.stage = stage;
-        p.stages = problem.stageCount();
-        p.calls = st.calls;
-        p.budget = budget;
-        p.simulated = sum.simulated;
-        p.cached = sum.cached;
-        p.current = e.objective;
-        p.best = st.best.objective;
-        p.bestFeasible = st.best.feasible;
-        p.elapsed = std::chrono::duration<double>(Clock::now() - wall0).count();
-        const double perCall = sum.simulated ? simulatedWall / sum.simulated : NAN;
-        const int left = (budget - st.calls) + (problem.stageCount() - stage - 1) * budget;
-        p.remaining = perCall * left;
-        p.algorithm = algorithm;
-        options.onProgress(p);
-      }
-      return e.objective;
-    };
-
-    // 1. The initial point, always first: the study shows where the search started.
-    try {
-      f(uStart, std::numeric_limits<double>::infinity());
-    } catch (const nlopt::forced_stop&) {
     }
+    std::mutex storeMutex;          // the store is one SQLite connection
+    std::mutex progressMutex;       // sum's counters, the stage's running best and onProgress
+    std::atomic<bool> halt{false};  // a search stopped by an interrupt, an error or the time limit stops the others
+    int stageCalls = 0;
+    Evaluation stageBest;
+    bool stageHasBest = false;
 
-    // 2. The chain, then 3. restarts of its last algorithm.
-    SplitMix64 rng{os.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage)};
-    const int chain = static_cast<int>(os.algorithms.size());
-    double cumulative = 0;
-    for (int run = 0; run < chain + os.restarts && stop == Stop::None; ++run) {
-      const bool restart = run >= chain;
-      const std::string name = os.algorithms[std::min(run, chain - 1)];
-      int share;
-      if (!restart) {
-        cumulative += os.budgetSplit[run];
-        const int upTo = run == chain - 1 && os.restarts == 0 ? budget
-                         : run == chain - 1 ? static_cast<int>(std::lround(cumulative * budget / (1.0 + os.restarts)))
-                                            : static_cast<int>(std::lround(cumulative * budget));
-        // With restarts the last algorithm's share is split between its first run and the restarts.
-        share = upTo - st.calls;
-      } else {
-        const int left = chain + os.restarts - run;
-        share = (budget - st.calls) / left;
-      }
-      if (share < 1) continue;
-      std::vector<double> x = st.best.unit.empty() ? uStart : st.best.unit;
-      if (restart) {
-        for (double& v : x) {
-          const double r = rng.unit();
-          v = std::clamp(v + os.initialStep * (2 * r - 1), 0.0, 1.0);
+    // group: the farm's group of ranks this search's runs go to (one per search running at once).
+    auto runSearch = [&](Search& s, int group) {
+      StageResult& r = s.r;
+      Stop& stop = s.stop;
+      Evaluator ev(problem, stage, searchThreads, options.cycle);
+      ev.useFarm(options.farm, group);
+      const std::vector<Scenario>& scen = ev.scenarios();
+      const std::string label = starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
+      std::string algorithm = label + "initial";
+      auto stopAll = [&](Stop why) {
+        stop = why;
+        halt.store(true);
+        throw nlopt::forced_stop();
+      };
+      // The ES's look-ahead (set while the ES runs with 2 or more threads): f takes a passed call's evaluation.
+      std::unique_ptr<Evaluator> aheadEv;
+      std::unique_ptr<Lookahead> ahead;
+      // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
+      auto f = [&](const std::vector<double>& u, double cutoff) -> double {
+        if (options.cancel && options.cancel->load()) stopAll(Stop::Interrupted);
+        if (halt.load()) {
+          stop = Stop::Halted;
+          throw nlopt::forced_stop();
         }
-      }
-      algorithm = restart ? name + " restart " + std::to_string(run - chain + 1) : name;
-      const int before = st.calls;
-      if (name == kOnePlusOneEs) {
-        // gaittune's own search (one_plus_one_es.hpp): the same callback, budget and seed scheme as NLopt's.
-        EsOptions eo;
-        eo.maxCalls = share;
-        eo.initialStep = os.initialStep;
-        eo.seed = os.seed + 7919ULL * stage + 104729ULL * run;
-        std::string result = "MAXEVAL_REACHED";
-        EsLookahead look;
-        if (options.esLookahead && !options.farm && ev.threads() > 1) {
-          aheadEv = std::make_unique<Evaluator>(problem, stage, 1, options.cycle);
-          ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
-          // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
-          // the calls an accepted one discards.
-          look.depth = ev.threads();
-          look.prefetch = [&](const std::vector<std::vector<double>>& calls, double cutoff) {
-            if (!os.race) cutoff = std::numeric_limits<double>::infinity();
-            for (std::vector<double> c : calls) {
-              for (double& v : c) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;  // as f does
-              // f answers a stored call from the store (a stored cut that does not decide it is re-run).
-              const std::optional<Evaluation> hit = store.find(stage, c);
-              if (hit && !(hit->cut && !(hit->objective > cutoff))) continue;
-              ahead->add(c, cutoff, c == uStart ? startValues : space.fromUnit(c));
-            }
-          };
-          look.discard = [&] { ahead->discard(); };
+        if (r.calls >= s.budget) {
+          stop = Stop::Budget;
+          throw nlopt::forced_stop();
         }
+        if (os.maxTime > 0 && std::chrono::duration<double>(Clock::now() - wall0).count() > os.maxTime)
+          stopAll(Stop::Time);
+        std::vector<double> x(u);
+        for (double& v : x) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
+        if (!os.race) cutoff = std::numeric_limits<double>::infinity();
+        Evaluation e;
+        std::optional<Evaluation> hit;
+        {
+          std::lock_guard<std::mutex> lock(storeMutex);
+          hit = store.find(stage, x);
+        }
+        // A stored cut only answers a call it also decides (its bound above this cutoff); else it is re-run in full.
+        const bool replace = hit && hit->cut && !(hit->objective > cutoff);
+        const bool stored = hit && !replace;
+        if (stored) {
+          e = std::move(*hit);
+        } else {
+          try {
+            // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
+            if (!(ahead && ahead->take(x, cutoff, options.cancel, e)))
+              e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel, cutoff);
+          } catch (const Interrupted&) {
+            stopAll(Stop::Interrupted);
+          } catch (const std::exception& ex) {
+            s.error = ex.what();
+            stopAll(Stop::Error);
+          }
+          e.unit = x;
+          try {
+            std::lock_guard<std::mutex> lock(storeMutex);
+            if (replace) store.remove(stage, x);
+            store.add(stage, st.speed, e, names, scen);
+          } catch (const std::exception& ex) {
+            s.storeError = ex.what();
+            stopAll(Stop::Error);
+          }
+          ++r.simulated;
+        }
+        ++r.calls;
+        if (e.cut) ++r.cut;
+        if (r.calls == 1) r.initial = e;
+        if (!r.hasBest || better(e, r.best)) {
+          r.best = e;
+          r.bestCall = r.calls;
+          r.hasBest = true;
+        }
+        CallRecord rec{r.calls,    stage,    algorithm,     e.objective, r.best.objective,
+                       e.feasible, e.cached, e.wallSeconds, e.values,    e.cut};
+        rec.start = s.start;
+        r.log.push_back(rec);
+        std::lock_guard<std::mutex> lock(progressMutex);
+        ++sum.calls;
+        if (stored) {
+          ++sum.cached;
+        } else {
+          ++sum.simulated;
+          simulatedWall += e.wallSeconds;
+        }
+        ++stageCalls;
+        if (!stageHasBest || better(e, stageBest)) {
+          stageBest = e;
+          stageHasBest = true;
+        }
+        if (options.onProgress) {
+          Progress p;
+          p.stage = stage;
+          p.stages = problem.stageCount();
+          p.calls = stageCalls;
+          p.budget = budget;
+          p.simulated = sum.simulated;
+          p.cached = sum.cached;
+          p.current = e.objective;
+          p.best = stageBest.objective;
+          p.bestFeasible = stageBest.feasible;
+          p.elapsed = std::chrono::duration<double>(Clock::now() - wall0).count();
+          const double perCall = sum.simulated ? simulatedWall / sum.simulated : NAN;
+          const int left = (budget - stageCalls) + (problem.stageCount() - stage - 1) * budget;
+          p.remaining = perCall * left / concurrent;
+          p.algorithm = algorithm;
+          options.onProgress(p);
+        }
+        return e.objective;
+      };
+
+      // 1. The first point, always first: the study shows where the search started.
+      try {
+        f(s.uFirst, std::numeric_limits<double>::infinity());
+      } catch (const nlopt::forced_stop&) {
+      }
+
+      // 2. The chain, then 3. restarts of its last algorithm. Search k's seeds are the first search's shifted by k.
+      const auto k = static_cast<std::uint64_t>(s.start);
+      SplitMix64 rng{os.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage) + 0xbf58476d1ce4e5b9ULL * k};
+      const int chain = static_cast<int>(os.algorithms.size());
+      double cumulative = 0;
+      for (int run = 0; run < chain + os.restarts && stop == Stop::None; ++run) {
+        const bool restart = run >= chain;
+        const std::string name = os.algorithms[std::min(run, chain - 1)];
+        const std::uint64_t seed = os.seed + 7919ULL * stage + 104729ULL * run + 1299709ULL * k;
+        int share;
+        if (!restart) {
+          cumulative += os.budgetSplit[run];
+          const int upTo = run == chain - 1 && os.restarts == 0 ? s.budget
+                           : run == chain - 1
+                               ? static_cast<int>(std::lround(cumulative * s.budget / (1.0 + os.restarts)))
+                               : static_cast<int>(std::lround(cumulative * s.budget));
+          // With restarts the last algorithm's share is split between its first run and the restarts.
+          share = upTo - r.calls;
+        } else {
+          const int left = chain + os.restarts - run;
+          share = (s.budget - r.calls) / left;
+        }
+        if (share < 1) continue;
+        std::vector<double> x = r.best.unit.empty() ? s.uFirst : r.best.unit;
+        if (restart) {
+          for (double& v : x) {
+            const double d = rng.unit();
+            v = std::clamp(v + os.initialStep * (2 * d - 1), 0.0, 1.0);
+          }
+        }
+        algorithm = label + (restart ? name + " restart " + std::to_string(run - chain + 1) : name);
+        const int before = r.calls;
+        if (name == kOnePlusOneEs) {
+          // gaittune's own search (one_plus_one_es.hpp): the same callback, budget and seed scheme as NLopt's.
+          EsOptions eo;
+          eo.maxCalls = share;
+          eo.initialStep = os.initialStep;
+          eo.seed = seed;
+          std::string result = "MAXEVAL_REACHED";
+          EsLookahead look;
+          if (options.esLookahead && !options.farm && ev.threads() > 1) {
+            aheadEv = std::make_unique<Evaluator>(problem, stage, 1, options.cycle);
+            ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
+            // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
+            // the calls an accepted one discards.
+            look.depth = ev.threads();
+            look.prefetch = [&](const std::vector<std::vector<double>>& calls, double cutoff) {
+              if (!os.race) cutoff = std::numeric_limits<double>::infinity();
+              for (std::vector<double> c : calls) {
+                for (double& v : c) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;  // as f does
+                // f answers a stored call from the store (a stored cut that does not decide it is re-run).
+                std::optional<Evaluation> hit;
+                {
+                  std::lock_guard<std::mutex> lock(storeMutex);
+                  hit = store.find(stage, c);
+                }
+                if (hit && !(hit->cut && !(hit->objective > cutoff))) continue;
+                ahead->add(c, cutoff, c == uStart ? startValues : space.fromUnit(c));
+              }
+            };
+            look.discard = [&] { ahead->discard(); };
+          }
+          try {
+            const EsSummary es = minimiseOnePlusOneEs(CutoffObjective(f), x, eo, look);
+            result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
+          } catch (const nlopt::forced_stop&) {
+            result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
+            if (stop == Stop::Budget) stop = Stop::None;
+          }
+          ahead.reset();  // stops and joins the look-ahead's calls beyond the end
+          aheadEv.reset();
+          r.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(r.calls - before) + " calls)");
+          continue;
+        }
+        nlopt::opt o(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str())),
+                     static_cast<unsigned>(n));
+        o.set_lower_bounds(std::vector<double>(n, 0.0));
+        o.set_upper_bounds(std::vector<double>(n, 1.0));
+        o.set_min_objective(
+            [](unsigned nn, const double* x, double*, void* d) {
+              auto& fn = *static_cast<decltype(f)*>(d);
+              return fn(std::vector<double>(x, x + nn), std::numeric_limits<double>::infinity());
+            },
+            &f);
+        o.set_maxeval(share);
+        if (os.maxTime > 0) {
+          const double left = os.maxTime - std::chrono::duration<double>(Clock::now() - wall0).count();
+          if (left <= 0) {
+            stop = Stop::Time;
+            halt.store(true);
+            break;
+          }
+          o.set_maxtime(left);
+        }
+        if (os.xtolRel > 0) o.set_xtol_rel(os.xtolRel);
+        if (os.ftolRel > 0) o.set_ftol_rel(os.ftolRel);
+        if (os.ftolAbs > 0) o.set_ftol_abs(os.ftolAbs);
+        if (os.population > 0) o.set_population(static_cast<unsigned>(os.population));
+        if (name.rfind("LN_", 0) == 0) {
+          // Steps that stay inside the box (BOBYQA refuses a step beyond half a range).
+          std::vector<double> dx(n);
+          for (int i = 0; i < n; ++i) dx[i] = std::min(os.initialStep, 0.5);
+          o.set_initial_step(dx);
+        }
+        // NLopt's generator is thread-local (each search seeds its own thread's).
+        nlopt::srand(static_cast<unsigned long>(seed));
+        std::string result;
         try {
-          const EsSummary es = minimiseOnePlusOneEs(CutoffObjective(f), x, eo, look);
-          result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
+          double fx = 0;
+          result = resultName(o.optimize(x, fx));
         } catch (const nlopt::forced_stop&) {
           result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
           if (stop == Stop::Budget) stop = Stop::None;
+        } catch (const nlopt::roundoff_limited&) {
+          result = "ROUNDOFF_LIMITED";
+        } catch (const std::invalid_argument& e) {
+          throw InputError(problem.file, "optimizer",
+                           std::string("arguments NLopt accepts for ") + name + " (" + e.what() + ")");
+        } catch (const std::runtime_error& e) {
+          result = std::string("FAILURE: ") + e.what();
         }
-        ahead.reset();  // stops and joins the look-ahead's calls beyond the end
-        aheadEv.reset();
-        st.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(st.calls - before) + " calls)");
-        continue;
-      }
-      nlopt::opt o(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str())), static_cast<unsigned>(n));
-      o.set_lower_bounds(std::vector<double>(n, 0.0));
-      o.set_upper_bounds(std::vector<double>(n, 1.0));
-      o.set_min_objective(
-          [](unsigned nn, const double* x, double*, void* d) {
-            auto& fn = *static_cast<decltype(f)*>(d);
-            return fn(std::vector<double>(x, x + nn), std::numeric_limits<double>::infinity());
-          },
-          &f);
-      o.set_maxeval(share);
-      if (os.maxTime > 0) {
-        const double left = os.maxTime - std::chrono::duration<double>(Clock::now() - wall0).count();
-        if (left <= 0) {
+        r.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(r.calls - before) + " calls)");
+        if (o.last_optimize_result() == nlopt::MAXTIME_REACHED) {
           stop = Stop::Time;
-          break;
+          halt.store(true);
         }
-        o.set_maxtime(left);
       }
-      if (os.xtolRel > 0) o.set_xtol_rel(os.xtolRel);
-      if (os.ftolRel > 0) o.set_ftol_rel(os.ftolRel);
-      if (os.ftolAbs > 0) o.set_ftol_abs(os.ftolAbs);
-      if (os.population > 0) o.set_population(static_cast<unsigned>(os.population));
-      if (name.rfind("LN_", 0) == 0) {
-        // Steps that stay inside the box (BOBYQA refuses a step beyond half a range).
-        std::vector<double> dx(n);
-        for (int i = 0; i < n; ++i) dx[i] = std::min(os.initialStep, 0.5);
-        o.set_initial_step(dx);
-      }
-      nlopt::srand(static_cast<unsigned long>(os.seed + 7919ULL * stage + 104729ULL * run));
-      std::string result;
-      try {
-        double fx = 0;
-        result = resultName(o.optimize(x, fx));
-      } catch (const nlopt::forced_stop&) {
-        result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
-        if (stop == Stop::Budget) stop = Stop::None;
-      } catch (const nlopt::roundoff_limited&) {
-        result = "ROUNDOFF_LIMITED";
-      } catch (const std::invalid_argument& e) {
-        throw InputError(problem.file, "optimizer",
-                         std::string("arguments NLopt accepts for ") + name + " (" + e.what() + ")");
-      } catch (const std::runtime_error& e) {
-        result = std::string("FAILURE: ") + e.what();
-      }
-      st.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(st.calls - before) + " calls)");
-      if (o.last_optimize_result() == nlopt::MAXTIME_REACHED) {
-        sum.timeLimited = true;
-        stop = Stop::Time;
-      }
+    };
+
+    if (concurrent == 1) {
+      for (Search& s : searches) runSearch(s, 0);
+    } else {
+      // An exception that is not a stop (NLopt refusing the problem) ends every search and is rethrown here.
+      std::vector<std::exception_ptr> failed(starts);
+      std::atomic<int> next{0};
+      std::vector<std::thread> pool;
+      for (int t = 0; t < concurrent; ++t)
+        pool.emplace_back([&, t] {
+          for (int k; (k = next.fetch_add(1)) < starts;) {
+            try {
+              runSearch(searches[k], t);
+            } catch (...) {
+              failed[k] = std::current_exception();
+              halt.store(true);
+            }
+          }
+        });
+      for (std::thread& t : pool) t.join();
+      for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
     }
-    if (stop == Stop::Time) sum.timeLimited = true;
-    if (stop == Stop::Interrupted) sum.interrupted = true;
+
+    // The stage's result: the searches' calls in start order, numbered through, with the stage's best so far.
+    bool halted = false;
+    for (Search& s : searches) {
+      StageResult& r = s.r;
+      if (s.stop == Stop::Error && sum.error.empty()) sum.error = s.error;
+      if (!s.storeError.empty() && sum.storeError.empty()) sum.storeError = s.storeError;
+      sum.interrupted |= s.stop == Stop::Interrupted;
+      sum.timeLimited |= s.stop == Stop::Time;
+      halted |= s.stop == Stop::Interrupted || s.stop == Stop::Error || s.stop == Stop::Time;
+      if (s.start == 0) st.initial = r.initial;
+      if (r.hasBest && (!st.hasBest || better(r.best, st.best))) {
+        st.best = r.best;
+        st.bestCall = st.calls + r.bestCall;
+        st.hasBest = true;
+      }
+      st.calls += r.calls;
+      st.simulated += r.simulated;
+      st.cut += r.cut;
+      for (CallRecord& c : r.log) st.log.push_back(std::move(c));
+      for (std::string& a : r.algorithmResults) st.algorithmResults.push_back(std::move(a));
+    }
+    Evaluation running;
+    for (size_t i = 0; i < st.log.size(); ++i) {
+      CallRecord& c = st.log[i];
+      c.call = static_cast<int>(i) + 1;
+      Evaluation e;
+      e.objective = c.objective;
+      e.feasible = c.feasible;
+      if (i == 0 || better(e, running)) running = e;
+      c.bestSoFar = running.objective;
+    }
     sum.stages.push_back(std::move(st));
-    if (stop == Stop::Interrupted || stop == Stop::Error || stop == Stop::Time) break;
+    if (halted) break;
     // Warm start of the next speed from this one's best.
     if (sum.stages.back().hasBest) start = sum.stages.back().best.values;
   }

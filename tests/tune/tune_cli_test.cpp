@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -359,6 +360,41 @@ TEST(TuneCli, MalformedProblemExitsTwoWithTheField) {
   EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --out " + d + "/out > " + d + "/log 2>&1"), 2);
   const std::string log = readText(d + "/log");
   EXPECT_NE(log.find(d + "/p.yaml: parameters[0].scale: linear or log"), std::string::npos) << log;
+}
+
+// Independent searches from the command line (--starts, as --budget and --seed): more searches than evaluations is
+// refused before anything is written; the study records its searches, and --resume keeps them (another count is
+// another study: refused).
+TEST(TuneCli, StartsFromTheCommandLineAreKeptByTheStudyAndCheckedBeforeAnythingIsWritten) {
+  const std::string d = freshDir("clistarts");
+  writeText(d + "/p.yaml", tinyProblemText({{"seed: 3", "seed: 3\n  starts: 3"}}));
+  EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --budget 2 --out " + d + "/out > " + d + "/log 2>&1"), 2);
+  std::string log = readText(d + "/log");
+  EXPECT_NE(log.find("--budget: at least as many evaluations per stage (2) as independent searches (3)"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --starts 0 --out " + d + "/out > " + d + "/log 2>&1"), 2);
+  log = readText(d + "/log");
+  EXPECT_NE(log.find("--starts: a number of independent searches in [1, 1000] (got '0')"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(d + "/out")) << "nothing created";
+
+  ASSERT_EQ(run(kBin + " tune " + d + "/p.yaml --starts 2 --budget 4 --threads 2 --quiet --out " + d + "/out > " + d +
+                "/log 2>&1"),
+            0)
+      << readText(d + "/log");
+  const std::string csv = readText(d + "/out/convergence.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')).find("evaluation,stage,start,call,"), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "a header and 4 calls: " << csv;
+  const std::string studyBytes = readText(d + "/out/study.sqlite");
+  EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --resume --starts 3 --out " + d + "/out > " + d + "/log 2>&1"), 2);
+  log = readText(d + "/log");
+  EXPECT_NE(log.find("--starts: the study's own 2 independent searches on --resume"), std::string::npos) << log;
+  EXPECT_EQ(readText(d + "/out/study.sqlite"), studyBytes) << "untouched";
+  // Resumed without --starts: the study's 2 searches, every call answered by the store.
+  ASSERT_EQ(run(kBin + " tune " + d + "/p.yaml --resume --threads 1 --out " + d + "/out > " + d + "/log 2>&1"), 0)
+      << readText(d + "/log");
+  EXPECT_NE(readText(d + "/log").find("4 calls (0 simulated, 4 from the store)"), std::string::npos)
+      << readText(d + "/log");
 }
 
 // A second tune on a study in use is refused (exit 2, "in use", the holder's pid) without touching it: neither

@@ -459,6 +459,87 @@ TEST(Tuner, EsLookAheadOnThreadsStoresTheStudyOfTheSearchWithoutIt) {
   }
 }
 
+// Independent searches (optimizer.starts): the budget split evenly (the first ones take the remainder); the first
+// search is the search without starts on its share; the others start from their own points within start_spread of
+// the start; the stage's best is the best of all their calls. On 2 threads they run at once and give, call for call,
+// what they give one after the other on one (NLopt's random generator is per thread: GN_CRS2_LM draws its points).
+TEST(Tuner, StartsAreIndependentSearchesThatRunAtOnceAndGiveWhatTheyGiveOneAfterTheOther) {
+  auto problem = [](int budget, int starts) {
+    Problem p = parseProblem(tinyProblemText({{"algorithm: LN_SBPLX", "algorithm: [GN_CRS2_LM, ES_ONE_PLUS_ONE]"},
+                                              {"duration_s: 1.5", "duration_s: 0.8"},
+                                              {"warmup_s: 0.5", "warmup_s: 0.2"}}),
+                             "/tmp/tiny.yaml");
+    p.optimizer.maxEvaluations = budget;
+    p.optimizer.starts = starts;
+    p.optimizer.startSpread = 0.3;
+    return p;
+  };
+  TuneOptions o;
+  o.threads = 1;
+  o.studyPath = freshDir("starts_one") + "/study.sqlite";
+  const TuneSummary oneSum = tune(problem(16, 3), o);
+  const StageResult& one = oneSum.stages.at(0);
+  o.threads = 2;
+  o.studyPath = freshDir("starts_two") + "/study.sqlite";
+  const std::string twoStore = o.studyPath;
+  const TuneSummary twoSum = tune(problem(16, 3), o);
+  const StageResult& two = twoSum.stages.at(0);
+  o.studyPath = freshDir("starts_alone") + "/study.sqlite";
+  const StageResult alone = tune(problem(6, 1), o).stages.at(0);
+
+  ASSERT_EQ(one.log.size(), 16u);
+  ASSERT_EQ(two.log.size(), one.log.size());
+  for (size_t i = 0; i < one.log.size(); ++i) {
+    const CallRecord &a = one.log[i], &b = two.log[i];
+    EXPECT_EQ(b.start, a.start) << "call " << i + 1;
+    EXPECT_EQ(b.algorithm, a.algorithm) << "call " << i + 1;
+    EXPECT_EQ(b.values, a.values) << "call " << i + 1;
+    EXPECT_EQ(std::memcmp(&a.objective, &b.objective, sizeof(double)), 0) << "call " << i + 1;
+    EXPECT_EQ(b.bestSoFar, a.bestSoFar) << "call " << i + 1;
+  }
+  EXPECT_EQ(two.best.values, one.best.values);
+  EXPECT_EQ(two.bestCall, one.bestCall);
+
+  // Calls per search 6, 5, 5, in start order; search 1 is the search without starts on its 6 calls.
+  std::map<int, std::vector<const CallRecord*>> byStart;
+  for (const CallRecord& c : one.log) byStart[c.start].push_back(&c);
+  ASSERT_EQ(byStart.size(), 3u);
+  EXPECT_EQ(byStart[0].size(), 6u);
+  EXPECT_EQ(byStart[1].size(), 5u);
+  EXPECT_EQ(byStart[2].size(), 5u);
+  EXPECT_EQ(one.log[6].start, 1) << "the searches' calls one after the other";
+  ASSERT_EQ(alone.log.size(), 6u);
+  for (size_t i = 0; i < alone.log.size(); ++i) {
+    EXPECT_EQ(byStart[0][i]->values, alone.log[i].values) << "call " << i + 1;
+    EXPECT_EQ(byStart[0][i]->objective, alone.log[i].objective) << "call " << i + 1;
+    EXPECT_EQ(byStart[0][i]->algorithm, "start 1: " + alone.log[i].algorithm) << "call " << i + 1;
+  }
+  // Each other search begins at its own point, within start_spread of the start in the unit box.
+  const Problem p = problem(16, 3);
+  const ParamSpace space(p.params);
+  const std::vector<double> u0 = space.toUnit(p.initialValues());
+  for (int k : {1, 2}) {
+    EXPECT_EQ(byStart[k][0]->algorithm, "start " + std::to_string(k + 1) + ": initial");
+    const std::vector<double> u = space.toUnit(byStart[k][0]->values);
+    EXPECT_NE(u, u0);
+    for (size_t i = 0; i < u.size(); ++i) EXPECT_LE(std::abs(u[i] - u0[i]), 0.3 + 1e-12) << "start " << k + 1;
+  }
+  EXPECT_NE(byStart[1][0]->values, byStart[2][0]->values);
+  // The stage's best is the best call of any search (feasible first, then the lowest objective), and the last
+  // best-so-far is its objective.
+  const CallRecord* bestCall = &one.log[0];
+  for (const CallRecord& c : one.log)
+    if (c.feasible != bestCall->feasible ? c.feasible : c.objective < bestCall->objective) bestCall = &c;
+  EXPECT_EQ(one.best.objective, bestCall->objective);
+  EXPECT_EQ(one.log.at(one.bestCall - 1).objective, one.best.objective);
+  EXPECT_EQ(one.log.back().bestSoFar, one.best.objective);
+  EXPECT_EQ(one.calls, 16);
+  // The searches share the store: every simulated call of either thread is in it once.
+  SQLite::Database db(twoStore, SQLite::OPEN_READONLY);
+  EXPECT_EQ(db.execAndGet("SELECT count(*) FROM evaluations").getInt(), twoSum.simulated);
+  EXPECT_EQ(twoSum.simulated + twoSum.cached, 16);
+}
+
 // A store written before racing (no cut column) opens, gains the column, and its evaluations read as whole.
 TEST(StudyStore, AStoreWithoutTheCutColumnOpensAndItsEvaluationsAreWhole) {
   const std::string path = freshDir("old_schema") + "/study.sqlite";

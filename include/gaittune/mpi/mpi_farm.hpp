@@ -6,6 +6,11 @@
 // count). The limit-cycle score, which depends on the parameters and speed but not on a run's seed, is computed by
 // one rank per speed and sent to the others.
 //
+// A problem with independent searches (optimizer.starts) splits the ranks into groups (useGroups: contiguous
+// blocks, group 0 with rank 0), one search per group at a time: rank 0 drives every search from a thread of its own,
+// sends each evaluation to its group's ranks only, and alone writes the store. Each search is the same, call for
+// call, as on one process, so the study is too (but for the order of the store's ids).
+//
 // A stop (Ctrl-C, SIGTERM: mpirun forwards it, and kills the other ranks when one dies) cancels the evaluation in
 // progress on every rank that is still alive; rank 0 then writes its outputs as a single-process run does, with
 // every finished evaluation already committed, and `tune --resume` continues on any number of ranks.
@@ -23,7 +28,7 @@
 
 namespace gaittune::mpi {
 
-// MPI_Init_thread (funneled: only the main thread calls MPI) ... MPI_Finalize; one per process.
+// MPI_Init_thread (serialized: rank 0's search threads call MPI one at a time) ... MPI_Finalize; one per process.
 class Session {
  public:
   Session();
@@ -35,9 +40,12 @@ class Session {
   int localSize() const { return localSize_; }  // ranks on this node (for the default thread count)
   // threads <= 0 (all cores): the node's cores shared among its ranks, so ranks do not oversubscribe their node.
   int threadsPerRank(int threads) const;
+  // Whether this MPI gives the thread level the groups of ranks need (else the searches run one after the other).
+  bool serialized() const { return serialized_; }
 
  private:
   int rank_ = 0, size_ = 1, localSize_ = 1;
+  bool serialized_ = false;
 };
 
 // What every rank checks of itself before work starts (rank 0 compares the workers' with its own).
@@ -53,7 +61,8 @@ class Farm : public tune::RunFarm {
   Farm(const Session& s, const tune::Problem& problem, const Identity& id);
   ~Farm() override;
   void runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
-              std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) override;
+              std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) override;
+  int useGroups(int wanted) override;
   // The cycle-score hook rank 0's evaluators must use (TuneOptions::cycle): each speed's score is computed once,
   // by one rank, and shared (the workers' evaluators use the same kind of hook).
   tune::CycleHook cycleHook();

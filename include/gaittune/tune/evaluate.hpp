@@ -89,7 +89,10 @@ class Evaluator {
   int threads() const { return threads_; }
   int stage() const { return stage_; }
   // The runs of evaluate() go to this farm (null: this evaluator's threads); not owned, must outlive its use.
-  void useFarm(RunFarm* farm) { farm_ = farm; }
+  void useFarm(RunFarm* farm, int group = 0) {
+    farm_ = farm;
+    farmGroup_ = group;
+  }
 
   // Simulates every run at the tuned values (physical units). cancel (may be null) stops the runs early: then
   // Interrupted is thrown. Exceptions of a run are rethrown (the first in run order).
@@ -128,6 +131,7 @@ class Evaluator {
   std::vector<RunSpec> runs_;
   std::unique_ptr<Robot> robot_;
   RunFarm* farm_ = nullptr;
+  int farmGroup_ = 0;  // which of the farm's groups (RunFarm::useGroups) evaluates for this evaluator
   Evaluation finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const;
   // runOne in two parts: the simulation and its terms without the cycle score, and the score added to them.
   // cut (may be null) stops the run like cancel but throws RunCut (racing: its result is not needed).

@@ -79,6 +79,11 @@ struct OptimizerSpec {
   // Evaluator::evaluate's cutoff). The search's path and best are the same either way; a cut evaluation is stored
   // with the runs that decided it and a lower bound for its objective.
   bool race = true;
+  // Independent searches per stage, max_evaluations split evenly among them: the first from the stage's start, the
+  // others each from a point drawn (seeded) uniformly within start_spread of it in the unit box; each runs the
+  // chain and its restarts, and the stage's best is the best of all. They run at once, one per thread.
+  int starts = 1;
+  double startSpread = 0.25;
 };
 
 struct Problem {

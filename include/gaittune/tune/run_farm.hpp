@@ -1,7 +1,8 @@
 // Where the runs of one evaluation execute. By default an Evaluator runs them on its own threads; a RunFarm given
 // to it (TuneOptions::farm) takes over, e.g. the MPI farm (src/mpi/) that spreads them over the ranks of an
 // mpirun job. Whatever the farm, each result lands at its run's index, so Evaluator::combine reduces in the serial
-// order and the evaluation is bit-identical to a single-process one (each run is deterministic for its seed).
+// order and the evaluation is bit-identical to a single-process one (each run is deterministic for its seed). A farm
+// may be split into groups, each evaluating for one of a stage's independent searches at the same time.
 #pragma once
 
 #include <atomic>
@@ -19,7 +20,14 @@ class RunFarm {
   // or errors[i] for run i (both sized ev.runs().size() by the caller). cancel (may be null): stop early; the
   // stopped runs' errors are Interrupted.
   virtual void runAll(const Evaluator& ev, const std::vector<double>& values, std::vector<RunResult>& results,
-                      std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel) = 0;
+                      std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) = 0;
+  // Independent searches (optimizer.starts): splits the farm into at most `wanted` groups that evaluate at once,
+  // one search each, and returns how many it made (1: one group, the whole farm). Called once, before any runAll;
+  // runAll's group is then in [0, that count), and calls for different groups may come from different threads.
+  virtual int useGroups(int wanted) {
+    (void)wanted;
+    return 1;
+  }
 };
 
 }  // namespace gaittune::tune

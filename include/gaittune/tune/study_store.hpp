@@ -6,6 +6,7 @@
 //   study(key TEXT PRIMARY KEY, value TEXT)            schema_version, problem_name, problem_file, problem_hash,
 //                                                      project_version, code_hash, seed, created_utc,
 //                                                      max_evaluations (the budget per stage in force: --budget)
+//                                                      starts (independent searches per stage: --starts)
 //   evaluations(id INTEGER PRIMARY KEY,                1, 2, ... in the order evaluations finished
 //               stage INTEGER, speed_m_s REAL,         gain-schedule stage and its speed (NULL: no schedule)
 //               x_key TEXT,                            the unit-box point, bit-exact: hex of the IEEE-754 doubles

@@ -2,7 +2,8 @@
 // the algorithm chain (each starting from the best so far, sharing max_evaluations), then restarts of the last
 // algorithm from the best point perturbed; every call looked up in / committed to the study store. Its own
 // best-so-far (feasible before infeasible, then lower objective, then earlier) is the result, whatever result
-// code NLopt ends with.
+// code NLopt ends with. With optimizer.starts = K, a stage is K such searches, independent but for the store, each
+// from its own first point on its share of the budget, run at once on the threads; the stage's best is theirs.
 //
 // Determinism: NLopt's random generator is seeded (nlopt::srand) per algorithm run, the objective is a
 // deterministic function of the unit-box point, and a stored point returns its stored value, so a resumed run
@@ -31,14 +32,15 @@ struct Progress {
 };
 
 struct CallRecord {
-  int call = 0;  // 1, 2, ... within the stage
+  int call = 0;  // 1, 2, ... within the stage (the searches of optimizer.starts one after the other)
   int stage = 0;
-  std::string algorithm;  // "initial", an NLopt name, or "NAME restart k"
-  double objective = 0, bestSoFar = 0;
+  std::string algorithm;  // "initial", an NLopt name, or "NAME restart k"; "start k: " before it with starts
+  double objective = 0, bestSoFar = 0;  // bestSoFar: the stage's, over the calls before it in this order
   bool feasible = false, cached = false;
   double wallSeconds = 0;
   std::vector<double> values;  // the evaluated parameters (physical units, problem order)
   bool cut = false;            // raced: objective is a lower bound (Evaluation::cut)
+  int start = 0;               // which of the stage's independent searches (optimizer.starts) made the call
 };
 
 struct StageResult {
