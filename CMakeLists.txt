@@ -340,9 +340,10 @@ if(bench_srcs)
   target_link_libraries(gaittune_bench PRIVATE gaittune_lib gaittune_build_paths benchmark::benchmark)
 endif()
 
-# The MPI run farm against the single-process run: bit-identical on 2 ranks, a rank killed on 3 and resumed on 2.
+# The MPI run farm against the single-process run: bit-identical on 2 ranks, two searches on groups of ranks, a rank
+# killed on 3 and resumed on 2.
 if(GAITTUNE_HAVE_MPI)
   add_test(NAME mpi_identity COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/mpi_identity.sh --bin $<TARGET_FILE:gaittune>
                                      --mpirun ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(mpi_identity PROPERTIES TIMEOUT 120 COST 64)
+  set_tests_properties(mpi_identity PROPERTIES TIMEOUT 240 COST 64)
 endif()

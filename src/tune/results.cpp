@@ -383,6 +383,25 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     if (std::isfinite(st.speed)) m << ": " << sig(st.speed) << " m/s";
     m << "\n\n";
     for (const auto& a : st.algorithmResults) m << "- " << a << "\n";
+    if (problem.optimizer.starts > 1) {
+      // Which search won, and how far each got from its own first point (the log holds them one after the other).
+      m << "\n| search | calls | first objective | best objective | feasible | at stage call "
+           "|\n|---|---|---|---|---|---|\n";
+      for (int k = 0; k < problem.optimizer.starts; ++k) {
+        const CallRecord* first = nullptr;
+        const CallRecord* best = nullptr;
+        int calls = 0;
+        for (const CallRecord& c : st.log) {
+          if (c.start != k) continue;
+          ++calls;
+          if (!first) first = &c;
+          if (!best || (c.feasible != best->feasible ? c.feasible : c.objective < best->objective)) best = &c;
+        }
+        m << "| " << k + 1 << " | " << calls << " | " << (first ? sig(first->objective) : "-") << " | "
+          << (best ? sig(best->objective) : "-") << " | " << (best ? (best->feasible ? "yes" : "no") : "-") << " | "
+          << (best ? std::to_string(best->call) : "-") << " |\n";
+      }
+    }
     if (!st.hasBest) {
       m << "\nno evaluation finished\n\n";
       continue;

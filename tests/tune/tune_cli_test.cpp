@@ -385,6 +385,13 @@ TEST(TuneCli, StartsFromTheCommandLineAreKeptByTheStudyAndCheckedBeforeAnythingI
   const std::string csv = readText(d + "/out/convergence.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')).find("evaluation,stage,start,call,"), 0u) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << "a header and 4 calls: " << csv;
+  // summary.md says which search did what: 2 calls each.
+  const std::string md = readText(d + "/out/summary.md");
+  EXPECT_NE(md.find("| search | calls | first objective | best objective | feasible | at stage call |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("\n| 1 | 2 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("\n| 2 | 2 | "), std::string::npos) << md;
   const std::string studyBytes = readText(d + "/out/study.sqlite");
   EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --resume --starts 3 --out " + d + "/out > " + d + "/log 2>&1"), 2);
   log = readText(d + "/log");
