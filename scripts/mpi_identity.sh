@@ -124,8 +124,8 @@ same "the stored evaluations with the cycle score (-np 3)" "$work/cref.evals" "$
 echo "mpi_identity: limit cycle on 3 ranks: $(count "$work/cnp3/study.sqlite") evaluations, compared"
 
 # 1c. Two independent searches (optimizer.starts: 2) on groups of ranks: on 2 ranks one rank each (rank 0 simulates
-# the first search's runs while rank 1 simulates the second's), on 3 ranks {0} and {1, 2}; against one process on
-# one thread, where they run one after the other.
+# the first search's runs while rank 1 simulates the second's), on 3 ranks {0} and {1, 2}, on 4 (more ranks than an
+# evaluation has runs: groups of 2); against one process on one thread, where they run one after the other.
 sed -e "s|  seed: 3|  seed: 3\n  starts: 2|" "$work/p.yaml" >"$work/starts.yaml"
 grep -q "starts: 2" "$work/starts.yaml" || { echo "mpi_identity: no starts in the two-search problem"; exit 1; }
 "$bin" tune "$work/starts.yaml" --out "$work/sref" --quiet --threads 1 >/dev/null 2>"$work/sref.log" ||
@@ -136,7 +136,7 @@ calls "$work/sref/convergence.csv" >"$work/sref.calls"
 starts=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "start") c = i; next } c { print $c }' \
   "$work/sref/convergence.csv" | sort -u | tr '\n' ' ')
 [[ "$starts" == "1 2 " ]] || { echo "mpi_identity: the two-search run logged starts '$starts' (1 2 expected)"; fail=1; }
-for np in 2 3; do
+for np in 2 3 4; do
   "${mpi[@]}" -np $np "$bin" tune "$work/starts.yaml" --out "$work/snp$np" --quiet --threads 1 >/dev/null \
     2>"$work/snp$np.log" || { echo "mpi_identity: two searches on $np ranks failed:"; cat "$work/snp$np.log"; exit 1; }
   grep -q "2 independent searches, 2 at a time on 2 groups of ranks" "$work/snp$np.log" ||
@@ -214,12 +214,20 @@ fi
 [[ "$(count "$work/mix/study.sqlite")" == 0 ]] || { echo "mpi_identity: evaluations stored with mismatched ranks"; fail=1; }
 echo "mpi_identity: a rank with another problem: exit $rc"
 
-# 3. Four ranks for three runs per evaluation: refused.
+# 3. Four ranks for three runs per evaluation: refused (and 7 for two searches of three runs).
 rc=0
 "${mpi[@]}" -np 4 "$bin" tune "$work/p.yaml" --out "$work/np4" --quiet >"$work/np4.log" 2>&1 || rc=$?
 if ((rc != 2)) || ! grep -q "at most 3 ranks" "$work/np4.log"; then
   echo "mpi_identity: -np 4 for 3 runs: exit $rc (2 expected) with:"; cat "$work/np4.log"; fail=1
 fi
 
-((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; two searches on groups of 2 and 3 ranks bit-identical; killed on 3 ranks and resumed on 2 bit-identical; SIGTERM to rank 0 resumed bit-identical; a rank with another problem refused; -np 4 refused"
+rc=0
+"${mpi[@]}" -np 7 "$bin" tune "$work/starts.yaml" --out "$work/snp7" --quiet >"$work/snp7.log" 2>&1 || rc=$?
+if ((rc != 2)) || ! grep -q "at most 6 ranks: an evaluation has 3 runs (scenarios x seeds) and 2 independent searches" \
+  "$work/snp7.log" || [[ -e "$work/snp7/study.sqlite" ]]; then
+  echo "mpi_identity: -np 7 for two searches of 3 runs: exit $rc (2 expected, nothing stored) with:"
+  cat "$work/snp7.log"; fail=1
+fi
+
+((fail == 0)) && echo "mpi_identity: -np 2 bit-identical; two searches on groups of 2, 3 and 4 ranks bit-identical (7 refused); killed on 3 ranks and resumed on 2 bit-identical; SIGTERM to rank 0 resumed bit-identical; a rank with another problem refused; -np 4 refused"
 exit $fail

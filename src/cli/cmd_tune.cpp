@@ -189,6 +189,11 @@ int runTune(const Options& o, const mpi::Session* session) {
                      "at least as many evaluations per stage (" + std::to_string(problem.optimizer.maxEvaluations) +
                          ") as independent searches (" + std::to_string(problem.optimizer.starts) +
                          "): each search needs one");
+#if GAITTUNE_HAVE_MPI
+  // The groups of ranks of the independent searches, and with them the rank-count check (exit 2 for ranks that
+  // would idle), before anything is written. The tuner asks again and gets the same answer.
+  const int farmGroups = farm ? farm->useGroups(problem.optimizer.starts) : 1;
+#endif
   // Held until this process ends, however it ends; taken before --fresh moves anything. A tune that started
   // between the check above and here makes this throw the same "in use" error.
   const tune::StudyLock lock(store);
@@ -215,11 +220,9 @@ int runTune(const Options& o, const mpi::Session* session) {
   if (farm) to.cycle = farm->cycleHook();
   if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
   if (farm && problem.optimizer.starts > 1) {
-    // The tuner asks for the same groups again (the same answer); asked here to say what the job does.
-    const int groups = farm->useGroups(problem.optimizer.starts);
-    if (groups > 1)
-      std::cerr << "tune: " << problem.optimizer.starts << " independent searches, " << groups << " at a time on "
-                << groups << " groups of ranks\n";
+    if (farmGroups > 1)
+      std::cerr << "tune: " << problem.optimizer.starts << " independent searches, " << farmGroups << " at a time on "
+                << farmGroups << " groups of ranks\n";
     else
       std::cerr << "tune: " << problem.optimizer.starts
                 << " independent searches one after the other on all ranks (this MPI has no MPI_THREAD_SERIALIZED)\n";

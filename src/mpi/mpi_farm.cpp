@@ -389,16 +389,22 @@ int Session::threadsPerRank(int threads) const {
   return std::max(1, cores / std::max(1, localSize_));
 }
 
-void checkRankCount(const tune::Problem& problem, int ranks) {
-  const int most = maxRuns(problem);
-  if (ranks > most)
-    throw InputError(problem.file, "mpirun -np",
-                     "at most " + std::to_string(most) + " ranks: an evaluation has " + std::to_string(most) +
-                         " runs (scenarios x seeds), and rank i gets runs i, i+K, ...; " + std::to_string(ranks) +
-                         " ranks would leave " + std::to_string(ranks - most) + " idle");
+void checkRankCount(const std::string& file, int most, int ranks, int groups) {
+  if ((ranks + groups - 1) / groups <= most) return;  // the largest group has at most one rank per run
+  const std::string runs = "an evaluation has " + std::to_string(most) + " runs (scenarios x seeds)";
+  if (groups == 1)
+    throw InputError(file, "mpirun -np",
+                     "at most " + std::to_string(most) + " ranks: " + runs + ", and rank i gets runs i, i+K, ...; " +
+                         std::to_string(ranks) + " ranks would leave " + std::to_string(ranks - most) + " idle");
+  throw InputError(file, "mpirun -np",
+                   "at most " + std::to_string(most * groups) + " ranks: " + runs + " and " + std::to_string(groups) +
+                       " independent searches run at once, one per group of ranks; " + std::to_string(ranks) +
+                       " ranks would leave some idle");
 }
 
 struct Farm::State {
+  std::string problemFile;
+  int mostRuns = 0;   // runs per evaluation (the largest stage's): the rank-count check of useGroups
   CycleShare cycles;  // rank 0's share of the cycle scores: group 0's evaluations (the group with rank 0)
   struct Group {
     std::vector<int> members;           // ranks; group 0 begins with rank 0
@@ -414,8 +420,8 @@ struct Farm::State {
 
 Farm::Farm(const Session& s, const tune::Problem& problem, const Identity& id)
     : s_(s), state_(std::make_unique<State>(s.rank(), s.size())) {
-  // The workers make the same check and stop after their handshake, which is then never read.
-  checkRankCount(problem, s.size());
+  state_->problemFile = problem.file;
+  state_->mostRuns = maxRuns(problem);
   std::string failed;
   for (int w = 1; w < s.size(); ++w) {
     const json h = recvJson(w, kHello);
@@ -449,6 +455,8 @@ int Farm::useGroups(int wanted) {
   // Contiguous blocks of ranks, as even as they go: on a cluster a group then tends to share a node.
   const int ranks = s_.size();
   const int g = s_.serialized() ? std::clamp(wanted, 1, ranks) : 1;
+  // More ranks than a group can use would idle: refused (the command line asks before anything is written).
+  checkRankCount(state_->problemFile, state_->mostRuns, ranks, g);
   state_->groups.assign(g, {});
   for (int k = 0; k < g; ++k)
     for (int r = k * ranks / g; r < (k + 1) * ranks / g; ++r) state_->groups[k].members.push_back(r);
@@ -576,7 +584,6 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
   json hello;
   try {
     problem = load();
-    checkRankCount(*problem, s.size());
     hello = {{"ok", true}, {"problem_hash", tune::problemHash(*problem)}, {"code_hash", codeHash}};
   } catch (const std::exception& e) {
     hello = {{"ok", false}, {"error", e.what()}};

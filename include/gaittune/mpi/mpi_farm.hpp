@@ -54,8 +54,9 @@ struct Identity {
 };
 
 // Rank 0's side. The constructor waits for every worker's handshake (its problem loaded, or why not) and throws
-// InputError if one failed, loaded a different problem or runs different code, or if there are more ranks than
-// runs in an evaluation (the extra ranks would idle). The destructor tells the workers to stop.
+// InputError if one failed, loaded a different problem or runs different code. useGroups throws InputError if a
+// group would have more ranks than an evaluation has runs (the extra ranks would idle): the command line calls it
+// before anything is written. The destructor tells the workers to stop.
 class Farm : public tune::RunFarm {
  public:
   Farm(const Session& s, const tune::Problem& problem, const Identity& id);
@@ -74,9 +75,6 @@ class Farm : public tune::RunFarm {
   bool stopped_ = false;
   void stopWorkers();
 };
-
-// The problem's rank-count check, the same on every rank: throws InputError for more ranks than runs.
-void checkRankCount(const tune::Problem& problem, int ranks);
 
 // A worker's side (rank > 0): load() failed -> report it to rank 0 (why) and return 2; else serve evaluations until
 // rank 0 says stop, return 0. threads: per rank (Session::threadsPerRank).
