@@ -540,6 +540,44 @@ TEST(Tuner, StartsAreIndependentSearchesThatRunAtOnceAndGiveWhatTheyGiveOneAfter
   EXPECT_EQ(twoSum.simulated + twoSum.cached, 16);
 }
 
+// Independent searches stopped in the middle while they run at once (Ctrl-C), then resumed: every call made is
+// stored, and the resumed searches end on the uninterrupted ones' calls and best.
+TEST(Tuner, StartsStoppedWhileRunningAtOnceResumeToTheUninterruptedStudy) {
+  auto problem = [] {
+    Problem p = esProblem(14, true);
+    p.optimizer.starts = 2;
+    return p;
+  };
+  TuneOptions o;
+  o.threads = 2;
+  o.studyPath = freshDir("starts_whole") + "/study.sqlite";
+  const StageResult whole = tune(problem(), o).stages.at(0);
+  std::atomic<bool> cancel{false};
+  o.cancel = &cancel;
+  o.onProgress = [&](const Progress& p) {
+    if (p.calls >= 6) cancel.store(true);
+  };
+  o.studyPath = freshDir("starts_stopped") + "/study.sqlite";
+  const TuneSummary stopped = tune(problem(), o);
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_LT(stopped.calls, 14);
+  {
+    SQLite::Database db(o.studyPath, SQLite::OPEN_READONLY);
+    EXPECT_EQ(db.execAndGet("SELECT count(*) FROM evaluations").getInt(), stopped.simulated);
+  }
+  cancel.store(false);
+  o.onProgress = nullptr;
+  o.resume = true;
+  const StageResult resumed = tune(problem(), o).stages.at(0);
+  ASSERT_EQ(resumed.log.size(), whole.log.size());
+  for (size_t i = 0; i < whole.log.size(); ++i) {
+    EXPECT_EQ(resumed.log[i].start, whole.log[i].start) << "call " << i + 1;
+    EXPECT_EQ(resumed.log[i].values, whole.log[i].values) << "call " << i + 1;
+    EXPECT_EQ(resumed.log[i].objective, whole.log[i].objective) << "call " << i + 1;
+  }
+  EXPECT_EQ(resumed.best.values, whole.best.values);
+}
+
 // A store written before racing (no cut column) opens, gains the column, and its evaluations read as whole.
 TEST(StudyStore, AStoreWithoutTheCutColumnOpensAndItsEvaluationsAreWhole) {
   const std::string path = freshDir("old_schema") + "/study.sqlite";
