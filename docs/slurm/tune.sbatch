@@ -3,6 +3,7 @@
 # checkout (every node must see the same checkout, binary, problem and parameter files):
 #   sbatch docs/slurm/tune.sbatch                                   # problems/farm-64.yaml, 64 ranks
 #   PROBLEM=problems/trot-3.6.yaml OUT=outputs/trot-3.6 sbatch --ntasks=16 docs/slurm/tune.sbatch
+#   STARTS=4 PROBLEM=problems/trot-3.6.yaml sbatch --ntasks=56 docs/slurm/tune.sbatch   # 4 searches, 14 ranks each
 # Resubmitting the same job continues the study (--resume when the store exists), on any number of ranks, so a
 # chain of shorter jobs (sbatch --dependency=afterany:JOBID ...) is as good as one long one.
 #SBATCH --job-name=gaittune-tune
@@ -25,11 +26,15 @@ export OMPI_MCA_odls_base_sigkill_timeout=60
 
 resume=()
 [[ -f "$OUT/study.sqlite" ]] && resume=(--resume)
+# STARTS: independent searches per stage (tune --starts), each on a group of SLURM_NTASKS / STARTS ranks; a resumed
+# study keeps its own (the same STARTS may be given again).
+starts=()
+[[ -n "${STARTS:-}" ]] && starts=(--starts "$STARTS")
 # One rank per task, --cpus-per-task threads each. Rank 0 alone opens the study store in $OUT: put it on a file
 # system with working flock(2) and SQLite locking (a node-local or a cluster file system, not plain NFS).
 # --bind-to none: each rank's threads may use all of its cpus (Open MPI would otherwise bind a rank to one core).
 mpirun --bind-to none -np "$SLURM_NTASKS" "$GAITTUNE" tune "$PROBLEM" --out "$OUT" \
-  --threads "${SLURM_CPUS_PER_TASK:-1}" --quiet "${resume[@]}" &
+  --threads "${SLURM_CPUS_PER_TASK:-1}" --quiet "${resume[@]}" "${starts[@]}" &
 pid=$!
 # The clean stop is SIGTERM to rank 0 alone (it runs on this, the allocation's first node, and its pid is in the
 # study's lock file): it cancels the evaluation on every rank, writes its outputs, releases the workers and exits
