@@ -4,7 +4,8 @@
 #     evaluations (objective, score, terms, every run's score and terms, bit for bit), convergence.csv and best.yaml
 #     must be identical;
 #     the same with the limit-cycle score in the objective, on 3 ranks;
-#     the same problem as two independent searches (optimizer.starts: 2) on groups of ranks, on 2 and 3 ranks;
+#     the same problem as two independent searches (optimizer.starts: 2) on groups of ranks, on 2, 3 and 4 ranks,
+#     the ranks of the search that ends first joining the other;
 #  2. mpirun -np 3 with one worker rank killed (kill -9) mid-search: the job must stop, rank 0 gracefully (its
 #     outputs written, the resume command printed), the study store intact (integrity_check) with the evaluations
 #     finished before the kill; resumed on 2 ranks it must end with the same store, best.yaml and calls as the
@@ -126,7 +127,10 @@ echo "mpi_identity: limit cycle on 3 ranks: $(count "$work/cnp3/study.sqlite") e
 # 1c. Two independent searches (optimizer.starts: 2) on groups of ranks: on 2 ranks one rank each (rank 0 simulates
 # the first search's runs while rank 1 simulates the second's), on 3 ranks {0} and {1, 2}, on 4 (more ranks than an
 # evaluation has runs: groups of 2); against one process on one thread, where they run one after the other.
-sed -e "s|  seed: 3|  seed: 3\n  starts: 2|" "$work/p.yaml" >"$work/starts.yaml"
+# 11 evaluations: 6 and 5 calls, so the searches end apart, and the first to end gives its ranks to the other
+# (checked below).
+sed -e "s|  seed: 3|  seed: 3\n  starts: 2|" -e "s|max_evaluations: $evals|max_evaluations: 11|" "$work/p.yaml" \
+  >"$work/starts.yaml"
 grep -q "starts: 2" "$work/starts.yaml" || { echo "mpi_identity: no starts in the two-search problem"; exit 1; }
 "$bin" tune "$work/starts.yaml" --out "$work/sref" --quiet --threads 1 >/dev/null 2>"$work/sref.log" ||
   { echo "mpi_identity: the single-process two-search run failed:"; cat "$work/sref.log"; exit 1; }
@@ -141,6 +145,8 @@ for np in 2 3 4; do
     2>"$work/snp$np.log" || { echo "mpi_identity: two searches on $np ranks failed:"; cat "$work/snp$np.log"; exit 1; }
   grep -q "2 independent searches, 2 at a time on 2 groups of ranks" "$work/snp$np.log" ||
     { echo "mpi_identity: -np $np did not run the searches on 2 groups:"; cat "$work/snp$np.log"; fail=1; }
+  grep -q "1 time(s) the ranks of a finished search joined a search still running" "$work/snp$np.log" ||
+    { echo "mpi_identity: -np $np: the finished search's ranks did not join the other:"; cat "$work/snp$np.log"; fail=1; }
   by_point "$work/snp$np/study.sqlite" >"$work/snp$np.evals"
   same "the stored evaluations of two searches (-np $np)" "$work/sref.evals" "$work/snp$np.evals"
   stages "$work/snp$np/best.yaml" >"$work/snp$np.best"

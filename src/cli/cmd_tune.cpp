@@ -256,6 +256,11 @@ int runTune(const Options& o, const mpi::Session* session) {
             << " parameters, " << problem.stageCount() << " stage(s)) -> " << out << (o.resume ? " (resume)" : "")
             << "\n";
   const tune::TuneSummary sum = tune::tune(problem, to);
+#if GAITTUNE_HAVE_MPI
+  if (farm && farm->ranksHandedOver() > 0)
+    std::cerr << "tune: " << farm->ranksHandedOver()
+              << " time(s) the ranks of a finished search joined a search still running\n";
+#endif
   if (tty && !o.quiet) std::fprintf(stderr, "\n");
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);

@@ -407,10 +407,13 @@ struct Farm::State {
   int mostRuns = 0;   // runs per evaluation (the largest stage's): the rank-count check of useGroups
   CycleShare cycles;  // rank 0's share of the cycle scores: group 0's evaluations (the group with rank 0)
   struct Group {
-    std::vector<int> members;           // ranks; group 0 begins with rank 0
+    std::vector<int> members;           // ranks (group 0 begins with rank 0); read at each evaluation's start
     double runCost = 1, cycleCost = 1;  // seconds, measured on its previous evaluation (a first guess before)
+    bool done = false;                  // its search has ended (searchDone): its ranks went to another group
   };
+  std::mutex groupsMutex;  // members and done: searchDone and the start of runAll come from the searches' threads
   std::vector<Group> groups;
+  int handedOver = 0;
   std::atomic<std::uint64_t> sequence{0};
   State(int rank, int ranks) : cycles(rank) {
     groups.resize(1);
@@ -457,10 +460,37 @@ int Farm::useGroups(int wanted) {
   const int g = s_.serialized() ? std::clamp(wanted, 1, ranks) : 1;
   // More ranks than a group can use would idle: refused (the command line asks before anything is written).
   checkRankCount(state_->problemFile, state_->mostRuns, ranks, g);
+  std::lock_guard<std::mutex> lock(state_->groupsMutex);
   state_->groups.assign(g, {});
   for (int k = 0; k < g; ++k)
     for (int r = k * ranks / g; r < (k + 1) * ranks / g; ++r) state_->groups[k].members.push_back(r);
   return g;
+}
+
+void Farm::searchDone(int group) {
+  State& st = *state_;
+  std::lock_guard<std::mutex> lock(st.groupsMutex);
+  st.groups.at(group).done = true;
+  int target = -1;
+  for (int k = 0; k < static_cast<int>(st.groups.size()); ++k)
+    if (!st.groups[k].done && (target < 0 || st.groups[k].members.size() < st.groups[target].members.size()))
+      target = k;
+  if (target < 0) return;
+  std::vector<int>& from = st.groups[group].members;
+  std::vector<int>& to = st.groups[target].members;
+  // At most one rank per run: more would idle in every evaluation.
+  bool moved = false;
+  while (!from.empty() && static_cast<int>(to.size()) < st.mostRuns) {
+    to.push_back(from.front());
+    from.erase(from.begin());
+    moved = true;
+  }
+  st.handedOver += moved;
+}
+
+int Farm::ranksHandedOver() const {
+  std::lock_guard<std::mutex> lock(state_->groupsMutex);
+  return state_->handedOver;
 }
 
 void Farm::stopWorkers() {
@@ -475,10 +505,15 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
                   std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) {
   State& st = *state_;
   State::Group& gr = st.groups.at(group);
-  const std::vector<int>& members = gr.members;
+  std::vector<int> members;
+  {
+    std::lock_guard<std::mutex> lock(st.groupsMutex);
+    members = gr.members;  // a finished group's ranks join from an evaluation's start only
+  }
   const int ranks = static_cast<int>(members.size());
-  // Rank 0 simulates and shares cycle scores for group 0 only: its other groups are evaluated by their ranks alone.
-  const bool withRoot = members.front() == 0;
+  // Rank 0 simulates and shares cycle scores only in the group that holds it (group 0, or the one group 0's ranks
+  // went to once its search ended): the other groups are evaluated by their ranks alone.
+  const bool withRoot = std::find(members.begin(), members.end(), 0) != members.end();
   const int n = static_cast<int>(ev.runs().size());
   Command c;
   c.seq = static_cast<double>(st.sequence.fetch_add(1) + 1);

@@ -557,6 +557,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       }
     };
 
+    if (options.farm && stage > 0) options.farm->useGroups(starts);  // the groups as they were (searchDone)
     if (concurrent == 1) {
       for (Search& s : searches) runSearch(s, 0);
     } else {
@@ -574,6 +575,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
               halt.store(true);
             }
           }
+          if (options.farm) options.farm->searchDone(t);  // its ranks may help the searches still running
         });
       for (std::thread& t : pool) t.join();
       for (const std::exception_ptr& e : failed)

@@ -8,7 +8,8 @@
 //
 // A problem with independent searches (optimizer.starts) splits the ranks into groups (useGroups: contiguous
 // blocks, group 0 with rank 0), one search per group at a time: rank 0 drives every search from a thread of its own,
-// sends each evaluation to its group's ranks only, and alone writes the store. Each search is the same, call for
+// sends each evaluation to its group's ranks only, and alone writes the store. A group whose search has ended gives
+// its ranks to one still running, from that one's next evaluation on. Each search is the same, call for
 // call, as on one process, so the study is too (but for the order of the store's ids).
 //
 // A stop (Ctrl-C, SIGTERM: mpirun forwards it, and kills the other ranks when one dies) cancels the evaluation in
@@ -64,6 +65,10 @@ class Farm : public tune::RunFarm {
   void runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
               std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) override;
   int useGroups(int wanted) override;
+  // The finished group's ranks join the running group with the fewest (up to one rank per run).
+  void searchDone(int group) override;
+  // How many times a finished search's ranks joined another (for the job's last line).
+  int ranksHandedOver() const;
   // The cycle-score hook rank 0's evaluators must use (TuneOptions::cycle): each speed's score is computed once,
   // by one rank, and shared (the workers' evaluators use the same kind of hook).
   tune::CycleHook cycleHook();

@@ -22,12 +22,16 @@ class RunFarm {
   virtual void runAll(const Evaluator& ev, const std::vector<double>& values, std::vector<RunResult>& results,
                       std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) = 0;
   // Independent searches (optimizer.starts): splits the farm into at most `wanted` groups that evaluate at once,
-  // one search each, and returns how many it made (1: one group, the whole farm). Called once, before any runAll;
-  // runAll's group is then in [0, that count), and calls for different groups may come from different threads.
+  // one search each, and returns how many it made (1: one group, the whole farm). Called before each stage's
+  // searches (the same answer each time); runAll's group is then in [0, that count), and calls for different groups
+  // may come from different threads.
   virtual int useGroups(int wanted) {
     (void)wanted;
     return 1;
   }
+  // Group `group` has no search left in this stage: its workers may join a group whose search still runs (where
+  // runs go never changes a value).
+  virtual void searchDone(int group) { (void)group; }
 };
 
 }  // namespace gaittune::tune
