@@ -395,7 +395,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
           if (c.start != k) continue;
           ++calls;
           if (!first) first = &c;
-          if (!best || (c.feasible != best->feasible ? c.feasible : c.objective < best->objective)) best = &c;
+          if (!best || better(c, *best)) best = &c;
         }
         m << "| " << k + 1 << " | " << calls << " | " << (first ? sig(first->objective) : "-") << " | "
           << (best ? sig(best->objective) : "-") << " | " << (best ? (best->feasible ? "yes" : "no") : "-") << " | "

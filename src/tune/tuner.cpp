@@ -195,6 +195,11 @@ bool better(const Evaluation& a, const Evaluation& b) {
   return a.objective < b.objective;
 }
 
+bool better(const CallRecord& a, const CallRecord& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  return a.objective < b.objective;
+}
+
 std::string problemHash(const Problem& p) {
   std::string t = p.text;
   if (!p.baseParamsFile.empty()) t += "\n--- base_params ---\n" + io::readFile(p.baseParamsFile);
@@ -603,15 +608,12 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       for (CallRecord& c : r.log) st.log.push_back(std::move(c));
       for (std::string& a : r.algorithmResults) st.algorithmResults.push_back(std::move(a));
     }
-    Evaluation running;
+    const CallRecord* running = nullptr;
     for (size_t i = 0; i < st.log.size(); ++i) {
       CallRecord& c = st.log[i];
       c.call = static_cast<int>(i) + 1;
-      Evaluation e;
-      e.objective = c.objective;
-      e.feasible = c.feasible;
-      if (i == 0 || better(e, running)) running = e;
-      c.bestSoFar = running.objective;
+      if (!running || better(c, *running)) running = &c;
+      c.bestSoFar = running->objective;
     }
     sum.stages.push_back(std::move(st));
     if (halted) break;

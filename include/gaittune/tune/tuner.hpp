@@ -92,5 +92,6 @@ std::string problemHash(const Problem& problem);
 
 // Whether a is better than b: feasible first, then the lower objective.
 bool better(const Evaluation& a, const Evaluation& b);
+bool better(const CallRecord& a, const CallRecord& b);  // the same rule on two logged calls
 
 }  // namespace gaittune::tune
