@@ -74,7 +74,7 @@ struct Search {
 // The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread (an evaluator of one
 // thread: its runs and its cycle score's Jacobian stay on it), taken in the order the search passed them. A call's
 // evaluation depends on its values and cutoff only, so the one the search later asks for is the one it would have
-// computed itself. Only the tuner's thread touches the study store; the workers only evaluate.
+// computed itself. Only the search's own thread touches the study store; the workers only evaluate.
 class Lookahead {
  public:
   Lookahead(const Evaluator& ev, int workers) : ev_(ev) {
@@ -190,15 +190,17 @@ class Lookahead {
 
 }  // namespace
 
-bool better(const Evaluation& a, const Evaluation& b) {
+namespace {
+// The one rule of both better()s: feasible first, then the lower objective.
+template <class T>
+bool feasibleThenLower(const T& a, const T& b) {
   if (a.feasible != b.feasible) return a.feasible;
   return a.objective < b.objective;
 }
+}  // namespace
 
-bool better(const CallRecord& a, const CallRecord& b) {
-  if (a.feasible != b.feasible) return a.feasible;
-  return a.objective < b.objective;
-}
+bool better(const Evaluation& a, const Evaluation& b) { return feasibleThenLower(a, b); }
+bool better(const CallRecord& a, const CallRecord& b) { return feasibleThenLower(a, b); }
 
 std::string problemHash(const Problem& p) {
   std::string t = p.text;
