@@ -47,7 +47,8 @@ struct Options {
   bool resume = false, fresh = false, quiet = false;
   int threads = 0;
   bool threadsGiven = false;
-  std::string budget, seed, starts;  // --budget / --seed / --starts as typed: checked here so errors name the option
+  // --budget / --seed / --starts / --start-spread as typed: checked here so errors name the option
+  std::string budget, seed, starts, startSpread;
 };
 
 // A whole number in [lo, hi] typed for option, else InputError naming it (exit 2).
@@ -61,6 +62,20 @@ long long wholeNumber(const std::string& text, const std::string& option, long l
     used = 0;
   }
   if (text.empty() || used != text.size() || v < lo || v > hi)
+    throw InputError("", option, what + " (got '" + text + "')");
+  return v;
+}
+
+// A finite number in [lo, hi] typed for option, else InputError naming it (exit 2).
+double realNumber(const std::string& text, const std::string& option, double lo, double hi, const std::string& what) {
+  size_t used = 0;
+  double v = NAN;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !(v >= lo && v <= hi))
     throw InputError("", option, what + " (got '" + text + "')");
   return v;
 }
@@ -142,6 +157,10 @@ int runTune(const Options& o, const mpi::Session* session) {
   const int starts = startsGiven ? static_cast<int>(wholeNumber(o.starts, "--starts", 1, 1000,
                                                                 "a number of independent searches in [1, 1000]"))
                                  : 0;
+  const bool spreadGiven = !o.startSpread.empty();
+  const double spread = spreadGiven ? realNumber(o.startSpread, "--start-spread", 1e-3, 1,
+                                                 "a half-width around the start in the unit box, in [0.001, 1]")
+                                    : 0.0;
   // Outputs belong where the user works, not in the installation or the source tree.
   const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
@@ -178,12 +197,21 @@ int runTune(const Options& o, const mpi::Session* session) {
                 " independent searches on --resume (other searches are another study: --fresh starts one)");
       problem.optimizer.starts = std::stoi(it->second);
     }
+    // A store from before start_spread was recorded has none: the problem's own is the study's.
+    if (const auto it = meta.find("start_spread"); it != meta.end() && !it->second.empty()) {
+      if (spreadGiven && spread != std::stod(it->second))
+        throw InputError(store, "--start-spread",
+                         "the study's own start spread " + it->second +
+                             " on --resume (other first points are another study: --fresh starts one)");
+      problem.optimizer.startSpread = std::stod(it->second);
+    }
     if (const auto it = meta.find("max_evaluations"); it != meta.end() && !it->second.empty() && !budgetGiven)
       problem.optimizer.maxEvaluations = std::stoi(it->second);
   }
   if (budgetGiven) problem.optimizer.maxEvaluations = budget;
   if (seedGiven) problem.optimizer.seed = seed;
   if (startsGiven) problem.optimizer.starts = starts;
+  if (spreadGiven) problem.optimizer.startSpread = spread;
   if (problem.optimizer.starts > problem.optimizer.maxEvaluations)
     throw InputError(budgetGiven ? "" : problem.file, budgetGiven ? "--budget" : "--starts",
                      "at least as many evaluations per stage (" + std::to_string(problem.optimizer.maxEvaluations) +
@@ -334,6 +362,9 @@ const Registrar reg(
       app.add_option("--seed", o->seed, "optimizer seed, instead of optimizer.seed (a resumed study keeps its own)");
       app.add_option("--starts", o->starts,
                      "independent searches per stage, instead of optimizer.starts (a resumed study keeps its own)");
+      app.add_option("--start-spread", o->startSpread,
+                     "half-width of the box the other searches' first points are drawn from, instead of "
+                     "optimizer.start_spread (a resumed study keeps its own)");
       return [o, th]() {
         o->threadsGiven = th->count() > 0;
         return run(*o);

@@ -71,10 +71,13 @@ struct Search {
   std::string error, storeError;
 };
 
-// The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread (an evaluator of one
-// thread: its runs and its cycle score's Jacobian stay on it), taken in the order the search passed them. A call's
-// evaluation depends on its values and cutoff only, so the one the search later asks for is the one it would have
-// computed itself. Only the search's own thread touches the study store; the workers only evaluate.
+// The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread, taken in the order the
+// search passed them. Each call's runs and its cycle score's Jacobian are tasks of an arena as wide as the search's
+// threads (TBB's workers join whichever call has tasks), so when a call is done and the next wait for the search
+// to pass them, the cores go to the call still running: usually an accepted one, which runs every run where the
+// rejected ones are cut. A call's evaluation depends on its values and cutoff only, so the one the search later asks
+// for is the one it would have computed itself. Only the search's own thread touches the study store; the workers only
+// evaluate.
 class Lookahead {
  public:
   Lookahead(const Evaluator& ev, int workers) : ev_(ev) {
@@ -251,6 +254,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
                                        {"code_hash", options.codeHash},
                                        {"seed", std::to_string(problem.optimizer.seed)},
                                        {"starts", std::to_string(problem.optimizer.starts)},
+                                       {"start_spread", io::shortest(problem.optimizer.startSpread)},
                                        {"max_evaluations", std::to_string(problem.optimizer.maxEvaluations)}});
   // A resumed search keeps its seed (the command line reads it from the store); the budget may grow.
   if (const std::string was = store.meta("seed");
@@ -263,6 +267,12 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     throw InputError(options.studyPath, "starts",
                      "the study's own " + (was.empty() ? std::string("1") : was) + " independent searches (got " +
                          std::to_string(problem.optimizer.starts) + ")");
+  // The other searches' first points depend on the spread; a store from before it was recorded has none.
+  if (const std::string was = store.meta("start_spread");
+      options.resume && !was.empty() && std::stod(was) != problem.optimizer.startSpread)
+    throw InputError(
+        options.studyPath, "start_spread",
+        "the study's own start spread " + was + " (got " + io::shortest(problem.optimizer.startSpread) + ")");
   store.setMeta("max_evaluations", std::to_string(problem.optimizer.maxEvaluations));
   std::vector<std::string> names;
   for (const auto& t : problem.params) names.push_back(t.name);
@@ -476,7 +486,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
           std::string result = "MAXEVAL_REACHED";
           EsLookahead look;
           if (options.esLookahead && !options.farm && ev.threads() > 1) {
-            aheadEv = std::make_unique<Evaluator>(problem, stage, 1, options.cycle);
+            // As wide as the search: an accepted call's runs, on one thread, were 19 s of the default search's 92.
+            aheadEv = std::make_unique<Evaluator>(problem, stage, ev.threads(), options.cycle);
             ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
             // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
             // the calls an accepted one discards.

@@ -376,10 +376,21 @@ TEST(TuneCli, StartsFromTheCommandLineAreKeptByTheStudyAndCheckedBeforeAnythingI
   EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --starts 0 --out " + d + "/out > " + d + "/log 2>&1"), 2);
   log = readText(d + "/log");
   EXPECT_NE(log.find("--starts: a number of independent searches in [1, 1000] (got '0')"), std::string::npos) << log;
+  for (const char* bad : {"nan", "0", "1.5", "0.3x"}) {
+    EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --start-spread " + bad + " --out " + d + "/out > " + d + "/log 2>&1"),
+              2)
+        << bad;
+    log = readText(d + "/log");
+    EXPECT_NE(log.find("--start-spread: a half-width around the start in the unit box, in [0.001, 1] (got '" +
+                       std::string(bad) + "')"),
+              std::string::npos)
+        << log;
+  }
   EXPECT_FALSE(std::filesystem::exists(d + "/out")) << "nothing created";
 
-  ASSERT_EQ(run(kBin + " tune " + d + "/p.yaml --starts 2 --budget 4 --threads 2 --quiet --out " + d + "/out > " + d +
-                "/log 2>&1"),
+  // The second search's first point is drawn within --start-spread: the study keeps it for --resume.
+  ASSERT_EQ(run(kBin + " tune " + d + "/p.yaml --starts 2 --start-spread 0.5 --budget 4 --threads 2 --quiet --out " +
+                d + "/out > " + d + "/log 2>&1"),
             0)
       << readText(d + "/log");
   const std::string csv = readText(d + "/out/convergence.csv");
@@ -397,7 +408,13 @@ TEST(TuneCli, StartsFromTheCommandLineAreKeptByTheStudyAndCheckedBeforeAnythingI
   log = readText(d + "/log");
   EXPECT_NE(log.find("--starts: the study's own 2 independent searches on --resume"), std::string::npos) << log;
   EXPECT_EQ(readText(d + "/out/study.sqlite"), studyBytes) << "untouched";
-  // Resumed without --starts: the study's 2 searches, every call answered by the store.
+  EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --resume --start-spread 0.25 --out " + d + "/out > " + d + "/log 2>&1"),
+            2);
+  log = readText(d + "/log");
+  EXPECT_NE(log.find("--start-spread: the study's own start spread 0.5 on --resume"), std::string::npos) << log;
+  EXPECT_EQ(readText(d + "/out/study.sqlite"), studyBytes) << "untouched";
+  // Resumed without --starts or --start-spread: the study's 2 searches from the same first points (the problem's
+  // own spread of 0.25 would draw the second elsewhere), every call answered by the store.
   ASSERT_EQ(run(kBin + " tune " + d + "/p.yaml --resume --threads 1 --out " + d + "/out > " + d + "/log 2>&1"), 0)
       << readText(d + "/log");
   EXPECT_NE(readText(d + "/log").find("4 calls (0 simulated, 4 from the store)"), std::string::npos)
