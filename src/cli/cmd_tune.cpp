@@ -284,6 +284,9 @@ int runTune(const Options& o, const mpi::Session* session) {
             << " parameters, " << problem.stageCount() << " stage(s)) -> " << out << (o.resume ? " (resume)" : "")
             << "\n";
   const tune::TuneSummary sum = tune::tune(problem, to);
+  if (sum.threadHandOvers > 0)
+    std::cerr << "tune: " << sum.threadHandOvers
+              << " time(s) the threads of a finished search joined a search still running\n";
 #if GAITTUNE_HAVE_MPI
   if (farm && farm->ranksHandedOver() > 0)
     std::cerr << "tune: " << farm->ranksHandedOver()

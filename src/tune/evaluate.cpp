@@ -343,8 +343,9 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
   // arena and helps with the columns of a limit-cycle score's Jacobian still running on another (mapJacobianSteps
   // runs them on the current arena), so the score no longer bounds an evaluation's wall time by itself.
   // One thread: an arena of one, so that the Jacobian too stays on the caller's thread (--threads 1).
-  const int nt = std::min(threads_, tasks);
-  tbb::task_arena arena(std::max(1, threads_));
+  const int threads = this->threads();  // once: setThreads may change it meanwhile
+  const int nt = std::min(threads, tasks);
+  tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
     tbb::task_group pool;
     for (int t = 1; t < nt; ++t) pool.run(worker);
@@ -397,7 +398,7 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   std::vector<int> groups;
   // Racing puts the cycle scores first on any thread count: they open its fixed order, and a cycle score that
   // breaks max_multiplier decides the evaluation before any run.
-  if (cycle_ && ((threads_ > 1 && n > 1) || racing)) groups = cycleGroups();
+  if (cycle_ && ((threads() > 1 && n > 1) || racing)) groups = cycleGroups();
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   std::unique_ptr<Race> race;

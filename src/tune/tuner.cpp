@@ -69,6 +69,11 @@ struct Search {
   Stop stop = Stop::None;
   StageResult r;
   std::string error, storeError;
+  // Searches at once on threads: its share of the threads (0 when not running) and its evaluators while it runs,
+  // which a finished search's threads widen (guarded by the stage's share lock).
+  int threads = 0;
+  Evaluator* ev = nullptr;
+  Evaluator* ahead = nullptr;
 };
 
 // The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread, taken in the order the
@@ -288,7 +293,9 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int concurrent =
       options.farm ? std::clamp(options.farm->useGroups(starts), 1, starts) : std::min(starts, threads);
-  const int searchThreads = concurrent == 1 || options.farm ? options.threads : std::max(1, threads / concurrent);
+  // On threads, pool thread t brings threads / concurrent of them, the first ones the remainder.
+  const bool sharing = concurrent > 1 && !options.farm;
+  auto shareOf = [&](int t) { return threads / concurrent + (t < threads % concurrent ? 1 : 0); };
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
     StageResult st;
     st.stage = stage;
@@ -326,12 +333,47 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     int stageCalls = 0;
     Evaluation stageBest;
     bool stageHasBest = false;
+    // The searches' threads (sharing): a pool thread with no search left to start gives its threads, and any it was
+    // given, to the running searches with the fewest, one at a time, from their next evaluation on.
+    std::mutex shareMutex;
+    int nextSearch = 0;
+    auto giveThreads = [&](int spare) {  // under shareMutex
+      bool given = false;
+      for (; spare > 0; --spare) {
+        Search* to = nullptr;
+        for (Search& o : searches)
+          if (o.threads > 0 && (!to || o.threads < to->threads)) to = &o;
+        if (!to) break;
+        ++to->threads;
+        if (to->ev) to->ev->setThreads(to->threads);
+        if (to->ahead) to->ahead->setThreads(to->threads);
+        given = true;
+      }
+      if (given) ++sum.threadHandOvers;
+    };
+    // Pool thread (share `mine`) ends search `done` (-1: none yet) and takes the next one (-1: none left), in one
+    // step, so that a search still to start or still running always holds the threads it will be given.
+    auto takeNext = [&](int done, int mine) {
+      std::lock_guard<std::mutex> lock(shareMutex);
+      int spare = 0;
+      if (done >= 0) {
+        spare = searches[done].threads - mine;  // the threads it was given
+        searches[done].threads = 0;
+      }
+      const int k = nextSearch < starts ? nextSearch++ : -1;
+      if (k >= 0)
+        searches[k].threads = mine;
+      else
+        spare += mine;
+      if (spare > 0) giveThreads(spare);
+      return k;
+    };
 
     // group: the farm's group of ranks this search's runs go to (one per search running at once).
     auto runSearch = [&](Search& s, int group) {
       StageResult& r = s.r;
       Stop& stop = s.stop;
-      Evaluator ev(problem, stage, searchThreads, options.cycle);
+      Evaluator ev(problem, stage, sharing ? 1 : options.threads, options.cycle);
       ev.useFarm(options.farm, group);
       const std::vector<Scenario>& scen = ev.scenarios();
       const std::string label = starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
@@ -344,6 +386,25 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       // The ES's look-ahead (set while the ES runs with 2 or more threads): f takes a passed call's evaluation.
       std::unique_ptr<Evaluator> aheadEv;
       std::unique_ptr<Lookahead> ahead;
+      // Shared: the search's threads as they are now, and later widenings, reach its evaluators until they end
+      // (declared after them: cleared first).
+      struct Unshare {
+        std::mutex& m;
+        Search& s;
+        Unshare(std::mutex& mutex, Search& search) : m(mutex), s(search) {}
+        Unshare(const Unshare&) = delete;
+        ~Unshare() {
+          std::lock_guard<std::mutex> lock(m);
+          s.ev = s.ahead = nullptr;
+        }
+      };
+      std::optional<Unshare> unshare;
+      if (sharing) {
+        std::lock_guard<std::mutex> lock(shareMutex);
+        s.ev = &ev;
+        ev.setThreads(s.threads);
+        unshare.emplace(shareMutex, s);
+      }
       // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
       auto f = [&](const std::vector<double>& u, double cutoff) -> double {
         if (options.cancel && options.cancel->load()) stopAll(Stop::Interrupted);
@@ -488,6 +549,11 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
           if (options.esLookahead && !options.farm && ev.threads() > 1) {
             // As wide as the search: an accepted call's runs, on one thread, were 19 s of the default search's 92.
             aheadEv = std::make_unique<Evaluator>(problem, stage, ev.threads(), options.cycle);
+            if (sharing) {
+              std::lock_guard<std::mutex> lock(shareMutex);
+              aheadEv->setThreads(ev.threads());
+              s.ahead = aheadEv.get();
+            }
             ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
             // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
             // the calls an accepted one discards.
@@ -516,6 +582,10 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
             if (stop == Stop::Budget) stop = Stop::None;
           }
           ahead.reset();  // stops and joins the look-ahead's calls beyond the end
+          if (sharing) {
+            std::lock_guard<std::mutex> lock(shareMutex);
+            s.ahead = nullptr;
+          }
           aheadEv.reset();
           r.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(r.calls - before) + " calls)");
           continue;
@@ -581,11 +651,11 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     } else {
       // An exception that is not a stop (NLopt refusing the problem) ends every search and is rethrown here.
       std::vector<std::exception_ptr> failed(starts);
-      std::atomic<int> next{0};
       std::vector<std::thread> pool;
       for (int t = 0; t < concurrent; ++t)
         pool.emplace_back([&, t] {
-          for (int k; (k = next.fetch_add(1)) < starts;) {
+          const int mine = sharing ? shareOf(t) : 0;
+          for (int k = takeNext(-1, mine); k >= 0; k = takeNext(k, mine)) {
             try {
               runSearch(searches[k], t);
             } catch (...) {

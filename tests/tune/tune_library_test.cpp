@@ -499,6 +499,10 @@ TEST(Tuner, StartsAreIndependentSearchesThatRunAtOnceAndGiveWhatTheyGiveOneAfter
   }
   EXPECT_EQ(two.best.values, one.best.values);
   EXPECT_EQ(two.bestCall, one.bestCall);
+  // 3 searches on 2 threads: whichever thread first finds no search left to start gives its thread to the one
+  // still running (which then evaluates on both); the other, last to end, has no one to give to.
+  EXPECT_EQ(twoSum.threadHandOvers, 1);
+  EXPECT_EQ(oneSum.threadHandOvers, 0);
 
   // Calls per search 6, 5, 5, in start order; search 1 is the search without starts on its 6 calls.
   std::map<int, std::vector<const CallRecord*>> byStart;
