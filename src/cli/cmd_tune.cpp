@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include "code_hash.hpp"
 #include "command.hpp"
@@ -51,32 +52,22 @@ struct Options {
   std::string budget, seed, starts, startSpread;
 };
 
-// A whole number in [lo, hi] typed for option, else InputError naming it (exit 2).
-long long wholeNumber(const std::string& text, const std::string& option, long long lo, long long hi,
-                      const std::string& what) {
+// A number in [lo, hi] typed for option (the whole text: a whole number for an integral T), else InputError naming
+// the option (exit 2). NaN is never in range.
+template <class T>
+T numberOption(const std::string& text, const std::string& option, T lo, T hi, const std::string& what) {
   size_t used = 0;
-  long long v = 0;
+  T v{};
+  bool ok = false;
   try {
-    v = std::stoll(text, &used);
+    if constexpr (std::is_integral_v<T>)
+      v = std::stoll(text, &used);
+    else
+      v = std::stod(text, &used);
+    ok = used == text.size() && v >= lo && v <= hi;
   } catch (const std::exception&) {
-    used = 0;
   }
-  if (text.empty() || used != text.size() || v < lo || v > hi)
-    throw InputError("", option, what + " (got '" + text + "')");
-  return v;
-}
-
-// A finite number in [lo, hi] typed for option, else InputError naming it (exit 2).
-double realNumber(const std::string& text, const std::string& option, double lo, double hi, const std::string& what) {
-  size_t used = 0;
-  double v = NAN;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !(v >= lo && v <= hi))
-    throw InputError("", option, what + " (got '" + text + "')");
+  if (!ok) throw InputError("", option, what + " (got '" + text + "')");
   return v;
 }
 
@@ -148,18 +139,21 @@ int runTune(const Options& o, const mpi::Session* session) {
 #endif
   // --budget / --seed override the problem's optimizer (problems/README.md "Command-line overrides").
   const bool budgetGiven = !o.budget.empty(), seedGiven = !o.seed.empty();
-  const int budget = budgetGiven ? static_cast<int>(wholeNumber(o.budget, "--budget", 1, 1000000,
-                                                                "a number of evaluations per stage in [1, 1000000]"))
-                                 : 0;
+  const int budget = budgetGiven
+                         ? static_cast<int>(numberOption<long long>(
+                               o.budget, "--budget", 1, 1000000, "a number of evaluations per stage in [1, 1000000]"))
+                         : 0;
   const std::uint64_t seed =
-      seedGiven ? static_cast<std::uint64_t>(wholeNumber(o.seed, "--seed", 0, 1LL << 62, "a seed in [0, 2^62]")) : 0;
+      seedGiven
+          ? static_cast<std::uint64_t>(numberOption<long long>(o.seed, "--seed", 0, 1LL << 62, "a seed in [0, 2^62]"))
+          : 0;
   const bool startsGiven = !o.starts.empty();
-  const int starts = startsGiven ? static_cast<int>(wholeNumber(o.starts, "--starts", 1, 1000,
-                                                                "a number of independent searches in [1, 1000]"))
+  const int starts = startsGiven ? static_cast<int>(numberOption<long long>(
+                                       o.starts, "--starts", 1, 1000, "a number of independent searches in [1, 1000]"))
                                  : 0;
   const bool spreadGiven = !o.startSpread.empty();
-  const double spread = spreadGiven ? realNumber(o.startSpread, "--start-spread", 1e-3, 1,
-                                                 "a half-width around the start in the unit box, in [0.001, 1]")
+  const double spread = spreadGiven ? numberOption(o.startSpread, "--start-spread", 1e-3, 1.0,
+                                                   "a half-width around the start in the unit box, in [0.001, 1]")
                                     : 0.0;
   // Outputs belong where the user works, not in the installation or the source tree.
   const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;

@@ -69,11 +69,9 @@ struct Search {
   Stop stop = Stop::None;
   StageResult r;
   std::string error, storeError;
-  // Searches at once on threads: its share of the threads (0 when not running) and its evaluators while it runs,
-  // which a finished search's threads widen (guarded by the stage's share lock).
-  int threads = 0;
-  Evaluator* ev = nullptr;
-  Evaluator* ahead = nullptr;
+  // Searches at once on threads: its threads (0 when not running), which its evaluators follow and a finished
+  // search's threads widen (written under the stage's share lock).
+  std::atomic<int> threads{0};
 };
 
 // The ES's look-ahead calls (EsLookahead) evaluated on `workers` threads, one call per thread, taken in the order the
@@ -345,8 +343,6 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
           if (o.threads > 0 && (!to || o.threads < to->threads)) to = &o;
         if (!to) break;
         ++to->threads;
-        if (to->ev) to->ev->setThreads(to->threads);
-        if (to->ahead) to->ahead->setThreads(to->threads);
         given = true;
       }
       if (given) ++sum.threadHandOvers;
@@ -373,7 +369,8 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     auto runSearch = [&](Search& s, int group) {
       StageResult& r = s.r;
       Stop& stop = s.stop;
-      Evaluator ev(problem, stage, sharing ? 1 : options.threads, options.cycle);
+      Evaluator ev(problem, stage, options.threads, options.cycle);
+      if (sharing) ev.followThreads(&s.threads);
       ev.useFarm(options.farm, group);
       const std::vector<Scenario>& scen = ev.scenarios();
       const std::string label = starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
@@ -386,25 +383,6 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       // The ES's look-ahead (set while the ES runs with 2 or more threads): f takes a passed call's evaluation.
       std::unique_ptr<Evaluator> aheadEv;
       std::unique_ptr<Lookahead> ahead;
-      // Shared: the search's threads as they are now, and later widenings, reach its evaluators until they end
-      // (declared after them: cleared first).
-      struct Unshare {
-        std::mutex& m;
-        Search& s;
-        Unshare(std::mutex& mutex, Search& search) : m(mutex), s(search) {}
-        Unshare(const Unshare&) = delete;
-        ~Unshare() {
-          std::lock_guard<std::mutex> lock(m);
-          s.ev = s.ahead = nullptr;
-        }
-      };
-      std::optional<Unshare> unshare;
-      if (sharing) {
-        std::lock_guard<std::mutex> lock(shareMutex);
-        s.ev = &ev;
-        ev.setThreads(s.threads);
-        unshare.emplace(shareMutex, s);
-      }
       // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
       auto f = [&](const std::vector<double>& u, double cutoff) -> double {
         if (options.cancel && options.cancel->load()) stopAll(Stop::Interrupted);
@@ -549,11 +527,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
           if (options.esLookahead && !options.farm && ev.threads() > 1) {
             // As wide as the search: an accepted call's runs, on one thread, were 19 s of the default search's 92.
             aheadEv = std::make_unique<Evaluator>(problem, stage, ev.threads(), options.cycle);
-            if (sharing) {
-              std::lock_guard<std::mutex> lock(shareMutex);
-              aheadEv->setThreads(ev.threads());
-              s.ahead = aheadEv.get();
-            }
+            if (sharing) aheadEv->followThreads(&s.threads);
             ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
             // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
             // the calls an accepted one discards.
@@ -582,10 +556,6 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
             if (stop == Stop::Budget) stop = Stop::None;
           }
           ahead.reset();  // stops and joins the look-ahead's calls beyond the end
-          if (sharing) {
-            std::lock_guard<std::mutex> lock(shareMutex);
-            s.ahead = nullptr;
-          }
           aheadEv.reset();
           r.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(r.calls - before) + " calls)");
           continue;

@@ -87,10 +87,11 @@ class Evaluator {
   const Problem& problem() const { return problem_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
   const std::vector<RunSpec>& runs() const { return runs_; }
-  int threads() const { return threads_.load(std::memory_order_relaxed); }
-  // Widens (or narrows) the threads from the next evaluation on, while another thread may be evaluating: the
-  // threads of a finished independent search join one still running. No value depends on the threads.
-  void setThreads(int threads) { threads_.store(std::max(1, threads), std::memory_order_relaxed); }
+  int threads() const { return width_ ? std::max(1, width_->load(std::memory_order_relaxed)) : threads_; }
+  // From each evaluation on, as many threads as `width` says (null: the constructor's), which another thread may
+  // change meanwhile: the threads of a finished independent search join one still running. No value depends on
+  // the threads. Not owned, must outlive its use.
+  void followThreads(const std::atomic<int>* width) { width_ = width; }
   int stage() const { return stage_; }
   // The runs of evaluate() go to this farm (null: this evaluator's threads); not owned, must outlive its use.
   void useFarm(RunFarm* farm, int group = 0) {
@@ -129,8 +130,8 @@ class Evaluator {
  private:
   struct Robot;
   const Problem& problem_;
-  int stage_;
-  std::atomic<int> threads_;
+  int stage_, threads_;
+  const std::atomic<int>* width_ = nullptr;
   CycleHook cycle_;
   std::vector<Scenario> scenarios_;
   std::vector<RunSpec> runs_;
