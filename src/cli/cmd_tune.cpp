@@ -52,22 +52,42 @@ struct Options {
   std::string budget, seed, starts, startSpread;
 };
 
-// A number in [lo, hi] typed for option (the whole text: a whole number for an integral T), else InputError naming
-// the option (exit 2). NaN is never in range.
+// The whole text as a number in [lo, hi] (a whole number for an integral T); none otherwise. NaN is never in range.
 template <class T>
-T numberOption(const std::string& text, const std::string& option, T lo, T hi, const std::string& what) {
+std::optional<T> parseNumber(const std::string& text, T lo, T hi) {
   size_t used = 0;
   T v{};
-  bool ok = false;
   try {
     if constexpr (std::is_integral_v<T>)
       v = std::stoll(text, &used);
     else
       v = std::stod(text, &used);
-    ok = used == text.size() && v >= lo && v <= hi;
   } catch (const std::exception&) {
+    return std::nullopt;
   }
-  if (!ok) throw InputError("", option, what + " (got '" + text + "')");
+  if (used != text.size() || !(v >= lo && v <= hi)) return std::nullopt;
+  return v;
+}
+
+// A number typed for option, else InputError naming the option and what it takes (exit 2).
+template <class T>
+T numberOption(const std::string& text, const std::string& option, T lo, T hi, const std::string& what) {
+  const std::optional<T> v = parseNumber(text, lo, hi);
+  if (!v) throw InputError("", option, what + " (got '" + text + "')");
+  return *v;
+}
+
+// A number the study recorded under `key`, read as strictly as the option that sets it (a damaged store is named,
+// exit 2); none in a store from before the key was recorded.
+template <class T>
+std::optional<T> studyNumber(const std::map<std::string, std::string>& meta, const std::string& store,
+                             const std::string& key, T lo, T hi, const std::string& what) {
+  const auto it = meta.find(key);
+  if (it == meta.end() || it->second.empty()) return std::nullopt;
+  const std::optional<T> v = parseNumber(it->second, lo, hi);
+  if (!v)
+    throw InputError(store, "study key " + key,
+                     what + ", as gaittune tune records it (got '" + it->second + "'): the store is damaged");
   return v;
 }
 
@@ -174,33 +194,37 @@ int runTune(const Options& o, const mpi::Session* session) {
     // A resumed search is the one that was started: the seed (and, unless --budget raises it, the budget) the
     // study recorded, whatever the problem file says; another seed would be another search. Read before the lock
     // is taken (a refusal writes nothing, not even the lock file's pid).
+    tune::StudyStore::check(store);
     const auto meta = tune::StudyStore::readMeta(store);
-    if (const auto it = meta.find("seed"); it != meta.end() && !it->second.empty()) {
-      const std::uint64_t was = std::stoull(it->second);
-      if (seedGiven && seed != was)
-        throw InputError(
-            store, "--seed",
-            "the study's own seed " + it->second + " on --resume (another seed is another search: --fresh starts one)");
-      problem.optimizer.seed = was;
+    if (const auto was = studyNumber<long long>(meta, store, "seed", 0, 1LL << 62, "a seed in [0, 2^62]")) {
+      if (seedGiven && seed != static_cast<std::uint64_t>(*was))
+        throw InputError(store, "--seed",
+                         "the study's own seed " + std::to_string(*was) +
+                             " on --resume (another seed is another search: --fresh starts one)");
+      problem.optimizer.seed = static_cast<std::uint64_t>(*was);
     }
-    if (const auto it = meta.find("starts"); it != meta.end() && !it->second.empty()) {
-      if (startsGiven && std::to_string(starts) != it->second)
+    if (const auto was =
+            studyNumber<long long>(meta, store, "starts", 1, 1000, "a number of independent searches in [1, 1000]")) {
+      if (startsGiven && starts != *was)
         throw InputError(
             store, "--starts",
-            "the study's own " + it->second +
+            "the study's own " + std::to_string(*was) +
                 " independent searches on --resume (other searches are another study: --fresh starts one)");
-      problem.optimizer.starts = std::stoi(it->second);
+      problem.optimizer.starts = static_cast<int>(*was);
     }
     // A store from before start_spread was recorded has none: the problem's own is the study's.
-    if (const auto it = meta.find("start_spread"); it != meta.end() && !it->second.empty()) {
-      if (spreadGiven && spread != std::stod(it->second))
+    if (const auto was = studyNumber(meta, store, "start_spread", 1e-3, 1.0,
+                                     "a half-width around the start in the unit box, in [0.001, 1]")) {
+      if (spreadGiven && spread != *was)
         throw InputError(store, "--start-spread",
-                         "the study's own start spread " + it->second +
+                         "the study's own start spread " + io::shortest(*was) +
                              " on --resume (other first points are another study: --fresh starts one)");
-      problem.optimizer.startSpread = std::stod(it->second);
+      problem.optimizer.startSpread = *was;
     }
-    if (const auto it = meta.find("max_evaluations"); it != meta.end() && !it->second.empty() && !budgetGiven)
-      problem.optimizer.maxEvaluations = std::stoi(it->second);
+    if (const auto was = studyNumber<long long>(meta, store, "max_evaluations", 1, 1000000,
+                                                "a number of evaluations per stage in [1, 1000000]");
+        was && !budgetGiven)
+      problem.optimizer.maxEvaluations = static_cast<int>(*was);
   }
   if (budgetGiven) problem.optimizer.maxEvaluations = budget;
   if (seedGiven) problem.optimizer.seed = seed;

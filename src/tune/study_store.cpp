@@ -2,6 +2,7 @@
 
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <fcntl.h>
+#include <sqlite3.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -29,6 +30,49 @@ std::vector<double> decodeKey(const std::string& k) {
   }
   return x;
 }
+
+// One row's columns read as gaittune tune writes them. A damaged store (a value edited by hand, a row rewritten by
+// another tool) is named by row and column and refused; before, an objective of 'abc' was read as 0 (a resumed
+// search then took that point for the best) and a broken JSON column ended in the parser's message alone.
+class RowReader {
+ public:
+  RowReader(const std::string& path, std::string row) : path_(path), row_(std::move(row)) {}
+  double number(const SQLite::Column& c) const {
+    if (!c.isInteger() && !c.isFloat()) damaged(c, "a number");
+    return c.getDouble();
+  }
+  long long integer(const SQLite::Column& c) const {
+    if (!c.isInteger()) damaged(c, "a whole number");
+    return c.getInt64();
+  }
+  json object(const SQLite::Column& c) const {
+    if (c.isText()) {
+      json j = json::parse(c.getString(), nullptr, false);
+      if (j.is_object()) return j;
+    }
+    damaged(c, "a JSON object");
+  }
+  // x_key: 16 hex digits per parameter, each the bits of a finite double.
+  std::vector<double> unitKey(const SQLite::Column& c) const {
+    const std::string k = c.isText() ? c.getString() : std::string();
+    const bool hex = k.find_first_not_of("0123456789abcdef") == std::string::npos;
+    if (!c.isText() || k.empty() || k.size() % 16 != 0 || !hex) damaged(c, "16 hex digits per parameter");
+    std::vector<double> x = decodeKey(k);
+    for (double v : x)
+      if (!std::isfinite(v)) damaged(c, "16 hex digits per parameter, each a finite number");
+    return x;
+  }
+  [[noreturn]] void damaged(const SQLite::Column& c, const std::string& expected) const {
+    std::string got = c.isNull() ? std::string("NULL") : c.getString();
+    if (got.size() > 40) got = got.substr(0, 40) + "...";
+    throw InputError(path_, row_ + ", column " + c.getName(),
+                     expected + ", as gaittune tune writes it (got '" + got + "'): the store is damaged");
+  }
+
+ private:
+  const std::string& path_;
+  std::string row_;
+};
 
 json termsJson(const Terms& t) {
   json j = json::object();
@@ -75,6 +119,83 @@ bool hasColumn(SQLite::Database& db, const std::string& table, const std::string
 // holds the store's locks for milliseconds, and the first open after a crash recovers the WAL under an exclusive
 // lock; without a wait either one makes the other fail with "database is locked" (seen with kill -9 and a reader).
 constexpr int kBusyTimeoutMs = 30000;
+
+namespace {
+// A store opened only to be read, leaving its folder as it was. SQLite in WAL mode creates -wal and -shm files
+// even for a read-only connection and a reader cannot remove them; without a -wal file every committed page is in
+// the main file (tune's last connection checkpointed it), so it is opened immutable: no locks, no side files.
+// With a -wal (a tune running, or one killed) it is read the ordinary way, which sees the WAL's commits.
+std::unique_ptr<SQLite::Database> openForReading(const std::string& path) {
+  if (std::filesystem::exists(path + "-wal"))
+    return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READONLY, kBusyTimeoutMs);
+  std::string uri = "file:";
+  for (char c : std::filesystem::absolute(path).string()) {
+    if (c == '%' || c == '?' || c == '#') {
+      char b[4];
+      std::snprintf(b, sizeof b, "%%%02X", static_cast<unsigned char>(c));
+      uri += b;
+    } else {
+      uri += c;
+    }
+  }
+  return std::make_unique<SQLite::Database>(uri + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI);
+}
+
+// Everything stored, for the exact-point lookups of a resumed run; every column checked (RowReader). A store from
+// before racing has no cut column when it is only read: none of its evaluations was cut.
+std::map<std::pair<int, std::string>, Evaluation> loadEvaluations(SQLite::Database& db, const std::string& path) {
+  std::map<std::pair<int, std::string>, Evaluation> cache;
+  const std::string cut = hasColumn(db, "evaluations", "cut") ? "cut" : "0 AS cut";
+  SQLite::Statement q(
+      db, "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s, " + cut + " FROM evaluations");
+  SQLite::Statement qr(
+      db, "SELECT run, scenario_index, seed, score, terms, summary FROM runs WHERE evaluation = ? ORDER BY run");
+  while (q.executeStep()) {
+    const int64_t id = q.getColumn(0).getInt64();
+    const RowReader row(path, "evaluations row " + std::to_string(id));
+    Evaluation e;
+    const int stage = static_cast<int>(row.integer(q.getColumn(1)));
+    e.unit = row.unitKey(q.getColumn(2));
+    const json params = row.object(q.getColumn(3));
+    for (const auto& [name, v] : params.items()) {
+      if (!v.is_number()) row.damaged(q.getColumn(3), "a JSON object of numbers");
+      e.values.push_back(v.get<double>());
+    }
+    if (e.values.size() != e.unit.size()) row.damaged(q.getColumn(3), "one value per parameter of x_key");
+    e.objective = row.number(q.getColumn(4));
+    e.score = row.number(q.getColumn(5));
+    e.feasible = row.integer(q.getColumn(6)) != 0;
+    e.terms = termsFrom(row.object(q.getColumn(7)));
+    e.wallSeconds = row.number(q.getColumn(8));
+    e.cut = row.integer(q.getColumn(9)) != 0;
+    e.cached = true;
+    qr.bind(1, id);
+    while (qr.executeStep()) {
+      const RowReader run(path, "runs row (evaluation " + std::to_string(id) + ", run " +
+                                    std::to_string(qr.getColumn(0).getInt64()) + ")");
+      RunResult r;
+      r.spec.scenario = static_cast<int>(run.integer(qr.getColumn(1)));
+      r.spec.seed = static_cast<std::uint64_t>(run.integer(qr.getColumn(2)));
+      r.score = run.number(qr.getColumn(3));
+      r.terms = termsFrom(run.object(qr.getColumn(4)));
+      r.summaryJson = run.object(qr.getColumn(5));
+      e.runs.push_back(std::move(r));
+    }
+    qr.reset();
+    cache[{stage, q.getColumn(2).getString()}] = std::move(e);
+  }
+  return cache;
+}
+
+// A file SQLite finds damaged, or no database at all, is bad input (exit 2); anything else (a full disk, an I/O
+// error) is not.
+[[noreturn]] void throwStoreError(const std::string& path, const SQLite::Exception& e) {
+  const int code = e.getErrorCode() & 0xff;
+  if (code == SQLITE_CORRUPT || code == SQLITE_NOTADB)
+    throw InputError(path, "study", std::string("a study store written by gaittune tune (") + e.what() + ")");
+  throw std::runtime_error("the study store " + path + ": " + e.what());
+}
+}  // namespace
 
 StudyStore::StudyStore(const std::string& path, const std::map<std::string, std::string>& meta) try : path_(path) {
   const std::filesystem::path p(path);
@@ -129,44 +250,22 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
     ins.exec();
     tr.commit();
   }
-  // Load everything stored, for the exact-point lookups of a resumed run.
-  SQLite::Statement q(
-      *db_, "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s, cut FROM evaluations");
-  SQLite::Statement qr(
-      *db_, "SELECT run, scenario_index, seed, score, terms, summary FROM runs WHERE evaluation = ? ORDER BY run");
-  while (q.executeStep()) {
-    Evaluation e;
-    const int64_t id = q.getColumn(0).getInt64();
-    const int stage = q.getColumn(1).getInt();
-    const std::string k = q.getColumn(2).getString();
-    e.unit = decodeKey(k);
-    const json params = json::parse(q.getColumn(3).getString());
-    for (const auto& [name, v] : params.items()) e.values.push_back(v.get<double>());
-    e.objective = q.getColumn(4).getDouble();
-    e.score = q.getColumn(5).getDouble();
-    e.feasible = q.getColumn(6).getInt() != 0;
-    e.terms = termsFrom(json::parse(q.getColumn(7).getString()));
-    e.wallSeconds = q.getColumn(8).getDouble();
-    e.cut = q.getColumn(9).getInt() != 0;
-    e.cached = true;
-    qr.bind(1, id);
-    while (qr.executeStep()) {
-      RunResult r;
-      r.spec.scenario = qr.getColumn(1).getInt();
-      r.spec.seed = static_cast<std::uint64_t>(qr.getColumn(2).getInt64());
-      r.score = qr.getColumn(3).getDouble();
-      r.terms = termsFrom(json::parse(qr.getColumn(4).getString()));
-      r.summaryJson = json::parse(qr.getColumn(5).getString());
-      e.runs.push_back(std::move(r));
-    }
-    qr.reset();
-    cache_[{stage, k}] = std::move(e);
-  }
+  cache_ = loadEvaluations(*db_, path);
 } catch (const SQLite::Exception& e) {
-  throw std::runtime_error("the study store " + path + ": " + e.what());
+  throwStoreError(path, e);
 }
 
 StudyStore::~StudyStore() = default;
+
+void StudyStore::check(const std::string& path) try {
+  const auto db = openForReading(path);
+  SQLite::Statement q(*db, "SELECT key, value FROM study");
+  while (q.executeStep()) {
+  }
+  loadEvaluations(*db, path);
+} catch (const SQLite::Exception& e) {
+  throwStoreError(path, e);
+}
 
 namespace {
 
@@ -233,28 +332,6 @@ void StudyStore::setMeta(const std::string& k, const std::string& v) {
   ins.exec();
 }
 
-namespace {
-// A store opened only to be read, leaving its folder as it was. SQLite in WAL mode creates -wal and -shm files
-// even for a read-only connection and a reader cannot remove them; without a -wal file every committed page is in
-// the main file (tune's last connection checkpointed it), so it is opened immutable: no locks, no side files.
-// With a -wal (a tune running, or one killed) it is read the ordinary way, which sees the WAL's commits.
-std::unique_ptr<SQLite::Database> openForReading(const std::string& path) {
-  if (std::filesystem::exists(path + "-wal"))
-    return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READONLY, kBusyTimeoutMs);
-  std::string uri = "file:";
-  for (char c : std::filesystem::absolute(path).string()) {
-    if (c == '%' || c == '?' || c == '#') {
-      char b[4];
-      std::snprintf(b, sizeof b, "%%%02X", static_cast<unsigned char>(c));
-      uri += b;
-    } else {
-      uri += c;
-    }
-  }
-  return std::make_unique<SQLite::Database>(uri + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI);
-}
-}  // namespace
-
 std::map<std::string, std::string> StudyStore::readMeta(const std::string& path) {
   std::map<std::string, std::string> m;
   try {
@@ -281,14 +358,15 @@ std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
     while (q.executeStep()) {
       StudyRow r;
       r.id = q.getColumn(0).getInt64();
-      r.stage = q.getColumn(1).getInt();
-      r.speed = q.getColumn(2).isNull() ? NAN : q.getColumn(2).getDouble();
-      r.objective = q.getColumn(3).getDouble();
-      r.score = q.getColumn(4).getDouble();
-      r.feasible = q.getColumn(5).getInt() != 0;
-      r.cut = q.getColumn(8).getInt() != 0;
+      const RowReader row(path, "evaluations row " + std::to_string(r.id));
+      r.stage = static_cast<int>(row.integer(q.getColumn(1)));
+      r.speed = q.getColumn(2).isNull() ? NAN : row.number(q.getColumn(2));
+      r.objective = row.number(q.getColumn(3));
+      r.score = row.number(q.getColumn(4));
+      r.feasible = row.integer(q.getColumn(5)) != 0;
+      r.cut = row.integer(q.getColumn(8)) != 0;
       // Parsed into named values first: items() of a temporary would outlive it.
-      const json params = json::parse(q.getColumn(6).getString()), terms = json::parse(q.getColumn(7).getString());
+      const json params = row.object(q.getColumn(6)), terms = row.object(q.getColumn(7));
       for (const auto& [k, v] : params.items()) r.params.emplace_back(k, v.is_number() ? v.get<double>() : NAN);
       for (const auto& [k, v] : terms.items()) r.terms.emplace_back(k, v.is_number() ? v.get<double>() : NAN);
       rows.push_back(std::move(r));

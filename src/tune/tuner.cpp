@@ -266,13 +266,14 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
                      "the study's own seed " + was + " (got " + std::to_string(problem.optimizer.seed) + ")");
   // A store from before optimizer.starts has no key: it was one search.
   if (const std::string was = store.meta("starts");
-      options.resume && (was.empty() ? 1 : std::stoi(was)) != problem.optimizer.starts)
+      options.resume && (was.empty() ? std::string("1") : was) != std::to_string(problem.optimizer.starts))
     throw InputError(options.studyPath, "starts",
                      "the study's own " + (was.empty() ? std::string("1") : was) + " independent searches (got " +
                          std::to_string(problem.optimizer.starts) + ")");
-  // The other searches' first points depend on the spread; a store from before it was recorded has none.
+  // The other searches' first points depend on the spread; a store from before it was recorded has none. Compared as
+  // text, as the seed is: the store holds the shortest form, and a damaged value is refused, not parsed.
   if (const std::string was = store.meta("start_spread");
-      options.resume && !was.empty() && std::stod(was) != problem.optimizer.startSpread)
+      options.resume && !was.empty() && was != io::shortest(problem.optimizer.startSpread))
     throw InputError(
         options.studyPath, "start_spread",
         "the study's own start spread " + was + " (got " + io::shortest(problem.optimizer.startSpread) + ")");

@@ -31,6 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using gaittune::testing::CliResult;
 using gaittune::testing::freshTempDir;
+using gaittune::testing::snapshot;
 using gaittune::tune::testing::readText;
 using gaittune::tune::testing::writeText;
 
@@ -212,14 +213,6 @@ std::string expand(std::string s, const std::string& out) {
   sub("{O}", out);
   sub("{S}", GAITTUNE_SOURCE_DIR);
   return s;
-}
-
-// Every entry under dir: files with their bytes, folders as "<dir>" (a new empty folder counts as a change).
-std::map<std::string, std::string> snapshot(const std::string& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    m[e.path().string()] = e.is_directory() ? std::string("<dir>") : readText(e.path().string());
-  return m;
 }
 
 // Runs the binary (GAITTUNE_CORPUS_BINARY overrides it, to measure another build against the corpus) with a bound:

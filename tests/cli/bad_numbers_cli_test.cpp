@@ -18,14 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using gaittune::testing::freshTempDir;
 using gaittune::testing::runCli;
-
-// Every file under dir with its bytes.
-std::map<std::string, std::string> snapshot(const std::string& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[e.path().string()] = gaittune::tune::testing::readText(e.path().string());
-  return m;
-}
+using gaittune::testing::snapshot;
 
 // A small tuned best.yaml (two evaluations of the tiny problem), made once for the whole suite.
 class BadNumbers : public ::testing::Test {

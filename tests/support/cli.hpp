@@ -6,6 +6,9 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "support/temp_dir.hpp"
@@ -29,5 +32,22 @@ inline CliResult runCli(const std::string& args, bool mergeStderr = true) {
 
 // A new empty folder, unique to this call (support/temp_dir.hpp), removed when the test process ends.
 inline std::string freshTempDir(const std::string& name) { return uniqueTempDir("cli_" + name); }
+
+// Every entry under dir: files with their bytes, folders as "<dir>" (a new empty folder counts as a change), to
+// check that a refused command left a folder as it was.
+inline std::map<std::string, std::string> snapshot(const std::string& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.is_directory()) {
+      m[e.path().string()] = "<dir>";
+      continue;
+    }
+    std::ifstream f(e.path(), std::ios::binary);
+    std::stringstream bytes;
+    bytes << f.rdbuf();
+    m[e.path().string()] = bytes.str();
+  }
+  return m;
+}
 
 }  // namespace gaittune::testing

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "gaittune/io/files.hpp"
+#include "support/cli.hpp"
 #include "tune_test_support.hpp"
 
 namespace gaittune::tune {
@@ -419,6 +420,51 @@ TEST(TuneCli, StartsFromTheCommandLineAreKeptByTheStudyAndCheckedBeforeAnythingI
       << readText(d + "/log");
   EXPECT_NE(readText(d + "/log").find("4 calls (0 simulated, 4 from the store)"), std::string::npos)
       << readText(d + "/log");
+}
+
+// A damaged study on --resume (a key or a row that is not what tune writes: edited by hand, rewritten by another
+// tool, cut short) is refused before the lock is taken, naming the store, the key or the row and column, with exit
+// 2 and every file of the folder as it was, the lock file included. Before, a start_spread of 'abc' ended in
+// "error: stod" (exit 1), and an objective of 'abc' was resumed as 0.
+TEST(TuneCli, ResumingADamagedStudyIsRefusedNamingTheKeyOrTheRowAndChangesNothing) {
+  const std::string d = freshDir("damaged");
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 2"}}));
+  ASSERT_EQ(run(kBin + " tune " + d + "/p.yaml --threads 1 --quiet --out " + d + "/good > " + d + "/log 2>&1"), 0)
+      << readText(d + "/log");
+  const struct {
+    const char* sql;  // empty: the store cut short
+    const char* message;
+  } cases[] = {
+      {"UPDATE study SET value = 'abc' WHERE key = 'start_spread'",
+       "study.sqlite: study key start_spread: a half-width around the start in the unit box, in [0.001, 1], as "
+       "gaittune tune records it (got 'abc'): the store is damaged"},
+      {"UPDATE study SET value = '12x' WHERE key = 'seed'", "study.sqlite: study key seed: a seed in [0, 2^62]"},
+      {"UPDATE study SET value = 'nan' WHERE key = 'starts'", "study.sqlite: study key starts: a number of"},
+      {"UPDATE evaluations SET objective = 'abc' WHERE id = 1",
+       "study.sqlite: evaluations row 1, column objective: a number, as gaittune tune writes it (got 'abc'): the store "
+       "is damaged"},
+      {"UPDATE runs SET terms = '{' WHERE evaluation = 1 AND run = 1",
+       "study.sqlite: runs row (evaluation 1, run 1), column terms: a JSON object"},
+      {"", "study.sqlite: study: a study store written by gaittune tune"},
+  };
+  for (const auto& c : cases) {
+    const std::string out = d + "/bad";
+    std::filesystem::remove_all(out);
+    std::filesystem::copy(d + "/good", out, std::filesystem::copy_options::recursive);
+    if (*c.sql) {
+      SQLite::Database(out + "/study.sqlite", SQLite::OPEN_READWRITE).exec(c.sql);
+    } else {
+      const std::string bytes = readText(out + "/study.sqlite");
+      writeText(out + "/study.sqlite", bytes.substr(0, bytes.size() / 3));
+    }
+    const auto before = gaittune::testing::snapshot(out);
+    EXPECT_EQ(run(kBin + " tune " + d + "/p.yaml --resume --budget 3 --quiet --out " + out + " > " + d + "/log 2>&1"),
+              2)
+        << c.sql;
+    const std::string log = readText(d + "/log");
+    EXPECT_NE(log.find(out + "/" + c.message), std::string::npos) << log;
+    EXPECT_TRUE(gaittune::testing::snapshot(out) == before) << c.sql << ": the folder changed";
+  }
 }
 
 // A second tune on a study in use is refused (exit 2, "in use", the holder's pid) without touching it: neither

@@ -628,6 +628,89 @@ TEST(StudyStore, RefusesAStudyOfAnotherProblemOrOtherCode) {
   }
 }
 
+// A damaged store (a value edited by hand or by another tool) is refused with the row and the column, by the tuner's
+// open and by the read-only check alike, and left as it was. Before, an objective of 'abc' was read as 0, the best
+// a resumed search could find.
+TEST(StudyStore, ADamagedStoreIsRefusedNamingTheRowAndColumnAndLeftAsItWas) {
+  const std::string dir = freshDir("damaged");
+  const std::string good = dir + "/good.sqlite";
+  RunResult run;
+  run.summaryJson = {{"fell", false}};
+  Evaluation e;
+  e.unit = {0.25, 0.5};
+  e.values = {1.0, 2.0};
+  e.objective = 3;
+  e.runs = {run};
+  Scenario sc;
+  sc.name = "walk";
+  {
+    StudyStore s(good, {{"problem_hash", "p1"}});
+    ASSERT_GT(s.add(0, NAN, e, {"a", "b"}, {sc}), 0);
+  }
+  const struct {
+    const char* sql;
+    const char* field;
+    const char* expected;
+  } cases[] = {
+      {"UPDATE evaluations SET objective = 'abc'", "evaluations row 1, column objective", "a number"},
+      {"UPDATE evaluations SET stage = 0.5", "evaluations row 1, column stage", "a whole number"},
+      {"UPDATE evaluations SET x_key = 'zz'", "evaluations row 1, column x_key", "16 hex digits per parameter"},
+      {"UPDATE evaluations SET x_key = '7ff0000000000000'", "evaluations row 1, column x_key", "a finite number"},
+      {"UPDATE evaluations SET params = '[1,'", "evaluations row 1, column params", "a JSON object"},
+      {"UPDATE evaluations SET params = '{\"a\":\"x\",\"b\":2}'", "evaluations row 1, column params",
+       "a JSON object of numbers"},
+      {"UPDATE evaluations SET params = '{\"a\":1}'", "evaluations row 1, column params", "one value per parameter"},
+      {"UPDATE evaluations SET terms = '{bad'", "evaluations row 1, column terms", "a JSON object"},
+      {"UPDATE runs SET summary = 'nope'", "runs row (evaluation 1, run 0), column summary", "a JSON object"},
+      {"UPDATE runs SET seed = 's'", "runs row (evaluation 1, run 0), column seed", "a whole number"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = dir + "/bad.sqlite";
+    std::filesystem::remove(path);
+    std::filesystem::copy_file(good, path);
+    { SQLite::Database(path, SQLite::OPEN_READWRITE).exec(c.sql); }
+    const std::string bytes = readText(path);
+    for (int open = 0; open < 2; ++open) {
+      try {
+        if (open == 0)
+          StudyStore::check(path);
+        else
+          StudyStore s(path, {{"problem_hash", "p1"}});
+        ADD_FAILURE() << c.sql << ": accepted";
+      } catch (const InputError& x) {
+        EXPECT_EQ(x.file(), path);
+        EXPECT_EQ(x.field(), c.field) << x.what();
+        EXPECT_NE(std::string(x.what()).find(c.expected), std::string::npos) << x.what();
+        EXPECT_NE(std::string(x.what()).find("the store is damaged"), std::string::npos) << x.what();
+      }
+      EXPECT_EQ(readText(path), bytes) << c.sql << ": changed";
+    }
+  }
+  // `gaittune study` lists what it reads as strictly.
+  {
+    const std::string path = dir + "/bad.sqlite";
+    std::filesystem::remove(path);
+    std::filesystem::copy_file(good, path);
+    { SQLite::Database(path, SQLite::OPEN_READWRITE).exec("UPDATE evaluations SET objective = 'abc'"); }
+    try {
+      topEvaluations(path, 0);
+      ADD_FAILURE() << "listed an objective of 'abc'";
+    } catch (const InputError& x) {
+      EXPECT_EQ(x.field(), "evaluations row 1, column objective") << x.what();
+    }
+  }
+  // Not a database at all, or one cut short: bad input too (exit 2), not an internal error.
+  for (const std::string& text : {std::string("hello\n"), readText(good).substr(0, 3000)}) {
+    const std::string path = dir + "/bad.sqlite";
+    std::filesystem::remove(path);
+    writeText(path, text);
+    EXPECT_THROW(StudyStore::check(path), InputError);
+    EXPECT_THROW(StudyStore(path, {{"problem_hash", "p1"}}), InputError);
+  }
+  EXPECT_NO_THROW(StudyStore::check(good));
+  EXPECT_EQ(StudyStore(good, {{"problem_hash", "p1"}}).find(0, {0.25, 0.5})->objective, 3);
+}
+
 // Another connection holding the store's write lock (a reader such as `gaittune study` or sqlite3's shell upgrading,
 // or the WAL recovery after a crash) makes the tune wait for it, not fail with "database is locked".
 TEST(StudyStore, WaitsForAnotherConnectionsLockInsteadOfFailing) {

@@ -6,7 +6,8 @@
 //   study(key TEXT PRIMARY KEY, value TEXT)            schema_version, problem_name, problem_file, problem_hash,
 //                                                      project_version, code_hash, seed, created_utc,
 //                                                      max_evaluations (the budget per stage in force: --budget)
-//                                                      starts (independent searches per stage: --starts)
+//                                                      starts (independent searches per stage: --starts),
+//                                                      start_spread (their first points: --start-spread)
 //   evaluations(id INTEGER PRIMARY KEY,                1, 2, ... in the order evaluations finished
 //               stage INTEGER, speed_m_s REAL,         gain-schedule stage and its speed (NULL: no schedule)
 //               x_key TEXT,                            the unit-box point, bit-exact: hex of the IEEE-754 doubles
@@ -78,7 +79,8 @@ class StudyStore {
  public:
   // Opens (creating if needed) the database. meta: key/values written on creation; an existing store whose
   // problem_hash or code_hash differs from meta's is refused (InputError): its points belong to another problem
-  // or were computed by other code. A store written before code_hash existed is accepted.
+  // or were computed by other code. A store written before code_hash existed is accepted. A damaged store is refused
+  // as check() refuses it.
   StudyStore(const std::string& path, const std::map<std::string, std::string>& meta);
   ~StudyStore();
   StudyStore(const StudyStore&) = delete;
@@ -98,6 +100,10 @@ class StudyStore {
   void setMeta(const std::string& key, const std::string& value);  // committed at once
   // The study table of an existing store, opened read-only (nothing written, no lock taken); {} if unreadable.
   static std::map<std::string, std::string> readMeta(const std::string& path);
+  // Reads an existing store as a resumed tune will, opened read-only (nothing written, no lock taken), for the
+  // checks that come before the lock. InputError: a file that is not a study store, or the row and column of a
+  // damaged one (a value that is not what tune writes there).
+  static void check(const std::string& path);
 
  private:
   std::string path_;  // for errors
