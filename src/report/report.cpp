@@ -474,14 +474,38 @@ ReportResult writeReport(const ReportOptions& o) {
       const json c = json::parse(readText(cyc), nullptr, false);
       if (c.is_discarded() || !c.is_object())
         throw InputError(cyc.string(), "", "a JSON object written by gaittune cycle");
+      // What the panel reads is checked: a file edited by hand or written by another tool is named with the key,
+      // not reported as a type error of the JSON library (exit 1).
+      auto bad = [&](const std::string& key, const std::string& expected) {
+        return InputError(cyc.string(), key, expected + ", as gaittune cycle writes it");
+      };
+      auto flag = [&](const char* key) {
+        if (!c.contains(key)) return false;
+        if (!c[key].is_boolean()) throw bad(key, "true or false");
+        return c[key].get<bool>();
+      };
+      auto numberOrNull = [&](const json& v, const std::string& key) {
+        if (!v.is_null() && !v.is_number()) throw bad(key, "a number or null");
+        return v;
+      };
+      auto member = [&](const char* key) { return c.contains(key) ? numberOrNull(c[key], key) : json(nullptr); };
+      if (c.contains("verdict") && !c["verdict"].is_string()) throw bad("verdict", "a text");
+      const json mus = c.contains("multipliers") ? c["multipliers"] : json::array();
+      if (!mus.is_array()) throw bad("multipliers", "a list of {re, im}");
       json m = json::array();
-      for (const auto& mu : c.value("multipliers", json::array()))
-        m.push_back({rnd(mu.value("re", NAN), 6), rnd(mu.value("im", NAN), 6)});
-      data["cycle"] = {{"cycle", c.value("cycle", false)},
-                       {"stable", c.value("stable", false)},
+      for (size_t k = 0; k < mus.size(); ++k) {
+        const std::string key = "multipliers[" + std::to_string(k) + "]";
+        if (!mus[k].is_object()) throw bad(key, "an object {re, im}");
+        const json re = numberOrNull(mus[k].value("re", json(nullptr)), key + ".re"),
+                   im = numberOrNull(mus[k].value("im", json(nullptr)), key + ".im");
+        m.push_back({re.is_null() ? json(nullptr) : json(rnd(re.get<double>(), 6)),
+                     im.is_null() ? json(nullptr) : json(rnd(im.get<double>(), 6))});
+      }
+      data["cycle"] = {{"cycle", flag("cycle")},
+                       {"stable", flag("stable")},
                        {"verdict", c.value("verdict", std::string())},
-                       {"speed_m_s", c.contains("speed_m_s") ? c["speed_m_s"] : json(nullptr)},
-                       {"max", c.contains("max_multiplier_magnitude") ? c["max_multiplier_magnitude"] : json(nullptr)},
+                       {"speed_m_s", member("speed_m_s")},
+                       {"max", member("max_multiplier_magnitude")},
                        {"multipliers", m}};
     } else {
       res.notes.push_back("no limit-cycle panel: run gaittune cycle " + bestPath.string() +

@@ -295,6 +295,46 @@ TEST(ReportBrowser, HeadlessChromiumDrawsTheRobotAnimatesItAndDrawsThePlots) {
   EXPECT_GT(legDiff(first, play.status["pixels"]).first, 0) << first.dump() << "\n" << play.status["pixels"].dump();
 }
 
+// The cycle panel reads cycle.json strictly: a file that is JSON but not what `gaittune cycle` writes (edited by
+// hand, from another tool) is named with its key (exit 2) and no report is written; before, a multiplier of "abc"
+// ended in the JSON library's type error (exit 1). A multiplier of null (what a NaN becomes) is drawn as nothing.
+TEST(Report, ACycleFileThatIsNotWhatCycleWritesIsNamedWithItsKey) {
+  const Folder& f = folder();
+  const std::string d = freshDir("report_bad_cycle");
+  std::filesystem::copy(f.out, d + "/out", std::filesystem::copy_options::recursive);
+  const json good = json::parse(readText(f.out + "/cycle/cycle.json"));
+  ASSERT_GT(good["multipliers"].size(), 0u);
+  const struct {
+    const char* key;
+    json value;
+    const char* message;
+  } cases[] = {
+      {"stable", "yes", "cycle/cycle.json: stable: true or false, as gaittune cycle writes it"},
+      {"verdict", 3, "cycle/cycle.json: verdict: a text"},
+      {"max_multiplier_magnitude", "big", "cycle/cycle.json: max_multiplier_magnitude: a number or null"},
+      {"multipliers", "none", "cycle/cycle.json: multipliers: a list of {re, im}"},
+      {"multipliers", json::array({json::object({{"re", "abc"}, {"im", 0}})}),
+       "cycle/cycle.json: multipliers[0].re: a number or null"},
+      {"multipliers", json::array({1.5}), "cycle/cycle.json: multipliers[0]: an object {re, im}"},
+  };
+  for (const auto& c : cases) {
+    json bad = good;
+    bad[c.key] = c.value;
+    writeText(d + "/out/cycle/cycle.json", bad.dump());
+    EXPECT_EQ(run(kBin + " report " + d + "/out --out " + d + "/r.html > " + d + "/log 2>&1"), 2) << c.key;
+    EXPECT_NE(readText(d + "/log").find(d + "/out/" + c.message), std::string::npos) << readText(d + "/log");
+    EXPECT_FALSE(std::filesystem::exists(d + "/r.html")) << c.key;
+  }
+  json nan = good;
+  nan["multipliers"][0]["re"] = nullptr;
+  writeText(d + "/out/cycle/cycle.json", nan.dump());
+  ASSERT_EQ(run(kBin + " report " + d + "/out --out " + d + "/r.html > " + d + "/log 2>&1"), 0) << readText(d + "/log");
+  const json data = reportData(readText(d + "/r.html"));
+  ASSERT_EQ(data["cycle"]["multipliers"].size(), good["multipliers"].size());
+  EXPECT_TRUE(data["cycle"]["multipliers"][0][0].is_null());
+  EXPECT_TRUE(data["cycle"]["multipliers"][0][1].is_number());
+}
+
 TEST(Report, WithoutThreeJsReportFailsNamingThePackageAndTuneWarns) {
   const std::string d = freshDir("nothree");
   writeText(d + "/tiny.yaml", tinyProblemText());
