@@ -254,8 +254,9 @@ const Registrar reg(
       app.add_option("--mu-transition", o->muTransition,
                      "diagnostic: slip speed of a smooth static-to-kinetic friction blend (m/s; 0 = the switch)");
       app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
-      app.add_option("--threads", o->threads,
-                     "threads for the Jacobians' columns (0: all cores; the result is the same on any number)");
+      app.add_option(
+          "--threads", o->threads,
+          "threads for the Jacobians' columns (0: all cores, at most 1024; the result is the same on any number)");
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, cycle/)");
       app.add_flag("--json", o->json, "print one JSON object (includes max_multiplier_magnitude)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
@@ -275,7 +276,7 @@ const Registrar reg(
              {"--mu-kinetic", v.muKinetic, v.muKinetic > 0 && v.muKinetic <= 10, "a coefficient in (0, 10]"},
              {"--mu-transition", v.muTransition, v.muTransition >= 0 && v.muTransition <= 1, "a speed in [0, 1] m/s"},
              {"--iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"},
-             {"--threads", double(v.threads), v.threads >= 0, "0 (all cores) or a number of threads"}});
+             threadsRule(v.threads)});
         return run(v);
       };
     });

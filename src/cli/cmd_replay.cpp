@@ -62,7 +62,7 @@ const Registrar reg(
                      "perturb the initial joint angles and velocities with this seed (0: none)");
       app.add_option("--run", o->run, "which run (scenario x seed) of the stage to record")->capture_default_str();
       app.add_option("--stage", o->stage, "gain-schedule stage (default: by --speed, else 0)");
-      app.add_option("--threads", o->threads, "threads (0: all cores)");
+      app.add_option("--threads", o->threads, "threads (0: all cores, at most 1024)");
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, replay*/)");
       app.add_flag("!--no-plots", o->plots, "skip the plots");
       app.add_flag("!--no-report", o->report, "skip report.html (the replay in 3D with the tuning's plots)");
@@ -73,7 +73,7 @@ const Registrar reg(
                            {"--perturb-seed", double(v.perturbSeed), v.perturbSeed >= 0, "a seed >= 0 (0: none)"},
                            {"--run", double(v.run), v.run >= 0, "a run index >= 0"},
                            {"--stage", double(v.stage), v.stage >= 0, "a stage index >= 0"},
-                           {"--threads", double(v.threads), v.threads >= 0, "0 (all cores) or a number of threads"}});
+                           threadsRule(v.threads)});
         return run(v);
       };
     });

@@ -62,7 +62,8 @@ int run(const Options& o) {
     problem = tune::parseProblem(best.problemText, best.problemFile);
     const int stage = tune::chooseStage(best, o.stage, o.speed, o.best);
     if (stage >= problem.stageCount())
-      throw InputError(o.best, "stages", "a stage of the problem (it has " + std::to_string(problem.stageCount()) + ")");
+      throw InputError(o.best, "stages",
+                       "a stage of the problem (it has " + std::to_string(problem.stageCount()) + ")");
     params = best.stages[stage].params;
     nominal = tune::robustnessNominal(problem, stage);
     if (std::isfinite(o.speed)) nominal.speed = o.speed;
@@ -129,7 +130,7 @@ const Registrar reg(
       app.add_option("--kinds", o->kinds,
                      "comma-separated: lateral_push, fore_aft_push, heavier, lighter, friction, uphill, downhill, "
                      "rough (default all)");
-      app.add_option("--threads", o->threads, "threads (0: all cores)");
+      app.add_option("--threads", o->threads, "threads (0: all cores, at most 1024)");
       app.add_option("--out", o->out, "output folder (default: beside best.yaml, robustness/)");
       app.add_flag("!--no-plots", o->plots, "skip the plot");
       return [o, &app]() {
@@ -141,7 +142,7 @@ const Registrar reg(
                   {"--duration", v.duration, v.duration > 0 && v.duration <= 1e4,
                    "a duration after the warm-up in (0, 1e4] s"},
                   {"--tolerance", v.tolerance, v.tolerance > 0 && v.tolerance < 1, "a relative tolerance in (0, 1)"},
-                  {"--threads", double(v.threads), v.threads >= 0, "0 (all cores) or a number of threads"}});
+                  threadsRule(v.threads)});
         if (app.count("--seeds")) {
           if (v.seeds.empty()) throw InputError("", "--seeds", "at least one seed");
           for (long long s : v.seeds)

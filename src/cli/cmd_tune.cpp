@@ -140,7 +140,9 @@ void printCycleVerdict(const tune::TuneSummary& sum, const std::string& out) {
 
 // What every rank checks before anything else (an MPI worker: the same checks, rank 0 reports them).
 tune::Problem checkAndLoad(const Options& o) {
-  if (o.threads < 0) throw InputError("", "--threads", "0 (all cores) or a positive number of threads");
+  if (o.threads < 0 || o.threads > kMaxThreads)
+    throw InputError("", "--threads",
+                     "0 (all cores) or a number of threads up to 1024 (got " + std::to_string(o.threads) + ")");
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
   return tune::loadProblem(o.problem);
@@ -375,8 +377,9 @@ const Registrar reg(
       app.add_flag("--resume", o->resume, "continue the study in <out>/study.sqlite (must exist)");
       app.add_flag("--fresh", o->fresh, "start a new study where one exists, moving the old store to study.sqlite.N");
       app.add_option("--out", o->out, "output folder (default ./outputs/<problem name>, in the current directory)");
-      auto* th = app.add_option("--threads", o->threads, "threads for the runs of one evaluation (0: all cores)")
-                     ->capture_default_str();
+      auto* th =
+          app.add_option("--threads", o->threads, "threads for the runs of one evaluation (0: all cores, at most 1024)")
+              ->capture_default_str();
       app.add_flag("--quiet", o->quiet, "no progress line");
       app.add_option("--budget", o->budget,
                      "evaluations per stage, instead of optimizer.max_evaluations (on --resume: raise it to go on)");

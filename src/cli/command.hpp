@@ -49,11 +49,21 @@ struct NumberRule {
   bool ok;
   const char* expected;
 };
+// --threads: 0 for all cores, or at most kMaxThreads. More are no faster anywhere this runs, and TBB aborts the whole
+// process (no message, exit 134) when it cannot start the workers asked for: 100000 did here.
+constexpr int kMaxThreads = 1024;
+inline NumberRule threadsRule(int threads) {
+  return {"--threads", double(threads), threads >= 0 && threads <= kMaxThreads,
+          "0 (all cores) or a number of threads up to 1024"};
+}
 // Checks the options the user gave (defaults are not checked), before the verb reads or writes anything.
 inline void checkNumbers(const CLI::App& app, std::initializer_list<NumberRule> rules) {
   for (const NumberRule& r : rules) {
     if (app.count(r.option) == 0 || (std::isfinite(r.value) && r.ok)) continue;
-    throw InputError("", r.option, std::string(r.expected) + " (got " + io::shortest(r.value) + ")");
+    // What the user typed (100000, not the shortest form 1e+05), where CLI11 kept it.
+    const CLI::Option* given = app.get_option_no_throw(r.option);
+    const std::string typed = given && given->results().size() == 1 ? given->results().front() : io::shortest(r.value);
+    throw InputError("", r.option, std::string(r.expected) + " (got " + typed + ")");
   }
 }
 

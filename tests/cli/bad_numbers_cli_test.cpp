@@ -41,7 +41,7 @@ class BadNumbers : public ::testing::Test {
     const auto r = runCli(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(expected), std::string::npos) << args << "\n" << r.out;
-    EXPECT_EQ(snapshot(dir()), before) << args << ": files changed";
+    EXPECT_TRUE(snapshot(dir()) == before) << args << ": files changed";
     if (!out.empty()) {
       EXPECT_FALSE(fs::exists(out)) << args << ": " << out << " written";
     }
@@ -109,6 +109,19 @@ TEST_F(BadNumbers, RobustnessRefusesBadNumbersAndFilesBeforeAnySimulation) {
   expectRefused("robustness --params " + hand + " --speed 1.5 --controller stand --out " + out, "--controller", out);
   expectRefused("robustness " + best() + " --params " + hand + " --out " + out, "--params: either", out);
   expectRefused("robustness --out " + out, "best: a best.yaml", out);
+}
+
+// --threads past 1024 is refused by every verb that takes it: TBB aborted the process asked for 100000 (exit 134,
+// "terminate called recursively", after the study was created).
+TEST_F(BadNumbers, ThreadsPastTheLimitAreRefusedByEveryVerb) {
+  const std::string expected = "--threads: 0 (all cores) or a number of threads up to 1024 (got 100000)";
+  expectRefused("tune " + dir() + "/tiny.yaml --threads 100000 --out " + dir() + "/tune_out", expected,
+                dir() + "/tune_out");
+  expectRefused("replay " + best() + " --threads 100000 --out " + dir() + "/replay_out", expected,
+                dir() + "/replay_out");
+  expectRefused("cycle " + best() + " --threads 100000 --out " + dir() + "/cycle_out", expected, dir() + "/cycle_out");
+  expectRefused("robustness " + best() + " --threads 100000 --out " + dir() + "/robustness_out", expected,
+                dir() + "/robustness_out");
 }
 
 TEST_F(BadNumbers, SimulateRefusesEveryBadNumber) {
