@@ -141,8 +141,7 @@ void printCycleVerdict(const tune::TuneSummary& sum, const std::string& out) {
 // What every rank checks before anything else (an MPI worker: the same checks, rank 0 reports them).
 tune::Problem checkAndLoad(const Options& o) {
   if (o.threads < 0 || o.threads > kMaxThreads)
-    throw InputError("", "--threads",
-                     "0 (all cores) or a number of threads up to 1024 (got " + std::to_string(o.threads) + ")");
+    throw InputError("", "--threads", std::string(kThreadsExpected) + " (got " + std::to_string(o.threads) + ")");
   if (o.resume && o.fresh) throw InputError("", "--fresh", "either --resume or --fresh, not both");
   requireInputFile(o.problem, "problem", "a problem file (problems/README.md)");
   return tune::loadProblem(o.problem);
@@ -196,8 +195,7 @@ int runTune(const Options& o, const mpi::Session* session) {
     // A resumed search is the one that was started: the seed (and, unless --budget raises it, the budget) the
     // study recorded, whatever the problem file says; another seed would be another search. Read before the lock
     // is taken (a refusal writes nothing, not even the lock file's pid).
-    tune::StudyStore::check(store);
-    const auto meta = tune::StudyStore::readMeta(store);
+    const auto meta = tune::StudyStore::check(store);
     if (const auto was = studyNumber<long long>(meta, store, "seed", 0, 1LL << 62, "a seed in [0, 2^62]")) {
       if (seedGiven && seed != static_cast<std::uint64_t>(*was))
         throw InputError(store, "--seed",

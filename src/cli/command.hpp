@@ -52,9 +52,9 @@ struct NumberRule {
 // --threads: 0 for all cores, or at most kMaxThreads. More are no faster anywhere this runs, and TBB aborts the whole
 // process (no message, exit 134) when it cannot start the workers asked for: 100000 did here.
 constexpr int kMaxThreads = 1024;
+constexpr const char* kThreadsExpected = "0 (all cores) or a number of threads up to 1024";
 inline NumberRule threadsRule(int threads) {
-  return {"--threads", double(threads), threads >= 0 && threads <= kMaxThreads,
-          "0 (all cores) or a number of threads up to 1024"};
+  return {"--threads", double(threads), threads >= 0 && threads <= kMaxThreads, kThreadsExpected};
 }
 // Checks the options the user gave (defaults are not checked), before the verb reads or writes anything.
 inline void checkNumbers(const CLI::App& app, std::initializer_list<NumberRule> rules) {

@@ -141,6 +141,13 @@ std::unique_ptr<SQLite::Database> openForReading(const std::string& path) {
   return std::make_unique<SQLite::Database>(uri + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI);
 }
 
+std::map<std::string, std::string> studyTable(SQLite::Database& db) {
+  std::map<std::string, std::string> meta;
+  SQLite::Statement q(db, "SELECT key, value FROM study");
+  while (q.executeStep()) meta[q.getColumn(0).getString()] = q.getColumn(1).getString();
+  return meta;
+}
+
 // Everything stored, for the exact-point lookups of a resumed run; every column checked (RowReader). A store from
 // before racing has no cut column when it is only read: none of its evaluations was cut.
 std::map<std::pair<int, std::string>, Evaluation> loadEvaluations(SQLite::Database& db, const std::string& path) {
@@ -257,12 +264,11 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
 
 StudyStore::~StudyStore() = default;
 
-void StudyStore::check(const std::string& path) try {
+std::map<std::string, std::string> StudyStore::check(const std::string& path) try {
   const auto db = openForReading(path);
-  SQLite::Statement q(*db, "SELECT key, value FROM study");
-  while (q.executeStep()) {
-  }
+  std::map<std::string, std::string> meta = studyTable(*db);
   loadEvaluations(*db, path);
+  return meta;
 } catch (const SQLite::Exception& e) {
   throwStoreError(path, e);
 }
@@ -333,16 +339,11 @@ void StudyStore::setMeta(const std::string& k, const std::string& v) {
 }
 
 std::map<std::string, std::string> StudyStore::readMeta(const std::string& path) {
-  std::map<std::string, std::string> m;
   try {
-    const auto dbp = openForReading(path);
-    SQLite::Database& db = *dbp;
-    SQLite::Statement q(db, "SELECT key, value FROM study");
-    while (q.executeStep()) m[q.getColumn(0).getString()] = q.getColumn(1).getString();
+    return studyTable(*openForReading(path));
   } catch (const std::exception&) {
-    m.clear();  // not a store (the tuner's own open reports that)
+    return {};  // not a store (the tuner's own open, or check(), reports that)
   }
-  return m;
 }
 
 std::vector<StudyRow> topEvaluations(const std::string& path, int top) {

@@ -101,9 +101,9 @@ class StudyStore {
   // The study table of an existing store, opened read-only (nothing written, no lock taken); {} if unreadable.
   static std::map<std::string, std::string> readMeta(const std::string& path);
   // Reads an existing store as a resumed tune will, opened read-only (nothing written, no lock taken), for the
-  // checks that come before the lock. InputError: a file that is not a study store, or the row and column of a
-  // damaged one (a value that is not what tune writes there).
-  static void check(const std::string& path);
+  // checks that come before the lock, and returns its study table. InputError: a file that is not a study store,
+  // or the row and column of a damaged one (a value that is not what tune writes there).
+  static std::map<std::string, std::string> check(const std::string& path);
 
  private:
   std::string path_;  // for errors
