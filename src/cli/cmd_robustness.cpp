@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/trot_controller.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/results.hpp"
@@ -92,8 +93,8 @@ int run(const Options& o) {
 
   auto progress = [](const tune::RobustnessKindResult& k) {
     std::cerr << "robustness: " << k.axis.name << ": limit " << (k.atMax() ? ">= " : "")
-              << (k.sides.size() > 1 ? std::abs(k.limit()) : k.limit()) << " " << k.axis.unit << " (" << k.evaluations()
-              << " probes, " << k.wallSeconds << " s)\n";
+              << io::significant(k.sides.size() > 1 ? std::abs(k.limit()) : k.limit()) << " " << k.axis.unit << " ("
+              << k.evaluations() << " probes, " << io::significant(k.wallSeconds) << " s)\n";
   };
   std::cerr << "robustness: " << problem.controller << " at " << nominal.speed << " m/s, " << nominal.warmup
             << " s warm-up + " << ro.duration << " s per probe\n";
