@@ -234,8 +234,9 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
     if (was.empty() || it == meta.end() || it->second.empty() || was == it->second) continue;
     throw InputError(path, guarded,
                      std::string(guarded) == "problem_hash"
-                         ? "a study of the same problem (the store has " + was + ", the problem file now hashes to " +
-                               it->second + "; run without --resume to start a new study)"
+                         ? "a study of the same problem (the store has " + was +
+                               ", the problem file with its robot and base_params files now hashes to " + it->second +
+                               "; run without --resume to start a new study)"
                          : "a study made by this build's code (the store has " + was + ", this build is " + it->second +
                                ": its evaluations may differ now; run without --resume to start a new study)");
   }

@@ -211,6 +211,9 @@ bool better(const CallRecord& a, const CallRecord& b) { return feasibleThenLower
 std::string problemHash(const Problem& p) {
   std::string t = p.text;
   if (!p.baseParamsFile.empty()) t += "\n--- base_params ---\n" + io::readFile(p.baseParamsFile);
+  // The robot is part of the problem: an edited URDF or robot YAML makes every stored point another robot's.
+  if (!p.model.empty()) t += "\n--- model ---\n" + io::readFile(p.model);
+  if (!p.robotConfig.empty()) t += "\n--- robot ---\n" + io::readFile(p.robotConfig);
   return textHash(t);
 }
 

@@ -295,6 +295,38 @@ TEST(TuneCli, KillNineThenResumeLosesNothingAndReproduces) {
   EXPECT_NE(readText(d + "/run.log").find("problem_hash"), std::string::npos) << readText(d + "/run.log");
 }
 
+// The robot is part of the study: after an edit of the URDF or of the robot YAML, --resume is refused (exit 2,
+// problem_hash), where before the stored points of the old robot answered the new one's calls. Restored, the
+// study resumes with every call from the store.
+TEST(TuneCli, ResumingAfterTheRobotFilesChangedIsRefused) {
+  const std::string d = freshDir("robot_changed");
+  const std::string urdf = readText(kSrc + "/models/quadruped.urdf"), yaml = readText(kSrc + "/models/quadruped.yaml");
+  writeText(d + "/quadruped.urdf", urdf);
+  writeText(d + "/quadruped.yaml", yaml);
+  writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 2"},
+                                            {kSrc + "/models/quadruped.urdf", d + "/quadruped.urdf"}}));
+  const std::string tune = kBin + " tune " + d + "/p.yaml --threads 1 --quiet --out " + d + "/out";
+  ASSERT_EQ(run(tune + " > " + d + "/log 2>&1"), 0) << readText(d + "/log");
+  const auto edited = [&](const std::string& file, const std::string& from, const std::string& to) {
+    std::string t = readText(d + "/" + file);
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  for (const auto& [file, text] : std::vector<std::pair<std::string, std::string>>{
+           {"quadruped.urdf", edited("quadruped.urdf", "<robot", "<!-- edited -->\n<robot")},
+           {"quadruped.yaml", edited("quadruped.yaml", "urdf:", "# edited\nurdf:")}}) {
+    writeText(d + "/" + file, text);
+    EXPECT_EQ(run(tune + " --resume > " + d + "/log 2>&1"), 2) << file;
+    EXPECT_NE(readText(d + "/log").find("study.sqlite: problem_hash: a study of the same problem"), std::string::npos)
+        << readText(d + "/log");
+    writeText(d + "/" + file, file == "quadruped.urdf" ? urdf : yaml);
+  }
+  ASSERT_EQ(run(tune + " --resume > " + d + "/log 2>&1"), 0) << readText(d + "/log");
+  EXPECT_NE(readText(d + "/log").find("2 calls (0 simulated, 2 from the store)"), std::string::npos)
+      << readText(d + "/log");
+}
+
 TEST(TuneCli, InterruptStopsGracefullyWithEverythingSaved) {
   const std::string d = freshDir("sigint");
   writeText(d + "/p.yaml", tinyProblemText({{"max_evaluations: 6", "max_evaluations: 40"}}));

@@ -90,7 +90,8 @@ struct TuneSummary {
 
 TuneSummary tune(const Problem& problem, const TuneOptions& options);
 
-// The study's identity: the problem text's hash combined with the base parameter file's text.
+// The study's identity: a hash of the problem text with the texts of its base parameter file, its URDF and its
+// robot YAML (meshes are not included).
 std::string problemHash(const Problem& problem);
 
 // Whether a is better than b: feasible first, then the lower objective.
