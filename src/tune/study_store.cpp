@@ -236,9 +236,9 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
                      std::string(guarded) == "problem_hash"
                          ? "a study of the same problem (the store has " + was +
                                ", the problem file with its robot and base_params files now hashes to " + it->second +
-                               "; run without --resume to start a new study)"
+                               "; --fresh moves it aside and starts a new study)"
                          : "a study made by this build's code (the store has " + was + ", this build is " + it->second +
-                               ": its evaluations may differ now; run without --resume to start a new study)");
+                               ": its evaluations may differ now; --fresh moves it aside and starts a new study)");
   }
   if (stored.empty()) {
     SQLite::Transaction tr(*db_);
