@@ -1,6 +1,11 @@
 #include "gaittune/io/plot.hpp"
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -14,6 +19,25 @@ std::string quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
   return out + "'";
+}
+
+// gnuplot on the script, its standard error to log, without a shell: a path is an argument whatever characters it
+// holds. A shell command line lost the apostrophe of --out "it's" (gnuplot's quoting is not the shell's) and so
+// wrote no plot. Returns gnuplot's exit code, -1 when it could not be started or did not exit.
+int runGnuplot(const std::string& script, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string program = "gnuplot", argument = script;
+  char* argv[] = {program.data(), argument.data(), nullptr};
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // gnuplot addresses CSV columns by number; look them up from the header so plots follow the data.
@@ -73,9 +97,7 @@ bool renderPlot(const std::string& pngPath, const std::vector<PlotPanel>& panels
   g << "unset multiplot\n";
   const std::string script = pngPath + ".gnuplot";
   writeFileAtomic(script, g.str());
-  const std::string cmd = "gnuplot " + quote(script) + " 2>" + quote(pngPath + ".log");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
+  if (runGnuplot(script, pngPath + ".log") != 0) {
     std::cerr << "plot: gnuplot failed for " << pngPath << " (see " << pngPath << ".log)\n";
     return false;
   }
