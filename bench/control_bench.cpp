@@ -5,7 +5,7 @@
 
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -13,7 +13,7 @@ namespace gaittune {
 namespace {
 
 struct Recorded {
-  sim::LoadedRobot robot = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
+  Robot robot = io::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   std::vector<RobotState> states;
   std::vector<ContactReadings> contacts;
   std::vector<double> times;

@@ -10,15 +10,15 @@
 #include "gaittune/control/stand_controller.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
 namespace gaittune {
 namespace {
 
-const sim::LoadedRobot& quadruped() {
-  static const sim::LoadedRobot q = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
+const Robot& quadruped() {
+  static const Robot q = io::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   return q;
 }
 
@@ -55,7 +55,7 @@ class LoadedController final : public Controller {
 };
 
 void run(benchmark::State& state, bool trot) {
-  const sim::LoadedRobot& q = quadruped();
+  const Robot& q = quadruped();
   sim::SimOptions opt;
   opt.solverIterations = static_cast<int>(state.range(0));
   double simulated = 0, wall = 0, bullet = 0, ctrl = 0, drift = 0, grf = 0, pen = 0;
@@ -98,7 +98,7 @@ void run(benchmark::State& state, bool trot) {
 // What every run of a tuning evaluation pays before its first step: a Bullet world with the robot, its colliders
 // and the ground (the tiny and trot problems build one per run, 4 to 64 per evaluation).
 void BM_SimulationConstruction(benchmark::State& state) {
-  const sim::LoadedRobot& q = quadruped();
+  const Robot& q = quadruped();
   const sim::SimOptions opt;
   for (auto _ : state) {
     sim::Simulation sim(q.model, q.config, opt);

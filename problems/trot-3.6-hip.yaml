@@ -6,11 +6,9 @@
 name: trot-3.6-hip
 model: ../models/quadruped.urdf
 controller: hip-torque
-base_params: params/trot-3.6-start.yaml
-base_values:            # the feet land at rest (problems/README.md "Landing at rest"); the speed integral unclamped
-  swing.retraction: 1
-  step.speed_mean: 1
-  step.i_vx_max: 1.2
+base_params: params/hand.yaml
+base_values:            # a first guess that falls at 3.6 m/s: half the forward-speed feedback of hand.yaml
+  step.k_vx: 0.02
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}

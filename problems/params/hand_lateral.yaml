@@ -1,66 +1,6 @@
-# Hand-set trot controller parameters with the paper's Fig. 10 task weights [2, 2, 1, 1, 3, 1] (lateral emphasis).
-# Only values that differ from the defaults matter, but the set is written out so it reads as one whole.
-
-gait:
-  accel: 1.0
-  height_tof: 0.62
-  stance_time: 0.30
-  stance_time_adapt: 0.0
-phase:
-  continuous_events: 1
-  debounce: 0.003
-  firm_slip_speed: 0.05
-  firm_time: 0.005
-  firm_max_time: 0.06
-  min_stance: 0.04
-step:
-  neutral_gain: 1.0
-  k_vx: 0.08
-  ki_vx: 0.05
-  i_vx_max: 0.4
-  k_vy: 0.08
-  k_yaw: 0.03
-  leg_length_td: 0.575
-  max_td_angle: 0.6
-  thrust_energy: 15
-  k_height: 400
-  thrust_max: 80
-  thrust_rate: 8
-  td_preload: 0.3
-  pitch_nominal: 0
-swing:
-  extend_at_tof: 1
-  retract: 0.12
-  retract_time: 0.06
-  extend_time: 0.04
-  extend_lead: 0.05
-  swing_fraction: 0.8
-  kp_hip: 400
-  kd_hip: 15
-  kp_abad: 300
-  kd_abad: 12
-  kp_knee: 0
-  kd_knee: 0
+# The hand-set trot (hand.yaml, the controller's defaults) with the paper's Fig. 10 task weights [2, 2, 1, 1, 3, 1]:
+# roll and pitch weighed less, lateral velocity more. Units and meaning: README.md here.
 stance:
   w_wx: 2
   w_wy: 2
-  w_wz: 1
-  w_vx: 1
   w_vy: 3
-  w_vz: 1
-  k_roll: 900
-  kd_roll: 60
-  k_pitch: 900
-  kd_pitch: 60
-  k_yaw_rate: 20
-  sigma_cut: 0.01
-  ground_mass: 0
-  pitch_centre: 1.0
-  spline_min: 0.05
-  td_damping: 5
-hip:
-  k_roll: 600
-  kd_roll: 40
-  k_pitch: 1500
-  kd_pitch: 100
-  k_yaw: 30

@@ -8,9 +8,7 @@ gait:
   accel: 1.0
   height_tof: 0.62
   stance_time: 0.30
-  stance_time_adapt: 0.0
 phase:
-  continuous_events: 1
   debounce: 0.003
   firm_slip_speed: 0.05
   firm_time: 0.005
@@ -32,7 +30,6 @@ step:
   td_preload: 0.3406
   pitch_nominal: 0
 swing:
-  extend_at_tof: 1
   retract: 0.1126
   retract_time: 0.0449
   extend_time: 0.1221

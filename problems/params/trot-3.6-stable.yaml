@@ -10,9 +10,7 @@ gait:
   accel: 1.018875014644792
   height_tof: 0.6204677553110287
   stance_time: 0.29945552435128264
-  stance_time_adapt: 0.0
 phase:
-  continuous_events: 1
   debounce: 0.003
   firm_slip_speed: 0.05
   firm_time: 0.005
@@ -34,7 +32,6 @@ step:
   td_preload: 0.3391353242563145
   pitch_nominal: 0
 swing:
-  extend_at_tof: 1
   retract: 0.1126
   retract_time: 0.04469028648649159
   extend_time: 0.1221

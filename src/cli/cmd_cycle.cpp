@@ -9,19 +9,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <tuple>
 
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/io/number_format.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/results.hpp"
 
@@ -31,8 +27,7 @@ namespace {
 
 struct Options {
   std::string best, params, controller = "osc-closed", model, out;
-  double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6, muStatic = NAN, muKinetic = NAN,
-         muTransition = NAN;
+  double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6;
   int stage = -1, iterations = 15, pairs = 0, threads = 0;
   bool json = false, plots = true, quick = false, settleGiven = false;
 };
@@ -65,28 +60,20 @@ int run(const Options& o) {
     // The built-in robot from the data folder, so the default works from any working directory.
     modelPath = o.model.empty() ? defaultModelPath() : o.model;
     if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
-    configPath = sim::robotConfigPathFor(modelPath);
+    configPath = io::robotConfigPathFor(modelPath);
     controller = o.controller;
     if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
   }
   requireOutputFolder(outDir, "--out");
   const StanceMode mode = TrotController::modeFromName(controller);
-  const sim::LoadedRobot robot = sim::loadRobot(modelPath, configPath);
+  const Robot robot = io::loadRobot(modelPath, configPath);
   const Model& model = robot.model;
   const RobotConfig& config = robot.config;
 
   cycle::CycleAnalysisOptions co;
   co.quick = o.quick;
-  // --quick is the tuning hook's analysis (quickMultiplierUncached): its 8 s settling unless --settle says otherwise.
+  // --quick is the tuning's cycle score (cycle/quick_scorer.hpp): its 8 s settling unless --settle says otherwise.
   co.trot.settleTime = o.quick && !o.settleGiven ? 8 : o.settle;
-  // Diagnostics: other friction coefficients than the paper's (e.g. equal ones: no static/kinetic switching).
-  for (auto [v, name, dst] : {std::tuple{o.muStatic, "--mu-static", &co.trot.sim.frictionStatic},
-                              std::tuple{o.muKinetic, "--mu-kinetic", &co.trot.sim.frictionKinetic}}) {
-    if (std::isnan(v)) continue;
-    if (!(v > 0 && v <= 2)) throw InputError("", name, "a friction coefficient in (0, 2]");
-    *dst = v;
-  }
-  if (!std::isnan(o.muTransition)) co.trot.sim.frictionTransitionSpeed = o.muTransition;
   co.stepFraction = o.stepFraction;
   co.perturbation = o.perturbation;
   co.jacobianPairs = o.pairs;
@@ -166,65 +153,6 @@ int run(const Options& o) {
   return a.stable ? 0 : 3;
 }
 
-// objective.limit_cycle / constraints.max_multiplier of a problem: the cycle score of the quick analysis of the
-// scenario's speed on the nominal model (8 s settling trot, 30 strides from the settled TOF point, the local
-// multipliers at the last one with the default step 1e-3 of the scales, no Ceres solve; about 1.2 s).
-// rhoFirst / rho: the max stride-to-stride scaled distance over the first / the last 6 strides:
-//   converging (rho <= 0.05, or rho <= 0.3 rhoFirst): max |lambda|, the cycle's margin;
-//   not converging: 1 + 0.25 log10(1 + rho / 0.01), always > 1;
-//   NaN (the objective's cap) if the trot falls or a stride fails.
-// Why not max |lambda| alone: the trots with the default phase logic (tuned 3.6 m/s osc-closed and hip-torque,
-// hand-set 1.5 m/s, and 150 random parameter sets near each) are not period-1 cycles: their strides wander
-// chaotically in a band (rho 1..50). At a point of that band the local Jacobian's max |lambda| is erratic (0.8 ..
-// 4000 measured), sometimes < 1 by chance: noise as an objective, and a constraint max_multiplier < 1 could accept
-// a chaotic trot. Why not "periodic" (rho <= 0.05 over the first strides) alone: a stable cycle (hand.yaml,
-// max |lambda| 0.888) is still about 2 scaled units from x* after the settling run, whose control grid is not
-// synchronised with TOF; iterated by the map it contracts. The non-converging score cannot pass
-// max_multiplier <= 1 and ranks smaller bands better, a slope for the optimiser (cycle_score.hpp, docs/cycle.md).
-double quickMultiplierUncached(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
-  const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
-  cycle::CycleAnalysisOptions co;
-  co.quick = true;
-  co.quickMultipliersWhenNotConverging = false;  // the score does not use them
-  co.trot.settleTime = 8;
-  const cycle::CycleAnalysis a = cycle::analyseTrotCycle(
-      robot.model, robot.config, params, TrotController::modeFromName(problem.controller), sc.speed, co);
-  return a.cycle ? a.cycleScore : NAN;
-}
-
-// The value does not depend on a run's perturbation seed, so the runs of one evaluation share it: the first run
-// of a (model, controller, speed, parameters) computes it, concurrent ones wait for that result.
-double quickMultiplier(const tune::Problem& problem, const ControllerParams& params, const tune::Scenario& sc) {
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_future<double>> cache;
-  const std::string speed = io::shortest(sc.speed);
-  const std::string key =
-      problem.model + "|" + problem.robotConfig + "|" + problem.controller + "|" + speed + "|" + params.toYaml();
-  std::promise<double> mine;
-  std::shared_future<double> result;
-  bool compute = false;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = cache.find(key);
-    if (it == cache.end()) {
-      result = mine.get_future().share();
-      cache.emplace(key, result);
-      compute = true;
-    } else {
-      result = it->second;
-    }
-  }
-  if (compute) {
-    try {
-      mine.set_value(quickMultiplierUncached(problem, params, sc));
-    } catch (...) {
-      mine.set_exception(std::current_exception());
-    }
-  }
-  return result.get();  // rethrows the computing run's exception
-}
-const bool hookInstalled = (tune::installCycleHook(quickMultiplier), true);
-
 const Registrar reg(
     "cycle", "Limit cycle of a trot: stride-map fixed point (Ceres), Floquet multipliers, decay, orbit fit",
     [](CLI::App& app) {
@@ -249,10 +177,6 @@ const Registrar reg(
           ->capture_default_str();
       app.add_option("--pairs", o->pairs, "multipliers from a regression Jacobian over this many +- perturbations")
           ->capture_default_str();
-      app.add_option("--mu-static", o->muStatic, "diagnostic: static friction coefficient (default 0.75)");
-      app.add_option("--mu-kinetic", o->muKinetic, "diagnostic: kinetic friction coefficient (default 0.6)");
-      app.add_option("--mu-transition", o->muTransition,
-                     "diagnostic: slip speed of a smooth static-to-kinetic friction blend (m/s; 0 = the switch)");
       app.add_option("--iterations", o->iterations, "Ceres iterations at most")->capture_default_str();
       app.add_option(
           "--threads", o->threads,
@@ -272,9 +196,6 @@ const Registrar reg(
              {"--step-fraction", v.stepFraction, v.stepFraction > 0 && v.stepFraction <= 1, "a fraction in (0, 1]"},
              {"--perturbation", v.perturbation, v.perturbation > 0 && v.perturbation <= 1, "a scaled size in (0, 1]"},
              {"--pairs", double(v.pairs), v.pairs >= 0, "a number of pairs >= 0"},
-             {"--mu-static", v.muStatic, v.muStatic > 0 && v.muStatic <= 10, "a coefficient in (0, 10]"},
-             {"--mu-kinetic", v.muKinetic, v.muKinetic > 0 && v.muKinetic <= 10, "a coefficient in (0, 10]"},
-             {"--mu-transition", v.muTransition, v.muTransition >= 0 && v.muTransition <= 1, "a speed in [0, 1] m/s"},
              {"--iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"},
              threadsRule(v.threads)});
         return run(v);

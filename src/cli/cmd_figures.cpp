@@ -22,7 +22,7 @@
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 #include "gaittune/tune/problem.hpp"
@@ -46,7 +46,7 @@ struct Run {
   sim::SimulateSummary summary;
 };
 
-void simulateRun(const sim::LoadedRobot& robot, double speed, const Options& o, Run& run) {
+void simulateRun(const Robot& robot, double speed, const Options& o, Run& run) {
   ControllerContext ctx{robot.model, robot.config, 1000, "", speed};
   std::unique_ptr<Controller> controller = makeController(run.controller, ctx, run.params);
   sim::Simulation sim(robot.model, robot.config, sim::SimOptions{});
@@ -282,7 +282,7 @@ int run(const Options& o) {
     modelPath = o.model.empty() ? defaultModelPath() : o.model;
   }
   requireOutputFolder(outDir, "--out");
-  const sim::LoadedRobot robot = sim::loadRobot(modelPath, robotConfig);
+  const Robot robot = io::loadRobot(modelPath, robotConfig);
 
   std::vector<Run> runs(4);
   runs[0] = {"[10, 10, 1, 1, 1, 1] (Fig. 9)", "osc-closed", params, {}, {}};

@@ -12,8 +12,8 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/model/robot_description.hpp"
-#include "gaittune/sim/robot_config.hpp"
 
 namespace gaittune::cli {
 
@@ -37,9 +37,9 @@ int run(const Options& o) {
   requireYamlFile(o.robot, "--robot", "a robot YAML (gaittune robot init writes one)");
   const std::string out = o.out.empty() ? "problem.yaml" : o.out;
   if (out != "-") requireOutputFile(out, "-o");
-  const sim::LoadedRobot robot = sim::loadRobotYaml(o.robot);
+  const Robot robot = io::loadRobotYaml(o.robot);
   if (robot.config.legs.size() != 4) throw InputError(o.robot, "feet", "a quadruped (" + robot.config.legsError + ")");
-  const double reach = sim::robotScale(robot).reach;
+  const double reach = robotScale(robot).reach;
   const double froude = o.speed * o.speed / (9.81 * reach);
   if (out != "-" && io::pathExists(out) && !o.force)
     throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
@@ -73,7 +73,7 @@ int run(const Options& o) {
     << "# integrates (at the default 20 1/s the second quadruped's tuned trot turned 35-55 deg in 30 s, which the\n"
     << "# 14 s runs do not see; at 60 1/s it keeps its heading within 3 deg).\n"
     << "base_values:\n"
-    << "  stance.yaw_passive: 0\n"
+    << "  stance.yaw_passive: false\n"
     << "  stance.k_yaw_rate: 60\n"
     << "parameters:\n"
     << "  - {name: gait.accel, bounds: [0.3, 3.0], scale: log}\n"

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "cycle_scorer.hpp"
 #include "gaittune/tune/results.hpp"
 #include "report_hook.hpp"
 
@@ -39,7 +40,9 @@ int run(const Options& o) {
     ro.outDir = (std::filesystem::path(o.best).parent_path() / name).string();
   }
   requireOutputFolder(ro.outDir, "--out");
-  const tune::ReplayResult r = tune::replayBest(best, o.best, ro);
+  const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
+  ro.cycle = cycleScorerFor(problem);
+  const tune::ReplayResult r = tune::replayBest(best, problem, o.best, ro);
   std::cout << r.report << "\n-> " << ro.outDir << "\n";
   if (o.report) {
     const std::filesystem::path folder = std::filesystem::path(o.best).parent_path();

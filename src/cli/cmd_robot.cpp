@@ -8,7 +8,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/io/files.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/robot_init.hpp"
 #include "model_args.hpp"
 
@@ -61,7 +61,7 @@ struct CheckOptions {
 int runCheck(const CheckOptions& o) {
   if (!(o.duration > 0 && o.duration <= 600)) throw InputError("", "--duration", "a duration in (0, 600] s");
   requireYamlFile(o.yaml, "robot", "a robot YAML (gaittune robot init writes one)");
-  const sim::LoadedRobot robot = sim::loadRobotYaml(o.yaml);
+  const Robot robot = io::loadRobotYaml(o.yaml);
   const ControllerContext ctx{robot.model, robot.config, 1000, "", 0};
   auto stand = makeController("stand", ctx);
   sim::RobotCheckOptions co;

@@ -12,7 +12,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/io/number_format.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/results.hpp"
 #include "gaittune/tune/robustness.hpp"
@@ -79,7 +79,8 @@ int run(const Options& o) {
     params = ControllerParams::load(o.params, o.speed);
     problem.name = "robustness";
     problem.model = o.model.empty() ? defaultModelPath() : o.model;
-    problem.robotConfig = sim::robotConfigPathFor(problem.model);
+    problem.robotConfig = io::robotConfigPathFor(problem.model);
+    problem.robot = std::make_shared<const Robot>(io::loadRobot(problem.model, problem.robotConfig));
     problem.controller = o.controller;
     problem.base = params;
     nominal.name = "robustness";

@@ -16,7 +16,7 @@
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/model/robot_description.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
@@ -70,12 +70,12 @@ int run(Options o) {
   }
   if (o.out.empty()) throw InputError("", "--out", "an output folder");
   requireOutputFolder(o.out, "--out");
-  const std::string modelPath = !o.robot.empty()  ? sim::urdfOfRobotYaml(o.robot)
+  const std::string modelPath = !o.robot.empty()  ? io::urdfOfRobotYaml(o.robot)
                                 : o.model.empty() ? defaultModelPath()
                                                   : o.model;
-  if (o.robot.empty() && o.config.empty() && io::isFile(sim::robotConfigPathFor(modelPath)))
-    requireYamlFile(sim::robotConfigPathFor(modelPath), "--robot-config", "the robot YAML beside the URDF");
-  const sim::LoadedRobot robot = sim::loadRobot(modelPath, o.robot.empty() ? o.config : o.robot);
+  if (o.robot.empty() && o.config.empty() && io::isFile(io::robotConfigPathFor(modelPath)))
+    requireYamlFile(io::robotConfigPathFor(modelPath), "--robot-config", "the robot YAML beside the URDF");
+  const Robot robot = io::loadRobot(modelPath, o.robot.empty() ? o.config : o.robot);
   const Model& model = robot.model;
   const RobotConfig& cfg = robot.config;
 
@@ -83,7 +83,7 @@ int run(Options o) {
   std::unique_ptr<Controller> controller;  // before the world is built: bad names fail fast
   if (o.scale && controllerTakesParams(o.controller)) {
     // The parameter set is written for the reference robot: scale it to this one (ControllerParams::scaledTo).
-    const sim::RobotScale sc = sim::robotScale(robot);
+    const RobotScale sc = robotScale(robot);
     const ControllerParams base = o.params.empty() ? ControllerParams{} : ControllerParams::load(o.params, o.speed);
     controller = makeController(o.controller, ctx, base.scaledTo(sc.mass, sc.length, sc.height));
   } else {

@@ -12,10 +12,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <type_traits>
 
 #include "code_hash.hpp"
 #include "command.hpp"
+#include "cycle_scorer.hpp"
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/mpi/launch.hpp"
@@ -23,6 +23,7 @@
 #include "gaittune/mpi/mpi_farm.hpp"
 #endif
 #include "gaittune/tune/results.hpp"
+#include "gaittune/tune/study_rules.hpp"
 #include "gaittune/tune/study_store.hpp"
 #include "gaittune/tune/tuner.hpp"
 #include "report_hook.hpp"
@@ -52,43 +53,30 @@ struct Options {
   std::string budget, seed, starts, startSpread;
 };
 
-// The whole text as a number in [lo, hi] (a whole number for an integral T); none otherwise. NaN is never in range.
-template <class T>
-std::optional<T> parseNumber(const std::string& text, T lo, T hi) {
-  size_t used = 0;
-  T v{};
-  try {
-    if constexpr (std::is_integral_v<T>)
-      v = std::stoll(text, &used);
-    else
-      v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != text.size() || !(v >= lo && v <= hi)) return std::nullopt;
-  return v;
-}
-
 // A number typed for option, else InputError naming the option and what it takes (exit 2).
 template <class T>
 T numberOption(const std::string& text, const std::string& option, T lo, T hi, const std::string& what) {
-  const std::optional<T> v = parseNumber(text, lo, hi);
+  const std::optional<T> v = tune::parseNumber(text, lo, hi);
   if (!v) throw InputError("", option, what + " (got '" + text + "')");
   return *v;
 }
 
-// A number the study recorded under `key`, read as strictly as the option that sets it (a damaged store is named,
-// exit 2); none in a store from before the key was recorded.
-template <class T>
-std::optional<T> studyNumber(const std::map<std::string, std::string>& meta, const std::string& store,
-                             const std::string& key, T lo, T hi, const std::string& what) {
-  const auto it = meta.find(key);
-  if (it == meta.end() || it->second.empty()) return std::nullopt;
-  const std::optional<T> v = parseNumber(it->second, lo, hi);
-  if (!v)
-    throw InputError(store, "study key " + key,
-                     what + ", as gaittune tune records it (got '" + it->second + "'): the store is damaged");
-  return v;
+// --budget, --seed, --starts, --start-spread as the user typed them.
+tune::SearchOverrides searchOverrides(const Options& o) {
+  tune::SearchOverrides g;
+  if (!o.budget.empty())
+    g.budget = static_cast<int>(numberOption<long long>(o.budget, "--budget", 1, tune::kMaxBudget,
+                                                        "a number of evaluations per stage in [1, 1000000]"));
+  if (!o.seed.empty())
+    g.seed =
+        static_cast<std::uint64_t>(numberOption<long long>(o.seed, "--seed", 0, tune::kMaxSeed, "a seed in [0, 2^62]"));
+  if (!o.starts.empty())
+    g.starts = static_cast<int>(numberOption<long long>(o.starts, "--starts", 1, tune::kMaxStarts,
+                                                        "a number of independent searches in [1, 1000]"));
+  if (!o.startSpread.empty())
+    g.startSpread = numberOption(o.startSpread, "--start-spread", tune::kMinStartSpread, tune::kMaxStartSpread,
+                                 "a half-width around the start in the unit box, in [0.001, 1]");
+  return g;
 }
 
 // The first unused numbered backup name (study.sqlite.1, .2, ...): an older backup is never overwritten.
@@ -155,27 +143,12 @@ int runTune(const Options& o, const mpi::Session* session) {
   // the farm's destructor releases them however this function ends.
   std::unique_ptr<mpi::Farm> farm;
   if (session && session->size() > 1)
-    farm =
-        std::make_unique<mpi::Farm>(*session, problem, mpi::Identity{tune::problemHash(problem), GAITTUNE_CODE_HASH});
+    farm = std::make_unique<mpi::Farm>(*session, problem, mpi::Identity{tune::problemHash(problem), GAITTUNE_CODE_HASH},
+                                       cycleScorerFor(problem));
 #endif
-  // --budget / --seed override the problem's optimizer (problems/README.md "Command-line overrides").
-  const bool budgetGiven = !o.budget.empty(), seedGiven = !o.seed.empty();
-  const int budget = budgetGiven
-                         ? static_cast<int>(numberOption<long long>(
-                               o.budget, "--budget", 1, 1000000, "a number of evaluations per stage in [1, 1000000]"))
-                         : 0;
-  const std::uint64_t seed =
-      seedGiven
-          ? static_cast<std::uint64_t>(numberOption<long long>(o.seed, "--seed", 0, 1LL << 62, "a seed in [0, 2^62]"))
-          : 0;
-  const bool startsGiven = !o.starts.empty();
-  const int starts = startsGiven ? static_cast<int>(numberOption<long long>(
-                                       o.starts, "--starts", 1, 1000, "a number of independent searches in [1, 1000]"))
-                                 : 0;
-  const bool spreadGiven = !o.startSpread.empty();
-  const double spread = spreadGiven ? numberOption(o.startSpread, "--start-spread", 1e-3, 1.0,
-                                                   "a half-width around the start in the unit box, in [0.001, 1]")
-                                    : 0.0;
+  // --budget / --seed / --starts / --start-spread override the problem's optimizer (problems/README.md
+  // "Command-line overrides").
+  const tune::SearchOverrides given = searchOverrides(o);
   // Outputs belong where the user works, not in the installation or the source tree.
   const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;
   requireOutputFolder(out, "--out");
@@ -191,50 +164,11 @@ int runTune(const Options& o, const mpi::Session* session) {
     throw InputError(store, "--resume",
                      "no study here for a new run: pass --resume to continue it, --out DIR for a new study "
                      "elsewhere, or --fresh to move it to a numbered backup and start again");
-  if (o.resume) {
-    // A resumed search is the one that was started: the seed (and, unless --budget raises it, the budget) the
-    // study recorded, whatever the problem file says; another seed would be another search. Read before the lock
-    // is taken (a refusal writes nothing, not even the lock file's pid).
-    const auto meta = tune::StudyStore::check(store);
-    if (const auto was = studyNumber<long long>(meta, store, "seed", 0, 1LL << 62, "a seed in [0, 2^62]")) {
-      if (seedGiven && seed != static_cast<std::uint64_t>(*was))
-        throw InputError(store, "--seed",
-                         "the study's own seed " + std::to_string(*was) +
-                             " on --resume (another seed is another search: --fresh starts one)");
-      problem.optimizer.seed = static_cast<std::uint64_t>(*was);
-    }
-    if (const auto was =
-            studyNumber<long long>(meta, store, "starts", 1, 1000, "a number of independent searches in [1, 1000]")) {
-      if (startsGiven && starts != *was)
-        throw InputError(
-            store, "--starts",
-            "the study's own " + std::to_string(*was) +
-                " independent searches on --resume (other searches are another study: --fresh starts one)");
-      problem.optimizer.starts = static_cast<int>(*was);
-    }
-    // A store from before start_spread was recorded has none: the problem's own is the study's.
-    if (const auto was = studyNumber(meta, store, "start_spread", 1e-3, 1.0,
-                                     "a half-width around the start in the unit box, in [0.001, 1]")) {
-      if (spreadGiven && spread != *was)
-        throw InputError(store, "--start-spread",
-                         "the study's own start spread " + io::shortest(*was) +
-                             " on --resume (other first points are another study: --fresh starts one)");
-      problem.optimizer.startSpread = *was;
-    }
-    if (const auto was = studyNumber<long long>(meta, store, "max_evaluations", 1, 1000000,
-                                                "a number of evaluations per stage in [1, 1000000]");
-        was && !budgetGiven)
-      problem.optimizer.maxEvaluations = static_cast<int>(*was);
-  }
-  if (budgetGiven) problem.optimizer.maxEvaluations = budget;
-  if (seedGiven) problem.optimizer.seed = seed;
-  if (startsGiven) problem.optimizer.starts = starts;
-  if (spreadGiven) problem.optimizer.startSpread = spread;
-  if (problem.optimizer.starts > problem.optimizer.maxEvaluations)
-    throw InputError(budgetGiven ? "" : problem.file, budgetGiven ? "--budget" : "--starts",
-                     "at least as many evaluations per stage (" + std::to_string(problem.optimizer.maxEvaluations) +
-                         ") as independent searches (" + std::to_string(problem.optimizer.starts) +
-                         "): each search needs one");
+  // A resumed search is the one that was started (tune/study_rules.hpp). The study's keys are read before the lock
+  // is taken (a refusal writes nothing, not even the lock file's pid).
+  std::optional<std::map<std::string, std::string>> keys;
+  if (o.resume) keys = tune::StudyStore::check(store);
+  problem.optimizer = tune::studySearch(problem.optimizer, given, keys ? &*keys : nullptr, store, problem.file);
 #if GAITTUNE_HAVE_MPI
   // The groups of ranks of the independent searches, and with them the rank-count check (exit 2 for ranks that
   // would idle), before anything is written. The tuner asks again and gets the same answer.
@@ -263,7 +197,7 @@ int runTune(const Options& o, const mpi::Session* session) {
 #if GAITTUNE_HAVE_MPI
   if (session) to.threads = session->threadsPerRank(o.threads);
   to.farm = farm.get();
-  if (farm) to.cycle = farm->cycleHook();
+  to.cycle = farm ? farm->cycleScorer() : cycleScorerFor(problem);
   if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
   if (farm && problem.optimizer.starts > 1) {
     if (farmGroups > 1)
@@ -323,7 +257,7 @@ int runTune(const Options& o, const mpi::Session* session) {
   }
   const tune::BestFile best = tune::makeBest(problem, sum, GAITTUNE_VERSION);
   try {
-    tune::writeTuneOutputs(problem, sum, best, out);
+    tune::writeTuneOutputs(problem, sum, best, out, to.cycle);
   } catch (const std::exception& e) {
     // Every evaluation is already committed: say so, and how to get the outputs once the folder is fixed.
     std::cerr << "gaittune: error: cannot write the outputs in " << out << ": " << e.what()
@@ -355,7 +289,8 @@ int run(const Options& o) {
     const mpi::Session session;  // MPI_Finalize when this returns, however it returns
     if (session.rank() > 0)
       return mpi::serve(
-          session, [&] { return checkAndLoad(o); }, GAITTUNE_CODE_HASH, session.threadsPerRank(o.threads));
+          session, [&] { return checkAndLoad(o); }, cycleScorerFor, GAITTUNE_CODE_HASH,
+          session.threadsPerRank(o.threads));
     return runTune(o, &session);
   }
 #else

@@ -24,18 +24,14 @@ const std::array kSpecs = {
     P::Spec{"gait.accel", &P::accel, 0.05, 20, "m/s^2", "ramp of the commanded forward speed"},
     P::Spec{"gait.height_tof", &P::heightTof, 0.1, 1.5, "m", "desired top-of-flight base height"},
     P::Spec{"gait.stance_time", &P::stanceTime, 0.08, 0.6, "s", "nominal expected stance time"},
-    P::Spec{"gait.stance_time_adapt", &P::stanceTimeAdapt, 0, 1, "1", "weight of the last measured stance"},
     P::Spec{"phase.debounce", &P::debounce, 0, 0.03, "s", "contact flag debounce"},
-    P::Spec{"phase.continuous_events", &P::continuousEvents, 0, 1, "1", "event times interpolated in the step", true},
     P::Spec{"phase.firm_slip_speed", &P::firmSlipSpeed, 0.001, 1, "m/s", "slip speed of a firm foothold"},
     P::Spec{"phase.firm_time", &P::firmTime, 0, 0.05, "s", "how long the feet must hold"},
     P::Spec{"phase.firm_max_time", &P::firmMaxTime, 0, 0.2, "s", "torso control engages after this at latest"},
     P::Spec{"phase.min_stance", &P::minStance, 0, 0.2, "s", "no compression/liftoff detection before"},
     P::Spec{"step.neutral_gain", &P::neutralGain, 0, 2, "1", "neutral point gain on v T_st / 2"},
     P::Spec{"step.k_vx", &P::kVx, 0, 0.5, "m/(m/s)", "fore-aft placement per speed error"},
-    P::Spec{"step.ki_vx", &P::kiVx, 0, 0.5, "m/(m/s)", "integral on speed error, per step"},
-    P::Spec{"step.speed_mean", &P::speedMean, 0, 1, "1", "the integral on the mean speed since the last touchdown",
-            true},
+    P::Spec{"step.ki_vx", &P::kiVx, 0, 0.5, "m/(m/s)", "integral on the step's mean speed error, per step"},
     P::Spec{"step.i_vx_max", &P::iVxMax, 0, 1.2, "m", "clamp of the integral term"},
     P::Spec{"step.k_vy", &P::kVy, 0, 0.5, "m/(m/s)", "lateral placement per lateral speed"},
     P::Spec{"step.k_yaw", &P::kYaw, 0, 0.3, "m/(rad/s)", "fore/hind lateral scissoring per yaw rate"},
@@ -48,12 +44,10 @@ const std::array kSpecs = {
     P::Spec{"step.thrust_rate", &P::thrustRate, 0, 300, "J/step", "largest step-to-step thrust change"},
     P::Spec{"step.td_preload", &P::tdPreload, 0, 0.6, "rad", "knee spring preload from touchdown"},
     P::Spec{"step.pitch_nominal", &P::pitchNominal, -0.2, 0.2, "rad", "pitch setpoint chosen at TOF"},
-    P::Spec{"step.ground_estimate", &P::groundEstimate, 0, 1, "1", "ground plane from the feet's contacts", true},
     P::Spec{"swing.retract", &P::retract, 0, 0.5, "m", "leg shortening in swing"},
     P::Spec{"swing.retract_time", &P::retractTime, 0.005, 0.3, "s", "time to retract"},
     P::Spec{"swing.extend_time", &P::extendTime, 0.005, 0.2, "s", "time to extend for touchdown"},
-    P::Spec{"swing.extend_at_tof", &P::extendAtTof, 0, 1, "1", "extend for touchdown at TOF", true},
-    P::Spec{"swing.extend_lead", &P::extendLead, 0, 0.3, "s", "extension starts before expected liftoff"},
+    P::Spec{"swing.extend_lead", &P::extendLead, 0, 0.3, "s", "without flight: extension T_st + this after touchdown"},
     P::Spec{"swing.swing_fraction", &P::swingFraction, 0.2, 2, "1", "leg angle reaches target after this * T_st"},
     P::Spec{"swing.retraction", &P::retraction, 0, 1.5, "1", "backward foot speed at touchdown per forward speed"},
     P::Spec{"swing.retraction_time", &P::retractionTime, 0.005, 0.2, "s", "retraction before expected touchdown"},
@@ -74,7 +68,8 @@ const std::array kSpecs = {
     P::Spec{"stance.k_pitch", &P::kPitch, 0, 1e4, "1/s^2", "Eq. 52 k_beta"},
     P::Spec{"stance.kd_pitch", &P::kdPitch, 0, 300, "1/s", "Eq. 52 k_betadot"},
     P::Spec{"stance.k_yaw_rate", &P::kYawRate, 0, 100, "1/s", "yaw-rate damping added to passive yaw"},
-    P::Spec{"stance.yaw_passive", &P::yawPassive, 0, 1, "1", "keep the passive yaw acceleration (Eq. 53)", true},
+    P::Spec{"stance.yaw_passive", nullptr, 0, 1, "on/off", "keep the passive yaw acceleration (Eq. 53)",
+            &P::yawPassive},
     P::Spec{"stance.sigma_cut", &P::sigmaCut, 0, 0.5, "1", "relative singular value cut-off (Eq. 55)"},
     P::Spec{"stance.ground_mass", &P::groundMass, 0, 1e12, "kg", "big ground mass, 0 = Eq. 58"},
     P::Spec{"stance.pitch_centre", &P::pitchCentre, 0, 1, "1", "pitch spline centring"},
@@ -104,10 +99,25 @@ const ControllerParams::Spec& ControllerParams::spec(const std::string& name) {
   throw InputError("", name, "a controller parameter name (see problems/params/README.md)");
 }
 
-double ControllerParams::get(const std::string& name) const { return this->*(spec(name).field); }
+double ControllerParams::value(const Spec& s) const {
+  if (s.isFlag()) return this->*(s.flag) ? 1 : 0;
+  return this->*(s.field);
+}
+
+std::string ControllerParams::yamlValue(const Spec& s) const {
+  if (s.isFlag()) return this->*(s.flag) ? "true" : "false";
+  return io::yamlNumber(this->*(s.field));
+}
+
+double ControllerParams::get(const std::string& name) const { return value(spec(name)); }
 
 void ControllerParams::set(const std::string& name, double value) {
   const Spec& s = spec(name);
+  if (s.isFlag()) {
+    if (value != 0 && value != 1) throw InputError("", name, "0 or 1 (an on/off switch; got " + fmt(value) + ")");
+    this->*(s.flag) = value == 1;
+    return;
+  }
   if (!(value >= s.lo && value <= s.hi))
     throw InputError("", name,
                      "a value in [" + fmt(s.lo) + ", " + fmt(s.hi) + "] " + s.unit + " (got " + fmt(value) + ")");
@@ -183,6 +193,12 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
         if (name == x.name) s = &x;
       if (!s)
         throw InputError(file, name, "a known parameter of group '" + group + "' (see problems/params/README.md)");
+      if (s->isFlag()) {
+        const std::string text = kv.second.IsScalar() ? kv.second.Scalar() : "";
+        if (text != "true" && text != "false") throw InputError(file, name, "true or false (an on/off switch)");
+        p.*(s->flag) = text == "true";
+        continue;
+      }
       double v = 0;
       try {
         if (!kv.second.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
@@ -216,8 +232,7 @@ std::string ControllerParams::toYaml() const {
       out += g + ":\n";
       group = g;
     }
-    out += "  " + n.substr(n.find('.') + 1) + ": " + io::yamlNumber(this->*(s.field)) + "  # " + s.unit + ", " +
-           s.what + "\n";
+    out += "  " + n.substr(n.find('.') + 1) + ": " + yamlValue(s) + "  # " + s.unit + ", " + s.what + "\n";
   }
   return out;
 }
@@ -237,7 +252,7 @@ double ControllerParams::unitScale(const std::string& unit, double massRatio, do
   if (unit == "J/m") return M;
   if (unit == "N*m*s/rad" || unit == "N*m/(rad/s)") return M * L * T;
   if (unit == "kg") return M;
-  return 1;  // "1", "rad", on/off flags
+  return 1;  // "1", "rad"
 }
 
 double ControllerParams::scaleOf(const std::string& name, double massRatio, double lengthRatio, double heightRatio) {
@@ -250,6 +265,7 @@ double ControllerParams::scaleOf(const std::string& name, double massRatio, doub
 ControllerParams ControllerParams::scaledTo(double massRatio, double lengthRatio, double heightRatio) const {
   ControllerParams out = *this;
   for (const Spec& s : specs()) {
+    if (s.isFlag()) continue;
     const double v = (this->*s.field) * scaleOf(s.name, massRatio, lengthRatio, heightRatio);
     out.*s.field = std::clamp(v, s.lo, s.hi);
   }

@@ -28,10 +28,8 @@ void GaitPhaseMachine::reset(double time, int stancePair) {
 }
 
 void GaitPhaseMachine::enter(int p, PairPhase ph, double t) {
-  if (t_.continuous) {
-    const double a = std::clamp((t - (now_ - dtNow_)) / dtNow_, 1e-9, 1.0);
-    if (ev_.oldShare <= 0 || a < ev_.oldShare) ev_.oldShare = a;  // the old law holds until the earliest event
-  }
+  const double a = std::clamp((t - (now_ - dtNow_)) / dtNow_, 1e-9, 1.0);
+  if (ev_.oldShare <= 0 || a < ev_.oldShare) ev_.oldShare = a;  // the old law holds until the earliest event
   if ((ph == PairPhase::Swing) && onGround(p)) {
     lastStance_[p] = t - tdTime_[p];
     loTime_[p] = t;
@@ -45,22 +43,18 @@ void GaitPhaseMachine::enter(int p, PairPhase ph, double t) {
   firmSince_[p] = -1;
 }
 
-double GaitPhaseMachine::eventTime(double tEv, double t, double dt) const {
-  if (!t_.continuous) return t;
-  return std::clamp(tEv, t - dt + 1e-12, t);
-}
+double GaitPhaseMachine::eventTime(double tEv, double t, double dt) const { return std::clamp(tEv, t - dt + 1e-12, t); }
 
 const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
   ev_ = {};
   const double t = in.time, dt = in.dt;
-  const bool cont = t_.continuous;
   now_ = t;
   dtNow_ = dt;
   // Debounce each foot: a change of the raw flag must persist for t_.debounce.
   for (int f = 0; f < 4; ++f) {
     if (in.contact[f] != rawLast_[f]) {
       rawLast_[f] = in.contact[f];
-      rawSince_[f] = cont ? t - std::clamp(in.contactLag[f], 0.0, dt) : t;
+      rawSince_[f] = t - std::clamp(in.contactLag[f], 0.0, dt);
     }
     if (rawLast_[f] != deb_[f] && t - rawSince_[f] >= t_.debounce - 1e-12) {
       deb_[f] = rawLast_[f];
@@ -70,7 +64,7 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
     const bool slow = in.slip[f] < t_.firmSlipSpeed, wasSlow = slipLast_[f] < t_.firmSlipSpeed;
     if (slow && !wasSlow) {
       const double a = (slipLast_[f] - t_.firmSlipSpeed) / std::max(1e-12, slipLast_[f] - in.slip[f]);
-      slowSince_[f] = cont ? t - dt + std::clamp(a, 0.0, 1.0) * dt : t;
+      slowSince_[f] = t - dt + std::clamp(a, 0.0, 1.0) * dt;
     }
     slipLast_[f] = in.slip[f];
   }
@@ -81,11 +75,9 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
     const bool both = deb_[ft[0]] && deb_[ft[1]];
     switch (pair_[p]) {
       case PairPhase::Swing:
-        if (t_.extendAtTof && !(onGround(o) && t - tdTime_[o] >= in.expectedStance + t_.extendLead)) break;
-        if (!onGround(o) && loTime_[o] > loTime_[p])
-          enter(p, PairPhase::Extend, eventTime(loTime_[o], t, dt));
-        else if (onGround(o) && t - tdTime_[o] >= in.expectedStance - t_.extendLead)
-          enter(p, PairPhase::Extend, eventTime(tdTime_[o] + in.expectedStance - t_.extendLead, t, dt));
+        // (In flight the extension starts at TOF, below.)
+        if (onGround(o) && t - tdTime_[o] >= in.expectedStance + t_.extendLead)
+          enter(p, PairPhase::Extend, eventTime(tdTime_[o] + in.expectedStance + t_.extendLead, t, dt));
         break;
       case PairPhase::Extend:
         if (any) {
@@ -115,8 +107,7 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
         if (pair_[p] == PairPhase::Touchdown) {
           const bool holding = both && in.slip[ft[0]] < t_.firmSlipSpeed && in.slip[ft[1]] < t_.firmSlipSpeed;
           if (holding && firmSince_[p] < 0)
-            firmSince_[p] =
-                cont ? std::max({debTime_[ft[0]], debTime_[ft[1]], slowSince_[ft[0]], slowSince_[ft[1]]}) : t;
+            firmSince_[p] = std::max({debTime_[ft[0]], debTime_[ft[1]], slowSince_[ft[0]], slowSince_[ft[1]]});
           if (!holding) firmSince_[p] = -1;
           if (holding && t - firmSince_[p] >= t_.firmTime - 1e-12)
             enter(p, PairPhase::Stance, eventTime(firmSince_[p] + t_.firmTime, t, dt));
@@ -133,14 +124,12 @@ const PhaseEvents& GaitPhaseMachine::update(const PhaseInput& in) {
       ev_.tof = true;
       flightTofDone_ = true;
       tofSinceTouchdown_ = true;
-      if (t_.extendAtTof) {
-        // The pair that has swung longer extends from the (interpolated) TOF on.
-        const int p = loTime_[0] <= loTime_[1] ? 0 : 1;
-        if (pair_[p] == PairPhase::Swing) {
-          const double a = vzLast_ / std::max(1e-12, vzLast_ - in.vz);
-          enter(p, PairPhase::Extend, t_.continuous ? t - dt + std::clamp(a, 0.0, 1.0) * dt : t);
-          ev_.extend[p] = true;
-        }
+      // The pair that has swung longer extends from the (interpolated) TOF on.
+      const int p = loTime_[0] <= loTime_[1] ? 0 : 1;
+      if (pair_[p] == PairPhase::Swing) {
+        const double a = vzLast_ / std::max(1e-12, vzLast_ - in.vz);
+        enter(p, PairPhase::Extend, t - dt + std::clamp(a, 0.0, 1.0) * dt);
+        ev_.extend[p] = true;
       }
     }
   } else {

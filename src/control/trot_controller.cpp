@@ -29,24 +29,32 @@ Mat3 rotY(double a) {
 Vec3 eulerZYX(const Mat3& R) {
   return Vec3(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0)));
 }
-constexpr const char* kTelemetry[] = {"phase",
-                                      "pair0_phase",
-                                      "pair1_phase",
-                                      "torso_control",
-                                      "roll_des_rad",
-                                      "pitch_des_rad",
-                                      "tof",
-                                      "steps",
-                                      "no_flight_steps",
-                                      "thrust_energy_j",
-                                      "apex_height_m",
-                                      "speed_cmd_m_s",
-                                      "stance_time_est_s",
-                                      "svd_rank",
-                                      "foot_target_x_m",
-                                      "speed_integral_m",
-                                      "roll_des_deg",
-                                      "pitch_des_deg"};
+
+// The telemetry columns, in order, and where each value is.
+struct TelemetryColumn {
+  const char* name;
+  double TrotTelemetry::*field;
+};
+constexpr TelemetryColumn kTelemetry[] = {
+    {"phase", &TrotTelemetry::phase},
+    {"pair0_phase", &TrotTelemetry::pair0Phase},
+    {"pair1_phase", &TrotTelemetry::pair1Phase},
+    {"torso_control", &TrotTelemetry::torsoControl},
+    {"roll_des_rad", &TrotTelemetry::rollDesRad},
+    {"pitch_des_rad", &TrotTelemetry::pitchDesRad},
+    {"tof", &TrotTelemetry::tof},
+    {"steps", &TrotTelemetry::steps},
+    {"no_flight_steps", &TrotTelemetry::noFlightSteps},
+    {"thrust_energy_j", &TrotTelemetry::thrustEnergyJ},
+    {"apex_height_m", &TrotTelemetry::apexHeightM},
+    {"speed_cmd_m_s", &TrotTelemetry::speedCmdMS},
+    {"stance_time_est_s", &TrotTelemetry::stanceTimeEstS},
+    {"svd_rank", &TrotTelemetry::svdRank},
+    {"foot_target_x_m", &TrotTelemetry::footTargetXM},
+    {"speed_integral_m", &TrotTelemetry::speedIntegralM},
+    {"roll_des_deg", &TrotTelemetry::rollDesDeg},
+    {"pitch_des_deg", &TrotTelemetry::pitchDesDeg},
+};
 }  // namespace
 
 StanceMode TrotController::modeFromName(const std::string& n) {
@@ -69,7 +77,8 @@ std::string TrotController::name() const {
 
 TrotController::TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params,
                                StanceMode mode, double speed, double controlRate)
-    : TrotBinding(model, config),
+    : model_(model),
+      config_(config),
       p_(params),
       mode_(mode),
       speed_(speed),
@@ -107,40 +116,33 @@ TrotController::TrotController(const Model& model, const RobotConfig& config, co
     for (int g = 0; g < 4; ++g)
       if ((legs_[g].hipPos - Vec3(legs_[f].hipPos.x(), -legs_[f].hipPos.y(), legs_[f].hipPos.z())).norm() < 1e-9)
         mirrorFoot_[f] = g;
-  {
-    double front = 0, hind = 0;
-    for (const Leg& L : legs_) (L.front ? front : hind) += L.hipPos.x() / 2;
-    hipSpanX_ = front - hind;
-  }
+  double front = 0, hind = 0;
+  for (const Leg& L : legs_) (L.front ? front : hind) += L.hipPos.x() / 2;
+  hipSpanX_ = front - hind;
   groundMass_ = p_.groundMass > 0 ? p_.groundMass : groundMassHeuristic(model);
   tauKnown_ = Eigen::VectorXd::Zero(model.numJoints());
   tauPassive_ = Eigen::VectorXd::Zero(model.numJoints());
-  for (const char* n : kTelemetry) telemetryNames_.emplace_back(n);
-  telemetry_.assign(telemetryNames_.size(), 0.0);
-  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead,
-                     p_.extendAtTof > 0.5, p_.continuousEvents > 0.5});
-  if (p_.continuousEvents > 0.5) {
-    scratch_.c = std::make_unique<TrotController>(*this);  // its own scratch stays empty (Scratch's copy)
-    scratch_.out.resize(model, config);
-  }
+  oldOut_.resize(model, config);
+  for (const auto& col : kTelemetry) telemetryNames_.emplace_back(col.name);
+  telemetryRow_.assign(telemetryNames_.size(), 0.0);
+  s_.phase.setTimings(phaseTimings());
 }
 
-double TrotController::expectedStance() const {
-  double last = 0;
-  int n = 0;
-  for (int p = 0; p < 2; ++p)
-    if (phase_.lastStanceDuration(p) > 0) last += phase_.lastStanceDuration(p), ++n;
-  if (n == 0) return p_.stanceTime;
-  return (1 - p_.stanceTimeAdapt) * p_.stanceTime + p_.stanceTimeAdapt * (last / n);
+PhaseTimings TrotController::phaseTimings() const {
+  return {p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead};
 }
 
 double TrotController::kneeSpringTorque(int leg, const RobotState& x) const {
   const Leg& L = legs_[leg];
-  return config_.kneeSpringTorque(L.kneeSlot, x.q[7 + L.knee], x.nu[6 + L.knee], deltaEst_[L.kneeSlot]);
+  return config_.kneeSpringTorque(L.kneeSlot, x.q[7 + L.knee], x.nu[6 + L.knee], s_.deltaEst[L.kneeSlot]);
 }
 
 double TrotController::kneeFlexion(int leg, double qKnee) const {
   return config_.kneeFlexion(legs_[leg].kneeSlot, qKnee);
+}
+
+double TrotController::touchdownLength(int f) const {
+  return p_.legLengthTd + (legs_[f].front ? -0.5 : 0.5) * p_.tdLengthSplit;
 }
 
 // Heading-frame leg angle, lateral angle and length of the foot from the leg's root (model/robot_description.hpp),
@@ -176,39 +178,58 @@ void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, 
   qk = res.q[2];
 }
 
+// Height of the foot sphere's lowest point above z = 0: base height, the hip's height, and the leg vector's
+// vertical component (yaw does not change it, so the heading-frame leg angles serve).
+double TrotController::soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const {
+  double phi, a, r;
+  legKinematics(leg, x, Rrp, phi, a, r);
+  return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;  // root
+}
+
+// The ground as the plane through the feet's latest contacts, level across the heading and sloping along it by the
+// fore-hind difference of those heights over the hips' fore-aft distance. Why the latest contacts: in flight, where
+// the apex is measured, no foot touches, and a trot's four latest contacts surround the torso.
+double TrotController::groundUnder() const {
+  return (s_.groundZ[0] + s_.groundZ[1] + s_.groundZ[2] + s_.groundZ[3]) / 4;
+}
+
+double TrotController::groundSlope() const {
+  return ((s_.groundZ[0] + s_.groundZ[1]) - (s_.groundZ[2] + s_.groundZ[3])) / (2 * hipSpanX_);
+}
+
+double TrotController::groundAt(int leg) const { return groundUnder() + groundSlope() * legs_[leg].hipPos.x(); }
+
+TrotController::Torso TrotController::torsoOf(const RobotState& x) {
+  Torso t;
+  t.R = x.baseOrientation().normalized().toRotationMatrix();
+  const Vec3 e = eulerZYX(t.R);
+  t.gamma = e[0], t.beta = e[1], t.psi = e[2];
+  t.Rrp = rotY(t.beta) * rotX(t.gamma);
+  const Vec3 w = x.nu.head<3>();
+  t.vW = t.R * x.nu.segment<3>(3);
+  const double cpsi = std::cos(t.psi), spsi = std::sin(t.psi);
+  t.vH = Vec3(cpsi * t.vW.x() + spsi * t.vW.y(), -spsi * t.vW.x() + cpsi * t.vW.y(), t.vW.z());
+  t.omegaZ = (t.R * w).z();
+  const double tb = std::tan(t.beta), cg = std::cos(t.gamma), sg = std::sin(t.gamma);
+  t.gammaDot = w.x() + sg * tb * w.y() + cg * tb * w.z();
+  t.betaDot = cg * w.y() - sg * w.z();
+  return t;
+}
+
 void TrotController::reset(const RobotState& x, double time) {
-  t0_ = time;
-  phase_.setTimings({p_.debounce, p_.firmSlipSpeed, p_.firmTime, p_.firmMaxTime, p_.minStance, p_.extendLead,
-                     p_.extendAtTof > 0.5, p_.continuousEvents > 0.5});
-  phase_.reset(time, 0);
-  prevSole_.fill(0);
-  prevFn_.fill(0);
-  prevFn2_.fill(0);
-  prevContact_.fill(true);
-  prevRate_.fill(0);
-  iVx_ = 0;
-  stepDistance_ = 0;
-  energy_ = p_.thrustEnergy;
-  hMax_ = lastApex_ = x.q[2];
-  betaD_ = p_.pitchNominal;
-  if (groundEstimate()) {
-    // The start stands on its feet: their soles are the first ground contacts.
-    const Mat3 R0 = x.baseOrientation().normalized().toRotationMatrix();
-    const Vec3 e0 = eulerZYX(R0);
-    for (int f = 0; f < 4; ++f) groundZ_[f] = soleHeight(f, x, R0, rotY(e0[1]) * rotX(e0[0]));
-    hMax_ = lastApex_ = x.q[2] - groundUnder();
-    betaD_ = p_.pitchNominal - std::atan(groundSlope());
-  }
-  gammaD_ = 0;
-  rollDes_ = pitchDes_ = std::nan("");
-  speedCmd_ = 0;
-  compressing_ = {false, false};
-  thrustDone_ = {false, false};
-  splineOn_ = {false, false};
-  thrustDelta_ = {0, 0};
-  const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
-  const Vec3 e = eulerZYX(R);
-  const Mat3 Rrp = rotY(e[1]) * rotX(e[0]);
+  TrotState& s = s_;
+  s = TrotState{};
+  s.phase.setTimings(phaseTimings());
+  s.t0 = time;
+  s.phase.reset(time, 0);
+  s.prevContact.fill(true);
+  s.energy = p_.thrustEnergy;
+  s.rollDes = s.pitchDes = std::nan("");
+  const Torso t = torsoOf(x);
+  // The start stands on its feet: their soles are the first ground contacts.
+  for (int f = 0; f < 4; ++f) s.groundZ[f] = soleHeight(f, x, t.R, t.Rrp);
+  s.hMax = s.lastApex = x.q[2] - groundUnder();
+  s.betaD = p_.pitchNominal - std::atan(groundSlope());
   for (int f = 0; f < 4; ++f) {
     const Leg& L = legs_[f];
     // The knee actuators start holding the stand pose (the spring carrying a quarter of the weight).
@@ -226,35 +247,35 @@ void TrotController::reset(const RobotState& x, double time) {
       legFootJacobian(C, Vec3(x.q[7 + L.abad], x.q[7 + L.hip], th), p, J);
       lever = config_.kneeSign[L.kneeSlot] * J.col(2).z();  // knee torque per unit upward foot force, as flexion
     }
-    deltaEst_[L.kneeSlot] = deltaCmd_[L.kneeSlot] =
+    s.deltaEst[L.kneeSlot] = s.deltaCmd[L.kneeSlot] =
         kneeFlexion(f, th) - config_.kneeRest[L.kneeSlot] - load * lever / config_.spring.stiffness;
-    SwingPlan& s = swing_[f];
-    legKinematics(f, x, Rrp, s.phi0, s.a0, s.r0);
-    s.rCmd = s.r0;
-    s.phiTd = s.phi0;
-    s.aTd = s.a0;
-    s.frozen = false;
+    SwingPlan& sw = s.swing[f];
+    legKinematics(f, x, t.Rrp, sw.phi0, sw.a0, sw.r0);
+    sw.rCmd = sw.r0;
+    sw.phiTd = sw.phi0;
+    sw.aTd = sw.a0;
   }
-  for (int f = 0; f < 4; ++f) deltaTd_[f] = deltaEst_[legs_[f].kneeSlot];
+  for (int f = 0; f < 4; ++f) s.deltaTd[f] = s.deltaEst[legs_[f].kneeSlot];
   // Pair 0 starts in stance: torso control holds the start attitude, level at the end of the first stance.
-  rollSpline_[0] = {time, p_.stanceTime, e[0], 0, 0, 0};
-  pitchSpline_[0] = {time, p_.stanceTime, e[1], 0, betaD_, 0};
-  splineOn_[0] = true;
+  s.rollSpline[0] = {time, p_.stanceTime, t.gamma, 0, 0, 0};
+  s.pitchSpline[0] = {time, p_.stanceTime, t.beta, 0, s.betaD, 0};
+  s.splineOn[0] = true;
   diag_ = {};
+  tel_ = {};
 }
 
 // Raibert placement for the pair about to land: neutral point v T_st / 2 plus proportional and integral terms
 // on the forward speed error, lateral speed and fore/hind lateral scissoring on yaw rate.
 void TrotController::planTouchdown(int pair, const Vec3& vH, double omegaZ) {
-  const double T = expectedStance();
-  const double x = p_.neutralGain * vH.x() * T / 2 + p_.kVx * (vH.x() - speedCmd_) + iVx_;
+  const double T = p_.stanceTime;
+  const double x = p_.neutralGain * vH.x() * T / 2 + p_.kVx * (vH.x() - s_.speedCmd) + s_.iVx;
   const double yBase = p_.neutralGain * vH.y() * T / 2 + p_.kVy * vH.y();
   for (int f : GaitPhaseMachine::kPairFeet[pair]) {
-    SwingPlan& s = swing_[f];
+    SwingPlan& sw = s_.swing[f];
     const double y = yBase + (legs_[f].front ? 1 : -1) * p_.kYaw * omegaZ;
-    touchdownAngles(x, y, touchdownLength(f), p_.maxTdAngle, s.phiTd, s.aTd);
+    touchdownAngles(x, y, touchdownLength(f), p_.maxTdAngle, sw.phiTd, sw.aTd);
   }
-  telemetry_[14] = x;
+  tel_.footTargetXM = x;
 }
 
 // The leg vector (r sin phi, r cos phi sin a, -r cos phi cos a) of legInverse puts the foot x = r sin phi ahead of
@@ -265,39 +286,15 @@ void TrotController::touchdownAngles(double x, double y, double r, double maxAng
   a = std::clamp(std::asin(std::clamp(y / (r * std::cos(phi)), -1.0, 1.0)), -maxAngle, maxAngle);
 }
 
-// Thrust energy for the coming stance from the apex (TOF) height, rate-limited; pitch/roll setpoints.
+// Thrust energy for the coming stance from the apex (TOF) height above the ground, rate-limited; pitch/roll
+// set-points, the pitch the ground's (nose up uphill).
 void TrotController::planStep(double apex) {
-  lastApex_ = apex;
+  s_.lastApex = apex;
   const double want = std::clamp(p_.thrustEnergy + p_.kHeight * (p_.heightTof - apex), 0.0, p_.thrustMax);
-  energy_ += std::clamp(want - energy_, -p_.thrustRate, p_.thrustRate);
-  betaD_ = p_.pitchNominal;
-  // On a slope the torso keeps the ground's pitch (nose up uphill): the legs, placed and extended in the torso's
-  // heading frame, then meet the ground as on flat ground (measured, hand.yaml at 1.5 m/s for 12 s: a level torso
-  // falls at 0.06 rad uphill and -0.03 downhill, half the slope at 0.1 and -0.1; the whole slope trots from -0.06
-  // to 0.1).
-  if (groundEstimate()) betaD_ -= std::atan(groundSlope());
-  gammaD_ = 0;
+  s_.energy += std::clamp(want - s_.energy, -p_.thrustRate, p_.thrustRate);
+  s_.betaD = p_.pitchNominal - std::atan(groundSlope());
+  s_.gammaD = 0;
 }
-
-// Height of the foot sphere's lowest point above z = 0 (flat ground): base height, the hip's height, and the
-// leg vector's vertical component (yaw does not change it, so the heading-frame leg angles serve).
-double TrotController::soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const {
-  double phi, a, r;
-  legKinematics(leg, x, Rrp, phi, a, r);
-  return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;  // root
-}
-
-// step.ground_estimate: the ground as the plane through the feet's latest contacts, level across the heading and
-// sloping along it by the fore-hind difference of those heights over the hips' fore-aft distance. Why the latest
-// contacts: in flight, where the apex is measured, no foot touches, and a trot's four latest contacts surround the
-// torso.
-double TrotController::groundUnder() const { return (groundZ_[0] + groundZ_[1] + groundZ_[2] + groundZ_[3]) / 4; }
-
-double TrotController::groundSlope() const {
-  return ((groundZ_[0] + groundZ_[1]) - (groundZ_[2] + groundZ_[3])) / (2 * hipSpanX_);
-}
-
-double TrotController::groundAt(int leg) const { return groundUnder() + groundSlope() * legs_[leg].hipPos.x(); }
 
 PhaseInput TrotController::phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp,
                                       double vz) const {
@@ -309,310 +306,293 @@ PhaseInput TrotController::phaseInput(double time, const RobotState& x, const Co
     in.slip[f] = c.feet[f].slipSpeed;
   }
   in.vz = vz;
-  in.expectedStance = expectedStance();
-  if (p_.continuousEvents > 0.5)
-    for (int f = 0; f < 4; ++f) {
-      if (in.contact[f] == prevContact_[f]) continue;
-      double a = 1;  // fraction of the step before the change
-      if (in.contact[f]) {
-        // Touchdown: the sole's height crossing zero between the two steps (flat ground, or the estimated plane).
-        double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp);
-        if (groundEstimate()) sole -= groundAt(f);
-        a = prevSole_[f] > sole ? prevSole_[f] / (prevSole_[f] - sole) : 1;
-      } else {
-        // Liftoff: the normal force extrapolated to zero from the last two steps with contact.
-        a = prevFn2_[f] > prevFn_[f] ? prevFn_[f] / (prevFn2_[f] - prevFn_[f]) : 1;
-      }
-      in.contactLag[f] = (1 - std::clamp(a, 0.0, 1.0)) * dt_;
+  in.expectedStance = p_.stanceTime;
+  for (int f = 0; f < 4; ++f) {
+    if (in.contact[f] == s_.prevContact[f]) continue;
+    double a = 1;  // fraction of the step before the change
+    if (in.contact[f]) {
+      // Touchdown: the sole's height above the ground plane crossing zero between the two steps.
+      const double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp) - groundAt(f);
+      a = s_.prevSole[f] > sole ? s_.prevSole[f] / (s_.prevSole[f] - sole) : 1;
+    } else {
+      // Liftoff: the normal force extrapolated to zero from the last two steps with contact.
+      a = s_.prevFn2[f] > s_.prevFn[f] ? s_.prevFn[f] / (s_.prevFn2[f] - s_.prevFn[f]) : 1;
     }
+    in.contactLag[f] = (1 - std::clamp(a, 0.0, 1.0)) * dt_;
+  }
   return in;
 }
 
 void TrotController::compute(double time, const RobotState& x, const ContactReadings& c, Commands& out) {
-  if (p_.continuousEvents > 0.5) {
-    // The step's events, on a copy of the phase machine: with one, the previous phase's law holds for the part of
-    // the step before it (TOF is only planning, a continuous function of the state).
-    const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
-    const Vec3 e = eulerZYX(R);
-    GaitPhaseMachine probe = phase_;
-    const double a =
-        probe.update(phaseInput(time, x, c, rotY(e[1]) * rotX(e[0]), (R * x.nu.segment<3>(3)).z())).oldShare;
-    if (a > 0) {
-      if (!scratch_.c) {  // a copied controller: its first event step makes the scratch
-        scratch_.c = std::make_unique<TrotController>(*this);
-        scratch_.out.resize(model_, config_);
-      }
-      TrotController& old = *scratch_.c;
-      old = *this;  // copy-assigned in place: no allocation
-      Commands& oldOut = scratch_.out;
-      oldOut.tau = out.tau;
-      oldOut.kneeDelta = out.kneeDelta;
-      old.computeLaw(time, x, c, oldOut, true);
-      const std::array<double, 4> estBefore = deltaEst_;
-      computeLaw(time, x, c, out, false);
-      out.tau = a * oldOut.tau + (1 - a) * out.tau;
-      const auto& sp = config_.spring;
-      for (int k = 0; k < out.kneeDelta.size(); ++k) {  // (direct-drive knees: the blend is in tau)
-        out.kneeDelta[k] = a * oldOut.kneeDelta[k] + (1 - a) * out.kneeDelta[k];
-        const double step = std::clamp(out.kneeDelta[k] - estBefore[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
-        deltaEst_[k] = std::clamp(estBefore[k] + step, sp.deltaMin, sp.deltaMax);
-      }
-      return;
-    }
+  // The step's events, on a copy of the phase machine: with one, the previous phase's law holds for the part of
+  // the step before it (top of flight is only planning, a continuous function of the state).
+  const Torso t = torsoOf(x);
+  GaitPhaseMachine probe = s_.phase;
+  const double a = probe.update(phaseInput(time, x, c, t.Rrp, t.vW.z())).oldShare;
+  if (a <= 0) {
+    computeLaw(time, x, c, out, false);
+    return;
   }
+  const TrotState before = s_;  // plain data: copied in place, no allocation
+  oldOut_.tau = out.tau;
+  oldOut_.kneeDelta = out.kneeDelta;
+  computeLaw(time, x, c, oldOut_, true);
+  s_ = before;
   computeLaw(time, x, c, out, false);
+  out.tau = a * oldOut_.tau + (1 - a) * out.tau;
+  const auto& sp = config_.spring;
+  for (int k = 0; k < out.kneeDelta.size(); ++k) {  // (direct-drive knees: the blend is in tau)
+    out.kneeDelta[k] = a * oldOut_.kneeDelta[k] + (1 - a) * out.kneeDelta[k];
+    const double step =
+        std::clamp(out.kneeDelta[k] - before.deltaEst[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
+    s_.deltaEst[k] = std::clamp(before.deltaEst[k] + step, sp.deltaMin, sp.deltaMax);
+  }
 }
 
 void TrotController::computeLaw(double time, const RobotState& x, const ContactReadings& c, Commands& out,
                                 bool freeze) {
-  const Mat3 R = x.baseOrientation().normalized().toRotationMatrix();
-  const Vec3 eul = eulerZYX(R);
-  const double gamma = eul[0], beta = eul[1], psi = eul[2];
-  const Mat3 Rrp = rotY(beta) * rotX(gamma);
-  const Vec3 w = x.nu.head<3>();
-  const Vec3 vW = R * x.nu.segment<3>(3);
-  const double cpsi = std::cos(psi), spsi = std::sin(psi);
-  const Vec3 vH(cpsi * vW.x() + spsi * vW.y(), -spsi * vW.x() + cpsi * vW.y(), vW.z());
-  const double omegaZ = (R * w).z();
-  const double tb = std::tan(beta), cg = std::cos(gamma), sg = std::sin(gamma);
-  const double gammaDot = w.x() + sg * tb * w.y() + cg * tb * w.z();
-  const double betaDot = cg * w.y() - sg * w.z();
-  speedCmd_ = speed_ >= 0 ? std::min(speed_, p_.accel * (time - t0_)) : std::max(speed_, -p_.accel * (time - t0_));
-
-  // Phases (frozen: the previous phase's law for the blend of a step with an event).
-  const PhaseInput in = phaseInput(time, x, c, Rrp, vW.z());
+  const Torso t = torsoOf(x);
+  s_.speedCmd =
+      speed_ >= 0 ? std::min(speed_, p_.accel * (time - s_.t0)) : std::max(speed_, -p_.accel * (time - s_.t0));
+  const PhaseInput in = phaseInput(time, x, c, t.Rrp, t.vW.z());
   static const PhaseEvents kNone{};
-  const PhaseEvents& ev = freeze ? kNone : phase_.update(in);
+  const PhaseEvents& ev = freeze ? kNone : s_.phase.update(in);
   if (!freeze) {
-    // Each sole's height once, for the next step's event interpolation and the ground estimate.
-    const bool events = p_.continuousEvents > 0.5;
-    std::array<double, 4> sole{};
-    if (events || groundEstimate())
-      for (int f = 0; f < 4; ++f) sole[f] = soleHeight(f, x, R, Rrp);
-    if (events)
-      for (int f = 0; f < 4; ++f) {
-        prevSole_[f] = groundEstimate() ? sole[f] - groundAt(f) : sole[f];  // (the plane before this step's update)
-        prevFn2_[f] = prevFn_[f];
-        prevFn_[f] = c.feet[f].force_W.z();
-        prevContact_[f] = c.feet[f].inContact;
-      }
-    // Heights for the thrust law: above z = 0 (flat ground), or above the feet's latest contacts. Tracked through
-    // the stance, not sampled at touchdown: a sample depends on which 1 ms step the touchdown falls in, which made
-    // the stride map rough (Ceres stalled at 3e-3 on hand.yaml at 1.5 m/s, against a 2.9e-9 fixed point tracked).
-    if (groundEstimate())
-      for (int f = 0; f < 4; ++f)
-        if (c.feet[f].inContact) groundZ_[f] = sole[f];
+    trackGround(x, c, t);
+    s_.stepDistance += t.vH.x() * dt_;  // the integral of the forward speed, per step
   }
-  if (!freeze && speedMean()) stepDistance_ += vH.x() * dt_;  // the integral of the forward speed, per step
-  const double height = groundEstimate() ? x.q[2] - groundUnder() : x.q[2];
-  hMax_ = std::max(hMax_, height);
-  telemetry_[6] = ev.tof ? 1 : 0;
+  const double height = x.q[2] - groundUnder();
+  s_.hMax = std::max(s_.hMax, height);
 
-  if (ev.tof) {
-    planStep(height);
-    // Freeze the landing pair's targets: the pair that has swung longer.
-    const int landing = phase_.liftoffTime(0) <= phase_.liftoffTime(1) ? 0 : 1;
-    planTouchdown(landing, vH, omegaZ);
-    for (int f : GaitPhaseMachine::kPairFeet[landing]) swing_[f].frozen = true;
-  }
+  if (ev.tof) onTopOfFlight(height, t);
   for (int p = 0; p < 2; ++p) {
-    const auto& feet = GaitPhaseMachine::kPairFeet[p];
-    if (ev.touchdown[p]) {
-      if (ev.noFlight) planStep(hMax_);  // a step without flight: plan now, apex = highest point since last touchdown
-      hMax_ = height;
-      double v = vH.x();
-      if (speedMean()) {
-        // The distance since the previous touchdown (of either pair) up to this one's time inside the step.
-        const double tTd = phase_.touchdownTime(p), tPrev = std::max(phase_.touchdownTime(1 - p), t0_);
-        const double afterTouchdown = vH.x() * (time - tTd);  // this step's part after the event: the next step's
-        if (tTd - tPrev > 1e-3) v = (stepDistance_ - afterTouchdown) / (tTd - tPrev);
-        stepDistance_ = afterTouchdown;
-      }
-      iVx_ = std::clamp(iVx_ + p_.kiVx * (v - speedCmd_), -p_.iVxMax, p_.iVxMax);
-      // Spring at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
-      for (int f : feet) {
-        double qa, qh, qk;
-        legInverse(f, Mat3::Identity(), 0, 0, touchdownLength(f), qa, qh, qk);
-        deltaTd_[f] = kneeFlexion(f, qk) - config_.kneeRest[legs_[f].kneeSlot] - p_.tdPreload;
-      }
-      thrustDelta_[p] = 0;
-      thrustDone_[p] = compressing_[p] = splineOn_[p] = false;
-      for (int f : feet) swing_[f].frozen = false;
-    }
-    if (ev.liftoff[p])
-      for (int f : feet) {
-        SwingPlan& s = swing_[f];
-        legKinematics(f, x, Rrp, s.phi0, s.a0, s.r0);
-        s.rCmd = s.r0;
-        s.frozen = false;
-        splineOn_[p] = false;
-      }
+    if (ev.touchdown[p]) onTouchdown(p, time, height, ev.noFlight, t);
+    if (ev.liftoff[p]) onLiftoff(p, x, t);
     if (ev.extend[p])
-      for (int f : feet) {
-        swing_[f].rExt0 = swing_[f].rCmd;
-        swing_[f].tExtend = phase_.phaseStart(p);
+      for (int f : GaitPhaseMachine::kPairFeet[p]) {
+        s_.swing[f].rExt0 = s_.swing[f].rCmd;
+        s_.swing[f].tExtend = s_.phase.phaseStart(p);
       }
-    if (ev.firm[p]) {
-      const double tFirm = phase_.phaseStart(p);
-      const double Trem = std::max(in.expectedStance - (tFirm - phase_.touchdownTime(p)), p_.splineMin);
-      rollSpline_[p] = {tFirm, Trem, gamma, gammaDot, gammaD_, 0};
-      pitchSpline_[p] = {tFirm, Trem, beta, betaDot, betaD_ - p_.pitchCentre * (beta - betaD_), 0};
-      splineOn_[p] = true;
-    }
+    if (ev.firm[p]) onFirm(p, in.expectedStance, t);
   }
+  swingLegs(time, x, t, out);
+  stanceKnees(time, x, freeze);
+  updateKneeModel(out);
+  stanceTorso(time, x, c, t, out);
+  // Direct-drive knees: the motors emulate the spring at the modelled set-point, except where the OSC solved them.
+  if (direct_)
+    for (int f = 0; f < 4; ++f)
+      if (legs_[f].pair != oscSolvedPair_) out.tau[legs_[f].knee] += kneeSpringTorque(f, x);
+  if (!freeze) record(in, ev.tof);
+}
 
-  // Swing legs: PD servos on the joint angles of the planned leg angle / length; knees through their springs.
+// Each sole's height once, for the next step's event interpolation, and the ground plane from the feet in contact.
+// Heights are tracked through the stance, not sampled at touchdown: a sample depends on which 1 ms step the
+// touchdown falls in, which made the stride map rough.
+void TrotController::trackGround(const RobotState& x, const ContactReadings& c, const Torso& t) {
+  std::array<double, 4> sole{};
+  for (int f = 0; f < 4; ++f) sole[f] = soleHeight(f, x, t.R, t.Rrp);
+  for (int f = 0; f < 4; ++f) {
+    s_.prevSole[f] = sole[f] - groundAt(f);  // (the plane before this step's update)
+    s_.prevFn2[f] = s_.prevFn[f];
+    s_.prevFn[f] = c.feet[f].force_W.z();
+    s_.prevContact[f] = c.feet[f].inContact;
+  }
+  for (int f = 0; f < 4; ++f)
+    if (c.feet[f].inContact) s_.groundZ[f] = sole[f];
+}
+
+// Top of flight: the thrust of the coming stance, and the landing pair's targets frozen (the pair that has swung
+// longer).
+void TrotController::onTopOfFlight(double height, const Torso& t) {
+  planStep(height);
+  const int landing = s_.phase.liftoffTime(0) <= s_.phase.liftoffTime(1) ? 0 : 1;
+  planTouchdown(landing, t.vH, t.omegaZ);
+  for (int f : GaitPhaseMachine::kPairFeet[landing]) s_.swing[f].frozen = true;
+}
+
+// Touchdown of pair p: the speed integral on the mean forward speed since the previous touchdown (a trot's speed
+// dips and recovers within a step, so regulating the touchdown sample would leave the mean off the command), and
+// the knee springs at rest at the planned touchdown length (a knee still flexed from swing is then preloaded).
+void TrotController::onTouchdown(int p, double time, double height, bool noFlight, const Torso& t) {
+  if (noFlight) planStep(s_.hMax);  // a step without flight: plan now, apex = highest point since last touchdown
+  s_.hMax = height;
+  double v = t.vH.x();
+  const double tTd = s_.phase.touchdownTime(p), tPrev = std::max(s_.phase.touchdownTime(1 - p), s_.t0);
+  const double afterTouchdown = t.vH.x() * (time - tTd);  // this step's part after the event: the next step's
+  if (tTd - tPrev > 1e-3) v = (s_.stepDistance - afterTouchdown) / (tTd - tPrev);
+  s_.stepDistance = afterTouchdown;
+  s_.iVx = std::clamp(s_.iVx + p_.kiVx * (v - s_.speedCmd), -p_.iVxMax, p_.iVxMax);
+  const auto& feet = GaitPhaseMachine::kPairFeet[p];
+  for (int f : feet) {
+    double qa, qh, qk;
+    legInverse(f, Mat3::Identity(), 0, 0, touchdownLength(f), qa, qh, qk);
+    s_.deltaTd[f] = kneeFlexion(f, qk) - config_.kneeRest[legs_[f].kneeSlot] - p_.tdPreload;
+  }
+  s_.thrustDelta[p] = 0;
+  s_.thrustDone[p] = s_.compressing[p] = s_.splineOn[p] = false;
+  for (int f : feet) s_.swing[f].frozen = false;
+}
+
+void TrotController::onLiftoff(int p, const RobotState& x, const Torso& t) {
+  for (int f : GaitPhaseMachine::kPairFeet[p]) {
+    SwingPlan& sw = s_.swing[f];
+    legKinematics(f, x, t.Rrp, sw.phi0, sw.a0, sw.r0);
+    sw.rCmd = sw.r0;
+    sw.frozen = false;
+  }
+  s_.splineOn[p] = false;
+}
+
+// A firm foothold: the torso's roll and pitch splines from now to the set-points over the rest of the stance.
+void TrotController::onFirm(int p, double expectedStance, const Torso& t) {
+  const double tFirm = s_.phase.phaseStart(p);
+  const double Trem = std::max(expectedStance - (tFirm - s_.phase.touchdownTime(p)), p_.splineMin);
+  s_.rollSpline[p] = {tFirm, Trem, t.gamma, t.gammaDot, s_.gammaD, 0};
+  s_.pitchSpline[p] = {tFirm, Trem, t.beta, t.betaDot, s_.betaD - p_.pitchCentre * (t.beta - s_.betaD), 0};
+  s_.splineOn[p] = true;
+}
+
+// Swing legs: PD servos on the joint angles of the planned leg angle / length; knees through their springs. In the
+// last swing.retraction_time before the expected touchdown the swing leg sweeps back at swing.retraction of the
+// torso's forward speed (1: the foot lands at rest on the ground), held that far ahead before. Why: a foot that
+// lands sliding skids and sticks, and that stick-slip makes the stride map wander.
+void TrotController::swingLegs(double time, const RobotState& x, const Torso& t, Commands& out) {
   out.tau.setZero();
   for (int p = 0; p < 2; ++p) {
-    if (phase_.onGround(p)) continue;
-    if (!swing_[GaitPhaseMachine::kPairFeet[p][0]].frozen) planTouchdown(p, vH, omegaZ);
-    const double tLo = phase_.liftoffTime(p);
-    const double s = smooth((time - tLo) / std::max(1e-3, p_.swingFraction * in.expectedStance));
+    if (s_.phase.onGround(p)) continue;
+    if (!s_.swing[GaitPhaseMachine::kPairFeet[p][0]].frozen) planTouchdown(p, t.vH, t.omegaZ);
+    const double tLo = s_.phase.liftoffTime(p);
+    const double s = smooth((time - tLo) / std::max(1e-3, p_.swingFraction * p_.stanceTime));
     for (int f : GaitPhaseMachine::kPairFeet[p]) {
-      SwingPlan& sp = swing_[f];
+      SwingPlan& sp = s_.swing[f];
       const Leg& L = legs_[f];
       double phi = sp.phi0 + (sp.phiTd - sp.phi0) * s;
       const double a = sp.a0 + (sp.aTd - sp.a0) * s;
       const double rTd = touchdownLength(f);
-      const double rRet = rTd - p_.retract;
-      const bool extending = phase_.pair(p) != PairPhase::Swing;
+      const bool extending = s_.phase.pair(p) != PairPhase::Swing;
       if (!extending)
-        sp.rCmd = sp.r0 + (rRet - sp.r0) * smooth((time - tLo) / p_.retractTime);
+        sp.rCmd = sp.r0 + (rTd - p_.retract - sp.r0) * smooth((time - tLo) / p_.retractTime);
       else
         sp.rCmd = sp.rExt0 + (rTd - sp.rExt0) * smooth((time - sp.tExtend) / p_.extendTime);
-      // Swing-leg retraction: phi ahead by the sweep still to come, phiRate the sweep (foot speed -k v_x).
-      // The offset comes in with the swing (s), so that the target does not jump when the extension begins.
+      // phi ahead by the sweep still to come, phiRate the sweep (foot speed -k v_x). The offset comes in with the
+      // swing (s), so that the target does not jump when the extension begins.
       double phiRate = 0;
       if (p_.retraction > 0) {
         double tau = p_.retractionTime;  // before the extension: the whole sweep still to come
         if (extending) {
           // Time to touchdown: the sole, at the touchdown length, falling with the torso's vertical speed.
-          double h = soleHeight(f, x, R, Rrp) - (rTd - sp.rCmd) * std::cos(sp.phiTd) * std::cos(sp.aTd);
-          if (groundEstimate()) h -= groundAt(f);
-          const double g = -model_.gravity.z(), vz = vW.z();
+          const double h =
+              soleHeight(f, x, t.R, t.Rrp) - (rTd - sp.rCmd) * std::cos(sp.phiTd) * std::cos(sp.aTd) - groundAt(f);
+          const double g = -model_.gravity.z(), vz = t.vW.z();
           tau = (vz + std::sqrt(std::max(0.0, vz * vz + 2 * g * std::max(h, 0.0)))) / g;
         }
-        const double rate = p_.retraction * vH.x() / (rTd * std::cos(sp.phiTd));
+        const double rate = p_.retraction * t.vH.x() / (rTd * std::cos(sp.phiTd));
         phi += s * rate * std::min(tau, p_.retractionTime);
         if (tau < p_.retractionTime) phiRate = -s * rate;
       }
       double qa, qh, qk;
-      legInverse(f, Rrp, phi, a, sp.rCmd, qa, qh, qk, &x);
+      legInverse(f, t.Rrp, phi, a, sp.rCmd, qa, qh, qk, &x);
       out.tau[L.abad] = p_.kpAbad * (qa - x.q[7 + L.abad]) - p_.kdAbad * x.nu[6 + L.abad];
       out.tau[L.hip] = p_.kpHip * (qh - x.q[7 + L.hip]) - p_.kdHip * x.nu[6 + L.hip];
       if (phiRate != 0) {
         // The hip rate that sweeps phi at phiRate (the joint's sign and scale from the leg inverse).
         constexpr double kEps = 1e-4;
         double qa2, qh2, qk2;
-        legInverse(f, Rrp, phi + kEps, a, sp.rCmd, qa2, qh2, qk2, &x);
+        legInverse(f, t.Rrp, phi + kEps, a, sp.rCmd, qa2, qh2, qk2, &x);
         out.tau[L.hip] += p_.kdHip * phiRate * (qh2 - qh) / kEps;
       }
       out.tau[L.knee] = p_.kpKnee * (qk - x.q[7 + L.knee]) - p_.kdKnee * x.nu[6 + L.knee];
-      deltaCmd_[L.kneeSlot] = kneeFlexion(f, qk) - config_.kneeRest[L.kneeSlot];
+      s_.deltaCmd[L.kneeSlot] = kneeFlexion(f, qk) - config_.kneeRest[L.kneeSlot];
     }
   }
+}
 
-  // Stance knees: spring at rest at touchdown; at maximum compression the thrust drop of delta (E/2 per knee).
+// Stance knees: spring at rest at touchdown; at maximum compression (the knee rate's zero crossing, not before
+// min_stance) the thrust drop of delta, E/2 per knee.
+void TrotController::stanceKnees(double time, const RobotState& x, bool freeze) {
   for (int p = 0; p < 2; ++p) {
-    if (!phase_.onGround(p)) continue;
+    if (!s_.phase.onGround(p)) continue;
     const auto& feet = GaitPhaseMachine::kPairFeet[p];
     const double rate = 0.5 * (config_.kneeSign[legs_[feet[0]].kneeSlot] * x.nu[6 + legs_[feet[0]].knee] +
                                config_.kneeSign[legs_[feet[1]].kneeSlot] * x.nu[6 + legs_[feet[1]].knee]);
-    const bool early = time - phase_.touchdownTime(p) < p_.minStance;
-    if (rate > 0) compressing_[p] = true;
-    double before = 0;  // share of this step before the thrust began (continuous events)
-    if (!freeze && !thrustDone_[p] && compressing_[p] && !early && rate <= 0) {
-      thrustDone_[p] = true;
+    const bool early = time - s_.phase.touchdownTime(p) < p_.minStance;
+    if (rate > 0) s_.compressing[p] = true;
+    double before = 0;  // share of this step before the thrust began
+    if (!freeze && !s_.thrustDone[p] && s_.compressing[p] && !early && rate <= 0) {
+      s_.thrustDone[p] = true;
       double d = 0;
       for (int f : feet) {
         const double comp =
-            std::max(0.0, kneeFlexion(f, x.q[7 + legs_[f].knee]) - config_.kneeRest[legs_[f].kneeSlot] - deltaTd_[f]);
-        d += -comp + std::sqrt(comp * comp + energy_ / config_.spring.stiffness);
+            std::max(0.0, kneeFlexion(f, x.q[7 + legs_[f].knee]) - config_.kneeRest[legs_[f].kneeSlot] - s_.deltaTd[f]);
+        d += -comp + std::sqrt(comp * comp + s_.energy / config_.spring.stiffness);
       }
-      thrustDelta_[p] = d / 2;
-      if (p_.continuousEvents > 0.5) {
-        // The knee rate's zero crossing, and not before min_stance.
-        const double aRate = prevRate_[p] > 0 ? prevRate_[p] / (prevRate_[p] - rate) : 0;
-        const double aEarly = (phase_.touchdownTime(p) + p_.minStance - (time - dt_)) / dt_;
-        before = std::clamp(std::max(aRate, aEarly), 0.0, 1.0);
-      }
+      s_.thrustDelta[p] = d / 2;
+      const double aRate = s_.prevRate[p] > 0 ? s_.prevRate[p] / (s_.prevRate[p] - rate) : 0;
+      const double aEarly = (s_.phase.touchdownTime(p) + p_.minStance - (time - dt_)) / dt_;
+      before = std::clamp(std::max(aRate, aEarly), 0.0, 1.0);
     }
-    for (int f : feet) deltaCmd_[legs_[f].kneeSlot] = deltaTd_[f] - (1 - before) * thrustDelta_[p];
-    if (!freeze) prevRate_[p] = rate;
+    for (int f : feet) s_.deltaCmd[legs_[f].kneeSlot] = s_.deltaTd[f] - (1 - before) * s_.thrustDelta[p];
+    if (!freeze) s_.prevRate[p] = rate;
   }
-  // The controller's model of the delta actuators (the same rate limit and travel as the simulated ones).
+}
+
+// The controller's model of the delta actuators (the same rate limit and travel as the simulated ones).
+void TrotController::updateKneeModel(Commands& out) {
   const auto& sp = config_.spring;
   for (int k = 0; k < 4; ++k) {
-    deltaCmd_[k] = std::clamp(deltaCmd_[k], sp.deltaMin, sp.deltaMax);
-    const double step = std::clamp(deltaCmd_[k] - deltaEst_[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
-    deltaEst_[k] = std::clamp(deltaEst_[k] + step, sp.deltaMin, sp.deltaMax);
-    if (!direct_) out.kneeDelta[k] = deltaCmd_[k];
+    s_.deltaCmd[k] = std::clamp(s_.deltaCmd[k], sp.deltaMin, sp.deltaMax);
+    const double step = std::clamp(s_.deltaCmd[k] - s_.deltaEst[k], -sp.deltaRateMax * dt_, sp.deltaRateMax * dt_);
+    s_.deltaEst[k] = std::clamp(s_.deltaEst[k] + step, sp.deltaMin, sp.deltaMax);
+    if (!direct_) out.kneeDelta[k] = s_.deltaCmd[k];
   }
+}
 
-  // Stance legs: damping until the foothold is firm, then torso control.
+// Stance legs: damping until the foothold is firm, then torso control of the pair that touched down last.
+void TrotController::stanceTorso(double time, const RobotState& x, const ContactReadings& c, const Torso& t,
+                                 Commands& out) {
   oscSolvedPair_ = -1;
   diag_.active = false;
   diag_.pair = -1;
-  rollDes_ = pitchDes_ = std::nan("");
+  s_.rollDes = s_.pitchDes = std::nan("");
   int controlled = -1;
   for (int p = 0; p < 2; ++p) {
-    if (!phase_.onGround(p)) continue;
-    const bool on = phase_.pair(p) == PairPhase::Stance && splineOn_[p];
-    if (on && (controlled < 0 || phase_.touchdownTime(p) > phase_.touchdownTime(controlled))) controlled = p;
+    if (!s_.phase.onGround(p)) continue;
+    const bool on = s_.phase.pair(p) == PairPhase::Stance && s_.splineOn[p];
+    if (on && (controlled < 0 || s_.phase.touchdownTime(p) > s_.phase.touchdownTime(controlled))) controlled = p;
     for (int f : GaitPhaseMachine::kPairFeet[p]) {
       const Leg& L = legs_[f];
       out.tau[L.abad] = -p_.tdDamping * x.nu[6 + L.abad];
       out.tau[L.hip] = -p_.tdDamping * x.nu[6 + L.hip];
     }
   }
-  if (controlled >= 0) {
-    double gd, gdd, bd, bdd;
-    rollSpline_[controlled].eval(time, gd, gdd);
-    pitchSpline_[controlled].eval(time, bd, bdd);
-    rollDes_ = gd;
-    pitchDes_ = bd;
-    // The spline's desired rates ride along in the diagnostics' xdd computation below.
-    diag_.active = true;
-    diag_.pair = controlled;
-    if (mode_ == StanceMode::HipTorque) {
-      for (int f : GaitPhaseMachine::kPairFeet[controlled]) {
-        const Leg& L = legs_[f];
-        // Eqs. 56-57, signed so that a positive error torques the torso back (the joint's reaction on the torso
-        // is -tau about x / y); plus fore/hind ab/ad yaw-rate damping.
-        // (canonical torques: a joint whose axis points the other way gets the opposite sign)
-        out.tau[L.abad] = L.desc->sign[0] * (p_.hipKRoll * (gamma - gd) + p_.hipKdRoll * (gammaDot - gdd) +
-                                             (L.front ? 1 : -1) * p_.hipKYaw * omegaZ);
-        out.tau[L.hip] = L.desc->sign[1] * (p_.hipKPitch * (beta - bd) + p_.hipKdPitch * (betaDot - bdd));
-      }
-    } else {
-      diag_.xddDesired[0] = p_.kRoll * (gd - gamma) + p_.kdRoll * (gdd - gammaDot);  // Eq. 51
-      diag_.xddDesired[1] = p_.kPitch * (bd - beta) + p_.kdPitch * (bdd - betaDot);  // Eq. 52
-      stanceOsc(controlled, x, c, out);
-    }
+  if (controlled < 0) return;
+  double gd, gdd, bd, bdd;
+  s_.rollSpline[controlled].eval(time, gd, gdd);
+  s_.pitchSpline[controlled].eval(time, bd, bdd);
+  s_.rollDes = gd;
+  s_.pitchDes = bd;
+  diag_.active = true;
+  diag_.pair = controlled;
+  if (mode_ == StanceMode::HipTorque) {
+    stanceHip(controlled, t, gd, gdd, bd, bdd, out);
+    return;
   }
+  diag_.xddDesired[0] = p_.kRoll * (gd - t.gamma) + p_.kdRoll * (gdd - t.gammaDot);  // Eq. 51
+  diag_.xddDesired[1] = p_.kPitch * (bd - t.beta) + p_.kdPitch * (bdd - t.betaDot);  // Eq. 52
+  stanceOsc(controlled, x, c, out);
+}
 
-  // Direct-drive knees: the motors emulate the spring at the modelled set-point, except where the OSC solved them.
-  if (direct_)
-    for (int f = 0; f < 4; ++f)
-      if (legs_[f].pair != oscSolvedPair_) out.tau[legs_[f].knee] += kneeSpringTorque(f, x);
-
-  // Telemetry.
-  telemetry_[0] = static_cast<double>(phase_.phase());
-  telemetry_[1] = static_cast<double>(phase_.pair(0));
-  telemetry_[2] = static_cast<double>(phase_.pair(1));
-  telemetry_[3] = diag_.active ? 1 : 0;
-  telemetry_[4] = rollDes_;
-  telemetry_[5] = pitchDes_;
-  telemetry_[7] = phase_.steps();
-  telemetry_[8] = phase_.noFlightSteps();
-  telemetry_[9] = energy_;
-  telemetry_[10] = lastApex_;
-  telemetry_[11] = speedCmd_;
-  telemetry_[12] = in.expectedStance;
-  telemetry_[13] = diag_.active && mode_ != StanceMode::HipTorque ? diag_.svd.rank : 0;
-  telemetry_[15] = iVx_;
-  telemetry_[16] = rollDes_ * 180 / M_PI;
-  telemetry_[17] = pitchDes_ * 180 / M_PI;
+// Eqs. 56-57, signed so that a positive error torques the torso back (the joint's reaction on the torso is -tau
+// about x / y; a joint whose axis points the other way gets the opposite sign); plus fore/hind ab/ad yaw-rate
+// damping.
+void TrotController::stanceHip(int pair, const Torso& t, double gd, double gdd, double bd, double bdd, Commands& out) {
+  for (int f : GaitPhaseMachine::kPairFeet[pair]) {
+    const Leg& L = legs_[f];
+    out.tau[L.abad] = L.desc->sign[0] * (p_.hipKRoll * (t.gamma - gd) + p_.hipKdRoll * (t.gammaDot - gdd) +
+                                         (L.front ? 1 : -1) * p_.hipKYaw * t.omegaZ);
+    out.tau[L.hip] = L.desc->sign[1] * (p_.hipKPitch * (t.beta - bd) + p_.hipKdPitch * (t.betaDot - bdd));
+  }
 }
 
 // Eqs. 53-55 for the stance pair p: passive accelerations from the knee springs alone, desired roll/pitch
@@ -631,7 +611,7 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   if (mode_ == StanceMode::OscClosed) {
     // Pinned at each stance foot's contact point now (the material point the sphere rolls on), not at its centre.
     for (int f : GaitPhaseMachine::kPairFeet[p])
-      if (phase_.footContact(f)) frames[n] = config_.feet[f], offsets[n++] = contactOffset(f);
+      if (s_.phase.footContact(f)) frames[n] = config_.feet[f], offsets[n++] = contactOffset(f);
     if (n == 0)
       for (int f : GaitPhaseMachine::kPairFeet[p]) frames[n] = config_.feet[f], offsets[n++] = contactOffset(f);
     const ContactSet cs{std::span<const int>(frames.data(), n), {}, std::span<const Vec3>(offsets.data(), n)};
@@ -672,9 +652,9 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   diag_.xddPassive = os_.Lambda.ldlt().solve(rhsP);
   Vec6& xdd = diag_.xddDesired;
   xdd.tail<4>() = diag_.xddPassive.tail<4>();
-  // Yaw: passive (the paper) plus optional rate damping; or, with stance.yaw_passive 0, only the damping: on a
-  // leg plane offset from the ab/ad axis the springs' passive yaw is not small (a second robot: tens of deg/s).
-  if (p_.yawPassive < 0.5) xdd[2] = 0;
+  // Yaw: passive (the paper) plus rate damping; or, with stance.yaw_passive false, only the damping: on a leg plane
+  // offset from the ab/ad axis the springs' passive yaw is not small.
+  if (!p_.yawPassive) xdd[2] = 0;
   xdd[2] += -p_.kYawRate * x.nu[2];
   // Eq. 55 with S_st = the stance legs' ab/ad and hip joints (series-spring knees), and their knees (direct drive).
   const int m = direct_ ? 6 : 4;
@@ -703,104 +683,120 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   oscSolvedPair_ = p;
 }
 
+void TrotController::record(const PhaseInput& in, bool tof) {
+  TrotTelemetry& T = tel_;
+  T.phase = static_cast<double>(s_.phase.phase());
+  T.pair0Phase = static_cast<double>(s_.phase.pair(0));
+  T.pair1Phase = static_cast<double>(s_.phase.pair(1));
+  T.torsoControl = diag_.active ? 1 : 0;
+  T.tof = tof ? 1 : 0;
+  T.rollDesRad = s_.rollDes;
+  T.pitchDesRad = s_.pitchDes;
+  T.rollDesDeg = s_.rollDes * 180 / M_PI;
+  T.pitchDesDeg = s_.pitchDes * 180 / M_PI;
+  T.steps = s_.phase.steps();
+  T.noFlightSteps = s_.phase.noFlightSteps();
+  T.thrustEnergyJ = s_.energy;
+  T.apexHeightM = s_.lastApex;
+  T.speedCmdMS = s_.speedCmd;
+  T.stanceTimeEstS = in.expectedStance;
+  T.svdRank = diag_.active && mode_ != StanceMode::HipTorque ? diag_.svd.rank : 0;
+  T.speedIntegralM = s_.iVx;
+  for (size_t i = 0; i < telemetryRow_.size(); ++i) telemetryRow_[i] = T.*(kTelemetry[i].field);
+}
+
 namespace {
 constexpr const char* kFootNames[] = {"lf", "rf", "lh", "rh"};
 constexpr int kSwingMemory = 5;  // phi0, a0, r0, rExt0, extension age
-// memory()'s length: speed integral, thrust energy, the swing plans, the knee models, the phase machine, and the
-// ground plane's four heights with step.ground_estimate.
-int memorySize(bool ground, bool mean) {
-  return 2 + 4 * kSwingMemory + 4 + GaitPhaseMachine::kMemorySize + (ground ? 4 : 0) + (mean ? 1 : 0);
-}
+// memory()'s length: speed integral, step distance, thrust energy, the swing plans, the knee models, the ground
+// heights and the phase machine.
+constexpr int kMemorySize = 3 + 4 * kSwingMemory + 4 + 4 + GaitPhaseMachine::kMemorySize;
 }  // namespace
 
 std::vector<std::string> TrotController::memoryNames() const {
-  std::vector<std::string> n{"ctrl.speed_integral_m", "ctrl.thrust_energy_j"};
+  std::vector<std::string> n{"ctrl.speed_integral_m", "ctrl.step_distance_m", "ctrl.thrust_energy_j"};
   for (const char* f : kFootNames)
     for (const char* k : {".phi0_rad", ".a0_rad", ".r0_m", ".r_extend0_m", ".extend_age_s"})
       n.push_back(std::string("ctrl.") + f + k);
   for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".delta_model_rad");
+  for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".ground_m");
   for (const char* p : {"pair0", "pair1"})
     for (const char* k : {".phase_age_s", ".touchdown_age_s", ".liftoff_age_s", ".last_stance_s"})
       n.push_back(std::string("phase.") + p + k);
-  if (groundEstimate())  // only then: the stride maps of the flat-ground controller keep their coordinates
-    for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".ground_m");
-  if (speedMean()) n.push_back("ctrl.step_distance_m");
   return n;
 }
 
 Eigen::VectorXd TrotController::memory(double time) const {
-  Eigen::VectorXd m(memorySize(groundEstimate(), speedMean()));
-  m[0] = iVx_;
-  m[1] = energy_;
-  int i = 2;
+  Eigen::VectorXd m(kMemorySize);
+  m[0] = s_.iVx;
+  m[1] = s_.stepDistance;
+  m[2] = s_.energy;
+  int i = 3;
   for (int f = 0; f < 4; ++f) {
-    const SwingPlan& s = swing_[f];
-    for (double v : {s.phi0, s.a0, s.r0, s.rExt0, time - s.tExtend}) m[i++] = v;
+    const SwingPlan& sw = s_.swing[f];
+    for (double v : {sw.phi0, sw.a0, sw.r0, sw.rExt0, time - sw.tExtend}) m[i++] = v;
   }
-  for (int f = 0; f < 4; ++f) m[i++] = deltaEst_[legs_[f].kneeSlot];
-  phase_.memory(time, m.data() + i);
-  if (groundEstimate())
-    for (int f = 0; f < 4; ++f) m[i + GaitPhaseMachine::kMemorySize + f] = groundZ_[f];
-  if (speedMean()) m[m.size() - 1] = stepDistance_;
+  for (int f = 0; f < 4; ++f) m[i++] = s_.deltaEst[legs_[f].kneeSlot];
+  for (int f = 0; f < 4; ++f) m[i++] = s_.groundZ[f];
+  s_.phase.memory(time, m.data() + i);
   return m;
 }
 
 void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m) {
-  if (m.size() != memorySize(groundEstimate(), speedMean()) || !m.allFinite())
+  if (m.size() != kMemorySize || !m.allFinite())
     throw InputError("", "controller memory", "a finite vector of memoryNames().size() values");
-  iVx_ = m[0];
-  energy_ = m[1];
-  int i = 2;
+  s_.iVx = m[0];
+  s_.stepDistance = m[1];
+  s_.energy = m[2];
+  int i = 3;
   for (int f = 0; f < 4; ++f) {
-    SwingPlan& s = swing_[f];
-    s.phi0 = m[i++];
-    s.a0 = m[i++];
-    s.r0 = m[i++];
-    s.rExt0 = m[i++];
-    s.tExtend = time - m[i++];
+    SwingPlan& sw = s_.swing[f];
+    sw.phi0 = m[i++];
+    sw.a0 = m[i++];
+    sw.r0 = m[i++];
+    sw.rExt0 = m[i++];
+    sw.tExtend = time - m[i++];
   }
-  for (int f = 0; f < 4; ++f) deltaEst_[legs_[f].kneeSlot] = m[i++];
-  phase_.setMemory(time, m.data() + i);
-  if (groundEstimate())
-    for (int f = 0; f < 4; ++f) groundZ_[f] = m[i + GaitPhaseMachine::kMemorySize + f];
-  if (speedMean()) stepDistance_ = m[m.size() - 1];
+  for (int f = 0; f < 4; ++f) s_.deltaEst[legs_[f].kneeSlot] = m[i++];
+  for (int f = 0; f < 4; ++f) s_.groundZ[f] = m[i++];
+  s_.phase.setMemory(time, m.data() + i);
 }
 
 void TrotController::mirror() {
   auto negateSpline = [](CubicSpline& c) { c.p0 = -c.p0, c.v0 = -c.v0, c.p1 = -c.p1, c.v1 = -c.v1; };
-  std::array<SwingPlan, 4> sw = swing_;
-  std::array<double, 4> est = deltaEst_, cmd = deltaCmd_, sole = prevSole_, fn = prevFn_, fn2 = prevFn2_;
-  std::array<bool, 4> pc = prevContact_;
-  std::swap(prevRate_[0], prevRate_[1]);
+  const TrotState was = s_;
+  TrotState& s = s_;
+  std::swap(s.prevRate[0], s.prevRate[1]);
   for (int f = 0; f < 4; ++f) {
     const int g = mirrorFoot_[f];
-    prevSole_[f] = sole[g], prevFn_[f] = fn[g], prevFn2_[f] = fn2[g], prevContact_[f] = pc[g];
-    swing_[f] = sw[g];
-    swing_[f].a0 = -sw[g].a0;
-    swing_[f].aTd = -sw[g].aTd;
-    deltaEst_[legs_[f].kneeSlot] = est[legs_[g].kneeSlot];
-    deltaCmd_[legs_[f].kneeSlot] = cmd[legs_[g].kneeSlot];
+    s.prevSole[f] = was.prevSole[g], s.prevFn[f] = was.prevFn[g], s.prevFn2[f] = was.prevFn2[g];
+    s.prevContact[f] = was.prevContact[g];
+    s.swing[f] = was.swing[g];
+    s.swing[f].a0 = -was.swing[g].a0;
+    s.swing[f].aTd = -was.swing[g].aTd;
+    s.deltaEst[legs_[f].kneeSlot] = was.deltaEst[legs_[g].kneeSlot];
+    s.deltaCmd[legs_[f].kneeSlot] = was.deltaCmd[legs_[g].kneeSlot];
+    s.deltaTd[f] = was.deltaTd[g];
+    s.groundZ[f] = was.groundZ[g];
   }
-  const std::array<double, 4> td = deltaTd_, gz = groundZ_;
-  for (int f = 0; f < 4; ++f) deltaTd_[f] = td[mirrorFoot_[f]], groundZ_[f] = gz[mirrorFoot_[f]];
-  std::swap(thrustDelta_[0], thrustDelta_[1]);
-  std::swap(compressing_[0], compressing_[1]);
-  std::swap(thrustDone_[0], thrustDone_[1]);
-  std::swap(splineOn_[0], splineOn_[1]);
-  std::swap(rollSpline_[0], rollSpline_[1]);
-  std::swap(pitchSpline_[0], pitchSpline_[1]);
-  negateSpline(rollSpline_[0]);
-  negateSpline(rollSpline_[1]);
-  gammaD_ = -gammaD_;
-  rollDes_ = -rollDes_;
-  phase_.mirror();
+  std::swap(s.thrustDelta[0], s.thrustDelta[1]);
+  std::swap(s.compressing[0], s.compressing[1]);
+  std::swap(s.thrustDone[0], s.thrustDone[1]);
+  std::swap(s.splineOn[0], s.splineOn[1]);
+  std::swap(s.rollSpline[0], s.rollSpline[1]);
+  std::swap(s.pitchSpline[0], s.pitchSpline[1]);
+  negateSpline(s.rollSpline[0]);
+  negateSpline(s.rollSpline[1]);
+  s.gammaD = -s.gammaD;
+  s.rollDes = -s.rollDes;
+  s.phase.mirror();
 }
 
 bool TrotController::sameMode(const TrotController& o) const {
   for (int f = 0; f < 4; ++f)
-    if (swing_[f].frozen != o.swing_[f].frozen) return false;
-  return phase_.sameMode(o.phase_) && compressing_ == o.compressing_ && thrustDone_ == o.thrustDone_ &&
-         splineOn_ == o.splineOn_;
+    if (s_.swing[f].frozen != o.s_.swing[f].frozen) return false;
+  return s_.phase.sameMode(o.s_.phase) && s_.compressing == o.s_.compressing && s_.thrustDone == o.s_.thrustDone &&
+         s_.splineOn == o.s_.splineOn;
 }
 
 }  // namespace gaittune

@@ -123,18 +123,16 @@ void place(int ranks, int groups, int runs, double cycleCost, double runCost, st
 // thread (the only one that calls MPI) calls pump() while they run.
 class CycleShare {
  public:
-  explicit CycleShare(int rank) : rank_(rank), inner_(tune::installedCycleHook()) {}
+  CycleShare(int rank, tune::CycleScorer inner) : rank_(rank), inner_(std::move(inner)) {}
   ~CycleShare() { finish(); }
 
-  tune::CycleHook hook() {
-    return [this](const tune::Problem& p, const ControllerParams& params, const tune::Scenario& sc) {
-      return value(p, params, sc);
-    };
+  tune::CycleScorer scorer() {
+    return [this](const ControllerParams& params, double speed) { return value(params, speed); };
   }
 
   // Main thread, before the runs start: the owned groups are computed on their own threads at once. members: the
   // ranks of this evaluation (the scores go to them).
-  void begin(double seq, const tune::Evaluator& ev, const ControllerParams& params, const std::vector<double>& speeds,
+  void begin(double seq, const ControllerParams& params, const std::vector<double>& speeds,
              const std::vector<int>& owner, const std::vector<int>& members) {
     finish();
     std::lock_guard<std::mutex> lock(mutex_);
@@ -153,20 +151,14 @@ class CycleShare {
     active_ = !speeds.empty();
     for (size_t g = 0; g < speeds.size(); ++g) {
       if (owner[g] != rank_) continue;
-      const tune::Scenario* sc = nullptr;
-      for (const tune::RunSpec& r : ev.runs())
-        if (ev.scenarios()[r.scenario].speed == speeds[g]) {
-          sc = &ev.scenarios()[r.scenario];
-          break;
-        }
-      const tune::Problem* problem = &ev.problem();
-      threads_.emplace_back([this, g, sc, problem, params] {
+      const double speed = speeds[g];
+      threads_.emplace_back([this, g, speed, params] {
         const auto t0 = Clock::now();
         double v = NAN;
         bool ok = true;
         std::exception_ptr err;
         try {
-          v = inner_(*problem, params, *sc);
+          v = inner_(params, speed);
         } catch (...) {
           ok = false;
           err = std::current_exception();
@@ -239,14 +231,14 @@ class CycleShare {
     std::shared_future<double> future;
   };
 
-  double value(const tune::Problem& p, const ControllerParams& params, const tune::Scenario& sc) {
+  double value(const ControllerParams& params, double speed) {
     std::shared_future<double> f;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const Group& g : groups_)
-        if (active_ && g.speed == sc.speed) f = g.future;
+        if (active_ && g.speed == speed) f = g.future;
     }
-    if (!f.valid()) return inner_(p, params, sc);  // not an evaluation of the farm (cannot happen in tune)
+    if (!f.valid()) return inner_(params, speed);  // not an evaluation of the farm (cannot happen in tune)
     while (f.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready)
       if (aborted_.load()) throw tune::Interrupted();
     return f.get();
@@ -254,7 +246,7 @@ class CycleShare {
 
   const int rank_;
   std::vector<int> members_;
-  tune::CycleHook inner_;
+  tune::CycleScorer inner_;
   std::mutex mutex_;
   double seq_ = 0;
   bool active_ = false;
@@ -415,14 +407,14 @@ struct Farm::State {
   std::vector<Group> groups;
   int handedOver = 0;
   std::atomic<std::uint64_t> sequence{0};
-  State(int rank, int ranks) : cycles(rank) {
+  State(int rank, int ranks, tune::CycleScorer cycle) : cycles(rank, std::move(cycle)) {
     groups.resize(1);
     for (int r = 0; r < ranks; ++r) groups[0].members.push_back(r);
   }
 };
 
-Farm::Farm(const Session& s, const tune::Problem& problem, const Identity& id)
-    : s_(s), state_(std::make_unique<State>(s.rank(), s.size())) {
+Farm::Farm(const Session& s, const tune::Problem& problem, const Identity& id, tune::CycleScorer cycle)
+    : s_(s), state_(std::make_unique<State>(s.rank(), s.size(), std::move(cycle))) {
   state_->problemFile = problem.file;
   state_->mostRuns = maxRuns(problem);
   std::string failed;
@@ -452,7 +444,7 @@ Farm::~Farm() {
   }
 }
 
-tune::CycleHook Farm::cycleHook() { return state_->cycles.hook(); }
+tune::CycleScorer Farm::cycleScorer() { return state_->cycles.scorer(); }
 
 int Farm::useGroups(int wanted) {
   // Contiguous blocks of ranks, as even as they go: on a cluster a group then tends to share a node.
@@ -532,7 +524,7 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
             "send an evaluation");
     }
   const ControllerParams params = ev.problem().paramsAt(values);
-  if (withRoot) st.cycles.begin(c.seq, ev, params, c.speeds, c.groupOwner, members);
+  if (withRoot) st.cycles.begin(c.seq, params, c.speeds, c.groupOwner, members);
   // Rank 0's own share on a thread, so that this one can answer the workers (cycle scores) while it runs.
   std::atomic<bool> ownDone{!withRoot};
   std::thread own;
@@ -614,7 +606,9 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
   if (cycleSeconds > 0) gr.cycleCost = cycleSeconds;
 }
 
-int serve(const Session& s, const std::function<tune::Problem()>& load, const std::string& codeHash, int threads) {
+int serve(const Session& s, const std::function<tune::Problem()>& load,
+          const std::function<tune::CycleScorer(const tune::Problem&)>& scorerFor, const std::string& codeHash,
+          int threads) {
   std::optional<tune::Problem> problem;
   json hello;
   try {
@@ -631,7 +625,7 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
 
   std::signal(SIGTERM, onWorkerSignal);
   std::signal(SIGINT, onWorkerSignal);
-  CycleShare cycles(s.rank());
+  CycleShare cycles(s.rank(), problem && scorerFor ? scorerFor(*problem) : tune::CycleScorer{});
   std::map<int, std::unique_ptr<tune::Evaluator>> evaluators;  // by stage, built on first use
   for (;;) {
     const MPI_Status st = waitFor(0, kCommand);
@@ -642,7 +636,7 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
     if (msg.empty() || msg[0] == kStop) return 0;
     const Command c = decode(msg);
     auto& ev = evaluators[c.stage];
-    if (!ev) ev = std::make_unique<tune::Evaluator>(*problem, c.stage, threads, cycles.hook());
+    if (!ev) ev = std::make_unique<tune::Evaluator>(*problem, c.stage, threads, cycles.scorer());
     const int n = static_cast<int>(ev->runs().size());
     if (static_cast<int>(c.runOwner.size()) != n)
       throw std::runtime_error("MPI: rank 0 sent " + std::to_string(c.runOwner.size()) + " runs for stage " +
@@ -652,7 +646,7 @@ int serve(const Session& s, const std::function<tune::Problem()>& load, const st
     std::vector<std::exception_ptr> errors(n);
     std::atomic<bool> cancel{false}, done{false};
     const ControllerParams params = problem->paramsAt(c.values);
-    cycles.begin(c.seq, *ev, params, cycleGroups(*ev), c.groupOwner, c.members);
+    cycles.begin(c.seq, params, cycleGroups(*ev), c.groupOwner, c.members);
     std::thread t([&] {
       try {
         ev->runSubset(params, idx, results, errors, &cancel);

@@ -13,7 +13,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
 #include "gaittune/io/files.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/simulation.hpp"
 #include "gaittune/tune/results.hpp"
@@ -290,9 +290,8 @@ ReportResult writeReport(const ReportOptions& o) {
   }
 
   // ---- the animation: every body's world pose from the stored base pose and joint angles
-  const sim::LoadedRobot robot = sim::loadRobot(problem.model, problem.robotConfig);
-  const Model& model = robot.model;
-  const RobotConfig& config = robot.config;
+  const Model& model = problem.robot->model;
+  const RobotConfig& config = problem.robot->config;
   const std::string trajPath = (replay / "trajectory.csv").string();
   const sim::Trajectory traj = readTrajectory(trajPath);
   {

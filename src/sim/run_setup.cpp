@@ -9,6 +9,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
 #include "gaittune/model/leg_kinematics.hpp"
+#include "gaittune/model/robot.hpp"
 
 namespace gaittune::sim {
 
@@ -27,13 +28,15 @@ RobotState startState(const Simulation& sim, const StartOptions& o) {
   if (o.perturbSeed != 0) {
     SplitMix64 rng{o.perturbSeed};
     const StartPerturbation& p = o.perturbation;
+    // Rates scale with 1 / T and speeds with l / T, T = sqrt(l / l_ref) the Froude time of the robot.
+    const double T = std::sqrt(thresholdScale(model, cfg).length);
     for (int j = 0; j < nj; ++j) {
       const JointLimits& L = model.bodies[j + 1].limits;
       x0.q[7 + j] = std::clamp(x0.q[7 + j] + uniform(rng, p.jointAngle), L.lower, L.upper);
     }
-    for (int i = 0; i < 3; ++i) x0.nu[i] += uniform(rng, p.baseAngularRate);
-    for (int i = 3; i < 6; ++i) x0.nu[i] += uniform(rng, p.baseVelocity);
-    for (int j = 0; j < nj; ++j) x0.nu[6 + j] += uniform(rng, p.jointRate);
+    for (int i = 0; i < 3; ++i) x0.nu[i] += uniform(rng, p.baseAngularRate / T);
+    for (int i = 3; i < 6; ++i) x0.nu[i] += uniform(rng, p.baseVelocity * T);
+    for (int j = 0; j < nj; ++j) x0.nu[6 + j] += uniform(rng, p.jointRate / T);
   }
   // On a slope every foot starts on the surface below it: each leg is lengthened or shortened by inverse kinematics
   // (the torso level, the legs vertical, as a robot stands on an incline), about the mean. Level legs of equal length

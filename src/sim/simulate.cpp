@@ -9,6 +9,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/workspace.hpp"
 #include "gaittune/io/number_format.hpp"
+#include "gaittune/model/robot.hpp"
 
 namespace gaittune::sim {
 
@@ -29,49 +30,45 @@ Vec3 rollPitchYaw(const Quat& q) {
   return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
 }
 
-SimulateSummary simulate(Simulation& sim, Controller& controller, const SimulateOptions& opt, Trajectory* record) {
-  const Model& model = sim.model();
-  const RobotConfig& cfg = sim.config();
-  if (!(opt.duration >= 0) || !std::isfinite(opt.duration)) throw InputError("", "--duration", "a duration >= 0 s");
-  if (!(opt.controlRate > 0)) throw InputError("", "control rate", "a positive rate (Hz)");
-  const double ratio = 1.0 / (opt.controlRate * sim.dt());
-  const int substeps = static_cast<int>(std::lround(ratio));
-  if (substeps < 1 || std::abs(ratio - substeps) > 1e-9)
-    throw InputError("", "control rate",
-                     "a whole number of simulation steps (dt = " + std::to_string(sim.dt()) + " s) per control period");
-  const int nj = model.numJoints();
-  const int nf = static_cast<int>(cfg.feet.size());
-  const double mg = model.totalMass() * model.gravity.norm();
+namespace {
 
-  // Record layout.
-  if (record) {
-    record->columns.clear();
-    record->data.clear();
-    auto& c = record->columns;
+// The trajectory's columns and rows (SimulateOptions::record).
+class Recorder {
+ public:
+  Recorder(Trajectory* t, const Simulation& sim, const Controller& controller, const SimulateOptions& opt)
+      : t_(t), controller_(controller) {
+    if (!t_) return;
+    const Model& model = sim.model();
+    const RobotConfig& cfg = sim.config();
+    auto& c = t_->columns;
+    t_->data.clear();
     c = {"time_s",      "base_x_m",    "base_y_m",    "base_z_m",     "quat_w",        "quat_x",        "quat_y",
          "quat_z",      "roll_deg",    "pitch_deg",   "yaw_deg",      "base_wx_rad_s", "base_wy_rad_s", "base_wz_rad_s",
          "base_vx_m_s", "base_vy_m_s", "base_vz_m_s", "world_vx_m_s", "world_vy_m_s",  "world_vz_m_s"};
-    for (int k = 0; k < nf; ++k) {
-      const std::string n = model.frames[cfg.feet[k]].name;
+    for (int k = 0; k < static_cast<int>(cfg.feet.size()); ++k) {
+      const std::string n = footLabel(model, cfg, k);
       for (const char* s : {"_contact", "_grf_x_n", "_grf_y_n", "_grf_z_n", "_slip_m_s"}) c.push_back(n + s);
     }
     c.push_back("body_contact");
+    const int nj = model.numJoints();
     for (int j = 0; j < nj; ++j) c.push_back("q_" + model.bodies[j + 1].jointName + "_rad");
     for (int j = 0; j < nj; ++j) c.push_back("qd_" + model.bodies[j + 1].jointName + "_rad_s");
     for (int j = 0; j < nj; ++j) c.push_back("tau_" + model.bodies[j + 1].jointName + "_nm");
     for (int k = 0; k < cfg.numKneeActuators(); ++k)
       c.push_back("delta_" + model.bodies[cfg.knees[k]].jointName + "_rad");
     for (const auto& n : controller.telemetryNames()) c.push_back(n);
-    const size_t steps = static_cast<size_t>(opt.duration * opt.controlRate / std::max(1, opt.recordEvery)) + 2;
-    record->data.reserve(steps * c.size());
+    const size_t rows = static_cast<size_t>(opt.duration * opt.controlRate / std::max(1, opt.recordEvery)) + 2;
+    t_->data.reserve(rows * c.size());
   }
-  auto writeRow = [&](const Simulation& s) {
-    if (!record) return;
-    auto& d = record->data;
+
+  void row(const Simulation& s) {
+    if (!t_) return;
+    auto& d = t_->data;
     const RobotState& x = s.state();
     const Quat qt = x.baseOrientation();
     const Vec3 rpy = rollPitchYaw(qt) * (180.0 / M_PI);
     const Vec3 vW = qt.normalized().toRotationMatrix() * x.nu.segment<3>(3);
+    const int nj = s.model().numJoints();
     d.push_back(s.time());
     for (int i = 0; i < 7; ++i) d.push_back(x.q[i]);
     for (int i = 0; i < 3; ++i) d.push_back(rpy[i]);
@@ -87,73 +84,304 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     for (int j = 0; j < nj; ++j) d.push_back(x.nu[6 + j]);
     for (int j = 0; j < nj; ++j) d.push_back(s.appliedTorques()[j]);
     for (int k = 0; k < s.kneeDelta().size(); ++k) d.push_back(s.kneeDelta()[k]);
-    const auto tel = controller.telemetry();
-    for (size_t i = 0; i < controller.telemetryNames().size(); ++i) d.push_back(i < tel.size() ? tel[i] : NAN);
-  };
+    const auto tel = controller_.telemetry();
+    for (size_t i = 0; i < controller_.telemetryNames().size(); ++i) d.push_back(i < tel.size() ? tel[i] : NAN);
+  }
 
-  SimulateSummary sum;
-  Commands cmd;
-  cmd.resize(model, cfg);
-  cmd.kneeDelta = sim.kneeDelta();
-  controller.reset(sim.state(), sim.time());
-  const double h0 = sim.state().q[2] - sim.groundHeight(sim.state().q[0], sim.state().q[1]);
-  sum.minBodyHeight = sum.maxBodyHeight = h0;
-  const int steps = static_cast<int>(std::llround(opt.duration * opt.controlRate));
+ private:
+  Trajectory* t_;
+  const Controller& controller_;
+};
 
-  // Foot drift: anchor at touchdown, largest horizontal excursion while the contact lasts.
-  std::vector<Vec3> anchor(nf, Vec3::Zero());
-  std::vector<bool> wasInContact(nf, false);
-  // Touchdown groups, closed as the next group opens (no storage that grows: the loop makes no heap call).
-  struct TouchdownGroup {
-    int n = 0;
-    double tA = 0, xA = 0, tB = 0, xB = 0;  // the first two touchdowns: time, torso-frame x of the foot
-    double last = 0;                        // the latest touchdown's time
-  } group;
-  double spreadSum = 0, spreadMax = 0, leadSum = 0;
-  int groups = 0, pairs = 0;
-  auto closeGroup = [&] {
-    if (group.n >= 2) {
-      const double spread = group.last - group.tA;
-      ++groups;
-      spreadSum += spread;
-      spreadMax = std::max(spreadMax, spread);
-      if (group.n == 2) {
-        ++pairs;
-        leadSum += group.xA >= group.xB ? group.tB - group.tA : group.tA - group.tB;
+// Touchdown groups in the scored window: touchdowns of different feet within `window` of a group's first form one
+// group (a trot's diagonal pair); each is closed as the next opens, so nothing grows (no heap call in the loop).
+class TouchdownGroups {
+ public:
+  explicit TouchdownGroups(double window) : window_(window) {}
+  // Foot touchdown at t, at torso-frame x.
+  void add(double t, double x) {
+    if (n_ > 0 && t - tA_ > window_ + 1e-9) close();
+    if (n_ == 0) tA_ = t, xA_ = x;
+    if (n_ == 1) tB_ = t, xB_ = x;
+    last_ = t;
+    ++n_;
+  }
+  void finish(SimulateSummary& sum) {
+    close();
+    sum.touchdownGroups = groups_;
+    if (groups_) {
+      sum.touchdownSpreadMeanMs = 1e3 * spreadSum_ / groups_;
+      sum.touchdownSpreadMaxMs = 1e3 * spreadMax_;
+    }
+    if (pairs_) sum.touchdownForeLeadMeanMs = 1e3 * leadSum_ / pairs_;
+  }
+
+ private:
+  void close() {
+    if (n_ >= 2) {
+      const double spread = last_ - tA_;
+      ++groups_;
+      spreadSum_ += spread;
+      spreadMax_ = std::max(spreadMax_, spread);
+      if (n_ == 2) {
+        ++pairs_;
+        leadSum_ += xA_ >= xB_ ? tB_ - tA_ : tA_ - tB_;
       }
     }
-    group.n = 0;
-  };
-  double grfSum = 0;
-  const double t0 = sim.time();
-  writeRow(sim);
+    n_ = 0;
+  }
+  double window_;
+  int n_ = 0, groups_ = 0, pairs_ = 0;
+  double tA_ = 0, xA_ = 0, tB_ = 0, xB_ = 0, last_ = 0;
+  double spreadSum_ = 0, spreadMax_ = 0, leadSum_ = 0;
+};
 
-  // Gait scoring state.
-  auto tcol = [&](const char* n) {
-    const auto names = controller.telemetryNames();
-    for (size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return static_cast<int>(i);
-    return -1;
-  };
-  const int cTorso = tcol("torso_control"), cRollD = tcol("roll_des_rad"), cPitchD = tcol("pitch_des_rad"),
-            cTof = tcol("tof"), cSteps = tcol("steps"), cNoFlight = tcol("no_flight_steps");
-  sum.scoreFrom = opt.duration > opt.scoreAfter ? opt.scoreAfter : 0.0;
-  struct Acc {
-    double s = 0, s2 = 0, mx = 0;
-    long n = 0;
-    void add(double v) { s += v, s2 += v * v, mx = std::max(mx, std::abs(v)), ++n; }
-    double mean() const { return n ? s / n : NAN; }
-    double rms() const { return n ? std::sqrt(s2 / n) : NAN; }
-  };
-  Acc vx, vxErr, vy, yawRate, tofH, rollErr, pitchErr, rollSt, pitchSt;
-  long contactSteps = 0, satSteps = 0, velSteps = 0, scoredSteps = 0;
-  double work = 0, xStart = NAN, xEnd = NAN, tofMin = 1e300, tofMax = -1e300;
-  const double muS = sim.options().frictionStatic;
-  Eigen::VectorXd deltaPrev = sim.kneeDelta();
-  std::vector<bool> isKnee(nj, false);
-  if (cfg.hasSpring())
-    for (int b : cfg.knees) isKnee[b - 1] = true;
+struct Acc {
+  double s = 0, s2 = 0, mx = 0;
+  long n = 0;
+  void add(double v) { s += v, s2 += v * v, mx = std::max(mx, std::abs(v)), ++n; }
+  double mean() const { return n ? s / n : NAN; }
+  double rms() const { return n ? std::sqrt(s2 / n) : NAN; }
+  double max() const { return n ? mx : NAN; }
+};
 
+// The controller's telemetry the scores read, by name (absent: NaN).
+struct TelemetryColumns {
+  int torso, rollDes, pitchDes, tof, steps, noFlight;
+  explicit TelemetryColumns(const Controller& c) {
+    auto col = [&](const char* n) {
+      const auto names = c.telemetryNames();
+      for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == n) return static_cast<int>(i);
+      return -1;
+    };
+    torso = col("torso_control"), rollDes = col("roll_des_rad"), pitchDes = col("pitch_des_rad");
+    tof = col("tof"), steps = col("steps"), noFlight = col("no_flight_steps");
+  }
+};
+
+// What the summary measures, step by step: foot drift, GRF, heights (the whole run); gait scores, saturation and
+// work (the scored window); falls.
+class Meter {
+ public:
+  Meter(const Simulation& sim, const Controller& controller, const SimulateOptions& opt, double h0)
+      : sim_(sim),
+        controller_(controller),
+        opt_(opt),
+        tel_(controller),
+        groups_(opt.touchdownGroupWindow * std::sqrt(thresholdScale(sim.model(), sim.config()).length)),
+        slipSpeed_(opt.slipSpeed * std::sqrt(thresholdScale(sim.model(), sim.config()).length)),
+        h0_(h0),
+        t0_(sim.time()),
+        anchor_(sim.config().feet.size(), Vec3::Zero()),
+        wasInContact_(sim.config().feet.size(), false),
+        isKnee_(sim.model().numJoints(), false),
+        deltaPrev_(sim.kneeDelta()) {
+    sum_.minBodyHeight = sum_.maxBodyHeight = h0;
+    sum_.scoreFrom = opt.duration > opt.scoreAfter ? opt.scoreAfter : 0.0;
+    const RobotConfig& cfg = sim.config();
+    if (cfg.hasSpring())
+      for (int b : cfg.knees) isKnee_[b - 1] = true;
+  }
+
+  // After each control step; true when the robot fell this step (the first fall is kept).
+  bool step() {
+    ++sum_.controlSteps;
+    const RobotState& x = sim_.state();
+    const bool scored = sim_.time() - t0_ >= sum_.scoreFrom - 1e-12;
+    const double h = x.q[2] - sim_.groundHeight(x.q[0], x.q[1]);
+    feet(x, scored);
+    grfSum_ += sim_.contacts().totalForce_W().z();
+    sum_.maxPenetration = std::max(sum_.maxPenetration, sim_.maxFootPenetration());
+    sum_.minBodyHeight = std::min(sum_.minBodyHeight, h);
+    sum_.maxBodyHeight = std::max(sum_.maxBodyHeight, h);
+    gait(x, h, scored);
+    return fall(x, h);
+  }
+
+  SimulateSummary finish(double wallSeconds, double bulletSeconds, double controllerSeconds);
+
+ private:
+  void feet(const RobotState& x, bool scored);
+  void gait(const RobotState& x, double h, bool scored);
+  void actuators(const RobotState& x);
+  bool fall(const RobotState& x, double h);
+  double tel(int i) const {
+    const auto t = controller_.telemetry();
+    return i >= 0 && i < static_cast<int>(t.size()) ? t[i] : NAN;
+  }
+
+  const Simulation& sim_;
+  const Controller& controller_;
+  const SimulateOptions& opt_;
+  TelemetryColumns tel_;
+  TouchdownGroups groups_;
+  double slipSpeed_, h0_, t0_;
+  SimulateSummary sum_;
+  std::vector<Vec3> anchor_;  // foot drift: anchored at touchdown, largest horizontal excursion in the contact
+  std::vector<bool> wasInContact_, isKnee_;
+  Eigen::VectorXd deltaPrev_;
+  double grfSum_ = 0, work_ = 0, xStart_ = NAN, xEnd_ = NAN, tofMin_ = 1e300, tofMax_ = -1e300;
+  Acc vx_, vxErr_, vy_, yawRate_, tofH_, rollErr_, pitchErr_, rollSt_, pitchSt_;
+  long contactSteps_ = 0, satSteps_ = 0, velSteps_ = 0, scoredSteps_ = 0;
+};
+
+void Meter::feet(const RobotState& x, bool scored) {
+  const ContactReadings& cr = sim_.contacts();
+  for (size_t f = 0; f < anchor_.size(); ++f) {
+    const Vec3 p = sim_.footPositionWorld(static_cast<int>(f));
+    if (cr.feet[f].inContact) {
+      if (!wasInContact_[f]) anchor_[f] = p;
+      if (!wasInContact_[f] && scored)
+        groups_.add(sim_.time(), (x.baseOrientation().normalized().conjugate() * (p - x.q.head<3>())).x());
+      sum_.footDriftMax = std::max(sum_.footDriftMax, (p - anchor_[f]).head<2>().norm());
+    }
+    wasInContact_[f] = cr.feet[f].inContact;
+    sum_.peakGrf = std::max(sum_.peakGrf, cr.feet[f].force_W.norm());
+    sum_.peakGrfZ = std::max(sum_.peakGrfZ, cr.feet[f].force_W.z());
+  }
+}
+
+void Meter::gait(const RobotState& x, double h, bool scored) {
+  if (tel_.steps >= 0) sum_.steps = static_cast<int>(tel(tel_.steps));
+  if (tel_.noFlight >= 0) sum_.noFlightSteps = static_cast<int>(tel(tel_.noFlight));
+  if (scored) {
+    ++scoredSteps_;
+    const Quat qt = x.baseOrientation().normalized();
+    const Mat3 R = qt.toRotationMatrix();
+    const Vec3 vW = R * x.nu.segment<3>(3);
+    const Vec3 rpy = rollPitchYaw(qt);
+    if (std::isnan(xStart_)) xStart_ = x.q[0];
+    xEnd_ = x.q[0];
+    vx_.add(vW.x());
+    vxErr_.add(vW.x() - opt_.commandedSpeed);
+    vy_.add(vW.y());
+    yawRate_.add((R * x.nu.head<3>()).z());
+    if (tel(tel_.tof) > 0.5) {
+      tofH_.add(h);
+      tofMin_ = std::min(tofMin_, h);
+      tofMax_ = std::max(tofMax_, h);
+    }
+    if (tel(tel_.torso) > 0.5) {
+      const double rd = tel(tel_.rollDes), pd = tel(tel_.pitchDes);
+      if (std::isfinite(rd)) rollErr_.add((rpy[0] - rd) * 180 / M_PI);
+      if (std::isfinite(pd)) pitchErr_.add((rpy[1] - pd) * 180 / M_PI);
+      rollSt_.add(rpy[0] * 180 / M_PI);
+      pitchSt_.add(rpy[1] * 180 / M_PI);
+    }
+    const double muS = sim_.options().frictionStatic;
+    for (const auto& f : sim_.contacts().feet) {
+      if (!f.inContact) continue;
+      ++contactSteps_;
+      if (f.slipSpeed > slipSpeed_) ++sum_.frictionSlipSteps;
+      if (f.force_W.z() > 0 && f.force_W.head<2>().norm() > 1.01 * muS * f.force_W.z()) ++sum_.frictionConeViolations;
+    }
+    actuators(x);
+  }
+  deltaPrev_ = sim_.kneeDelta();
+}
+
+// Saturation and positive actuator work; knee actuators work on the spring through delta: tau_spring * d delta.
+void Meter::actuators(const RobotState& x) {
+  const Model& model = sim_.model();
+  const RobotConfig& cfg = sim_.config();
+  bool sat = false;
+  const double dtc = 1.0 / opt_.controlRate;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const double tau = sim_.appliedTorques()[j];
+    sat |= std::abs(tau) >= model.bodies[j + 1].limits.effort * (1 - 1e-9);
+    if (!isKnee_[j]) work_ += std::max(0.0, tau * x.nu[6 + j]) * dtc;
+  }
+  for (int k = 0; k < cfg.numKneeActuators(); ++k) {
+    const int j = cfg.knees[k] - 1;
+    const double dd = sim_.kneeDelta()[k] - deltaPrev_[k];
+    work_ += std::max(0.0, -cfg.kneeSign[k] * sim_.appliedTorques()[j] * dd);
+  }
+  satSteps_ += sat;
+  velSteps_ += sim_.velocityLimited();
+}
+
+bool Meter::fall(const RobotState& x, double h) {
+  if (!sim_.options().ground || sum_.fell) return false;
+  const Vec3 rpy = rollPitchYaw(x.baseOrientation());
+  const char* reason = nullptr;
+  if (sim_.contacts().bodyContact)
+    reason = "body contact";
+  else if (std::abs(rpy[0]) > opt_.fallAngle || std::abs(rpy[1]) > opt_.fallAngle)
+    reason = "roll/pitch";
+  else if (h < opt_.fallHeightFraction * h0_)
+    reason = "height";
+  if (!reason) return false;
+  sum_.fell = true;
+  sum_.fallReason = reason;
+  sum_.survivedSeconds = sim_.time() - t0_;
+  return true;
+}
+
+SimulateSummary Meter::finish(double wall, double bullet, double ctrl) {
+  SimulateSummary& s = sum_;
+  const double mg = sim_.model().totalMass() * sim_.model().gravity.norm();
+  s.wallSeconds = wall;
+  s.bulletSeconds = bullet;
+  s.controllerSeconds = ctrl;
+  const double simulated = sim_.time() - t0_;
+  if (!s.fell) s.survivedSeconds = simulated;
+  s.realTimeFactor = wall > 0 ? simulated / wall : 0;
+  s.grfZOverMg = s.controlSteps > 0 ? grfSum_ / s.controlSteps / mg : 0;
+  s.meanSpeedX = vx_.mean();
+  s.speedErrMean = vxErr_.mean();
+  s.speedErrRms = vxErr_.rms();
+  s.meanSpeedY = vy_.mean();
+  s.rmsSpeedY = vy_.rms();
+  s.meanYawRate = yawRate_.mean();
+  s.rmsYawRate = yawRate_.rms();
+  s.tofCount = static_cast<int>(tofH_.n);
+  if (tofH_.n) {
+    s.tofHeightMean = tofH_.mean();
+    s.tofHeightMax = tofMax_;
+    s.tofHeightMin = tofMin_;
+  }
+  s.stanceRollErrRmsDeg = rollErr_.rms();
+  s.stanceRollErrMaxDeg = rollErr_.max();
+  s.stancePitchErrRmsDeg = pitchErr_.rms();
+  s.stancePitchErrMaxDeg = pitchErr_.max();
+  s.stanceRollRmsDeg = rollSt_.rms();
+  s.stanceRollMaxDeg = rollSt_.max();
+  s.stancePitchRmsDeg = pitchSt_.rms();
+  s.stancePitchMaxDeg = pitchSt_.max();
+  s.frictionSlipFraction = contactSteps_ ? static_cast<double>(s.frictionSlipSteps) / contactSteps_ : NAN;
+  s.torqueSaturationFraction = scoredSteps_ ? static_cast<double>(satSteps_) / scoredSteps_ : NAN;
+  s.velocityLimitFraction = scoredSteps_ ? static_cast<double>(velSteps_) / scoredSteps_ : NAN;
+  s.distanceX = std::isnan(xStart_) ? NAN : xEnd_ - xStart_;
+  s.costOfTransport = s.distanceX > 0.01 ? work_ / (mg * s.distanceX) : NAN;
+  groups_.finish(s);
+  return s;
+}
+
+// Simulation steps per control step (a whole number, else InputError).
+int substepsOf(const Simulation& sim, const SimulateOptions& opt) {
+  if (!(opt.duration >= 0) || !std::isfinite(opt.duration)) throw InputError("", "--duration", "a duration >= 0 s");
+  if (!(opt.controlRate > 0)) throw InputError("", "control rate", "a positive rate (Hz)");
+  const double ratio = 1.0 / (opt.controlRate * sim.dt());
+  const int substeps = static_cast<int>(std::lround(ratio));
+  if (substeps < 1 || std::abs(ratio - substeps) > 1e-9)
+    throw InputError("", "control rate",
+                     "a whole number of simulation steps (dt = " + std::to_string(sim.dt()) + " s) per control period");
+  return substeps;
+}
+
+}  // namespace
+
+SimulateSummary simulate(Simulation& sim, Controller& controller, const SimulateOptions& opt, Trajectory* record) {
+  const int substeps = substepsOf(sim, opt);
+  Recorder rec(record, sim, controller, opt);
+  Commands cmd;
+  cmd.resize(sim.model(), sim.config());
+  cmd.kneeDelta = sim.kneeDelta();
+  controller.reset(sim.state(), sim.time());
+  Meter meter(sim, controller, opt, sim.state().q[2] - sim.groundHeight(sim.state().q[0], sim.state().q[1]));
+  rec.row(sim);
+  const int steps = static_cast<int>(std::llround(opt.duration * opt.controlRate));
   const auto wall0 = Clock::now();
   Clock::duration tCtrl{}, tBullet{};
   for (int k = 0; k < steps; ++k) {
@@ -164,160 +392,12 @@ SimulateSummary simulate(Simulation& sim, Controller& controller, const Simulate
     const auto c = Clock::now();
     tCtrl += b - a;
     tBullet += c - b;
-    ++sum.controlSteps;
-
-    const RobotState& x = sim.state();
-    const ContactReadings& cr = sim.contacts();
-    const bool scored = sim.time() - t0 >= sum.scoreFrom - 1e-12;
-    for (int f = 0; f < nf; ++f) {
-      const Vec3 p = sim.footPositionWorld(f);
-      if (cr.feet[f].inContact) {
-        if (!wasInContact[f]) anchor[f] = p;
-        if (!wasInContact[f] && scored) {
-          const double t = sim.time();
-          if (group.n > 0 && t - group.tA > opt.touchdownGroupWindow + 1e-9) closeGroup();
-          const double xb = (x.baseOrientation().normalized().conjugate() * (p - x.q.head<3>())).x();
-          if (group.n == 0) {
-            group.tA = t;
-            group.xA = xb;
-          } else if (group.n == 1) {
-            group.tB = t;
-            group.xB = xb;
-          }
-          group.last = t;
-          ++group.n;
-        }
-        sum.footDriftMax = std::max(sum.footDriftMax, (p - anchor[f]).head<2>().norm());
-      }
-      wasInContact[f] = cr.feet[f].inContact;
-    }
-    grfSum += cr.totalForce_W().z();
-    sum.maxPenetration = std::max(sum.maxPenetration, sim.maxFootPenetration());
-    const double h = x.q[2] - sim.groundHeight(x.q[0], x.q[1]);
-    sum.minBodyHeight = std::min(sum.minBodyHeight, h);
-    sum.maxBodyHeight = std::max(sum.maxBodyHeight, h);
-    if (record && (k + 1) % std::max(1, opt.recordEvery) == 0) writeRow(sim);
-
-    // Gait scores.
-    {
-      const auto tel = controller.telemetry();
-      auto telv = [&](int i) { return i >= 0 && i < static_cast<int>(tel.size()) ? tel[i] : NAN; };
-      if (cSteps >= 0) sum.steps = static_cast<int>(telv(cSteps));
-      if (cNoFlight >= 0) sum.noFlightSteps = static_cast<int>(telv(cNoFlight));
-      for (const auto& f : cr.feet) {
-        sum.peakGrf = std::max(sum.peakGrf, f.force_W.norm());
-        sum.peakGrfZ = std::max(sum.peakGrfZ, f.force_W.z());
-      }
-      if (scored) {
-        ++scoredSteps;
-        const Quat qt = x.baseOrientation().normalized();
-        const Mat3 R = qt.toRotationMatrix();
-        const Vec3 vW = R * x.nu.segment<3>(3);
-        const Vec3 rpy = rollPitchYaw(qt);
-        if (std::isnan(xStart)) xStart = x.q[0];
-        xEnd = x.q[0];
-        vx.add(vW.x());
-        vxErr.add(vW.x() - opt.commandedSpeed);
-        vy.add(vW.y());
-        yawRate.add((R * x.nu.head<3>()).z());
-        if (telv(cTof) > 0.5) {
-          tofH.add(h);
-          tofMin = std::min(tofMin, h);
-          tofMax = std::max(tofMax, h);
-        }
-        if (telv(cTorso) > 0.5) {
-          const double rd = telv(cRollD), pd = telv(cPitchD);
-          if (std::isfinite(rd)) rollErr.add((rpy[0] - rd) * 180 / M_PI);
-          if (std::isfinite(pd)) pitchErr.add((rpy[1] - pd) * 180 / M_PI);
-          rollSt.add(rpy[0] * 180 / M_PI);
-          pitchSt.add(rpy[1] * 180 / M_PI);
-        }
-        for (const auto& f : cr.feet) {
-          if (!f.inContact) continue;
-          ++contactSteps;
-          if (f.slipSpeed > opt.slipSpeed) ++sum.frictionSlipSteps;
-          if (f.force_W.z() > 0 && f.force_W.head<2>().norm() > 1.01 * muS * f.force_W.z())
-            ++sum.frictionConeViolations;
-        }
-        bool sat = false;
-        const double dtc = 1.0 / opt.controlRate;
-        for (int j = 0; j < nj; ++j) {
-          const double tau = sim.appliedTorques()[j];
-          sat |= std::abs(tau) >= model.bodies[j + 1].limits.effort * (1 - 1e-9);
-          if (!isKnee[j]) work += std::max(0.0, tau * x.nu[6 + j]) * dtc;
-        }
-        // Knee actuators work on the spring through delta: tau_spring * d delta.
-        for (int kk = 0; kk < cfg.numKneeActuators(); ++kk) {
-          const int j = cfg.knees[kk] - 1;
-          const double dd = sim.kneeDelta()[kk] - deltaPrev[kk];
-          work += std::max(0.0, -cfg.kneeSign[kk] * sim.appliedTorques()[j] * dd);
-        }
-        satSteps += sat;
-        velSteps += sim.velocityLimited();
-      }
-      deltaPrev = sim.kneeDelta();
-    }
-
-    if (sim.options().ground) {
-      const Vec3 rpy = rollPitchYaw(x.baseOrientation());
-      std::string reason;
-      if (cr.bodyContact)
-        reason = "body contact";
-      else if (std::abs(rpy[0]) > opt.fallAngle || std::abs(rpy[1]) > opt.fallAngle)
-        reason = "roll/pitch";
-      else if (h < opt.fallHeightFraction * h0)
-        reason = "height";
-      if (!reason.empty() && !sum.fell) {
-        sum.fell = true;
-        sum.fallReason = reason;
-        sum.survivedSeconds = sim.time() - t0;
-        if (opt.stopOnFall) break;
-      }
-    }
+    const bool fell = meter.step();
+    if (record && (k + 1) % std::max(1, opt.recordEvery) == 0) rec.row(sim);
+    if (fell && opt.stopOnFall) break;
     if (opt.onStep && !opt.onStep(sim)) break;
   }
-  const auto wall1 = Clock::now();
-  sum.wallSeconds = seconds(wall1 - wall0);
-  sum.bulletSeconds = seconds(tBullet);
-  sum.controllerSeconds = seconds(tCtrl);
-  const double simulated = sim.time() - t0;
-  if (!sum.fell) sum.survivedSeconds = simulated;
-  sum.realTimeFactor = sum.wallSeconds > 0 ? simulated / sum.wallSeconds : 0;
-  sum.grfZOverMg = sum.controlSteps > 0 ? grfSum / sum.controlSteps / mg : 0;
-  sum.meanSpeedX = vx.mean();
-  sum.speedErrMean = vxErr.mean();
-  sum.speedErrRms = vxErr.rms();
-  sum.meanSpeedY = vy.mean();
-  sum.rmsSpeedY = vy.rms();
-  sum.meanYawRate = yawRate.mean();
-  sum.rmsYawRate = yawRate.rms();
-  sum.tofCount = static_cast<int>(tofH.n);
-  if (tofH.n) {
-    sum.tofHeightMean = tofH.mean();
-    sum.tofHeightMax = tofMax;
-    sum.tofHeightMin = tofMin;
-  }
-  sum.stanceRollErrRmsDeg = rollErr.rms();
-  sum.stanceRollErrMaxDeg = rollErr.n ? rollErr.mx : NAN;
-  sum.stancePitchErrRmsDeg = pitchErr.rms();
-  sum.stancePitchErrMaxDeg = pitchErr.n ? pitchErr.mx : NAN;
-  sum.stanceRollRmsDeg = rollSt.rms();
-  sum.stanceRollMaxDeg = rollSt.n ? rollSt.mx : NAN;
-  sum.stancePitchRmsDeg = pitchSt.rms();
-  sum.stancePitchMaxDeg = pitchSt.n ? pitchSt.mx : NAN;
-  sum.frictionSlipFraction = contactSteps ? static_cast<double>(sum.frictionSlipSteps) / contactSteps : NAN;
-  sum.torqueSaturationFraction = scoredSteps ? static_cast<double>(satSteps) / scoredSteps : NAN;
-  sum.velocityLimitFraction = scoredSteps ? static_cast<double>(velSteps) / scoredSteps : NAN;
-  sum.distanceX = std::isnan(xStart) ? NAN : xEnd - xStart;
-  sum.costOfTransport = sum.distanceX > 0.01 ? work / (mg * sum.distanceX) : NAN;
-  closeGroup();
-  sum.touchdownGroups = groups;
-  if (groups) {
-    sum.touchdownSpreadMeanMs = 1e3 * spreadSum / groups;
-    sum.touchdownSpreadMaxMs = 1e3 * spreadMax;
-  }
-  if (pairs) sum.touchdownForeLeadMeanMs = 1e3 * leadSum / pairs;
-  return sum;
+  return meter.finish(seconds(Clock::now() - wall0), seconds(tBullet), seconds(tCtrl));
 }
 
 void writeTrajectoryCsv(const std::string& path, const Trajectory& t) {

@@ -8,22 +8,20 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
-#include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/tune/run_farm.hpp"
 
 namespace gaittune::tune {
 
-struct Evaluator::Robot {
-  Model model;  // nominal: the controller's model
-  RobotConfig config;
-  std::vector<Model> simModels;  // per scenario: mass-scaled copies for the simulator
-  std::vector<sim::SimOptions> simOptions;
+struct Evaluator::Worlds {
+  std::vector<std::optional<Model>> scaled;  // per scenario: a mass-scaled copy of the robot's model, or none
+  std::vector<sim::SimOptions> options;
 };
 
 namespace {
@@ -142,36 +140,24 @@ Model scaledMass(const Model& m, double s) {
 }
 }  // namespace
 
-CycleHook& installedCycleHook() {
-  static CycleHook hook;
-  return hook;
-}
-
-void installCycleHook(CycleHook hook) { installedCycleHook() = std::move(hook); }
-
-Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleHook cycle)
-    : problem_(problem),
-      stage_(stage),
-      cycle_(cycle ? std::move(cycle) : installedCycleHook()),
-      robot_(std::make_unique<Robot>()) {
+Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleScorer cycle)
+    : problem_(problem), stage_(stage), cycle_(std::move(cycle)), worlds_(std::make_unique<Worlds>()) {
   if (wantsCycle(problem) && !cycle_)
     throw InputError(problem.file, "objective.limit_cycle",
-                     "0: no limit-cycle hook is installed (the gaittune CLI installs one; see cycle/)");
+                     "0: this evaluation has no cycle scorer (cycle/quick_scorer.hpp; the gaittune CLI passes one)");
   threads_ = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
   scenarios_ = problem.stageScenarios(stage);
   for (int s = 0; s < static_cast<int>(scenarios_.size()); ++s)
     for (auto seed : scenarios_[s].seeds) runs_.push_back({s, seed});
-  Robot& r = *robot_;
-  sim::LoadedRobot loaded = sim::loadRobot(problem.model, problem.robotConfig);
-  r.model = std::move(loaded.model);
-  r.config = std::move(loaded.config);
+  Worlds& w = *worlds_;
   for (const Scenario& sc : scenarios_) {
-    r.simModels.push_back(sc.massScale == 1 ? r.model : scaledMass(r.model, sc.massScale));
+    w.scaled.push_back(sc.massScale == 1 ? std::nullopt
+                                         : std::optional<Model>(scaledMass(problem.robot->model, sc.massScale)));
     sim::SimOptions so = problem.simOptions;
     so.terrain = sim::Terrain::parse(sc.terrain);
     so.frictionStatic *= sc.frictionScale;
     so.frictionKinetic *= sc.frictionScale;
-    r.simOptions.push_back(so);
+    w.options.push_back(so);
   }
 }
 
@@ -186,13 +172,14 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
 
 void Evaluator::addCycleScore(const ControllerParams& params, RunResult& out) const {
   if (!(wantsCycle(problem_) && cycle_)) return;
-  applyCycleScore(out, cycle_(problem_, params, scenarios_.at(out.spec.scenario)), problem_.weights);
+  applyCycleScore(out, cycle_(params, scenarios_.at(out.spec.scenario).speed), problem_.weights);
 }
 
 RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
                                      const RunOverrides& ov, const std::atomic<bool>* cancel,
                                      const std::atomic<bool>* cut) const {
-  const Robot& r = *robot_;
+  const Robot& r = *problem_.robot;
+  const Worlds& w = *worlds_;
   const Scenario& sc = scenarios_.at(spec.scenario);
   const double speed = std::isnan(ov.speed) ? sc.speed : ov.speed;
   const double duration = ov.duration > 0 ? ov.duration : sc.duration;
@@ -200,7 +187,8 @@ RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSp
 
   ControllerContext ctx{r.model, r.config, problem_.controlRate, "", speed};
   auto controller = makeController(problem_.controller, ctx, params);
-  sim::Simulation sim(r.simModels[spec.scenario], r.config, r.simOptions[spec.scenario]);
+  const std::optional<Model>& scaled = w.scaled[spec.scenario];
+  sim::Simulation sim(scaled ? *scaled : r.model, r.config, w.options[spec.scenario]);
   sim::StartOptions start;
   start.dropHeight = sc.dropHeight;
   start.forwardSpeed = sc.initialSpeed;
@@ -320,7 +308,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       if (k < g) {
         // The value lands in the hook's cache; an exception there reaches the runs that ask for it.
         if (!(cancel && cancel->load(std::memory_order_relaxed))) try {
-            const double v = cycle_(problem_, params, scenarios_[groups[k]]);
+            const double v = cycle_(params, scenarios_[groups[k]].speed);
             if (race) race->cycleDone(k, v);
           } catch (...) {
             if (race) race->cycleFailed();

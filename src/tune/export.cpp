@@ -185,7 +185,7 @@ std::string exportGains(const BestFile& b, ExportFormat format, const std::strin
         if (g != group) o << "    " << g << ":\n", group = g;
         auto one = [&](size_t k) {
           const double v = valueOf(stageAt(b, k), name);
-          return spec.flag ? std::string(v > 0.5 ? "true" : "false") : num(v);
+          return spec.isFlag() ? std::string(v == 1 ? "true" : "false") : num(v);
         };
         std::string value;
         if (ns == 1) {
@@ -195,15 +195,10 @@ std::string exportGains(const BestFile& b, ExportFormat format, const std::strin
           for (size_t k = 0; k < ns; ++k) value += (k ? ", " : "") + one(k);
           value += "]";
         }
-        bool t = false, fractional = false;
-        for (size_t k = 0; k < ns; ++k) {
-          t |= tuned(stageAt(b, k), name);
-          const double v = valueOf(stageAt(b, k), name);
-          fractional |= spec.flag && v != 0 && v != 1;
-        }
-        o << "      " << key << ": " << value << "  # " << (spec.flag ? "on/off" : spec.unit);
+        bool t = false;
+        for (size_t k = 0; k < ns; ++k) t |= tuned(stageAt(b, k), name);
+        o << "      " << key << ": " << value << "  # " << spec.unit;
         if (t) o << ", tuned";
-        if (fractional) o << " (the tuner's value is not 0 or 1: the controller reads it as > 0.5)";
         o << "\n";
       }
       break;

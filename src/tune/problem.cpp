@@ -11,9 +11,9 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/io/strict_yaml.hpp"
 #include "gaittune/model/robot_description.hpp"
-#include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/robot_init.hpp"
 
 namespace gaittune::tune {
@@ -328,7 +328,7 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     p.robotConfig = resolve(p.dir, written);
     requireRelativeFile(r, "robot", written, p.robotConfig, p.dir, "an existing robot YAML");
     io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
-    p.model = sim::urdfOfRobotYaml(p.robotConfig);
+    p.model = io::urdfOfRobotYaml(p.robotConfig);
   } else {
     const std::string written = r.string(
         root["model"], "model", "the robot's URDF, or robot: a robot YAML (paths relative to the problem file)");
@@ -339,20 +339,21 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       p.robotConfig = resolve(p.dir, rc);
       requireRelativeFile(r, "robot_config", rc, p.robotConfig, p.dir, "an existing robot YAML");
     } else {
-      p.robotConfig = sim::robotConfigPathFor(p.model);
+      p.robotConfig = io::robotConfigPathFor(p.model);
       if (!io::isFile(p.robotConfig))
         r.fail("robot_config", "a robot YAML: none given, and none beside the model (no file " + p.robotConfig +
                                    "; gaittune robot init " + p.model + " writes one)");
     }
     io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
   }
+  p.robot = std::make_shared<const Robot>(io::loadRobot(p.model, p.robotConfig));
   // scaling: robot -- parameter values and bounds are written for the reference robot (the built-in quadruped) and
   // scaled to this robot by mass, leg reach and stand height (ControllerParams::scaledTo).
   double massRatio = 1, lengthRatio = 1, heightRatio = 1, reach = 0;
   bool scaled = false;
   auto robotFigures = [&]() {
     if (reach > 0) return;
-    const sim::RobotScale sc = sim::robotScale(sim::loadRobot(p.model, p.robotConfig));
+    const RobotScale sc = robotScale(*p.robot);
     reach = sc.reach;
     massRatio = sc.mass;
     lengthRatio = sc.length;
@@ -390,7 +391,13 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       for (const auto& sp : ControllerParams::specs()) known |= key == sp.name;
       if (!known) r.fail("base_values." + key, "a controller parameter name group.key (problems/params/README.md)");
       const auto& sp = ControllerParams::spec(key);
-      p.base.set(key, r.number(kv.second, "base_values." + key, sp.lo, sp.hi, sp.unit));
+      if (sp.isFlag()) {
+        const std::string text = kv.second.IsScalar() ? kv.second.Scalar() : "";
+        if (text != "true" && text != "false") r.fail("base_values." + key, "true or false (an on/off switch)");
+        p.base.set(key, text == "true" ? 1 : 0);
+      } else {
+        p.base.set(key, r.number(kv.second, "base_values." + key, sp.lo, sp.hi, sp.unit));
+      }
     }
   }
   if (scaled) p.base = p.base.scaledTo(massRatio, lengthRatio, heightRatio);
@@ -412,6 +419,8 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       r.fail(f + ".name",
              "a controller parameter name group.key (got '" + t.name + "'; see problems/params/README.md)");
     if (!seen.insert(t.name).second) r.fail(f + ".name", "each parameter once (" + t.name + " repeats)");
+    if (spec->isFlag())
+      r.fail(f + ".name", "a parameter with a range (" + t.name + " is an on/off switch: set it in base_values)");
     t.lo = spec->lo, t.hi = spec->hi;
     if (const YAML::Node b = n["bounds"]) {
       if (!b.IsSequence() || b.size() != 2) r.fail(f + ".bounds", "[lo, hi] in " + std::string(spec->unit));

@@ -98,7 +98,7 @@ std::string paramsYaml(const ControllerParams& p, int indent) {
       o << pad << g << ":\n";
       group = g;
     }
-    o << pad << "  " << name.substr(name.find('.') + 1) << ": " << num(p.*(s.field)) << "\n";
+    o << pad << "  " << name.substr(name.find('.') + 1) << ": " << p.yamlValue(s) << "\n";
   }
   return o.str();
 }
@@ -277,7 +277,8 @@ BestFile loadBest(const std::string& path) {
   return b;
 }
 
-void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const BestFile& best, const std::string& out) {
+void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const BestFile& best, const std::string& out,
+                      const CycleScorer& cycle) {
   io::ensureDirectory(out);
   if (!best.stages.empty()) io::writeFileAtomic(out + "/best.yaml", bestToYaml(best));
 
@@ -334,7 +335,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
     // Only the recorded run is re-simulated here (the whole stage was just simulated by the search).
     ro.overrides.duration = -1;
     const BestStage& bs = best.stages[s];
-    const Evaluator ev(problem, static_cast<int>(s) < problem.stageCount() ? static_cast<int>(s) : 0, 1);
+    const Evaluator ev(problem, static_cast<int>(s) < problem.stageCount() ? static_cast<int>(s) : 0, 1, cycle);
     sim::Trajectory traj;
     const RunResult r = ev.runOne(bs.params, ev.runs().at(0), &traj);
     io::ensureDirectory(ro.outDir);
@@ -424,7 +425,7 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
              sig(metric(s, "stance_roll_err_rms_deg")) + " / " + sig(metric(s, "stance_pitch_err_rms_deg")) + ", " +
              sig(metric(s, "tof_height_mean_m"));
     };
-    const Evaluator ev(problem, st.stage, 1);
+    const Evaluator ev(problem, st.stage, 1, cycle);
     for (size_t r = 0; r < st.best.runs.size(); ++r) {
       const RunSpec& sp = st.best.runs[r].spec;
       m << "| " << ev.scenarios()[sp.scenario].name << " / " << sp.seed << " | "
@@ -461,14 +462,14 @@ int chooseStage(const BestFile& best, int stage, double speed, const std::string
   return stage;
 }
 
-ReplayResult replayBest(const BestFile& best, const std::string& bestPath, const ReplayOptions& o) {
+ReplayResult replayBest(const BestFile& best, const Problem& problem, const std::string& bestPath,
+                        const ReplayOptions& o) {
   ReplayResult res;
-  const Problem problem = parseProblem(best.problemText, best.problemFile);
   const int stage = chooseStage(best, o.stage, o.overrides.speed, bestPath);
   res.stage = stage;
   const BestStage& bs = best.stages[stage];
   res.storedObjective = bs.objective;
-  const Evaluator ev(problem, stage < problem.stageCount() ? stage : 0, o.threads);
+  const Evaluator ev(problem, stage < problem.stageCount() ? stage : 0, o.threads, o.cycle);
   if (o.run < 0 || o.run >= static_cast<int>(ev.runs().size()))
     throw InputError("", "--run", "a run index in [0, " + std::to_string(ev.runs().size() - 1) + "]");
   RunOverrides ov = o.overrides;

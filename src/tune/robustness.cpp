@@ -16,7 +16,7 @@
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/tune/evaluate.hpp"
 
 namespace gaittune::tune {
@@ -267,7 +267,7 @@ RobustnessSummary analyseRobustness(const Problem& problem, const ControllerPara
   sum.pushDuration = o.pushDuration;
   sum.seeds = o.seeds;
   sum.controller = problem.controller;
-  sum.simulatedMass = sim::loadRobot(problem.model, problem.robotConfig).model.totalMass();
+  sum.simulatedMass = problem.robot->model.totalMass();
   sum.frictionStatic = problem.simOptions.frictionStatic;
   sum.frictionKinetic = problem.simOptions.frictionKinetic;
   sum.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -106,15 +106,6 @@ std::string StudyStore::key(const std::vector<double>& unit) {
   return k;
 }
 
-namespace {
-bool hasColumn(SQLite::Database& db, const std::string& table, const std::string& column) {
-  SQLite::Statement q(db, "PRAGMA table_info(" + table + ")");
-  while (q.executeStep())
-    if (q.getColumn(1).getString() == column) return true;
-  return false;
-}
-}  // namespace
-
 // How long a connection waits for another's lock before SQLITE_BUSY: a reader (`gaittune study`, sqlite3's shell)
 // holds the store's locks for milliseconds, and the first open after a crash recovers the WAL under an exclusive
 // lock; without a wait either one makes the other fail with "database is locked" (seen with kill -9 and a reader).
@@ -148,13 +139,11 @@ std::map<std::string, std::string> studyTable(SQLite::Database& db) {
   return meta;
 }
 
-// Everything stored, for the exact-point lookups of a resumed run; every column checked (RowReader). A store from
-// before racing has no cut column when it is only read: none of its evaluations was cut.
+// Everything stored, for the exact-point lookups of a resumed run; every column checked (RowReader).
 std::map<std::pair<int, std::string>, Evaluation> loadEvaluations(SQLite::Database& db, const std::string& path) {
   std::map<std::pair<int, std::string>, Evaluation> cache;
-  const std::string cut = hasColumn(db, "evaluations", "cut") ? "cut" : "0 AS cut";
   SQLite::Statement q(
-      db, "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s, " + cut + " FROM evaluations");
+      db, "SELECT id, stage, x_key, params, objective, score, feasible, terms, wall_s, cut FROM evaluations");
   SQLite::Statement qr(
       db, "SELECT run, scenario_index, seed, score, terms, summary FROM runs WHERE evaluation = ? ORDER BY run");
   while (q.executeStep()) {
@@ -223,15 +212,13 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
       " PRIMARY KEY(evaluation, run));"
       "CREATE TABLE IF NOT EXISTS metrics(evaluation INTEGER NOT NULL REFERENCES evaluations(id), run INTEGER NOT NULL,"
       " name TEXT NOT NULL, value REAL, PRIMARY KEY(evaluation, run, name));");
-  // A store from before racing has no cut column: none of its evaluations was cut.
-  if (!hasColumn(*db_, "evaluations", "cut"))
-    db_->exec("ALTER TABLE evaluations ADD COLUMN cut INTEGER NOT NULL DEFAULT 0");
-  // Meta: written once; a store of another problem, or made by other code, is refused.
+  // Meta: written once; a store of another problem, or made by other code (or by a gaittune before 1.0, which
+  // recorded no code hash), is refused.
   const std::string stored = this->meta("problem_hash");
   for (const char* guarded : {"problem_hash", "code_hash"}) {
     const auto it = meta.find(guarded);
     const std::string was = this->meta(guarded);
-    if (was.empty() || it == meta.end() || it->second.empty() || was == it->second) continue;
+    if (stored.empty() || it == meta.end() || it->second.empty() || was == it->second) continue;
     throw InputError(path, guarded,
                      std::string(guarded) == "problem_hash"
                          ? "a study of the same problem (the store has " + was +
@@ -326,6 +313,8 @@ StudyLock::~StudyLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the flock
 }
 
+std::map<std::string, std::string> StudyStore::metaTable() const { return studyTable(*db_); }
+
 std::string StudyStore::meta(const std::string& k) const {
   SQLite::Statement q(*db_, "SELECT value FROM study WHERE key = ?");
   q.bind(1, k);
@@ -353,8 +342,7 @@ std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
     const auto dbp = openForReading(path);
     SQLite::Database& db = *dbp;
     // The same order as the tuner's "better": a feasible point beats any infeasible one.
-    const std::string cut = hasColumn(db, "evaluations", "cut") ? "cut" : "0";
-    SQLite::Statement q(db, "SELECT id, stage, speed_m_s, objective, score, feasible, params, terms, " + cut +
+    SQLite::Statement q(db, std::string("SELECT id, stage, speed_m_s, objective, score, feasible, params, terms, cut") +
                                 " FROM evaluations ORDER BY feasible DESC, objective ASC, id ASC" +
                                 std::string(top > 0 ? " LIMIT " + std::to_string(top) : ""));
     while (q.executeStep()) {

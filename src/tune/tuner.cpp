@@ -21,6 +21,7 @@
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/tune/one_plus_one_es.hpp"
 #include "gaittune/tune/param_space.hpp"
+#include "gaittune/tune/study_rules.hpp"
 #include "gaittune/tune/study_store.hpp"
 
 namespace gaittune::tune {
@@ -242,11 +243,6 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   const auto wall0 = Clock::now();
   TuneSummary sum;
   const std::string hash = problemHash(problem);
-  // --budget may have lowered max_evaluations below the starts (the problem file's own are checked on reading).
-  if (problem.optimizer.starts > problem.optimizer.maxEvaluations)
-    throw InputError(problem.file, "optimizer.starts",
-                     "at most the budget (" + std::to_string(problem.optimizer.maxEvaluations) +
-                         ") starts: each search needs a call (got " + std::to_string(problem.optimizer.starts) + ")");
   // A study is never replaced silently: a new study needs a path without one (the command line's --fresh moves an
   // old one to a numbered backup first), a resumed one needs it to exist.
   if (!options.resume && std::filesystem::exists(options.studyPath))
@@ -262,24 +258,12 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
                                        {"starts", std::to_string(problem.optimizer.starts)},
                                        {"start_spread", io::shortest(problem.optimizer.startSpread)},
                                        {"max_evaluations", std::to_string(problem.optimizer.maxEvaluations)}});
-  // A resumed search keeps its seed (the command line reads it from the store); the budget may grow.
-  if (const std::string was = store.meta("seed");
-      options.resume && !was.empty() && was != std::to_string(problem.optimizer.seed))
-    throw InputError(options.studyPath, "seed",
-                     "the study's own seed " + was + " (got " + std::to_string(problem.optimizer.seed) + ")");
-  // A store from before optimizer.starts has no key: it was one search.
-  if (const std::string was = store.meta("starts");
-      options.resume && (was.empty() ? std::string("1") : was) != std::to_string(problem.optimizer.starts))
-    throw InputError(options.studyPath, "starts",
-                     "the study's own " + (was.empty() ? std::string("1") : was) + " independent searches (got " +
-                         std::to_string(problem.optimizer.starts) + ")");
-  // The other searches' first points depend on the spread; a store from before it was recorded has none. Compared as
-  // text, as the seed is: the store holds the shortest form, and a damaged value is refused, not parsed.
-  if (const std::string was = store.meta("start_spread");
-      options.resume && !was.empty() && was != io::shortest(problem.optimizer.startSpread))
-    throw InputError(
-        options.studyPath, "start_spread",
-        "the study's own start spread " + was + " (got " + io::shortest(problem.optimizer.startSpread) + ")");
+  // A resumed search is the one that was started (the same rules as the command line's, study_rules.hpp).
+  {
+    const auto keys = store.metaTable();
+    studySearch(problem.optimizer, SearchOverrides::of(problem.optimizer), options.resume ? &keys : nullptr,
+                options.studyPath, problem.file);
+  }
   store.setMeta("max_evaluations", std::to_string(problem.optimizer.maxEvaluations));
   std::vector<std::string> names;
   for (const auto& t : problem.params) names.push_back(t.name);

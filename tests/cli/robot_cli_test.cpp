@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "support/cli.hpp"
 
 namespace gaittune {
@@ -25,8 +25,8 @@ TEST(CliRobot, InitOnTheBuiltInUrdfReproducesTheCommittedYaml) {
   const auto r =
       runCli("robot init " + kSrc + "/models/quadruped.urdf --knee spring --height 0.60 -o " + d + "/q.yaml");
   ASSERT_EQ(r.code, 0) << r.out;
-  const sim::LoadedRobot gen = sim::loadRobotYaml(d + "/q.yaml");
-  const sim::LoadedRobot ref = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+  const Robot gen = io::loadRobotYaml(d + "/q.yaml");
+  const Robot ref = io::loadRobot(kSrc + "/models/quadruped.urdf");
   EXPECT_EQ(gen.config.feet, ref.config.feet);
   EXPECT_EQ(gen.config.knees, ref.config.knees);
   EXPECT_EQ(gen.config.kneeActuation, KneeActuation::Spring);
@@ -50,7 +50,7 @@ TEST(CliRobot, InitAndCheckTheSecondQuadruped) {
   const auto r = runCli("robot init " + kSrc + "/models/quadruped_b.urdf -o " + d + "/b.yaml");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("TRUNK"), std::string::npos) << "the missing trunk mesh is warned about: " << r.out;
-  const sim::LoadedRobot b = sim::loadRobotYaml(d + "/b.yaml");
+  const Robot b = io::loadRobotYaml(d + "/b.yaml");
   ASSERT_EQ(b.config.legs.size(), 4u);
   EXPECT_EQ(b.config.kneeActuation, KneeActuation::Direct);
   // Front knees bend backward, hind knees forward (models/README.md), whatever their joint signs.

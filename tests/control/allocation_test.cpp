@@ -3,6 +3,7 @@
 // every controller and every combination of phase.continuous_events and swing.extend_at_tof. The counter is shown
 // first to see the allocations it is meant to catch. Simulation::step is counted separately (its bound is Bullet's,
 // measured and documented in docs/simulation.md).
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -12,7 +13,7 @@
 
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/control/trot_controller.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulation.hpp"
 #include "support/heap_counter.hpp"
@@ -25,8 +26,8 @@ using testing::HeapCount;
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-const sim::LoadedRobot& robot() {
-  static const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+const Robot& robot() {
+  static const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
   return r;
 }
 
@@ -111,18 +112,18 @@ TEST(HeapCounter, SeesEigenAndVectorAllocations) {
 
 struct Case {
   std::string controller;  // stand, osc-closed, osc-open, hip-torque
-  int continuousEvents = 0, extendAtTof = 0, groundEstimate = 0;
+  bool yawPassive = true;  // stance.yaw_passive
 };
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.controller << " continuous_events " << c.continuousEvents << " extend_at_tof " << c.extendAtTof
-      << " ground_estimate " << c.groundEstimate;
-}
+void PrintTo(const Case& c, std::ostream* os) { *os << c.controller << " yaw_passive " << c.yawPassive; }
 std::string caseName(const ::testing::TestParamInfo<Case>& i) {
   std::string n = i.param.controller;
   for (char& ch : n)
     if (ch == '-') ch = '_';
-  return n + "_events" + std::to_string(i.param.continuousEvents) + "_tof" + std::to_string(i.param.extendAtTof) +
-         (i.param.groundEstimate ? "_ground" : "");
+  return n + (i.param.yawPassive ? "" : "_yaw_damped");
+}
+int column(const Controller& c, const std::string& name) {
+  const auto names = c.telemetryNames();
+  return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
 class ControlStepAllocations : public ::testing::TestWithParam<Case> {};
@@ -131,30 +132,31 @@ class ControlStepAllocations : public ::testing::TestWithParam<Case> {};
 TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
   // Under a sanitizer nothing is counted, but the trot still runs every option's code path (ASan/UBSan stage).
   const Case& k = GetParam();
-  const sim::LoadedRobot& r = robot();
+  const Robot& r = robot();
   ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
-  p.continuousEvents = k.continuousEvents;
-  p.extendAtTof = k.extendAtTof;
-  p.groundEstimate = k.groundEstimate;
+  p.yawPassive = k.yawPassive;
   const ControllerContext ctx{r.model, r.config, 1000, "", 1.5};
   std::unique_ptr<Controller> c = makeController(k.controller, ctx, p);
   sim::Simulation s(r.model, r.config);
   sim::startRun(s, *c, sim::startState(s, {}));
+  c->reset(s.state(), s.time());  // as simulate() starts the run
   Commands cmd;
   cmd.resize(r.model, r.config);
+  cmd.kneeDelta = s.kneeDelta();
   constexpr int kWarm = 2000, kCounted = 800;  // the first flight (TOF) comes near 2 s at 1.5 m/s
   HeapCount inCompute(false), inStep(false), inFirstStep(false), inWarmStep(false);
   auto* trot = dynamic_cast<TrotController*>(c.get());
+  const int steps = trot ? column(*trot, "steps") : 0, tof = trot ? column(*trot, "tof") : 0;
   int touchdowns = 0, tofs = 0;
   for (int i = 0; i < kWarm + kCounted; ++i) {
     const bool counted = i >= kWarm;
-    const double before = trot ? trot->telemetry()[7] : 0;  // "steps": touchdowns so far
+    const double before = trot ? trot->telemetry()[steps] : 0;  // touchdowns so far
     if (counted) inCompute.resume();
     c->compute(s.time(), s.state(), s.contacts(), cmd);
     inCompute.stop();
     if (counted && trot) {
-      touchdowns += static_cast<int>(trot->telemetry()[7] - before);
-      tofs += trot->telemetry()[6] > 0.5;  // "tof"
+      touchdowns += static_cast<int>(trot->telemetry()[steps] - before);
+      tofs += trot->telemetry()[tof] > 0.5;
     }
     ASSERT_FALSE(s.contacts().bodyContact) << "fell at " << s.time() << " s";
     HeapCount& stepCount = counted ? inStep : i == 0 ? inFirstStep : inWarmStep;
@@ -182,11 +184,9 @@ TEST_P(ControlStepAllocations, ComputeAllocatesNothingInATrot) {
 }
 
 std::vector<Case> allCases() {
-  std::vector<Case> v{{"stand", 0, 0}};
-  for (const char* n : {"osc-closed", "osc-open", "hip-torque"})
-    for (int e = 0; e < 2; ++e)
-      for (int t = 0; t < 2; ++t) v.push_back({n, e, t});
-  for (const char* n : {"osc-closed", "osc-open", "hip-torque"}) v.push_back({n, 1, 1, 1});  // step.ground_estimate
+  std::vector<Case> v{{"stand"}};
+  for (const char* n : {"osc-closed", "osc-open", "hip-torque"}) v.push_back({n});
+  for (const char* n : {"osc-closed", "osc-open"}) v.push_back({n, false});
   return v;
 }
 INSTANTIATE_TEST_SUITE_P(EveryControllerAndOption, ControlStepAllocations, ::testing::ValuesIn(allCases()), caseName);

@@ -13,7 +13,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/model/urdf.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gaittune {
@@ -50,7 +50,7 @@ TEST(ControllerParams, WrongFileFailsThroughTheFactory) {
   std::ofstream(path) << "swing:\n  kp_hipp: 100\n";
   const std::string urdf = kSrc + "/models/quadruped.urdf";
   const Model model = loadUrdf(urdf);
-  const RobotConfig cfg = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
+  const RobotConfig cfg = io::loadRobotConfig(io::robotConfigPathFor(urdf), model);
   ControllerContext ctx{model, cfg, 1000, path, 1.0};
   try {
     makeController("osc-closed", ctx);
@@ -72,6 +72,15 @@ TEST(ControllerParams, GetSetByNameWithinBounds) {
     const double def = p.get(s.name);
     EXPECT_GE(def, s.lo) << s.name << ": default inside its bounds";
     EXPECT_LE(def, s.hi) << s.name;
+    if (s.isFlag()) {
+      for (double v : {0.0, 1.0}) {
+        p.set(s.name, v);
+        EXPECT_EQ(p.get(s.name), v) << s.name;
+        EXPECT_EQ(p.*(s.flag), v == 1) << s.name;
+      }
+      EXPECT_THROW(p.set(s.name, 0.5), InputError) << s.name << ": an on/off switch is 0 or 1";
+      continue;
+    }
     const double mid = 0.5 * (s.lo + s.hi);
     p.set(s.name, mid);
     EXPECT_EQ(p.get(s.name), mid) << s.name;
@@ -85,6 +94,12 @@ TEST(ControllerParams, GetSetByNameWithinBounds) {
   q.set("stance.w_vy", 3);
   q.taskWeights(w);
   EXPECT_EQ(w[4], 3);
+}
+
+// hand.yaml writes the defaults out: one set of numbers, two places, kept equal here.
+TEST(ControllerParams, TheHandSetFileIsTheDefaults) {
+  const ControllerParams hand = ControllerParams::load(kSrc + "/problems/params/hand.yaml"), defaults;
+  for (const auto& s : ControllerParams::specs()) EXPECT_EQ(hand.value(s), defaults.value(s)) << s.name;
 }
 
 TEST(ControllerParams, CommittedFilesLoadAndRoundTrip) {
@@ -123,7 +138,10 @@ TEST(ControllerParams, TheReadmeTableListsEveryParameterWithItsUnitDefaultAndBou
       return v;
     };
     EXPECT_EQ(trim(m[2]), s.unit) << name;
-    EXPECT_EQ(std::stod(m[3]), defaults.get(name)) << name;
+    if (s.isFlag())
+      EXPECT_EQ(trim(m[3]), defaults.yamlValue(s)) << name;
+    else
+      EXPECT_EQ(std::stod(m[3]), defaults.get(name)) << name;
     EXPECT_EQ(std::stod(m[4]), s.lo) << name;
     EXPECT_EQ(std::stod(m[5]), s.hi) << name;
   }

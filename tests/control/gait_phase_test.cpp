@@ -1,5 +1,5 @@
-// Gait phase machine on scripted contact sequences: debouncing, touchdown/liftoff/firm events, TOF in flight,
-// steps without flight (the other pair lifted at touchdown, reported as noFlight).
+// Gait phase machine on scripted contact sequences: debouncing, touchdown/liftoff/firm events, TOF in flight and
+// the extension it starts, steps without flight (the other pair lifted at touchdown, reported as noFlight).
 #include "gaittune/control/gait_phase.hpp"
 
 #include <gtest/gtest.h>
@@ -59,10 +59,9 @@ TEST(GaitPhase, TrotWithFlightSequence) {
   // Pair 1's feet still touch during its swing (scuffing): ignored, no touchdown.
   auto e = s.run(100, true, true);
   EXPECT_FALSE(e.touchdown[1]);
-  // After expectedStance - extendLead = 0.15 s of pair 0's stance, pair 1 extends.
   e = s.run(60, true, false);
-  EXPECT_TRUE(e.extend[1]);
-  EXPECT_EQ(s.m.pair(1), PairPhase::Extend);
+  EXPECT_FALSE(e.extend[1]) << "in a trot with flight the swing pair extends at TOF, not during the stance";
+  EXPECT_EQ(s.m.pair(1), PairPhase::Swing);
   // Pair 0 lifts off: a 2-step blip off is debounced away, 3 steps are a liftoff.
   e = s.run(2, false, false, 0.2);
   EXPECT_FALSE(e.liftoff[0]);
@@ -71,11 +70,15 @@ TEST(GaitPhase, TrotWithFlightSequence) {
   EXPECT_TRUE(e.liftoff[0]);
   EXPECT_TRUE(s.m.inFlight());
   EXPECT_EQ(s.m.phase(), GaitPhase::Flight);
-  // TOF: vz crossing zero downward in flight, exactly once.
+  // TOF: vz crossing zero downward in flight, exactly once; the pair that has swung longer (pair 1) extends then.
+  EXPECT_EQ(s.m.pair(1), PairPhase::Swing);
   int first = -1;
   e = s.run(10, false, false, -0.1, 0, &first);
   EXPECT_TRUE(e.tof);
   EXPECT_EQ(first, 0);
+  EXPECT_TRUE(e.extend[1]);
+  EXPECT_FALSE(e.extend[0]);
+  EXPECT_EQ(s.m.pair(1), PairPhase::Extend);
   e = s.run(10, false, false, 0.1);
   e = s.run(10, false, false, -0.1);
   EXPECT_FALSE(e.tof) << "one TOF per flight";
@@ -100,9 +103,10 @@ TEST(GaitPhase, TrotWithFlightSequence) {
 
 TEST(GaitPhase, FirmFootholdTimesOut) {
   Script s;
-  s.run(160, true, false);  // pair 1 extends
+  s.run(160, true, false);
   s.run(5, false, false, 0.1);
-  s.run(5, false, false, -0.1);
+  s.run(5, false, false, -0.1);  // TOF: pair 1 extends
+  ASSERT_EQ(s.m.pair(1), PairPhase::Extend);
   auto e = s.run(4, false, true, -0.1, 1.0);
   EXPECT_TRUE(e.touchdown[1]);
   e = s.run(55, false, true, -0.1, 1.0);
@@ -113,7 +117,10 @@ TEST(GaitPhase, FirmFootholdTimesOut) {
 
 TEST(GaitPhase, StepWithoutFlightLiftsTheOtherPair) {
   Script s;
-  s.run(160, true, false);  // pair 1 extends while pair 0 stands
+  // Without flight pair 1 extends once pair 0 has stood expectedStance + extendLead = 0.25 s.
+  s.run(245, true, false);
+  ASSERT_EQ(s.m.pair(1), PairPhase::Swing);
+  s.run(10, true, false);
   ASSERT_EQ(s.m.pair(1), PairPhase::Extend);
   // Pair 1 lands while pair 0 is still on the ground: no flight, no TOF.
   auto e = s.run(4, true, true, 0.05);
@@ -132,7 +139,8 @@ TEST(GaitPhase, StepWithoutFlightLiftsTheOtherPair) {
   EXPECT_EQ(s.m.phase(), GaitPhase::Stance);
   EXPECT_EQ(s.m.steps(), 1);
   // A stance shorter than min_stance does not end on a contact loss.
-  s.run(150, false, true);  // pair 0 extends
+  s.run(220, false, true);  // pair 0 extends (0.25 s after pair 1's touchdown)
+  ASSERT_EQ(s.m.pair(0), PairPhase::Extend);
   e = s.run(4, true, true);
   EXPECT_TRUE(e.touchdown[0]);
   e = s.run(10, false, false);
@@ -141,8 +149,8 @@ TEST(GaitPhase, StepWithoutFlightLiftsTheOtherPair) {
   EXPECT_TRUE(e.liftoff[0]);
 }
 
-// Continuous events: the raw flag's change time inside the step (PhaseInput::contactLag) carries through the
-// debounce into the event time, and the share of the detecting step before the event moves from 1 to 0 as the
+// Event times inside the step: the raw flag's change time (PhaseInput::contactLag) carries through the debounce
+// into the event time, and the share of the detecting step before the event moves from 1 to 0 as the
 // change crosses a tick, so the event time is a continuous function of when the foot really landed.
 TEST(GaitPhase, ContinuousTouchdownTimeIsContinuousAcrossATick) {
   constexpr double dt = 1e-3;
@@ -150,12 +158,11 @@ TEST(GaitPhase, ContinuousTouchdownTimeIsContinuousAcrossATick) {
     double touchdownTime = 0, oldShare = 0;
     int step = -1;
   };
-  auto land = [&](bool continuous, double landAt) {
+  auto land = [&](double landAt) {
     GaitPhaseMachine m;
     PhaseTimings t;
     t.debounce = 0.003;
     t.extendLead = 0.05;
-    t.continuous = continuous;
     m.setTimings(t);
     m.reset(0, 0);
     Seen seen;
@@ -172,7 +179,7 @@ TEST(GaitPhase, ContinuousTouchdownTimeIsContinuousAcrossATick) {
     return seen;
   };
   const double tick = 0.300, eps = 1e-7;
-  const Seen before = land(true, tick - eps), after = land(true, tick + eps);
+  const Seen before = land(tick - eps), after = land(tick + eps);
   ASSERT_GE(before.step, 0);
   ASSERT_GE(after.step, 0);
   EXPECT_NEAR(before.touchdownTime, tick - eps + 0.003, 1e-12);
@@ -180,10 +187,6 @@ TEST(GaitPhase, ContinuousTouchdownTimeIsContinuousAcrossATick) {
   EXPECT_EQ(after.step, before.step + 1) << "detected one step later";
   EXPECT_NEAR(before.oldShare, 1.0, 1e-3);  // the old law held for (almost) all of that step
   EXPECT_NEAR(after.oldShare, 0.0, 1e-3);   // and the new one for (almost) all of the next
-  // Without continuous events the event time is the detecting step's.
-  const Seen grid = land(false, tick + eps);
-  EXPECT_NEAR(grid.touchdownTime, grid.step * dt, 1e-12);
-  EXPECT_EQ(grid.oldShare, 0.0);
 }
 
 }  // namespace

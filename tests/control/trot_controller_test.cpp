@@ -14,7 +14,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
 #include "gaittune/model/leg_kinematics.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -23,14 +23,14 @@ namespace {
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-const sim::LoadedRobot& robot() {
-  static const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+const Robot& robot() {
+  static const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
   return r;
 }
 
 // The stand pose with the foot spheres resting on flat ground, knee actuators where the controller wants them.
 void placeStanding(sim::Simulation& s, Controller& c) {
-  const sim::LoadedRobot r{s.model(), s.config()};
+  const Robot r{s.model(), s.config()};
   RobotState x = s.state();
   x.q.tail(r.model.numJoints()) = r.config.standPose;
   DynamicsWorkspace ws(r.model);
@@ -49,7 +49,7 @@ void placeStanding(sim::Simulation& s, Controller& c) {
 // A trot of osc-closed with p from the simulation's start state (sim::startState), as simulate/tune run it.
 sim::SimulateSummary trotFromStart(const ControllerParams& p, double speed, double duration,
                                    sim::Trajectory* record = nullptr) {
-  const sim::LoadedRobot& r = robot();
+  const Robot& r = robot();
   sim::Simulation s(r.model, r.config);
   TrotController c(r.model, r.config, p, StanceMode::OscClosed, speed);
   sim::startRun(s, c, sim::startState(s));
@@ -62,7 +62,7 @@ sim::SimulateSummary trotFromStart(const ControllerParams& p, double speed, doub
 class ThreeControllers : public testing::TestWithParam<StanceMode> {};
 
 TEST_P(ThreeControllers, TrotFiveSecondsWithoutError) {
-  const sim::LoadedRobot& r = robot();
+  const Robot& r = robot();
   sim::Simulation s(r.model, r.config);
   TrotController c(r.model, r.config, ControllerParams{}, GetParam(), 1.0);
   placeStanding(s, c);
@@ -107,7 +107,7 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
   // springs): J~^T S_st^T is 6 x 12 of full rank 6, so Eq. 55 can realise any task acceleration. (With the
   // ab/ad and hip joints alone the vertical direction's singular value falls below the 1/100 cut: vertical
   // force needs the knees.)
-  const sim::LoadedRobot& r = robot();
+  const Robot& r = robot();
   sim::SimOptions so;
   so.contactStiffness = 0;  // rigid: the big-ground-inertia model pins the feet
   so.solverIterations = 100;
@@ -191,7 +191,7 @@ TEST_P(KneeActuations, PairStanceActsAsTheStanceModelsPredict) {
   // direct-drive knees. The controller's stance torques change the torso acceleration by
   // Lambda~^-1 J~^T S_st^T tau_st, as the closed-chain model says, measured as the difference of two Bullet steps
   // from the same state.
-  sim::LoadedRobot r = robot();
+  Robot r = robot();
   r.config.kneeActuation = GetParam();
   const bool direct = GetParam() == KneeActuation::Direct;
   sim::SimOptions so;
@@ -316,7 +316,7 @@ INSTANTIATE_TEST_SUITE_P(Knees, KneeActuations, testing::Values(KneeActuation::S
 // lateral angle asin(y / r) ignored that the leg inverse realises r cos(phi) sin(a): the foot landed at
 // y cos(phi), 17.5 % short at phi = 0.6 rad (measured below on the same grid: worst 1.75e-2 m of 0.1 m).
 TEST(LateralPlacement, LegInverseRealisesTheCommandedOffset) {
-  const sim::LoadedRobot& r = robot();
+  const Robot& r = robot();
   const ControllerParams p;
   TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.0);
   const double len = p.legLengthTd;
@@ -348,7 +348,7 @@ TEST(LateralPlacement, LegInverseRealisesTheCommandedOffset) {
 }
 
 TEST(DirectDriveKnees, TheBuiltInRobotTrotsWithItsKneesMadeRigid) {
-  sim::LoadedRobot r = robot();
+  Robot r = robot();
   r.config.kneeActuation = KneeActuation::Direct;
   sim::Simulation s(r.model, r.config);
   TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand.yaml"),
@@ -374,7 +374,7 @@ TEST(StanceRoll, FollowsThePairsTouchdownSpreadWhichThePitchSetPointSets) {
   double spread[3], roll[3];
   const double setPoint[3] = {-0.005, 0, 0.005};
   for (int k = 0; k < 3; ++k) {
-    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6-stable.yaml");
+    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6.yaml");
     p.pitchNominal = setPoint[k];
     const sim::SimulateSummary sum = trotFromStart(p, 3.6, 12);
     ASSERT_FALSE(sum.fell) << setPoint[k];
@@ -402,7 +402,7 @@ TEST(StanceRoll, ShorterForeLegsAtTouchdownLandThePairsHindFootFirst) {
   double lead[3], roll[3];
   const double split[3] = {-0.004, 0, 0.004};
   for (int k = 0; k < 3; ++k) {
-    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6-stable.yaml");
+    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/trot-3.6.yaml");
     p.tdLengthSplit = split[k];
     const sim::SimulateSummary sum = trotFromStart(p, 3.6, 12);
     ASSERT_FALSE(sum.fell) << split[k];
@@ -456,61 +456,46 @@ TEST(SwingRetraction, TheFootMeetsTheGroundAtTheSpeedLeftAfterTheSweep) {
   EXPECT_LT(slip[2], 0.2 * slip[0]);
 }
 
-// step.speed_mean: a trot's forward speed dips and recovers within each step, so an integral that drives the speed
-// at touchdown to the command leaves the mean off it (hand.yaml at 1.5 m/s: 1.479 m/s); on the mean speed since
-// the previous touchdown it leaves none.
-TEST(SpeedMean, TheIntegralOnTheStepsMeanSpeedRemovesTheMeanSpeedError) {
-  double v[2];
-  for (int mean = 0; mean < 2; ++mean) {
-    ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
-    p.speedMean = mean;
-    const sim::SimulateSummary sum = trotFromStart(p, 1.5, 12);
-    ASSERT_FALSE(sum.fell) << mean;
-    v[mean] = sum.meanSpeedX;
-    std::printf("step.speed_mean %d: mean speed %.4g m/s\n", mean, v[mean]);
+// The speed integral on the mean forward speed since the previous touchdown: a trot's forward speed dips and
+// recovers within each step, so an integral that drove the speed at touchdown to the command would leave the mean
+// off it (1.479 m/s of 1.5 measured so); on the step's mean it leaves none.
+TEST(SpeedIntegral, TheStepsMeanSpeedReachesTheCommand) {
+  const sim::SimulateSummary sum = trotFromStart(ControllerParams::load(kSrc + "/problems/params/hand.yaml"), 1.5, 12);
+  ASSERT_FALSE(sum.fell) << sum.fallReason << " at " << sum.survivedSeconds << " s";
+  EXPECT_NEAR(sum.meanSpeedX, 1.5, 0.005);
+}
+
+// Heights and the pitch set-point come from the plane through the feet's latest contacts, not z = 0: the trot goes
+// up and down slopes tracking its stance attitude as on flat ground (a controller that measured from z = 0 fell
+// on both: 0.08 rad uphill at 2.2 s, -0.05 downhill at 2 s, the start standing every foot on the slope).
+TEST(GroundPlane, TrotsUpAndDownSlopes) {
+  const Robot& r = robot();
+  for (double slope : {0.08, -0.05}) {
+    sim::SimOptions so;
+    so.terrain = sim::Terrain::parse("slope:" + std::to_string(slope));
+    sim::Simulation s(r.model, r.config, so);
+    TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand.yaml"),
+                     StanceMode::OscClosed, 1.5);
+    sim::startRun(s, c, sim::startState(s));
+    sim::SimulateOptions opt;
+    opt.duration = 8;
+    opt.commandedSpeed = 1.5;
+    opt.scoreAfter = 4;
+    const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
+    EXPECT_FALSE(sum.fell) << "slope " << slope << ": " << sum.fallReason << " at " << sum.survivedSeconds << " s";
+    EXPECT_NEAR(sum.meanSpeedX, 1.5, 0.1) << slope;  // the controller holds the horizontal speed
+    EXPECT_LT(sum.stanceRollErrRmsDeg, 0.2) << slope;
+    EXPECT_LT(sum.stancePitchErrRmsDeg, 0.2) << slope;
   }
-  EXPECT_LT(v[0], 1.5 - 0.015);
-  EXPECT_NEAR(v[1], 1.5, 0.005);
 }
 
-// step.ground_estimate: heights and the pitch set-point from the plane through the feet's latest contacts instead
-// of z = 0. The flat-ground controller falls on these slopes (measured: 0.08 rad uphill at 2.2 s, -0.05 downhill at
-// 2 s, with the start standing every foot on the slope); with the estimate it trots them, tracking its stance
-// attitude as on flat ground.
-TEST(GroundEstimate, TrotsUpAndDownSlopesWhereTheFlatGroundControllerFalls) {
-  const sim::LoadedRobot& r = robot();
-  for (double slope : {0.08, -0.05})
-    for (int estimate = 0; estimate < 2; ++estimate) {
-      sim::SimOptions so;
-      so.terrain = sim::Terrain::parse("slope:" + std::to_string(slope));
-      sim::Simulation s(r.model, r.config, so);
-      ControllerParams p = ControllerParams::load(kSrc + "/problems/params/hand.yaml");
-      p.groundEstimate = estimate;
-      TrotController c(r.model, r.config, p, StanceMode::OscClosed, 1.5);
-      sim::startRun(s, c, sim::startState(s));
-      sim::SimulateOptions opt;
-      opt.duration = 8;
-      opt.commandedSpeed = 1.5;
-      opt.scoreAfter = 4;
-      const sim::SimulateSummary sum = sim::simulate(s, c, opt, nullptr);
-      if (!estimate) {
-        EXPECT_TRUE(sum.fell) << "slope " << slope << ": the flat-ground controller survived";
-        continue;
-      }
-      EXPECT_FALSE(sum.fell) << "slope " << slope << ": " << sum.fallReason << " at " << sum.survivedSeconds << " s";
-      EXPECT_NEAR(sum.meanSpeedX, 1.5, 0.1) << slope;  // the controller holds the horizontal speed
-      EXPECT_LT(sum.stanceRollErrRmsDeg, 0.2) << slope;
-      EXPECT_LT(sum.stancePitchErrRmsDeg, 0.2) << slope;
-    }
-}
-
-// The paper's hip-torque baseline (Eqs. 56-57) with its hand-set gains, problems/params/hand_hip.yaml (the grid
-// phase logic): 30 s at 1.5 and 2.5 m/s within 0.1 m/s of the command (docs/control.md's baselines line).
+// The paper's hip-torque baseline (Eqs. 56-57) with its hand-set gains, problems/params/hand_baselines.yaml: 30 s at
+// 1.5 and 2.5 m/s within 0.1 m/s of the command (docs/control.md's baselines line).
 TEST(HipTorqueBaseline, HandSetGainsTrotThirtySecondsAtOneAndAHalfAndTwoAndAHalf) {
-  const sim::LoadedRobot& r = robot();
+  const Robot& r = robot();
   for (double v : {1.5, 2.5}) {
     sim::Simulation s(r.model, r.config);
-    TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand_hip.yaml"),
+    TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand_baselines.yaml"),
                      StanceMode::HipTorque, v);
     placeStanding(s, c);
     sim::SimulateOptions opt;

@@ -15,7 +15,7 @@
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/cycle/fixed_point.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -23,8 +23,8 @@ using namespace gaittune;
 using namespace gaittune::cycle;
 
 namespace {
-const sim::LoadedRobot& robot() {
-  static const sim::LoadedRobot r = sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
+const Robot& robot() {
+  static const Robot r = io::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
   return r;
 }
 ControllerParams params(const char* file) {

@@ -3,7 +3,7 @@
 // at the limit, and it is reported. Torques above <limit effort> are clipped.
 #include <gtest/gtest.h>
 
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/simulation.hpp"
 
 namespace gaittune {
@@ -12,7 +12,7 @@ namespace {
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
 TEST(ActuatorLimits, VelocityLimitCapsTheJointRateAndIsReported) {
-  const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+  const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
   sim::SimOptions so;
   so.ground = false;
   sim::Simulation s(r.model, r.config, so);
@@ -36,7 +36,7 @@ TEST(ActuatorLimits, VelocityLimitCapsTheJointRateAndIsReported) {
   EXPECT_GT(maxRate, 0.85 * vmax) << "the torque does accelerate the joint";
   EXPECT_LT(maxRate, vmax * 1.01) << "and the rate stops at the limit";
   // Without the limit the same torque goes far past it (the check can fail).
-  sim::LoadedRobot fast = r;
+  Robot fast = r;
   fast.model.bodies[hip + 1].limits.velocity = 1e300;
   sim::Simulation s2(fast.model, fast.config, so);
   s2.setState(x);
@@ -50,7 +50,7 @@ TEST(ActuatorLimits, VelocityLimitCapsTheJointRateAndIsReported) {
 }
 
 TEST(ActuatorLimits, EffortLimitClipsTheTorque) {
-  const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+  const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
   sim::SimOptions so;
   so.ground = false;
   sim::Simulation s(r.model, r.config, so);

@@ -16,7 +16,7 @@
 #include "gaittune/dynamics/kinematics.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 #include "support/bullet_inverse_dynamics.hpp"
@@ -29,17 +29,12 @@ namespace bid = btInverseDynamicsBullet3;
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-struct Robot {
-  Model model;
-  RobotConfig config;
-};
-
 Robot loadRobot(const std::string& urdf, bool withYaml) {
   Robot r;
   r.model = loadUrdf(kSrc + "/models/" + urdf);
   attachUrdfCollisions(r.model, kSrc + "/models/" + urdf);
-  r.config = withYaml ? sim::loadRobotConfig(sim::robotConfigPathFor(kSrc + "/models/" + urdf), r.model)
-                      : sim::defaultRobotConfig(r.model);
+  r.config = withYaml ? io::loadRobotConfig(io::robotConfigPathFor(kSrc + "/models/" + urdf), r.model)
+                      : defaultRobotConfig(r.model);
   return r;
 }
 
@@ -513,7 +508,7 @@ TEST(Simulation, BadInputIsAClearError) {
     f << "knee_spring:\n  damping_nms_per_rad: 6\n  rest_angle_rad: 0.9\n  delta_rate_max_rad_per_s: 10\n";
   }
   try {
-    sim::loadRobotConfig(path, r.model);
+    io::loadRobotConfig(path, r.model);
     FAIL() << "no error for a missing spring field";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "knee_spring.stiffness_nm_per_rad");

@@ -10,7 +10,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulation.hpp"
 
@@ -18,12 +18,12 @@ namespace {
 
 using namespace gaittune;
 
-sim::LoadedRobot quadruped() { return sim::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf"); }
+Robot quadruped() { return io::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf"); }
 
 class TerrainGeometry : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TerrainGeometry, BulletGroundIsTheDescribedSurface) {
-  const sim::LoadedRobot q = quadruped();
+  const Robot q = quadruped();
   sim::SimOptions opt;
   opt.terrain = sim::Terrain::parse(GetParam());
   sim::Simulation s(q.model, q.config, opt);
@@ -71,7 +71,7 @@ TEST(Terrain, SeedsAreReproducibleAndDistinct) {
 // torso level, the legs vertical): with the level stand pose the feet at one end hung 2 x tan(slope) above it (6 cm
 // here) and the trot's first stance pair stood on one foot (docs/robustness.md).
 TEST(Terrain, StartStateStandsEveryFootOnTheSlope) {
-  const sim::LoadedRobot q = quadruped();
+  const Robot q = quadruped();
   for (const char* spec : {"slope:0.1", "slope:-0.1"}) {
     sim::SimOptions opt;
     opt.terrain = sim::Terrain::parse(spec);

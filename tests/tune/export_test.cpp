@@ -71,13 +71,12 @@ TEST(Export, JsonParsesBackWithTheSameNumbers) {
   EXPECT_TRUE(j["parts"]["stance_task"]["gains"]["k_roll"]["tuned"].get<bool>());
 }
 
-// The ROS 2 parameter file (issue 14): a node named for the problem (or --node), the parameter names of the
+// The ROS 2 parameter file: a node named for the problem (or --node), the parameter names of the
 // gaittune parameter files (step.k_vx), on/off flags as bool, every double with a point (rcl reads "0" as an integer
 // and refuses it for a double parameter), the tuned values marked.
 TEST(Export, YamlIsRosParametersNamedAsTheParamsFile) {
   BestFile b = scheduleBest();
-  b.stages[0].params.continuousEvents = 1, b.stages[1].params.continuousEvents = 0;
-  b.stages[0].params.yawPassive = 0, b.stages[1].params.yawPassive = 1;
+  b.stages[0].params.yawPassive = false, b.stages[1].params.yawPassive = true;
   b.stages[0].params.groundMass = 0;  // an integral double: must still read as a double
   const std::string text = exportGains(b, ExportFormat::Yaml);
   const YAML::Node root = YAML::Load(text);
@@ -94,8 +93,8 @@ TEST(Export, YamlIsRosParametersNamedAsTheParamsFile) {
     ASSERT_TRUE(n && n.IsSequence() && n.size() == 2) << name << ": one value per speed";
     for (size_t s = 0; s < 2; ++s) {
       const double v = b.stages[s].params.get(name);
-      if (spec.flag) {
-        EXPECT_EQ(n[s].Scalar(), v > 0.5 ? "true" : "false") << name;
+      if (spec.isFlag()) {
+        EXPECT_EQ(n[s].Scalar(), v == 1 ? "true" : "false") << name;
       } else {
         EXPECT_NE(n[s].Scalar().find('.'), std::string::npos) << name << " '" << n[s].Scalar() << "' reads as an int";
         EXPECT_EQ(n[s].as<double>(), v) << name;
@@ -103,8 +102,8 @@ TEST(Export, YamlIsRosParametersNamedAsTheParamsFile) {
     }
   }
   EXPECT_EQ(p["stance"]["ground_mass"][0].Scalar(), "0.0");
-  EXPECT_EQ(p["phase"]["continuous_events"][0].Scalar(), "true");
   EXPECT_EQ(p["stance"]["yaw_passive"][0].Scalar(), "false");
+  EXPECT_EQ(p["stance"]["yaw_passive"][1].Scalar(), "true");
   // "tuned" on exactly the tuned parameter's line (stance.k_roll, not hip.k_roll).
   std::istringstream lines(text);
   std::string group;
@@ -125,7 +124,7 @@ TEST(Export, YamlIsRosParametersNamedAsTheParamsFile) {
   EXPECT_TRUE(q["stance"]["k_roll"].IsScalar());
   EXPECT_EQ(q["stance"]["k_roll"].as<double>(), one.stages[0].params.kRoll);
   EXPECT_EQ(q["step"]["k_vx"].as<double>(), one.stages[0].params.kVx);
-  EXPECT_EQ(q["phase"]["continuous_events"].as<bool>(), true);
+  EXPECT_EQ(q["stance"]["yaw_passive"].as<bool>(), false);
   for (const char* bad : {"9lives", "a-b", "my node", "x.y"})
     EXPECT_THROW(exportGains(one, ExportFormat::Yaml, bad), InputError) << bad;
   EXPECT_EQ(rosNodeName("trot-3.6"), "trot_3_6");

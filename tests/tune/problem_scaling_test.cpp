@@ -64,24 +64,21 @@ TEST(ProblemScaling, OneTemplateForTwoRobots) {
   EXPECT_NEAR(q.scenarios[0].speed, 3.18 * std::sqrt(0.64 / 0.5), 3e-3);
   // Fixed values ride along, scaled like tuned ones: the yaw is damped rather than passive, at 60 1/s for the
   // reference robot (a rate: x 1 / T).
-  EXPECT_EQ(b.base.yawPassive, 0);
+  EXPECT_FALSE(b.base.yawPassive);
   EXPECT_NEAR(q.base.kYawRate, 60, 1e-9);
   EXPECT_NEAR(b.base.kYawRate, 60 / T, 1e-9);
 }
 
-// The template is documented as the Sbplx trot-3.6 parameter set and bounds: written for the built-in robot it tunes
-// the same parameters over the same boxes as problems/trot-3.6-sbplx.yaml (trot-3.6.yaml before the ES widened its
-// box and added three values; the template's measurements, models/README.md, are of this set). (It had drifted: after
-// the limit-cycle phase logic became the default, trot-3.6 tuned swing.extend_time, step.td_preload and stance.kd_roll
-// while the template still tuned swing.extend_lead, which only acts without a flight phase; the second quadruped's tune
-// then ended at 2.79 m/s against 3.18 asked, and with the trot-3.6 set at 3.18.)
+// The template is the default 3.6 m/s problem made for any robot: written for the built-in robot it tunes the same
+// parameters over the same boxes as problems/trot-3.6.yaml. (A template that drifted from it tuned a parameter that
+// only acts without a flight phase; the second quadruped's tune then ended at 2.79 m/s against 3.18 asked.)
 TEST(ProblemScaling, TemplateTunesTheTrot36ParameterSet) {
   const std::string d = gaittune::testing::freshTempDir("problem_scaling_set");
   const auto r = gaittune::testing::runCli("problem init --robot " + kSrc + "/models/quadruped.yaml --speed 3.6 -o " +
                                            d + "/q.yaml");
   ASSERT_EQ(r.code, 0) << r.out;
   const Problem q = loadProblem(d + "/q.yaml");
-  const Problem t = loadProblem(kSrc + "/problems/trot-3.6-sbplx.yaml");
+  const Problem t = loadProblem(kSrc + "/problems/trot-3.6.yaml");
   ASSERT_EQ(q.params.size(), t.params.size());
   for (const TunedParam& want : t.params) {
     const TunedParam& got = param(q, want.name);

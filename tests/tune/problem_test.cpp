@@ -19,8 +19,8 @@ namespace {
 using namespace gaittune::tune::testing;
 
 TEST(Problem, CommittedProblemsLoad) {
-  for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "trot-3.6-sbplx.yaml",
-                        "trot-3.6-skidding.yaml", "schedule.yaml", "farm-64.yaml"}) {
+  for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml",
+                        "farm-64.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_FALSE(p.params.empty());
@@ -219,15 +219,13 @@ TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
     EXPECT_EQ(p.constraints.maxMultiplier, 1);
     EXPECT_TRUE(p.constraints.mustNotFall);
   }
-  // trot-3.6 and its hip-torque twin: 25 parameters and 300 evaluations of the (1+1)-ES (trot-3.6-sbplx: 22 and
-  // Sbplx), four perturbed cruise runs and the ten disturbances of problems/README.md "Robust by default", each
-  // after a 6 s warm-up: 14 runs.
-  for (const char* f : {"trot-3.6.yaml", "trot-3.6-hip.yaml", "trot-3.6-sbplx.yaml"}) {
+  // trot-3.6 and its hip-torque twin: 25 parameters and 300 evaluations of the (1+1)-ES, four perturbed cruise
+  // runs and the ten disturbances of problems/README.md "Robust by default", each after a 6 s warm-up: 14 runs.
+  for (const char* f : {"trot-3.6.yaml", "trot-3.6-hip.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
-    const bool sbplx = std::string(f) == "trot-3.6-sbplx.yaml";
-    EXPECT_EQ(p.optimizer.algorithms, std::vector<std::string>{sbplx ? "LN_SBPLX" : "ES_ONE_PLUS_ONE"});
-    EXPECT_EQ(p.params.size(), sbplx ? 22u : 25u);
+    EXPECT_EQ(p.optimizer.algorithms, std::vector<std::string>{"ES_ONE_PLUS_ONE"});
+    EXPECT_EQ(p.params.size(), 25u);
     EXPECT_EQ(p.optimizer.maxEvaluations, 300);
     EXPECT_EQ(runs(p), 14u);
     std::map<std::string, const Scenario*> by;
@@ -257,13 +255,12 @@ TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
     EXPECT_EQ(by.at("downhill")->terrain, "slope:-0.01");
     EXPECT_EQ(by.at("rough")->terrain, "noise:0.01:0.3:7");
   }
-  // trot-3.6 and its twin land the feet at rest with the speed integral unclamped, weigh the speed 100 and the
-  // tracking 20 (problems/README.md "The default search"); trot-3.6-skidding is the problem before that.
+  // trot-3.6 and its twin land the feet at rest (the defaults), weigh the speed 100 and the tracking 20
+  // (problems/README.md "The default search").
   for (const char* f : {"trot-3.6.yaml", "trot-3.6-hip.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_EQ(p.base.retraction, 1);
-    EXPECT_EQ(p.base.speedMean, 1);
     EXPECT_EQ(p.base.iVxMax, 1.2);
     EXPECT_EQ(p.weights.speedError, 100);
     EXPECT_EQ(p.weights.rollPitch, 20);
@@ -272,16 +269,7 @@ TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
     EXPECT_TRUE(split);
     EXPECT_FALSE(clamp);
   }
-  {
-    const Problem p = loadProblem(kSrc + "/problems/trot-3.6-skidding.yaml");
-    EXPECT_EQ(p.base.retraction, 0);
-    EXPECT_EQ(p.base.speedMean, 0);
-    EXPECT_EQ(p.weights.speedError, 20);
-    EXPECT_EQ(p.params.size(), 25u);
-    EXPECT_EQ(runs(p), 14u);
-  }
   EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6.yaml").controller, "osc-closed");
-  EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6-sbplx.yaml").controller, "osc-closed");
   EXPECT_EQ(loadProblem(kSrc + "/problems/trot-3.6-hip.yaml").controller, "hip-torque");
   // farm-64: "64 runs of 6 s per evaluation" (the count is FarmProblemHasSixtyFourRunsPerEvaluation's).
   for (const Scenario& sc : loadProblem(kSrc + "/problems/farm-64.yaml").scenarios) EXPECT_EQ(sc.duration, 6);

@@ -155,7 +155,7 @@ TEST(Evaluator, RacingCountsTheCycleScoreFirstAndInEveryLaterRun) {
   ASSERT_EQ(p.constraints.maxMultiplier, 1);
   const std::vector<double> x = {1500, 0.12};
   auto hookOf = [](double v) {
-    return CycleHook([v](const Problem&, const ControllerParams&, const Scenario&) { return v; });
+    return CycleScorer([v](const ControllerParams&, double) { return v; });
   };
   for (int threads : {1, 3}) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
@@ -201,8 +201,8 @@ TEST(Evaluator, WithThreadsToSpareTheCycleScoreIsATaskOfItsOwnAndNoRunWaitsForIt
     std::vector<bool> fromCaller;
     int computed = 0;
     const std::thread::id caller = std::this_thread::get_id();
-    // A caching hook as the CLI's: the first caller computes (here: waits 0.1 s), concurrent callers wait for it.
-    CycleHook hook = [&](const Problem&, const ControllerParams&, const Scenario&) {
+    // A caching scorer as the CLI's: the first caller computes (here: waits 0.1 s), concurrent callers wait for it.
+    CycleScorer hook = [&](const ControllerParams&, double) {
       {
         std::lock_guard<std::mutex> lock(m);
         fromCaller.push_back(std::this_thread::get_id() == caller);
@@ -259,7 +259,7 @@ TEST(Evaluator, PushActsFromItsTimeOnAndMovesTheRobotSideways) {
 }
 
 TEST(Tuner, ExceptionInsideAnEvaluationStopsCleanlyWithItsMessage) {
-  // The limit-cycle hook (issue 6's slot) throws on the third evaluation.
+  // The cycle scorer throws on the third evaluation.
   const Problem p = parseProblem(tinyProblemText({{"tof_height: 1", "tof_height: 1\n  limit_cycle: 1"},
                                                   {"duration_s: 1.5", "duration_s: 0.6"},
                                                   {"warmup_s: 0.5", "warmup_s: 0.2"}}),
@@ -269,7 +269,7 @@ TEST(Tuner, ExceptionInsideAnEvaluationStopsCleanlyWithItsMessage) {
   TuneOptions o;
   o.studyPath = d + "/study.sqlite";
   o.threads = 1;
-  o.cycle = [&](const Problem&, const ControllerParams&, const Scenario&) {
+  o.cycle = [&](const ControllerParams&, double) {
     if (++calls > 4) throw std::runtime_error("multiplier exploded");
     return 0.5;
   };
@@ -279,7 +279,7 @@ TEST(Tuner, ExceptionInsideAnEvaluationStopsCleanlyWithItsMessage) {
   EXPECT_EQ(s.simulated, 2) << "two evaluations of two runs each finished";
   EXPECT_TRUE(s.stages[0].hasBest) << "the best so far is kept";
   EXPECT_EQ(StudyStore(o.studyPath, {}).count(), 2);
-  // Without a hook the term is refused up front, naming the field.
+  // Without a scorer the term is refused up front, naming the field.
   try {
     Evaluator ev(p, 0);
     FAIL();

@@ -18,26 +18,23 @@ namespace gaittune {
 
 struct ControllerParams {
   // gait: command shaping and nominal timing
-  double accel = 1.0;          // gait.accel, m/s^2: ramp of the commanded forward speed from rest
-  double heightTof = 0.62;     // gait.height_tof, m: desired top-of-flight base height h_d
-  double stanceTime = 0.30;    // gait.stance_time, s: nominal expected stance duration T_st
-  double stanceTimeAdapt = 0;  // gait.stance_time_adapt, 1: weight of the last measured stance in T_st
+  double accel = 1.0;        // gait.accel, m/s^2: ramp of the commanded forward speed from rest
+  double heightTof = 0.62;   // gait.height_tof, m: desired top-of-flight base height h_d
+  double stanceTime = 0.2901;  // gait.stance_time, s: nominal expected stance duration T_st
   // phase: contact debouncing and foothold detection
   double debounce = 0.003;      // phase.debounce, s: a contact flag change must persist this long
   double firmSlipSpeed = 0.05;  // phase.firm_slip_speed, m/s: feet slower than this hold firmly
   double firmTime = 0.005;      // phase.firm_time, s: for this long
   double firmMaxTime = 0.06;    // phase.firm_max_time, s: torso control engages at the latest after this
   double minStance = 0.04;      // phase.min_stance, s: no compression / liftoff detection before this
-  double continuousEvents = 1;  // phase.continuous_events, 0/1: event times inside the step, laws switched there
   // step: Raibert-style step controller at TOF
-  double neutralGain = 1.0;  // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
-  double kVx = 0.08;         // step.k_vx, m/(m/s): fore-aft placement per forward speed error
-  // step.speed_mean, 0/1: the integral sees the mean forward speed since the previous touchdown, not the speed at
-  // this one (a trot's speed dips and recovers within a step, so regulating the touchdown sample leaves the mean
-  // off the command: 0.09 m/s slow with swing.retraction 1 on the tuned 3.6 m/s trot).
-  double speedMean = 0;
-  double kiVx = 0.05;          // step.ki_vx, m/(m/s)/step: integral on forward speed error (per step)
-  double iVxMax = 0.4;         // step.i_vx_max, m: clamp of the integral term
+  double neutralGain = 1.152;  // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
+  double kVx = 0.08613;         // step.k_vx, m/(m/s): fore-aft placement per forward speed error
+  // step.ki_vx, m/(m/s)/step: integral on the error of the mean forward speed since the previous touchdown (per
+  // step; a trot's speed dips and recovers within a step, so regulating the touchdown sample leaves the mean off
+  // the command).
+  double kiVx = 0.05073;
+  double iVxMax = 1.2;         // step.i_vx_max, m: clamp of the integral term
   double kVy = 0.08;           // step.k_vy, m/(m/s): lateral placement per lateral speed error
   double kYaw = 0.03;          // step.k_yaw, m/(rad/s): lateral scissoring fore vs hind per yaw-rate error
   double legLengthTd = 0.575;  // step.leg_length_td, m: hip-to-foot-centre length at touchdown
@@ -45,36 +42,33 @@ struct ControllerParams {
   // that a pair lands together when the torso comes down with its fore hips lower (problems/README.md, "Where the
   // roll error comes from").
   double tdLengthSplit = 0;
-  double maxTdAngle = 0.6;    // step.max_td_angle, rad: clamp of the touchdown leg angles
-  double thrustEnergy = 15;   // step.thrust_energy, J: nominal knee thrust energy E per stance pair
-  double kHeight = 400;       // step.k_height, J/m: thrust change per TOF height error
-  double thrustMax = 80;      // step.thrust_max, J
-  double thrustRate = 8;      // step.thrust_rate, J/step: largest change of E from one step to the next
-  double tdPreload = 0.1;     // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
-  double pitchNominal = 0;    // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF
-  double groundEstimate = 0;  // step.ground_estimate, 0/1: heights and pitch from the feet's contacts, not z = 0
+  double maxTdAngle = 0.6;   // step.max_td_angle, rad: clamp of the touchdown leg angles
+  double thrustEnergy = 15.49;  // step.thrust_energy, J: nominal knee thrust energy E per stance pair
+  double kHeight = 505.7;      // step.k_height, J/m: thrust change per TOF height error
+  double thrustMax = 80;     // step.thrust_max, J
+  double thrustRate = 8;     // step.thrust_rate, J/step: largest change of E from one step to the next
+  double tdPreload = 0.3313;    // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
+  double pitchNominal = 0;   // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF (on flat ground)
   // swing: PD servos in leg angle / leg length
-  double retract = 0.12;       // swing.retract, m: leg shortening during swing (ground clearance)
+  double retract = 0.1075;       // swing.retract, m: leg shortening during swing (ground clearance)
   double retractTime = 0.06;   // swing.retract_time, s
-  double extendTime = 0.04;    // swing.extend_time, s: extension to the touchdown length
-  double extendAtTof = 1;      // swing.extend_at_tof, 0/1: extend at TOF (extend_lead: the no-flight fallback)
-  double extendLead = 0.05;    // swing.extend_lead, s: start extending this long before the expected liftoff
-  double swingFraction = 0.8;  // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
+  double extendTime = 0.0365;    // swing.extend_time, s: extension to the touchdown length, from top of flight
+  double extendLead = 0.05;    // swing.extend_lead, s: without flight, extend T_st + this after the touchdown
+  double swingFraction = 0.8849;  // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
   // swing.retraction, 1: in the last swing.retraction_time s before the expected touchdown the swing leg sweeps
   // back at this fraction of the torso's forward speed (1: the foot lands at rest on the ground), held that far
-  // ahead before. Why: a foot that lands sliding (2.2 m/s on the tuned 3.6 m/s trot) skids for 6 ms and sticks,
-  // and that stick-slip makes the stride map wander (problems/README.md).
-  double retraction = 0;
+  // ahead before. Why: a foot that lands sliding skids and sticks, and that stick-slip makes the stride map wander.
+  double retraction = 1;
   double retractionTime = 0.03;      // swing.retraction_time, s
   double kpHip = 400, kdHip = 15;    // swing.kp_hip N*m/rad, swing.kd_hip N*m*s/rad
   double kpAbad = 300, kdAbad = 12;  // swing.kp_abad, swing.kd_abad
   double kpKnee = 0, kdKnee = 0;     // swing.kp_knee, swing.kd_knee: direct knee torque added to the spring
   // stance: operational-space torso control (Eqs. 51-55)
   double wWx = 10, wWy = 10, wWz = 1, wVx = 1, wVy = 1, wVz = 1;  // stance.w_*: task weights W (Eq. 54)
-  double kRoll = 900, kdRoll = 60;                                // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
-  double kPitch = 900, kdPitch = 60;                              // stance.k_pitch, stance.kd_pitch (Eq. 52)
+  double kRoll = 1149, kdRoll = 52.79;                                // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
+  double kPitch = 1056, kdPitch = 75;                              // stance.k_pitch, stance.kd_pitch (Eq. 52)
   double kYawRate = 20;      // stance.k_yaw_rate, 1/s: yaw-rate damping added to the passive yaw
-  double yawPassive = 1;     // stance.yaw_passive, 0/1: the passive yaw acceleration kept in the task (Eq. 53)
+  bool yawPassive = true;    // stance.yaw_passive: the passive yaw acceleration kept in the task (Eq. 53)
   double sigmaCut = 0.01;    // stance.sigma_cut, 1: singular values below sigma_cut*sigma_max dropped
   double groundMass = 0;     // stance.ground_mass, kg: big ground mass; 0 = Eq. 58 heuristic
   double pitchCentre = 1.0;  // stance.pitch_centre, 1: pitch spline end = beta_d - c (beta0 - beta_d)
@@ -85,20 +79,24 @@ struct ControllerParams {
   double hipKPitch = 1500, hipKdPitch = 100;  // hip.k_pitch, hip.kd_pitch
   double hipKYaw = 30;                        // hip.k_yaw, N*m/(rad/s): fore/hind ab/ad yaw damping
 
+  // One parameter: a number (field) or an on/off switch (flag: true/false in YAML, 1/0 through get and set).
   struct Spec {
     const char* name;
     double ControllerParams::*field;
     double lo, hi;
     const char* unit;
     const char* what;
-    bool flag = false;  // an on/off switch: the controller reads value > 0.5 (exported as a bool)
+    bool ControllerParams::*flag = nullptr;
+    bool isFlag() const { return flag != nullptr; }
   };
   static std::span<const Spec> specs();
   static std::vector<std::string> names();
   static const Spec& spec(const std::string& name);  // InputError("", name, "a parameter name") if unknown
 
-  double get(const std::string& name) const;
-  void set(const std::string& name, double value);  // InputError when out of [lo, hi] or unknown
+  double value(const Spec& s) const;                // a flag as 1 or 0
+  std::string yamlValue(const Spec& s) const;       // as a parameter file writes it: a number, or true / false
+  double get(const std::string& name) const;        // a flag as 1 or 0
+  void set(const std::string& name, double value);  // InputError when out of [lo, hi] or unknown (a flag: 0 or 1)
   // Task weights (Eq. 54) in task order [wx wy wz vx vy vz].
   void taskWeights(double w[6]) const;
 

@@ -4,20 +4,19 @@
 // crossing zero downward in flight. Phase changes come from debounced contact flags.
 //
 // Legend: feet in RobotConfig order [lf, rf, lh, rh]; pairFeet(p) the two feet of pair p.
-//   Swing -> Extend       the other pair lifted off (flight) or has stood T_st - extend_lead; with extend_at_tof
-//                         at TOF instead (the pair that swung longer), T_st + extend_lead only without flight
+//   Swing -> Extend       at TOF (the pair that swung longer); without flight, when the other pair has stood
+//                         T_st + extend_lead
 //   Extend -> Touchdown   a foot of the pair has touched for `debounce` (contacts in Swing are scuffs, ignored);
 //                         the other pair, if still on the ground, is lifted (a step without flight: no TOF,
 //                         reported as noFlight so the step controller plans at touchdown instead)
 //   Touchdown -> Stance   both feet on the ground and slower than firm_slip_speed for firm_time, or after
 //                         firm_max_time
 //   Touchdown/Stance -> Swing  both feet off for `debounce` (after min_stance), or the other pair touched down
-// Event times: the detecting control step's time, or with `continuous` an estimate inside the step (the raw flag's
-// change from PhaseInput::contactLag plus the debounce, slip crossings interpolated, timed rules exactly), and
-// PhaseEvents::oldShare the part of the step before the earliest event. Why: with events on the 1 ms grid an
-// event moving across a tick shifts every clock and set-point slew it starts by a whole step, and the stride map
-// of the cycle analysis jumps (docs/cycle.md); with continuous times and the old law holding for oldShare of the
-// step, both sides of a tick give the same trajectory.
+// Event times: estimates inside the control step (the raw flag's change from PhaseInput::contactLag plus the
+// debounce, slip and TOF crossings interpolated, timed rules exactly), and PhaseEvents::oldShare the part of the step
+// before the earliest event. Why: with events on the 1 ms grid an event moving across a tick shifts every clock and
+// set-point slew it starts by a whole step, and the stride map of the cycle analysis jumps (docs/cycle.md); with
+// continuous times and the old law holding for oldShare of the step, both sides of a tick give the same trajectory.
 #pragma once
 
 #include <array>
@@ -32,8 +31,6 @@ enum class GaitPhase { Flight = 0, Touchdown = 1, Stance = 2, Liftoff = 3 };
 struct PhaseTimings {
   double debounce = 0.003, firmSlipSpeed = 0.05, firmTime = 0.005, firmMaxTime = 0.06, minStance = 0.04;
   double extendLead = 0.05;
-  bool extendAtTof = false;  // a swinging pair extends at TOF (the pair that swung longer), not by the lead rule
-  bool continuous = false;   // event times interpolated inside the control step (PhaseInput lags), else the step's
 };
 
 struct PhaseInput {
@@ -43,8 +40,8 @@ struct PhaseInput {
   double vz = 0;                  // base vertical velocity, world frame (m/s)
   double expectedStance = 0.3;    // s, T_st of the step controller
   double dt = 1e-3;               // s, control period
-  // With PhaseTimings::continuous: how long before `time` each foot's raw flag took its current value, when it
-  // changed this step (in [0, dt]; from the controller's interpolation of foot height / normal force).
+  // How long before `time` each foot's raw flag took its current value, when it changed this step (in [0, dt];
+  // from the controller's interpolation of foot height / normal force).
   std::array<double, 4> contactLag{};
 };
 
@@ -55,8 +52,8 @@ struct PhaseEvents {
   std::array<bool, 2> firm{};       // pair's foothold became firm this step (torso control starts)
   std::array<bool, 2> extend{};     // pair began extending for touchdown
   bool noFlight = false;            // with touchdown: no TOF since the previous touchdown
-  // Continuous events: the earliest event time of this step, and the share of the step before it, a = (t_ev -
-  // (time - dt)) / dt in (0, 1]: the previous phase's control law holds for that part of the step (one step of
+  // The earliest event time of this step, and the share of the step before it, a = (t_ev - (time - dt)) / dt in
+  // (0, 1]: the previous phase's control law holds for that part of the step (one step of
   // latency, so that the law's switch is a continuous function of the event time). 0 without events.
   double oldShare = 0;
 };

@@ -23,11 +23,14 @@
 // Thrust: at maximum leg compression (the stance pair's mean knee flexion rate crossing zero) delta drops by
 // d so that each knee gains E/2 of spring energy: 1/2 k ((c + d)^2 - c^2) = E/2, c the compression.
 //
-// Continuous events (phase.continuous_events, gait_phase.hpp): the controller interpolates touchdown from the
-// sole's height and liftoff from the normal force, and the thrust from the knee rate's zero crossing; in a step
-// with a phase event it blends the previous phase's commands (computed on a copy of the controller with the phases
-// frozen) and the new ones by PhaseEvents::oldShare. The copy is a scratch controller built once and copy-assigned
-// on event steps: equal-sized Eigen and std::vector members are assigned in place, so these steps allocate nothing.
+// Ground: heights (the apex for the thrust law, the soles for touchdown) are measured from the plane through the
+// feet's latest contacts, level across the heading and sloping along it; on a slope the torso keeps the ground's
+// pitch, so the legs, placed and extended in the torso's heading frame, meet the ground as on flat ground.
+//
+// Events (gait_phase.hpp): the controller interpolates touchdown from the sole's height and liftoff from the
+// normal force, and the thrust from the knee rate's zero crossing; in a step with a phase event it blends the
+// previous phase's commands (the law computed on a copy of the state with the phases frozen) and the new ones by
+// PhaseEvents::oldShare, so that the commands are a continuous function of the event time.
 //
 // Legend: legs in RobotConfig::feet order [lf, rf, lh, rh]; pairs (lf, rh) and (rf, lh); leg angle phi (foot
 // ahead of the hip > 0) and lateral angle a (foot toward +y > 0) in the heading frame (yaw only), length r
@@ -35,8 +38,6 @@
 #pragma once
 
 #include <array>
-#include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,22 +52,6 @@ namespace gaittune {
 
 enum class StanceMode { OscClosed, OscOpen, HipTorque };
 
-namespace detail {
-// The model and robot a TrotController is bound to. Reference members would delete the controller's copy
-// assignment; this base keeps them as references and lets assignment go ahead between controllers of one robot.
-struct TrotBinding {
-  const Model& model_;
-  const RobotConfig& config_;
-  TrotBinding(const Model& model, const RobotConfig& config) : model_(model), config_(config) {}
-  TrotBinding(const TrotBinding&) = default;
-  TrotBinding& operator=(const TrotBinding& o) {
-    if (&o.model_ != &model_ || &o.config_ != &config_)
-      throw std::logic_error("TrotController assigned from a controller of another robot");
-    return *this;
-  }
-};
-}  // namespace detail
-
 // What the stance controller did in the last control step (tests, diagnostics).
 struct StanceDiagnostics {
   bool active = false;  // torso control ran this step
@@ -80,7 +65,54 @@ struct StanceDiagnostics {
   int numStanceJoints = 0;
 };
 
-class TrotController final : public Controller, private detail::TrotBinding {
+// A swing leg's plan, in the heading frame.
+struct SwingPlan {
+  double phi0 = 0, a0 = 0, r0 = 0;  // at liftoff
+  double rExt0 = 0, tExtend = 0;    // length and time when extension began
+  double phiTd = 0, aTd = 0;        // touchdown targets
+  double rCmd = 0;                  // last commanded length
+  bool frozen = false;              // targets fixed at top of flight until touchdown
+};
+
+// Everything the controller carries from one control step to the next, as plain data: a copy restores it, and
+// the stride maps of the cycle layer read and write its continuous part (TrotController::memory). Per leg arrays
+// in [lf, rf, lh, rh] order, per knee arrays in RobotConfig::knees order, per pair arrays by pair.
+struct TrotState {
+  GaitPhaseMachine phase;
+  std::array<SwingPlan, 4> swing{};
+  std::array<double, 4> deltaEst{}, deltaCmd{};  // per knee: the delta actuator's model and its command
+  std::array<double, 4> deltaTd{};               // per leg: knee set-point at touchdown (flexion)
+  // For interpolating event times inside a step: the previous step's sole heights (above the ground plane),
+  // normal forces (two steps) and raw contact flags, and each pair's mean knee rate.
+  std::array<double, 4> prevSole{}, prevFn{}, prevFn2{};
+  std::array<bool, 4> prevContact{};
+  std::array<double, 2> prevRate{};
+  std::array<double, 4> groundZ{};  // per leg: the sole's world height at its latest contact
+  std::array<double, 2> thrustDelta{};
+  std::array<bool, 2> compressing{}, thrustDone{}, splineOn{};
+  std::array<CubicSpline, 2> rollSpline{}, pitchSpline{};
+  double t0 = 0;                     // s, the run's start (the speed ramp's)
+  double iVx = 0;                    // m, the speed integral's placement term
+  double stepDistance = 0;           // m, forward distance since the last touchdown (the mean-speed integral)
+  double energy = 0;                 // J, thrust energy of the coming stance
+  double hMax = 0;                   // m, highest base height above ground since the last touchdown
+  double lastApex = 0;               // m, the last top of flight's height
+  double betaD = 0, gammaD = 0;      // rad, pitch and roll set-points chosen at top of flight
+  double rollDes = 0, pitchDes = 0;  // rad, the torso splines' values this step (NaN without torso control)
+  double speedCmd = 0;               // m/s, the ramped forward command
+};
+
+// One row of the controller's telemetry (Controller::telemetry, trajectory.csv columns of the same names).
+struct TrotTelemetry {
+  double phase = 0, pair0Phase = 0, pair1Phase = 0;  // GaitPhase, PairPhase as numbers
+  double torsoControl = 0, tof = 0;                  // 0/1
+  double rollDesRad = 0, pitchDesRad = 0, rollDesDeg = 0, pitchDesDeg = 0;
+  double steps = 0, noFlightSteps = 0;
+  double thrustEnergyJ = 0, apexHeightM = 0, speedCmdMS = 0, stanceTimeEstS = 0, svdRank = 0;
+  double footTargetXM = 0, speedIntegralM = 0;
+};
+
+class TrotController final : public Controller {
  public:
   TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
                  double speed, double controlRate = 1000);
@@ -88,10 +120,11 @@ class TrotController final : public Controller, private detail::TrotBinding {
   void reset(const RobotState& initial, double time) override;
   void compute(double time, const RobotState& state, const ContactReadings& contacts, Commands& out) override;
   std::span<const std::string> telemetryNames() const override { return telemetryNames_; }
-  std::span<const double> telemetry() const override { return telemetry_; }
+  std::span<const double> telemetry() const override { return telemetryRow_; }
 
   const ControllerParams& params() const { return p_; }
-  const GaitPhaseMachine& phases() const { return phase_; }
+  const TrotState& state() const { return s_; }
+  const GaitPhaseMachine& phases() const { return s_.phase; }
   const StanceDiagnostics& stance() const { return diag_; }
   double kneeSpringTorque(int leg, const RobotState& x) const;  // the controller's model of the spring torque
 
@@ -108,10 +141,10 @@ class TrotController final : public Controller, private detail::TrotBinding {
   void legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh, double& qk,
                   const RobotState* now = nullptr) const;
 
-  // Stride maps (cycle layer) treat robot + controller as one state: the controller's continuous memory that
-  // outlives a top of flight (speed integral, thrust energy, swing start points, delta actuator model, phase clocks
-  // as ages before `time`), its names, and the left-right mirror of the whole controller state (lf <-> rf,
-  // lh <-> rh, so pair 0 <-> 1; lateral quantities change sign). The discrete state is kept as it is.
+  // Stride maps (cycle layer) treat robot + controller as one state: the continuous part of TrotState that outlives
+  // a top of flight (speed integral, step distance, thrust energy, swing start points, delta actuator model, ground
+  // heights, phase clocks as ages before `time`), its names, and the left-right mirror of the whole state (lf <->
+  // rf, lh <-> rh, so pair 0 <-> 1; lateral quantities change sign). The discrete state is kept as it is.
   std::vector<std::string> memoryNames() const;
   Eigen::VectorXd memory(double time) const;
   void setMemory(double time, const Eigen::Ref<const Eigen::VectorXd>& m);
@@ -129,75 +162,65 @@ class TrotController final : public Controller, private detail::TrotBinding {
     Vec3 rootOffset = Vec3::Zero();  // root - ab/ad joint origin
     Vec3 standGuess = Vec3::Zero();  // stand pose of the leg's joints (Newton's start near a straight knee)
   };
-  struct SwingPlan {
-    double phi0 = 0, a0 = 0, r0 = 0;  // at liftoff
-    double rExt0 = 0, tExtend = 0;    // length and time when extension began
-    double phiTd = 0, aTd = 0;        // touchdown targets
-    double rCmd = 0;                  // last commanded length
-    bool frozen = false;
+  // The torso's attitude and velocities of one step, in the frames the laws use.
+  struct Torso {
+    Mat3 R, Rrp;                          // world <- torso; heading <- torso (roll and pitch only)
+    double gamma = 0, beta = 0, psi = 0;  // roll, pitch, yaw
+    double gammaDot = 0, betaDot = 0, omegaZ = 0;
+    Vec3 vW, vH;  // base velocity in world and heading frames
   };
+  static Torso torsoOf(const RobotState& x);
+  PhaseTimings phaseTimings() const;
+
+  // Kinematics.
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
-  double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;
-  bool groundEstimate() const { return p_.groundEstimate > 0.5; }
-  bool speedMean() const { return p_.speedMean > 0.5; }
-  double groundUnder() const;      // the estimated ground height under the torso (step.ground_estimate)
+  double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;  // above z = 0
+  double groundUnder() const;      // the ground plane's height under the torso
   double groundSlope() const;      // ... its slope along the heading (rise per metre forward)
   double groundAt(int leg) const;  // ... under the leg's hip
   double kneeFlexion(int leg, double qKnee) const;
-  void planTouchdown(int pair, const Vec3& vH, double omegaZ);
-  bool direct_ = false;     // direct-drive knees (RobotConfig::kneeActuation)
-  int oscSolvedPair_ = -1;  // the pair whose joints Eq. 55 set this step
-  void planStep(double height);
-  void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
-  void stanceHip(int pair, const RobotState& x, Commands& out);
-  double expectedStance() const;
-  // Leg f's touchdown length: step.leg_length_td, the fore legs step.td_length_split / 2 shorter, the hind longer.
-  double touchdownLength(int f) const { return p_.legLengthTd + (legs_[f].front ? -0.5 : 0.5) * p_.tdLengthSplit; }
-  PhaseInput phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp, double vz) const;
-  void computeLaw(double time, const RobotState& state, const ContactReadings& contacts, Commands& out, bool freeze);
+  double touchdownLength(int f) const;  // step.leg_length_td, fore legs td_length_split / 2 shorter, hind longer
 
-  // The scratch copy for continuous-event steps (see the header comment). Copying or assigning a controller leaves
-  // the target's own scratch alone: a copy makes its scratch on its first event step.
-  struct Scratch {
-    std::unique_ptr<TrotController> c;
-    Commands out;
-    Scratch() = default;
-    Scratch(const Scratch&) {}
-    Scratch& operator=(const Scratch&) { return *this; }
-  };
+  // The law of one step, in the order it runs (computeLaw); `freeze` keeps the phases as they were.
+  void computeLaw(double time, const RobotState& x, const ContactReadings& c, Commands& out, bool freeze);
+  PhaseInput phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp, double vz) const;
+  void trackGround(const RobotState& x, const ContactReadings& c, const Torso& t);
+  void onTopOfFlight(double height, const Torso& t);
+  void onTouchdown(int pair, double time, double height, bool noFlight, const Torso& t);
+  void onLiftoff(int pair, const RobotState& x, const Torso& t);
+  void onFirm(int pair, double expectedStance, const Torso& t);
+  void planStep(double apex);
+  void planTouchdown(int pair, const Vec3& vH, double omegaZ);
+  void swingLegs(double time, const RobotState& x, const Torso& t, Commands& out);
+  void stanceKnees(double time, const RobotState& x, bool freeze);
+  void updateKneeModel(Commands& out);
+  void stanceTorso(double time, const RobotState& x, const ContactReadings& c, const Torso& t, Commands& out);
+  void stanceOsc(int pair, const RobotState& x, const ContactReadings& c, Commands& out);
+  void stanceHip(int pair, const Torso& t, double gd, double gdd, double bd, double bdd, Commands& out);
+  void record(const PhaseInput& in, bool tof);
+
+  const Model& model_;
+  const RobotConfig& config_;
   ControllerParams p_;
   StanceMode mode_;
   double speed_, dt_;
+  bool direct_ = false;  // direct-drive knees (RobotConfig::kneeActuation)
   std::array<Leg, 4> legs_;
-  double stepDistance_ = 0;  // step.speed_mean: forward distance since the last touchdown (per-step sum)
-  GaitPhaseMachine phase_;
-  std::array<SwingPlan, 4> swing_;             // per leg
   std::array<int, 4> mirrorFoot_{1, 0, 3, 2};  // the foot on the other side (same hip x, opposite y)
+  double hipSpanX_ = 1;                        // fore-aft distance of the hips (the ground plane's slope)
+  double groundMass_ = 0;
+
+  TrotState s_;
+  // Per step, not state: what the stance solve and the law of this step computed.
+  int oscSolvedPair_ = -1;  // the pair whose joints Eq. 55 set this step
+  StanceDiagnostics diag_;
+  TrotTelemetry tel_;
   DynamicsWorkspace ws_;
   OperationalSpace os_;
-  double groundMass_ = 0;
   Eigen::VectorXd tauKnown_, tauPassive_;
-  std::array<double, 4> deltaEst_{}, deltaCmd_{};
-  // Continuous events: the previous step's foot sole heights, normal forces (two steps) and raw contact flags, and
-  // each pair's mean knee rate, for interpolating event times inside the step.
-  std::array<double, 4> prevSole_{}, prevFn_{}, prevFn2_{};
-  std::array<bool, 4> prevContact_{};
-  std::array<double, 2> prevRate_{};
-  std::array<double, 4> deltaTd_{};  // per leg: knee set-point at touchdown (flexion)
-  // step.ground_estimate: each foot's sole height at its latest contact (world z), and the fore-aft distance of the
-  // hips over which the fore-hind difference of those heights is a slope along the heading.
-  std::array<double, 4> groundZ_{};
-  double hipSpanX_ = 1;
-  std::array<double, 2> thrustDelta_{};
-  std::array<bool, 2> compressing_{}, thrustDone_{};
-  std::array<CubicSpline, 2> rollSpline_, pitchSpline_;  // per pair
-  std::array<bool, 2> splineOn_{};
-  double t0_ = 0, iVx_ = 0, energy_ = 0, hMax_ = 0, lastApex_ = 0, betaD_ = 0, gammaD_ = 0;
-  double rollDes_ = 0, pitchDes_ = 0, speedCmd_ = 0;
-  StanceDiagnostics diag_;
+  Commands oldOut_;  // the frozen law's commands in a step with an event (preallocated)
   std::vector<std::string> telemetryNames_;
-  std::vector<double> telemetry_;
-  Scratch scratch_;
+  std::vector<double> telemetryRow_;
 };
 
 }  // namespace gaittune

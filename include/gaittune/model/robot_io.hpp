@@ -63,7 +63,7 @@ struct KneeSpring {
 
 enum class KneeActuation { Spring, Direct };
 
-// The robot's description beyond its URDF, loaded from the robot YAML (sim/robot_config.hpp): feet, legs, stand
+// The robot's description beyond its URDF, loaded from the robot YAML (io/robot_file.hpp): feet, legs, stand
 // pose, knee actuation. Knee vectors are in the order of `knees` (the legs' order lf, rf, lh, rh on a quadruped).
 struct RobotConfig {
   std::string sourceFile;

@@ -60,7 +60,8 @@ struct Identity {
 // before anything is written. The destructor tells the workers to stop.
 class Farm : public tune::RunFarm {
  public:
-  Farm(const Session& s, const tune::Problem& problem, const Identity& id);
+  // cycle: the problem's cycle scorer (tune::CycleScorer); the farm computes each score on one rank with it.
+  Farm(const Session& s, const tune::Problem& problem, const Identity& id, tune::CycleScorer cycle);
   ~Farm() override;
   void runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
               std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) override;
@@ -69,9 +70,9 @@ class Farm : public tune::RunFarm {
   void searchDone(int group) override;
   // How many times a finished search's ranks joined another (for the job's last line).
   int ranksHandedOver() const;
-  // The cycle-score hook rank 0's evaluators must use (TuneOptions::cycle): each speed's score is computed once,
-  // by one rank, and shared (the workers' evaluators use the same kind of hook).
-  tune::CycleHook cycleHook();
+  // The cycle scorer rank 0's evaluators must use (TuneOptions::cycle): each speed's score is computed once, by
+  // one rank, and shared (the workers' evaluators use the same kind of scorer).
+  tune::CycleScorer cycleScorer();
 
  private:
   struct State;
@@ -82,7 +83,10 @@ class Farm : public tune::RunFarm {
 };
 
 // A worker's side (rank > 0): load() failed -> report it to rank 0 (why) and return 2; else serve evaluations until
-// rank 0 says stop, return 0. threads: per rank (Session::threadsPerRank).
-int serve(const Session& s, const std::function<tune::Problem()>& load, const std::string& codeHash, int threads);
+// rank 0 says stop, return 0. scorerFor: the cycle scorer of the loaded problem (as rank 0's). threads: per rank
+// (Session::threadsPerRank).
+int serve(const Session& s, const std::function<tune::Problem()>& load,
+          const std::function<tune::CycleScorer(const tune::Problem&)>& scorerFor, const std::string& codeHash,
+          int threads);
 
 }  // namespace gaittune::mpi

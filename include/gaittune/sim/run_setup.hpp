@@ -14,8 +14,9 @@
 
 namespace gaittune::sim {
 
-// Half-widths of the uniform perturbation of the initial state (issue 5: "small random changes of the initial
-// velocities and joint angles").
+// Half-widths of the uniform perturbation of the initial state (small random changes of the initial velocities and
+// joint angles), for the reference robot: startState scales the rates by 1 / T and the velocities by l / T on
+// another robot (model/robot.hpp thresholdScale; T = sqrt(l / l_ref)).
 struct StartPerturbation {
   double jointAngle = 0.02;       // rad, each joint
   double jointRate = 0.1;         // rad/s, each joint

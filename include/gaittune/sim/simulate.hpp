@@ -24,6 +24,9 @@ struct SimulateOptions {
   // scored; runs not longer than it score from their start (SimulateSummary::scoreFrom says which).
   double scoreAfter = 5;
   double commandedSpeed = 0;  // m/s, forward speed the controller was asked for (speed error)
+  // The thresholds below are the reference robot's (the built-in 76 kg quadruped); simulate() scales them to the
+  // simulated robot as the gains are scaled (model/robot.hpp thresholdScale: speeds by sqrt(l / l_ref), times by
+  // the same factor, the Froude time).
   double slipSpeed = 0.05;    // m/s: a foot in contact sliding faster than this counts as a friction slip
   // Touchdowns of different feet within this long of a group's first one form one group (a trot's diagonal pair;
   // the other pair lands a flight and a stance later).

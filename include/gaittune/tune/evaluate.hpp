@@ -66,23 +66,22 @@ struct RunOverrides {
   long long seed = -1;
 };
 
-// The cycle score of a parameter set in a scenario (NaN: no cycle): the largest Floquet multiplier magnitude if
-// the trot is a period-1 cycle, else a value > 1 that grows with its stride-to-stride band (src/cli/cmd_cycle.cpp,
-// cycle/cycle_score.hpp). The cycle layer sits above tuning, so the CLI installs it; an Evaluator given none uses
-// the installed one. It should cache by (problem, parameters, speed), as the installed one does: with threads to
-// spare, evaluate() asks it once per speed as a task of its own before the runs ask.
-using CycleHook = std::function<double(const Problem&, const ControllerParams&, const Scenario&)>;
-void installCycleHook(CycleHook hook);
-CycleHook& installedCycleHook();  // empty when none is installed
-// Whether a problem's objective or constraints use the cycle score (then every run asks the hook).
+// The cycle score of a parameter set at a commanded speed on the problem's robot (NaN: no cycle): the largest
+// Floquet multiplier magnitude if the trot is a period-1 cycle, else a value > 1 that grows with its
+// stride-to-stride band. Passed in by whoever evaluates (the cycle layer's cycle/quick_scorer.hpp is gaittune's).
+// It should cache by (parameters, speed), as that one does: with threads to spare, evaluate() asks it once per
+// speed as a task of its own before the runs ask.
+using CycleScorer = std::function<double(const ControllerParams&, double speed)>;
+// Whether a problem's objective or constraints use the cycle score (then every run asks the scorer).
 inline bool wantsCycle(const Problem& p) { return p.weights.limitCycle > 0 || p.constraints.maxMultiplier > 0; }
 
 class RunFarm;  // run_farm.hpp
 
 class Evaluator {
  public:
-  // stage: which speed of a gain schedule (0 otherwise). threads <= 0: all cores.
-  Evaluator(const Problem& problem, int stage, int threads = 0, CycleHook cycle = {});
+  // stage: which speed of a gain schedule (0 otherwise). threads <= 0: all cores. cycle: required when the
+  // problem scores the cycle (wantsCycle), else InputError.
+  Evaluator(const Problem& problem, int stage, int threads = 0, CycleScorer cycle = {});
   ~Evaluator();
   const Problem& problem() const { return problem_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
@@ -128,14 +127,14 @@ class Evaluator {
                    const RunOverrides& overrides = {}, const std::atomic<bool>* cancel = nullptr) const;
 
  private:
-  struct Robot;
+  struct Worlds;  // per scenario: the simulated model (mass-scaled) and the simulation options
   const Problem& problem_;
   int stage_, threads_;
   const std::atomic<int>* width_ = nullptr;
-  CycleHook cycle_;
+  CycleScorer cycle_;
   std::vector<Scenario> scenarios_;
   std::vector<RunSpec> runs_;
-  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<Worlds> worlds_;
   RunFarm* farm_ = nullptr;
   int farmGroup_ = 0;  // which of the farm's groups (RunFarm::useGroups) evaluates for this evaluator
   Evaluation finish(std::vector<RunResult> results, const std::vector<std::exception_ptr>& errors) const;

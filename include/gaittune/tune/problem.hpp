@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gaittune/control/controller_params.hpp"
+#include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulation.hpp"
 
@@ -92,6 +93,7 @@ struct Problem {
   std::string text;  // the file's text (hashed, stored with the results)
   std::string name;
   std::string model, robotConfig;  // absolute paths
+  RobotPtr robot;                  // loaded once from them, shared by every evaluator, run and score
   std::string controller;
   std::string baseParamsFile;  // absolute path, "" = ControllerParams defaults
   ControllerParams base;

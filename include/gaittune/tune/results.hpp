@@ -47,8 +47,9 @@ BestFile loadBest(const std::string& path);  // InputError(path, field, ...) on 
 int chooseStage(const BestFile& best, int stage, double speed, const std::string& path);
 
 // Writes best.yaml, convergence.csv/.png, summary.md and the best's replay (best_replay[_<speed>]/) into outDir.
+// cycle: the problem's cycle scorer (the tune's), for the replayed run's terms.
 void writeTuneOutputs(const Problem& problem, const TuneSummary& summary, const BestFile& best,
-                      const std::string& outDir);
+                      const std::string& outDir, const CycleScorer& cycle);
 
 // Replay of one stage of a best file.
 struct ReplayOptions {
@@ -58,6 +59,7 @@ struct ReplayOptions {
   int threads = 0;
   std::string outDir;  // trajectory.csv, summary.json, gait.csv/png, fig9.png, replay.json
   bool plots = true;
+  CycleScorer cycle;  // the problem's cycle scorer, when it scores the cycle
 };
 struct ReplayResult {
   int stage = 0;
@@ -68,7 +70,9 @@ struct ReplayResult {
   RunResult recorded;
   std::string report;
 };
-ReplayResult replayBest(const BestFile& best, const std::string& bestPath, const ReplayOptions& options);
+// problem: the best file's own (parseProblem(best.problemText, best.problemFile)).
+ReplayResult replayBest(const BestFile& best, const Problem& problem, const std::string& bestPath,
+                        const ReplayOptions& options);
 
 // The summary keys that depend on the wall clock (never compared).
 bool isTimingKey(const std::string& key);

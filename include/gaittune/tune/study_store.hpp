@@ -79,8 +79,8 @@ class StudyStore {
  public:
   // Opens (creating if needed) the database. meta: key/values written on creation; an existing store whose
   // problem_hash or code_hash differs from meta's is refused (InputError): its points belong to another problem
-  // or were computed by other code. A store written before code_hash existed is accepted. A damaged store is refused
-  // as check() refuses it.
+  // or were computed by other code (a store without a code_hash, from a gaittune before 1.0, too). A damaged store is
+  // refused as check() refuses it.
   StudyStore(const std::string& path, const std::map<std::string, std::string>& meta);
   ~StudyStore();
   StudyStore(const StudyStore&) = delete;
@@ -97,6 +97,7 @@ class StudyStore {
   void remove(int stage, const std::vector<double>& unit);
   long long count() const;
   std::string meta(const std::string& key) const;
+  std::map<std::string, std::string> metaTable() const;            // the whole study table
   void setMeta(const std::string& key, const std::string& value);  // committed at once
   // The study table of an existing store, opened read-only (nothing written, no lock taken); {} if unreadable.
   static std::map<std::string, std::string> readMeta(const std::string& path);

@@ -62,7 +62,7 @@ struct TuneOptions {
   int threads = 0;        // 0: all cores
   std::string projectVersion;
   std::string codeHash;  // GAITTUNE_CODE_HASH of the build: --resume refuses a study made by other code
-  CycleHook cycle;       // issue 6: the limit-cycle multiplier (objective.limit_cycle)
+  CycleScorer cycle;     // the cycle score (objective.limit_cycle, constraints.max_multiplier)
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: stop after saving
   std::function<void(const Progress&)> onProgress;
   RunFarm* farm = nullptr;  // where the runs of each evaluation go (null: this process's threads); not owned

@@ -1,4 +1,4 @@
-#include "gaittune/sim/robot_config.hpp"
+#include "gaittune/io/robot_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,7 +11,7 @@
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
 
-namespace gaittune::sim {
+namespace gaittune::io {
 
 namespace {
 
@@ -30,14 +30,6 @@ double number(const YAML::Node& node, const std::string& file, const std::string
 
 std::string robotConfigPathFor(const std::string& urdfPath) {
   return std::filesystem::path(urdfPath).replace_extension(".yaml").string();
-}
-
-RobotConfig defaultRobotConfig(const Model& model) {
-  RobotConfig c;
-  c.sourceFile = "";
-  c.feet = findFootFrames(model);
-  c.standPose = Eigen::VectorXd::Zero(model.numJoints());
-  return c;
 }
 
 namespace {
@@ -224,8 +216,8 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
   return c;
 }
 
-LoadedRobot loadRobot(const std::string& urdfPath, const std::string& yamlPath) {
-  LoadedRobot r;
+Robot loadRobot(const std::string& urdfPath, const std::string& yamlPath) {
+  Robot r;
   r.model = loadUrdf(urdfPath);
   attachUrdfCollisions(r.model, urdfPath, &std::cerr);
   r.config = loadRobotConfig(yamlPath.empty() ? robotConfigPathFor(urdfPath) : yamlPath, r.model);
@@ -259,20 +251,6 @@ std::string urdfOfRobotYaml(const std::string& yamlPath) {
   return urdf;
 }
 
-LoadedRobot loadRobotYaml(const std::string& yamlPath) { return loadRobot(urdfOfRobotYaml(yamlPath), yamlPath); }
+Robot loadRobotYaml(const std::string& yamlPath) { return loadRobot(urdfOfRobotYaml(yamlPath), yamlPath); }
 
-RobotScale robotScale(const LoadedRobot& r) {
-  const RobotConfig& c = r.config;
-  if (c.legs.size() != 4) throw InputError(c.sourceFile, "feet", "a quadruped to scale to (" + c.legsError + ")");
-  RobotScale s;
-  s.reach = 1e300;
-  for (const auto& L : c.legs) s.reach = std::min(s.reach, L.reach);
-  const double h =
-      c.standHeight > 0 ? c.standHeight : -c.legs[0].root.z() + kReferenceStandReach * s.reach + c.footRadius;
-  s.mass = r.model.totalMass() / kReferenceMass;
-  s.length = s.reach / kReferenceReach;
-  s.height = h / kReferenceStandHeight;
-  return s;
-}
-
-}  // namespace gaittune::sim
+}  // namespace gaittune::io
