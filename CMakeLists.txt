@@ -18,6 +18,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 # assimp reads collision meshes for their bounding boxes (model/mesh_bounds.cpp); private to the model layer.
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+# TinyXML (urdfdom's own XML parser, Debian's libtinyxml-dev) reads SRDF poses for robot init (sim/srdf.cpp).
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -98,7 +100,8 @@ set(GAITTUNE_LIBS gaittune_dynamics gaittune_io)
 file(GLOB_RECURSE _sim_srcs CONFIGURE_DEPENDS src/sim/*.cpp)
 if(_sim_srcs)
   gaittune_layer(gaittune_sim sim)
-  target_link_libraries(gaittune_sim PUBLIC gaittune_dynamics gaittune_io gaittune::bullet_float64 yaml-cpp)
+  target_link_libraries(gaittune_sim PUBLIC gaittune_dynamics gaittune_io gaittune::bullet_float64 yaml-cpp
+                                     PRIVATE PkgConfig::TINYXML)
   list(APPEND GAITTUNE_LIBS gaittune_sim)
 endif()
 file(GLOB_RECURSE _control_srcs CONFIGURE_DEPENDS src/control/*.cpp)

@@ -15,7 +15,7 @@ packages=(
   libbullet-dev libbullet-extras-dev
   libnlopt-cxx-dev
   libceres-dev
-  liburdfdom-dev
+  liburdfdom-dev libtinyxml-dev
   libassimp-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libsqlitecpp-dev libsqlite3-dev

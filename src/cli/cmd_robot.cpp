@@ -8,6 +8,7 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/io/number_format.hpp"
 #include "gaittune/sim/robot_config.hpp"
 #include "gaittune/sim/robot_init.hpp"
 #include "model_args.hpp"
@@ -19,8 +20,8 @@ namespace {
 struct InitOptions {
   std::string urdf, out;
   double height = 0, footRadius = 0;
-  std::string knee = "direct", feet;
-  bool force = false, kneesForward = false;
+  std::string knee = "direct", feet, knees, srdf, pose;
+  bool force = false;
 };
 
 int runInit(const InitOptions& o) {
@@ -31,6 +32,8 @@ int runInit(const InitOptions& o) {
   if (o.knee != "direct" && o.knee != "spring")
     throw InputError("", "--knee", "direct or spring (got '" + o.knee + "')");
   requireInputFile(o.urdf, "urdf", "an existing URDF file");
+  if (!o.srdf.empty()) requireInputFile(o.srdf, "--srdf", "an existing SRDF file");
+  if (!o.pose.empty() && o.srdf.empty()) throw InputError("", "--pose", "an SRDF to take the pose from (--srdf)");
   const std::string out = o.out.empty() ? std::filesystem::path(o.urdf).replace_extension(".yaml").string() : o.out;
   if (out != "-") requireOutputFile(out, "-o");
   if (out != "-" && io::pathExists(out) && !o.force)
@@ -40,9 +43,12 @@ int runInit(const InitOptions& o) {
   io.footRadius = o.footRadius;
   io.knee = o.knee;
   io.feet = splitList(o.feet);
-  io.kneeBackward = o.kneesForward ? -1 : 1;
+  io.knees = sim::parseKneeSides(o.knees);
+  io.srdf = o.srdf;
+  io.pose = o.pose;
   const sim::RobotInitSummary s = sim::robotInit(o.urdf, out == "-" ? "robot.yaml" : out, io);
   for (const auto& n : s.notes) std::cerr << "robot init: " << n << "\n";
+  for (const auto& w : s.warnings) std::cerr << "robot init: warning: " << w << "\n";
   if (out == "-") {
     std::cout << s.yaml;
   } else {
@@ -58,6 +64,24 @@ struct CheckOptions {
   bool json = false;
 };
 
+std::string limitText(double v) { return std::abs(v) < 1e299 ? io::significant(v) : "none"; }
+
+void printCheck(const sim::RobotCheckSummary& s, const sim::LoadedRobot& robot) {
+  std::cout << s.verdict << "\n";
+  std::printf("  drift %.4g m, height change %.4g m, GRF/mg %.4g, max tilt %.4g deg, %ld steps at a velocity limit\n",
+              s.drift, s.heightChange, s.grfRatio, s.maxTiltDeg, s.velocityLimitSteps);
+  std::printf("  %-22s %25s %28s\n", "joint", "margin to limits (rad)", "torque standing (N*m)");
+  for (const auto& j : s.joints) {
+    const std::string margins = limitText(j.marginLower) + " below, " + limitText(j.marginUpper) + " above";
+    const std::string torque =
+        io::significant(j.torque) + " of " + limitText(j.effort) +
+        (std::abs(j.effort) < 1e299 ? " (" + io::significant(std::abs(j.torque) / j.effort) + ")" : "");
+    std::printf("  %-22s %25s %28s\n", j.name.c_str(), margins.c_str(), torque.c_str());
+  }
+  for (const auto& w : s.warnings) std::cout << "  warning: " << w << "\n";
+  if (robot.config.legs.size() != 4) std::cout << "  no trot: " << robot.config.legsError << "\n";
+}
+
 int runCheck(const CheckOptions& o) {
   if (!(o.duration > 0 && o.duration <= 600)) throw InputError("", "--duration", "a duration in (0, 600] s");
   requireYamlFile(o.yaml, "robot", "a robot YAML (gaittune robot init writes one)");
@@ -68,6 +92,17 @@ int runCheck(const CheckOptions& o) {
   co.duration = o.duration;
   const sim::RobotCheckSummary s = sim::robotCheck(robot.model, robot.config, *stand, co);
   if (o.json) {
+    nlohmann::json joints = nlohmann::json::array();
+    auto limit = [](double v) { return std::abs(v) < 1e299 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    for (const auto& j : s.joints) {
+      const double frac = std::abs(j.effort) < 1e299 ? std::abs(j.torque) / j.effort : 0;
+      joints.push_back({{"joint", j.name},
+                        {"margin_lower_rad", limit(j.marginLower)},
+                        {"margin_upper_rad", limit(j.marginUpper)},
+                        {"torque_nm", j.torque},
+                        {"effort_limit_nm", limit(j.effort)},
+                        {"torque_over_limit", frac}});
+    }
     nlohmann::json j{{"stands", s.stands},
                      {"verdict", s.verdict},
                      {"drift_m", s.drift},
@@ -79,18 +114,14 @@ int runCheck(const CheckOptions& o) {
                      {"max_torque_joint", s.maxTorqueJoint},
                      {"max_tilt_deg", s.maxTiltDeg},
                      {"velocity_limit_steps", s.velocityLimitSteps},
+                     {"touched_body", s.touchedBody.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.touchedBody)},
+                     {"joints", joints},
+                     {"warnings", s.warnings},
                      {"mass_kg", robot.model.totalMass()},
                      {"legs_found", robot.config.legs.size() == 4}};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << s.verdict << "\n";
-    std::printf("  drift %.4g m, height change %.4g m, GRF/mg %.4g, max tilt %.4g deg\n", s.drift, s.heightChange,
-                s.grfRatio, s.maxTiltDeg);
-    std::printf(
-        "  closest to a joint limit: %s, %.4g rad; largest torque: %s, %.4g of its limit; %ld steps at a "
-        "velocity limit\n",
-        s.minMarginJoint.c_str(), s.minLimitMargin, s.maxTorqueJoint.c_str(), s.maxTorqueRatio, s.velocityLimitSteps);
-    if (robot.config.legs.size() != 4) std::cout << "  no trot: " << robot.config.legsError << "\n";
+    printCheck(s, robot);
   }
   return s.stands ? 0 : 3;
 }
@@ -107,8 +138,10 @@ const Registrar reg(
                        "foot sphere radius (m; default from the feet's collision spheres)");
       init->add_option("--knee", io->knee, "knee actuation: direct or spring")->capture_default_str();
       init->add_option("--feet", io->feet, "foot links lf,rf,lh,rh in any order (default: names ending in 'foot')");
-      init->add_flag("--knees-forward", io->kneesForward,
-                     "knees whose limits do not tell bend forward (default backward)");
+      init->add_option("--knees", io->knees,
+                       "knee sides where the limits do not tell, per leg: lf:back,rf:back,lh:forward,rh:forward");
+      init->add_option("--srdf", io->srdf, "an SRDF whose named pose (group_state) is the stand pose");
+      init->add_option("--pose", io->pose, "the SRDF pose to stand in (default: its only one, or the one named stand)");
       init->add_flag("--force", io->force, "replace an existing output file");
       auto co = std::make_shared<CheckOptions>();
       CLI::App* check = app.add_subcommand("check", "Stand the robot 5 s in simulation (exit 3: it cannot)");

@@ -108,6 +108,8 @@ LegInverseResult legInverse(const LegChain& L, const Vec3& d, const Vec3& guess,
     const double zp = -std::hypot(d.y(), d.z());
     const double c = (r * r - L1 * L1 - L2 * L2) / (2 * L1 * L2);
     double qk = std::acos(std::clamp(c, -1.0, 1.0));
+    // The knee's branch is the guess's: knee pointing backward (canonical flexion >= 0) or forward.
+    if (L.inLineSign[2] * guess[2] < 0) qk = -qk;
     if (clampKnee) {
       const double s = L.inLineSign[2];
       const double lo = std::min(s * L.lower[2], s * L.upper[2]), hi = std::max(s * L.lower[2], s * L.upper[2]);

@@ -33,6 +33,13 @@ std::string vecText(const Vec3& v) {
 
 }  // namespace
 
+int kneeSideFromLimits(double lo, double hi, double straight) {
+  if (!(lo > -1e299 && hi < 1e299 && lo < hi)) return 0;
+  const double below = straight - lo, above = hi - straight;
+  if (std::min(below, above) >= 0.5 * std::max(below, above)) return 0;
+  return above > below ? 1 : -1;
+}
+
 std::vector<int> findFootFrames(const Model& model) {
   std::vector<int> out;
   for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
@@ -113,16 +120,30 @@ std::array<LegDescription, 4> describeLegs(const Model& model, const std::vector
       throw InputError(file, model.bodies[C.body[2]].jointName,
                        "a knee between a thigh and a shank of some length (thigh " + std::to_string(L.thighLength) +
                            " m, shank " + std::to_string(L.shankLength) + " m in the hip plane)");
-    // Which way the knee bends: the stand pose, else the joint limits, else the default (knee points backward:
-    // flexion turns the shank forward, a rotation about -y).
+    // Which way the knee bends: the stand pose, else the user, else the joint limits, else the default (knee
+    // points backward: flexion turns the shank forward, a rotation about -y).
+    const double towardBackward = axK.y() > 0 ? -1 : 1;  // the coordinate's sign of a backward-pointing flexion
+    const int fromLimits = kneeSideFromLimits(C.lower[2], C.upper[2], L.kneeStraight);
+    const int given = o.kneeBackward[corner];
     double s = 0;
-    const double lo = C.lower[2], hi = C.upper[2];
-    if (o.standPose && o.standPose->size() == model.numJoints() && std::abs(q0[2] - L.kneeStraight) > 1e-3)
+    if (o.standPose && o.standPose->size() == model.numJoints() && std::abs(q0[2] - L.kneeStraight) > 1e-3) {
       s = q0[2] > L.kneeStraight ? 1 : -1;
-    else if (lo > -1e299 && hi < 1e299 && std::abs(0.5 * (lo + hi) - L.kneeStraight) > 0.05)
-      s = 0.5 * (lo + hi) > L.kneeStraight ? 1 : -1;
-    else
-      s = (axK.y() > 0 ? -1 : 1) * (o.defaultKneeBackward >= 0 ? 1 : -1);
+      L.kneeSideFrom = KneeSideFrom::Pose;
+    } else if (given != 0) {
+      s = towardBackward * given;
+      if (fromLimits != 0 && fromLimits != s)
+        throw InputError(file, model.bodies[C.body[2]].jointName,
+                         std::string("a knee side its limits allow: leg ") + L.corner + " was given " +
+                             (given > 0 ? "back" : "forward") + ", but the limits [" + std::to_string(C.lower[2]) +
+                             ", " + std::to_string(C.upper[2]) + "] leave room on the other side only");
+      L.kneeSideFrom = KneeSideFrom::Given;
+    } else if (fromLimits != 0) {
+      s = fromLimits;
+      L.kneeSideFrom = KneeSideFrom::Limits;
+    } else {
+      s = towardBackward * (o.defaultKneeBackward >= 0 ? 1 : -1);
+      L.kneeSideFrom = KneeSideFrom::Guess;
+    }
     L.sign[2] = s;
 
     // Root: the foot's offset along the hip axis is constant while hip and knee move.
@@ -134,7 +155,8 @@ std::array<LegDescription, 4> describeLegs(const Model& model, const std::vector
   return legs;
 }
 
-LegInverseResult legInverseFromRoot(const LegDescription& L, const Vec3& footFromRoot, const Vec3* guess) {
+LegInverseResult legInverseFromRoot(const LegDescription& L, const Vec3& footFromRoot, const Vec3* guess,
+                                    bool clampKnee) {
   const LegChain& C = L.chain;
   Vec3 g;
   if (guess) {
@@ -151,7 +173,7 @@ LegInverseResult legInverseFromRoot(const LegDescription& L, const Vec3& footFro
     const double hipCanon = flexAboutY < 0 ? f / 2 : -f / 2;
     g = Vec3(0, hipDown + L.sign[1] * hipCanon, L.kneeFromFlexion(f));
   }
-  return legInverse(C, (L.root - C.abadOrigin) + footFromRoot, g);
+  return legInverse(C, (L.root - C.abadOrigin) + footFromRoot, g, clampKnee);
 }
 
 }  // namespace gaittune

@@ -19,6 +19,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/common/utf8.hpp"
+#include "gaittune/common/warn_once.hpp"
 
 namespace gaittune {
 namespace {
@@ -280,9 +281,12 @@ class Builder {
       // Published URDFs give sensor frames placeholder tensors (mass 1e-6, every entry 1e-6, some signs
       // flipped), which need not be positive semi-definite. Such a part only adds to its body, whose own
       // tensor is checked below: keep its mass and COM, drop the negative principal moments, and say so.
-      std::cerr << "warning: " << source_ << ": " << where << ": inertia tensor not positive semi-definite "
-                << "(smallest principal moment " << num(es.eigenvalues().minCoeff())
-                << " kg m^2); merged with its negative principal moments set to 0\n";
+      const std::string warning = "warning: " + source_ + ": " + where +
+                                  ": inertia tensor not positive semi-definite (smallest principal moment " +
+                                  num(es.eigenvalues().minCoeff()) +
+                                  " kg m^2); merged with its negative principal "
+                                  "moments set to 0";
+      if (firstTimeInProcess(warning)) std::cerr << warning << "\n";
       I = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
     }
     const Mat3 R = rotationOf(in.origin.rotation);

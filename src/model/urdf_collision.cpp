@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/common/warn_once.hpp"
 #include "gaittune/model/mesh_bounds.hpp"
 
 namespace gaittune {
@@ -56,7 +57,8 @@ std::vector<std::string> attachUrdfCollisions(Model& model, const std::string& p
   std::vector<std::string> messages;
   auto warn = [&](const std::string& s) {
     messages.push_back("warning: " + path + ": " + s);
-    if (warnings) *warnings << messages.back() << '\n';
+    if (warnings && (warnings != &std::cerr || firstTimeInProcess(messages.back())))
+      *warnings << messages.back() << '\n';
   };
   for (auto& b : model.bodies) b.collisions.clear();
   for (const Frame& fr : model.frames) {
@@ -133,6 +135,7 @@ std::vector<std::string> attachUrdfCollisions(Model& model, const std::string& p
           }
           c.size = edges;
           c.X_body = place(X_box_link.E.transpose(), X_box_link.r);
+          c.guessed = true;
           warn(where + " (" + reason + "): replaced by the box of the link's mass and inertia " + boxText(edges) +
                " at its centre of mass");
           break;

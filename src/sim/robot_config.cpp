@@ -8,6 +8,7 @@
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/io/files.hpp"
+#include "gaittune/model/foot_contact.hpp"
 #include "gaittune/model/urdf.hpp"
 #include "gaittune/model/urdf_collision.hpp"
 
@@ -61,9 +62,32 @@ void describe(RobotConfig& c, const Model& model, const std::string& path) {
   }
 }
 
+// foot_centres_m: foot frame -> the contact sphere's centre in it (m). Each such foot becomes the contact frame at
+// that centre (model/foot_contact.hpp), which every user of config.feet then sees.
+void readFootCentres(const YAML::Node& node, const std::string& path, Model& model, RobotConfig& c) {
+  if (!node) return;
+  if (!node.IsMap()) throw InputError(path, "foot_centres_m", "a mapping foot frame -> [x, y, z] (m)");
+  for (const auto& kv : node) {
+    std::string name;
+    try {
+      name = kv.first.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path, "foot_centres_m", "foot frame names as keys");
+    }
+    const std::string field = "foot_centres_m." + name;
+    auto foot = std::find_if(c.feet.begin(), c.feet.end(), [&](int f) { return model.frames[f].name == name; });
+    if (foot == c.feet.end()) throw InputError(path, field, "one of the feet (" + name + " is not a foot)");
+    if (!kv.second.IsSequence() || kv.second.size() != 3) throw InputError(path, field, "[x, y, z] in metres");
+    Vec3 centre;
+    for (int i = 0; i < 3; ++i) centre[i] = number(kv.second[i], path, field, "m");
+    if (!(centre.norm() < 1)) throw InputError(path, field, "a centre within 1 m of the foot frame");
+    *foot = addContactFrame(model, *foot, centre);
+  }
+}
+
 }  // namespace
 
-RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
+RobotConfig loadRobotConfig(const std::string& path, Model& model) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -74,9 +98,9 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
     throw InputError(path, "", std::string("not valid YAML: ") + e.what());
   }
   if (!root.IsMap()) throw InputError(path, "", "a mapping of robot fields (see models/README.md)");
-  static const char* kKeys[] = {"urdf",          "mass_kg",        "leg_length_m", "feet",
-                                "foot_radius_m", "stand_height",   "stand_pose",   "stand_gains",
-                                "trot_ranges",   "knee_actuation", "knee_spring"};
+  static const char* kKeys[] = {"urdf",           "mass_kg",       "leg_length_m",   "feet",
+                                "foot_centres_m", "foot_radius_m", "stand_height",   "stand_pose",
+                                "stand_gains",    "trot_ranges",   "knee_actuation", "knee_spring"};
   for (const auto& kv : root) {
     std::string key;
     try {
@@ -113,6 +137,7 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
   }
   if (c.feet.empty())
     throw InputError(path, "feet", "at least one foot frame (none in the YAML, and no frame name ends in 'foot')");
+  readFootCentres(root["foot_centres_m"], path, model, c);
   if (root["foot_radius_m"]) {
     c.footRadius = number(root["foot_radius_m"], path, "foot_radius_m", "m");
     if (!(c.footRadius > 0 && c.footRadius < 0.5)) throw InputError(path, "foot_radius_m", "a radius in (0, 0.5) m");
@@ -142,6 +167,7 @@ RobotConfig loadRobotConfig(const std::string& path, const Model& model) {
     if (!(c.standKd >= 0)) throw InputError(path, "stand_gains.kd_nms_per_rad", "a non-negative gain");
   }
   describe(c, model, path);
+  trimCollidersAtFeet(model, c.feet);
 
   if (const YAML::Node act = root["knee_actuation"]) {
     const std::string a = text(act, "knee_actuation");

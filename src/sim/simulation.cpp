@@ -642,6 +642,7 @@ void Simulation::readContacts() {
     c.force_W.setZero();
   }
   contacts_.bodyContact = false;
+  contacts_.touchBody = -1;
   std::array<double, 16> weight{};
   std::array<Vec3, 16> pointSum;
   std::array<Vec3, 16> normal;
@@ -681,6 +682,7 @@ void Simulation::readContacts() {
           foot = static_cast<int>(k);
       if (foot < 0) {
         contacts_.bodyContact = true;
+        if (contacts_.touchBody < 0) contacts_.touchBody = body;
         continue;
       }
       ContactReading& c = contacts_.feet[foot];

@@ -49,7 +49,7 @@ TEST(ControllerParams, WrongFileFailsThroughTheFactory) {
   const std::string path = gaittune::testing::uniqueTempDir("params") + "/wrong_key.yaml";
   std::ofstream(path) << "swing:\n  kp_hipp: 100\n";
   const std::string urdf = kSrc + "/models/quadruped.urdf";
-  const Model model = loadUrdf(urdf);
+  Model model = loadUrdf(urdf);
   const RobotConfig cfg = sim::loadRobotConfig(sim::robotConfigPathFor(urdf), model);
   ControllerContext ctx{model, cfg, 1000, path, 1.0};
   try {

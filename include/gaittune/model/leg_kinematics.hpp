@@ -48,7 +48,8 @@ struct LegInverseResult {
   bool converged = false;  // error <= tolerance
 };
 
-// q with p(q) = target, closed form for an in-line leg, else Newton from guess (which picks the knee branch), up to
+// q with p(q) = target, closed form for an in-line leg (on the guess's knee branch), else Newton from guess (which
+// picks the knee branch), up to
 // maxIterations steps; a target out of reach ends at the nearest point Newton finds. The knee (and on the in-line
 // form all three) is clamped to its limits when clampKnee is set (the controller's servos never ask for more).
 // knownLength > 0: |target| as the caller holds it (the in-line form then uses that number, so a caller that

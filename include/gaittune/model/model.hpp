@@ -44,6 +44,9 @@ struct Collision {
   Vec3 size = Vec3::Zero();  // box: full edge lengths x, y, z
   double radius = 0;         // sphere, cylinder, capsule
   double length = 0;         // cylinder, capsule: along the shape frame's z axis (capsule: between the caps' centres)
+  // A box standing in for a mesh that is not on disk (its link's inertia box, urdf_collision.hpp): a guess at the
+  // shape, never a foot's contact geometry.
+  bool guessed = false;
 };
 
 struct Body {

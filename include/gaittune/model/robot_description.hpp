@@ -27,12 +27,17 @@ namespace gaittune {
 
 enum class LegRole { Abad = 0, Hip = 1, Knee = 2 };
 
+// What decided which way a knee bends: the stand pose, the user (robot init --knees), the joint limits (one side
+// of straight has the room), or nothing (a symmetric range: the default side, a guess).
+enum class KneeSideFrom { Pose, Given, Limits, Guess };
+
 struct LegDescription {
   std::string corner;        // "lf", "rf", "lh", "rh"
   LegChain chain;            // bodies, foot frame, kinematics
   int joint[3] = {0, 0, 0};  // joint indices (0 .. nv - 7) of ab/ad, hip, knee
   double sign[3] = {1, 1, 1};
   double kneeStraight = 0;  // straight_k
+  KneeSideFrom kneeSideFrom = KneeSideFrom::Guess;
   bool front = true, left = true;
   int pair = 0;
   Vec3 root = Vec3::Zero();
@@ -49,9 +54,12 @@ struct LegDescription {
 std::vector<int> findFootFrames(const Model& model);
 
 struct LegDetectOptions {
-  // Knee bending direction per leg when the joint limits do not tell (symmetric range): +1 "knee points backward"
+  // Knee bending direction when the joint limits do not tell (symmetric range): +1 "knee points backward"
   // (flexion turns the shank forward), -1 forward; the stand pose, when given, decides first.
   double defaultKneeBackward = 1;
+  // Per corner (lf, rf, lh, rh): +1 backward, -1 forward, 0 not given. Decides after the stand pose and before the
+  // limits; InputError when the limits leave room on the other side only.
+  std::array<int, 4> kneeBackward{};
   const Eigen::VectorXd* standPose = nullptr;  // joint positions (nv - 6), optional
   std::string sourceFile;                      // named in errors (the robot YAML or the URDF)
 };
@@ -65,6 +73,10 @@ constexpr double kReferenceStandHeight = 0.60;  // m, torso frame above ground s
 constexpr double kReferenceStandReach = 0.9;    // stand leg length / reach (0.575 m of 0.64 m)
 inline double torqueScale(double mass, double reach) { return (mass * reach) / (kReferenceMass * kReferenceReach); }
 
+// Whether the knee's limits tell the way it bends: +1 flexion is toward larger coordinates, -1 smaller, 0 they do
+// not (no limits, or room on both sides of straight: the smaller side has at least half the larger's).
+int kneeSideFromLimits(double lower, double upper, double straight);
+
 // The four legs in corner order lf, rf, lh, rh. InputError (naming the file, the foot or joint, and what was
 // expected) when the tree is not a quadruped of three revolute joints per leg, corners repeat, or an axis fits no
 // role.
@@ -73,6 +85,8 @@ std::array<LegDescription, 4> describeLegs(const Model& model, const std::vector
 
 // The leg's joint angles for a foot position relative to its root (torso coordinates), on the knee branch of
 // `guess` (raw joint coordinates; a guess of nullptr uses the middle of the hip limits and a knee flexed 0.8 rad).
-LegInverseResult legInverseFromRoot(const LegDescription& leg, const Vec3& footFromRoot, const Vec3* guess = nullptr);
+// clampKnee: as legInverse's (a stand-pose search leaves it off to see a knee past its limits).
+LegInverseResult legInverseFromRoot(const LegDescription& leg, const Vec3& footFromRoot, const Vec3* guess = nullptr,
+                                    bool clampKnee = true);
 
 }  // namespace gaittune

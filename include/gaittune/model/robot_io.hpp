@@ -38,6 +38,7 @@ struct ContactReading {
 struct ContactReadings {
   std::vector<ContactReading> feet;  // one per RobotConfig::feet, same order
   bool bodyContact = false;          // any non-foot collider touches the ground (a fall)
+  int touchBody = -1;                // then the first such body this step (body index), else -1
   Vec3 totalForce_W() const {
     Vec3 f = Vec3::Zero();
     for (const auto& c : feet) f += c.force_W;

@@ -23,7 +23,9 @@ namespace gaittune {
 
 // Replaces every body's collisions with those of the URDF at path (the file the model was loaded from). Links
 // the model has no frame for are skipped. Returns the warning lines (one per mesh) and writes each, newline
-// terminated, to *warnings (standard error unless told otherwise; null: nowhere). Throws InputError when the URDF
+// terminated, to *warnings (standard error unless told otherwise; null: nowhere); to standard error only the
+// first time this process meets the line (common/warn_once.hpp), so a run that loads its robot many times says it
+// once. Throws InputError when the URDF
 // cannot be read or parsed.
 std::vector<std::string> attachUrdfCollisions(Model& model, const std::string& path,
                                               std::ostream* warnings = &std::cerr);

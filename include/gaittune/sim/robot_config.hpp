@@ -16,8 +16,10 @@ std::string robotConfigPathFor(const std::string& urdfPath);
 // stand_pose (joint -> rad; joints left out stay 0), knee_actuation (spring | direct) and knee_spring (optional as
 // a whole; when present every field but joints is required; rest_angle_rad is knee flexion, one number or a map per
 // knee). On a quadruped the legs are described from the geometry (model/robot_description.hpp), the feet reordered
-// lf, rf, lh, rh and the knees found by role. Throws InputError(file, field, expected) on a missing or bad field.
-RobotConfig loadRobotConfig(const std::string& yamlPath, const Model& model);
+// lf, rf, lh, rh and the knees found by role. A foot with a centre in foot_centres_m becomes a contact frame added
+// to the model at that centre, and the colliders of the feet's bodies are cut back to the foot spheres
+// (model/foot_contact.hpp). Throws InputError(file, field, expected) on a missing or bad field.
+RobotConfig loadRobotConfig(const std::string& yamlPath, Model& model);
 
 // A simulated robot as the verbs, the tuner, the tests and the benchmarks load it: the URDF with its collision
 // shapes and the YAML beside it (or yamlPath). The config's indices refer to this model.
