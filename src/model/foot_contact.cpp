@@ -18,6 +18,9 @@ struct Candidate {
 
 const char* kKinds[] = {"sphere", "capsule end", "cylinder end", "mesh box end"};
 
+// The shank tilt from the vertical up to which a trimmed collider stays above its foot's sole.
+constexpr double kMaxTilt = M_PI / 3;
+
 // The collider's contact sphere of kind k (0 sphere, 1 capsule, 2 cylinder, 3 box read from a mesh), if it is one.
 bool candidateOf(const Collision& c, int kind, Candidate& out) {
   const Vec3 p = c.X_body.translation();
@@ -72,12 +75,6 @@ std::string shapeName(const Collision& c) {
       return "capsule";
   }
   return "shape";
-}
-
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v * 1000);
-  return buf;
 }
 
 }  // namespace
@@ -148,53 +145,79 @@ int addContactFrame(Model& model, int frame, const Vec3& centre) {
   return static_cast<int>(model.frames.size()) - 1;
 }
 
-std::vector<std::string> trimCollidersAtFeet(Model& model, const std::vector<int>& contactFrames) {
+namespace {
+
+// How far a collider reaches along d (its support) and how far its points lie from the shank's axis (the line
+// through the knee along d), in body coordinates.
+void extent(const Collision& col, const Vec3& d, double& reach, double& lateral) {
+  const Vec3 p = col.X_body.translation();
+  const Mat3 R = col.X_body.rotation();
+  auto off = [&](const Vec3& x) { return (x - d * d.dot(x)).norm(); };
+  if (col.shape == Collision::Shape::Box) {
+    reach = -1e300, lateral = 0;
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 s((i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5);
+      const Vec3 x = p + R * col.size.cwiseProduct(s);
+      reach = std::max(reach, x.dot(d));
+      lateral = std::max(lateral, off(x));
+    }
+    return;
+  }
+  const double a = std::abs(R.col(2).dot(d)), across = std::sqrt(std::max(0.0, 1 - a * a));
+  const double half = col.shape == Collision::Shape::Sphere ? 0.0 : 0.5 * col.length;
+  const double rimAlong = col.shape == Collision::Shape::Cylinder ? col.radius * across : col.radius;
+  reach = p.dot(d) + half * a + rimAlong;
+  lateral = off(p) + half * across + col.radius;
+}
+
+std::string mm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v * 1000);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::string> trimCollidersAtFeet(Model& model, const std::vector<int>& contactFrames, double r) {
   std::vector<std::string> lines;
   for (int cf : contactFrames) {
     Body& body = model.bodies[model.frames[cf].body];
     const Vec3 c = model.frames[cf].position();
     if (c.norm() < 1e-6) continue;
     const Vec3 d = c.normalized();
-    const double limit = c.norm(), eps = 1e-9;
     std::vector<Collision> kept;
     for (Collision col : body.collisions) {
       const Vec3 p = col.X_body.translation();
       const Mat3 R = col.X_body.rotation();
-      const std::string what = "link '" + body.name + "': " + shapeName(col);
-      if (col.shape == Collision::Shape::Sphere) {
-        if ((p - c).norm() < 1e-9 || p.dot(d) + col.radius <= limit + eps) {
-          kept.push_back(col);
-        } else {
-          lines.push_back(what + " past the foot sphere's centre dropped");
-        }
+      if (col.shape == Collision::Shape::Sphere && (p - c).norm() < 1e-9) {
+        kept.push_back(col);
         continue;
       }
-      // The shape's reach along d, and the axis along which to shorten it.
-      int k = 2;
-      if (col.shape == Collision::Shape::Box)
-        for (int i = 0; i < 2; ++i)
-          if (std::abs(R.col(i).dot(d)) > std::abs(R.col(k).dot(d))) k = i;
-      const double a = std::abs(R.col(k).dot(d));
-      double reach = p.dot(d);
-      if (col.shape == Collision::Shape::Box) {
-        for (int i = 0; i < 3; ++i) reach += 0.5 * col.size[i] * std::abs(R.col(i).dot(d));
-      } else {
-        reach += 0.5 * col.length * a +
-                 col.radius * (col.shape == Collision::Shape::Capsule ? 1.0 : std::sqrt(std::max(0.0, 1 - a * a)));
-      }
+      double reach = 0, lateral = 0;
+      extent(col, d, reach, lateral);
+      // A point `lateral` off the axis on a plane `back` behind the centre stays above the sole while the shank
+      // tilts up to kMaxTilt from the vertical: lateral sin(tilt) <= r + back cos(tilt).
+      const double back = std::max(0.0, (lateral * std::sin(kMaxTilt) - r) / std::cos(kMaxTilt));
+      const double limit = c.norm() - back, eps = 1e-9;
+      const std::string what = "link '" + body.name + "' (with its fixed links): " + shapeName(col);
       if (reach <= limit + eps) {
         kept.push_back(col);
         continue;
       }
+      int k = 2;  // the axis to shorten along: the box's axis nearest d, a cylinder's or capsule's own
+      if (col.shape == Collision::Shape::Box)
+        for (int i = 0; i < 2; ++i)
+          if (std::abs(R.col(i).dot(d)) > std::abs(R.col(k).dot(d))) k = i;
+      const double a = std::abs(R.col(k).dot(d));
       const double cut = (reach - limit) / std::max(a, 1e-12);
       double& len = col.shape == Collision::Shape::Box ? col.size[k] : col.length;
-      if (a < 0.5 || cut >= len - 1e-6) {
-        lines.push_back(what + " reaching " + mm(reach - limit) + " mm past the foot sphere's centre dropped");
+      if (col.shape == Collision::Shape::Sphere || a < 0.5 || cut >= len - 1e-6) {
+        lines.push_back(what + " reaching " + mm(reach - limit) + " mm past the foot sphere dropped");
         continue;
       }
       len -= cut;
       col.X_body.r = p - 0.5 * cut * R.col(k) * (R.col(k).dot(d) > 0 ? 1.0 : -1.0);
-      lines.push_back(what + " shortened by " + mm(cut) + " mm to end at the foot sphere's centre");
+      lines.push_back(what + " shortened by " + mm(cut) + " mm so that only the foot sphere reaches the ground");
       kept.push_back(col);
     }
     body.collisions = kept;

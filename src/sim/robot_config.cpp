@@ -167,7 +167,7 @@ RobotConfig loadRobotConfig(const std::string& path, Model& model) {
     if (!(c.standKd >= 0)) throw InputError(path, "stand_gains.kd_nms_per_rad", "a non-negative gain");
   }
   describe(c, model, path);
-  trimCollidersAtFeet(model, c.feet);
+  trimCollidersAtFeet(model, c.feet, c.footRadius);
 
   if (const YAML::Node act = root["knee_actuation"]) {
     const std::string a = text(act, "knee_actuation");

@@ -375,7 +375,7 @@ RobotInitSummary robotInit(const std::string& urdfPath, const std::string& yamlP
     if (o.knees[k] != 0 && o.knees[k] != (legs[k].kneeBackward() ? 1 : -1))
       throw InputError(o.srdf, "--knees " + legs[k].corner,
                        "a knee side the SRDF pose agrees with (the pose bends it the other way)");
-  for (const auto& line : trimCollidersAtFeet(model, contacts)) s.notes.push_back(line);
+  for (const auto& line : trimCollidersAtFeet(model, contacts, s.footRadius)) s.notes.push_back(line);
   for (const auto& L : legs)
     if (L.kneeSideFrom == KneeSideFrom::Guess)
       s.warnings.push_back("knee " + model.bodies[L.chain.body[2]].jointName + " (" + L.corner +

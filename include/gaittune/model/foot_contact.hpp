@@ -9,7 +9,6 @@
 // Legend (coordinates of the foot's body: the knee body, whose origin is on the knee axis):
 //   c        the sphere's centre
 //   d        c / |c|, the shank's direction from the knee joint to the centre
-//   plane    the plane through c normal to d: nothing of the foot's body reaches past it but the sphere
 #pragma once
 
 #include <string>
@@ -42,11 +41,13 @@ FootSphere footSphere(const Model& model, int frame);
 // twice into one model adds nothing.
 int addContactFrame(Model& model, int frame, const Vec3& centre);
 
-// Cuts back every collider of each foot's body that reaches past the plane through the contact centre normal to
-// the shank (boxes, cylinders and capsules shortened along their axis nearest the shank's, spheres and shapes
-// across the shank dropped), so that only the foot sphere touches the ground in front of it: an inertia box for a
-// missing shank mesh, a cylinder whose rim would reach below the sphere on a tilted shank. The sphere centred on
-// the contact frame is kept. Returns one line per shape changed (link, what was done).
-std::vector<std::string> trimCollidersAtFeet(Model& model, const std::vector<int>& contactFrames);
+// Cuts back every collider of each foot's body that could reach below the foot's sole (the sphere of `radius` at
+// the contact frame) while the shank tilts up to 60 degrees from the vertical: each ends at a plane normal to the
+// shank behind the sphere's centre, as far behind as its points stand off the shank's axis call for (boxes,
+// cylinders and capsules shortened along their axis nearest the shank's; spheres and shapes across the shank
+// dropped). So an inertia box for a missing shank mesh, or a cylinder whose rim would touch first on a tilted
+// shank, never reaches below the foot. The sphere centred on the contact frame is kept. Returns one line per shape
+// changed (body, what was done).
+std::vector<std::string> trimCollidersAtFeet(Model& model, const std::vector<int>& contactFrames, double radius);
 
 }  // namespace gaittune
