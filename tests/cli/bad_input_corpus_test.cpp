@@ -8,8 +8,8 @@
 // (1e400), NaN/Inf as text, negative durations, unknown enum values, unknown keys, paths that are folders, outputs
 // under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), report (a tuned folder),
 // study (study), params (simulate --params, cycle --params, robustness --params), robot (simulate --robot, robot
-// check, problem init), urdf (simulate --model, robot init, verify, dynamics), state (dynamics), and command-line
-// values.
+// check, problem init), urdf (simulate --model, robot init, verify, dynamics), srdf (robot init --srdf), state
+// (dynamics), and command-line values.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -168,6 +168,9 @@ const Case kCases[] = {
     {"robot unknown foot", "simulate --robot {C}/robot/unknown_foot.yaml --out {O}/sim", "robot/unknown_foot.yaml", "feet", "tail_foot"},
     {"robot names a bad URDF", "robot check {C}/robot/bad_urdf.yaml", "urdf/nan_mass.urdf", "mass", ""},
     {"robot is a folder", "simulate --robot {C}/robot --out {O}/sim", "bad_input/robot", "--robot", "directory"},
+    {"robot foot centre not a foot", "robot check {C}/robot/foot_centre_not_a_foot.yaml", "robot/foot_centre_not_a_foot.yaml", "foot_centres_m.lf_shank_link", "one of the feet"},
+    {"robot foot centre .nan", "simulate --robot {C}/robot/foot_centre_nan.yaml --out {O}/sim", "robot/foot_centre_nan.yaml", "foot_centres_m.rh_foot", "a finite number"},
+    {"robot foot centre two numbers", "problem init --robot {C}/robot/foot_centre_two_numbers.yaml --speed 1 -o {O}/problem.yaml --force", "robot/foot_centre_two_numbers.yaml", "foot_centres_m.lh_foot", "[x, y, z]"},
     {"problem init unknown controller", "problem init --robot {S}/models/quadruped.yaml --speed 1 --controller turbo -o {O}/problem.yaml --force", "input", "--controller", "turbo"},
     {"problem init 1e400 speed", "problem init --robot {S}/models/quadruped.yaml --speed 1e400 -o {O}/problem.yaml --force", "--speed", "--speed", ""},
     {"problem init -o under a file", "problem init --robot {S}/models/quadruped.yaml --speed 1 -o {O}/best.yaml/p.yaml", "best.yaml/p.yaml", "-o", "is a file"},
@@ -185,6 +188,19 @@ const Case kCases[] = {
     {"urdf is a folder", "robot init {C}/urdf -o {O}/robot.yaml --force", "bad_input/urdf", "urdf", "directory"},
     {"robot init -o under a file", "robot init {S}/models/quadruped.urdf -o {O}/best.yaml/robot.yaml", "best.yaml/robot.yaml", "-o", "is a file"},
     {"robot init unknown knee", "robot init {S}/models/quadruped.urdf --knee hydraulic -o {O}/robot.yaml --force", "input", "--knee", "hydraulic"},
+    {"robot init bad knee side", "robot init {S}/models/quadruped.urdf --knees lf:up -o {O}/robot.yaml --force", "input", "--knees", "back or forward"},
+    {"robot init knee side against limits", "robot init {S}/models/quadruped.urdf --knees rh:forward -o {O}/robot.yaml --force", "models/quadruped.urdf", "rh_knee", "other side only"},
+    {"robot init --pose without --srdf", "robot init {S}/models/test/symmetric_knees.urdf --pose stand -o {O}/robot.yaml --force", "input", "--pose", "--srdf"},
+    {"robot init srdf is a folder", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf -o {O}/robot.yaml --force", "bad_input/srdf", "--srdf", "directory"},
+
+    // ---- SRDF: robot init --srdf
+    {"srdf truncated", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/truncated.srdf -o {O}/robot.yaml --force", "srdf/truncated.srdf", "line", "valid XML"},
+    {"srdf no robot", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/no_robot.srdf -o {O}/robot.yaml --force", "srdf/no_robot.srdf", "robot", "<robot>"},
+    {"srdf nan value", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/nan_value.srdf -o {O}/robot.yaml --force", "srdf/nan_value.srdf", "FL_calf_joint", "a finite number"},
+    {"srdf unknown joint", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/unknown_joint.srdf -o {O}/robot.yaml --force", "srdf/unknown_joint.srdf", "RR_knee_joint", "a moving joint"},
+    {"srdf no stand pose", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/no_stand_pose.srdf -o {O}/robot.yaml --force", "srdf/no_stand_pose.srdf", "--pose", "lie, upright"},
+    {"srdf unknown pose", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/no_stand_pose.srdf --pose stand -o {O}/robot.yaml --force", "srdf/no_stand_pose.srdf", "--pose", "'stand'"},
+    {"srdf duplicate joint", "robot init {S}/models/test/symmetric_knees.urdf --srdf {C}/srdf/duplicate_joint.srdf -o {O}/robot.yaml --force", "srdf/duplicate_joint.srdf", "FL_thigh_joint", "each joint once"},
     {"verify --out under a file", "verify --out {O}/best.yaml/verify", "best.yaml/verify", "--out", "is a file"},
     {"verify model is a folder", "verify --model {C}/urdf --out {O}/verify", "bad_input/urdf", "--model", "directory"},
     {"bench --out under a file", "bench --out {O}/best.yaml/bench", "best.yaml/bench", "--out", "is a file"},
