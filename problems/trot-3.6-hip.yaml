@@ -6,9 +6,7 @@
 name: trot-3.6-hip
 model: ../models/quadruped.urdf
 controller: hip-torque
-base_params: params/hand.yaml
-base_values:            # a first guess that falls at 3.6 m/s: half the forward-speed feedback of hand.yaml
-  step.k_vx: 0.02
+base_params: params/hand.yaml  # the hand-set trot, which falls within 4 s at 3.6 m/s
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}

@@ -49,9 +49,9 @@ bool isSlope(const DisturbanceAxis& a) {
 }  // namespace
 
 const std::vector<DisturbanceAxis>& disturbanceAxes() {
-  // Maxima: a 2000 N push for 0.1 s changes a 76 kg robot's velocity by 2.6 m/s (far beyond a trot's recovery);
-  // twice and half the mass (the scenario schema's own range); a tenth of the friction (ice); 0.5 rad (29 deg) of
-  // slope; +-0.1 m of random ground height every 0.3 m (a sixth of the leg length).
+  // Maxima for the reference robot: a 2000 N push for 0.1 s changes a 76 kg robot's velocity by 2.6 m/s (far
+  // beyond a trot's recovery); twice and half the mass (the scenario schema's own range); a tenth of the friction
+  // (ice); 0.5 rad (29 deg) of slope; +-0.2 m of random ground height every 0.3 m (a third of the leg length).
   static const std::vector<DisturbanceAxis> axes{
       {DisturbanceKind::LateralPush,
        "lateral_push",
@@ -92,10 +92,10 @@ const std::vector<DisturbanceAxis>& disturbanceAxes() {
       {DisturbanceKind::Downhill, "downhill", "downhill slope (ground falling along +x)", "rad", 0, 0.5, {1}},
       {DisturbanceKind::Rough,
        "rough",
-       "rough ground (terrain noise:H:0.3:1, heights in [-H, H] every 0.3 m)",
+       "rough ground (terrain noise:H:W:1, heights in [-H, H] every W, 0.3 m on the reference robot)",
        "m",
        0,
-       0.1,
+       0.2,
        {1}},
   };
   return axes;
@@ -164,7 +164,7 @@ Scenario robustnessProbeScenario(const Scenario& nominal, DisturbanceKind kind, 
       s.terrain = value == 0 ? "flat" : "slope:" + exact(-value);
       break;
     case DisturbanceKind::Rough:
-      s.terrain = value == 0 ? "flat" : "noise:" + exact(value) + ":0.3:1";
+      s.terrain = value == 0 ? "flat" : "noise:" + exact(value) + ":" + exact(o.roughWavelength) + ":1";
       break;
   }
   return s;
@@ -244,9 +244,26 @@ void bisectSide(const Problem& base, const ControllerParams& params, const Scena
 
 }  // namespace
 
+namespace {
+// The axis and the options for this robot (RobustnessOptions: the reference robot's figures, scaled).
+DisturbanceAxis scaledAxis(const DisturbanceAxis& a, const RobotScale& sc) {
+  DisturbanceAxis s = a;
+  if (a.kind == DisturbanceKind::LateralPush || a.kind == DisturbanceKind::ForeAftPush) s.maxDistance *= sc.mass;
+  if (a.kind == DisturbanceKind::Rough) s.maxDistance *= sc.length;
+  return s;
+}
+RobustnessOptions scaledOptions(RobustnessOptions o, const RobotScale& sc) {
+  o.pushDuration *= std::sqrt(sc.length);
+  o.roughWavelength *= sc.length;
+  return o;
+}
+}  // namespace
+
 RobustnessSummary analyseRobustness(const Problem& problem, const ControllerParams& params, const Scenario& nominal,
-                                    const RobustnessOptions& o,
+                                    const RobustnessOptions& given,
                                     const std::function<void(const RobustnessKindResult&)>& progress) {
+  const RobotScale scale = thresholdScale(problem.robot->model, problem.robot->config);
+  const RobustnessOptions o = scaledOptions(given, scale);
   if (!(o.duration > 0 && std::isfinite(o.duration)))
     throw InputError("", "--duration", "a duration after the warm-up > 0 s");
   if (!(o.tolerance > 0 && o.tolerance < 1)) throw InputError("", "--tolerance", "a relative tolerance in (0, 1)");
@@ -276,7 +293,7 @@ RobustnessSummary analyseRobustness(const Problem& problem, const ControllerPara
   if (kinds.empty())
     for (const auto& a : disturbanceAxes()) kinds.push_back(a.kind);
   for (DisturbanceKind k : kinds) {
-    RobustnessKindResult r{disturbanceAxis(k), {}, 0, 0};
+    RobustnessKindResult r{scaledAxis(disturbanceAxis(k), scale), {}, 0, 0};
     for (int sign : r.axis.sides) {
       RobustnessSide side;
       side.sign = sign;

@@ -224,7 +224,9 @@ StudyStore::StudyStore(const std::string& path, const std::map<std::string, std:
                          ? "a study of the same problem (the store has " + was +
                                ", the problem file with its robot and base_params files now hashes to " + it->second +
                                "; --fresh moves it aside and starts a new study)"
-                         : "a study made by this build's code (the store has " + was + ", this build is " + it->second +
+                         : "a study made by this build's code (the store has " +
+                               (was.empty() ? std::string("none: a gaittune before 1.0 made it") : was) +
+                               ", this build is " + it->second +
                                ": its evaluations may differ now; --fresh moves it aside and starts a new study)");
   }
   if (stored.empty()) {

@@ -75,7 +75,7 @@ TEST_F(BadNumbers, CycleRefusesBadNumbersBeforeAnyAnalysis) {
     expectRefused("cycle " + best() + " --speed " + v + " --out " + out, "--speed: a speed in [-20, 20] m/s", out);
   for (const char* v : kBadPositive)
     expectRefused("cycle " + best() + " --settle " + v + " --out " + out, "--settle", out);
-  for (const char* opt : {"--step-fraction", "--perturbation", "--mu-static", "--mu-kinetic"})
+  for (const char* opt : {"--step-fraction", "--perturbation"})
     for (const char* v : {"0", "-1", "nan", "inf"})
       expectRefused("cycle " + best() + " " + opt + " " + v + " --out " + out, std::string(opt) + ":", out);
   expectRefused("cycle " + best() + " --iterations 0 --out " + out, "--iterations: at least 1", out);

@@ -54,7 +54,7 @@ TEST(CliCycle, TrotReportsMultipliersAndTheVerdictDecidesTheExitCode) {
 
 TEST(CliCycle, FallingParametersHaveNoStableCycle) {
   const std::string d = freshTempDir("cycle_fall");
-  const auto r = runCli("cycle --params " + kSrc + "/problems/params/trot-3.6-start.yaml --model " + kSrc +
+  const auto r = runCli("cycle --params " + kSrc + "/problems/params/hand.yaml --model " + kSrc +
                         "/models/quadruped.urdf --speed 3.6 --out " + d);
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("no stable cycle"), std::string::npos) << r.out;

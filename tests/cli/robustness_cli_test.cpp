@@ -38,7 +38,7 @@ TEST(RobustnessCli, HandSetTrotLimitsAreWrittenWithTheirBrackets) {
   for (const auto& k : j["kinds"]) {
     SCOPED_TRACE(k["kind"].get<std::string>());
     EXPECT_GT(k["evaluations"].get<int>(), 2);
-    ASSERT_FALSE(k["survived_max"].get<bool>()) << "neither maximum (0.1 m rough ground, 0.5 rad) is survivable";
+    ASSERT_FALSE(k["survived_max"].get<bool>()) << "neither maximum (0.2 m rough ground, 0.5 rad) is survivable";
     const double lo = k["bracket"][0], hi = k["bracket"][1];
     EXPECT_EQ(k["limit"].get<double>(), lo);
     bool survivedLo = false, fellHi = false;
@@ -62,9 +62,9 @@ TEST(RobustnessCli, BestYamlDefaultsBesideItAndANominalThatFallsExitsThree) {
   EXPECT_TRUE(fs::exists(dir + "/study/robustness/robustness.json")) << r.out;
 
   const std::string out = dir + "/lateral";
-  // The 3.6 m/s tuning problems' start falls after 4 steps (2.7 s).
-  const auto f = runCli("robustness --params " + kSrc + "/problems/params/trot-3.6-start.yaml --speed 3.6 " +
-                        "--warmup 2 --duration 2 --out " + out);
+  // The 3.6 m/s tuning problems' start, the hand-set trot, falls at 3.6 m/s within about 4 s.
+  const auto f = runCli("robustness --params " + kSrc + "/problems/params/hand.yaml --speed 3.6 " +
+                        "--warmup 2 --duration 4 --out " + out);
   EXPECT_EQ(f.code, 3) << f.out;
   EXPECT_NE(f.out.find("the nominal trot (no disturbance) falls"), std::string::npos) << f.out;
   const auto j = nlohmann::json::parse(readText(out + "/robustness.json"));

@@ -489,13 +489,13 @@ TEST(GroundPlane, TrotsUpAndDownSlopes) {
   }
 }
 
-// The paper's hip-torque baseline (Eqs. 56-57) with its hand-set gains, problems/params/hand_baselines.yaml: 30 s at
-// 1.5 and 2.5 m/s within 0.1 m/s of the command (docs/control.md's baselines line).
-TEST(HipTorqueBaseline, HandSetGainsTrotThirtySecondsAtOneAndAHalfAndTwoAndAHalf) {
+// The paper's hip-torque baseline (Eqs. 56-57) with its hand-set gains (the defaults, hand.yaml): 30 s at 1.5 m/s
+// within 0.1 m/s of the command (docs/control.md's baselines line). Faster, these gains fall: the paper's point.
+TEST(HipTorqueBaseline, HandSetGainsTrotThirtySecondsAtOneAndAHalf) {
   const Robot& r = robot();
-  for (double v : {1.5, 2.5}) {
+  for (double v : {1.5}) {
     sim::Simulation s(r.model, r.config);
-    TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand_baselines.yaml"),
+    TrotController c(r.model, r.config, ControllerParams::load(kSrc + "/problems/params/hand.yaml"),
                      StanceMode::HipTorque, v);
     placeStanding(s, c);
     sim::SimulateOptions opt;

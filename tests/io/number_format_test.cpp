@@ -189,7 +189,7 @@ TEST(NumberFormat, ControllerParamsFileRoundTripsAndIsShort) {
   const std::string y = p.toYaml();
   EXPECT_NE(y.find("spline_min: 0.05  #"), std::string::npos) << y;
   const ControllerParams q = ControllerParams::fromYamlString(y, "test");
-  for (const auto& s : ControllerParams::specs()) EXPECT_TRUE(sameBits(p.*(s.field), q.*(s.field))) << s.name;
+  for (const auto& s : ControllerParams::specs()) EXPECT_TRUE(sameBits(p.value(s), q.value(s))) << s.name;
 }
 
 TEST(NumberFormat, SignificantDigitsForPeople) {

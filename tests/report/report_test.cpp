@@ -36,8 +36,9 @@ const Folder& folder() {
     EXPECT_EQ(run(kBin + " tune " + r.dir + "/tiny.yaml --out " + r.out + " --quiet > " + r.dir + "/tune.log 2>&1"), 0);
     r.tuneLog = readText(r.dir + "/tune.log");
     r.tunedReport = std::filesystem::exists(r.out + "/report.html");
-    EXPECT_EQ(run(kBin + " cycle " + r.out + "/best.yaml --quick > " + r.dir + "/cycle.log 2>&1"), 0)
-        << readText(r.dir + "/cycle.log");
+    // 0 or 3 (a stable cycle or not): cycle.json is written either way.
+    const int cycle = run(kBin + " cycle " + r.out + "/best.yaml --quick > " + r.dir + "/cycle.log 2>&1");
+    EXPECT_TRUE(cycle == 0 || cycle == 3) << readText(r.dir + "/cycle.log");
     EXPECT_EQ(run(kBin + " report " + r.out + " > " + r.dir + "/report.log 2>&1"), 0)
         << readText(r.dir + "/report.log");
     // A longer replay (4 s, about 10 steps) to watch: replay writes its report into its own folder.

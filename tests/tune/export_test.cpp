@@ -38,7 +38,7 @@ BestFile scheduleBest() {
     for (const auto& spec : ControllerParams::specs()) {
       // A value inside the bounds with 17 significant digits.
       const double x = spec.lo + (spec.hi - spec.lo) * std::fmod(0.1234567890123 * (++k) + v / 7, 1.0);
-      s.params.set(spec.name, x);
+      s.params.set(spec.name, spec.isFlag() ? std::round(x) : x);
     }
     s.names = {"stance.k_roll"};
     s.values = {s.params.kRoll};

@@ -43,7 +43,7 @@ BestFile awkwardBest(std::initializer_list<double> speeds, const std::string& co
     int k = 0;
     for (const auto& spec : ControllerParams::specs()) {
       double x = spec.lo + (spec.hi - spec.lo) * std::fmod(0.3183098861837907 * (++k) + v / 11, 1.0);
-      if (spec.flag) x = 1;  // on, as the hand-set trot
+      if (spec.isFlag()) x = 1;  // on, as the hand-set trot
       s.params.set(spec.name, x);
     }
     s.names = {"stance.k_roll"};
@@ -54,7 +54,7 @@ BestFile awkwardBest(std::initializer_list<double> speeds, const std::string& co
 }
 
 void expectSameParams(const ControllerParams& a, const ControllerParams& b) {
-  for (const auto& s : ControllerParams::specs()) EXPECT_TRUE(sameBits(a.*(s.field), b.*(s.field))) << s.name;
+  for (const auto& s : ControllerParams::specs()) EXPECT_TRUE(sameBits(a.value(s), b.value(s))) << s.name;
 }
 
 TEST(FirstHour, BestYamlLoadsAsAParameterFileExactly) {

@@ -55,7 +55,7 @@ TEST(Problem, TinyFieldsAsWritten) {
   ASSERT_EQ(p.params.size(), 2u);
   EXPECT_EQ(p.params[0].name, "stance.k_roll");
   EXPECT_EQ(p.params[0].scale, Scale::Log);
-  EXPECT_EQ(p.params[0].initial, 900);  // from the base file params/hand.yaml
+  EXPECT_EQ(p.params[0].initial, ControllerParams::load(kSrc + "/problems/params/hand.yaml").kRoll);  // the base file
   EXPECT_EQ(p.params[1].initial, 0.1);
   ASSERT_EQ(p.scenarios.size(), 1u);
   EXPECT_EQ(p.scenarios[0].seeds, (std::vector<std::uint64_t>{0, 1}));

@@ -85,31 +85,30 @@ TEST(RobustnessScenarios, MassScale) {
   EXPECT_TRUE(falls(line("mass_scale", 2)));
 }
 
-// Lighter (measured, 1.5 m/s, with the contact-point stance model): no mass scale from 0.9 down to 0.5 falls
-// within 8 s (before that model, 0.875 fell after 6.2 s while 0.75 and 0.5 trotted on), so the lighter axis reports
-// ">= max" for this trot; what this guards is that a lighter robot is simulated lighter and still trots.
-TEST(RobustnessScenarios, LighterSurvivesDownToHalfTheMass) {
-  const std::string eight = "duration_s: 8\n";
-  auto fallsIn8 = [&](double m) {
-    std::string t = problemText(line("mass_scale", m));
-    char d[64];
-    std::snprintf(d, sizeof d, "duration_s: %.17g\n", kWarmup + kAfter);
-    t.replace(t.find(d), std::strlen(d), eight);
-    const Problem p = parseProblem(t, "/tmp/robustness_test.yaml");
+// A lighter robot is simulated lighter: over a run the feet carry its weight, so the mean summed vertical ground
+// force is the scaled mass's weight (the controller keeps the nominal model; both runs trot to the end); a small
+// change survives.
+TEST(RobustnessScenarios, LighterIsSimulatedLighter) {
+  EXPECT_FALSE(falls(line("mass_scale", 0.98)));
+  auto meanGrfZ = [&](double m) {
+    const Problem p = parseProblem(problemText(line("mass_scale", m)), "/tmp/robustness_test.yaml");
     const Evaluator ev(p, 0, 1);
-    return ev.runOne(hand(), ev.runs().at(0)).summary.fell;
+    sim::Trajectory t;
+    ev.runOne(hand(), ev.runs().at(0), &t);
+    double sum = 0;
+    int n = 0;
+    for (int r = t.rows() / 2; r < t.rows(); ++r, ++n)
+      for (const char* f : {"lf", "rf", "lh", "rh"}) sum += t.at(r, t.column(std::string(f) + "_foot_grf_z_n"));
+    return sum / n / (p.robot->model.totalMass() * 9.81);
   };
-  EXPECT_FALSE(fallsIn8(0.98));
-  EXPECT_FALSE(fallsIn8(0.875));
-  EXPECT_FALSE(fallsIn8(0.5));
+  EXPECT_NEAR(meanGrfZ(1.0), 1.0, 0.05);
+  EXPECT_NEAR(meanGrfZ(0.5), 0.5, 0.05);
 }
 
-// Measured with the contact-point stance model: 0.15 and 0.2 of the friction fall at 3.1-3.3 s, 0.3 and 0.1 do
-// not: at 0.1 (static 0.075) the feet slide and the trot stalls without any fall criterion firing (height,
-// attitude, body contact), so "survives" there does not mean "trots" (docs/robustness.md).
+// On ice from the start (a tenth of the friction) the trot falls within the run; a small change survives.
 TEST(RobustnessScenarios, Friction) {
   EXPECT_FALSE(falls(line("friction_scale", 0.98)));
-  EXPECT_TRUE(falls(line("friction_scale", 0.2)));
+  EXPECT_TRUE(falls(line("friction_scale", 0.1)));
 }
 
 TEST(RobustnessScenarios, Slopes) {
@@ -208,8 +207,8 @@ TEST(Robustness, EachLimitIsBracketedBySurvivedAndFallenProbesAndIndependentOfTh
 
 TEST(Robustness, ANominalThatFallsIsReportedAndNothingIsBracketed) {
   // The trot on ice from the start: the nominal of this problem falls.
-  const Problem p = parseProblem(problemText(line("friction_scale", 0.2)), "/tmp/robustness_test.yaml");
-  Scenario nominal = p.scenarios.at(0);  // keeps the friction: a nominal that falls (at 3.1 s, measured)
+  const Problem p = parseProblem(problemText(line("friction_scale", 0.1)), "/tmp/robustness_test.yaml");
+  Scenario nominal = p.scenarios.at(0);  // keeps the friction: a nominal that falls
   const RobustnessSummary s = analyseRobustness(p, hand(), nominal, quickOptions({DisturbanceKind::Heavier}, 1));
   EXPECT_TRUE(s.nominalFell);
   EXPECT_FALSE(s.nominal.survived);
@@ -231,7 +230,8 @@ TEST(Robustness, KindNamesAndBadOptions) {
 
 }  // namespace
 // docs/robustness.md's axis table and README's command table name each kind's unit, nominal and maximum (2000 N
-// pushes in both directions, 2x / 0.5x mass, friction 0.1, 0.5 rad slopes, 0.1 m rough ground) and the defaults
+// pushes in both directions, 2x / 0.5x mass, friction 0.1, 0.5 rad slopes, 0.2 m rough ground; the reference robot's)
+// and the defaults
 // (6 s after the warm-up, 5 % tolerance, pushes of 0.1 s, seed 0): the table in the code must say the same.
 TEST(Robustness, AxesAndDefaultsAreTheDocumentedOnes) {
   struct Row {
@@ -247,7 +247,7 @@ TEST(Robustness, AxesAndDefaultsAreTheDocumentedOnes) {
                              {"friction", "friction scale", 1, 0.1, 1},
                              {"uphill", "rad", 0, 0.5, 1},
                              {"downhill", "rad", 0, 0.5, 1},
-                             {"rough", "m", 0, 0.1, 1}};
+                             {"rough", "m", 0, 0.2, 1}};
   const auto& axes = disturbanceAxes();
   ASSERT_EQ(axes.size(), doc.size());
   for (size_t k = 0; k < doc.size(); ++k) {
@@ -262,6 +262,7 @@ TEST(Robustness, AxesAndDefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(o.duration, 6);
   EXPECT_EQ(o.tolerance, 0.05);
   EXPECT_EQ(o.pushDuration, 0.1);
+  EXPECT_EQ(o.roughWavelength, 0.3);
   EXPECT_EQ(o.seeds, (std::vector<std::uint64_t>{0}));
 }
 

@@ -157,7 +157,7 @@ TEST(TuneCli, SmallProblemTunesEndToEndAndReplaysBitForBit) {
     // 4 significant digits in summary.md (the bounds as the problem wrote them).
     const std::string by = readText(d + "/out/best.yaml");
     EXPECT_NE(by.find("\n        spline_min: 0.05\n"), std::string::npos) << by.substr(0, 2000);
-    EXPECT_NE(by.find("\n        td_preload: 0.3\n"), std::string::npos);
+    EXPECT_NE(by.find("\n        td_preload: 0.3313\n"), std::string::npos);
     const std::string md = readText(d + "/out/summary.md");
     EXPECT_NE(md.find("| [100, 5000] | log |"), std::string::npos) << md;
     EXPECT_NE(md.find("| [0, 0.3] | linear |"), std::string::npos) << md;

@@ -582,33 +582,17 @@ TEST(Tuner, StartsStoppedWhileRunningAtOnceResumeToTheUninterruptedStudy) {
   EXPECT_EQ(resumed.best.values, whole.best.values);
 }
 
-// A store written before racing (no cut column) opens, gains the column, and its evaluations read as whole.
-TEST(StudyStore, AStoreWithoutTheCutColumnOpensAndItsEvaluationsAreWhole) {
-  const std::string path = freshDir("old_schema") + "/study.sqlite";
-  {
-    SQLite::Database db(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
-    db.exec(
-        "CREATE TABLE study(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
-        "CREATE TABLE evaluations(id INTEGER PRIMARY KEY, stage INTEGER NOT NULL, speed_m_s REAL,"
-        " x_key TEXT NOT NULL, x_unit TEXT NOT NULL, params TEXT NOT NULL, objective REAL NOT NULL, score REAL NOT "
-        "NULL,"
-        " feasible INTEGER NOT NULL, terms TEXT NOT NULL, wall_s REAL NOT NULL, finished_utc TEXT NOT NULL,"
-        " UNIQUE(stage, x_key));"
-        "INSERT INTO study VALUES('problem_hash', 'p1');");
-    const std::string k = StudyStore::key({0.25, 0.5});
-    db.exec("INSERT INTO evaluations VALUES(1, 0, NULL, '" + k +
-            "', '[0.25,0.5]', '{\"a\":1,\"b\":2}', 3.5, 3.5, 1, '{}', 0.1, 'now')");
+// A store without a code hash (a gaittune before 1.0 wrote those) is refused as one made by other code.
+TEST(StudyStore, AStoreWithoutACodeHashIsRefused) {
+  const std::string path = freshDir("old_store") + "/study.sqlite";
+  { StudyStore s(path, {{"problem_hash", "p1"}}); }
+  try {
+    StudyStore now(path, {{"problem_hash", "p1"}, {"code_hash", "c1"}});
+    ADD_FAILURE() << "accepted a store without a code hash";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "code_hash");
+    EXPECT_NE(std::string(e.what()).find("before 1.0"), std::string::npos) << e.what();
   }
-  const std::vector<StudyRow> before = topEvaluations(path, 0);  // read-only: the column is not there yet
-  ASSERT_EQ(before.size(), 1u);
-  EXPECT_FALSE(before[0].cut);
-  StudyStore s(path, {{"problem_hash", "p1"}});
-  const auto e = s.find(0, {0.25, 0.5});
-  ASSERT_TRUE(e.has_value());
-  EXPECT_FALSE(e->cut);
-  EXPECT_EQ(e->objective, 3.5);
-  SQLite::Database db(path, SQLite::OPEN_READONLY);
-  EXPECT_EQ(db.execAndGet("SELECT cut FROM evaluations WHERE id = 1").getInt(), 0);
 }
 
 TEST(StudyStore, RefusesAStudyOfAnotherProblemOrOtherCode) {

@@ -37,7 +37,7 @@ struct DisturbanceAxis {
   const char* description;  // "lateral push (world y, 0.1 s)"
   const char* unit;         // of value: "N", "mass scale", "friction scale", "rad", "m"
   double nominal;           // v0
-  double maxDistance;       // d_max
+  double maxDistance;       // d_max (the reference robot's; analyseRobustness scales it, RobustnessOptions)
   std::vector<int> sides;   // +1 and -1 for the pushes (both signs), else the one side
 };
 const std::vector<DisturbanceAxis>& disturbanceAxes();
@@ -49,7 +49,12 @@ struct RobustnessOptions {
   std::vector<DisturbanceKind> kinds;   // empty: all, in disturbanceAxes() order
   double duration = 6;                  // s simulated after the warm-up (the push's start)
   double tolerance = 0.05;              // relative bisection tolerance on d
+  // For the reference robot (the built-in 76 kg quadruped): analyseRobustness scales the push duration and the
+  // rough ground's wavelength by the robot's Froude time and leg length, and the maxima of the pushes and of the
+  // rough ground's height by its weight and leg length (model/robot.hpp thresholdScale), so that one set of
+  // brackets fits a 3 kg and a 90 kg robot.
   double pushDuration = 0.1;            // s
+  double roughWavelength = 0.3;         // m
   std::vector<std::uint64_t> seeds{0};  // start perturbations each probe must survive (0: unperturbed)
   int threads = 0;                      // <= 0: all cores
   int maxProbesPerSide = 40;

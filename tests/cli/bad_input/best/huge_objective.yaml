@@ -23,10 +23,8 @@ stages:
         accel: 1
         height_tof: 0.62
         stance_time: 0.29999999999999999
-        stance_time_adapt: 0.5
       phase:
         debounce: 0.0030000000000000001
-        continuous_events: 1
         firm_slip_speed: 0.050000000000000003
         firm_time: 0.0050000000000000001
         firm_max_time: 0.059999999999999998
@@ -50,7 +48,6 @@ stages:
         retract: 0.12
         retract_time: 0.059999999999999998
         extend_time: 0.040000000000000001
-        extend_at_tof: 1
         extend_lead: 0.050000000000000003
         swing_fraction: 0.80000000000000004
         kp_hip: 400
@@ -71,7 +68,7 @@ stages:
         k_pitch: 900
         kd_pitch: 60
         k_yaw_rate: 20
-        yaw_passive: 1
+        yaw_passive: true
         sigma_cut: 0.01
         ground_mass: 0
         pitch_centre: 1

@@ -23,10 +23,8 @@ stages:
         accel: 1
         height_tof: 0.62
         stance_time: 0.29999999999999999
-        stance_time_adapt: 0.5
       phase:
         debounce: 0.0030000000000000001
-        continuous_events: 1
         firm_slip_speed: 0.050000000000000003
         firm_time: 0.0050000000000000001
         firm_max_time: 0.059999999999999998

@@ -5,7 +5,6 @@ gait:
   accel: 1.0
   height_tof: 0.62
   stance_time: 0.30
-  stance_time_adapt: 0.5
 phase:
   debounce: 0.003
   firm_slip_speed: 0.05
