@@ -197,7 +197,17 @@ add_custom_target(code_hash
   VERBATIM)
 
 file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(gaittune ${cli_srcs})
+# `problem init` writes the default 3.6 m/s problems made for any robot: their text is embedded, one home for them.
+set(_templates_gen ${CMAKE_BINARY_DIR}/generated/problem_templates.cpp)
+add_custom_command(
+  OUTPUT ${_templates_gen}
+  COMMAND ${CMAKE_COMMAND} -DNAMES=kTrotTemplate,kTrotHipTemplate
+          -DFILES=${CMAKE_SOURCE_DIR}/problems/trot-3.6.yaml,${CMAKE_SOURCE_DIR}/problems/trot-3.6-hip.yaml
+          -DNS=gaittune::cli -DOUT=${_templates_gen} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/problems/trot-3.6.yaml ${CMAKE_SOURCE_DIR}/problems/trot-3.6-hip.yaml
+          ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "embedding the problem templates")
+add_executable(gaittune ${cli_srcs} ${_templates_gen})
 add_dependencies(gaittune code_hash)
 target_include_directories(gaittune PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(gaittune PRIVATE ${GAITTUNE_WARNINGS})

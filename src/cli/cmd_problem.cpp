@@ -17,23 +17,60 @@
 
 namespace gaittune::cli {
 
+// The default problems, embedded at build time (CMakeLists.txt).
+extern const char kTrotTemplate[];
+extern const char kTrotHipTemplate[];
+
 namespace {
 
 struct Options {
   std::string robot, out, controller = "osc-closed", name;
   double speed = NAN;
-  int budget = 700;
+  int budget = 0;  // 0: the template's own
   bool force = false;
 };
 
 std::string num(double v) { return io::significant(v, 4); }
+
+// The default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml, or its hip-torque twin), made for this
+// robot: its robot YAML and scaling: robot in place of the model, the speed as a Froude number, the controller's
+// defaults in place of base_params. Every other line (parameters and bounds, scenarios and their disturbances,
+// objective, constraints, search) is the default problem's, scaled on reading.
+std::string fromTemplate(const std::string& text, const Options& o, const std::string& name, const std::string& rel,
+                         double froude, const std::string& header, const std::string& baseValues) {
+  std::istringstream in(text);
+  std::ostringstream y;
+  y << header;
+  bool leading = true;
+  for (std::string line; std::getline(in, line);) {
+    if (leading && line.rfind("#", 0) == 0) continue;  // the default problem's own header
+    leading = false;
+    if (line.rfind("name:", 0) == 0) {
+      y << "name: " << name << "\n";
+    } else if (line.rfind("model:", 0) == 0) {
+      y << "robot: " << rel << "\nscaling: robot\n";
+    } else if (line.rfind("controller:", 0) == 0) {
+      y << "controller: " << o.controller << "\n";
+    } else if (line.rfind("base_params:", 0) == 0) {
+      y << baseValues;
+    } else if (const auto at = line.find("speed_m_s: 3.6"); at != std::string::npos) {
+      y << line.substr(0, at) << "froude: " << num(froude) << line.substr(at + 14) << "\n";
+    } else if (const auto me = line.find("max_evaluations: "); o.budget > 0 && me != std::string::npos) {
+      y << line.substr(0, me) << "max_evaluations: " << o.budget << "\n";
+    } else {
+      y << line << "\n";
+    }
+  }
+  return y.str();
+}
 
 int run(const Options& o) {
   if (!std::isfinite(o.speed) || o.speed < 0 || o.speed > 10)
     throw InputError("", "--speed", "a forward speed in [0, 10] m/s");
   if (o.controller != "osc-closed" && o.controller != "osc-open" && o.controller != "hip-torque")
     throw InputError("", "--controller", "osc-closed, osc-open or hip-torque (got '" + o.controller + "')");
-  if (o.budget < 10 || o.budget > 100000) throw InputError("", "--budget", "10 to 100000 evaluations");
+  if (o.budget != 0 && (o.budget < 10 || o.budget > 100000))
+    throw InputError("", "--budget", "10 to 100000 evaluations");
   requireYamlFile(o.robot, "--robot", "a robot YAML (gaittune robot init writes one)");
   const std::string out = o.out.empty() ? "problem.yaml" : o.out;
   if (out != "-") requireOutputFile(out, "-o");
@@ -54,83 +91,34 @@ int run(const Options& o) {
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
   }
   const double ts = torqueScale(robot.model.totalMass(), reach);
-  std::ostringstream y;
-  y << "# Trot at " << num(o.speed) << " m/s for " << fs::path(o.robot).filename().string() << " ("
-    << num(robot.model.totalMass()) << " kg, leg reach " << num(reach) << " m), written by `gaittune problem init`.\n"
-    << "# scaling: robot -- every value and bound below is written for the reference robot (the built-in 76 kg\n"
-    << "# quadruped, 0.64 m legs) and scaled to this one by dimensional analysis: torques and gains per radian x (m "
-       "l)\n"
-    << "# / (76 kg 0.64 m) = x " << num(ts) << " here, lengths x l / 0.64 m, times x sqrt(l / 0.64 m); the speed is a\n"
-    << "# Froude number v^2 / (g l). The same text therefore fits a 12 kg and an 87 kg robot (problems/README.md).\n"
-    << "# Start: the controller's defaults, scaled (ControllerParams, problems/params/README.md).\n"
-    << "name: " << name << "\n"
-    << "robot: " << rel << "\n"
-    << "scaling: robot\n"
-    << "controller: " << o.controller << "\n"
-    << "# Fixed (not tuned): yaw rate damped to zero rather than left passive (Eq. 53) -- with an ab/ad-hip offset "
-       "the\n"
-    << "# legs' passive yaw is large -- and damped hard: the controller holds no heading, so a yaw rate left over\n"
-    << "# integrates (at the default 20 1/s the second quadruped's tuned trot turned 35-55 deg in 30 s, which the\n"
-    << "# 14 s runs do not see; at 60 1/s it keeps its heading within 3 deg).\n"
-    << "base_values:\n"
-    << "  stance.yaw_passive: false\n"
-    << "  stance.k_yaw_rate: 60\n"
-    << "parameters:\n"
-    << "  - {name: gait.accel, bounds: [0.3, 3.0], scale: log}\n"
-    << "  - {name: gait.height_tof, bounds: [0.55, 0.70]}\n"
-    << "  - {name: gait.stance_time, bounds: [0.10, 0.40]}\n"
-    << "  - {name: step.neutral_gain, bounds: [0.3, 1.6]}\n"
-    << "  - {name: step.k_vx, bounds: [0.0, 0.3]}\n"
-    << "  - {name: step.ki_vx, bounds: [0.0, 0.3]}\n"
-    << "  - {name: step.leg_length_td, bounds: [0.50, 0.62]}\n"
-    << "  - {name: step.max_td_angle, bounds: [0.3, 0.9]}\n"
-    << "  - {name: step.thrust_energy, bounds: [4, 120], scale: log}\n"
-    << "  - {name: step.k_height, bounds: [50, 5000], scale: log}\n"
-    << "  - {name: step.thrust_max, bounds: [20, 300], scale: log}\n"
-    << "  - {name: step.thrust_rate, bounds: [1, 60], scale: log}\n"
-    << "  - {name: step.td_preload, bounds: [0.0, 0.3]}\n"
-    << "  - {name: swing.retract, bounds: [0.04, 0.20]}\n"
-    << "  - {name: swing.extend_time, bounds: [0.01, 0.1]}\n"
-    << "  - {name: swing.swing_fraction, bounds: [0.3, 1.5]}\n"
-    << "  - {name: swing.kp_hip, bounds: [100, 3000], scale: log}\n"
-    << "  - {name: swing.kd_hip, bounds: [2, 80], scale: log}\n";
-  if (o.controller == "hip-torque")
-    y << "  - {name: hip.k_pitch, bounds: [200, 6000], scale: log}\n"
-      << "  - {name: hip.kd_pitch, bounds: [10, 400], scale: log}\n"
-      << "  - {name: hip.k_roll, bounds: [100, 4000], scale: log}\n";
-  else
-    y << "  - {name: stance.k_pitch, bounds: [100, 5000], scale: log}\n"
-      << "  - {name: stance.kd_pitch, bounds: [10, 250], scale: log}\n"
-      << "  - {name: stance.k_roll, bounds: [100, 5000], scale: log}\n"
-      << "  - {name: stance.kd_roll, bounds: [10, 250], scale: log}\n";
-  y << "scenarios:\n"
-    << "  - name: cruise\n"
-    << "    froude: " << num(froude) << "  # " << num(o.speed) << " m/s on " << num(reach) << " m legs\n"
-    << "    duration_s: 14\n"
-    << "    warmup_s: 6\n"
-    << "    perturb_seeds: [1, 2, 3, 4]\n"
-    << "aggregation: mean\n"
-    << "objective:\n"
-    << "  survival: 100\n"
-    << "  speed_error: 20\n"
-    << "  roll_pitch: 10  # stance roll/pitch tracking (deg): the paper's Fig. 9 claim is a tenth of a degree\n"
-    << "  tof_height: 5\n"
-    << "  lateral_drift: 1\n"
-    << "  yaw: 1\n"
-    << "constraints:\n"
-    << "  must_not_fall: true\n"
-    << "  penalty: 100\n"
-    << "optimizer:\n"
-    << "  algorithm: [GN_CRS2_LM, LN_SBPLX]\n"
-    << "  budget_split: [0.6, 0.4]\n"
-    << "  max_evaluations: " << o.budget << "\n"
-    << "  max_time_s: 1800\n"
-    << "  initial_step: 0.1\n"
-    << "  seed: 1\n";
+  std::ostringstream h;
+  h << "# Trot at " << num(o.speed) << " m/s (Froude number " << num(froude) << ") for "
+    << fs::path(o.robot).filename().string() << " (" << num(robot.model.totalMass()) << " kg, leg reach " << num(reach)
+    << " m), written by `gaittune problem init`\n"
+    << "# from the default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml): the same parameters, runs,\n"
+    << "# disturbances, objective, constraints and search. scaling: robot -- every value, bound and disturbance below "
+       "is\n"
+    << "# written for the reference robot (the built-in 76 kg quadruped, 0.64 m legs) and scaled to this one by\n"
+    << "# dimensional analysis: torques and gains per radian x (m l) / (76 kg 0.64 m) = x " << num(ts)
+    << " here, pushes x m,\n"
+    << "# lengths x l / 0.64 m, times x sqrt(l / 0.64 m); the speed is a Froude number v^2 / (g l) "
+       "(problems/README.md).\n"
+    << "# Start: the controller's defaults (the hand-set trot, problems/params/hand.yaml), scaled.\n";
+  // A leg plane offset from the ab/ad axis makes the knee springs' passive yaw large: damp the yaw rate instead of
+  // leaving it passive (Eq. 53), and hard, as the controller holds no heading.
+  bool inLine = true;
+  for (const auto& L : robot.config.legs) inLine = inLine && L.chain.inLine;
+  const std::string baseValues =
+      inLine ? ""
+             : "base_values:  # the legs are offset from the ab/ad axes: yaw rate damped, not passive (Eq. 53)\n"
+               "  stance.yaw_passive: false\n"
+               "  stance.k_yaw_rate: 60\n";
+  const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, name, rel,
+                                        froude, h.str(), baseValues);
   if (out == "-") {
-    std::cout << y.str();
+    std::cout << text;
   } else {
-    io::writeFileAtomic(out, y.str());
+    io::writeFileAtomic(out, text);
     std::cerr << "problem init: wrote " << out << " (Froude number " << num(froude) << "; tune it with: gaittune tune "
               << out << ")\n";
   }
@@ -147,7 +135,7 @@ const Registrar reg(
       init->add_option("-o,--output", o->out, "problem file to write (default problem.yaml; - for stdout)");
       init->add_option("--controller", o->controller, "osc-closed, osc-open or hip-torque")->capture_default_str();
       init->add_option("--name", o->name, "problem name (outputs/<name>; default from the robot and speed)");
-      init->add_option("--budget", o->budget, "evaluations")->capture_default_str();
+      init->add_option("--budget", o->budget, "evaluations (default the default problem's)");
       init->add_flag("--force", o->force, "replace an existing output file");
       return [o]() { return run(*o); };
     });

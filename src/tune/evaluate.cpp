@@ -155,6 +155,11 @@ Evaluator::Evaluator(const Problem& problem, int stage, int threads, CycleScorer
                                          : std::optional<Model>(scaledMass(problem.robot->model, sc.massScale)));
     sim::SimOptions so = problem.simOptions;
     so.terrain = sim::Terrain::parse(sc.terrain);
+    if (problem.scaled) {  // heights and cells in the reference robot's metres
+      so.terrain.height *= problem.scale.length;
+      so.terrain.cellSize *= problem.scale.length;
+      so.terrain.flatRadius *= problem.scale.length;
+    }
     so.frictionStatic *= sc.frictionScale;
     so.frictionKinetic *= sc.frictionScale;
     w.options.push_back(so);

@@ -130,9 +130,12 @@ const TermRow kTerms[] = {
     {"limit_cycle", &ObjectiveWeights::limitCycle},
 };
 
-// reach: the robot's leg reach (m) for a speed given as a Froude number (froude: v^2 / (g l)).
+// p.scale: the robot's leg reach (m) for a speed given as a Froude number (froude: v^2 / (g l)), and with
+// scaling: robot the robot's figures the disturbances are scaled by (pushes by m g and the Froude time, the start's
+// drop and speed by l and sqrt(g l); the terrain's heights and cells by l, in the Evaluator).
 Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f, int index, bool schedule,
-                      double reach) {
+                      const Problem& problem) {
+  const double reach = problem.scale.reach;
   r.keys(n, f,
          {"name", "speed_m_s", "froude", "lateral_speed_m_s", "yaw_rate_rad_s", "duration_s", "warmup_s", "initial",
           "perturb_seeds", "perturbation", "pushes", "mass_scale", "friction_scale", "terrain"});
@@ -161,6 +164,7 @@ Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f
     r.keys(in, f + ".initial", {"drop_m", "forward_speed_m_s"});
     s.dropHeight = r.number(in, "drop_m", f + ".initial.", 0, 0.5, "m", 0);
     s.initialSpeed = r.number(in, "forward_speed_m_s", f + ".initial.", -2, 6, "m/s", 0);
+    if (problem.scaled) s.dropHeight *= problem.scale.length, s.initialSpeed *= std::sqrt(problem.scale.length);
   }
   if (const YAML::Node seeds = n["perturb_seeds"]) {
     r.sequence(seeds, f + ".perturb_seeds", "a list of whole numbers >= 0 (0 = unperturbed start)");
@@ -193,6 +197,7 @@ Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f
       if (!fn.IsSequence() || fn.size() != 3) r.fail(g + ".force_n", "[fx, fy, fz] in N (world frame)");
       for (int k = 0; k < 3; ++k)
         push.force_W[k] = r.number(fn[k], g + ".force_n[" + std::to_string(k) + "]", -5000, 5000, "N");
+      if (problem.scaled) push.force_W *= problem.scale.mass, push.duration *= std::sqrt(problem.scale.length);
       s.pushes.push_back(push);
     }
   }
@@ -303,23 +308,10 @@ std::string textHash(const std::string& text) {
 
 Problem loadProblem(const std::string& path) { return parseProblem(io::readFile(path), path); }
 
-Problem parseProblem(const std::string& text, const std::string& path) {
-  Problem p;
-  p.file = std::filesystem::absolute(path).lexically_normal().string();
-  p.dir = std::filesystem::path(p.file).parent_path().string();
-  p.text = text;
-  Reader r{path};
-  // UTF-8, no key twice, no alias bomb, YAML syntax: InputError naming the line or the field.
-  const YAML::Node root = io::loadYaml(text, path);
-  if (!root || !root.IsMap()) r.fail("(top level)", "a map with name, model, controller, parameters, scenarios, ...");
-  r.keys(root, "", kTopKeys);
+namespace {
 
-  p.name = r.string(root["name"], "name", "a problem name (letters, digits, '.', '_', '-'), used as outputs/<name>");
-  if (p.name.empty() ||
-      p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
-          std::string::npos ||
-      p.name[0] == '.')
-    r.fail("name", "letters, digits, '.', '_' or '-' only, not starting with '.' (got '" + p.name + "')");
+// The robot: a robot YAML naming its URDF, or a URDF and the robot YAML beside it (or robot_config); loaded once.
+void readRobot(const Reader& r, const YAML::Node& root, Problem& p) {
   if (root["robot"]) {
     // The robot YAML names its URDF.
     if (root["model"] || root["robot_config"])
@@ -347,34 +339,21 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     io::checkYamlText(io::readFile(p.robotConfig), p.robotConfig);
   }
   p.robot = std::make_shared<const Robot>(io::loadRobot(p.model, p.robotConfig));
-  // scaling: robot -- parameter values and bounds are written for the reference robot (the built-in quadruped) and
-  // scaled to this robot by mass, leg reach and stand height (ControllerParams::scaledTo).
-  double massRatio = 1, lengthRatio = 1, heightRatio = 1, reach = 0;
-  bool scaled = false;
-  auto robotFigures = [&]() {
-    if (reach > 0) return;
-    const RobotScale sc = robotScale(*p.robot);
-    reach = sc.reach;
-    massRatio = sc.mass;
-    lengthRatio = sc.length;
-    heightRatio = sc.height;
-  };
+  p.robot = std::make_shared<const Robot>(io::loadRobot(p.model, p.robotConfig));
+}
 
-  if (root["scaling"]) {
-    const std::string sc = r.string(root["scaling"], "scaling", "none or robot");
-    if (sc == "robot") {
-      scaled = true;
-      robotFigures();
-    } else if (sc != "none") {
-      r.fail("scaling", "none or robot (got '" + sc + "')");
-    }
-  }
-  p.controller = r.string(root["controller"], "controller", "osc-closed, osc-open or hip-torque");
-  if (p.controller != "osc-closed" && p.controller != "osc-open" && p.controller != "hip-torque")
-    r.fail("controller",
-           "osc-closed, osc-open or hip-torque (a controller with parameters; got '" + p.controller + "')");
-  if (root["control_rate_hz"]) p.controlRate = r.number(root["control_rate_hz"], "control_rate_hz", 50, 20000, "Hz");
-  if (root["simulation"]) readSimulation(r, root["simulation"], p);
+// scaling: robot -- values and bounds written for the reference robot (the built-in quadruped), scaled to this one.
+void readScaling(const Reader& r, const YAML::Node& root, Problem& p) {
+  if (!root["scaling"]) return;
+  const std::string sc = r.string(root["scaling"], "scaling", "none or robot");
+  if (sc == "robot")
+    p.scaled = true;
+  else if (sc != "none")
+    r.fail("scaling", "none or robot (got '" + sc + "')");
+}
+
+// base_params, then base_values (parameters fixed at a value, not tuned) on top.
+void readBase(const Reader& r, const YAML::Node& root, Problem& p) {
   if (root["base_params"]) {
     const std::string written = r.string(root["base_params"], "base_params", "a controller parameter file");
     p.baseParamsFile = resolve(p.dir, written);
@@ -382,7 +361,6 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     io::checkYamlText(io::readFile(p.baseParamsFile), p.baseParamsFile);
     p.base = ControllerParams::load(p.baseParamsFile);
   }
-  // base_values: parameters fixed at a value (not tuned) on top of base_params.
   if (const YAML::Node bv = root["base_values"]) {
     if (!bv.IsMap()) r.fail("base_values", "a mapping parameter name -> value (problems/params/README.md)");
     for (const auto& kv : bv) {
@@ -400,67 +378,74 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       }
     }
   }
-  if (scaled) p.base = p.base.scaledTo(massRatio, lengthRatio, heightRatio);
+  if (p.scaled) p.base = p.base.scaledTo(p.scale.mass, p.scale.length, p.scale.height);
+}
 
-  // parameters
+// One tuned parameter: its name, box (the parameter's own bounds, scaled with the robot) and start.
+TunedParam readParameter(const Reader& r, const YAML::Node& n, const std::string& f, const Problem& p) {
+  r.keys(n, f, {"name", "initial", "bounds", "scale"});
+  TunedParam t;
+  t.name = r.string(n["name"], f + ".name", "a controller parameter name group.key (problems/params/README.md)");
+  const ControllerParams::Spec* spec = nullptr;
+  for (const auto& s : ControllerParams::specs())
+    if (t.name == s.name) spec = &s;
+  if (!spec)
+    r.fail(f + ".name", "a controller parameter name group.key (got '" + t.name + "'; see problems/params/README.md)");
+  if (spec->isFlag())
+    r.fail(f + ".name", "a parameter with a range (" + t.name + " is an on/off switch: set it in base_values)");
+  t.lo = spec->lo, t.hi = spec->hi;
+  if (const YAML::Node b = n["bounds"]) {
+    if (!b.IsSequence() || b.size() != 2) r.fail(f + ".bounds", "[lo, hi] in " + std::string(spec->unit));
+    t.lo =
+        r.number(b[0], f + ".bounds[0]", spec->lo, spec->hi, std::string(spec->unit) + " (the parameter's own bounds)");
+    t.hi =
+        r.number(b[1], f + ".bounds[1]", spec->lo, spec->hi, std::string(spec->unit) + " (the parameter's own bounds)");
+    if (!(t.lo < t.hi)) r.fail(f + ".bounds", "lo < hi (got [" + fmt(t.lo) + ", " + fmt(t.hi) + "])");
+  }
+  const double k = p.scaled ? ControllerParams::scaleOf(t.name, p.scale.mass, p.scale.length, p.scale.height) : 1.0;
+  if (p.scaled) {
+    t.lo = std::clamp(t.lo * k, spec->lo, spec->hi);
+    t.hi = std::clamp(t.hi * k, spec->lo, spec->hi);
+    if (!(t.lo < t.hi)) r.fail(f + ".bounds", "bounds that stay apart when scaled to the robot");
+  }
+  if (n["scale"]) {
+    const std::string s = r.string(n["scale"], f + ".scale", "linear or log");
+    if (s == "linear")
+      t.scale = Scale::Linear;
+    else if (s == "log")
+      t.scale = Scale::Log;
+    else
+      r.fail(f + ".scale", "linear or log (got '" + s + "')");
+  }
+  if (t.scale == Scale::Log && !(t.lo > 0))
+    r.fail(f + ".bounds", "a lower bound > 0 for scale: log (got " + fmt(t.lo) + ")");
+  const double baseValue = p.base.get(t.name);
+  if (n["initial"]) {
+    t.initial = k * r.number(n["initial"], f + ".initial", t.lo / k, t.hi / k,
+                             std::string(spec->unit) + " (within bounds" + (p.scaled ? ", before scaling)" : ")"));
+  } else {
+    if (baseValue < t.lo || baseValue > t.hi)
+      r.fail(f + ".initial", "an initial value: the base parameter value " + fmt(baseValue) +
+                                 " is outside the bounds [" + fmt(t.lo) + ", " + fmt(t.hi) + "]");
+    t.initial = baseValue;
+  }
+  return t;
+}
+
+void readParameters(const Reader& r, const YAML::Node& root, Problem& p) {
   if (!root["parameters"] || !root["parameters"].IsSequence() || root["parameters"].size() == 0)
     r.fail("parameters", "a non-empty list of {name, initial, bounds: [lo, hi], scale: linear|log}");
   std::set<std::string> seen;
   for (size_t i = 0; i < root["parameters"].size(); ++i) {
-    const YAML::Node n = root["parameters"][i];
     const std::string f = "parameters[" + std::to_string(i) + "]";
-    r.keys(n, f, {"name", "initial", "bounds", "scale"});
-    TunedParam t;
-    t.name = r.string(n["name"], f + ".name", "a controller parameter name group.key (problems/params/README.md)");
-    const ControllerParams::Spec* spec = nullptr;
-    for (const auto& s : ControllerParams::specs())
-      if (t.name == s.name) spec = &s;
-    if (!spec)
-      r.fail(f + ".name",
-             "a controller parameter name group.key (got '" + t.name + "'; see problems/params/README.md)");
-    if (!seen.insert(t.name).second) r.fail(f + ".name", "each parameter once (" + t.name + " repeats)");
-    if (spec->isFlag())
-      r.fail(f + ".name", "a parameter with a range (" + t.name + " is an on/off switch: set it in base_values)");
-    t.lo = spec->lo, t.hi = spec->hi;
-    if (const YAML::Node b = n["bounds"]) {
-      if (!b.IsSequence() || b.size() != 2) r.fail(f + ".bounds", "[lo, hi] in " + std::string(spec->unit));
-      t.lo = r.number(b[0], f + ".bounds[0]", spec->lo, spec->hi,
-                      std::string(spec->unit) + " (the parameter's own bounds)");
-      t.hi = r.number(b[1], f + ".bounds[1]", spec->lo, spec->hi,
-                      std::string(spec->unit) + " (the parameter's own bounds)");
-      if (!(t.lo < t.hi)) r.fail(f + ".bounds", "lo < hi (got [" + fmt(t.lo) + ", " + fmt(t.hi) + "])");
-    }
-    const double k = scaled ? ControllerParams::scaleOf(t.name, massRatio, lengthRatio, heightRatio) : 1.0;
-    if (scaled) {
-      t.lo = std::clamp(t.lo * k, spec->lo, spec->hi);
-      t.hi = std::clamp(t.hi * k, spec->lo, spec->hi);
-      if (!(t.lo < t.hi)) r.fail(f + ".bounds", "bounds that stay apart when scaled to the robot");
-    }
-    if (n["scale"]) {
-      const std::string s = r.string(n["scale"], f + ".scale", "linear or log");
-      if (s == "linear")
-        t.scale = Scale::Linear;
-      else if (s == "log")
-        t.scale = Scale::Log;
-      else
-        r.fail(f + ".scale", "linear or log (got '" + s + "')");
-    }
-    if (t.scale == Scale::Log && !(t.lo > 0))
-      r.fail(f + ".bounds", "a lower bound > 0 for scale: log (got " + fmt(t.lo) + ")");
-    const double baseValue = p.base.get(t.name);
-    if (n["initial"]) {
-      t.initial = k * r.number(n["initial"], f + ".initial", t.lo / k, t.hi / k,
-                               std::string(spec->unit) + " (within bounds" + (scaled ? ", before scaling)" : ")"));
-    } else {
-      if (baseValue < t.lo || baseValue > t.hi)
-        r.fail(f + ".initial", "an initial value: the base parameter value " + fmt(baseValue) +
-                                   " is outside the bounds [" + fmt(t.lo) + ", " + fmt(t.hi) + "]");
-      t.initial = baseValue;
-    }
-    p.params.push_back(t);
+    p.params.push_back(readParameter(r, root["parameters"][i], f, p));
+    if (!seen.insert(p.params.back().name).second)
+      r.fail(f + ".name", "each parameter once (" + p.params.back().name + " repeats)");
   }
+}
 
-  // speeds (gain schedule)
+// speeds: a gain schedule, one tuning stage per speed.
+void readSpeeds(const Reader& r, const YAML::Node& root, Problem& p) {
   if (const YAML::Node s = root["speeds"]) {
     r.sequence(s, "speeds", "a list of target speeds (m/s), one tuning stage each");
     if (s.size() == 0 || s.size() > 32) r.fail("speeds", "1 to 32 speeds");
@@ -469,18 +454,24 @@ Problem parseProblem(const std::string& text, const std::string& path) {
       if (i > 0 && p.speeds[i] == p.speeds[i - 1]) r.fail("speeds[" + std::to_string(i) + "]", "distinct speeds");
     }
   }
-  // scenarios
+}
+
+void readScenarios(const Reader& r, const YAML::Node& root, Problem& p) {
   if (!root["scenarios"] || !root["scenarios"].IsSequence() || root["scenarios"].size() == 0)
     r.fail("scenarios", "a non-empty list of scenarios (speed_m_s, duration_s, ...)");
   for (const auto& sc : root["scenarios"])
-    if (sc.IsMap() && sc["froude"]) robotFigures();
+    if (sc.IsMap() && sc["froude"]) p.scale = robotScale(*p.robot);
   std::set<std::string> names;
   for (size_t i = 0; i < root["scenarios"].size(); ++i) {
     p.scenarios.push_back(readScenario(r, root["scenarios"][i], "scenarios[" + std::to_string(i) + "]",
-                                       static_cast<int>(i), !p.speeds.empty(), reach));
+                                       static_cast<int>(i), !p.speeds.empty(), p));
     if (!names.insert(p.scenarios.back().name).second)
       r.fail("scenarios[" + std::to_string(i) + "].name", "distinct scenario names");
   }
+}
+
+// aggregation, objective, constraints and the optimizer.
+void readScoring(const Reader& r, const YAML::Node& root, Problem& p) {
   // aggregation
   if (root["aggregation"]) {
     const std::string a = r.string(root["aggregation"], "aggregation", "mean or worst");
@@ -517,6 +508,40 @@ Problem parseProblem(const std::string& text, const std::string& path) {
                       p.optimizer.algorithms.end();
   if (bobyqa && p.optimizer.initialStep > 0.5)
     r.fail("optimizer.initial_step", "at most 0.5 with LN_BOBYQA (each range must be twice the step)");
+}
+
+}  // namespace
+
+Problem parseProblem(const std::string& text, const std::string& path) {
+  Problem p;
+  p.file = std::filesystem::absolute(path).lexically_normal().string();
+  p.dir = std::filesystem::path(p.file).parent_path().string();
+  p.text = text;
+  Reader r{path};
+  // UTF-8, no key twice, no alias bomb, YAML syntax: InputError naming the line or the field.
+  const YAML::Node root = io::loadYaml(text, path);
+  if (!root || !root.IsMap()) r.fail("(top level)", "a map with name, model, controller, parameters, scenarios, ...");
+  r.keys(root, "", kTopKeys);
+  p.name = r.string(root["name"], "name", "a problem name (letters, digits, '.', '_', '-'), used as outputs/<name>");
+  if (p.name.empty() ||
+      p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+          std::string::npos ||
+      p.name[0] == '.')
+    r.fail("name", "letters, digits, '.', '_' or '-' only, not starting with '.' (got '" + p.name + "')");
+  readRobot(r, root, p);
+  readScaling(r, root, p);
+  if (p.scaled) p.scale = robotScale(*p.robot);
+  p.controller = r.string(root["controller"], "controller", "osc-closed, osc-open or hip-torque");
+  if (p.controller != "osc-closed" && p.controller != "osc-open" && p.controller != "hip-torque")
+    r.fail("controller",
+           "osc-closed, osc-open or hip-torque (a controller with parameters; got '" + p.controller + "')");
+  if (root["control_rate_hz"]) p.controlRate = r.number(root["control_rate_hz"], "control_rate_hz", 50, 20000, "Hz");
+  if (root["simulation"]) readSimulation(r, root["simulation"], p);
+  readBase(r, root, p);
+  readParameters(r, root, p);
+  readSpeeds(r, root, p);
+  readScenarios(r, root, p);
+  readScoring(r, root, p);
   return p;
 }
 

@@ -59,9 +59,20 @@ TEST(ProblemScaling, OneTemplateForTwoRobots) {
   EXPECT_NEAR(param(q, "swing.kp_hip").lo, 100, 1e-9);
   EXPECT_NEAR(param(q, "swing.kp_hip").hi, 3000, 1e-9);
   // Speeds by Froude number v^2 / (g l): 3.18 m/s asked on the 0.5 m legs; the built-in robot's legs are 0.64 m.
-  ASSERT_EQ(b.scenarios.size(), 1u);
-  EXPECT_NEAR(b.scenarios[0].speed, 3.18, 2e-3);
-  EXPECT_NEAR(q.scenarios[0].speed, 3.18 * std::sqrt(0.64 / 0.5), 3e-3);
+  // Pushes by the weight and the Froude time (the same velocity change per leg-length speed).
+  ASSERT_EQ(b.scenarios.size(), q.scenarios.size());
+  int pushes = 0;
+  for (size_t i = 0; i < b.scenarios.size(); ++i) {
+    SCOPED_TRACE(b.scenarios[i].name);
+    EXPECT_NEAR(b.scenarios[i].speed, 3.18, 2e-3);
+    EXPECT_NEAR(q.scenarios[i].speed, 3.18 * std::sqrt(0.64 / 0.5), 3e-3);
+    ASSERT_EQ(b.scenarios[i].pushes.size(), q.scenarios[i].pushes.size());
+    for (size_t k = 0; k < b.scenarios[i].pushes.size(); ++k, ++pushes) {
+      EXPECT_NEAR((b.scenarios[i].pushes[k].force_W - M * q.scenarios[i].pushes[k].force_W).norm(), 0, 1e-9);
+      EXPECT_NEAR(b.scenarios[i].pushes[k].duration, T * q.scenarios[i].pushes[k].duration, 1e-12);
+    }
+  }
+  EXPECT_GT(pushes, 0) << "the default problem's pushes";
   // Fixed values ride along, scaled like tuned ones: the yaw is damped rather than passive, at 60 1/s for the
   // reference robot (a rate: x 1 / T).
   EXPECT_FALSE(b.base.yawPassive);
@@ -87,6 +98,19 @@ TEST(ProblemScaling, TemplateTunesTheTrot36ParameterSet) {
     EXPECT_EQ(got.scale, want.scale) << want.name;
   }
   EXPECT_NEAR(q.scenarios.at(0).speed, 3.6, 1e-3);
+  // The same runs, objective, constraints and search.
+  ASSERT_EQ(q.scenarios.size(), t.scenarios.size());
+  for (size_t i = 0; i < t.scenarios.size(); ++i) {
+    EXPECT_EQ(q.scenarios[i].name, t.scenarios[i].name);
+    EXPECT_EQ(q.scenarios[i].seeds, t.scenarios[i].seeds);
+    EXPECT_EQ(q.scenarios[i].terrain, t.scenarios[i].terrain);
+    EXPECT_EQ(q.scenarios[i].duration, t.scenarios[i].duration);
+  }
+  EXPECT_EQ(q.weights.limitCycle, t.weights.limitCycle);
+  EXPECT_EQ(q.weights.speedError, t.weights.speedError);
+  EXPECT_EQ(q.constraints.maxMultiplier, t.constraints.maxMultiplier);
+  EXPECT_EQ(q.optimizer.algorithms, t.optimizer.algorithms);
+  EXPECT_EQ(q.optimizer.maxEvaluations, t.optimizer.maxEvaluations);
 }
 
 TEST(ProblemScaling, BadScalingFieldsNameTheField) {

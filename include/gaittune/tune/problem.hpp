@@ -94,6 +94,11 @@ struct Problem {
   std::string name;
   std::string model, robotConfig;  // absolute paths
   RobotPtr robot;                  // loaded once from them, shared by every evaluator, run and score
+  // scaling: robot -- the file's values, bounds and disturbances are the reference robot's, scaled to this one by
+  // scale (its mass, leg length and stand height against the reference: problems/README.md "Scaling"). scale is also
+  // the leg reach of a speed given as a Froude number.
+  bool scaled = false;
+  RobotScale scale;
   std::string controller;
   std::string baseParamsFile;  // absolute path, "" = ControllerParams defaults
   ControllerParams base;
