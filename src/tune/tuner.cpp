@@ -239,429 +239,516 @@ std::string TuneSummary::briefReport() const {
   return s.str();
 }
 
-TuneSummary tune(const Problem& problem, const TuneOptions& options) {
-  const auto wall0 = Clock::now();
-  TuneSummary sum;
-  const std::string hash = problemHash(problem);
-  // A study is never replaced silently: a new study needs a path without one (the command line's --fresh moves an
-  // old one to a numbered backup first), a resumed one needs it to exist.
+namespace {
+
+// What every stage of a tune shares: the problem, the options, the store and the summary being filled.
+struct TuneRun {
+  TuneRun(const Problem& p, const TuneOptions& o, StudyStore& st, TuneSummary& s)
+      : problem(p), options(o), store(st), sum(s), wall0(Clock::now()) {}
+  const Problem& problem;
+  const TuneOptions& options;
+  StudyStore& store;
+  TuneSummary& sum;
+  std::vector<std::string> names;  // the tuned parameters, problem order
+  Clock::time_point wall0;
+  int threads = 1, concurrent = 1;  // the tune's threads; searches of a stage at once
+  bool sharing = false;             // searches at once on threads (not on a farm), each with its share of them
+  double simulatedWall = 0;         // for the time estimate
+  std::mutex storeMutex;            // the store is one SQLite connection
+  std::mutex progressMutex;         // sum's counters, the stage's running best and onProgress
+};
+
+// One stage (one speed of a gain schedule, or the single stage): its independent searches (optimizer.starts), run
+// at once on the threads or the farm's groups of ranks, or one after the other, and gathered into its result.
+class StageRun {
+ public:
+  StageRun(TuneRun& t, int stage, const std::vector<double>& start);
+  StageResult run();
+
+ private:
+  // One call of a search: the store's value, the look-ahead's or a fresh evaluation, committed and logged.
+  double call(Search& s, const Evaluator& ev, Lookahead* ahead, const std::vector<double>& u, double cutoff,
+              const std::string& algorithm);
+  void runSearch(Search& s, int group);
+  void runEs(Search& s, Evaluator& ev, const std::string& algorithm, int share, std::vector<double> x,
+             std::uint64_t seed);
+  void runNlopt(Search& s, const std::string& name, const std::string& algorithm, int share, std::vector<double> x,
+                std::uint64_t seed, const std::function<double(const std::vector<double>&, double)>& f);
+  void runAtOnce();
+  int takeNext(int done, int mine);
+  void giveThreads(int spare);
+  void progress(double current, const std::string& algorithm);
+  [[noreturn]] void stopAll(Search& s, Stop why);
+  StageResult gather();
+  std::vector<double> valuesAt(const std::vector<double>& x) const {
+    return x == uStart_ ? startValues_ : space_.fromUnit(x);
+  }
+
+  TuneRun& t_;
+  const OptimizerSpec& os_;
+  const int stage_, budget_;
+  StageResult st_;
+  ParamSpace space_;
+  std::vector<double> uStart_, startValues_;
+  std::vector<Search> searches_;
+  std::atomic<bool> halt_{false};  // a search stopped by an interrupt, an error or the time limit stops the others
+  int stageCalls_ = 0;
+  Evaluation stageBest_;
+  bool stageHasBest_ = false;
+  std::mutex shareMutex_;  // the searches' threads
+  int nextSearch_ = 0;
+};
+
+std::vector<TunedParam> startedAt(const Problem& p, const std::vector<double>& start) {
+  std::vector<TunedParam> tp = p.params;
+  for (size_t i = 0; i < tp.size(); ++i) tp[i].initial = std::clamp(start[i], tp[i].lo, tp[i].hi);
+  return tp;
+}
+
+StageRun::StageRun(TuneRun& t, int stage, const std::vector<double>& start)
+    : t_(t),
+      os_(t.problem.optimizer),
+      stage_(stage),
+      budget_(t.problem.optimizer.maxEvaluations),
+      space_(startedAt(t.problem, start)),
+      searches_(t.problem.optimizer.starts) {
+  const std::vector<TunedParam> tp = startedAt(t.problem, start);
+  st_.stage = stage;
+  st_.speed = t.problem.speeds.empty() ? NAN : t.problem.speeds[stage];
+  st_.initialValues = start;
+  const int n = static_cast<int>(tp.size());
+  uStart_.resize(n);
+  startValues_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    startValues_[i] = tp[i].initial;
+    uStart_[i] = std::clamp(space_.toUnit(i, tp[i].initial), 0.0, 1.0);
+  }
+  // Search k's budget (the stage's split evenly, the first ones taking the remainder) and first point: the stage's
+  // start for the first, else a point drawn uniformly in the box of half-width start_spread around it.
+  const int starts = os_.starts;
+  for (int k = 0; k < starts; ++k) {
+    Search& s = searches_[k];
+    s.start = k;
+    s.budget = budget_ / starts + (k < budget_ % starts ? 1 : 0);
+    s.uFirst = uStart_;
+    if (k == 0) continue;
+    SplitMix64 draw{os_.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(stage) +
+                    static_cast<std::uint64_t>(k)};
+    for (double& v : s.uFirst) {
+      const double lo = std::max(0.0, v - os_.startSpread), hi = std::min(1.0, v + os_.startSpread);
+      v = lo + (hi - lo) * draw.unit();
+    }
+  }
+}
+
+void StageRun::stopAll(Search& s, Stop why) {
+  s.stop = why;
+  halt_.store(true);
+  throw nlopt::forced_stop();
+}
+
+// cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
+double StageRun::call(Search& s, const Evaluator& ev, Lookahead* ahead, const std::vector<double>& u, double cutoff,
+                      const std::string& algorithm) {
+  const TuneOptions& o = t_.options;
+  StageResult& r = s.r;
+  if (o.cancel && o.cancel->load()) stopAll(s, Stop::Interrupted);
+  if (halt_.load()) {
+    s.stop = Stop::Halted;
+    throw nlopt::forced_stop();
+  }
+  if (r.calls >= s.budget) {
+    s.stop = Stop::Budget;
+    throw nlopt::forced_stop();
+  }
+  if (os_.maxTime > 0 && std::chrono::duration<double>(Clock::now() - t_.wall0).count() > os_.maxTime)
+    stopAll(s, Stop::Time);
+  std::vector<double> x(u);
+  for (double& v : x) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
+  if (!os_.race) cutoff = std::numeric_limits<double>::infinity();
+  Evaluation e;
+  std::optional<Evaluation> hit;
+  {
+    std::lock_guard<std::mutex> lock(t_.storeMutex);
+    hit = t_.store.find(stage_, x);
+  }
+  // A stored cut only answers a call it also decides (its bound above this cutoff); else it is re-run in full.
+  const bool replace = hit && hit->cut && !(hit->objective > cutoff);
+  const bool stored = hit && !replace;
+  if (stored) {
+    e = std::move(*hit);
+  } else {
+    try {
+      // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
+      if (!(ahead && ahead->take(x, cutoff, o.cancel, e))) e = ev.evaluate(valuesAt(x), o.cancel, cutoff);
+    } catch (const Interrupted&) {
+      stopAll(s, Stop::Interrupted);
+    } catch (const std::exception& ex) {
+      s.error = ex.what();
+      stopAll(s, Stop::Error);
+    }
+    e.unit = x;
+    try {
+      std::lock_guard<std::mutex> lock(t_.storeMutex);
+      if (replace) t_.store.remove(stage_, x);
+      t_.store.add(stage_, st_.speed, e, t_.names, ev.scenarios());
+    } catch (const std::exception& ex) {
+      s.storeError = ex.what();
+      stopAll(s, Stop::Error);
+    }
+    ++r.simulated;
+  }
+  ++r.calls;
+  if (e.cut) ++r.cut;
+  if (r.calls == 1) r.initial = e;
+  if (!r.hasBest || better(e, r.best)) {
+    r.best = e;
+    r.bestCall = r.calls;
+    r.hasBest = true;
+  }
+  CallRecord rec{r.calls,    stage_,   algorithm,     e.objective, r.best.objective,
+                 e.feasible, e.cached, e.wallSeconds, e.values,    e.cut};
+  rec.start = s.start;
+  r.log.push_back(rec);
+  std::lock_guard<std::mutex> lock(t_.progressMutex);
+  ++t_.sum.calls;
+  if (stored) {
+    ++t_.sum.cached;
+  } else {
+    ++t_.sum.simulated;
+    t_.simulatedWall += e.wallSeconds;
+  }
+  ++stageCalls_;
+  if (!stageHasBest_ || better(e, stageBest_)) {
+    stageBest_ = e;
+    stageHasBest_ = true;
+  }
+  progress(e.objective, algorithm);
+  return e.objective;
+}
+
+void StageRun::progress(double current, const std::string& algorithm) {  // under progressMutex
+  if (!t_.options.onProgress) return;
+  const TuneSummary& sum = t_.sum;
+  Progress p;
+  p.stage = stage_;
+  p.stages = t_.problem.stageCount();
+  p.calls = stageCalls_;
+  p.budget = budget_;
+  p.simulated = sum.simulated;
+  p.cached = sum.cached;
+  p.current = current;
+  p.best = stageBest_.objective;
+  p.bestFeasible = stageBest_.feasible;
+  p.elapsed = std::chrono::duration<double>(Clock::now() - t_.wall0).count();
+  const double perCall = sum.simulated ? t_.simulatedWall / sum.simulated : NAN;
+  const int left = (budget_ - stageCalls_) + (t_.problem.stageCount() - stage_ - 1) * budget_;
+  p.remaining = perCall * left / t_.concurrent;
+  p.algorithm = algorithm;
+  t_.options.onProgress(p);
+}
+
+// The first point, then the chain, then restarts of its last algorithm. group: the farm's group of ranks this
+// search's runs go to (one per search running at once). Search k's seeds are the first search's shifted by k.
+void StageRun::runSearch(Search& s, int group) {
+  const TuneOptions& o = t_.options;
+  StageResult& r = s.r;
+  Evaluator ev(t_.problem, stage_, o.threads, o.cycle);
+  if (t_.sharing) ev.followThreads(&s.threads);
+  ev.useFarm(o.farm, group);
+  const std::string label = os_.starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
+  try {
+    call(s, ev, nullptr, s.uFirst, std::numeric_limits<double>::infinity(), label + "initial");
+  } catch (const nlopt::forced_stop&) {
+  }
+  const auto k = static_cast<std::uint64_t>(s.start);
+  SplitMix64 rng{os_.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage_) + 0xbf58476d1ce4e5b9ULL * k};
+  const int chain = static_cast<int>(os_.algorithms.size());
+  double cumulative = 0;
+  for (int run = 0; run < chain + os_.restarts && s.stop == Stop::None; ++run) {
+    const bool restart = run >= chain;
+    const std::string name = os_.algorithms[std::min(run, chain - 1)];
+    const std::uint64_t seed = os_.seed + 7919ULL * stage_ + 104729ULL * run + 1299709ULL * k;
+    int share;
+    if (!restart) {
+      cumulative += os_.budgetSplit[run];
+      // With restarts the last algorithm's share is split between its first run and the restarts.
+      const int upTo = run == chain - 1 && os_.restarts == 0 ? s.budget
+                       : run == chain - 1 ? static_cast<int>(std::lround(cumulative * s.budget / (1.0 + os_.restarts)))
+                                          : static_cast<int>(std::lround(cumulative * s.budget));
+      share = upTo - r.calls;
+    } else {
+      share = (s.budget - r.calls) / (chain + os_.restarts - run);
+    }
+    if (share < 1) continue;
+    std::vector<double> x = r.best.unit.empty() ? s.uFirst : r.best.unit;
+    if (restart)
+      for (double& v : x) v = std::clamp(v + os_.initialStep * (2 * rng.unit() - 1), 0.0, 1.0);
+    const std::string algorithm = label + (restart ? name + " restart " + std::to_string(run - chain + 1) : name);
+    const int before = r.calls;
+    if (name == kOnePlusOneEs) {
+      runEs(s, ev, algorithm, share, x, seed);
+    } else {
+      runNlopt(s, name, algorithm, share, x, seed,
+               [&](const std::vector<double>& u, double cutoff) { return call(s, ev, nullptr, u, cutoff, algorithm); });
+    }
+    r.algorithmResults.back() += " (" + std::to_string(r.calls - before) + " calls)";
+  }
+}
+
+// gaittune's own search (one_plus_one_es.hpp): the same call, budget and seed scheme as NLopt's. With 2 or more
+// threads and no farm, the calls of the reject path ahead are evaluated in parallel (EsLookahead), on an evaluator
+// as wide as the search.
+void StageRun::runEs(Search& s, Evaluator& ev, const std::string& algorithm, int share, std::vector<double> x,
+                     std::uint64_t seed) {
+  const TuneOptions& o = t_.options;
+  EsOptions eo;
+  eo.maxCalls = share;
+  eo.initialStep = os_.initialStep;
+  eo.seed = seed;
+  std::unique_ptr<Evaluator> aheadEv;
+  std::unique_ptr<Lookahead> ahead;
+  EsLookahead look;
+  if (o.esLookahead && !o.farm && ev.threads() > 1) {
+    aheadEv = std::make_unique<Evaluator>(t_.problem, stage_, ev.threads(), o.cycle);
+    if (t_.sharing) aheadEv->followThreads(&s.threads);
+    ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
+    // One call ahead per thread: deeper look-aheads measured no faster and waste more of the calls an accepted one
+    // discards.
+    look.depth = ev.threads();
+    look.prefetch = [&](const std::vector<std::vector<double>>& calls, double cutoff) {
+      if (!os_.race) cutoff = std::numeric_limits<double>::infinity();
+      for (std::vector<double> c : calls) {
+        for (double& v : c) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;  // as call() does
+        // call() answers a stored call from the store (a stored cut that does not decide it is re-run).
+        std::optional<Evaluation> hit;
+        {
+          std::lock_guard<std::mutex> lock(t_.storeMutex);
+          hit = t_.store.find(stage_, c);
+        }
+        if (hit && !(hit->cut && !(hit->objective > cutoff))) continue;
+        ahead->add(c, cutoff, valuesAt(c));
+      }
+    };
+    look.discard = [&] { ahead->discard(); };
+  }
+  std::string result = "MAXEVAL_REACHED";
+  try {
+    const EsSummary es = minimiseOnePlusOneEs(
+        [&](const std::vector<double>& u, double cutoff) { return call(s, ev, ahead.get(), u, cutoff, algorithm); }, x,
+        eo, look);
+    result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
+  } catch (const nlopt::forced_stop&) {
+    result = s.stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
+    if (s.stop == Stop::Budget) s.stop = Stop::None;
+  }
+  ahead.reset();  // stops and joins the look-ahead's calls beyond the end
+  s.r.algorithmResults.push_back(algorithm + ": " + result);
+}
+
+void StageRun::runNlopt(Search& s, const std::string& name, const std::string& algorithm, int share,
+                        std::vector<double> x, std::uint64_t seed,
+                        const std::function<double(const std::vector<double>&, double)>& f) {
+  const int n = static_cast<int>(x.size());
+  nlopt::opt opt(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str())), static_cast<unsigned>(n));
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  auto objective = [](unsigned nn, const double* u, double*, void* d) {
+    const auto& fn = *static_cast<const std::function<double(const std::vector<double>&, double)>*>(d);
+    return fn(std::vector<double>(u, u + nn), std::numeric_limits<double>::infinity());
+  };
+  std::function<double(const std::vector<double>&, double)> fn = f;  // NLopt's data pointer is not const
+  opt.set_min_objective(objective, &fn);
+  opt.set_maxeval(share);
+  if (os_.maxTime > 0) {
+    const double left = os_.maxTime - std::chrono::duration<double>(Clock::now() - t_.wall0).count();
+    if (left <= 0) {
+      s.stop = Stop::Time;
+      halt_.store(true);
+      s.r.algorithmResults.push_back(algorithm + ": MAXTIME_REACHED");
+      return;
+    }
+    opt.set_maxtime(left);
+  }
+  if (os_.xtolRel > 0) opt.set_xtol_rel(os_.xtolRel);
+  if (os_.ftolRel > 0) opt.set_ftol_rel(os_.ftolRel);
+  if (os_.ftolAbs > 0) opt.set_ftol_abs(os_.ftolAbs);
+  if (os_.population > 0) opt.set_population(static_cast<unsigned>(os_.population));
+  if (name.rfind("LN_", 0) == 0) {
+    // Steps that stay inside the box (BOBYQA refuses a step beyond half a range).
+    opt.set_initial_step(std::vector<double>(n, std::min(os_.initialStep, 0.5)));
+  }
+  nlopt::srand(static_cast<unsigned long>(seed));  // NLopt's generator is thread-local
+  std::string result;
+  try {
+    double fx = 0;
+    result = resultName(opt.optimize(x, fx));
+  } catch (const nlopt::forced_stop&) {
+    result = s.stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
+    if (s.stop == Stop::Budget) s.stop = Stop::None;
+  } catch (const nlopt::roundoff_limited&) {
+    result = "ROUNDOFF_LIMITED";
+  } catch (const std::invalid_argument& e) {
+    throw InputError(t_.problem.file, "optimizer",
+                     std::string("arguments NLopt accepts for ") + name + " (" + e.what() + ")");
+  } catch (const std::runtime_error& e) {
+    result = std::string("FAILURE: ") + e.what();
+  }
+  s.r.algorithmResults.push_back(algorithm + ": " + result);
+  if (opt.last_optimize_result() == nlopt::MAXTIME_REACHED) {
+    s.stop = Stop::Time;
+    halt_.store(true);
+  }
+}
+
+// The searches' threads (sharing): a pool thread with no search left to start gives its threads, and any it was
+// given, to the running searches with the fewest, one at a time, from their next evaluation on.
+void StageRun::giveThreads(int spare) {  // under shareMutex_
+  bool given = false;
+  for (; spare > 0; --spare) {
+    Search* to = nullptr;
+    for (Search& o : searches_)
+      if (o.threads > 0 && (!to || o.threads < to->threads)) to = &o;
+    if (!to) break;
+    ++to->threads;
+    given = true;
+  }
+  if (given) ++t_.sum.threadHandOvers;
+}
+
+// Pool thread (share `mine`) ends search `done` (-1: none yet) and takes the next one (-1: none left), in one step,
+// so that a search still to start or still running always holds the threads it will be given.
+int StageRun::takeNext(int done, int mine) {
+  std::lock_guard<std::mutex> lock(shareMutex_);
+  int spare = 0;
+  if (done >= 0) {
+    spare = searches_[done].threads - mine;  // the threads it was given
+    searches_[done].threads = 0;
+  }
+  const int k = nextSearch_ < static_cast<int>(searches_.size()) ? nextSearch_++ : -1;
+  if (k >= 0)
+    searches_[k].threads = mine;
+  else
+    spare += mine;
+  if (spare > 0) giveThreads(spare);
+  return k;
+}
+
+// The searches at once, one per pool thread (or farm group). An exception that is not a stop (NLopt refusing the
+// problem) ends every search and is rethrown here.
+void StageRun::runAtOnce() {
+  const TuneOptions& o = t_.options;
+  const int concurrent = t_.concurrent, threads = t_.threads;
+  auto shareOf = [&](int t) { return threads / concurrent + (t < threads % concurrent ? 1 : 0); };
+  std::vector<std::exception_ptr> failed(searches_.size());
+  std::vector<std::thread> pool;
+  for (int t = 0; t < concurrent; ++t)
+    pool.emplace_back([&, t] {
+      const int mine = t_.sharing ? shareOf(t) : 0;
+      for (int k = takeNext(-1, mine); k >= 0; k = takeNext(k, mine)) {
+        try {
+          runSearch(searches_[k], t);
+        } catch (...) {
+          failed[k] = std::current_exception();
+          halt_.store(true);
+        }
+      }
+      if (o.farm) o.farm->searchDone(t);  // its ranks may help the searches still running
+    });
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+}
+
+StageResult StageRun::run() {
+  const TuneOptions& o = t_.options;
+  if (o.farm && stage_ > 0) o.farm->useGroups(os_.starts);  // the groups as they were (searchDone)
+  if (t_.concurrent == 1)
+    for (Search& s : searches_) runSearch(s, 0);
+  else
+    runAtOnce();
+  return gather();
+}
+
+// The stage's result: the searches' calls in start order, numbered through, with the stage's best so far.
+StageResult StageRun::gather() {
+  TuneSummary& sum = t_.sum;
+  StageResult st = std::move(st_);
+  for (Search& s : searches_) {
+    StageResult& r = s.r;
+    if (s.stop == Stop::Error && sum.error.empty()) sum.error = s.error;
+    if (!s.storeError.empty() && sum.storeError.empty()) sum.storeError = s.storeError;
+    sum.interrupted |= s.stop == Stop::Interrupted;
+    sum.timeLimited |= s.stop == Stop::Time;
+    if (s.start == 0) st.initial = r.initial;
+    if (r.hasBest && (!st.hasBest || better(r.best, st.best))) {
+      st.best = r.best;
+      st.bestCall = st.calls + r.bestCall;
+      st.hasBest = true;
+    }
+    st.calls += r.calls;
+    st.simulated += r.simulated;
+    st.cut += r.cut;
+    for (CallRecord& c : r.log) st.log.push_back(std::move(c));
+    for (std::string& a : r.algorithmResults) st.algorithmResults.push_back(std::move(a));
+  }
+  const CallRecord* running = nullptr;
+  for (size_t i = 0; i < st.log.size(); ++i) {
+    CallRecord& c = st.log[i];
+    c.call = static_cast<int>(i) + 1;
+    if (!running || better(c, *running)) running = &c;
+    c.bestSoFar = running->objective;
+  }
+  return st;
+}
+
+// The study store of a new or a resumed study (never replaced silently: a new study needs a path without one, the
+// command line's --fresh moves an old one to a numbered backup first), its search checked against the study's.
+std::unique_ptr<StudyStore> openStudy(const Problem& problem, const TuneOptions& options) {
   if (!options.resume && std::filesystem::exists(options.studyPath))
     throw InputError(options.studyPath, "resume", "no existing study for a new one (resume it or move it away)");
   if (options.resume && !std::filesystem::exists(options.studyPath))
     throw InputError(options.studyPath, "resume", "an existing study store to resume");
-  StudyStore store(options.studyPath, {{"problem_name", problem.name},
-                                       {"problem_file", problem.file},
-                                       {"problem_hash", hash},
-                                       {"project_version", options.projectVersion},
-                                       {"code_hash", options.codeHash},
-                                       {"seed", std::to_string(problem.optimizer.seed)},
-                                       {"starts", std::to_string(problem.optimizer.starts)},
-                                       {"start_spread", io::shortest(problem.optimizer.startSpread)},
-                                       {"max_evaluations", std::to_string(problem.optimizer.maxEvaluations)}});
-  // A resumed search is the one that was started (the same rules as the command line's, study_rules.hpp).
-  {
-    const auto keys = store.metaTable();
-    studySearch(problem.optimizer, SearchOverrides::of(problem.optimizer), options.resume ? &keys : nullptr,
-                options.studyPath, problem.file);
-  }
-  store.setMeta("max_evaluations", std::to_string(problem.optimizer.maxEvaluations));
-  std::vector<std::string> names;
-  for (const auto& t : problem.params) names.push_back(t.name);
   const OptimizerSpec& os = problem.optimizer;
-  const int n = static_cast<int>(problem.params.size());
-  double simulatedWall = 0;  // for the time estimate
+  auto store = std::make_unique<StudyStore>(
+      options.studyPath, std::map<std::string, std::string>{{"problem_name", problem.name},
+                                                            {"problem_file", problem.file},
+                                                            {"problem_hash", problemHash(problem)},
+                                                            {"project_version", options.projectVersion},
+                                                            {"code_hash", options.codeHash},
+                                                            {"seed", std::to_string(os.seed)},
+                                                            {"starts", std::to_string(os.starts)},
+                                                            {"start_spread", io::shortest(os.startSpread)},
+                                                            {"max_evaluations", std::to_string(os.maxEvaluations)}});
+  // A resumed search is the one that was started (the same rules as the command line's, study_rules.hpp).
+  const auto keys = store->metaTable();
+  studySearch(os, SearchOverrides::of(os), options.resume ? &keys : nullptr, options.studyPath, problem.file);
+  store->setMeta("max_evaluations", std::to_string(os.maxEvaluations));
+  return store;
+}
 
-  std::vector<double> start = problem.initialValues();
+}  // namespace
+
+TuneSummary tune(const Problem& problem, const TuneOptions& options) {
+  TuneSummary sum;
+  const std::unique_ptr<StudyStore> store = openStudy(problem, options);
+  TuneRun t(problem, options, *store, sum);
+  for (const auto& p : problem.params) t.names.push_back(p.name);
   // The independent searches of a stage (optimizer.starts) run at once: one per thread with its share of the
   // threads, or on a farm one per group of ranks (as many groups as the farm can make, at most one per search).
-  const int starts = os.starts;
-  const int threads =
+  const int starts = problem.optimizer.starts;
+  t.threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int concurrent =
-      options.farm ? std::clamp(options.farm->useGroups(starts), 1, starts) : std::min(starts, threads);
-  // On threads, pool thread t brings threads / concurrent of them, the first ones the remainder.
-  const bool sharing = concurrent > 1 && !options.farm;
-  auto shareOf = [&](int t) { return threads / concurrent + (t < threads % concurrent ? 1 : 0); };
+  t.concurrent = options.farm ? std::clamp(options.farm->useGroups(starts), 1, starts) : std::min(starts, t.threads);
+  t.sharing = t.concurrent > 1 && !options.farm;
+  std::vector<double> start = problem.initialValues();
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
-    StageResult st;
-    st.stage = stage;
-    st.speed = problem.speeds.empty() ? NAN : problem.speeds[stage];
-    st.initialValues = start;
-    std::vector<TunedParam> tp = problem.params;
-    for (int i = 0; i < n; ++i) tp[i].initial = std::clamp(start[i], tp[i].lo, tp[i].hi);
-    const ParamSpace space(tp);
-    const int budget = os.maxEvaluations;
-
-    std::vector<double> uStart(n), startValues(n);
-    for (int i = 0; i < n; ++i) {
-      startValues[i] = tp[i].initial;
-      uStart[i] = std::clamp(space.toUnit(i, tp[i].initial), 0.0, 1.0);
-    }
-    // Search k's budget (the stage's split evenly, the first ones taking the remainder) and first point: the stage's
-    // start for the first, else a point drawn uniformly in the box of half-width start_spread around it.
-    std::vector<Search> searches(starts);
-    for (int k = 0; k < starts; ++k) {
-      Search& s = searches[k];
-      s.start = k;
-      s.budget = budget / starts + (k < budget % starts ? 1 : 0);
-      s.uFirst = uStart;
-      if (k == 0) continue;
-      SplitMix64 draw{os.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(stage) +
-                      static_cast<std::uint64_t>(k)};
-      for (double& v : s.uFirst) {
-        const double lo = std::max(0.0, v - os.startSpread), hi = std::min(1.0, v + os.startSpread);
-        v = lo + (hi - lo) * draw.unit();
-      }
-    }
-    std::mutex storeMutex;          // the store is one SQLite connection
-    std::mutex progressMutex;       // sum's counters, the stage's running best and onProgress
-    std::atomic<bool> halt{false};  // a search stopped by an interrupt, an error or the time limit stops the others
-    int stageCalls = 0;
-    Evaluation stageBest;
-    bool stageHasBest = false;
-    // The searches' threads (sharing): a pool thread with no search left to start gives its threads, and any it was
-    // given, to the running searches with the fewest, one at a time, from their next evaluation on.
-    std::mutex shareMutex;
-    int nextSearch = 0;
-    auto giveThreads = [&](int spare) {  // under shareMutex
-      bool given = false;
-      for (; spare > 0; --spare) {
-        Search* to = nullptr;
-        for (Search& o : searches)
-          if (o.threads > 0 && (!to || o.threads < to->threads)) to = &o;
-        if (!to) break;
-        ++to->threads;
-        given = true;
-      }
-      if (given) ++sum.threadHandOvers;
-    };
-    // Pool thread (share `mine`) ends search `done` (-1: none yet) and takes the next one (-1: none left), in one
-    // step, so that a search still to start or still running always holds the threads it will be given.
-    auto takeNext = [&](int done, int mine) {
-      std::lock_guard<std::mutex> lock(shareMutex);
-      int spare = 0;
-      if (done >= 0) {
-        spare = searches[done].threads - mine;  // the threads it was given
-        searches[done].threads = 0;
-      }
-      const int k = nextSearch < starts ? nextSearch++ : -1;
-      if (k >= 0)
-        searches[k].threads = mine;
-      else
-        spare += mine;
-      if (spare > 0) giveThreads(spare);
-      return k;
-    };
-
-    // group: the farm's group of ranks this search's runs go to (one per search running at once).
-    auto runSearch = [&](Search& s, int group) {
-      StageResult& r = s.r;
-      Stop& stop = s.stop;
-      Evaluator ev(problem, stage, options.threads, options.cycle);
-      if (sharing) ev.followThreads(&s.threads);
-      ev.useFarm(options.farm, group);
-      const std::vector<Scenario>& scen = ev.scenarios();
-      const std::string label = starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
-      std::string algorithm = label + "initial";
-      auto stopAll = [&](Stop why) {
-        stop = why;
-        halt.store(true);
-        throw nlopt::forced_stop();
-      };
-      // The ES's look-ahead (set while the ES runs with 2 or more threads): f takes a passed call's evaluation.
-      std::unique_ptr<Evaluator> aheadEv;
-      std::unique_ptr<Lookahead> ahead;
-      // cutoff: the ES's current value (racing, Evaluator::evaluate); +inf for NLopt, which needs every value.
-      auto f = [&](const std::vector<double>& u, double cutoff) -> double {
-        if (options.cancel && options.cancel->load()) stopAll(Stop::Interrupted);
-        if (halt.load()) {
-          stop = Stop::Halted;
-          throw nlopt::forced_stop();
-        }
-        if (r.calls >= s.budget) {
-          stop = Stop::Budget;
-          throw nlopt::forced_stop();
-        }
-        if (os.maxTime > 0 && std::chrono::duration<double>(Clock::now() - wall0).count() > os.maxTime)
-          stopAll(Stop::Time);
-        std::vector<double> x(u);
-        for (double& v : x) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;
-        if (!os.race) cutoff = std::numeric_limits<double>::infinity();
-        Evaluation e;
-        std::optional<Evaluation> hit;
-        {
-          std::lock_guard<std::mutex> lock(storeMutex);
-          hit = store.find(stage, x);
-        }
-        // A stored cut only answers a call it also decides (its bound above this cutoff); else it is re-run in full.
-        const bool replace = hit && hit->cut && !(hit->objective > cutoff);
-        const bool stored = hit && !replace;
-        if (stored) {
-          e = std::move(*hit);
-        } else {
-          try {
-            // The start point with its exact values (the unit-box round trip may move a log value by an ulp).
-            if (!(ahead && ahead->take(x, cutoff, options.cancel, e)))
-              e = ev.evaluate(x == uStart ? startValues : space.fromUnit(x), options.cancel, cutoff);
-          } catch (const Interrupted&) {
-            stopAll(Stop::Interrupted);
-          } catch (const std::exception& ex) {
-            s.error = ex.what();
-            stopAll(Stop::Error);
-          }
-          e.unit = x;
-          try {
-            std::lock_guard<std::mutex> lock(storeMutex);
-            if (replace) store.remove(stage, x);
-            store.add(stage, st.speed, e, names, scen);
-          } catch (const std::exception& ex) {
-            s.storeError = ex.what();
-            stopAll(Stop::Error);
-          }
-          ++r.simulated;
-        }
-        ++r.calls;
-        if (e.cut) ++r.cut;
-        if (r.calls == 1) r.initial = e;
-        if (!r.hasBest || better(e, r.best)) {
-          r.best = e;
-          r.bestCall = r.calls;
-          r.hasBest = true;
-        }
-        CallRecord rec{r.calls,    stage,    algorithm,     e.objective, r.best.objective,
-                       e.feasible, e.cached, e.wallSeconds, e.values,    e.cut};
-        rec.start = s.start;
-        r.log.push_back(rec);
-        std::lock_guard<std::mutex> lock(progressMutex);
-        ++sum.calls;
-        if (stored) {
-          ++sum.cached;
-        } else {
-          ++sum.simulated;
-          simulatedWall += e.wallSeconds;
-        }
-        ++stageCalls;
-        if (!stageHasBest || better(e, stageBest)) {
-          stageBest = e;
-          stageHasBest = true;
-        }
-        if (options.onProgress) {
-          Progress p;
-          p.stage = stage;
-          p.stages = problem.stageCount();
-          p.calls = stageCalls;
-          p.budget = budget;
-          p.simulated = sum.simulated;
-          p.cached = sum.cached;
-          p.current = e.objective;
-          p.best = stageBest.objective;
-          p.bestFeasible = stageBest.feasible;
-          p.elapsed = std::chrono::duration<double>(Clock::now() - wall0).count();
-          const double perCall = sum.simulated ? simulatedWall / sum.simulated : NAN;
-          const int left = (budget - stageCalls) + (problem.stageCount() - stage - 1) * budget;
-          p.remaining = perCall * left / concurrent;
-          p.algorithm = algorithm;
-          options.onProgress(p);
-        }
-        return e.objective;
-      };
-
-      // 1. The first point, always first: the study shows where the search started.
-      try {
-        f(s.uFirst, std::numeric_limits<double>::infinity());
-      } catch (const nlopt::forced_stop&) {
-      }
-
-      // 2. The chain, then 3. restarts of its last algorithm. Search k's seeds are the first search's shifted by k.
-      const auto k = static_cast<std::uint64_t>(s.start);
-      SplitMix64 rng{os.seed * 0x2545f4914f6cdd1dULL + static_cast<std::uint64_t>(stage) + 0xbf58476d1ce4e5b9ULL * k};
-      const int chain = static_cast<int>(os.algorithms.size());
-      double cumulative = 0;
-      for (int run = 0; run < chain + os.restarts && stop == Stop::None; ++run) {
-        const bool restart = run >= chain;
-        const std::string name = os.algorithms[std::min(run, chain - 1)];
-        const std::uint64_t seed = os.seed + 7919ULL * stage + 104729ULL * run + 1299709ULL * k;
-        int share;
-        if (!restart) {
-          cumulative += os.budgetSplit[run];
-          const int upTo = run == chain - 1 && os.restarts == 0 ? s.budget
-                           : run == chain - 1
-                               ? static_cast<int>(std::lround(cumulative * s.budget / (1.0 + os.restarts)))
-                               : static_cast<int>(std::lround(cumulative * s.budget));
-          // With restarts the last algorithm's share is split between its first run and the restarts.
-          share = upTo - r.calls;
-        } else {
-          const int left = chain + os.restarts - run;
-          share = (s.budget - r.calls) / left;
-        }
-        if (share < 1) continue;
-        std::vector<double> x = r.best.unit.empty() ? s.uFirst : r.best.unit;
-        if (restart) {
-          for (double& v : x) {
-            const double d = rng.unit();
-            v = std::clamp(v + os.initialStep * (2 * d - 1), 0.0, 1.0);
-          }
-        }
-        algorithm = label + (restart ? name + " restart " + std::to_string(run - chain + 1) : name);
-        const int before = r.calls;
-        if (name == kOnePlusOneEs) {
-          // gaittune's own search (one_plus_one_es.hpp): the same callback, budget and seed scheme as NLopt's.
-          EsOptions eo;
-          eo.maxCalls = share;
-          eo.initialStep = os.initialStep;
-          eo.seed = seed;
-          std::string result = "MAXEVAL_REACHED";
-          EsLookahead look;
-          if (options.esLookahead && !options.farm && ev.threads() > 1) {
-            // As wide as the search: an accepted call's runs, on one thread, were 19 s of the default search's 92.
-            aheadEv = std::make_unique<Evaluator>(problem, stage, ev.threads(), options.cycle);
-            if (sharing) aheadEv->followThreads(&s.threads);
-            ahead = std::make_unique<Lookahead>(*aheadEv, ev.threads());
-            // One call ahead per thread: deeper look-aheads (8 on 2 threads) measured no faster and waste more of
-            // the calls an accepted one discards.
-            look.depth = ev.threads();
-            look.prefetch = [&](const std::vector<std::vector<double>>& calls, double cutoff) {
-              if (!os.race) cutoff = std::numeric_limits<double>::infinity();
-              for (std::vector<double> c : calls) {
-                for (double& v : c) v = std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.5;  // as f does
-                // f answers a stored call from the store (a stored cut that does not decide it is re-run).
-                std::optional<Evaluation> hit;
-                {
-                  std::lock_guard<std::mutex> lock(storeMutex);
-                  hit = store.find(stage, c);
-                }
-                if (hit && !(hit->cut && !(hit->objective > cutoff))) continue;
-                ahead->add(c, cutoff, c == uStart ? startValues : space.fromUnit(c));
-              }
-            };
-            look.discard = [&] { ahead->discard(); };
-          }
-          try {
-            const EsSummary es = minimiseOnePlusOneEs(CutoffObjective(f), x, eo, look);
-            result += " (" + std::to_string(es.successes) + " accepted, final step " + io::shortest(es.finalStep) + ")";
-          } catch (const nlopt::forced_stop&) {
-            result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
-            if (stop == Stop::Budget) stop = Stop::None;
-          }
-          ahead.reset();  // stops and joins the look-ahead's calls beyond the end
-          aheadEv.reset();
-          r.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(r.calls - before) + " calls)");
-          continue;
-        }
-        nlopt::opt o(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str())),
-                     static_cast<unsigned>(n));
-        o.set_lower_bounds(std::vector<double>(n, 0.0));
-        o.set_upper_bounds(std::vector<double>(n, 1.0));
-        o.set_min_objective(
-            [](unsigned nn, const double* x, double*, void* d) {
-              auto& fn = *static_cast<decltype(f)*>(d);
-              return fn(std::vector<double>(x, x + nn), std::numeric_limits<double>::infinity());
-            },
-            &f);
-        o.set_maxeval(share);
-        if (os.maxTime > 0) {
-          const double left = os.maxTime - std::chrono::duration<double>(Clock::now() - wall0).count();
-          if (left <= 0) {
-            stop = Stop::Time;
-            halt.store(true);
-            break;
-          }
-          o.set_maxtime(left);
-        }
-        if (os.xtolRel > 0) o.set_xtol_rel(os.xtolRel);
-        if (os.ftolRel > 0) o.set_ftol_rel(os.ftolRel);
-        if (os.ftolAbs > 0) o.set_ftol_abs(os.ftolAbs);
-        if (os.population > 0) o.set_population(static_cast<unsigned>(os.population));
-        if (name.rfind("LN_", 0) == 0) {
-          // Steps that stay inside the box (BOBYQA refuses a step beyond half a range).
-          std::vector<double> dx(n);
-          for (int i = 0; i < n; ++i) dx[i] = std::min(os.initialStep, 0.5);
-          o.set_initial_step(dx);
-        }
-        // NLopt's generator is thread-local (each search seeds its own thread's).
-        nlopt::srand(static_cast<unsigned long>(seed));
-        std::string result;
-        try {
-          double fx = 0;
-          result = resultName(o.optimize(x, fx));
-        } catch (const nlopt::forced_stop&) {
-          result = stop == Stop::Budget ? "MAXEVAL_REACHED (own budget)" : "FORCED_STOP";
-          if (stop == Stop::Budget) stop = Stop::None;
-        } catch (const nlopt::roundoff_limited&) {
-          result = "ROUNDOFF_LIMITED";
-        } catch (const std::invalid_argument& e) {
-          throw InputError(problem.file, "optimizer",
-                           std::string("arguments NLopt accepts for ") + name + " (" + e.what() + ")");
-        } catch (const std::runtime_error& e) {
-          result = std::string("FAILURE: ") + e.what();
-        }
-        r.algorithmResults.push_back(algorithm + ": " + result + " (" + std::to_string(r.calls - before) + " calls)");
-        if (o.last_optimize_result() == nlopt::MAXTIME_REACHED) {
-          stop = Stop::Time;
-          halt.store(true);
-        }
-      }
-    };
-
-    if (options.farm && stage > 0) options.farm->useGroups(starts);  // the groups as they were (searchDone)
-    if (concurrent == 1) {
-      for (Search& s : searches) runSearch(s, 0);
-    } else {
-      // An exception that is not a stop (NLopt refusing the problem) ends every search and is rethrown here.
-      std::vector<std::exception_ptr> failed(starts);
-      std::vector<std::thread> pool;
-      for (int t = 0; t < concurrent; ++t)
-        pool.emplace_back([&, t] {
-          const int mine = sharing ? shareOf(t) : 0;
-          for (int k = takeNext(-1, mine); k >= 0; k = takeNext(k, mine)) {
-            try {
-              runSearch(searches[k], t);
-            } catch (...) {
-              failed[k] = std::current_exception();
-              halt.store(true);
-            }
-          }
-          if (options.farm) options.farm->searchDone(t);  // its ranks may help the searches still running
-        });
-      for (std::thread& t : pool) t.join();
-      for (const std::exception_ptr& e : failed)
-        if (e) std::rethrow_exception(e);
-    }
-
-    // The stage's result: the searches' calls in start order, numbered through, with the stage's best so far.
-    bool halted = false;
-    for (Search& s : searches) {
-      StageResult& r = s.r;
-      if (s.stop == Stop::Error && sum.error.empty()) sum.error = s.error;
-      if (!s.storeError.empty() && sum.storeError.empty()) sum.storeError = s.storeError;
-      sum.interrupted |= s.stop == Stop::Interrupted;
-      sum.timeLimited |= s.stop == Stop::Time;
-      halted |= s.stop == Stop::Interrupted || s.stop == Stop::Error || s.stop == Stop::Time;
-      if (s.start == 0) st.initial = r.initial;
-      if (r.hasBest && (!st.hasBest || better(r.best, st.best))) {
-        st.best = r.best;
-        st.bestCall = st.calls + r.bestCall;
-        st.hasBest = true;
-      }
-      st.calls += r.calls;
-      st.simulated += r.simulated;
-      st.cut += r.cut;
-      for (CallRecord& c : r.log) st.log.push_back(std::move(c));
-      for (std::string& a : r.algorithmResults) st.algorithmResults.push_back(std::move(a));
-    }
-    const CallRecord* running = nullptr;
-    for (size_t i = 0; i < st.log.size(); ++i) {
-      CallRecord& c = st.log[i];
-      c.call = static_cast<int>(i) + 1;
-      if (!running || better(c, *running)) running = &c;
-      c.bestSoFar = running->objective;
-    }
-    sum.stages.push_back(std::move(st));
-    if (halted) break;
+    sum.stages.push_back(StageRun(t, stage, start).run());
+    if (sum.interrupted || !sum.error.empty() || !sum.storeError.empty() || sum.timeLimited) break;
     // Warm start of the next speed from this one's best.
     if (sum.stages.back().hasBest) start = sum.stages.back().best.values;
   }
-  sum.wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  sum.wallSeconds = std::chrono::duration<double>(Clock::now() - t.wall0).count();
   return sum;
 }
 
