@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(gaittune VERSION 0.1.0 LANGUAGES CXX)
+project(gaittune VERSION 1.0.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -341,8 +341,8 @@ endforeach()
 add_test(NAME install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/install_check.sh --build ${CMAKE_BINARY_DIR})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 COST 11)
 
-# docs/claims.md, the audit of the docs' claims: every quoted claim still on its cited line, every named test there.
-add_test(NAME docs_claims COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_claims.sh)
+# The docs point to docs/results.md by section: every such link has its section; no tracker numbers anywhere.
+add_test(NAME docs COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_docs.sh)
 # CONTRIBUTING.md's layer rule: each layer includes only the layers below it; Bullet only in sim, <mpi.h> in mpi.
 add_test(NAME layers COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/layer_check.sh)
 

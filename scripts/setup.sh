@@ -23,6 +23,8 @@ packages=(
   libtbb-dev
   gnuplot-nox
   libjs-three
+  # scripts/results.sh writes docs/results.md with python3 (standard library only)
+  python3
   # Open MPI: `mpirun -np K gaittune tune` (GAITTUNE_MPI); sqlite3 reads the stores in its ctest (mpi_identity)
   openmpi-bin libopenmpi-dev sqlite3
 )

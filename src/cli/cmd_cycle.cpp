@@ -1,7 +1,7 @@
 // gaittune cycle: the trot's limit cycle for a tuned best.yaml (or a parameter file): the fixed point of the
 // stride map (Ceres), its Floquet multipliers (with a check of the finite-difference step), the reproduction from
 // x*, the measured growth or decay of a small perturbation, the Fourier fit of the steady orbit; cycle.json and plots.
-// Exit 0: a stable cycle; 3: no stable cycle (the reason is printed). --quick: the tuning hook's analysis instead
+// Exit 0: a stable cycle; 3: no stable cycle (the reason is printed). --quick: the tuning's quick analysis instead
 // (the cycle score; exit 0 iff the iterates converge with max |lambda| < 1 at the last one).
 
 #include <tbb/global_control.h>
@@ -89,7 +89,7 @@ int run(const Options& o) {
     std::cout << "cycle: " << a.headline << "\n";
     std::cout << "  " << controller << " at " << v(speed) << " m/s: " << a.verdict << "\n";
     if (a.quick) {
-      std::cout << "  cycle score (the tuning hook's value) " << v(a.cycleScore) << "; rho " << v(a.settledRho)
+      std::cout << "  cycle score (the tuning's cycle score) " << v(a.cycleScore) << "; rho " << v(a.settledRho)
                 << " over the last " << a.convergenceWindow << " of " << a.settledStrides
                 << " strides from the settled point, " << v(a.settledRhoFirst) << " over the first, "
                 << (a.converging ? "converging" : "not converging") << " (tolerance " << v(a.periodicTolerance)
@@ -168,7 +168,7 @@ const Registrar reg(
           app.add_option("--settle", o->settle, "seconds of trot before the section is taken (--quick: default 8)")
               ->capture_default_str();
       app.add_flag("--quick", o->quick,
-                   "the tuning hook's analysis: no Ceres solve; 30 strides from the settled point (converging?), "
+                   "the tuning's quick analysis: no Ceres solve; 30 strides from the settled point (converging?), "
                    "the multipliers at the last, the cycle score (docs/cycle.md)");
       app.add_option("--step-fraction", o->stepFraction, "finite-difference step (fraction of each scale)")
           ->capture_default_str();

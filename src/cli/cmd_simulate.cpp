@@ -35,7 +35,7 @@ struct Options {
 
 // Without --controller: the standing controller, unless the command asks for a gait (--params or --speed, which
 // only the trot controllers take): then the trot that best.yaml was tuned for, else osc-closed. A standing robot
-// for 10 s and exit 0 when the user asked for 2.5 m/s was the surprise of issue 14.
+// for 10 s and exit 0 when the user asked for 2.5 m/s was the surprise.
 std::string chooseController(const Options& o) {
   if (o.controllerGiven || (o.params.empty() && !o.speedGiven)) return o.controller;
   std::string c = "osc-closed";

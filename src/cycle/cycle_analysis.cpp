@@ -206,7 +206,7 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     say(iteratesText());
     // Converging iterates end near x*: Ceres starts there. From the settled point itself (a few scaled units away,
     // the free-running settling trot is not synchronised with TOF) it can stall at, or find, another fixed point:
-    // a 3.6 m/s trot of issue 12 converged from its 10 s settled point to rho 0.0067 while Ceres from that point
+    // a 3.6 m/s trot converged from its 10 s settled point to rho 0.0067 while Ceres from that point
     // stalled at residual 0.012 near an unstable point (max |lambda| 1.76); from x_30 it finds the stable cycle the
     // iterates converge to (max |lambda| 0.855, decay measured 0.856), in 9 s instead of 23.
     fp = findFixedPoint(*map, it.converging ? it.last : a.start, fo);
@@ -453,7 +453,7 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["max_multiplier_magnitude"] = cycle ? J(floquet.maxMagnitude) : J(nullptr);
   auto finite = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
   j["quick"] = quick;
-  if (quick) j["cycle_score"] = finite(cycleScore);  // the tuning hook's value (null: none -> the objective's cap)
+  if (quick) j["cycle_score"] = finite(cycleScore);  // the tuning's cycle score (null: none -> the objective's cap)
   if (!names.empty()) {
     // The strides from the settled point (quick: the multipliers are at the last of them). rho_first / rho: the
     // largest scaled stride-to-stride distance over the first / the last `window` strides; converging iff

@@ -60,7 +60,7 @@ bool renderPlot(const std::string& pngPath, const std::vector<PlotPanel>& panels
   std::ostringstream g;
   g << "set terminal pngcairo size " << width << "," << height << " font 'Sans,9'\n";
   g << "set output " << quote(pngPath) << "\n";
-  // The legend right of each panel, outside the axes: inside, it covered curves and points (issue 14).
+  // The legend right of each panel, outside the axes: inside, it covered curves and points.
   g << "set datafile separator ','\nset key outside right top vertical font ',8'\nset grid\n";
   g << "set multiplot layout " << rows << "," << columns << "\n";
   for (const auto& p : panels) {

@@ -96,10 +96,11 @@ std::vector<int> mine(const std::vector<int>& owner, int rank) {
   return idx;
 }
 
-// The cycle score depends on the parameters and the speed only, not on a run's seed (cmd_cycle.cpp's hook computes
-// it once per process for all runs that share them). Spread over ranks, every rank would compute it again, and in
-// trot-2 it costs as much as five runs: so each distinct speed of an evaluation is a "cycle group" computed by one
-// rank, which sends the value to the others; their runs add it to their terms when it comes (Evaluator::runSubset).
+// The cycle score depends on the parameters and the speed only, not on a run's seed (the cycle scorer,
+// cycle/quick_scorer.hpp, computes it once per process for all runs that share them). Spread over ranks, every rank
+// would compute it again, and in trot-2 it costs as much as five runs: so each distinct speed of an evaluation is a
+// "cycle group" computed by one rank, which sends the value to the others; their runs add it to their terms when it
+// comes (Evaluator::runSubset).
 std::vector<double> cycleGroups(const tune::Evaluator& ev) {
   std::vector<double> speeds;
   for (int s : ev.cycleGroups()) speeds.push_back(ev.scenarios()[s].speed);
@@ -119,7 +120,7 @@ void place(int ranks, int groups, int runs, double cycleCost, double runCost, st
   for (int i = 0; i < runs; ++i) load[runOwner[i] = least()] += runCost;
 }
 
-// One process's side of the cycle groups of the evaluation in progress. The run threads call hook(); the main
+// One process's side of the cycle groups of the evaluation in progress. The run threads call scorer(); the main
 // thread (the only one that calls MPI) calls pump() while they run.
 class CycleShare {
  public:

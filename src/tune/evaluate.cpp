@@ -25,7 +25,7 @@ struct Evaluator::Worlds {
 };
 
 namespace {
-// A run's terms and score with the cycle score of its speed (the hook's value) in them.
+// A run's terms and score with the cycle score of its speed (the scorer's value) in them.
 void applyCycleScore(RunResult& r, double value, const ObjectiveWeights& weights) {
   r.context.limitCycle = value;
   r.terms = computeTerms(r.summary, r.context);
@@ -46,7 +46,7 @@ struct Evaluator::Race {
   double penalty = 0, maxMultiplier = 0;
   const ObjectiveWeights* weights = nullptr;
   std::vector<int> runGroup;        // per run: its speed's cycle score (index into cycle), -1 for none
-  std::vector<double> cycle;        // per speed: the hook's value, once known
+  std::vector<double> cycle;        // per speed: the scorer's value, once known
   std::vector<double> cycleWeight;  // per speed: weight x the capped term of that value
   int cyclesPending = 0;
   bool blind = false;  // a cycle score failed: no bound (the runs then report the failure as without racing)
@@ -60,7 +60,7 @@ struct Evaluator::Race {
   std::atomic<bool> cut{false};
 
   bool decided() const { return cutAt > -2; }
-  // The run's terms and score with its speed's cycle score (Evaluator::addCycleScore without asking the hook).
+  // The run's terms and score with its speed's cycle score (Evaluator::addCycleScore without asking the scorer).
   void withCycle(int i) const {
     if (runGroup[i] >= 0) applyCycleScore((*results)[i], cycle[runGroup[i]], *weights);
   }
@@ -256,7 +256,7 @@ Evaluation Evaluator::combine(std::vector<RunResult> runs) const {
     sum += r.score;
     worst = std::max(worst, r.score);
     if (problem_.constraints.mustNotFall && r.fell()) e.feasible = false;
-    // The term is the hook's cycle score capped at 10 (NaN, no cycle: the cap); a non-converging trot scores > 1.
+    // The term is the scorer's cycle score capped at 10 (NaN, no cycle: the cap); a non-converging trot scores > 1.
     if (problem_.constraints.maxMultiplier > 0 && !(r.terms[kLimitCycle] < problem_.constraints.maxMultiplier))
       e.feasible = false;
   }
@@ -311,7 +311,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
     for (int k; (k = next.fetch_add(1)) < tasks;) {
       if (cut && cut->load(std::memory_order_relaxed)) continue;  // the evaluation is decided: drain the queue
       if (k < g) {
-        // The value lands in the hook's cache; an exception there reaches the runs that ask for it.
+        // The value lands in the scorer's cache; an exception there reaches the runs that ask for it.
         if (!(cancel && cancel->load(std::memory_order_relaxed))) try {
             const double v = cycle_(params, scenarios_[groups[k]].speed);
             if (race) race->cycleDone(k, v);
@@ -354,7 +354,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       continue;
     }
     try {
-      addCycleScore(params, results[i]);  // the hook's cached value (or the exception it cached)
+      addCycleScore(params, results[i]);  // the scorer's cached value (or the exception it cached)
     } catch (...) {
       errors[i] = std::current_exception();
     }
@@ -382,7 +382,7 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   const int n = static_cast<int>(runs_.size());
   std::vector<RunResult> results(n);
   std::vector<std::exception_ptr> errors(n);
-  // The cycle score is computed once per speed and shared by the runs at that speed (the hook caches it), and it
+  // The cycle score is computed once per speed and shared by the runs at that speed (the scorer caches it), and it
   // costs several runs (trot-2: about five). With threads to spare each speed's score is a task of its own, put
   // first (longest first), and the runs, which do not wait for it, fill the other threads meanwhile (when the first
   // run to finish computed it and the others waited, 2 threads were 1.3x one; docs/throughput.md). Where work goes

@@ -1,6 +1,6 @@
 // gaittune cycle end to end: a trot gives its multipliers, JSON and plots, exit 0 when they are inside the unit
 // circle and 3 otherwise; a parameter set that falls says clearly that there is no stable cycle (exit 3); bad
-// input exits 2; --quick reports the tuning hook's cycle score.
+// input exits 2; --quick reports the tuning's cycle score.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,7 +40,7 @@ TEST(CliCycle, TrotReportsMultipliersAndTheVerdictDecidesTheExitCode) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     for (const char* f : {"multipliers.png", "decay.png", "orbit.png"}) EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
   }
-  // The plain first line (issue 14), and the multiplier plot's axes holding every multiplier and the unit circle.
+  // The plain first line, and the multiplier plot's axes holding every multiplier and the unit circle.
   const std::string headline = j["headline"].get<std::string>();
   EXPECT_EQ(headline.rfind("stable: a push that changes the stride dies out by a factor ", 0), 0u) << headline;
   EXPECT_EQ(headline.find("nan"), std::string::npos) << headline;
@@ -77,7 +77,7 @@ TEST(CliCycle, BadInputNamesTheFile) {
   EXPECT_NE(r2.out.find("--out"), std::string::npos) << r2.out;
 }
 
-// --quick is the tuning hook's analysis: rho_first / rho over the first / last window of strides from the settled
+// --quick is the tuning's quick analysis: rho_first / rho over the first / last window of strides from the settled
 // point, the cycle score (max |lambda| if converging, else the band formula of rho, > 1), exit 0 iff converging
 // with max |lambda| < 1.
 TEST(CliCycle, QuickReportsTheCycleScoreAndRho) {

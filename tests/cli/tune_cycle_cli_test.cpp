@@ -1,6 +1,6 @@
-// The limit-cycle multiplier as a tuning objective term and constraint (issue 6) through the CLI, which installs
-// the cycle layer's hook: the term lands in best.yaml (finite, positive; below the largest allowed bound, 10, the point
-// stays feasible), and an unreachable bound on the multiplier makes every point infeasible.
+// The limit-cycle multiplier as a tuning objective term and constraint through the CLI, which hands the tuner
+// the cycle layer's scorer: the term lands in best.yaml (finite, positive; below the largest allowed bound, 10, the
+// point stays feasible), and an unreachable bound on the multiplier makes every point infeasible.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 

@@ -161,7 +161,7 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
     return Result{a - aPassive, delta, a, xddPassive + delta};
   };
   // The feet pinned at their contact points, -r n from the sphere centres (n Bullet's ground normal), and, for
-  // comparison, at the centres (the placement before issue 12, which needed 5 % and 15 % + 0.05 here).
+  // comparison, at the centres (the placement before the contact-point stance model, which needed 5 % and 15 % + 0.05 here).
   std::vector<Vec3> offsets;
   for (const ContactReading& f : s.contacts().feet) offsets.push_back(-r.config.footRadius * f.normal_W);
   const Result res = run({r.config.feet, {}, offsets});

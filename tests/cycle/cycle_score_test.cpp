@@ -1,4 +1,4 @@
-// The tuning hook's cycle score (cycle_score.hpp) on maps with known answers: a start on or converging to a stable
+// The tuning's cycle score (cycle_score.hpp) on maps with known answers: a start on or converging to a stable
 // period-1 cycle scores the cycle's largest multiplier (the damped hopper's closed form; a start 5 cm off
 // converges within the tolerance, one 1 m/s off converges by contraction); an affine map contracting by 0.9 per
 // stride converges by the contraction rule, one contracting by 0.97 (0.97^24 = 0.48 > 0.3) does not and scores

@@ -1,4 +1,4 @@
-// The cycle verdict for people (issue 14): a plain first line that says whether the trot is a stable cycle, what
+// The cycle verdict for people: a plain first line that says whether the trot is a stable cycle, what
 // that means for the robot and what to try, with no "nan"; and the multiplier plot scaled so that the unit circle
 // and every multiplier are on the picture.
 #include <gtest/gtest.h>

@@ -30,7 +30,7 @@ const Robot& robot() {
 ControllerParams params(const char* file) {
   return ControllerParams::load(std::string(GAITTUNE_SOURCE_DIR) + "/problems/params/" + file);
 }
-// The tuning hook's quick analysis (8 s settling) of a parameter file at 1.5 m/s, osc-closed.
+// The tuning's quick analysis (8 s settling) of a parameter file at 1.5 m/s, osc-closed.
 CycleAnalysisOptions quickOptions() {
   CycleAnalysisOptions o;
   o.quick = true;
@@ -191,7 +191,7 @@ TEST(TrotCycle, DefaultPhaseLogicMakesTheHandSetTrotAStableLimitCycle) {
   EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
 }
 
-// hand_pinned.yaml at the 3.6 m/s command (issue 12): the quick analysis finds a converging, stable cycle, slower
+// hand_pinned.yaml at the 3.6 m/s command: the quick analysis finds a converging, stable cycle, slower
 // than commanded because the speed integral sits at its clamp; with the clamp a little wider (the integral free, the
 // trot faster) or without the swing knee damping the strides do not converge (the full analysis finds unstable fixed
 // points there, max |lambda| 2.84 and 1.07: problems/README.md). What the file's header and that README say of it.
@@ -219,7 +219,7 @@ TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDo
   EXPECT_GT(c.cycleScore, 1.5);
 }
 
-// The tuning hook skips the multipliers where its score does not use them (iterates not converging): the score is
+// The tuning's scorer skips the multipliers where its score does not use them (iterates not converging): the score is
 // the same bits with and without them, and a converging trot still gets its multipliers.
 TEST(TrotCycle, TheHooksQuickScoreSkipsTheMultipliersOnlyWhereTheScoreDoesNotUseThem) {
   CycleAnalysisOptions skip = quickOptions();
@@ -241,7 +241,7 @@ TEST(TrotCycle, TheHooksQuickScoreSkipsTheMultipliersOnlyWhereTheScoreDoesNotUse
   EXPECT_EQ(converging.cycleScore, converging.floquet.maxMagnitude);
 }
 
-// trot-3.6-stable.yaml: a stable cycle at the commanded 3.6 m/s (issue 12, problems/README.md "A stable cycle at
+// trot-3.6-stable.yaml: a stable cycle at the commanded 3.6 m/s (problems/README.md "A stable cycle at
 // 3.6 m/s"). The quick analysis (the tuning hook's) converges onto it at the command within 0.05 m/s, so a search
 // scored by the hook sees it as stable; the full analysis finds the fixed point, which reproduces, and a
 // perturbation decays per stride at the rate its largest multiplier predicts (a measurement independent of the
@@ -313,7 +313,7 @@ TEST(TrotCycle, LandingAtRestTheTunedTrotIsAStableCycleWithinTheFigureNineTracki
 // The stable cycle of hand_pinned.yaml has a small basin: with step.k_height 320.3 instead of 320.2896 the fixed
 // point and its multipliers barely move (the full analysis: stable, reproduces, max |lambda| as the quick analysis
 // of the pinned point measures it), but the quick analysis's 30 strides from the 8 s settled point do not converge,
-// so the tuning hook scores it above 1 (problems/README.md, issue 12). If the quick analysis learns to find such
+// so the tuning hook scores it above 1 (problems/README.md). If the quick analysis learns to find such
 // cycles, the last part must change.
 TEST(TrotCycle, QuickAnalysisCanMissAStableCycleWithASmallBasin) {
   ControllerParams p = params("hand_pinned.yaml");
@@ -331,7 +331,7 @@ TEST(TrotCycle, QuickAnalysisCanMissAStableCycleWithASmallBasin) {
   EXPECT_GT(q.cycleScore, 1.0);
 }
 
-// The tuning hook's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot with the grid phase
+// The tuning's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot with the grid phase
 // logic (hand_grid.yaml): its strides wander in a
 // chaotic band (docs/cycle.md), so they neither reach the tolerance nor contract between the first and the last
 // window, and its score is the band formula of the last window's rho, above 1 whatever the local multiplier at the

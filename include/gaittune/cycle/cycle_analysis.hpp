@@ -1,4 +1,4 @@
-// The limit-cycle analysis of a trot (issue 6): settle, fixed point of the stride map (Ceres), Floquet multipliers
+// The limit-cycle analysis of a trot: settle, fixed point of the stride map (Ceres), Floquet multipliers
 // (with a check of the finite-difference step), the fixed point's reproduction over further strides, the measured
 // growth or decay of a small perturbation against the rate the multipliers predict, and the steady orbit's Fourier
 // fit (period, stride length, duty factor).
@@ -11,7 +11,7 @@
 // least-squares slope of log(mean over the starts of e_k / e_0), the predicted one the same of |J^k v| / |v|.
 // Both modes also iterate convergenceStrides = N strides from the settled point x_0: rhoFirst and rho the largest
 // d_k = |S^-1 (x_k - x_{k-1})| over the first and the last convergenceWindow strides, converging iff
-// rho <= periodicTolerance or rho <= contraction * rhoFirst (cycle_score.hpp). Quick mode (the tuning hook) is only
+// rho <= periodicTolerance or rho <= contraction * rhoFirst (cycle_score.hpp). Quick mode (the tuning's scorer) is only
 // that, the local Jacobian at the last iterate x_N and the cycle score; the full analysis reports them beside its
 // own results (Ceres still starts from x_0).
 #pragma once
@@ -94,7 +94,7 @@ struct CycleAnalysis {
   nlohmann::ordered_json toJson() const;
 };
 
-// The plain first line of a verdict (issue 14): "stable: a push that changes the stride dies out by a factor x per
+// The plain first line of a verdict: "stable: a push that changes the stride dies out by a factor x per
 // stride ..." or "not a stable cycle: ...; try ...". No NaN is printed: what was not measured is left out.
 std::string plainVerdict(const CycleAnalysis& a);
 

@@ -1,4 +1,4 @@
-// The tuning hook's cycle score (objective limit_cycle, constraint max_multiplier; docs/cycle.md "As a tuning
+// The tuning's cycle score (objective limit_cycle, constraint max_multiplier; docs/cycle.md "As a tuning
 // objective"): iterate the stride map N strides from a start, decide whether the iterates converge to a period-1
 // cycle, and score it: the local max |lambda| at the last iterate if converging, else a value > 1 that grows with
 // the stride-to-stride distance.
@@ -46,7 +46,7 @@ struct CycleScoreOptions {
   double stall = 0.95;              // while each (N - W)/2 strides contract rho by at least this factor
   double stepFraction = 1e-3;       // the Jacobian's step (fraction of each scale)
   // The multipliers at the last iterate also when the iterates do not converge (the score does not use them
-  // then: it is the band's). The tuning hook skips them: most candidates of a search from a falling start do not
+  // then: it is the band's). The tuning's scorer skips them: most candidates of a search from a falling start do not
   // converge, and their Jacobian (2 n strides) was most of their evaluation (docs/throughput.md).
   bool multipliersWhenNotConverging = true;
 };

@@ -1,4 +1,4 @@
-// The trot's stride map P (issue 6): from the robot + controller state at top of flight (TOF), one step (stance of
+// The trot's stride map P: from the robot + controller state at top of flight (TOF), one step (stance of
 // one diagonal pair and the flight after it) in the Bullet simulation with the trot controller, to the next TOF,
 // mirrored left <-> right so that consecutive steps compare (the trot's half-period symmetry).
 //

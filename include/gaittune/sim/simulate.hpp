@@ -18,7 +18,7 @@ struct SimulateOptions {
   bool stopOnFall = true;
   bool record = true;                  // fill the Trajectory
   int recordEvery = 1;                 // control steps between recorded rows
-  double fallAngle = 30 * M_PI / 180;  // |roll| or |pitch| beyond this is a fall (issue 4)
+  double fallAngle = 30 * M_PI / 180;  // |roll| or |pitch| beyond this is a fall
   double fallHeightFraction = 0.5;     // base below this fraction of its initial height above ground: a fall
   // Gait scores (means, RMS) use only the time after this (s from the start), so the start-up transient is not
   // scored; runs not longer than it score from their start (SimulateSummary::scoreFrom says which).

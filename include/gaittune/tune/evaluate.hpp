@@ -145,7 +145,7 @@ class Evaluator {
                             const std::atomic<bool>* cut = nullptr) const;
   void addCycleScore(const ControllerParams& params, RunResult& out) const;
   struct Race;  // the racing state of one evaluation (evaluate.cpp)
-  // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the hook
+  // runSubset with cycle-score tasks first: groups lists one scenario per speed whose score is asked of the scorer
   // before the runs (which then find it cached). race (may be null): evaluateParams' cutoff.
   void runTasks(const ControllerParams& params, const std::vector<int>& groups, const std::vector<int>& indices,
                 std::vector<RunResult>& results, std::vector<std::exception_ptr>& errors,

@@ -15,7 +15,7 @@
 //   friction_cone      cone violations per scored control step (summed over feet), cap 4
 //   friction_slip      fraction of contact foot-steps slipping, cap 1
 //   torque_saturation  fraction of control steps with a joint at its effort limit, cap 1
-//   limit_cycle        the cycle score (issue 6 hook): max |lambda| if the trot is a period-1 cycle, else > 1, cap 10
+//   limit_cycle        the cycle score : max |lambda| if the trot is a period-1 cycle, else > 1, cap 10
 #pragma once
 
 #include <array>
@@ -53,7 +53,7 @@ struct RunContext {
   double commandedSpeed = 0;  // m/s
   double tofTarget = 0;       // m, gait.height_tof of the evaluated parameters
   double controlRate = 1000;  // Hz
-  double limitCycle = 0;      // the hook's value (NaN: unavailable -> cap)
+  double limitCycle = 0;      // the scorer's value (NaN: unavailable -> cap)
 };
 
 Terms computeTerms(const sim::SimulateSummary& s, const RunContext& c);

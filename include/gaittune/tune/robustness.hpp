@@ -1,4 +1,4 @@
-// Robustness limits of a trot (issue 12): for each kind of disturbance, the largest magnitude the trot survives,
+// Robustness limits of a trot: for each kind of disturbance, the largest magnitude the trot survives,
 // found by bracketing (doubling from max/16 up to a documented maximum) and bisection on the simulation. Each
 // probe is a tune::Scenario (the nominal one plus the disturbance) run by the tuner's Evaluator, so a probe is
 // exactly what a problem file's scenario with those fields simulates.

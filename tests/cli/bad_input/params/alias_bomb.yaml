@@ -7,7 +7,7 @@ lol5: &a5 [*a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4, *a4]
 lol6: &a6 [*a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5, *a5]
 lol7: &a7 [*a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6, *a6]
 lol8: &a8 [*a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7, *a7]
-# Hand-set trot controller parameters (issue 4). Units and meaning: problems/params/README.md.
+# Hand-set trot controller parameters. Units and meaning: problems/params/README.md.
 # Only values that differ from the defaults matter, but the set is written out so it reads as one whole.
 # Task weights: the paper's [10, 10, 1, 1, 1, 1] (Fig. 9); hand_lateral.yaml has [2, 2, 1, 1, 3, 1] (Fig. 10).
 gait:

@@ -1,4 +1,4 @@
-# Hand-set trot controller parameters (issue 4). Units and meaning: problems/params/README.md.
+# Hand-set trot controller parameters. Units and meaning: problems/params/README.md.
 # Only values that differ from the defaults matter, but the set is written out so it reads as one whole.
 # Task weights: the paper's [10, 10, 1, 1, 1, 1] (Fig. 9); hand_lateral.yaml has [2, 2, 1, 1, 3, 1] (Fig. 10).
 gait:

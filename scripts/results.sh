@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# Re-measures every figure the documentation quotes and writes docs/results.md and docs/results.json from what the
+# verbs wrote (scripts/results_report.py). A second run writes the same file but for the timing lines: everything
+# else is a deterministic function of the code and the inputs. About 30 min on 2 cores.
+# Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
+#   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
+#   --only   main, trot36, hip, second, hand, dynamics, robots, timings (default: all)
+#   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures (ctest uses it)
+set -euo pipefail
+src="$(cd "$(dirname "$0")/.." && pwd)"
+bin="$src/build/gaittune" work="$src/outputs/results" docs="$src/docs" only="" quick=0
+while (($#)); do
+  case "$1" in
+    --bin) bin="$2"; shift ;;
+    --work) work="$2"; shift ;;
+    --docs) docs="$2"; shift ;;
+    --only) only=",$2,"; shift ;;
+    --quick) quick=1 ;;
+    *) echo "results: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ -x "$bin" ] || { echo "results: $bin: not built (bash scripts/setup.sh)" >&2; exit 2; }
+mkdir -p "$work"
+want() { [ -z "$only" ] || [[ "$only" == *",$1,"* ]]; }
+say() { echo "results: $*" >&2; }
+g() { "$bin" "$@"; }
+budget() { ((quick)) && echo "--budget $1" || true; }
+seeds=10 replay_s=30
+((quick)) && seeds=2 replay_s=4
+
+# tuned NAME PROBLEM [BUDGET_IF_QUICK]: tune, its full cycle analysis and perturbed replays of the best.
+tuned() {
+  local name="$1" problem="$2" d="$work/$1"
+  say "$name: tune $problem"
+  # shellcheck disable=SC2046
+  g tune "$problem" --fresh --quiet --out "$d" $(budget "${3:-3}") >"$d.tune.log" 2>&1 || true
+  [ -f "$d/best.yaml" ] || { say "$name: no best.yaml (see $d.tune.log)"; return 0; }
+  g study "$d" --top 1 --json >"$d/study_top.json"
+  say "$name: cycle"
+  g cycle "$d/best.yaml" --json --no-plots >"$d/cycle.json.out" 2>"$d.cycle.log" || true
+  say "$name: $seeds perturbed ${replay_s} s replays"
+  g replay "$d/best.yaml" --duration "$replay_s" --out "$d/replay_nominal" --no-report >/dev/null 2>&1 || true
+  for k in $(seq 1 "$seeds"); do
+    g replay "$d/best.yaml" --duration "$replay_s" --perturb-seed "$k" --out "$d/replay_seed$k" --no-report \
+      >/dev/null 2>&1 || true
+  done
+}
+
+if want main; then tuned main "$src/problems/trot-2.yaml"; fi
+if want trot36; then
+  tuned trot36 "$src/problems/trot-3.6.yaml"
+  if [ -f "$work/trot36/best.yaml" ]; then
+    say "trot36: robustness"
+    rk=""
+    ((quick)) && rk="--kinds lateral_push,uphill --duration 2 --tolerance 0.3"
+    # shellcheck disable=SC2086
+    g robustness "$work/trot36/best.yaml" --no-plots --out "$work/trot36/robustness" $rk >"$work/trot36.robustness.log" \
+      2>&1 || true
+  fi
+fi
+if want hip; then tuned hip "$src/problems/trot-3.6-hip.yaml"; fi
+if want second; then
+  # The second built-in robot through the template at the Froude number of 3.6 m/s on the built-in robot's legs.
+  v=$(python3 -c "import math; print(round(3.6 * math.sqrt(0.5 / 0.64), 3))")
+  say "second: problem init at $v m/s"
+  g problem init --robot "$src/models/quadruped_b.yaml" --speed "$v" --name second -o "$work/second.yaml" --force \
+    >/dev/null 2>&1
+  tuned second "$work/second.yaml"
+fi
+if want hand; then
+  say "hand: cycle at 1.5 m/s, 30 s at each speed"
+  mkdir -p "$work/hand"
+  g cycle --params "$src/problems/params/hand.yaml" --speed 1.5 --json --no-plots --out "$work/hand/cycle" \
+    >"$work/hand/cycle.json.out" 2>/dev/null || true
+  for c in osc-closed osc-open hip-torque; do
+    for v in 1.5 2.5 3.6; do
+      g simulate --params "$src/problems/params/hand.yaml" --controller "$c" --speed "$v" --duration "$replay_s" \
+        --no-plots --out "$work/hand/$c-$v" >/dev/null 2>&1 || true
+    done
+  done
+fi
+if want dynamics; then
+  say "dynamics: verify"
+  g verify --json --out "$work/verify" >"$work/verify.json" 2>/dev/null
+fi
+if want robots; then
+  say "robots: robot init and robot check of the test robots"
+  mkdir -p "$work/robots"
+  for u in "$src"/models/test/*.urdf; do
+    n=$(basename "$u" .urdf)
+    args=()
+    [ -f "${u%.urdf}.srdf" ] && args+=(--srdf "${u%.urdf}.srdf")
+    if g robot init "$u" -o "$work/robots/$n.yaml" "${args[@]}" >"$work/robots/$n.init.log" 2>&1; then
+      g robot check "$work/robots/$n.yaml" --json >"$work/robots/$n.check.json" 2>/dev/null || true
+    fi
+  done
+fi
+if want timings; then
+  say "timings: bench, real-time factors"
+  g bench --json --no-family --out "$work/bench" >"$work/bench.json" 2>/dev/null
+  g simulate --params "$src/problems/params/hand.yaml" --speed 1.5 --duration 10 --no-plots --out "$work/rtf_trot" \
+    >/dev/null 2>&1 || true
+  g simulate --controller stand --duration 10 --out "$work/rtf_stand" >/dev/null 2>&1 || true
+fi
+# shellcheck disable=SC2046
+python3 "$src/scripts/results_report.py" --work "$work" --out "$docs" $( ((quick)) && echo --quick)
+say "-> $docs/results.md, $docs/results.json"

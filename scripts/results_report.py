@@ -1,0 +1,297 @@
+#!/usr/bin/env python3
+"""docs/results.md and docs/results.json from what scripts/results.sh's runs wrote (its --work folder).
+
+Every number comes from a file a gaittune verb wrote; none is typed here. Timing figures (wall seconds, real-time
+factors, nanoseconds) go only into rows and sections whose name says "time", so two runs differ only there.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import re
+
+
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def sig(v, digits=4):
+    """A number for people: 4 significant digits; None and NaN say so."""
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "not measured"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, int):
+        return str(v)
+    return f"{v:.{digits}g}"
+
+
+def table(rows, head):
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def replays(d):
+    """The nominal and the perturbed replays of a tuned best."""
+    nominal = load(os.path.join(d, "replay_nominal", "summary.json"))
+    seeds = []
+    for p in sorted(glob.glob(os.path.join(d, "replay_seed*", "summary.json")),
+                    key=lambda p: int(re.search(r"seed(\d+)", p).group(1))):
+        s = load(p)
+        if s is not None:
+            seeds.append(s)
+    return nominal, seeds
+
+
+def tune_time(log):
+    try:
+        with open(log) as f:
+            m = re.search(r"tune: (\d+) calls .* in ([0-9.e+]+) s", f.read())
+        return (int(m.group(1)), float(m.group(2))) if m else (None, None)
+    except OSError:
+        return None, None
+
+
+def first_feasible(d):
+    try:
+        with open(os.path.join(d, "convergence.csv")) as f:
+            for r in csv.DictReader(f):
+                if r["feasible"] == "1":
+                    return int(r["call"])
+    except OSError:
+        pass
+    return None
+
+
+def tuned_section(work, name):
+    d = os.path.join(work, name)
+    top = load(os.path.join(d, "study_top.json"))
+    if not top or not top.get("evaluations"):
+        return None
+    best = top["evaluations"][0]
+    cyc = load(os.path.join(d, "cycle.json.out")) or {}
+    nominal, seeds = replays(d)
+    calls, wall = tune_time(os.path.join(work, name + ".tune.log"))
+    r = {
+        "problem": top.get("problem"),
+        "calls": calls,
+        "best_evaluation": best.get("evaluation"),
+        "first_feasible_call": first_feasible(d),
+        "objective": best.get("objective"),
+        "feasible": best.get("feasible"),
+        "stable_cycle": cyc.get("stable"),
+        "max_multiplier": cyc.get("max_multiplier_magnitude"),
+        "decay_measured": (cyc.get("decay") or {}).get("measured_rate"),
+        "decay_predicted": (cyc.get("decay") or {}).get("linear_prediction_rate"),
+        "perturbed_runs": len(seeds),
+        "perturbed_survived": sum(1 for s in seeds if not s.get("fell", True)),
+        "time": {"tune_wall_s": wall},
+    }
+    if nominal:
+        for k in ("duration_s", "fell", "mean_speed_x", "commanded_speed_m_s", "stance_roll_err_rms_deg",
+                  "stance_pitch_err_rms_deg", "steps", "touchdown_spread_mean_ms", "cost_of_transport",
+                  "torque_saturation_fraction", "velocity_limit_fraction"):
+            r["replay_" + k] = nominal.get(k)
+    rob = load(os.path.join(d, "robustness", "robustness.json"))
+    if rob:
+        r["robustness"] = [{"kind": k["kind"], "limit": k.get("limit"), "unit": k.get("unit"),
+                            "limit_deg": k.get("limit_deg"), "survived_max": k.get("survived_max")}
+                           for k in rob.get("kinds", [])]
+    return r
+
+
+def tuned_md(title, anchor, r, command):
+    if r is None:
+        return f"## {title}\n<a id=\"{anchor}\"></a>\n\nNot measured in this run.\n"
+    rows = [
+        ["tuned", f"best at evaluation {r['best_evaluation']} of {sig(r['calls'])}, first feasible at "
+                  f"{sig(r['first_feasible_call'])}; objective {sig(r['objective'])}, "
+                  f"{'feasible' if r['feasible'] else 'INFEASIBLE'}"],
+        ["limit cycle", f"{'stable' if r['stable_cycle'] else 'not stable'}, max \\|λ\\| {sig(r['max_multiplier'])}; "
+                        f"decay per stride {sig(r['decay_measured'])} measured, {sig(r['decay_predicted'])} predicted"],
+        [f"{sig(r.get('replay_duration_s'))} s replay",
+         f"{sig(r.get('replay_mean_speed_x'))} m/s of {sig(r.get('replay_commanded_speed_m_s'))}; stance roll / pitch "
+         f"tracking RMS {sig(r.get('replay_stance_roll_err_rms_deg'))}° / {sig(r.get('replay_stance_pitch_err_rms_deg'))}°"
+         f"{' (fell)' if r.get('replay_fell') else ''}; pairs land {sig(r.get('replay_touchdown_spread_mean_ms'))} ms "
+         f"apart; cost of transport {sig(r.get('replay_cost_of_transport'))}"],
+        ["perturbed starts", f"{r['perturbed_survived']} of {r['perturbed_runs']} replays of "
+                             f"{sig(r.get('replay_duration_s'))} s survive"],
+        ["tune time", f"{sig(r['time']['tune_wall_s'])} s wall"],
+    ]
+    md = f"## {title}\n<a id=\"{anchor}\"></a>\n\n`{command}`, then `gaittune cycle`, `gaittune replay --duration 30` " \
+         f"unperturbed and with `--perturb-seed 1..10`.\n\n" + table(rows, ["", "measured"]) + "\n"
+    if r.get("robustness"):
+        rows = []
+        for k in r["robustness"]:
+            lim = ("≥ " if k["survived_max"] else "") + sig(k["limit"])
+            extra = f" ({sig(k['limit_deg'])}°)" if k.get("limit_deg") is not None else ""
+            rows.append([k["kind"], lim + extra, k["unit"]])
+        md += "\n`gaittune robustness best.yaml` (the largest disturbance survived, by bisection):\n\n" + \
+              table(rows, ["kind", "limit", "unit"]) + "\n"
+    return md
+
+
+def hand_section(work):
+    d = os.path.join(work, "hand")
+    if not os.path.isdir(d):
+        return None
+    cyc = load(os.path.join(d, "cycle.json.out")) or {}
+    runs = []
+    for c in ("osc-closed", "osc-open", "hip-torque"):
+        for v in ("1.5", "2.5", "3.6"):
+            s = load(os.path.join(d, f"{c}-{v}", "summary.json"))
+            if s:
+                runs.append({"controller": c, "speed": float(v), "fell": s.get("fell"),
+                             "survived_s": s.get("survived_s"), "mean_speed_x": s.get("mean_speed_x"),
+                             "roll_rms_deg": s.get("stance_roll_err_rms_deg"),
+                             "pitch_rms_deg": s.get("stance_pitch_err_rms_deg")})
+    return {"cycle_1_5": {"stable": cyc.get("stable"), "max_multiplier": cyc.get("max_multiplier_magnitude")},
+            "runs": runs}
+
+
+def hand_md(r):
+    if r is None:
+        return "## The hand-set trot\n<a id=\"hand-set\"></a>\n\nNot measured in this run.\n"
+    rows = [[x["controller"], sig(x["speed"]),
+             f"fell at {sig(x['survived_s'])} s" if x["fell"] else sig(x["mean_speed_x"]),
+             "" if x["fell"] else f"{sig(x['roll_rms_deg'])} / {sig(x['pitch_rms_deg'])}"] for x in r["runs"]]
+    c = r["cycle_1_5"]
+    return ("## The hand-set trot\n<a id=\"hand-set\"></a>\n\n`problems/params/hand.yaml` (the defaults): "
+            f"`gaittune cycle --params problems/params/hand.yaml --speed 1.5`: "
+            f"{'a stable cycle' if c['stable'] else 'no stable cycle'}, max \\|λ\\| {sig(c['max_multiplier'])}. "
+            "`gaittune simulate --params problems/params/hand.yaml --controller C --speed V --duration 30`:\n\n" +
+            table(rows, ["controller", "V (m/s)", "mean v_x (m/s)", "stance roll / pitch err RMS (°)"]) + "\n")
+
+
+def dynamics_section(work):
+    v = load(os.path.join(work, "verify.json"))
+    if not v:
+        return None
+    return {"configs": v.get("configs"), "below_eq59": v.get("below_eq59"), "within_eq59": v.get("within_eq59"),
+            "at_heuristic": v.get("at_heuristic")}
+
+
+def dynamics_md(r):
+    if r is None:
+        return "## Dynamics\n<a id=\"dynamics\"></a>\n\nNot measured in this run.\n"
+    h = r.get("at_heuristic") or {}
+    rows = [["Λ̃", sig(h.get("lambda_rel_err"), 2)], ["J̃ᵀ", sig(h.get("jtildeT_rel_err"), 2)],
+            ["b̃", sig(h.get("b_rel_err"), 2)]]
+    return ("## Dynamics\n<a id=\"dynamics\"></a>\n\n`gaittune verify`: Table 2 against the closed form at a "
+            "mid-stance trot state with the Eq. 58 ground mass (relative error):\n\n" +
+            table(rows, ["quantity", "relative error"]) +
+            f"\n\nOf {sig(r['configs'])} random trot stances, {sig(r.get('within_eq59'))} have their error minimum in "
+            f"Eq. 59's range ({sig(r.get('below_eq59'))} below it).\n")
+
+
+def robots_section(work):
+    out = []
+    for p in sorted(glob.glob(os.path.join(work, "robots", "*.check.json"))):
+        j = load(p)
+        if not j:
+            continue
+        n = os.path.basename(p)[: -len(".check.json")]
+        out.append({"robot": n, "stands": j.get("stands"), "mass_kg": j.get("mass_kg"),
+                    "drift_mm": 1e3 * j["drift_m"] if j.get("drift_m") is not None else None,
+                    "least_margin_rad": j.get("min_limit_margin_rad"),
+                    "largest_torque_fraction": j.get("max_torque_over_limit"),
+                    "warnings": len(j.get("warnings") or [])})
+    for p in sorted(glob.glob(os.path.join(work, "robots", "*.init.log"))):
+        n = os.path.basename(p)[: -len(".init.log")]
+        if not any(r["robot"] == n for r in out):
+            with open(p) as f:
+                last = [l for l in f.read().splitlines() if "error" in l]
+            out.append({"robot": n, "refused": last[-1] if last else "refused"})
+    return out
+
+
+def robots_md(rs):
+    rows = []
+    for r in rs:
+        if "refused" in r:
+            rows.append([r["robot"], "", "refused by robot init (a tree it cannot describe)", "", "", "", ""])
+        else:
+            rows.append([r["robot"], sig(r["mass_kg"]), "stands" if r["stands"] else "cannot stand",
+                         sig(r["drift_mm"]), sig(r["least_margin_rad"]), sig(r["largest_torque_fraction"]),
+                         sig(r["warnings"])])
+    return ("## Test robots\n<a id=\"robots\"></a>\n\n`gaittune robot init models/test/R.urdf` (with its SRDF where "
+            "there is one), then `gaittune robot check`:\n\n" +
+            table(rows, ["robot", "mass (kg)", "check", "drift (mm)", "least joint margin (rad)",
+                         "largest standing torque / limit", "warnings"]) + "\n")
+
+
+def timings_section(work):
+    b = load(os.path.join(work, "bench.json")) or {}
+    trot = load(os.path.join(work, "rtf_trot", "summary.json")) or {}
+    stand = load(os.path.join(work, "rtf_stand", "summary.json")) or {}
+    return {"bench": b, "real_time_trotting": trot.get("real_time_factor"),
+            "real_time_standing": stand.get("real_time_factor")}
+
+
+def timings_md(r):
+    b = r.get("bench") or {}
+    rows = [["trotting, hand.yaml at 1.5 m/s: simulated s per wall s", sig(r.get("real_time_trotting"))],
+            ["standing: simulated s per wall s", sig(r.get("real_time_standing"))]]
+    for k, what in (("recursive_closed", "Table 2 (closed chain), ns"), ("recursive_open", "Table 1 (open chain), ns"),
+                    ("closed_form_closed", "closed form (closed chain), ns"), ("aba", "ABA, ns"),
+                    ("ratio_closed_form_over_recursive_closed", "closed form / Table 2"),
+                    ("ratio_recursive_closed_over_aba", "Table 2 / ABA")):
+        if k in b:
+            rows.append([what, sig(b[k] if not isinstance(b[k], dict) else b[k].get("median_ns"))])
+    return ("## Timings\n<a id=\"timings\"></a>\n\nOn the machine that ran this (timings differ from run to run; "
+            "report ratios measured in one run). Real-time factor of `gaittune simulate --duration 10`:\n\n" +
+            table(rows, ["measured (time)", "value"]) +
+            "\n\nTimings from `gaittune bench --json` (medians) and `gaittune simulate --duration 10`.\n")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--quick", action="store_true")
+    a = ap.parse_args()
+    res = {
+        "main": tuned_section(a.work, "main"),
+        "trot36": tuned_section(a.work, "trot36"),
+        "hip": tuned_section(a.work, "hip"),
+        "second": tuned_section(a.work, "second"),
+        "hand": hand_section(a.work),
+        "dynamics": dynamics_section(a.work),
+        "robots": robots_section(a.work),
+        "timings": timings_section(a.work),
+    }
+    md = ["# Results", "",
+          "Every figure the documentation quotes, measured by `bash scripts/results.sh` (which writes this file and "
+          "results.json; about 30 min on 2 cores) on the code of this commit. The other documents point here by "
+          "section name. Rows and sections named \"time\" depend on the machine; everything else is the same on "
+          "every run.", ""]
+    if a.quick:
+        md += ["**Shortened run (`--quick`): budgets of a few evaluations; these are not the figures.**", ""]
+    md.append(tuned_md("Main job: the 2 m/s trot", "main-job", res["main"], "gaittune tune problems/trot-2.yaml"))
+    md.append(tuned_md("The paper's 3.6 m/s trot", "trot-3-6", res["trot36"], "gaittune tune problems/trot-3.6.yaml"))
+    md.append(tuned_md("The hip-torque baseline at 3.6 m/s", "hip-torque", res["hip"],
+                       "gaittune tune problems/trot-3.6-hip.yaml"))
+    md.append(tuned_md("The second quadruped, from the template", "second-robot", res["second"],
+                       "gaittune problem init --robot models/quadruped_b.yaml --speed 3.18 (the Froude number of "
+                       "3.6 m/s on the built-in robot), then gaittune tune"))
+    md.append(hand_md(res["hand"]))
+    md.append(dynamics_md(res["dynamics"]))
+    md.append(robots_md(res["robots"]))
+    md.append(timings_md(res["timings"]))
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, "results.md"), "w") as f:
+        f.write("\n".join(md))
+    with open(os.path.join(a.out, "results.json"), "w") as f:
+        json.dump(res, f, indent=1, sort_keys=True)
+        f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
