@@ -268,7 +268,9 @@ int run(const Options& o) {
     const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
     const int stage = tune::chooseStage(best, o.stage, o.speed, o.best);
     params = best.stages[stage].params;
+    // A one-speed best.yaml has no stage speed (null): the speed its problem's first scenario commands.
     if (!std::isfinite(speed)) speed = best.stages[stage].speed;
+    if (!std::isfinite(speed)) speed = problem.stageScenarios(std::min(stage, problem.stageCount() - 1)).at(0).speed;
     modelPath = problem.model;
     robotConfig = problem.robotConfig;
     if (outDir.empty()) outDir = (std::filesystem::path(o.best).parent_path() / "figures").string();

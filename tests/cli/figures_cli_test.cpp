@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -78,4 +79,24 @@ TEST(FiguresCli, DefaultsAreTwentySecondsScoredAfterTen) {
   EXPECT_NE(r.out.find("--score-after FLOAT=10 "), std::string::npos) << r.out;
 }
 
+}  // namespace
+
+namespace {
+// A one-speed best.yaml records no stage speed (null): figures runs at the speed its problem commands, and measures
+// (every cell of Fig. 10 read "not measured" when the runs went at no speed).
+TEST(FiguresCli, AOneSpeedBestYamlRunsAtItsProblemsSpeed) {
+  const std::string d = freshTempDir("figures_best");
+  std::string text = readText(kSrc + "/problems/tiny.yaml");
+  for (const auto& [a, b] : {std::pair<std::string, std::string>{"../models/", kSrc + "/models/"},
+                             {"params/hand.yaml", kSrc + "/problems/params/hand.yaml"}})
+    text.replace(text.find(a), a.size(), b);
+  std::ofstream(d + "/tiny.yaml") << text;
+  ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 2 --quiet --out " + d + "/study").code, 0);
+  const auto r = runCli("figures " + d + "/study/best.yaml --duration 6 --score-after 3 --no-plots");
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.out;  // 3: a run fell (the osc-open one may, on these gains)
+  const auto j = nlohmann::json::parse(readText(d + "/study/figures/figures.json"));
+  EXPECT_EQ(j["speed_m_s"].get<double>(), 1.0) << "tiny.yaml's walk scenario";
+  ASSERT_FALSE(j["fig10"][0]["fell"].get<bool>());
+  EXPECT_GT(j["fig10"][0]["vy_peak_to_peak_m_s"].get<double>(), 0);
+}
 }  // namespace
