@@ -15,8 +15,8 @@
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/plot.hpp"
-#include "gaittune/model/robot_description.hpp"
 #include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot_description.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
@@ -134,6 +134,7 @@ int run(Options o) {
                     ? " (pairs land " + v(s.touchdownSpreadMeanMs) + " ms apart)"
                     : "")
             << ", " << v(s.realTimeFactor) << "x real time -> " << o.out << "\n";
+  if (s.fell) std::cout << "simulate: the fall: " << s.fallCause << "\n";
   return 0;
 }
 

@@ -126,6 +126,29 @@ void printCycleVerdict(const tune::TuneSummary& sum, const std::string& out) {
   }
 }
 
+// Exit 3 when a stage's best is infeasible (a run fell, or its cycle score broke constraints.max_multiplier: not the
+// stable cycle the problem asks for), with the next step to take; 0 otherwise.
+int infeasibleVerdict(const tune::Problem& problem, const tune::TuneSummary& sum, const Options& o,
+                      const std::string& out) {
+  bool infeasible = false;
+  for (const auto& st : sum.stages) infeasible = infeasible || !st.hasBest || !st.best.feasible;
+  if (!infeasible) return 0;
+  std::cerr << "tune: the best is INFEASIBLE: ";
+  bool fell = false, cycle = false;
+  for (const auto& st : sum.stages)
+    for (const auto& r : st.best.runs) {
+      fell = fell || r.fell();
+      cycle = cycle || (problem.constraints.maxMultiplier > 0 &&
+                        !(r.terms[tune::kLimitCycle] < problem.constraints.maxMultiplier));
+    }
+  if (fell) std::cerr << "a run falls (summary.md says which and how); ";
+  if (cycle) std::cerr << "it is not the stable limit cycle the problem asks for (constraints.max_multiplier); ";
+  std::cerr << "next: more evaluations (" << continueCommand(o, out)
+            << " --budget N, N above this run's), a lower speed, or gaittune replay " << out
+            << "/best.yaml to watch it\n";
+  return 3;
+}
+
 // What every rank checks before anything else (an MPI worker: the same checks, rank 0 reports them).
 tune::Problem checkAndLoad(const Options& o) {
   if (o.threads < 0 || o.threads > kMaxThreads)
@@ -279,7 +302,7 @@ int runTune(const Options& o, const mpi::Session* session) {
     return 128 + (sig > 0 ? sig : SIGINT);  // 130 for Ctrl-C, 143 for SIGTERM
   }
   if (!sum.error.empty()) throw std::runtime_error("an evaluation failed: " + sum.error);
-  return 0;
+  return infeasibleVerdict(problem, sum, o, out);
 }
 
 int run(const Options& o) {

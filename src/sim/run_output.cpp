@@ -14,6 +14,7 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
   j["fell"] = s.fell;
   j["fall_reason"] = s.fallReason;
+  j["fall_cause"] = s.fallCause;
   j["survived_s"] = s.survivedSeconds;
   j["control_steps"] = s.controlSteps;
   j["real_time_factor"] = s.realTimeFactor;
@@ -65,6 +66,8 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   j["cost_of_transport"] = num(s.costOfTransport);
   j["torque_saturation_fraction"] = num(s.torqueSaturationFraction);
   j["velocity_limit_fraction"] = num(s.velocityLimitFraction);
+  j["torque_saturation_fraction_run"] = num(s.torqueSaturationFractionRun);
+  j["velocity_limit_fraction_run"] = num(s.velocityLimitFractionRun);
   j["distance_x_m"] = num(s.distanceX);
   j["touchdown_groups"] = s.touchdownGroups;
   j["touchdown_spread_mean_ms"] = num(s.touchdownSpreadMeanMs);

@@ -176,7 +176,9 @@ class Meter {
         anchor_(sim.config().feet.size(), Vec3::Zero()),
         wasInContact_(sim.config().feet.size(), false),
         isKnee_(sim.model().numJoints(), false),
-        deltaPrev_(sim.kneeDelta()) {
+        deltaPrev_(sim.kneeDelta()),
+        lastEffort_(sim.model().numJoints(), -1e300),
+        lastPosition_(sim.model().numJoints(), -1e300) {
     sum_.minBodyHeight = sum_.maxBodyHeight = h0;
     sum_.scoreFrom = opt.duration > opt.scoreAfter ? opt.scoreAfter : 0.0;
     const RobotConfig& cfg = sim.config();
@@ -196,6 +198,7 @@ class Meter {
     sum_.minBodyHeight = std::min(sum_.minBodyHeight, h);
     sum_.maxBodyHeight = std::max(sum_.maxBodyHeight, h);
     gait(x, h, scored);
+    limits(x);
     return fall(x, h);
   }
 
@@ -205,7 +208,9 @@ class Meter {
   void feet(const RobotState& x, bool scored);
   void gait(const RobotState& x, double h, bool scored);
   void actuators(const RobotState& x);
+  void limits(const RobotState& x);
   bool fall(const RobotState& x, double h);
+  std::string cause(const RobotState& x, double h) const;
   double tel(int i) const {
     const auto t = controller_.telemetry();
     return i >= 0 && i < static_cast<int>(t.size()) ? t[i] : NAN;
@@ -221,6 +226,10 @@ class Meter {
   std::vector<Vec3> anchor_;  // foot drift: anchored at touchdown, largest horizontal excursion in the contact
   std::vector<bool> wasInContact_, isKnee_;
   Eigen::VectorXd deltaPrev_;
+  // Per joint, the latest time at its effort limit and at a position limit; the latest velocity-limited step.
+  std::vector<double> lastEffort_, lastPosition_;
+  double lastVelocity_ = -1e300;
+  long satRun_ = 0, velRun_ = 0;
   double grfSum_ = 0, work_ = 0, xStart_ = NAN, xEnd_ = NAN, tofMin_ = 1e300, tofMax_ = -1e300;
   Acc vx_, vxErr_, vy_, yawRate_, tofH_, rollErr_, pitchErr_, rollSt_, pitchSt_;
   long contactSteps_ = 0, satSteps_ = 0, velSteps_ = 0, scoredSteps_ = 0;
@@ -301,6 +310,42 @@ void Meter::actuators(const RobotState& x) {
   velSteps_ += sim_.velocityLimited();
 }
 
+void Meter::limits(const RobotState& x) {
+  const Model& model = sim_.model();
+  const double t = sim_.time();
+  bool saturated = false;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const JointLimits& L = model.bodies[j + 1].limits;
+    if (std::abs(sim_.appliedTorques()[j]) >= L.effort * (1 - 1e-9)) lastEffort_[j] = t, saturated = true;
+    if (x.q[7 + j] <= L.lower + 1e-3 || x.q[7 + j] >= L.upper - 1e-3) lastPosition_[j] = t;
+  }
+  if (sim_.velocityLimited()) lastVelocity_ = t;
+  satRun_ += saturated;
+  velRun_ += sim_.velocityLimited();
+}
+
+std::string Meter::cause(const RobotState& x, double h) const {
+  const Model& model = sim_.model();
+  const Vec3 rpy = rollPitchYaw(x.baseOrientation()) * (180 / M_PI);
+  std::string c;
+  const int body = sim_.contacts().touchBody;
+  if (sim_.contacts().bodyContact && body >= 0 && body < static_cast<int>(model.bodies.size()))
+    c = model.bodies[body].name + " touched the ground; ";
+  c += "roll " + io::significant(rpy[0], 3) + " deg, pitch " + io::significant(rpy[1], 3) + " deg, base " +
+       io::significant(h, 3) + " m above the ground (" + io::significant(h0_, 3) + " m at the start)";
+  const double t = sim_.time();
+  std::string at;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    std::string why;
+    if (t - lastEffort_[j] <= 1) why = "effort";
+    if (t - lastPosition_[j] <= 1) why += std::string(why.empty() ? "" : ", ") + "position";
+    if (!why.empty()) at += (at.empty() ? "" : ", ") + model.bodies[j + 1].jointName + " (" + why + ")";
+  }
+  if (!at.empty()) c += "; at their limits in the last second: " + at;
+  if (t - lastVelocity_ <= 1) c += "; motors cut by their velocity limits in the last second";
+  return c;
+}
+
 bool Meter::fall(const RobotState& x, double h) {
   if (!sim_.options().ground || sum_.fell) return false;
   const Vec3 rpy = rollPitchYaw(x.baseOrientation());
@@ -314,6 +359,7 @@ bool Meter::fall(const RobotState& x, double h) {
   if (!reason) return false;
   sum_.fell = true;
   sum_.fallReason = reason;
+  sum_.fallCause = cause(x, h);
   sum_.survivedSeconds = sim_.time() - t0_;
   return true;
 }
@@ -352,6 +398,8 @@ SimulateSummary Meter::finish(double wall, double bullet, double ctrl) {
   s.frictionSlipFraction = contactSteps_ ? static_cast<double>(s.frictionSlipSteps) / contactSteps_ : NAN;
   s.torqueSaturationFraction = scoredSteps_ ? static_cast<double>(satSteps_) / scoredSteps_ : NAN;
   s.velocityLimitFraction = scoredSteps_ ? static_cast<double>(velSteps_) / scoredSteps_ : NAN;
+  s.torqueSaturationFractionRun = s.controlSteps ? static_cast<double>(satRun_) / s.controlSteps : NAN;
+  s.velocityLimitFractionRun = s.controlSteps ? static_cast<double>(velRun_) / s.controlSteps : NAN;
   s.distanceX = std::isnan(xStart_) ? NAN : xEnd_ - xStart_;
   s.costOfTransport = s.distanceX > 0.01 ? work_ / (mg * s.distanceX) : NAN;
   groups_.finish(s);

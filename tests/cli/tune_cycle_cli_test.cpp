@@ -14,11 +14,12 @@ using gaittune::testing::runCli;
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
 namespace {
-std::string problem(const std::string& name, double maxMultiplier, const std::string& base = "hand.yaml") {
+// The hand-set trot (the defaults) tuned at `speed`, its forward-speed feedback the one value tuned.
+std::string problem(const std::string& name, double maxMultiplier, const std::string& speed = "1.5") {
   return "name: " + name + "\nmodel: " + kSrc + "/models/quadruped.urdf\ncontroller: osc-closed\nbase_params: " + kSrc +
-         "/problems/params/" + base +
-         "\nparameters:\n  - {name: step.k_vx, initial: 0.08, bounds: [0.0, 0.3]}\n"
-         "scenarios:\n  - {name: walk, speed_m_s: 1.5, duration_s: 5, warmup_s: 2, perturb_seeds: [0]}\n"
+         "/problems/params/hand.yaml"
+         "\nparameters:\n  - {name: step.k_vx, bounds: [0.0, 0.3]}\n"
+         "scenarios:\n  - {name: walk, speed_m_s: " + speed + ", duration_s: 5, warmup_s: 2, perturb_seeds: [0]}\n"
          "objective: {survival: 100, speed_error: 10, limit_cycle: 1}\nconstraints: {max_multiplier: " +
          std::to_string(maxMultiplier) + "}\noptimizer: {algorithm: LN_SBPLX, max_evaluations: 2, initial_step: 0.1}\n";
 }
@@ -40,18 +41,20 @@ TEST(CliTuneCycle, MultiplierIsAnObjectiveTermAndAConstraint) {
 
   std::ofstream(d + "/strict.yaml") << problem("cyc-strict", 0.01);
   const auto r2 = runCli("tune --quiet " + d + "/strict.yaml --out " + d + "/strict --threads 1");
-  ASSERT_EQ(r2.code, 0) << r2.out;
+  ASSERT_EQ(r2.code, 3) << "an infeasible best is a negative verdict\n" << r2.out;
+  EXPECT_NE(r2.out.find("the best is INFEASIBLE"), std::string::npos) << r2.out;
+  EXPECT_NE(r2.out.find("not the stable limit cycle the problem asks for"), std::string::npos) << r2.out;
   const YAML::Node b2 = YAML::LoadFile(d + "/strict/best.yaml");
   EXPECT_FALSE(b2["stages"][0]["feasible"].as<bool>());
 }
 
-// The grid phase logic's hand-set trot wanders in a band (docs/cycle.md): tune's last words say no stable cycle was
-// found and what to try.
+// The hand-set trot at 2 m/s wanders in a band (its strides do not settle, docs/cycle.md): tune's last words say no
+// stable cycle was found and what to try, and it exits 3.
 TEST(CliTuneCycle, NoStableCycleIsSaidInWords) {
   const std::string d = freshTempDir("tune_cycle_none");
-  std::ofstream(d + "/grid.yaml") << problem("cyc-grid", 1.0, "hand_grid.yaml");
+  std::ofstream(d + "/grid.yaml") << problem("cyc-grid", 1.0, "2.0");
   const auto r = runCli("tune --quiet " + d + "/grid.yaml --out " + d + "/grid --threads 1");
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 3) << r.out;
   const YAML::Node best = YAML::LoadFile(d + "/grid/best.yaml");
   EXPECT_GT(best["stages"][0]["terms"]["limit_cycle"].as<double>(), 1.0);
   EXPECT_FALSE(best["stages"][0]["feasible"].as<bool>());

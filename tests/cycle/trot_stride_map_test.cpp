@@ -390,17 +390,17 @@ TEST(TrotCycle, QuickScoreOfTheContinuousEventTrotIsItsMultiplier) {
   EXPECT_LE(a.fixedPoint.residual.cwiseQuotient(a.scale).norm(), a.settledRho + 1e-12);
 }
 
-// docs/cycle.md "The stride map": 70 coordinates for the quadruped, z, roll, pitch, omega, the forward and lateral
-// velocity, 12 joint angles, 12 joint rates, 4 knee actuator positions and 34 values of the controller's memory;
+// docs/cycle.md "The stride map": 75 coordinates for the quadruped, z, roll, pitch, omega, the forward and lateral
+// velocity, 12 joint angles, 12 joint rates, 4 knee actuator positions and 39 values of the controller's memory;
 // "Fixed point and multipliers" gives their scales (1 cm, 0.01 rad, 0.1 rad/s, 0.05 m/s, 0.01 rad for joints, 0.2
 // rad/s for joint rates, 0.02 s for the clocks' ages, 1 J for the energy, 0.01 for the rest of the memory).
 TEST(TrotStrideMap, CoordinatesAndScalesAreTheDocumentedOnes) {
   const TrotStrideMap map(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5);
   const auto names = map.names();
   const Eigen::VectorXd s = map.scale();
-  ASSERT_EQ(map.dimension(), 70);
-  ASSERT_EQ(static_cast<int>(names.size()), 70);
-  ASSERT_EQ(s.size(), 70);
+  ASSERT_EQ(map.dimension(), 75);
+  ASSERT_EQ(static_cast<int>(names.size()), 75);
+  ASSERT_EQ(s.size(), 75);
   const std::vector<std::pair<std::string, double>> torso{{"z_m", 0.01},     {"roll_rad", 0.01}, {"pitch_rad", 0.01},
                                                           {"wx_rad_s", 0.1}, {"wy_rad_s", 0.1},  {"wz_rad_s", 0.1},
                                                           {"vx_m_s", 0.05},  {"vy_m_s", 0.05}};
@@ -440,7 +440,7 @@ TEST(TrotStrideMap, CoordinatesAndScalesAreTheDocumentedOnes) {
   EXPECT_EQ(joints, 12);
   EXPECT_EQ(rates, 12);
   EXPECT_EQ(deltas, 4);
-  EXPECT_EQ(memory, 34);
+  EXPECT_EQ(memory, 39);
   EXPECT_GE(energies, 1) << "the thrust energy is remembered";
   EXPECT_GE(clocks, 1) << "the phase clocks are remembered as ages";
 }

@@ -473,6 +473,7 @@ TEST(Simulation, FallCriteriaAreBodyContactTiltAndHalfTheHeight) {
   const auto tilted = run(31 * M_PI / 180, 3, deg30, 0, 0.05);
   EXPECT_TRUE(tilted.fell);
   EXPECT_EQ(tilted.fallReason, "roll/pitch");
+  EXPECT_NE(tilted.fallCause.find("roll 31 deg"), std::string::npos) << tilted.fallCause;
   EXPECT_LE(tilted.survivedSeconds, 0.0011);
   EXPECT_FALSE(run(29 * M_PI / 180, 3, deg30, 0, 0.05).fell);
   // Height: level, dropped from 2 m with nothing below for 1.5 m: below 1 m after sqrt(2 * 1 m / g) of free fall.
@@ -485,6 +486,8 @@ TEST(Simulation, FallCriteriaAreBodyContactTiltAndHalfTheHeight) {
   EXPECT_TRUE(flipped.fell);
   EXPECT_EQ(flipped.fallReason, "body contact");
   EXPECT_GT(flipped.survivedSeconds, 0.2);
+  // The cause names the body that touched: upside down, the torso lands first.
+  EXPECT_EQ(flipped.fallCause.rfind("torso touched the ground", 0), 0u) << flipped.fallCause;
 }
 
 TEST(Simulation, BadInputIsAClearError) {

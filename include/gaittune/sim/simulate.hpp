@@ -27,7 +27,7 @@ struct SimulateOptions {
   // The thresholds below are the reference robot's (the built-in 76 kg quadruped); simulate() scales them to the
   // simulated robot as the gains are scaled (model/robot.hpp thresholdScale: speeds by sqrt(l / l_ref), times by
   // the same factor, the Froude time).
-  double slipSpeed = 0.05;    // m/s: a foot in contact sliding faster than this counts as a friction slip
+  double slipSpeed = 0.05;  // m/s: a foot in contact sliding faster than this counts as a friction slip
   // Touchdowns of different feet within this long of a group's first one form one group (a trot's diagonal pair;
   // the other pair lands a flight and a stance later).
   double touchdownGroupWindow = 0.03;  // s
@@ -46,7 +46,11 @@ struct Trajectory {
 
 struct SimulateSummary {
   bool fell = false;
-  std::string fallReason;      // "body contact", "roll/pitch", "height", or ""
+  std::string fallReason;  // "body contact", "roll/pitch", "height", or ""
+  // What a fall looked like, for people: the body that touched the ground, the attitude and height, and the joints
+  // at their effort or position limits (and whether the motors were cut by their velocity limits) in the second
+  // before it; "" without a fall.
+  std::string fallCause;
   double survivedSeconds = 0;  // simulated time until the fall or the end
   int controlSteps = 0;
   double wallSeconds = 0, bulletSeconds = 0, controllerSeconds = 0;
@@ -73,7 +77,9 @@ struct SimulateSummary {
   double costOfTransport = NAN;           // positive actuator work / (m g distance_x)
   double torqueSaturationFraction = NAN;  // control steps with some joint at its effort limit
   double velocityLimitFraction = NAN;     // control steps with a motor torque cut by its velocity limit
-  double distanceX = NAN;                 // m, scored window
+  // The same two over the whole run, the start and a fall before the scored window included.
+  double torqueSaturationFractionRun = NAN, velocityLimitFractionRun = NAN;
+  double distanceX = NAN;  // m, scored window
   // Touchdown groups in the scored window (SimulateOptions::touchdownGroupWindow; groups of one foot not counted).
   // Why it is measured: a pair whose feet land a few ms apart takes the first foot's impact alone, and its moment
   // rolls the torso about the support diagonal, an axis the stance pair cannot torque once both feet are down
