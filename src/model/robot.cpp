@@ -1,6 +1,7 @@
 #include "gaittune/model/robot.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "gaittune/common/error.hpp"
 
@@ -20,9 +21,13 @@ RobotScale thresholdScale(const Model& model, const RobotConfig& config) {
   return config.legs.size() == 4 ? robotScale(model, config) : RobotScale{};
 }
 
+std::string quadrupedFootLabel(int corner) {
+  static const std::array<const char*, 4> kRoles = {"lf_foot", "rf_foot", "lh_foot", "rh_foot"};
+  return kRoles.at(corner);
+}
+
 std::string footLabel(const Model& model, const RobotConfig& config, int k) {
-  static const char* kRoles[] = {"lf_foot", "rf_foot", "lh_foot", "rh_foot"};
-  if (config.legs.size() == 4 && k >= 0 && k < 4) return kRoles[k];
+  if (config.legs.size() == 4 && k >= 0 && k < 4) return quadrupedFootLabel(k);
   return model.frames[config.feet[k]].name;
 }
 

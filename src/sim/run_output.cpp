@@ -6,6 +6,7 @@
 
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
+#include "gaittune/model/robot.hpp"
 
 namespace gaittune::sim {
 
@@ -79,10 +80,12 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
             cRd = t.column("roll_des_rad"), cPd = t.column("pitch_des_rad"), cTorso = t.column("torso_control"),
             cCmd = t.column("speed_cmd_m_s"), cPair = t.column("pair0_phase");
   if (cT < 0 || cVx < 0 || cZ < 0 || cR < 0 || cP < 0 || t.rows() == 0) return false;
-  // the LF+RH ground reaction forces, for Fig. 11
+  // The LF+RH ground reaction forces, for Fig. 11: a quadruped's feet are named by their legs' corners in the
+  // trajectory (footLabel), so no robot is needed to find them; a robot without them has no Fig. 11.
   std::vector<int> cGrf;
-  for (const char* foot : {"lf", "rh"})
-    for (const char* axis : {"x", "y", "z"}) cGrf.push_back(t.column(std::string(foot) + "_foot_grf_" + axis + "_n"));
+  for (const int corner : kPairZeroCorners)
+    for (const char* axis : {"x", "y", "z"})
+      cGrf.push_back(t.column(quadrupedFootLabel(corner) + "_grf_" + axis + "_n"));
   const bool haveGrf = std::find(cGrf.begin(), cGrf.end(), -1) == cGrf.end();
   const std::string csv = dir + "/gait.csv";
   {

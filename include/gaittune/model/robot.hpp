@@ -34,6 +34,11 @@ RobotScale thresholdScale(const Model& model, const RobotConfig& config);
 // The name of foot k in columns, plots and reports: its leg's role on a quadruped (lf_foot, rf_foot, lh_foot,
 // rh_foot), whatever the URDF calls its frames, else the frame's name.
 std::string footLabel(const Model& model, const RobotConfig& config, int k);
+// footLabel of a quadruped's foot by its leg's corner (0 lf, 1 rf, 2 lh, 3 rh): readers of a trajectory that have
+// no robot at hand (the gait plots) find the feet's columns by it.
+std::string quadrupedFootLabel(int corner);
+// The corners of the trot's diagonal pair 0 (lf, rh; LegDescription::pair), whose stance Fig. 11 shows.
+inline constexpr int kPairZeroCorners[2] = {0, 3};
 
 // A config without a file: feet by name, no spring, zero stand pose (tests, free-floating models).
 RobotConfig defaultRobotConfig(const Model& model);
