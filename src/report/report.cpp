@@ -14,6 +14,7 @@
 #include "gaittune/dynamics/workspace.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/simulation.hpp"
 #include "gaittune/tune/results.hpp"
@@ -88,59 +89,72 @@ fs::path findReplay(const fs::path& dir, const std::string& given, const tune::B
 
 // Shapes of the robot in body coordinates: the URDF collisions, a sphere per foot, and a thin cylinder from a body
 // to each child (and foot) where the URDF gives the body no shape, as the simulator derives its capsules.
-json robotShapes(const Model& model, const RobotConfig& config) {
-  json shapes = json::array();
-  auto pose = [](json& s, const Mat3& R_body_shape, const Vec3& p) {
+class ShapeList {
+ public:
+  ShapeList(const Model& model, const RobotConfig& config) : model_(model), config_(config) {}
+
+  json build() {
+    for (int i = 0; i < model_.numBodies(); ++i) {
+      for (const Collision& c : model_.bodies[i].collisions) addCollision(i, c);
+      if (model_.bodies[i].collisions.empty() && i > 0) addLinks(i);
+    }
+    for (int f : config_.feet) {
+      json s{{"b", model_.frames[f].body}, {"type", "sphere"}, {"radius", config_.footRadius}, {"part", "foot"}};
+      add(s, Mat3::Identity(), model_.frames[f].position());
+    }
+    return shapes_;
+  }
+
+ private:
+  void add(json& s, const Mat3& R_body_shape, const Vec3& p) {
     const Eigen::Quaterniond q(R_body_shape);
     s["p"] = {rnd(p.x(), 5), rnd(p.y(), 5), rnd(p.z(), 5)};
     s["q"] = {rnd(q.x(), 6), rnd(q.y(), 6), rnd(q.z(), 6), rnd(q.w(), 6)};  // three.js order x, y, z, w
-  };
-  auto cylinderBetween = [&](int body, const Vec3& a, const Vec3& b, double radius) {
+    shapes_.push_back(s);
+  }
+
+  void addCollision(int body, const Collision& c) {
+    json s{{"b", body}, {"part", body == 0 ? "torso" : "link"}};
+    switch (c.shape) {
+      case Collision::Shape::Box:
+        s["type"] = "box";
+        s["size"] = {rnd(c.size.x(), 5), rnd(c.size.y(), 5), rnd(c.size.z(), 5)};
+        break;
+      case Collision::Shape::Sphere:
+        s["type"] = "sphere";
+        s["radius"] = rnd(c.radius, 5);
+        break;
+      case Collision::Shape::Cylinder:
+      case Collision::Shape::Capsule:
+        s["type"] = c.shape == Collision::Shape::Cylinder ? "cylinder" : "capsule";
+        s["radius"] = rnd(c.radius, 5);
+        s["length"] = rnd(c.length, 5);
+        break;
+    }
+    // X_body is shapeX_body: E = shape <- body, r = the shape's origin in body coordinates.
+    add(s, c.X_body.E.transpose(), c.X_body.r);
+  }
+
+  // A body without shapes is still seen: a rod to each child joint and foot, as the simulator's capsules.
+  void addLinks(int i) {
+    for (int c = i + 1; c < model_.numBodies(); ++c)
+      if (model_.bodies[c].parent == i) addCylinder(i, Vec3::Zero(), model_.bodies[c].Xtree.r, 0.02);
+    for (int f : config_.feet)
+      if (model_.frames[f].body == i) addCylinder(i, Vec3::Zero(), model_.frames[f].position(), 0.02);
+  }
+
+  void addCylinder(int body, const Vec3& a, const Vec3& b, double radius) {
     const Vec3 d = b - a;
     if (d.norm() < 1e-6) return;
     json s{{"b", body}, {"type", "cylinder"}, {"radius", radius}, {"length", rnd(d.norm(), 5)}, {"part", "link"}};
     // the cylinder's axis is its frame's z
-    pose(s, Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix(), 0.5 * (a + b));
-    shapes.push_back(s);
-  };
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const Body& b = model.bodies[i];
-    for (const Collision& c : b.collisions) {
-      json s{{"b", i}, {"part", i == 0 ? "torso" : "link"}};
-      switch (c.shape) {
-        case Collision::Shape::Box:
-          s["type"] = "box";
-          s["size"] = {rnd(c.size.x(), 5), rnd(c.size.y(), 5), rnd(c.size.z(), 5)};
-          break;
-        case Collision::Shape::Sphere:
-          s["type"] = "sphere";
-          s["radius"] = rnd(c.radius, 5);
-          break;
-        case Collision::Shape::Cylinder:
-        case Collision::Shape::Capsule:
-          s["type"] = c.shape == Collision::Shape::Cylinder ? "cylinder" : "capsule";
-          s["radius"] = rnd(c.radius, 5);
-          s["length"] = rnd(c.length, 5);
-          break;
-      }
-      // X_body is shapeX_body: E = shape <- body, r = the shape's origin in body coordinates.
-      pose(s, c.X_body.E.transpose(), c.X_body.r);
-      shapes.push_back(s);
-    }
-    if (b.collisions.empty() && i > 0) {
-      for (int c = i + 1; c < model.numBodies(); ++c)
-        if (model.bodies[c].parent == i) cylinderBetween(i, Vec3::Zero(), model.bodies[c].Xtree.r, 0.02);
-      for (int f : config.feet)
-        if (model.frames[f].body == i) cylinderBetween(i, Vec3::Zero(), model.frames[f].position(), 0.02);
-    }
+    add(s, Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix(), 0.5 * (a + b));
   }
-  for (int f : config.feet) {
-    json s{{"b", model.frames[f].body}, {"type", "sphere"}, {"radius", config.footRadius}, {"part", "foot"}};
-    pose(s, Mat3::Identity(), model.frames[f].position());
-    shapes.push_back(s);
-  }
-  return shapes;
-}
+
+  const Model& model_;
+  const RobotConfig& config_;
+  json shapes_ = json::array();
+};
 
 // The ground under the part of the world the robot crossed: flat or a slope as a plane; steps as one height per
 // cell (boxes); noise as heights at the lattice points (a triangulated surface, as the simulator builds it).
@@ -226,6 +240,336 @@ std::string readThree(const fs::path& dir, const std::string& rel) {
   return io::readFile(p.string());
 }
 
+// The folder is a tuning folder and the options make sense, before anything is read.
+void checkOptions(const ReportOptions& o) {
+  std::error_code ec;
+  if (!fs::is_directory(o.dir, ec))
+    throw InputError(o.dir, "dir", "a folder written by gaittune tune (outputs/<problem>/; this is not a folder)");
+  if (!fs::exists(fs::path(o.dir) / "best.yaml", ec))
+    throw InputError(o.dir, "best.yaml", "a folder written by gaittune tune (it has no best.yaml)");
+  if (!(o.fps > 0 && o.fps <= 240)) throw InputError("", "--fps", "a sample rate in (0, 240] per second");
+}
+
+// The replay's summary.json ({} when it has none): the run's scenario, stage and scores.
+json readSummary(const fs::path& replay) {
+  json summary = json::object();
+  if (fs::exists(replay / "summary.json")) summary = json::parse(readText(replay / "summary.json"), nullptr, false);
+  if (summary.is_discarded() || !summary.is_object())
+    throw InputError((replay / "summary.json").string(), "", "a JSON object written by gaittune replay");
+  return summary;
+}
+
+// The stage the replay ran: replay writes it into its summary; tune's replays are named by it.
+int replayStage(const tune::BestFile& best, const fs::path& replay, const json& summary) {
+  int stage = 0;
+  for (size_t st = 0; st < best.stages.size(); ++st)
+    if (replay.filename() == stageReplayName(best, st)) stage = static_cast<int>(st);
+  if (summary.contains("stage") && summary["stage"].is_number_integer()) stage = summary["stage"];
+  if (stage < 0 || stage >= static_cast<int>(best.stages.size())) stage = 0;
+  return stage;
+}
+
+// What was tuned, and the replay.
+json metaJson(const tune::BestFile& best, const fs::path& dir, const fs::path& replay, int stage, const json& summary) {
+  std::error_code ec;
+  json m;
+  m["problem"] = best.problemName;
+  m["controller"] = best.controller;
+  m["algorithm"] = best.algorithm;
+  m["created_utc"] = best.created;
+  m["project_version"] = best.projectVersion;
+  m["generated_utc"] = io::utcNow();
+  m["folder"] = fs::absolute(dir).lexically_normal().filename().string();
+  m["replay"] = fs::relative(fs::absolute(replay), fs::absolute(dir), ec).string();
+  m["stage"] = stage;
+  m["stages"] = best.stages.size();
+  m["stage_speed_m_s"] = num(best.stages[stage].speed);
+  m["objective"] = num(best.stages[stage].objective);
+  m["feasible"] = best.stages[stage].feasible;
+  json s;
+  for (const char* k : {"scenario", "perturb_seed", "duration_s", "commanded_speed_m_s", "fell", "fall_reason",
+                        "survived_s", "steps", "mean_speed_x", "stance_roll_err_rms_deg", "stance_pitch_err_rms_deg",
+                        "touchdown_spread_mean_ms", "tof_height_mean_m", "reproduced", "run_score"})
+    if (summary.contains(k)) s[k] = summary[k];
+  m["run"] = s;
+  return m;
+}
+
+json robotJson(const Model& model, const RobotConfig& config) {
+  json r;
+  r["name"] = model.name;
+  json names = json::array();
+  for (const Body& b : model.bodies) names.push_back(b.name);
+  r["bodies"] = names;
+  json feet = json::array();
+  for (int f : config.feet) feet.push_back(model.frames[f].name);
+  r["feet"] = feet;
+  r["foot_radius"] = config.footRadius;
+  r["mass_kg"] = rnd(model.totalMass(), 3);
+  r["shapes"] = ShapeList(model, config).build();
+  return r;
+}
+
+// Where the animation reads each quantity: the pose columns are required; forces, contacts and speeds are drawn
+// when the trajectory has them (the feet's columns are named by footLabel, whatever the URDF calls the frames).
+struct AnimColumns {
+  int t = -1, pos = -1, quat = -1, cmd = -1, vx = -1;
+  std::vector<int> joint, grf, contact;
+};
+
+AnimColumns animColumns(const sim::Trajectory& traj, const Model& model, const RobotConfig& config,
+                        const std::string& trajPath) {
+  AnimColumns c;
+  c.t = requireColumn(traj, "time_s", trajPath);
+  c.pos = requireColumn(traj, "base_x_m", trajPath);
+  c.quat = requireColumn(traj, "quat_w", trajPath);
+  if (traj.column("base_y_m") != c.pos + 1 || traj.column("base_z_m") != c.pos + 2 ||
+      traj.column("quat_x") != c.quat + 1 || traj.column("quat_y") != c.quat + 2 || traj.column("quat_z") != c.quat + 3)
+    throw InputError(trajPath, "header", "base_x_m, base_y_m, base_z_m and quat_w, quat_x, quat_y, quat_z in order");
+  c.joint.assign(model.numBodies(), -1);
+  for (int i = 1; i < model.numBodies(); ++i)
+    c.joint[i] = requireColumn(traj, "q_" + model.bodies[i].jointName + "_rad", trajPath);
+  for (int k = 0; k < static_cast<int>(config.feet.size()); ++k) {
+    const std::string f = footLabel(model, config, k);
+    c.grf.push_back(traj.column(f + "_grf_x_n"));
+    c.contact.push_back(traj.column(f + "_contact"));
+  }
+  c.cmd = traj.column("speed_cmd_m_s");
+  c.vx = traj.column("world_vx_m_s");
+  return c;
+}
+
+// The ground the robot crossed: the base's path, the terrain is drawn around it.
+struct Extent {
+  double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
+};
+
+// The trajectory row nearest every 1/fps, as world poses of the bodies and feet (forward kinematics of the stored
+// joint angles) with the feet's forces and contacts and the speeds.
+class Animation {
+ public:
+  Animation(const sim::Trajectory& traj, const AnimColumns& c, const Model& model, const RobotConfig& config,
+            const std::string& trajPath)
+      : traj_(traj), c_(c), model_(model), config_(config), path_(trajPath), ws_(model) {}
+
+  json sample(double fps, double cmdDefault, Extent& ext) {
+    const double t0 = traj_.at(0, c_.t), t1 = traj_.at(traj_.rows() - 1, c_.t);
+    const int n = std::max(1, static_cast<int>(std::floor((t1 - t0) * fps)) + 1);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model_.nq);
+    int row = 0;
+    for (int k = 0; k < n; ++k) {
+      const double tk = t0 + k / fps;
+      while (row + 1 < traj_.rows() && std::abs(traj_.at(row + 1, c_.t) - tk) <= std::abs(traj_.at(row, c_.t) - tk))
+        ++row;
+      pose(row, q);
+      forwardKinematics(model_, ws_, q);
+      push(row, cmdDefault);
+      ext.xMin = std::min(ext.xMin, q[0]), ext.xMax = std::max(ext.xMax, q[0]);
+      ext.yMin = std::min(ext.yMin, q[1]), ext.yMax = std::max(ext.yMax, q[1]);
+    }
+    return {{"fps", fps},          {"n", n},      {"t", t_},  {"pose", poses_}, {"foot", foot_}, {"grf", grf_},
+            {"contact", contact_}, {"cmd", cmd_}, {"vx", vx_}};
+  }
+
+ private:
+  // q of a trajectory row: base position, its (normalised) quaternion, the joint angles.
+  void pose(int row, Eigen::VectorXd& q) const {
+    for (int c = 0; c < 3; ++c) q[c] = traj_.at(row, c_.pos + c);
+    Eigen::Vector4d quat(traj_.at(row, c_.quat), traj_.at(row, c_.quat + 1), traj_.at(row, c_.quat + 2),
+                         traj_.at(row, c_.quat + 3));
+    if (!(quat.norm() > 0.5)) throw InputError(path_, "quat_w", "a unit quaternion (row " + std::to_string(row) + ")");
+    q.segment<4>(3) = quat.normalized();
+    for (int i = 1; i < model_.numBodies(); ++i) q[model_.bodies[i].qIndex] = traj_.at(row, c_.joint[i]);
+  }
+
+  // One sample's numbers, from the kinematics just computed and the row.
+  void push(int row, double cmdDefault) {
+    t_.push_back(rnd(traj_.at(row, c_.t), 4));
+    for (int i = 0; i < model_.numBodies(); ++i) {
+      const Vec3 p = ws_.X0[i].translation();
+      Eigen::Quaterniond qi(ws_.X0[i].rotation());
+      qi.normalize();
+      for (double v : {p.x(), p.y(), p.z()}) poses_.push_back(rnd(v, 4));
+      for (double v : {qi.x(), qi.y(), qi.z(), qi.w()}) poses_.push_back(rnd(v, 4));
+    }
+    for (size_t f = 0; f < config_.feet.size(); ++f) {
+      const Vec3 p = framePositionWorld(model_, ws_, config_.feet[f]);
+      for (double v : {p.x(), p.y(), p.z()}) foot_.push_back(rnd(v, 4));
+      for (int a = 0; a < 3; ++a) grf_.push_back(c_.grf[f] >= 0 ? rnd(traj_.at(row, c_.grf[f] + a), 1) : 0.0);
+      contact_.push_back(c_.contact[f] >= 0 && traj_.at(row, c_.contact[f]) > 0.5 ? 1 : 0);
+    }
+    cmd_.push_back(rnd(c_.cmd >= 0 ? traj_.at(row, c_.cmd) : cmdDefault, 3));
+    vx_.push_back(c_.vx >= 0 ? num(rnd(traj_.at(row, c_.vx), 3)) : json(nullptr));
+  }
+
+  const sim::Trajectory& traj_;
+  const AnimColumns& c_;
+  const Model& model_;
+  const RobotConfig& config_;
+  const std::string& path_;
+  DynamicsWorkspace ws_;
+  json t_ = json::array(), poses_ = json::array(), foot_ = json::array(), grf_ = json::array(),
+       contact_ = json::array(), cmd_ = json::array(), vx_ = json::array();
+};
+
+// The terrain of the recorded run's scenario (the stage's first when the summary names none).
+sim::Terrain replayTerrain(const tune::Problem& problem, int stage, const json& summary) {
+  sim::Terrain terrain;
+  const std::string scenario = summary.value("scenario", std::string());
+  const auto scs = problem.stageScenarios(stage < problem.stageCount() ? stage : 0);
+  for (const auto& sc : scs)
+    if (sc.name == scenario || scenario.empty()) {
+      terrain = sim::Terrain::parse(sc.terrain);
+      break;
+    }
+  return terrain;
+}
+
+// Fig. 9: roll/pitch with their stance set-points over the window of fig9.png, at the control rate.
+void addFig9(const sim::Trajectory& traj, int cT, json& figs, std::vector<std::string>& notes) {
+  const int cR = traj.column("roll_deg"), cP = traj.column("pitch_deg"), cRd = traj.column("roll_des_rad"),
+            cPd = traj.column("pitch_des_rad"), cTorso = traj.column("torso_control");
+  const sim::TimeWindow w9 = sim::fig9Window(traj);
+  if (!(w9.valid && cR >= 0 && cP >= 0)) {
+    notes.push_back("no Fig. 9 panel: the trajectory has no roll/pitch columns");
+    return;
+  }
+  json t = json::array(), r = json::array(), rd = json::array(), p = json::array(), pd = json::array();
+  for (int i = 0; i < traj.rows(); ++i) {
+    const double ti = traj.at(i, cT);
+    if (ti < w9.t0 || ti > w9.t1) continue;
+    const bool on = cTorso >= 0 && traj.at(i, cTorso) > 0.5;  // set-points only in stance, as fig9.png
+    t.push_back(rnd(ti, 4));
+    r.push_back(rnd(traj.at(i, cR), 3));
+    p.push_back(rnd(traj.at(i, cP), 3));
+    rd.push_back(on && cRd >= 0 ? num(rnd(traj.at(i, cRd) * 180 / M_PI, 3)) : json(nullptr));
+    pd.push_back(on && cPd >= 0 ? num(rnd(traj.at(i, cPd) * 180 / M_PI, 3)) : json(nullptr));
+  }
+  figs["fig9"] = {{"t", t}, {"roll", r}, {"roll_des", rd}, {"pitch", p}, {"pitch_des", pd}};
+}
+
+// Fig. 11: the GRFs of pair 0's feet (LF+RH) over the window of fig11.png; none on a robot without those legs.
+void addFig11(const sim::Trajectory& traj, int cT, const Model& model, const RobotConfig& config, json& figs,
+              std::vector<std::string>& notes) {
+  int cLf = -1, cRh = -1;
+  if (config.legs.size() == 4) {
+    cLf = traj.column(footLabel(model, config, kPairZeroCorners[0]) + "_grf_x_n");
+    cRh = traj.column(footLabel(model, config, kPairZeroCorners[1]) + "_grf_x_n");
+  }
+  const sim::TimeWindow w11 = sim::fig11Window(traj);
+  if (!(w11.valid && cLf >= 0 && cRh >= 0)) {
+    notes.push_back("no Fig. 11 panel: the replay has no complete stance of LF+RH");
+    return;
+  }
+  json t = json::array(), lf = json::array(), rh = json::array();
+  for (int i = 0; i < traj.rows(); ++i) {
+    const double ti = traj.at(i, cT);
+    if (ti < w11.t0 - 0.01 || ti > w11.t1 + 0.01) continue;
+    t.push_back(rnd(ti, 4));
+    for (int a = 0; a < 3; ++a) {
+      lf.push_back(rnd(traj.at(i, cLf + a), 2));
+      rh.push_back(rnd(traj.at(i, cRh + a), 2));
+    }
+  }
+  figs["fig11"] = {{"t", t}, {"lf", lf}, {"rh", rh}, {"t0", w11.t0}, {"t1", w11.t1}};
+}
+
+// The tuning's convergence, from convergence.csv when the folder has one.
+void addConvergence(const fs::path& dir, json& data, std::vector<std::string>& notes) {
+  const fs::path conv = dir / "convergence.csv";
+  if (!fs::exists(conv)) {
+    notes.push_back("no convergence plot: the folder has no convergence.csv");
+    return;
+  }
+  const io::CsvTable c = io::readCsv(conv.string());
+  const int ce = c.column("evaluation"), cs = c.column("stage"), co = c.column("objective"),
+            cb = c.column("best_so_far"), cf = c.column("feasible");
+  if (ce < 0 || co < 0 || cb < 0) throw InputError(conv.string(), "header", "evaluation, objective, best_so_far");
+  json e = json::array(), ob = json::array(), bs = json::array(), fe = json::array(), st = json::array();
+  for (const auto& row : c.rows) {
+    e.push_back(row.at(ce));
+    ob.push_back(num(row.at(co)));
+    bs.push_back(num(row.at(cb)));
+    fe.push_back(cf >= 0 ? static_cast<int>(row.at(cf)) : 1);
+    st.push_back(cs >= 0 ? static_cast<int>(row.at(cs)) : 0);
+  }
+  data["convergence"] = {{"evaluation", e}, {"objective", ob}, {"best", bs}, {"feasible", fe}, {"stage", st}};
+}
+
+// Every stage's tuned parameters against their bounds and initial values.
+json paramsJson(const tune::Problem& problem, const tune::BestFile& best) {
+  json params = json::array();
+  const std::vector<double> initial = problem.initialValues();
+  for (size_t s = 0; s < best.stages.size(); ++s) {
+    const tune::BestStage& bs = best.stages[s];
+    for (size_t i = 0; i < problem.params.size(); ++i) {
+      const tune::TunedParam& tp = problem.params[i];
+      const auto it = std::find(bs.names.begin(), bs.names.end(), tp.name);
+      if (it == bs.names.end()) continue;
+      params.push_back({{"stage", s},
+                        {"speed", num(bs.speed)},
+                        {"name", tp.name},
+                        {"unit", ControllerParams::spec(tp.name).unit},
+                        {"lo", tp.lo},
+                        {"hi", tp.hi},
+                        {"log", tp.scale == tune::Scale::Log},
+                        {"initial", i < initial.size() ? num(initial[i]) : json(nullptr)},
+                        {"best", bs.values[it - bs.names.begin()]}});
+    }
+  }
+  return params;
+}
+
+// The limit-cycle panel from cycle/cycle.json. What the panel reads is checked: a file edited by hand or written by
+// another tool is named with the key, not reported as a type error of the JSON library (exit 1).
+json cycleJson(const fs::path& cyc) {
+  const json c = json::parse(readText(cyc), nullptr, false);
+  if (c.is_discarded() || !c.is_object()) throw InputError(cyc.string(), "", "a JSON object written by gaittune cycle");
+  auto bad = [&](const std::string& key, const std::string& expected) {
+    return InputError(cyc.string(), key, expected + ", as gaittune cycle writes it");
+  };
+  auto flag = [&](const char* key) {
+    if (!c.contains(key)) return false;
+    if (!c[key].is_boolean()) throw bad(key, "true or false");
+    return c[key].get<bool>();
+  };
+  auto numberOrNull = [&](const json& v, const std::string& key) {
+    if (!v.is_null() && !v.is_number()) throw bad(key, "a number or null");
+    return v;
+  };
+  auto member = [&](const char* key) { return c.contains(key) ? numberOrNull(c[key], key) : json(nullptr); };
+  if (c.contains("verdict") && !c["verdict"].is_string()) throw bad("verdict", "a text");
+  const json mus = c.contains("multipliers") ? c["multipliers"] : json::array();
+  if (!mus.is_array()) throw bad("multipliers", "a list of {re, im}");
+  json m = json::array();
+  for (size_t k = 0; k < mus.size(); ++k) {
+    const std::string key = "multipliers[" + std::to_string(k) + "]";
+    if (!mus[k].is_object()) throw bad(key, "an object {re, im}");
+    const json re = numberOrNull(mus[k].value("re", json(nullptr)), key + ".re"),
+               im = numberOrNull(mus[k].value("im", json(nullptr)), key + ".im");
+    m.push_back({re.is_null() ? json(nullptr) : json(rnd(re.get<double>(), 6)),
+                 im.is_null() ? json(nullptr) : json(rnd(im.get<double>(), 6))});
+  }
+  return {{"cycle", flag("cycle")},
+          {"stable", flag("stable")},
+          {"verdict", c.value("verdict", std::string())},
+          {"speed_m_s", member("speed_m_s")},
+          {"max", member("max_multiplier_magnitude")},
+          {"multipliers", m}};
+}
+
+// The page: the template with three.js, the report's script and its data inlined.
+std::string reportHtml(const std::string& title, const std::string& threeJs, const std::string& orbitJs,
+                       const json& data) {
+  std::string html = kReportTemplate;
+  html = replaceOnce(html, "@@TITLE@@", htmlEscape(title));
+  html = replaceOnce(html, "@@THREE_JS@@", scriptSafe(threeJs));
+  html = replaceOnce(html, "@@ORBIT_CONTROLS_JS@@", scriptSafe(orbitJs));
+  html = replaceOnce(html, "@@REPORT_JS@@", scriptSafe(kReportJs));
+  html = replaceOnce(html, "@@REPORT_DATA@@", scriptSafe(data.dump()));
+  return html;
+}
+
 }  // namespace
 
 std::string threeJsDir() {
@@ -235,14 +579,8 @@ std::string threeJsDir() {
 
 ReportResult writeReport(const ReportOptions& o) {
   ReportResult res;
-  const fs::path dir = o.dir;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError(o.dir, "dir", "a folder written by gaittune tune (outputs/<problem>/; this is not a folder)");
-  const fs::path bestPath = dir / "best.yaml";
-  if (!fs::exists(bestPath, ec))
-    throw InputError(o.dir, "best.yaml", "a folder written by gaittune tune (it has no best.yaml)");
-  if (!(o.fps > 0 && o.fps <= 240)) throw InputError("", "--fps", "a sample rate in (0, 240] per second");
+  const fs::path dir = o.dir, bestPath = dir / "best.yaml";
+  checkOptions(o);
   // Read three.js first: a missing package fails before any work.
   const fs::path three = o.threeDir.empty() ? threeJsDir() : o.threeDir;
   const std::string threeJs = readThree(three, "three.min.js");
@@ -252,272 +590,37 @@ ReportResult writeReport(const ReportOptions& o) {
   if (best.stages.empty()) throw InputError(bestPath.string(), "stages", "at least one tuned stage");
   const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
   const fs::path replay = findReplay(dir, o.replayDir, best);
-  json summary = json::object();
-  if (fs::exists(replay / "summary.json")) summary = json::parse(readText(replay / "summary.json"), nullptr, false);
-  if (summary.is_discarded() || !summary.is_object())
-    throw InputError((replay / "summary.json").string(), "", "a JSON object written by gaittune replay");
-  // replay writes the stage into its summary; tune's replays are named by it
-  int stage = 0;
-  for (size_t st = 0; st < best.stages.size(); ++st)
-    if (replay.filename() == stageReplayName(best, st)) stage = static_cast<int>(st);
-  if (summary.contains("stage") && summary["stage"].is_number_integer()) stage = summary["stage"];
-  if (stage < 0 || stage >= static_cast<int>(best.stages.size())) stage = 0;
-
+  const json summary = readSummary(replay);
+  const int stage = replayStage(best, replay, summary);
   json data;
-  // ---- what was tuned, and the replay
-  {
-    json m;
-    m["problem"] = best.problemName;
-    m["controller"] = best.controller;
-    m["algorithm"] = best.algorithm;
-    m["created_utc"] = best.created;
-    m["project_version"] = best.projectVersion;
-    m["generated_utc"] = io::utcNow();
-    m["folder"] = fs::absolute(dir).lexically_normal().filename().string();
-    m["replay"] = fs::relative(fs::absolute(replay), fs::absolute(dir), ec).string();
-    m["stage"] = stage;
-    m["stages"] = best.stages.size();
-    m["stage_speed_m_s"] = num(best.stages[stage].speed);
-    m["objective"] = num(best.stages[stage].objective);
-    m["feasible"] = best.stages[stage].feasible;
-    json s;
-    for (const char* k : {"scenario", "perturb_seed", "duration_s", "commanded_speed_m_s", "fell", "fall_reason",
-                          "survived_s", "steps", "mean_speed_x", "stance_roll_err_rms_deg", "stance_pitch_err_rms_deg",
-                          "touchdown_spread_mean_ms", "tof_height_mean_m", "reproduced", "run_score"})
-      if (summary.contains(k)) s[k] = summary[k];
-    m["run"] = s;
-    data["meta"] = m;
-  }
+  data["meta"] = metaJson(best, dir, replay, stage, summary);
 
-  // ---- the animation: every body's world pose from the stored base pose and joint angles
   const Model& model = problem.robot->model;
   const RobotConfig& config = problem.robot->config;
   const std::string trajPath = (replay / "trajectory.csv").string();
   const sim::Trajectory traj = readTrajectory(trajPath);
-  {
-    json r;
-    r["name"] = model.name;
-    json names = json::array();
-    for (const Body& b : model.bodies) names.push_back(b.name);
-    r["bodies"] = names;
-    json feet = json::array();
-    for (int f : config.feet) feet.push_back(model.frames[f].name);
-    r["feet"] = feet;
-    r["foot_radius"] = config.footRadius;
-    r["mass_kg"] = rnd(model.totalMass(), 3);
-    r["shapes"] = robotShapes(model, config);
-    data["robot"] = r;
-  }
-  const int cT = requireColumn(traj, "time_s", trajPath);
-  const int cPos = requireColumn(traj, "base_x_m", trajPath);
-  const int cQuat = requireColumn(traj, "quat_w", trajPath);
-  if (traj.column("base_y_m") != cPos + 1 || traj.column("base_z_m") != cPos + 2 ||
-      traj.column("quat_x") != cQuat + 1 || traj.column("quat_y") != cQuat + 2 || traj.column("quat_z") != cQuat + 3)
-    throw InputError(trajPath, "header", "base_x_m, base_y_m, base_z_m and quat_w, quat_x, quat_y, quat_z in order");
-  std::vector<int> cJoint(model.numBodies(), -1);
-  for (int i = 1; i < model.numBodies(); ++i)
-    cJoint[i] = requireColumn(traj, "q_" + model.bodies[i].jointName + "_rad", trajPath);
-  const int nf = static_cast<int>(config.feet.size());
-  std::vector<int> cGrf(nf), cContact(nf);
-  for (int k = 0; k < nf; ++k) {
-    const std::string f = model.frames[config.feet[k]].name;
-    cGrf[k] = traj.column(f + "_grf_x_n");
-    cContact[k] = traj.column(f + "_contact");
-  }
-  const int cCmd = traj.column("speed_cmd_m_s"), cVx = traj.column("world_vx_m_s");
-  const double cmdDefault = summary.value("commanded_speed_m_s", 0.0);
-  {
-    const double t0 = traj.at(0, cT), t1 = traj.at(traj.rows() - 1, cT);
-    const int n = std::max(1, static_cast<int>(std::floor((t1 - t0) * o.fps)) + 1);
-    json t = json::array(), poses = json::array(), foot = json::array(), grf = json::array(), contact = json::array(),
-         cmd = json::array(), vx = json::array();
-    DynamicsWorkspace ws(model);
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
-    double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
-    int row = 0;
-    for (int k = 0; k < n; ++k) {
-      const double tk = t0 + k / o.fps;
-      while (row + 1 < traj.rows() && std::abs(traj.at(row + 1, cT) - tk) <= std::abs(traj.at(row, cT) - tk)) ++row;
-      for (int c = 0; c < 3; ++c) q[c] = traj.at(row, cPos + c);
-      Eigen::Vector4d quat(traj.at(row, cQuat), traj.at(row, cQuat + 1), traj.at(row, cQuat + 2),
-                           traj.at(row, cQuat + 3));
-      if (!(quat.norm() > 0.5))
-        throw InputError(trajPath, "quat_w", "a unit quaternion (row " + std::to_string(row) + ")");
-      q.segment<4>(3) = quat.normalized();
-      for (int i = 1; i < model.numBodies(); ++i) q[model.bodies[i].qIndex] = traj.at(row, cJoint[i]);
-      forwardKinematics(model, ws, q);
-      t.push_back(rnd(traj.at(row, cT), 4));
-      for (int i = 0; i < model.numBodies(); ++i) {
-        const Vec3 p = ws.X0[i].translation();
-        Eigen::Quaterniond qi(ws.X0[i].rotation());
-        qi.normalize();
-        for (double v : {p.x(), p.y(), p.z()}) poses.push_back(rnd(v, 4));
-        for (double v : {qi.x(), qi.y(), qi.z(), qi.w()}) poses.push_back(rnd(v, 4));
-      }
-      for (int f = 0; f < nf; ++f) {
-        const Vec3 p = framePositionWorld(model, ws, config.feet[f]);
-        for (double v : {p.x(), p.y(), p.z()}) foot.push_back(rnd(v, 4));
-        for (int a = 0; a < 3; ++a) grf.push_back(cGrf[f] >= 0 ? rnd(traj.at(row, cGrf[f] + a), 1) : 0.0);
-        contact.push_back(cContact[f] >= 0 && traj.at(row, cContact[f]) > 0.5 ? 1 : 0);
-      }
-      cmd.push_back(rnd(cCmd >= 0 ? traj.at(row, cCmd) : cmdDefault, 3));
-      vx.push_back(cVx >= 0 ? num(rnd(traj.at(row, cVx), 3)) : json(nullptr));
-      xMin = std::min(xMin, q[0]), xMax = std::max(xMax, q[0]);
-      yMin = std::min(yMin, q[1]), yMax = std::max(yMax, q[1]);
-    }
-    data["anim"] = {{"fps", o.fps},       {"n", n},     {"t", t},  {"pose", poses}, {"foot", foot}, {"grf", grf},
-                    {"contact", contact}, {"cmd", cmd}, {"vx", vx}};
-    res.frames = n;
-    res.duration = t1 - t0;
-    // the terrain of the recorded run's scenario
-    sim::Terrain terrain;
-    const std::string scenario = summary.value("scenario", std::string());
-    const auto scs = problem.stageScenarios(stage < problem.stageCount() ? stage : 0);
-    for (const auto& sc : scs)
-      if (sc.name == scenario || scenario.empty()) {
-        terrain = sim::Terrain::parse(sc.terrain);
-        break;
-      }
-    data["terrain"] = terrainJson(terrain, xMin, xMax, yMin, yMax);
-  }
+  data["robot"] = robotJson(model, config);
+  const AnimColumns columns = animColumns(traj, model, config, trajPath);
+  Extent ext;
+  data["anim"] =
+      Animation(traj, columns, model, config, trajPath).sample(o.fps, summary.value("commanded_speed_m_s", 0.0), ext);
+  res.frames = data["anim"]["n"];
+  res.duration = traj.at(traj.rows() - 1, columns.t) - traj.at(0, columns.t);
+  data["terrain"] = terrainJson(replayTerrain(problem, stage, summary), ext.xMin, ext.xMax, ext.yMin, ext.yMax);
 
-  // ---- Fig. 9 (roll/pitch with their stance set-points) and Fig. 11 (LF+RH GRFs over one stance), the windows
-  // of the PNGs the replay wrote, at the control rate
-  {
-    json figs;
-    const int cR = traj.column("roll_deg"), cP = traj.column("pitch_deg"), cRd = traj.column("roll_des_rad"),
-              cPd = traj.column("pitch_des_rad"), cTorso = traj.column("torso_control");
-    const sim::TimeWindow w9 = sim::fig9Window(traj);
-    if (w9.valid && cR >= 0 && cP >= 0) {
-      json t = json::array(), r = json::array(), rd = json::array(), p = json::array(), pd = json::array();
-      for (int i = 0; i < traj.rows(); ++i) {
-        const double ti = traj.at(i, cT);
-        if (ti < w9.t0 || ti > w9.t1) continue;
-        const bool on = cTorso >= 0 && traj.at(i, cTorso) > 0.5;  // set-points only in stance, as fig9.png
-        t.push_back(rnd(ti, 4));
-        r.push_back(rnd(traj.at(i, cR), 3));
-        p.push_back(rnd(traj.at(i, cP), 3));
-        rd.push_back(on && cRd >= 0 ? num(rnd(traj.at(i, cRd) * 180 / M_PI, 3)) : json(nullptr));
-        pd.push_back(on && cPd >= 0 ? num(rnd(traj.at(i, cPd) * 180 / M_PI, 3)) : json(nullptr));
-      }
-      figs["fig9"] = {{"t", t}, {"roll", r}, {"roll_des", rd}, {"pitch", p}, {"pitch_des", pd}};
-    } else {
-      res.notes.push_back("no Fig. 9 panel: the trajectory has no roll/pitch columns");
-    }
-    const sim::TimeWindow w11 = sim::fig11Window(traj);
-    const int cLf = traj.column("lf_foot_grf_x_n"), cRh = traj.column("rh_foot_grf_x_n");
-    if (w11.valid && cLf >= 0 && cRh >= 0) {
-      json t = json::array(), lf = json::array(), rh = json::array();
-      for (int i = 0; i < traj.rows(); ++i) {
-        const double ti = traj.at(i, cT);
-        if (ti < w11.t0 - 0.01 || ti > w11.t1 + 0.01) continue;
-        t.push_back(rnd(ti, 4));
-        for (int a = 0; a < 3; ++a) {
-          lf.push_back(rnd(traj.at(i, cLf + a), 2));
-          rh.push_back(rnd(traj.at(i, cRh + a), 2));
-        }
-      }
-      figs["fig11"] = {{"t", t}, {"lf", lf}, {"rh", rh}, {"t0", w11.t0}, {"t1", w11.t1}};
-    } else {
-      res.notes.push_back("no Fig. 11 panel: the replay has no complete stance of LF+RH");
-    }
-    data["figs"] = figs;
-  }
+  json figs;
+  addFig9(traj, columns.t, figs, res.notes);
+  addFig11(traj, columns.t, model, config, figs, res.notes);
+  data["figs"] = figs;
+  addConvergence(dir, data, res.notes);
+  data["params"] = paramsJson(problem, best);
+  if (const fs::path cyc = dir / "cycle" / "cycle.json"; fs::exists(cyc))
+    data["cycle"] = cycleJson(cyc);
+  else
+    res.notes.push_back("no limit-cycle panel: run gaittune cycle " + bestPath.string() +
+                        " (writes cycle/cycle.json), then gaittune report again");
 
-  // ---- the tuning: convergence and the parameters against their bounds
-  {
-    const fs::path conv = dir / "convergence.csv";
-    if (fs::exists(conv)) {
-      const io::CsvTable c = io::readCsv(conv.string());
-      const int ce = c.column("evaluation"), cs = c.column("stage"), co = c.column("objective"),
-                cb = c.column("best_so_far"), cf = c.column("feasible");
-      if (ce < 0 || co < 0 || cb < 0) throw InputError(conv.string(), "header", "evaluation, objective, best_so_far");
-      json e = json::array(), ob = json::array(), bs = json::array(), fe = json::array(), st = json::array();
-      for (const auto& row : c.rows) {
-        e.push_back(row.at(ce));
-        ob.push_back(num(row.at(co)));
-        bs.push_back(num(row.at(cb)));
-        fe.push_back(cf >= 0 ? static_cast<int>(row.at(cf)) : 1);
-        st.push_back(cs >= 0 ? static_cast<int>(row.at(cs)) : 0);
-      }
-      data["convergence"] = {{"evaluation", e}, {"objective", ob}, {"best", bs}, {"feasible", fe}, {"stage", st}};
-    } else {
-      res.notes.push_back("no convergence plot: the folder has no convergence.csv");
-    }
-    json params = json::array();
-    const std::vector<double> initial = problem.initialValues();
-    for (size_t s = 0; s < best.stages.size(); ++s) {
-      const tune::BestStage& bs = best.stages[s];
-      for (size_t i = 0; i < problem.params.size(); ++i) {
-        const tune::TunedParam& tp = problem.params[i];
-        const auto it = std::find(bs.names.begin(), bs.names.end(), tp.name);
-        if (it == bs.names.end()) continue;
-        params.push_back({{"stage", s},
-                          {"speed", num(bs.speed)},
-                          {"name", tp.name},
-                          {"unit", ControllerParams::spec(tp.name).unit},
-                          {"lo", tp.lo},
-                          {"hi", tp.hi},
-                          {"log", tp.scale == tune::Scale::Log},
-                          {"initial", i < initial.size() ? num(initial[i]) : json(nullptr)},
-                          {"best", bs.values[it - bs.names.begin()]}});
-      }
-    }
-    data["params"] = params;
-  }
-
-  // ---- the limit cycle, when `gaittune cycle` has been run on this folder's best
-  {
-    const fs::path cyc = dir / "cycle" / "cycle.json";
-    if (fs::exists(cyc)) {
-      const json c = json::parse(readText(cyc), nullptr, false);
-      if (c.is_discarded() || !c.is_object())
-        throw InputError(cyc.string(), "", "a JSON object written by gaittune cycle");
-      // What the panel reads is checked: a file edited by hand or written by another tool is named with the key,
-      // not reported as a type error of the JSON library (exit 1).
-      auto bad = [&](const std::string& key, const std::string& expected) {
-        return InputError(cyc.string(), key, expected + ", as gaittune cycle writes it");
-      };
-      auto flag = [&](const char* key) {
-        if (!c.contains(key)) return false;
-        if (!c[key].is_boolean()) throw bad(key, "true or false");
-        return c[key].get<bool>();
-      };
-      auto numberOrNull = [&](const json& v, const std::string& key) {
-        if (!v.is_null() && !v.is_number()) throw bad(key, "a number or null");
-        return v;
-      };
-      auto member = [&](const char* key) { return c.contains(key) ? numberOrNull(c[key], key) : json(nullptr); };
-      if (c.contains("verdict") && !c["verdict"].is_string()) throw bad("verdict", "a text");
-      const json mus = c.contains("multipliers") ? c["multipliers"] : json::array();
-      if (!mus.is_array()) throw bad("multipliers", "a list of {re, im}");
-      json m = json::array();
-      for (size_t k = 0; k < mus.size(); ++k) {
-        const std::string key = "multipliers[" + std::to_string(k) + "]";
-        if (!mus[k].is_object()) throw bad(key, "an object {re, im}");
-        const json re = numberOrNull(mus[k].value("re", json(nullptr)), key + ".re"),
-                   im = numberOrNull(mus[k].value("im", json(nullptr)), key + ".im");
-        m.push_back({re.is_null() ? json(nullptr) : json(rnd(re.get<double>(), 6)),
-                     im.is_null() ? json(nullptr) : json(rnd(im.get<double>(), 6))});
-      }
-      data["cycle"] = {{"cycle", flag("cycle")},
-                       {"stable", flag("stable")},
-                       {"verdict", c.value("verdict", std::string())},
-                       {"speed_m_s", member("speed_m_s")},
-                       {"max", member("max_multiplier_magnitude")},
-                       {"multipliers", m}};
-    } else {
-      res.notes.push_back("no limit-cycle panel: run gaittune cycle " + bestPath.string() +
-                          " (writes cycle/cycle.json), then gaittune report again");
-    }
-  }
-
-  std::string html = kReportTemplate;
-  html = replaceOnce(html, "@@TITLE@@", htmlEscape("gaittune report: " + best.problemName));
-  html = replaceOnce(html, "@@THREE_JS@@", scriptSafe(threeJs));
-  html = replaceOnce(html, "@@ORBIT_CONTROLS_JS@@", scriptSafe(orbitJs));
-  html = replaceOnce(html, "@@REPORT_JS@@", scriptSafe(kReportJs));
-  html = replaceOnce(html, "@@REPORT_DATA@@", scriptSafe(data.dump()));
+  const std::string html = reportHtml("gaittune report: " + best.problemName, threeJs, orbitJs, data);
   res.path = !o.out.empty() ? o.out : ((o.replayDir.empty() ? dir : replay) / "report.html").string();
   io::writeFileAtomic(res.path, html);
   res.bytes = html.size();

@@ -174,6 +174,63 @@ TEST(Report, AnimationAgreesWithTheReplayTrajectory) {
   EXPECT_GT(d["cycle"]["multipliers"].size(), 0u);
 }
 
+// The second quadruped (models/quadruped_b.urdf, 30 kg by its design table in models/README.md) calls its feet
+// LF_FOOT ...; its trajectory names them by leg role (lf_foot ...), as every robot's. Its report finds the forces
+// and contacts by the robot description: the animation's forces are the trajectory's, they carry the robot's
+// weight, its feet touch down, and the Fig. 11 panel shows the LF+RH forces; the replay's own plots have Fig. 11.
+TEST(Report, TheSecondQuadrupedsForcesAndFig11AreFoundByLegRole) {
+  const std::string d = freshDir("report_b");
+  writeText(d + "/tiny_b.yaml", tinyProblemText({{"model: " + kSrc + "/models/quadruped.urdf",
+                                                  "robot: " + kSrc + "/models/quadruped_b.yaml\nscaling: robot"},
+                                                 {"speed_m_s: 1.0", "speed_m_s: 0.9"}}));
+  ASSERT_EQ(run(kBin + " tune " + d + "/tiny_b.yaml --out " + d + "/out --quiet > " + d + "/tune.log 2>&1"), 0)
+      << readText(d + "/tune.log");
+  const std::string replay = d + "/out/replay4";
+  ASSERT_EQ(run(kBin + " replay " + d + "/out/best.yaml --duration 4 --out " + replay + " > " + d + "/replay.log 2>&1"),
+            0)
+      << readText(d + "/replay.log");
+  const json data = reportData(readText(replay + "/report.html"));
+  ASSERT_EQ(data["robot"]["feet"], json({"LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"}));
+  const io::CsvTable tr = io::readCsv(replay + "/trajectory.csv");
+  ASSERT_LT(tr.column("LF_FOOT_grf_x_n"), 0) << "the columns are named by leg role";
+  const int cT = tr.column("time_s");
+  std::vector<int> cGrf;
+  for (const char* f : {"lf_foot", "rf_foot", "lh_foot", "rh_foot"})
+    cGrf.push_back(tr.column(std::string(f) + "_grf_x_n"));
+  ASSERT_GE(cT, 0);
+  for (int c : cGrf) ASSERT_GE(c, 0);
+  const json& a = data["anim"];
+  const int n = a["n"];
+  ASSERT_EQ(a["grf"].size(), static_cast<size_t>(n * 4 * 3));
+  double fzSum = 0;
+  int inContact = 0;
+  for (int k = 0; k < n; ++k) {
+    const double t = a["t"][k];
+    size_t row = 0;
+    while (row + 1 < tr.rows.size() && std::abs(tr.rows[row + 1][cT] - t) < std::abs(tr.rows[row][cT] - t)) ++row;
+    for (int f = 0; f < 4; ++f) {
+      for (int ax = 0; ax < 3; ++ax)
+        EXPECT_NEAR(a["grf"][3 * (4 * k + f) + ax].get<double>(), tr.rows[row][cGrf[f] + ax], 0.05 + 1e-9)
+            << "frame " << k << " foot " << f << " axis " << ax;
+      fzSum += a["grf"][3 * (4 * k + f) + 2].get<double>();
+      inContact += a["contact"][4 * k + f].get<int>();
+    }
+  }
+  // Over 4 s of trot the mean vertical force is the weight (the sampled stances: within 15 %).
+  EXPECT_NEAR(fzSum / n, 30 * 9.81, 0.15 * 30 * 9.81);
+  EXPECT_GT(inContact, n) << "the trot has feet on the ground most of the time";
+  ASSERT_TRUE(data["figs"].contains("fig11")) << data["figs"].dump().substr(0, 200);
+  const json& f11 = data["figs"]["fig11"];
+  ASSERT_GT(f11["t"].size(), 50u) << "a stance at the control rate";
+  double peakZ = 0;
+  for (size_t i = 0; i < f11["t"].size(); ++i) peakZ = std::max(peakZ, f11["lf"][3 * i + 2].get<double>());
+  EXPECT_GT(peakZ, 0.5 * 30 * 9.81) << "a trot's stance foot carries about its half of the weight and more";
+  EXPECT_TRUE(std::filesystem::exists(replay + "/fig11.png"));
+  const io::CsvTable gait = io::readCsv(replay + "/gait.csv");
+  EXPECT_GE(gait.column("lf_grf_z_n"), 0);
+  EXPECT_GE(gait.column("rh_grf_z_n"), 0);
+}
+
 // ---- headless Chromium
 
 std::string chromium() {
