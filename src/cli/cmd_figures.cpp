@@ -23,6 +23,7 @@
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/plot.hpp"
 #include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 #include "gaittune/tune/problem.hpp"
@@ -96,6 +97,80 @@ std::string fellNote(const Run& r) {
                         : "trots " + fmt(r.summary.survivedSeconds) + " s";
 }
 
+nlohmann::ordered_json orNull(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+// One weighting's row of the Fig. 10 table and its JSON entry; returns its v_y and roll peak-to-peak (NaN if it
+// fell: a fall's swings are not the gait's).
+std::pair<double, double> fig10Row(const Run& r, double from, std::ostringstream& md, nlohmann::ordered_json& json) {
+  const double vy = r.summary.fell ? NAN : peakToPeak(r.trajectory, "world_vy_m_s", from);
+  const double roll = r.summary.fell ? NAN : peakToPeak(r.trajectory, "roll_deg", from);
+  md << "| " << r.name << " | " << fellNote(r) << " | " << fmt(vy) << " | " << fmt(roll) << " | "
+     << fmt(r.summary.stanceRollErrMaxDeg) << " | " << fmt(r.summary.stancePitchErrMaxDeg) << " | "
+     << fmt(r.summary.stanceRollErrRmsDeg) << " |\n";
+  json["fig10"].push_back({{"weights", r.name},
+                           {"fell", r.summary.fell},
+                           {"survived_s", r.summary.survivedSeconds},
+                           {"vy_peak_to_peak_m_s", orNull(vy)},
+                           {"roll_peak_to_peak_deg", orNull(roll)},
+                           {"stance_roll_err_max_deg", orNull(r.summary.stanceRollErrMaxDeg)},
+                           {"stance_pitch_err_max_deg", orNull(r.summary.stancePitchErrMaxDeg)},
+                           {"stance_roll_err_rms_deg", orNull(r.summary.stanceRollErrRmsDeg)}});
+  return {vy, roll};
+}
+
+// The last 2.5 strides of each run (the paper's window), time relative to the window's start.
+void writeFig10Csv(const std::vector<Run>& runs, const std::string& csv) {
+  io::CsvWriter w(csv, {"t_s", "vy_fig9_m_s", "roll_fig9_deg", "pitch_fig9_deg", "vy_fig10_m_s", "roll_fig10_deg",
+                        "pitch_fig10_deg"});
+  const double window = 1.25;  // s, about 2.5 strides of a 0.5 s trot stride
+  std::vector<int> start(2);
+  for (size_t i = 0; i < 2; ++i) {
+    const sim::Trajectory& t = runs[i].trajectory;
+    const double tEnd = t.at(t.rows() - 1, t.column("time_s"));
+    int r = t.rows() - 1;
+    while (r > 0 && t.at(r, t.column("time_s")) > tEnd - window) --r;
+    start[i] = r;
+  }
+  const int n = std::min(runs[0].trajectory.rows() - start[0], runs[1].trajectory.rows() - start[1]);
+  for (int k = 0; k < n; ++k) {
+    std::vector<double> row{runs[0].trajectory.at(start[0] + k, runs[0].trajectory.column("time_s")) -
+                            runs[0].trajectory.at(start[0], runs[0].trajectory.column("time_s"))};
+    for (size_t i = 0; i < 2; ++i)
+      for (const char* c : {"world_vy_m_s", "roll_deg", "pitch_deg"})
+        row.push_back(runs[i].trajectory.at(start[i] + k, runs[i].trajectory.column(c)));
+    w.row(row);
+  }
+  w.close();
+}
+
+void plotFig10(const std::vector<Run>& runs, const std::string& csv, const std::string& png) {
+  auto s = [&](const char* y, const std::string& title, const char* extra = "") {
+    io::PlotSeries x;
+    x.csvPath = csv;
+    x.xColumn = "t_s";
+    x.yColumn = y;
+    x.title = title;
+    x.extra = extra;
+    return x;
+  };
+  auto p = [](const std::string& title, const std::string& ylabel, std::vector<io::PlotSeries> series) {
+    io::PlotPanel panel;
+    panel.title = title;
+    panel.xlabel = "time in the last 1.25 s (s)";
+    panel.ylabel = ylabel;
+    panel.series = std::move(series);
+    return panel;
+  };
+  io::renderPlot(
+      png,
+      {p("lateral velocity", "v_y (m/s)", {s("vy_fig9_m_s", runs[0].name), s("vy_fig10_m_s", runs[1].name, "dt 2")}),
+       p("roll", "roll (deg)", {s("roll_fig9_deg", runs[0].name), s("roll_fig10_deg", runs[1].name, "dt 2")}),
+       p("pitch", "pitch (deg)", {s("pitch_fig9_deg", runs[0].name), s("pitch_fig10_deg", runs[1].name, "dt 2")})},
+      900, 900);
+}
+
 // Fig. 10: both weightings; returns the Markdown section and writes fig10.csv / fig10.png.
 std::string figure10(const std::vector<Run>& runs, const Options& o, const std::string& dir,
                      nlohmann::ordered_json& json) {
@@ -105,155 +180,116 @@ std::string figure10(const std::vector<Run>& runs, const Options& o, const std::
      << "| weights [wx wy wz vx vy vz] | run | v_y peak-to-peak (m/s) | roll peak-to-peak (deg) | "
         "stance roll err max (deg) | stance pitch err max (deg) | stance roll err RMS (deg) |\n"
      << "|---|---|---|---|---|---|---|\n";
-  double vy[2], roll[2];
-  for (size_t i = 0; i < 2; ++i) {
-    const Run& r = runs[i];
-    vy[i] = r.summary.fell ? NAN : peakToPeak(r.trajectory, "world_vy_m_s", from);
-    roll[i] = r.summary.fell ? NAN : peakToPeak(r.trajectory, "roll_deg", from);
-    md << "| " << r.name << " | " << fellNote(r) << " | " << fmt(vy[i]) << " | " << fmt(roll[i]) << " | "
-       << fmt(r.summary.stanceRollErrMaxDeg) << " | " << fmt(r.summary.stancePitchErrMaxDeg) << " | "
-       << fmt(r.summary.stanceRollErrRmsDeg) << " |\n";
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
-    json["fig10"].push_back({{"weights", r.name},
-                             {"fell", r.summary.fell},
-                             {"survived_s", r.summary.survivedSeconds},
-                             {"vy_peak_to_peak_m_s", num(vy[i])},
-                             {"roll_peak_to_peak_deg", num(roll[i])},
-                             {"stance_roll_err_max_deg", num(r.summary.stanceRollErrMaxDeg)},
-                             {"stance_pitch_err_max_deg", num(r.summary.stancePitchErrMaxDeg)},
-                             {"stance_roll_err_rms_deg", num(r.summary.stanceRollErrRmsDeg)}});
-  }
+  const auto [vy0, roll0] = fig10Row(runs[0], from, md, json);
+  const auto [vy1, roll1] = fig10Row(runs[1], from, md, json);
   md << "\nLateral weights against the paper's Fig. 9 weights: v_y peak-to-peak "
-     << (std::isfinite(vy[0] * vy[1]) ? fmt(100 * (vy[1] / vy[0] - 1), 3) + " %" : std::string("not measured"))
+     << (std::isfinite(vy0 * vy1) ? fmt(100 * (vy1 / vy0 - 1), 3) + " %" : std::string("not measured"))
      << ", roll peak-to-peak "
-     << (std::isfinite(roll[0] * roll[1]) ? fmt(100 * (roll[1] / roll[0] - 1), 3) + " %"
-                                          : std::string("not measured"))
+     << (std::isfinite(roll0 * roll1) ? fmt(100 * (roll1 / roll0 - 1), 3) + " %" : std::string("not measured"))
      << " (paper: -60 % and more than +120 %).\n";
-
-  // The last 2.5 strides of each run (the paper's window), time relative to the window's start.
-  const std::string csv = dir + "/fig10.csv";
-  {
-    io::CsvWriter w(csv, {"t_s", "vy_fig9_m_s", "roll_fig9_deg", "pitch_fig9_deg", "vy_fig10_m_s", "roll_fig10_deg",
-                          "pitch_fig10_deg"});
-    const double window = 1.25;  // s, about 2.5 strides of a 0.5 s trot stride
-    std::vector<int> start(2);
-    for (size_t i = 0; i < 2; ++i) {
-      const sim::Trajectory& t = runs[i].trajectory;
-      const double tEnd = t.at(t.rows() - 1, t.column("time_s"));
-      int r = t.rows() - 1;
-      while (r > 0 && t.at(r, t.column("time_s")) > tEnd - window) --r;
-      start[i] = r;
-    }
-    const int n = std::min(runs[0].trajectory.rows() - start[0], runs[1].trajectory.rows() - start[1]);
-    for (int k = 0; k < n; ++k) {
-      std::vector<double> row{runs[0].trajectory.at(start[0] + k, runs[0].trajectory.column("time_s")) -
-                              runs[0].trajectory.at(start[0], runs[0].trajectory.column("time_s"))};
-      for (size_t i = 0; i < 2; ++i)
-        for (const char* c : {"world_vy_m_s", "roll_deg", "pitch_deg"})
-          row.push_back(runs[i].trajectory.at(start[i] + k, runs[i].trajectory.column(c)));
-      w.row(row);
-    }
-    w.close();
-  }
-  if (o.plots) {
-    auto s = [&](const char* y, const std::string& title, const char* extra = "") {
-      io::PlotSeries x;
-      x.csvPath = csv;
-      x.xColumn = "t_s";
-      x.yColumn = y;
-      x.title = title;
-      x.extra = extra;
-      return x;
-    };
-    auto p = [](const std::string& title, const std::string& ylabel, std::vector<io::PlotSeries> series) {
-      io::PlotPanel panel;
-      panel.title = title;
-      panel.xlabel = "time in the last 1.25 s (s)";
-      panel.ylabel = ylabel;
-      panel.series = std::move(series);
-      return panel;
-    };
-    io::renderPlot(dir + "/fig10.png",
-                   {p("lateral velocity", "v_y (m/s)",
-                      {s("vy_fig9_m_s", runs[0].name), s("vy_fig10_m_s", runs[1].name, "dt 2")}),
-                    p("roll", "roll (deg)",
-                      {s("roll_fig9_deg", runs[0].name), s("roll_fig10_deg", runs[1].name, "dt 2")}),
-                    p("pitch", "pitch (deg)",
-                      {s("pitch_fig9_deg", runs[0].name), s("pitch_fig10_deg", runs[1].name, "dt 2")})},
-                   900, 900);
-  }
+  writeFig10Csv(runs, dir + "/fig10.csv");
+  if (o.plots) plotFig10(runs, dir + "/fig10.csv", dir + "/fig10.png");
   return md.str();
 }
 
-// Fig. 11: the LF foot's GRF over the last complete LF+RH stance of both controllers, aligned at touchdown.
-std::string figure11(const std::vector<Run>& runs, const Options& o, const std::string& dir,
+const char* const kAxes[3] = {"x", "y", "z"};
+
+// The columns of a foot's ground reaction force (x, y, z), or an empty list when the trajectory lacks one.
+std::vector<int> grfColumns(const sim::Trajectory& t, const std::string& foot) {
+  std::vector<int> c;
+  for (const char* axis : kAxes) c.push_back(t.column(foot + "_grf_" + axis + "_n"));
+  if (std::find(c.begin(), c.end(), -1) != c.end()) c.clear();
+  return c;
+}
+
+// Fig. 11's comparison of the two runs' forces over the stance both completed, aligned at touchdown.
+struct Fig11Stats {
+  int n = 0;
+  double diffSq[3] = {0, 0, 0}, peak[3] = {0, 0, 0};
+};
+
+// Writes the aligned stances' forces (fig11.csv) and returns their differences and peaks.
+Fig11Stats writeFig11Csv(const std::vector<Run>& runs, const std::pair<int, int> (&st)[2],
+                         const std::vector<int> (&grf)[2], const std::string& csv) {
+  Fig11Stats s;
+  s.n = std::min(st[0].second - st[0].first, st[1].second - st[1].first) + 1;
+  io::CsvWriter w(csv, {"t_s", "closed_x_n", "closed_y_n", "closed_z_n", "open_x_n", "open_y_n", "open_z_n",
+                        "closed_torso_control"});
+  const sim::Trajectory& a = runs[0].trajectory;
+  const int cTorso = a.column("torso_control");
+  for (int k = 0; k < s.n; ++k) {
+    std::vector<double> row{a.at(st[0].first + k, a.column("time_s")) - a.at(st[0].first, a.column("time_s"))};
+    double f[2][3];
+    for (size_t i = 0; i < 2; ++i)
+      for (int ax = 0; ax < 3; ++ax) {
+        f[i][ax] = runs[i].trajectory.at(st[i].first + k, grf[i][ax]);
+        row.push_back(f[i][ax]);
+      }
+    for (int ax = 0; ax < 3; ++ax) {
+      s.diffSq[ax] += (f[0][ax] - f[1][ax]) * (f[0][ax] - f[1][ax]);
+      s.peak[ax] = std::max({s.peak[ax], std::abs(f[0][ax]), std::abs(f[1][ax])});
+    }
+    row.push_back(cTorso >= 0 ? a.at(st[0].first + k, cTorso) : NAN);
+    w.row(row);
+  }
+  w.close();
+  return s;
+}
+
+void plotFig11(const std::string& csv, const std::string& png) {
+  std::vector<io::PlotPanel> panels;
+  for (int ax = 0; ax < 3; ++ax) {
+    io::PlotPanel p;
+    p.title = std::string("LF ground reaction force ") + kAxes[ax] + " over one stance (cf. paper Fig. 11)";
+    p.xlabel = "time from touchdown (s)";
+    p.ylabel = std::string("F_") + kAxes[ax] + " (N)";
+    for (int i = 0; i < 2; ++i) {
+      io::PlotSeries s;
+      s.csvPath = csv;
+      s.xColumn = "t_s";
+      s.yColumn = std::string(i == 0 ? "closed_" : "open_") + kAxes[ax] + "_n";
+      s.title = i == 0 ? "closed chain, no force sensing (osc-closed)" : "open chain, sensed forces (osc-open)";
+      s.extra = i == 0 ? "" : "dt 2";
+      p.series.push_back(s);
+    }
+    panels.push_back(p);
+  }
+  io::renderPlot(png, panels, 900, 900);
+}
+
+// Fig. 11: the LF foot's GRF (its columns named `foot`) over the last complete LF+RH stance of both controllers,
+// aligned at touchdown.
+std::string figure11(const std::vector<Run>& runs, const Options& o, const std::string& dir, const std::string& foot,
                      nlohmann::ordered_json& json) {
   std::ostringstream md;
   md << "## Fig. 11: ground reaction forces over one stance (LF foot), closed chain without force sensing "
         "against open chain with sensed forces\n\n";
   std::pair<int, int> st[2];
-  for (size_t i = 0; i < 2; ++i) st[i] = runs[i].trajectory.rows() ? lastStanceRows(runs[i].trajectory) : std::pair{-1, -1};
+  for (size_t i = 0; i < 2; ++i)
+    st[i] = runs[i].trajectory.rows() ? lastStanceRows(runs[i].trajectory) : std::pair{-1, -1};
   if (st[0].first < 0 || st[1].first < 0 || runs[0].summary.fell || runs[1].summary.fell) {
     md << "not measured: " << runs[0].name << " " << fellNote(runs[0]) << ", " << runs[1].name << " "
        << fellNote(runs[1]) << " (a complete stance of both is needed)\n";
     return md.str();
   }
-  const int n = std::min(st[0].second - st[0].first, st[1].second - st[1].first) + 1;
-  const std::string csv = dir + "/fig11.csv";
-  const char* axes[3] = {"x", "y", "z"};
-  double diffSq[3] = {0, 0, 0}, peak[3] = {0, 0, 0};
-  {
-    io::CsvWriter w(csv, {"t_s", "closed_x_n", "closed_y_n", "closed_z_n", "open_x_n", "open_y_n", "open_z_n",
-                          "closed_torso_control"});
-    for (int k = 0; k < n; ++k) {
-      const sim::Trajectory& a = runs[0].trajectory;
-      std::vector<double> row{a.at(st[0].first + k, a.column("time_s")) - a.at(st[0].first, a.column("time_s"))};
-      double f[2][3];
-      for (size_t i = 0; i < 2; ++i)
-        for (int ax = 0; ax < 3; ++ax) {
-          const sim::Trajectory& t = runs[i].trajectory;
-          f[i][ax] = t.at(st[i].first + k, t.column(std::string("lf_foot_grf_") + axes[ax] + "_n"));
-          row.push_back(f[i][ax]);
-        }
-      for (int ax = 0; ax < 3; ++ax) {
-        diffSq[ax] += (f[0][ax] - f[1][ax]) * (f[0][ax] - f[1][ax]);
-        peak[ax] = std::max({peak[ax], std::abs(f[0][ax]), std::abs(f[1][ax])});
-      }
-      const int cTorso = a.column("torso_control");
-      row.push_back(cTorso >= 0 ? a.at(st[0].first + k, cTorso) : NAN);
-      w.row(row);
-    }
-    w.close();
+  const std::vector<int> grf[2] = {grfColumns(runs[0].trajectory, foot), grfColumns(runs[1].trajectory, foot)};
+  if (foot.empty() || grf[0].empty() || grf[1].empty()) {
+    md << "not measured: the runs recorded no ground reaction forces of the LF foot"
+       << (foot.empty() ? std::string(" (the robot is not a quadruped)") : " (" + foot + "_grf_x_n ...)") << "\n";
+    return md.str();
   }
+  const std::string csv = dir + "/fig11.csv";
+  const Fig11Stats s = writeFig11Csv(runs, st, grf, csv);
   md << "| axis | peak magnitude (N) | RMS difference closed - open (N) | relative to peak |\n|---|---|---|---|\n";
   for (int ax = 0; ax < 3; ++ax) {
-    const double rms = std::sqrt(diffSq[ax] / n);
-    json["fig11"][axes[ax]] = {{"peak_n", peak[ax]}, {"rms_difference_n", rms}};
-    md << "| " << axes[ax] << " | " << fmt(peak[ax]) << " | " << fmt(rms) << " | " << fmt(100 * rms / peak[ax], 3)
+    const double rms = std::sqrt(s.diffSq[ax] / s.n);
+    json["fig11"][kAxes[ax]] = {{"peak_n", s.peak[ax]}, {"rms_difference_n", rms}};
+    md << "| " << kAxes[ax] << " | " << fmt(s.peak[ax]) << " | " << fmt(rms) << " | " << fmt(100 * rms / s.peak[ax], 3)
        << " % |\n";
   }
-  json["fig11"]["stance_steps"] = n;
-  md << "\nStance of " << n << " control steps (" << fmt(n * 1e-3) << " s) compared from touchdown.\n";
-  if (o.plots) {
-    std::vector<io::PlotPanel> panels;
-    for (int ax = 0; ax < 3; ++ax) {
-      io::PlotPanel p;
-      p.title = std::string("LF ground reaction force ") + axes[ax] + " over one stance (cf. paper Fig. 11)";
-      p.xlabel = "time from touchdown (s)";
-      p.ylabel = std::string("F_") + axes[ax] + " (N)";
-      for (int i = 0; i < 2; ++i) {
-        io::PlotSeries s;
-        s.csvPath = csv;
-        s.xColumn = "t_s";
-        s.yColumn = std::string(i == 0 ? "closed_" : "open_") + axes[ax] + "_n";
-        s.title = i == 0 ? "closed chain, no force sensing (osc-closed)" : "open chain, sensed forces (osc-open)";
-        s.extra = i == 0 ? "" : "dt 2";
-        p.series.push_back(s);
-      }
-      panels.push_back(p);
-    }
-    io::renderPlot(dir + "/fig11.png", panels, 900, 900);
-  }
+  json["fig11"]["stance_steps"] = s.n;
+  md << "\nStance of " << s.n << " control steps (" << fmt(s.n * 1e-3) << " s) compared from touchdown.\n";
+  if (o.plots) plotFig11(csv, dir + "/fig11.png");
   return md.str();
 }
 
@@ -299,6 +335,9 @@ int run(const Options& o) {
     simulateRun(robot, speed, o, r);
     std::cerr << "figures: " << r.controller << " " << r.name << ": " << fellNote(r) << "\n";
   }
+  // Fig. 11's foot: the LF leg of the trot's pair 0, by its role whatever the URDF calls the frame.
+  const std::string lfFoot =
+      robot.config.legs.size() == 4 ? footLabel(robot.model, robot.config, kPairZeroCorners[0]) : std::string();
   nlohmann::ordered_json json;
   json["speed_m_s"] = speed;
   json["duration_s"] = o.duration;
@@ -307,7 +346,7 @@ int run(const Options& o) {
   md << "# Paper figures re-run at " << fmt(speed) << " m/s\n\n"
      << "Parameters: " << (o.best.empty() ? o.params : o.best) << "\n\n"
      << figure10({runs[0], runs[1]}, o, outDir, json) << "\n"
-     << figure11({runs[2], runs[3]}, o, outDir, json);
+     << figure11({runs[2], runs[3]}, o, outDir, lfFoot, json);
   io::writeFileAtomic(outDir + "/figures.md", md.str());
   io::writeFileAtomic(outDir + "/figures.json", json.dump(2) + "\n");
   std::cout << md.str() << "\n-> " << outDir << "\n";
@@ -331,12 +370,11 @@ const Registrar reg(
       app.add_flag("!--no-plots", o->plots, "skip fig10.png / fig11.png");
       return [o, &app]() {
         const Options& v = *o;
-        checkNumbers(app,
-                     {{"--speed", v.speed, std::abs(v.speed) <= 20, "a speed in [-20, 20] m/s"},
-                      {"--stage", double(v.stage), v.stage >= 0, "a stage index >= 0"},
-                      {"--duration", v.duration, v.duration > 2 && v.duration <= 1e4, "a duration in (2, 1e4] s"},
-                      {"--score-after", v.scoreAfter, v.scoreAfter >= 0 && v.scoreAfter < v.duration - 1,
-                       "a time in [0, duration - 1) s"}});
+        checkNumbers(app, {{"--speed", v.speed, std::abs(v.speed) <= 20, "a speed in [-20, 20] m/s"},
+                           {"--stage", double(v.stage), v.stage >= 0, "a stage index >= 0"},
+                           {"--duration", v.duration, v.duration > 2 && v.duration <= 1e4, "a duration in (2, 1e4] s"},
+                           {"--score-after", v.scoreAfter, v.scoreAfter >= 0 && v.scoreAfter < v.duration - 1,
+                            "a time in [0, duration - 1) s"}});
         return run(v);
       };
     });
