@@ -96,6 +96,48 @@ TEST(CliDynamics, VerifyFindsTheErrorMinimaInsideEqFiftyNine) {
   EXPECT_EQ(j["below_eq59"].get<int>(), 0) << v.out;
 }
 
+// verify on the second quadruped (models/quadruped_b.urdf: ROS-style joint names, front knees bending backward and
+// hind knees forward, stand height 0.42 m): the stance contacts default to its pair-0 feet, the swing legs (RF, LH)
+// tuck by joint role and sign from its robot YAML (knee flexed 0.6 rad more, thigh 0.3 rad forward: hip coordinate
+// down, as the YAML's (+) hips say; RF's knee coordinate down and LH's up, as its (-) and (+) knees say), the torso
+// sits at the built-in robot's mid-stance height (0.56 m of 0.60) scaled to this robot's stand, and the state's
+// stance feet are at rest (dynamics accepts it for the closed chain).
+TEST(CliDynamics, VerifyTucksTheSecondQuadrupedsSwingLegsByRole) {
+  const std::string dir = tempDir("verify_b");
+  const Result v = run("verify --model " + kSrc + "/models/quadruped_b.urdf --configs 20 --json --out " + dir);
+  ASSERT_EQ(v.code, 0) << v.out;
+  const auto vj = nlohmann::json::parse(v.out.substr(v.out.find('{')));
+  EXPECT_EQ(vj["contacts"], "LF_FOOT,RH_FOOT");
+  EXPECT_EQ(vj["within_eq59"], 20) << "Eq. 59 holds on this robot too";
+  const auto st = nlohmann::json::parse(std::ifstream(dir + "/mid_stance_state.json"));
+  EXPECT_NEAR(st["base_position"][2].get<double>(), 0.56 * 0.42 / 0.60, 1e-12);
+  // models/quadruped_b.yaml's stand pose
+  const double hipF = 0.643501109, kneeF = -1.287002218;
+  const auto& q = st["joint_positions"];
+  const auto& qd = st["joint_velocities"];
+  for (const char* stance : {"LF", "RH"}) {
+    const double s = stance[0] == 'L' ? 1 : -1;  // LF: the front pose; RH: the hind pose, its mirror in x
+    EXPECT_DOUBLE_EQ(q[std::string(stance) + "_HFE"].get<double>(), s * hipF) << stance;
+    EXPECT_DOUBLE_EQ(q[std::string(stance) + "_KFE"].get<double>(), s * kneeF) << stance;
+  }
+  EXPECT_NEAR(q["RF_HFE"].get<double>(), hipF - 0.3, 1e-12);
+  EXPECT_NEAR(q["RF_KFE"].get<double>(), kneeF - 0.6, 1e-12);
+  EXPECT_NEAR(q["LH_HFE"].get<double>(), -hipF - 0.3, 1e-12);
+  EXPECT_NEAR(q["LH_KFE"].get<double>(), -kneeF + 0.6, 1e-12);
+  // rates: thigh forward at 4 rad/s, knee flexing and ab/ad toward +y at 2 rad/s (RF's ab/ad is (-))
+  EXPECT_EQ(qd["RF_HFE"].get<double>(), -4.0);
+  EXPECT_EQ(qd["LH_HFE"].get<double>(), -4.0);
+  EXPECT_EQ(qd["RF_KFE"].get<double>(), -2.0);
+  EXPECT_EQ(qd["LH_KFE"].get<double>(), 2.0);
+  EXPECT_EQ(qd["RF_HAA"].get<double>(), -2.0);
+  EXPECT_EQ(qd["LH_HAA"].get<double>(), 2.0);
+  const Result d = run("dynamics --model " + kSrc + "/models/quadruped_b.urdf --state " + dir +
+                       "/mid_stance_state.json --contacts LF_FOOT,RH_FOOT --json");
+  ASSERT_EQ(d.code, 0) << d.out;
+  EXPECT_LT(nlohmann::json::parse(d.out.substr(d.out.find('{')))["relative_error"]["closed"]["Lambda"].get<double>(),
+            1e-7);
+}
+
 TEST(CliDynamics, MovingContactIsRefusedForTheClosedChain) {
   const std::string dir = tempDir("moving");
   ASSERT_EQ(run("verify --configs 1 --json --out " + dir).code, 0);
