@@ -1,4 +1,4 @@
-// The limit-cycle analysis of a trot (issue 6): settle, fixed point of the stride map (Ceres), Floquet multipliers
+// The limit-cycle analysis of a trot: settle, fixed point of the stride map (Ceres), Floquet multipliers
 // (with a check of the finite-difference step), the fixed point's reproduction over further strides, the measured
 // growth or decay of a small perturbation against the rate the multipliers predict, and the steady orbit's Fourier
 // fit (period, stride length, duty factor).
