@@ -67,12 +67,6 @@ bool tuned(const BestStage& s, const std::string& param) {
     if (n == param) return true;
   return false;
 }
-std::string ident(const std::string& field) {  // "hip.kp" -> "hip_kp"
-  std::string s = field;
-  for (char& c : s)
-    if (c == '.') c = '_';
-  return s;
-}
 }  // namespace
 
 const std::vector<ExportEntry>& exportEntries() {
@@ -110,177 +104,211 @@ std::string rosNodeName(const std::string& problemName) {
   return n;
 }
 
-std::string exportGains(const BestFile& b, ExportFormat format, const std::string& node) {
-  const std::vector<double> speeds = exportSpeeds(b);
-  const auto& entries = exportEntries();
+namespace {
+
+// Whether any stage of the schedule tuned the parameter.
+bool tunedInAny(const BestFile& b, const std::string& param) {
+  bool t = false;
+  for (size_t k = 0; k < b.stages.size(); ++k) t |= tuned(stageAt(b, k), param);
+  return t;
+}
+
+std::string quoted(const std::string& s) { return json(s).dump(); }
+
+std::string exportJson(const BestFile& b, const std::vector<double>& speeds) {
+  json j;
+  j["schema_version"] = kExportSchemaVersion;
+  j["provenance"] = {{"problem", b.problemName},
+                     {"problem_file", b.problemFile},
+                     {"problem_hash", b.problemHash},
+                     {"project_version", b.projectVersion},
+                     {"seed", b.seed},
+                     {"algorithm", b.algorithm},
+                     {"created_utc", b.created}};
+  j["controller"] = b.controller;
+  j["speeds_m_s"] = speeds;
+  json parts = json::object();
+  for (const PartInfo& p : kParts) {
+    json part = json::object();
+    part["description"] = p.what;
+    json fields = json::object();
+    for (const auto& e : exportEntries()) {
+      if (e.part != p.part) continue;
+      json vals = json::array();
+      for (size_t s = 0; s < b.stages.size(); ++s) vals.push_back(valueOf(stageAt(b, s), e.param));
+      fields[e.field] = {{"values", vals}, {"unit", e.unit}, {"param", e.param}, {"tuned", tunedInAny(b, e.param)}};
+    }
+    part["gains"] = fields;
+    parts[p.part] = part;
+  }
+  j["parts"] = parts;
+  return j.dump(2) + "\n";
+}
+
+// The node name ROS 2 accepts, else bad input naming --node.
+std::string rosNode(const BestFile& b, const std::string& node) {
+  const std::string nodeName = node.empty() ? rosNodeName(b.problemName) : node;
+  bool valid = !nodeName.empty() && !std::isdigit(static_cast<unsigned char>(nodeName[0]));
+  for (char c : nodeName) valid &= std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  if (!valid)
+    throw InputError("", "--node",
+                     "a ROS 2 node name: letters, digits and '_', not starting with a digit (got '" + nodeName + "')");
+  return nodeName;
+}
+
+// One parameter's value in the ROS 2 file: a list per speed for a schedule; flags as true/false (rcl types a value
+// by its text).
+std::string rosValue(const BestFile& b, const ControllerParams::Spec& spec) {
+  auto one = [&](size_t k) {
+    const double v = valueOf(stageAt(b, k), spec.name);
+    return spec.isFlag() ? std::string(v == 1 ? "true" : "false") : num(v);
+  };
+  const size_t ns = b.stages.size();
+  if (ns == 1) return one(0);
+  std::string value = "[";
+  for (size_t k = 0; k < ns; ++k) value += (k ? ", " : "") + one(k);
+  return value + "]";
+}
+
+// A ROS 2 parameter file: nested maps are dotted parameter names, so `step: k_vx:` is `step.k_vx`, the name the
+// gaittune parameter files use. rcl's YAML reader types a value by its text: "100" is an integer and "0.0" a double,
+// so every double carries a point and the on/off flags are written true/false.
+std::string exportRosYaml(const BestFile& b, const std::vector<double>& speeds, const std::string& node) {
+  const std::string nodeName = rosNode(b, node);
   const size_t ns = b.stages.size();
   std::ostringstream o;
-  switch (format) {
-    case ExportFormat::Json: {
-      json j;
-      j["schema_version"] = kExportSchemaVersion;
-      j["provenance"] = {{"problem", b.problemName},
-                         {"problem_file", b.problemFile},
-                         {"problem_hash", b.problemHash},
-                         {"project_version", b.projectVersion},
-                         {"seed", b.seed},
-                         {"algorithm", b.algorithm},
-                         {"created_utc", b.created}};
-      j["controller"] = b.controller;
-      j["speeds_m_s"] = speeds;
-      json parts = json::object();
-      for (const PartInfo& p : kParts) {
-        json part = json::object();
-        part["description"] = p.what;
-        json fields = json::object();
-        for (const auto& e : entries) {
-          if (e.part != p.part) continue;
-          json vals = json::array();
-          bool t = false;
-          for (size_t s = 0; s < ns; ++s)
-            vals.push_back(valueOf(stageAt(b, s), e.param)), t |= tuned(stageAt(b, s), e.param);
-          fields[e.field] = {{"values", vals}, {"unit", e.unit}, {"param", e.param}, {"tuned", t}};
-        }
-        part["gains"] = fields;
-        parts[p.part] = part;
-      }
-      j["parts"] = parts;
-      o << j.dump(2) << "\n";
-      break;
-    }
-    case ExportFormat::Yaml: {
-      // A ROS 2 parameter file: nested maps are dotted parameter names, so `step: k_vx:` is `step.k_vx`, the name
-      // the gaittune parameter files use. rcl's YAML reader types a value by its text: "100" is an integer and
-      // "0.0" a double, so every double carries a point and the on/off flags are written true/false.
-      const std::string nodeName = node.empty() ? rosNodeName(b.problemName) : node;
-      bool valid = !nodeName.empty() && !std::isdigit(static_cast<unsigned char>(nodeName[0]));
-      for (char c : nodeName) valid &= std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-      if (!valid)
-        throw InputError(
-            "", "--node",
-            "a ROS 2 node name: letters, digits and '_', not starting with a digit (got '" + nodeName + "')");
-      auto str = [](const std::string& x) { return json(x).dump(); };
-      o << "# gaittune gains (export schema " << kExportSchemaVersion << "): a ROS 2 parameter file, e.g.\n";
-      o << "#   ros2 run <package> <executable> --ros-args -r __node:=" << nodeName << " --params-file <this file>\n";
-      o << "# Names as in gaittune's parameter files (problems/params/README.md); units in the comments; \"tuned\"\n";
-      o << "# marks the values the tuner chose (the others are the problem's base parameters). "
-        << (ns > 1 ? "A gain schedule: each value is a list, one entry per speed in gaittune.speeds_m_s."
-                   : "One speed: plain values.")
-        << "\n";
-      o << nodeName << ":\n  ros__parameters:\n";
-      o << "    gaittune:\n";
-      o << "      schema_version: " << kExportSchemaVersion << "\n";
-      o << "      controller: " << str(b.controller) << "\n";
-      o << "      problem: " << str(b.problemName) << "\n";
-      o << "      problem_hash: " << str(b.problemHash) << "\n";
-      o << "      project_version: " << str(b.projectVersion) << "\n";
-      o << "      seed: " << b.seed << "\n";
-      o << "      speeds_m_s: [";
-      for (size_t k = 0; k < ns; ++k) o << (k ? ", " : "") << num(speeds[k]);
-      o << "]\n";
-      std::string group;
-      for (const auto& spec : ControllerParams::specs()) {
-        const std::string name = spec.name;
-        const std::string g = name.substr(0, name.find('.')), key = name.substr(name.find('.') + 1);
-        if (g != group) o << "    " << g << ":\n", group = g;
-        auto one = [&](size_t k) {
-          const double v = valueOf(stageAt(b, k), name);
-          return spec.isFlag() ? std::string(v == 1 ? "true" : "false") : num(v);
-        };
-        std::string value;
-        if (ns == 1) {
-          value = one(0);
-        } else {
-          value = "[";
-          for (size_t k = 0; k < ns; ++k) value += (k ? ", " : "") + one(k);
-          value += "]";
-        }
-        bool t = false;
-        for (size_t k = 0; k < ns; ++k) t |= tuned(stageAt(b, k), name);
-        o << "      " << key << ": " << value << "  # " << spec.unit;
-        if (t) o << ", tuned";
-        o << "\n";
-      }
-      break;
-    }
-    case ExportFormat::Csv: {
-      o << "speed_m_s";
-      for (const auto& e : entries) o << "," << e.part << "." << e.field << " (" << e.unit << ")";
-      o << "\n";
-      for (size_t s = 0; s < ns; ++s) {
-        o << num(speeds[s]);
-        for (const auto& e : entries) o << "," << num(valueOf(stageAt(b, s), e.param));
-        o << "\n";
-      }
-      break;
-    }
-    case ExportFormat::Cpp: {
-      auto str = [](const std::string& s) { return json(s).dump(); };
-      o << "// Generated by `gaittune export --format cpp`: the tuned gain table of problem " << b.problemName
-        << ".\n// Units per field in the comments; one entry of kGains per speed (a gain schedule has several).\n";
-      o << "#pragma once\n\nnamespace gaittune_gains {\n\n";
-      o << "inline constexpr int kSchemaVersion = " << kExportSchemaVersion << ";\n\n";
-      o << "struct Provenance {\n  const char* problem;\n  const char* problemHash;\n  const char* projectVersion;\n"
-           "  unsigned long long seed;\n  const char* controller;\n  const char* algorithm;\n  const char* "
-           "createdUtc;\n};\n";
-      o << "inline constexpr Provenance kProvenance{" << str(b.problemName) << ", " << str(b.problemHash) << ", "
-        << str(b.projectVersion) << ", " << b.seed << "ULL, " << str(b.controller) << ", " << str(b.algorithm) << ", "
-        << str(b.created) << "};\n\n";
-      for (const PartInfo& p : kParts) {
-        o << "// " << p.what << "\nstruct " << p.cppType << " {\n";
-        bool joint = false;
-        for (const auto& e : entries)
-          if (e.part == p.part && e.field.find('.') != std::string::npos) joint = true;
-        if (joint) {
-          o << "  struct Joint {\n    double kp;  // N*m/rad\n    double kd;  // N*m*s/rad\n  };\n";
-          std::string sub;
-          for (const auto& e : entries)
-            if (e.part == p.part) {
-              const std::string s = e.field.substr(0, e.field.find('.'));
-              if (s != sub) o << "  Joint " << s << ";\n", sub = s;
-            }
-        } else {
-          for (const auto& e : entries)
-            if (e.part == p.part) o << "  double " << e.field << ";  // " << e.unit << " (" << e.param << ")\n";
-        }
-        o << "};\n\n";
-      }
-      o << "struct Gains {\n  double speed_m_s;\n";
-      for (const PartInfo& p : kParts) o << "  " << p.cppType << " " << p.part << ";\n";
-      o << "};\n\n";
-      o << "inline constexpr int kGainCount = " << ns << ";\n";
-      o << "inline constexpr Gains kGains[kGainCount] = {\n";
-      for (size_t s = 0; s < ns; ++s) {
-        o << "    {" << num(speeds[s]);
-        for (const PartInfo& p : kParts) {
-          o << ",\n     {";
-          bool first = true;
-          std::string sub;
-          for (const auto& e : entries) {
-            if (e.part != p.part) continue;
-            const auto dot = e.field.find('.');
-            if (dot != std::string::npos) {
-              const std::string sb = e.field.substr(0, dot);
-              if (sb != sub) {
-                o << (sub.empty() ? "{" : "}, {");
-                sub = sb;
-                first = true;
-              }
-            }
-            o << (first ? "" : ", ") << num(valueOf(stageAt(b, s), e.param));
-            first = false;
-          }
-          if (!sub.empty()) o << "}";
-          o << "}";
-        }
-        o << "},\n";
-      }
-      o << "};\n\n}  // namespace gaittune_gains\n";
-      (void)ident;
-      break;
-    }
+  o << "# gaittune gains (export schema " << kExportSchemaVersion << "): a ROS 2 parameter file, e.g.\n";
+  o << "#   ros2 run <package> <executable> --ros-args -r __node:=" << nodeName << " --params-file <this file>\n";
+  o << "# Names as in gaittune's parameter files (problems/params/README.md); units in the comments; \"tuned\"\n";
+  o << "# marks the values the tuner chose (the others are the problem's base parameters). "
+    << (ns > 1 ? "A gain schedule: each value is a list, one entry per speed in gaittune.speeds_m_s."
+               : "One speed: plain values.")
+    << "\n";
+  o << nodeName << ":\n  ros__parameters:\n";
+  o << "    gaittune:\n";
+  o << "      schema_version: " << kExportSchemaVersion << "\n";
+  o << "      controller: " << quoted(b.controller) << "\n";
+  o << "      problem: " << quoted(b.problemName) << "\n";
+  o << "      problem_hash: " << quoted(b.problemHash) << "\n";
+  o << "      project_version: " << quoted(b.projectVersion) << "\n";
+  o << "      seed: " << b.seed << "\n";
+  o << "      speeds_m_s: [";
+  for (size_t k = 0; k < ns; ++k) o << (k ? ", " : "") << num(speeds[k]);
+  o << "]\n";
+  std::string group;
+  for (const auto& spec : ControllerParams::specs()) {
+    const std::string name = spec.name;
+    const std::string g = name.substr(0, name.find('.')), key = name.substr(name.find('.') + 1);
+    if (g != group) o << "    " << g << ":\n", group = g;
+    o << "      " << key << ": " << rosValue(b, spec) << "  # " << spec.unit;
+    if (tunedInAny(b, name)) o << ", tuned";
+    o << "\n";
   }
   return o.str();
+}
+
+std::string exportCsv(const BestFile& b, const std::vector<double>& speeds) {
+  std::ostringstream o;
+  o << "speed_m_s";
+  for (const auto& e : exportEntries()) o << "," << e.part << "." << e.field << " (" << e.unit << ")";
+  o << "\n";
+  for (size_t s = 0; s < b.stages.size(); ++s) {
+    o << num(speeds[s]);
+    for (const auto& e : exportEntries()) o << "," << num(valueOf(stageAt(b, s), e.param));
+    o << "\n";
+  }
+  return o.str();
+}
+
+// The header's types: a struct per part, with a Joint {kp, kd} per joint where the part's fields are per joint.
+void cppTypes(std::ostringstream& o) {
+  const auto& entries = exportEntries();
+  for (const PartInfo& p : kParts) {
+    o << "// " << p.what << "\nstruct " << p.cppType << " {\n";
+    bool joint = false;
+    for (const auto& e : entries)
+      if (e.part == p.part && e.field.find('.') != std::string::npos) joint = true;
+    if (joint) {
+      o << "  struct Joint {\n    double kp;  // N*m/rad\n    double kd;  // N*m*s/rad\n  };\n";
+      std::string sub;
+      for (const auto& e : entries)
+        if (e.part == p.part) {
+          const std::string s = e.field.substr(0, e.field.find('.'));
+          if (s != sub) o << "  Joint " << s << ";\n", sub = s;
+        }
+    } else {
+      for (const auto& e : entries)
+        if (e.part == p.part) o << "  double " << e.field << ";  // " << e.unit << " (" << e.param << ")\n";
+    }
+    o << "};\n\n";
+  }
+  o << "struct Gains {\n  double speed_m_s;\n";
+  for (const PartInfo& p : kParts) o << "  " << p.cppType << " " << p.part << ";\n";
+  o << "};\n\n";
+}
+
+// Stage s's entry of kGains: its speed, then each part's values in braces (a joint's kp, kd in their own).
+void cppGainsEntry(std::ostringstream& o, const BestStage& stage, double speed) {
+  o << "    {" << num(speed);
+  for (const PartInfo& p : kParts) {
+    o << ",\n     {";
+    bool first = true;
+    std::string sub;
+    for (const auto& e : exportEntries()) {
+      if (e.part != p.part) continue;
+      const auto dot = e.field.find('.');
+      if (dot != std::string::npos) {
+        const std::string sb = e.field.substr(0, dot);
+        if (sb != sub) {
+          o << (sub.empty() ? "{" : "}, {");
+          sub = sb;
+          first = true;
+        }
+      }
+      o << (first ? "" : ", ") << num(valueOf(stage, e.param));
+      first = false;
+    }
+    if (!sub.empty()) o << "}";
+    o << "}";
+  }
+  o << "},\n";
+}
+
+std::string exportCpp(const BestFile& b, const std::vector<double>& speeds) {
+  std::ostringstream o;
+  o << "// Generated by `gaittune export --format cpp`: the tuned gain table of problem " << b.problemName
+    << ".\n// Units per field in the comments; one entry of kGains per speed (a gain schedule has several).\n";
+  o << "#pragma once\n\nnamespace gaittune_gains {\n\n";
+  o << "inline constexpr int kSchemaVersion = " << kExportSchemaVersion << ";\n\n";
+  o << "struct Provenance {\n  const char* problem;\n  const char* problemHash;\n  const char* projectVersion;\n"
+       "  unsigned long long seed;\n  const char* controller;\n  const char* algorithm;\n  const char* "
+       "createdUtc;\n};\n";
+  o << "inline constexpr Provenance kProvenance{" << quoted(b.problemName) << ", " << quoted(b.problemHash) << ", "
+    << quoted(b.projectVersion) << ", " << b.seed << "ULL, " << quoted(b.controller) << ", " << quoted(b.algorithm)
+    << ", " << quoted(b.created) << "};\n\n";
+  cppTypes(o);
+  o << "inline constexpr int kGainCount = " << b.stages.size() << ";\n";
+  o << "inline constexpr Gains kGains[kGainCount] = {\n";
+  for (size_t s = 0; s < b.stages.size(); ++s) cppGainsEntry(o, stageAt(b, s), speeds[s]);
+  o << "};\n\n}  // namespace gaittune_gains\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string exportGains(const BestFile& b, ExportFormat format, const std::string& node) {
+  const std::vector<double> speeds = exportSpeeds(b);
+  switch (format) {
+    case ExportFormat::Json:
+      return exportJson(b, speeds);
+    case ExportFormat::Yaml:
+      return exportRosYaml(b, speeds, node);
+    case ExportFormat::Csv:
+      return exportCsv(b, speeds);
+    case ExportFormat::Cpp:
+      return exportCpp(b, speeds);
+  }
+  return "";
 }
 
 }  // namespace gaittune::tune
