@@ -259,36 +259,14 @@ std::string validate(const OrbitSamples& s, const OrbitFitOptions& o) {
   return "";
 }
 
-}  // namespace
-
-double OrbitFit::value(int channel, double t) const {
-  if (channel < 0 || channel >= static_cast<int>(channels.size()) || !(period > 0))
-    return std::numeric_limits<double>::quiet_NaN();
-  const ChannelFit& f = channels[channel];
-  const double theta = kTwoPi * (t - t0) / period;
-  double y = f.mean;
-  for (std::size_t k = 1; k <= f.a.size(); ++k)
-    y += f.a[k - 1] * std::cos(k * theta) + f.b[k - 1] * std::sin(k * theta);
-  return y;
-}
-
-OrbitFit fitOrbit(const OrbitSamples& samples, const OrbitFitOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  OrbitFit out;
-  auto finish = [&](bool ok, std::string message) {
-    out.ok = ok;
-    out.message = std::move(message);
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return out;
-  };
-  if (std::string why = validate(samples, options); !why.empty()) return finish(false, why);
-
+// The samples as the fit sees them (Scaled): times from the first, channels about their means in their SDs.
+Scaled scaleSamples(const OrbitSamples& samples) {
   Scaled d;
   d.K = static_cast<int>(samples.t.size());
   d.C = static_cast<int>(samples.channels.size());
-  out.t0 = samples.t.front();
+  const double t0 = samples.t.front();
   d.tau.resize(d.K);
-  for (int k = 0; k < d.K; ++k) d.tau[k] = samples.t[k] - out.t0;
+  for (int k = 0; k < d.K; ++k) d.tau[k] = samples.t[k] - t0;
   d.z.assign(d.C, std::vector<double>(d.K));
   d.mean.resize(d.C);
   d.sigma.resize(d.C);
@@ -305,10 +283,13 @@ OrbitFit fitOrbit(const OrbitSamples& samples, const OrbitFitOptions& options) {
     d.sigma[c] = sd > 0 ? sd : 1.0;  // a constant channel is fitted exactly by its mean in any unit
     for (int k = 0; k < d.K; ++k) d.z[c][k] = (y[k] - mean) / d.sigma[c];
   }
+  return d;
+}
 
-  const double scanned = scanPeriod(d, options.periodGuess, std::min(options.maxOrder, kScanOrderMax));
-
-  std::vector<OrderFit> fits;
+// Ceres at every order 1..maxOrder, each warm-started from the one before; counts iterations and residuals into
+// out. Returns why it stopped early ("" when every order was fitted).
+std::string fitOrders(const Scaled& d, double scanned, const OrbitFitOptions& options, std::vector<OrderFit>& fits,
+                      OrbitFit& out) {
   double periodStart = scanned;
   for (int N = 1; N <= options.maxOrder; ++N) {
     // warm start from order N−1: its period, and the linear solution there (which contains order N−1's fit)
@@ -317,23 +298,26 @@ OrbitFit fitOrbit(const OrbitSamples& samples, const OrbitFitOptions& options) {
       std::ostringstream m;
       m << "the samples do not resolve harmonic " << N << " at period " << periodStart
         << " s (too sparse or aliased sampling)";
-      return finish(false, m.str());
+      return m.str();
     }
     fits.push_back(fitOrder(d, N, periodStart, init.x, options));
     const OrderFit& f = fits.back();
     out.iterations += f.iterations;
     out.rmsByOrder.push_back(f.rho);
-    if (!f.usable) return finish(false, "Ceres failed at order " + std::to_string(N) + ": " + f.ceresMessage);
+    if (!f.usable) return "Ceres failed at order " + std::to_string(N) + ": " + f.ceresMessage;
     if (f.ranAway) {
       std::ostringstream m;
       m << "period ran away at order " << N << ": T = " << f.period() << " s reached the ±25 % bound of the guess "
         << options.periodGuess << " s (no orbit near the guessed period)";
-      return finish(false, m.str());
+      return m.str();
     }
     periodStart = f.period();
   }
+  return "";
+}
 
-  // the order rule (header): smallest N that no higher order beats by more than max(improvement·ρ_N, rmsFloor)
+// The order rule (header): smallest N that no higher order beats by more than max(improvement·ρ_N, rmsFloor).
+int chooseOrder(const std::vector<OrderFit>& fits, const OrbitFitOptions& options) {
   const int maxN = static_cast<int>(fits.size());
   int chosen = maxN;
   for (int N = 1; N < maxN && chosen == maxN; ++N) {
@@ -342,10 +326,26 @@ OrbitFit fitOrbit(const OrbitSamples& samples, const OrbitFitOptions& options) {
     const double rho = fits[N - 1].rho;
     if (rho - bestAfter <= std::max(options.improvement * rho, options.rmsFloor)) chosen = N;
   }
-  const OrderFit& f = fits[chosen - 1];
-  out.order = chosen;
-  out.period = f.period();
-  out.finalCost = f.cost;
+  return chosen;
+}
+
+}  // namespace
+
+double OrbitFit::value(int channel, double t) const {
+  if (channel < 0 || channel >= static_cast<int>(channels.size()) || !(period > 0))
+    return std::numeric_limits<double>::quiet_NaN();
+  const ChannelFit& f = channels[channel];
+  const double theta = kTwoPi * (t - t0) / period;
+  double y = f.mean;
+  for (std::size_t k = 1; k <= f.a.size(); ++k)
+    y += f.a[k - 1] * std::cos(k * theta) + f.b[k - 1] * std::sin(k * theta);
+  return y;
+}
+
+namespace {
+
+// The chosen order's coefficients back in the channels' units, with each channel's RMS residual.
+void storeChannels(const Scaled& d, const OrderFit& f, int chosen, const OrbitSamples& samples, OrbitFit& out) {
   out.channels.resize(d.C);
   for (int c = 0; c < d.C; ++c) {
     ChannelFit& ch = out.channels[c];
@@ -366,6 +366,33 @@ OrbitFit fitOrbit(const OrbitSamples& samples, const OrbitFitOptions& options) {
     }
     ch.rmsResidual = std::sqrt(sse / d.K);
   }
+}
+
+}  // namespace
+
+OrbitFit fitOrbit(const OrbitSamples& samples, const OrbitFitOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  OrbitFit out;
+  auto finish = [&](bool ok, std::string message) {
+    out.ok = ok;
+    out.message = std::move(message);
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+  };
+  if (std::string why = validate(samples, options); !why.empty()) return finish(false, why);
+
+  out.t0 = samples.t.front();
+  const Scaled d = scaleSamples(samples);
+  const double scanned = scanPeriod(d, options.periodGuess, std::min(options.maxOrder, kScanOrderMax));
+  std::vector<OrderFit> fits;
+  if (std::string why = fitOrders(d, scanned, options, fits, out); !why.empty()) return finish(false, why);
+
+  const int chosen = chooseOrder(fits, options);
+  const OrderFit& f = fits[chosen - 1];
+  out.order = chosen;
+  out.period = f.period();
+  out.finalCost = f.cost;
+  storeChannels(d, f, chosen, samples, out);
 
   std::ostringstream m;
   if (!f.converged) {

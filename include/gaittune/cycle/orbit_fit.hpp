@@ -1,5 +1,5 @@
 // Steady gait orbit as a truncated Fourier series with one period shared by all channels, fitted by nonlinear
-// least squares with Ceres (issue 6: period, harmonic order chosen by the residual, fitted orbit to draw).
+// least squares with Ceres: the period, the harmonic order chosen by the residual, the fitted orbit to draw.
 //
 // Model, channel c, order N:  y_c(t) = m_c + Σ_{k=1..N} [a_ck cos(kθ) + b_ck sin(kθ)],  θ = 2π (t − t0) / T.
 // Legend: t sample time (s); t0 phase reference = first sample time; T period (s), shared by all channels;
