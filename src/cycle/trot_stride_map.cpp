@@ -1,6 +1,7 @@
 #include "gaittune/cycle/trot_stride_map.hpp"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 
 #include "gaittune/common/error.hpp"
@@ -22,6 +23,74 @@ double worldVz(const RobotState& s) {
 
 TrotStrideMap::~TrotStrideMap() = default;
 
+namespace {
+
+// Feet order -> the slot of the foot's knee in RobotConfig::knees (whose spring set-points are robot state).
+std::array<int, 4> kneeSlots(const Model& model, const RobotConfig& config) {
+  std::array<int, 4> slot{};
+  for (int f = 0; f < 4; ++f) {
+    slot[f] = -1;
+    const int shank = model.frames[config.feet[f]].body;
+    for (size_t k = 0; k < config.knees.size(); ++k)
+      if (config.knees[k] == shank) slot[f] = static_cast<int>(k);
+    if (slot[f] < 0) throw InputError(config.sourceFile, "knee_spring.joints", "a spring-loaded knee per leg");
+  }
+  return slot;
+}
+
+// Left-right mirror of the joints: the body whose zero-pose origin is the mirror image, and the sign that maps a
+// rotation about one axis to the mirrored rotation about the other (an axis is a pseudovector: a -> -M a).
+void mirrorJoints(const Model& model, std::vector<int>& joint, std::vector<double>& sign) {
+  DynamicsWorkspace ws(model);
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.nq);
+  q0[3] = 1;
+  forwardKinematics(model, ws, q0);
+  const Vec3 M(1, -1, 1);
+  joint.assign(model.numJoints(), -1);
+  sign.assign(model.numJoints(), 0);
+  for (int b = 1; b < model.numBodies(); ++b) {
+    const Vec3 rb = ws.X0[b].r.cwiseProduct(M);
+    const Vec3 ab = -(ws.X0[b].E.transpose() * model.bodies[b].axis).cwiseProduct(M);
+    for (int c = 1; c < model.numBodies(); ++c) {
+      if ((ws.X0[c].r - rb).norm() > 1e-9 || model.bodies[c].depth != model.bodies[b].depth) continue;
+      const double sgn = ab.dot(ws.X0[c].E.transpose() * model.bodies[c].axis);
+      if (std::abs(std::abs(sgn) - 1) > 1e-9) continue;
+      joint[model.bodies[b].vIndex - 6] = model.bodies[c].vIndex - 6;
+      sign[model.bodies[b].vIndex - 6] = sgn;
+    }
+    if (joint[model.bodies[b].vIndex - 6] < 0)
+      throw InputError(model.sourceFile, model.bodies[b].jointName, "a left-right symmetric robot (mirror joint)");
+  }
+}
+
+// The robot part's coordinate names: the section's base state, joint positions and rates, knee set-points.
+std::vector<std::string> robotNames(const Model& model, int nDelta) {
+  std::vector<std::string> names = {"z_m",      "roll_rad", "pitch_rad", "wx_rad_s",
+                                    "wy_rad_s", "wz_rad_s", "vx_m_s",    "vy_m_s"};
+  for (int j = 0; j < model.numJoints(); ++j) names.push_back("q." + model.bodies[j + 1].jointName);
+  for (int j = 0; j < model.numJoints(); ++j) names.push_back("qd." + model.bodies[j + 1].jointName);
+  if (nDelta)
+    for (const char* f : kFeet) names.push_back(std::string("delta.") + f);
+  return names;
+}
+
+// Each coordinate's scale s (what a unit of the scaled coordinates is), by its kind; the controller's memory by its
+// name (energies, times, the rest).
+Eigen::VectorXd coordinateScales(const std::vector<std::string>& names, int nj, int nDelta, int nRobot) {
+  Eigen::VectorXd scale(static_cast<int>(names.size()));
+  scale.head<8>() << 0.01, 0.01, 0.01, 0.1, 0.1, 0.1, 0.05, 0.05;
+  scale.segment(8, nj).setConstant(0.01);
+  scale.segment(8 + nj, nj).setConstant(0.2);
+  scale.segment(8 + 2 * nj, nDelta).setConstant(0.01);
+  for (int i = nRobot; i < scale.size(); ++i) {
+    const std::string& n = names[i];
+    scale[i] = n.find("energy") != std::string::npos ? 1.0 : n.find("_s") + 2 == n.size() ? 0.02 : 0.01;
+  }
+  return scale;
+}
+
+}  // namespace
+
 TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, const ControllerParams& params,
                              StanceMode mode, double speed, const TrotCycleOptions& options)
     : model_(model), config_(config), options_(options) {
@@ -30,65 +99,24 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
   nj_ = model.numJoints();
   nDelta_ = config.hasSpring() ? 4 : 0;  // series-spring set-points are robot state; direct-drive knees have none
   nRobot_ = 8 + 2 * nj_ + nDelta_;
-  for (int f = 0; f < 4 && nDelta_; ++f) {
-    kneeSlot_[f] = -1;
-    const int shank = model.frames[config.feet[f]].body;
-    for (size_t k = 0; k < config.knees.size(); ++k)
-      if (config.knees[k] == shank) kneeSlot_[f] = static_cast<int>(k);
-    if (kneeSlot_[f] < 0) throw InputError(config.sourceFile, "knee_spring.joints", "a spring-loaded knee per leg");
-  }
-  // Left-right mirror of the joints: the body whose zero-pose origin is the mirror image, and the sign that maps a
-  // rotation about one axis to the mirrored rotation about the other (an axis is a pseudovector: a -> -M a).
-  {
-    DynamicsWorkspace ws(model);
-    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.nq);
-    q0[3] = 1;
-    forwardKinematics(model, ws, q0);
-    const Vec3 M(1, -1, 1);
-    mirrorJoint_.assign(nj_, -1);
-    mirrorSign_.assign(nj_, 0);
-    for (int b = 1; b < model.numBodies(); ++b) {
-      const Vec3 rb = ws.X0[b].r.cwiseProduct(M);
-      const Vec3 ab = -(ws.X0[b].E.transpose() * model.bodies[b].axis).cwiseProduct(M);
-      for (int c = 1; c < model.numBodies(); ++c) {
-        if ((ws.X0[c].r - rb).norm() > 1e-9 || model.bodies[c].depth != model.bodies[b].depth) continue;
-        const double sgn = ab.dot(ws.X0[c].E.transpose() * model.bodies[c].axis);
-        if (std::abs(std::abs(sgn) - 1) > 1e-9) continue;
-        mirrorJoint_[model.bodies[b].vIndex - 6] = model.bodies[c].vIndex - 6;
-        mirrorSign_[model.bodies[b].vIndex - 6] = sgn;
-      }
-      if (mirrorJoint_[model.bodies[b].vIndex - 6] < 0)
-        throw InputError(model.sourceFile, model.bodies[b].jointName, "a left-right symmetric robot (mirror joint)");
-    }
-  }
-
-  names_ = {"z_m", "roll_rad", "pitch_rad", "wx_rad_s", "wy_rad_s", "wz_rad_s", "vx_m_s", "vy_m_s"};
-  for (int j = 0; j < nj_; ++j) names_.push_back("q." + model.bodies[j + 1].jointName);
-  for (int j = 0; j < nj_; ++j) names_.push_back("qd." + model.bodies[j + 1].jointName);
-  if (nDelta_)
-    for (const char* f : kFeet) names_.push_back(std::string("delta.") + f);
-
-  // The settling run: trot from the start state, then stop at the first TOF after settleTime.
+  if (nDelta_) kneeSlot_ = kneeSlots(model, config);
+  mirrorJoints(model, mirrorJoint_, mirrorSign_);
+  names_ = robotNames(model, nDelta_);
   sim_ = std::make_unique<sim::Simulation>(model, config, options.sim);
   TrotController ctrl(model, config, params, mode, speed);
   for (auto& n : ctrl.memoryNames()) names_.push_back(n);
   nMemory_ = static_cast<int>(names_.size()) - nRobot_;
-  scale_.resize(dimension());
-  scale_.head<8>() << 0.01, 0.01, 0.01, 0.1, 0.1, 0.1, 0.05, 0.05;
-  scale_.segment(8, nj_).setConstant(0.01);
-  scale_.segment(8 + nj_, nj_).setConstant(0.2);
-  scale_.segment(8 + 2 * nj_, nDelta_).setConstant(0.01);
-  for (int i = nRobot_; i < dimension(); ++i) {
-    const std::string& n = names_[i];
-    scale_[i] = n.find("energy") != std::string::npos ? 1.0 : n.find("_s") + 2 == n.size() ? 0.02 : 0.01;
-  }
+  scale_ = coordinateScales(names_, nj_, nDelta_, nRobot_);
+  settle(ctrl);
+}
 
+void TrotStrideMap::settle(TrotController& ctrl) {
   const RobotState x0 = sim::startState(*sim_);
   sim::startRun(*sim_, ctrl, x0);
   ctrl.reset(sim_->state(), sim_->time());  // as sim::simulate() does: the run is the one simulate/tune/replay score
   const double h0 = x0.q[2];
   Commands cmd;
-  cmd.resize(model, config);
+  cmd.resize(model_, config_);
   const double dt = sim_->dt();
   RobotState prev = sim_->state();
   Eigen::VectorXd deltaPrev = sim_->kneeDelta();
@@ -96,24 +124,12 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
   double vzPrev = 0, vxSum = 0;
   int vxN = 0;
   bool touched = false;
-  const long maxSteps = std::lround((options.settleTime + 3.0) / dt);
+  const long maxSteps = std::lround((options_.settleTime + 3.0) / dt);
   for (long k = 0; k < maxSteps; ++k) {
     const RobotState& s = sim_->state();
     const double t = sim_->time(), vz = worldVz(s);
-    if (t >= options.settleTime && touched && ctrl.phases().inFlight() && vzPrev > 0 && vz <= 0) {
-      const double a = vzPrev / (vzPrev - vz);
-      refCtrl_ = std::make_unique<TrotController>(ctrl);
-      tRef_ = t - dt + a * dt;
-      refCtrl_->setMemory(tRef_, (1 - a) * memPrev + a * ctrl.memory(t));
-      Eigen::VectorXd r = (1 - a) * reduce(prev, deltaPrev) + a * reduce(s, sim_->kneeDelta());
-      const int landing = ctrl.phases().liftoffTime(0) <= ctrl.phases().liftoffTime(1) ? 0 : 1;
-      if (landing == 1) {
-        refCtrl_->mirror();
-        mirrorRobot(r);
-      }
-      reference_.resize(dimension());
-      reference_ << r, refCtrl_->memory(tRef_);
-      zRef_ = r[0];
+    if (t >= options_.settleTime && touched && ctrl.phases().inFlight() && vzPrev > 0 && vz <= 0) {
+      keepReference(ctrl, t - dt, vzPrev / (vzPrev - vz), memPrev, prev, deltaPrev);
       settledSpeed_ = vxN ? vxSum / vxN : 0;
       return;
     }
@@ -129,13 +145,31 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
     if (const char* why = fallReason(*sim_, h0))
       throw NoCycle("the trot fell (" + std::string(why) + ") at t = " + std::to_string(sim_->time()) +
                     " s of the settling run: there is no stable cycle");
-    if (sim_->time() > options.settleTime - 1.0) {
+    if (sim_->time() > options_.settleTime - 1.0) {
       const RobotState& n = sim_->state();
       vxSum += (n.baseOrientation().normalized().toRotationMatrix() * n.nu.segment<3>(3)).x();
       ++vxN;
     }
   }
   throw NoCycle("no top of flight within 3 s after the settling run (a gait without flight): no trot cycle");
+}
+
+void TrotStrideMap::keepReference(const TrotController& ctrl, double tPrev, double a, const Eigen::VectorXd& memPrev,
+                                  const RobotState& prev, const Eigen::VectorXd& deltaPrev) {
+  const double t = sim_->time(), dt = sim_->dt();
+  refCtrl_ = std::make_unique<TrotController>(ctrl);
+  tRef_ = tPrev + a * dt;
+  refCtrl_->setMemory(tRef_, (1 - a) * memPrev + a * ctrl.memory(t));
+  Eigen::VectorXd r = (1 - a) * reduce(prev, deltaPrev) + a * reduce(sim_->state(), sim_->kneeDelta());
+  // The reference point has pair 0 landing next: a crossing before pair 1's landing is mirrored.
+  const int landing = ctrl.phases().liftoffTime(0) <= ctrl.phases().liftoffTime(1) ? 0 : 1;
+  if (landing == 1) {
+    refCtrl_->mirror();
+    mirrorRobot(r);
+  }
+  reference_.resize(dimension());
+  reference_ << r, refCtrl_->memory(tRef_);
+  zRef_ = r[0];
 }
 
 Eigen::VectorXd TrotStrideMap::reduce(const RobotState& s, const Eigen::VectorXd& kneeDelta) const {

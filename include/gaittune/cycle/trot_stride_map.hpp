@@ -1,4 +1,4 @@
-// The trot's stride map P (issue 6): from the robot + controller state at top of flight (TOF), one step (stance of
+// The trot's stride map P: from the robot + controller state at top of flight (TOF), one step (stance of
 // one diagonal pair and the flight after it) in the Bullet simulation with the trot controller, to the next TOF,
 // mirrored left <-> right so that consecutive steps compare (the trot's half-period symmetry).
 //
@@ -80,6 +80,12 @@ class TrotStrideMap final : public StrideMap {
   Eigen::VectorXd mirror(const Eigen::VectorXd& x) const;  // robot part and memory
 
  private:
+  // The settling run: trot from the start state, then stop at the first TOF after settleTime (keepReference).
+  void settle(TrotController& ctrl);
+  // The settled TOF point: the state and memory a of the way from the last step's start (time tPrev, the state
+  // prev) to the present, seen from the pair that lands next as from pair 0.
+  void keepReference(const TrotController& ctrl, double tPrev, double a, const Eigen::VectorXd& memPrev,
+                     const RobotState& prev, const Eigen::VectorXd& deltaPrev);
   Eigen::VectorXd reduce(const RobotState& s, const Eigen::VectorXd& kneeDelta) const;
   // Sets the simulation to x (time tRef_) and returns the reference controller carrying x's memory.
   TrotController startAt(const Eigen::VectorXd& x, sim::Simulation& sim) const;
