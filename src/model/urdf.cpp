@@ -40,63 +40,96 @@ struct XmlScan {
   std::string error;  // empty when the tags balance
 };
 
-XmlScan scanXml(const std::string& xml) {
-  XmlScan out;
+// The value of a name="..." attribute among a tag's attributes ("" when there is none).
+std::string nameAttribute(const std::string& attrs) {
+  size_t k = 0;
+  while ((k = attrs.find("name", k)) != std::string::npos) {
+    const bool boundary = k == 0 || std::isspace(static_cast<unsigned char>(attrs[k - 1]));
+    size_t m = k + 4;
+    while (m < attrs.size() && std::isspace(static_cast<unsigned char>(attrs[m]))) ++m;
+    if (boundary && m < attrs.size() && attrs[m] == '=') {
+      ++m;
+      while (m < attrs.size() && std::isspace(static_cast<unsigned char>(attrs[m]))) ++m;
+      if (m < attrs.size() && (attrs[m] == '"' || attrs[m] == '\'')) {
+        const size_t e = attrs.find(attrs[m], m + 1);
+        if (e != std::string::npos) return attrs.substr(m + 1, e - m - 1);
+      }
+      return "";
+    }
+    k += 4;
+  }
+  return "";
+}
+
+// The scan as a cursor over the text, '<' by '<': markup that holds no element is skipped, tags open and close
+// elements on a stack; the first error ends it.
+class XmlScanner {
+ public:
+  explicit XmlScanner(const std::string& xml) : xml_(xml) {}
+
+  XmlScan scan() {
+    while ((i_ = xml_.find('<', i_)) != std::string::npos) {
+      const Markup m = skipMarkup();
+      if (m == Markup::Unclosed) return out_;
+      if (m == Markup::Skipped) continue;
+      if (!element()) return out_;
+    }
+    if (!stack_.empty())
+      out_.error =
+          "<" + stack_.back().tag + "> opened on line " + std::to_string(stack_.back().line) + " is never closed";
+    return out_;
+  }
+
+ private:
+  enum class Markup { None, Skipped, Unclosed };
   struct Open {
     std::string tag;
     int line;
   };
-  std::vector<Open> stack;
-  size_t lineCountedTo = 0;
-  int line = 1;
-  auto lineAt = [&](size_t pos) {
-    line += static_cast<int>(std::count(xml.begin() + lineCountedTo, xml.begin() + pos, '\n'));
-    lineCountedTo = pos;
-    return line;
-  };
-  auto fail = [&](size_t pos, const std::string& what) {
-    out.error = "line " + std::to_string(lineAt(pos)) + ": " + what;
-    return out;
-  };
-  size_t i = 0;
-  const size_t n = xml.size();
-  while (true) {
-    i = xml.find('<', i);
-    if (i == std::string::npos) break;
-    auto skipTo = [&](const char* end) {
-      const size_t e = xml.find(end, i);
-      if (e == std::string::npos) return false;
-      i = e + std::char_traits<char>::length(end);
-      return true;
-    };
-    if (xml.compare(i, 4, "<!--") == 0) {
-      if (!skipTo("-->")) return fail(i, "comment never closed");
-      continue;
+
+  // Lines are counted forward only, from where the last count ended.
+  int lineAt(size_t pos) {
+    line_ += static_cast<int>(std::count(xml_.begin() + lineCountedTo_, xml_.begin() + pos, '\n'));
+    lineCountedTo_ = pos;
+    return line_;
+  }
+
+  bool fail(size_t pos, const std::string& what) {
+    out_.error = "line " + std::to_string(lineAt(pos)) + ": " + what;
+    return false;
+  }
+
+  // A comment, CDATA section, processing instruction or <! declaration at the cursor: passed over.
+  Markup skipMarkup() {
+    static const struct {
+      const char *open, *close, *unclosed;
+    } kKinds[] = {{"<!--", "-->", "comment never closed"},
+                  {"<![CDATA[", "]]>", "CDATA section never closed"},
+                  {"<?", "?>", "processing instruction never closed"},
+                  {"<!", ">", "<! declaration never closed"}};
+    for (const auto& k : kKinds) {
+      if (xml_.compare(i_, std::char_traits<char>::length(k.open), k.open) != 0) continue;
+      const size_t e = xml_.find(k.close, i_);
+      if (e == std::string::npos) return fail(i_, k.unclosed), Markup::Unclosed;
+      i_ = e + std::char_traits<char>::length(k.close);
+      return Markup::Skipped;
     }
-    if (xml.compare(i, 9, "<![CDATA[") == 0) {
-      if (!skipTo("]]>")) return fail(i, "CDATA section never closed");
-      continue;
-    }
-    if (xml.compare(i, 2, "<?") == 0) {
-      if (!skipTo("?>")) return fail(i, "processing instruction never closed");
-      continue;
-    }
-    if (xml.compare(i, 2, "<!") == 0) {
-      if (!skipTo(">")) return fail(i, "<! declaration never closed");
-      continue;
-    }
-    const size_t start = i;
-    const bool closing = i + 1 < n && xml[i + 1] == '/';
-    size_t j = i + (closing ? 2 : 1);
+    return Markup::None;
+  }
+
+  // A tag at the cursor: closes the open element, or opens one (recorded when it is the root's direct child).
+  bool element() {
+    const size_t n = xml_.size(), start = i_;
+    const bool closing = i_ + 1 < n && xml_[i_ + 1] == '/';
+    size_t j = i_ + (closing ? 2 : 1);
     const size_t nameStart = j;
-    while (j < n && !std::isspace(static_cast<unsigned char>(xml[j])) && xml[j] != '>' && xml[j] != '/') ++j;
-    const std::string tag = xml.substr(nameStart, j - nameStart);
+    while (j < n && !std::isspace(static_cast<unsigned char>(xml_[j])) && xml_[j] != '>' && xml_[j] != '/') ++j;
+    const std::string tag = xml_.substr(nameStart, j - nameStart);
     // Attributes up to the closing '>', honouring quotes.
-    std::string nameAttr;
     char quote = 0;
     const size_t attrStart = j;
     for (; j < n; ++j) {
-      const char c = xml[j];
+      const char c = xml_[j];
       if (quote) {
         if (c == quote) quote = 0;
       } else if (c == '"' || c == '\'') {
@@ -106,44 +139,31 @@ XmlScan scanXml(const std::string& xml) {
       }
     }
     if (j >= n) return fail(start, "tag <" + tag + "> never closed with '>'");
-    const bool selfClosing = !closing && xml[j - 1] == '/';
+    const bool selfClosing = !closing && xml_[j - 1] == '/';
     if (tag.empty()) return fail(start, "a '<' that starts no tag");
     if (closing) {
-      if (stack.empty()) return fail(start, "</" + tag + "> closes no open element");
-      if (stack.back().tag != tag)
-        return fail(start, "</" + tag + "> closes <" + stack.back().tag + "> opened on line " +
-                               std::to_string(stack.back().line));
-      stack.pop_back();
+      if (stack_.empty()) return fail(start, "</" + tag + "> closes no open element");
+      if (stack_.back().tag != tag)
+        return fail(start, "</" + tag + "> closes <" + stack_.back().tag + "> opened on line " +
+                               std::to_string(stack_.back().line));
+      stack_.pop_back();
     } else {
-      if (stack.size() == 1) {
-        // name="..." among the attributes
-        const std::string attrs = xml.substr(attrStart, j - attrStart);
-        size_t k = 0;
-        while ((k = attrs.find("name", k)) != std::string::npos) {
-          const bool boundary = k == 0 || std::isspace(static_cast<unsigned char>(attrs[k - 1]));
-          size_t m = k + 4;
-          while (m < attrs.size() && std::isspace(static_cast<unsigned char>(attrs[m]))) ++m;
-          if (boundary && m < attrs.size() && attrs[m] == '=') {
-            ++m;
-            while (m < attrs.size() && std::isspace(static_cast<unsigned char>(attrs[m]))) ++m;
-            if (m < attrs.size() && (attrs[m] == '"' || attrs[m] == '\'')) {
-              const size_t e = attrs.find(attrs[m], m + 1);
-              if (e != std::string::npos) nameAttr = attrs.substr(m + 1, e - m - 1);
-            }
-            break;
-          }
-          k += 4;
-        }
-        out.topLevel.push_back({tag, nameAttr, lineAt(start)});
-      }
-      if (!selfClosing) stack.push_back({tag, lineAt(start)});
+      if (stack_.size() == 1)
+        out_.topLevel.push_back({tag, nameAttribute(xml_.substr(attrStart, j - attrStart)), lineAt(start)});
+      if (!selfClosing) stack_.push_back({tag, lineAt(start)});
     }
-    i = j + 1;
+    i_ = j + 1;
+    return true;
   }
-  if (!stack.empty())
-    out.error = "<" + stack.back().tag + "> opened on line " + std::to_string(stack.back().line) + " is never closed";
-  return out;
-}
+
+  const std::string& xml_;
+  XmlScan out_;
+  std::vector<Open> stack_;
+  size_t i_ = 0, lineCountedTo_ = 0;
+  int line_ = 1;
+};
+
+XmlScan scanXml(const std::string& xml) { return XmlScanner(xml).scan(); }
 
 // ---------------------------------------------------------------------------------------------------------
 // urdfdom reports problems only through console_bridge. While parsing, a handler of ours collects the
