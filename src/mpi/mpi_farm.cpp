@@ -493,6 +493,132 @@ void Farm::stopWorkers() {
   for (int w = 1; w < s_.size(); ++w) MPI_Send(&stop, 1, MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD);
 }
 
+namespace {
+
+// One evaluation's command to a group: its runs and cycle scores placed on the members by the costs measured on
+// the group's previous evaluation.
+Command evaluationCommand(const tune::Evaluator& ev, const std::vector<double>& values, const std::vector<int>& members,
+                          double seq, double cycleCost, double runCost) {
+  Command c;
+  c.seq = seq;
+  c.stage = ev.stage();
+  c.values = values;
+  c.speeds = cycleGroups(ev);
+  c.members = members;
+  place(static_cast<int>(members.size()), static_cast<int>(c.speeds.size()), static_cast<int>(ev.runs().size()),
+        cycleCost, runCost, c.groupOwner, c.runOwner);
+  for (int& o : c.groupOwner) o = members[o];
+  for (int& o : c.runOwner) o = members[o];
+  return c;
+}
+
+void sendCommand(const Command& c) {
+  const std::vector<double> cmd = encode(c);
+  for (int w : c.members)
+    if (w != 0) {
+      GAITTUNE_MPI_LOCKED;
+      check(MPI_Send(cmd.data(), static_cast<int>(cmd.size()), MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD),
+            "send an evaluation");
+    }
+}
+
+// The workers' answers to one evaluation, polled (not a blocking receive, so that a stop is seen while the workers
+// simulate) while rank 0's own share runs on its thread and rank 0 serves the group's cycle scores.
+class ResultCollector {
+ public:
+  ResultCollector(const Command& c, CycleShare* cycles, std::vector<tune::RunResult>& results,
+                  std::vector<std::exception_ptr>& errors)
+      : c_(c), cycles_(cycles), results_(results), errors_(errors), pending_(c.members.size(), true) {
+    for (size_t m = 0; m < c.members.size(); ++m)
+      if (c.members[m] == 0)
+        pending_[m] = false;
+      else
+        ++left_;
+  }
+
+  // Until every worker answered and rank 0's share is done; cancelled, until rank 0's share is done and the
+  // workers had their grace period.
+  void run(const std::atomic<bool>& ownDone, const std::atomic<bool>* cancel) {
+    bool cancelled = false;
+    Clock::time_point giveUp;
+    while (left_ > 0 || !ownDone.load()) {
+      if (cycles_) cycles_->pump();
+      receiveAnswers();
+      if (left_ == 0 && ownDone.load()) break;
+      if (!cancelled && cancel && cancel->load()) {
+        cancelled = true;
+        if (cycles_) cycles_->abort();
+        giveUp = Clock::now() +
+                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCancelGraceSeconds));
+        cancelPending();
+      }
+      if (cancelled && ownDone.load() && Clock::now() > giveUp) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));  // 1 ms of polling costs nothing
+    }
+  }
+
+  double cycleSeconds() const { return cycleSeconds_; }
+
+  // A worker that never answered: its runs were interrupted.
+  void markUnanswered() {
+    for (size_t m = 0; m < pending_.size(); ++m)
+      if (pending_[m])
+        for (int i : mine(c_.runOwner, c_.members[m])) errors_[i] = std::make_exception_ptr(tune::Interrupted());
+  }
+
+ private:
+  void receiveAnswers() {
+    for (size_t m = 0; m < pending_.size(); ++m) {
+      if (!pending_[m]) continue;
+      const int w = c_.members[m];
+      int flag = 0;
+      MPI_Status ps;
+      {
+        GAITTUNE_MPI_LOCKED;
+        check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
+      }
+      if (!flag) continue;
+      const json r = recvJson(w, kResult, ps);
+      readResults(r.at("runs"), results_, errors_);
+      cycleSeconds_ = std::max(cycleSeconds_, r.at("cycle_s").get<double>());
+      pending_[m] = false;
+      --left_;
+    }
+  }
+
+  void cancelPending() {
+    for (size_t m = 0; m < pending_.size(); ++m)
+      if (pending_[m]) {
+        GAITTUNE_MPI_LOCKED;
+        MPI_Send(&c_.seq, 1, MPI_DOUBLE, c_.members[m], kCancel, MPI_COMM_WORLD);  // a dead one: ignored
+      }
+  }
+
+  const Command& c_;
+  CycleShare* cycles_;  // rank 0's share of the cycle scores, when rank 0 is in the group
+  std::vector<tune::RunResult>& results_;
+  std::vector<std::exception_ptr>& errors_;
+  std::vector<bool> pending_;
+  int left_ = 0;
+  double cycleSeconds_ = 0;
+};
+
+// The next placement's costs: the mean simulated run and the longest cycle score of this evaluation.
+void measureCosts(const std::vector<tune::RunResult>& results, const std::vector<std::exception_ptr>& errors, int n,
+                  double cycleSeconds, double& runCost, double& cycleCost) {
+  double sum = 0;
+  int count = 0;
+  for (int i = 0; i < n; ++i)
+    if (!errors[i] && results[i].summaryJson.contains("wall_s")) {
+      sum += results[i].summaryJson["wall_s"].get<double>();
+      ++count;
+    }
+  if (count > 0 && sum > 0) runCost = sum / count;
+  if (cycleSeconds > 0) cycleCost = cycleSeconds;
+}
+
+}  // namespace
+
 void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, std::vector<tune::RunResult>& results,
                   std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel, int group) {
   State& st = *state_;
@@ -502,29 +628,17 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
     std::lock_guard<std::mutex> lock(st.groupsMutex);
     members = gr.members;  // a finished group's ranks join from an evaluation's start only
   }
-  const int ranks = static_cast<int>(members.size());
   // Rank 0 simulates and shares cycle scores only in the group that holds it (group 0, or the one group 0's ranks
   // went to once its search ended): the other groups are evaluated by their ranks alone.
   const bool withRoot = std::find(members.begin(), members.end(), 0) != members.end();
-  const int n = static_cast<int>(ev.runs().size());
-  Command c;
-  c.seq = static_cast<double>(st.sequence.fetch_add(1) + 1);
-  c.stage = ev.stage();
-  c.values = values;
-  c.speeds = cycleGroups(ev);
-  c.members = members;
-  place(ranks, static_cast<int>(c.speeds.size()), n, gr.cycleCost, gr.runCost, c.groupOwner, c.runOwner);
-  for (int& o : c.groupOwner) o = members[o];
-  for (int& o : c.runOwner) o = members[o];
-  const std::vector<double> cmd = encode(c);
-  for (int w : members)
-    if (w != 0) {
-      GAITTUNE_MPI_LOCKED;
-      check(MPI_Send(cmd.data(), static_cast<int>(cmd.size()), MPI_DOUBLE, w, kCommand, MPI_COMM_WORLD),
-            "send an evaluation");
-    }
+  const Command c = evaluationCommand(ev, values, members, static_cast<double>(st.sequence.fetch_add(1) + 1),
+                                      gr.cycleCost, gr.runCost);
+  sendCommand(c);
   const ControllerParams params = ev.problem().paramsAt(values);
   if (withRoot) st.cycles.begin(c.seq, params, c.speeds, c.groupOwner, members);
+  // Declared before rank 0's thread starts: that thread must be joined whatever happens below (a joinable
+  // std::thread destroyed by an exception ends the process).
+  ResultCollector collector(c, withRoot ? &st.cycles : nullptr, results, errors);
   // Rank 0's own share on a thread, so that this one can answer the workers (cycle scores) while it runs.
   std::atomic<bool> ownDone{!withRoot};
   std::thread own;
@@ -536,74 +650,18 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
   auto joinOwn = [&] {
     if (own.joinable()) own.join();
   };
-
-  // Declared out here: the loop below is in a try block, and rank 0's thread must be joined whatever happens (a
-  // joinable std::thread destroyed by an exception ends the process).
-  std::vector<bool> pending(ranks, true);
-  double cycleSeconds = 0;
   try {
-    int left = 0;
-    for (int m = 0; m < ranks; ++m)
-      if (members[m] == 0)
-        pending[m] = false;
-      else
-        ++left;
-    bool cancelled = false;
-    Clock::time_point giveUp;
-    while (left > 0 || !ownDone.load()) {
-      if (withRoot) st.cycles.pump();
-      for (int m = 0; m < ranks; ++m) {
-        if (!pending[m]) continue;
-        const int w = members[m];
-        int flag = 0;
-        MPI_Status ps;
-        {
-          GAITTUNE_MPI_LOCKED;
-          check(MPI_Iprobe(w, kResult, MPI_COMM_WORLD, &flag, &ps), "probe for results");
-        }
-        if (!flag) continue;
-        const json r = recvJson(w, kResult, ps);
-        readResults(r.at("runs"), results, errors);
-        cycleSeconds = std::max(cycleSeconds, r.at("cycle_s").get<double>());
-        pending[m] = false;
-        --left;
-      }
-      if (left == 0 && ownDone.load()) break;
-      if (!cancelled && cancel && cancel->load()) {
-        cancelled = true;
-        if (withRoot) st.cycles.abort();
-        giveUp = Clock::now() +
-                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCancelGraceSeconds));
-        for (int m = 0; m < ranks; ++m)
-          if (pending[m]) {
-            GAITTUNE_MPI_LOCKED;
-            MPI_Send(&c.seq, 1, MPI_DOUBLE, members[m], kCancel, MPI_COMM_WORLD);  // a dead one: ignored
-          }
-      }
-      if (cancelled && ownDone.load() && Clock::now() > giveUp) break;
-      // Polling, not a blocking receive, so that a stop is seen while the workers simulate; 1 ms costs nothing.
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+    collector.run(ownDone, cancel);
   } catch (...) {
     if (withRoot) st.cycles.abort();
     joinOwn();
     throw;
   }
   joinOwn();
+  double cycleSeconds = collector.cycleSeconds();
   if (withRoot) cycleSeconds = std::max(cycleSeconds, st.cycles.finish());
-  for (int m = 0; m < ranks; ++m)
-    if (pending[m])
-      for (int i : mine(c.runOwner, members[m])) errors[i] = std::make_exception_ptr(tune::Interrupted());
-  // The next placement's costs: the mean simulated run and the longest cycle score of this evaluation.
-  double sum = 0;
-  int count = 0;
-  for (int i = 0; i < n; ++i)
-    if (!errors[i] && results[i].summaryJson.contains("wall_s")) {
-      sum += results[i].summaryJson["wall_s"].get<double>();
-      ++count;
-    }
-  if (count > 0 && sum > 0) gr.runCost = sum / count;
-  if (cycleSeconds > 0) gr.cycleCost = cycleSeconds;
+  collector.markUnanswered();
+  measureCosts(results, errors, static_cast<int>(ev.runs().size()), cycleSeconds, gr.runCost, gr.cycleCost);
 }
 
 int serve(const Session& s, const std::function<tune::Problem()>& load,
