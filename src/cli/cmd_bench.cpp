@@ -104,92 +104,88 @@ RobotState syntheticStance(const Model& m, const std::vector<int>& contacts) {
   return sampleTrotStance(m, ws, contacts, lo, hi, rng);
 }
 
-int run(const Options& o) {
-  requireInputFile(o.model, "--model", "a URDF file");
-  requireOutputFolder(o.out, "--out");
-  const Model model = loadUrdf(o.model);
-  const TrotRanges ranges = readTrotRanges(model, o.model);
-  const std::vector<int> contacts = frameIndices(model, splitList(o.contacts), "--contacts");
-  DynamicsWorkspace ws(model);
-  std::mt19937 rng(3);
-  const RobotState s = sampleTrotStance(model, ws, contacts, ranges.lower, ranges.upper, rng);
-  const Timings t = timeAll(model, contacts, s, o.seconds, true);
-  nlohmann::json out = {{"unit", "ns (median per call)"},
-                        {"model", o.model},
-                        {"n", model.nv},
-                        {"bodies", model.numBodies()},
-                        {"depth", model.maxDepth()},
-                        {"contacts", contacts.size()},
-                        {"recursive_open", t.recOpen},
-                        {"recursive_closed", t.recClosed},
-                        {"closed_form_open", t.cfOpen},
-                        {"closed_form_closed", t.cfClosed},
-                        {"direct_open", t.directOpen},
-                        {"direct_closed", t.directClosed},
-                        {"aba", t.aba},
-                        {"crba", t.crba},
-                        {"ratio_closed_form_over_recursive_closed", t.cfClosed / t.recClosed},
-                        {"ratio_direct_over_recursive_closed", t.directClosed / t.recClosed},
-                        {"ratio_closed_form_over_recursive_open", t.cfOpen / t.recOpen},
-                        {"ratio_recursive_closed_over_aba", t.recClosed / t.aba}};
-  io::ensureDirectory(o.out);
-  if (o.family) {
-    // Fig. 8: from a quadruped with 4 bodies per leg, 4 links per point, added within the legs (n and d grow)
-    // or as another leg in contact (n and m grow).
-    const std::string csv = o.out + "/fig8_scaling.csv";
-    nlohmann::json fam = nlohmann::json::array();
-    {
-      io::CsvWriter w(csv, {"family", "links", "n", "depth", "contacts", "recursive_closed_ns", "closed_form_closed_ns",
-                            "recursive_flops", "closed_form_flops"});
-      auto point = [&](int family, int legs, int perLeg, int nContacts) {
-        const Model m = syntheticLeggedModel(legs, perLeg);
-        std::vector<int> cts;
-        for (int l = 0; l < nContacts; ++l) cts.push_back(m.frameIndex("leg" + std::to_string(l) + "_foot"));
-        const RobotState st = syntheticStance(m, cts);
-        const Timings tt = timeAll(m, cts, st, o.seconds / 4, false);
-        const double rf = recursiveFlops(m, nContacts), cff = closedFormFlops(m, nContacts);
-        w.row({double(family), double(m.numBodies() - 1), double(m.nv), double(m.maxDepth()), double(nContacts),
-               tt.recClosed, tt.cfClosed, rf, cff});
-        fam.push_back({{"family", family == 0 ? "links_in_legs" : "legs_in_contact"},
-                       {"links", m.numBodies() - 1},
-                       {"n", m.nv},
-                       {"depth", m.maxDepth()},
-                       {"contacts", nContacts},
-                       {"recursive_closed_ns", tt.recClosed},
-                       {"closed_form_closed_ns", tt.cfClosed},
-                       {"recursive_flops", rf},
-                       {"closed_form_flops", cff}});
-      };
-      for (int perLeg = 4; perLeg <= 10; ++perLeg) point(0, 4, perLeg, 2);
-      for (int legs = 4; legs <= 10; ++legs) point(1, legs, 4, 2 + (legs - 4));
-    }
-    out["fig8"] = fam;
-    const std::string csvIn = o.out + "/fig8_links_in_legs.csv", csvLegs = o.out + "/fig8_legs_in_contact.csv";
-    {
-      const io::CsvTable tab = io::readCsv(csv);
-      io::CsvWriter a(csvIn, tab.header), b(csvLegs, tab.header);
-      for (const auto& r : tab.rows) (r[0] == 0 ? a : b).row(r);
-    }
-    std::vector<io::PlotPanel> panels;
-    for (auto [file, name] : {std::pair{csvIn, "links added within the legs"}, {csvLegs, "legs added in contact"}}) {
-      io::PlotPanel time{std::string("time, ") + name, "links", "median ns", false, true, {}, {}, {}, "", "", ""};
-      time.series = {{file, "links", "recursive_closed_ns", "recursive closed chain (Tables 1+2)", "linespoints", ""},
-                     {file, "links", "closed_form_closed_ns", "closed form (Eqs. 20-26)", "linespoints", ""}};
-      io::PlotPanel flops{
-          std::string("FLOPs (estimated), ") + name, "links", "FLOPs", false, true, {}, {}, {}, "", "", ""};
-      flops.series = {{file, "links", "recursive_flops", "recursive O(nd)", "linespoints", ""},
-                      {file, "links", "closed_form_flops", "closed form O(n^3+m^3)", "linespoints", ""}};
-      panels.push_back(time);
-      panels.push_back(flops);
-    }
-    io::renderPlot(o.out + "/fig8_scaling.png", panels, 1000, 700, 2);
+nlohmann::json timingsJson(const Options& o, const Model& model, size_t contacts, const Timings& t) {
+  return {{"unit", "ns (median per call)"},
+          {"model", o.model},
+          {"n", model.nv},
+          {"bodies", model.numBodies()},
+          {"depth", model.maxDepth()},
+          {"contacts", contacts},
+          {"recursive_open", t.recOpen},
+          {"recursive_closed", t.recClosed},
+          {"closed_form_open", t.cfOpen},
+          {"closed_form_closed", t.cfClosed},
+          {"direct_open", t.directOpen},
+          {"direct_closed", t.directClosed},
+          {"aba", t.aba},
+          {"crba", t.crba},
+          {"ratio_closed_form_over_recursive_closed", t.cfClosed / t.recClosed},
+          {"ratio_direct_over_recursive_closed", t.directClosed / t.recClosed},
+          {"ratio_closed_form_over_recursive_open", t.cfOpen / t.recOpen},
+          {"ratio_recursive_closed_over_aba", t.recClosed / t.aba}};
+}
+
+// One synthetic model of the Fig. 8 family (`legs` legs of `perLeg` links, the first nContacts feet in contact),
+// timed: a row of the CSV and an entry of the JSON.
+void fig8Point(int family, int legs, int perLeg, int nContacts, double seconds, io::CsvWriter& w, nlohmann::json& fam) {
+  const Model m = syntheticLeggedModel(legs, perLeg);
+  std::vector<int> cts;
+  for (int l = 0; l < nContacts; ++l) cts.push_back(m.frameIndex("leg" + std::to_string(l) + "_foot"));
+  const RobotState st = syntheticStance(m, cts);
+  const Timings tt = timeAll(m, cts, st, seconds / 4, false);
+  const double rf = recursiveFlops(m, nContacts), cff = closedFormFlops(m, nContacts);
+  w.row({double(family), double(m.numBodies() - 1), double(m.nv), double(m.maxDepth()), double(nContacts), tt.recClosed,
+         tt.cfClosed, rf, cff});
+  fam.push_back({{"family", family == 0 ? "links_in_legs" : "legs_in_contact"},
+                 {"links", m.numBodies() - 1},
+                 {"n", m.nv},
+                 {"depth", m.maxDepth()},
+                 {"contacts", nContacts},
+                 {"recursive_closed_ns", tt.recClosed},
+                 {"closed_form_closed_ns", tt.cfClosed},
+                 {"recursive_flops", rf},
+                 {"closed_form_flops", cff}});
+}
+
+void plotFig8(const std::string& csvIn, const std::string& csvLegs, const std::string& png) {
+  std::vector<io::PlotPanel> panels;
+  for (auto [file, name] : {std::pair{csvIn, "links added within the legs"}, {csvLegs, "legs added in contact"}}) {
+    io::PlotPanel time{std::string("time, ") + name, "links", "median ns", false, true, {}, {}, {}, "", "", ""};
+    time.series = {{file, "links", "recursive_closed_ns", "recursive closed chain (Tables 1+2)", "linespoints", ""},
+                   {file, "links", "closed_form_closed_ns", "closed form (Eqs. 20-26)", "linespoints", ""}};
+    io::PlotPanel flops{
+        std::string("FLOPs (estimated), ") + name, "links", "FLOPs", false, true, {}, {}, {}, "", "", ""};
+    flops.series = {{file, "links", "recursive_flops", "recursive O(nd)", "linespoints", ""},
+                    {file, "links", "closed_form_flops", "closed form O(n^3+m^3)", "linespoints", ""}};
+    panels.push_back(time);
+    panels.push_back(flops);
   }
-  io::writeFileAtomic(o.out + "/bench.json", out.dump(2) + "\n");
-  if (o.json) {
-    std::cout << out.dump(2) << "\n";
-    return 0;
+  io::renderPlot(png, panels, 1000, 700, 2);
+}
+
+// Fig. 8: from a quadruped with 4 bodies per leg, 4 links per point, added within the legs (n and d grow) or as
+// another leg in contact (n and m grow). Writes the CSVs and the plot; returns the points.
+nlohmann::json fig8Family(const Options& o) {
+  const std::string csv = o.out + "/fig8_scaling.csv";
+  nlohmann::json fam = nlohmann::json::array();
+  {
+    io::CsvWriter w(csv, {"family", "links", "n", "depth", "contacts", "recursive_closed_ns", "closed_form_closed_ns",
+                          "recursive_flops", "closed_form_flops"});
+    for (int perLeg = 4; perLeg <= 10; ++perLeg) fig8Point(0, 4, perLeg, 2, o.seconds, w, fam);
+    for (int legs = 4; legs <= 10; ++legs) fig8Point(1, legs, 4, 2 + (legs - 4), o.seconds, w, fam);
   }
-  std::cout << std::fixed << std::setprecision(0) << "quadruped (n = " << model.nv << ", " << contacts.size()
+  const std::string csvIn = o.out + "/fig8_links_in_legs.csv", csvLegs = o.out + "/fig8_legs_in_contact.csv";
+  {
+    const io::CsvTable tab = io::readCsv(csv);
+    io::CsvWriter a(csvIn, tab.header), b(csvLegs, tab.header);
+    for (const auto& r : tab.rows) (r[0] == 0 ? a : b).row(r);
+  }
+  plotFig8(csvIn, csvLegs, o.out + "/fig8_scaling.png");
+  return fam;
+}
+
+void printTimings(const Options& o, const Model& model, size_t contacts, const Timings& t) {
+  std::cout << std::fixed << std::setprecision(0) << "quadruped (n = " << model.nv << ", " << contacts
             << " contacts), median ns per call, measured in one run:\n"
             << "  recursive open (Table 1)       " << t.recOpen << "\n"
             << "  recursive closed (Tables 1+2)  " << t.recClosed << "\n"
@@ -203,6 +199,27 @@ int run(const Options& o) {
             << "x, direct / recursive: " << t.directClosed / t.recClosed
             << "x, recursive closed / ABA: " << t.recClosed / t.aba << "\n"
             << "  wrote " << o.out << "/{bench.json, fig8_scaling.csv, fig8_scaling.png}\n";
+}
+
+int run(const Options& o) {
+  requireInputFile(o.model, "--model", "a URDF file");
+  requireOutputFolder(o.out, "--out");
+  const Model model = loadUrdf(o.model);
+  const TrotRanges ranges = readTrotRanges(model, o.model);
+  const std::vector<int> contacts = frameIndices(model, splitList(o.contacts), "--contacts");
+  DynamicsWorkspace ws(model);
+  std::mt19937 rng(3);
+  const RobotState s = sampleTrotStance(model, ws, contacts, ranges.lower, ranges.upper, rng);
+  const Timings t = timeAll(model, contacts, s, o.seconds, true);
+  nlohmann::json out = timingsJson(o, model, contacts.size(), t);
+  io::ensureDirectory(o.out);
+  if (o.family) out["fig8"] = fig8Family(o);
+  io::writeFileAtomic(o.out + "/bench.json", out.dump(2) + "\n");
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  printTimings(o, model, contacts.size(), t);
   return 0;
 }
 

@@ -32,44 +32,45 @@ struct Options {
   bool json = false, plots = true, quick = false, settleGiven = false;
 };
 
-int run(const Options& o) {
-  // The Jacobians' columns (the analysis' cost) go to TBB's threads; --threads caps them.
-  std::optional<tbb::global_control> threadLimit;
-  if (o.threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+// What to analyse: the parameters, robot and controller of a best.yaml's stage, or of a parameter file.
+struct Subject {
   ControllerParams params;
-  std::string modelPath, configPath, controller;
-  double speed = o.speed;
-  std::string outDir = o.out;
+  std::string modelPath, configPath, controller, outDir;
+  double speed = NAN;
+};
+
+Subject subjectOf(const Options& o) {
+  Subject j;
+  j.speed = o.speed;
+  j.outDir = o.out;
   if (!o.best.empty()) {
     requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
     const tune::BestFile best = tune::loadBest(o.best);
     const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
     const int stage = tune::chooseStage(best, o.stage, o.speed, o.best);
-    params = best.stages[stage].params;
-    modelPath = problem.model;
-    configPath = problem.robotConfig;
-    controller = problem.controller;
-    if (!std::isfinite(speed))
-      speed = std::isfinite(best.stages[stage].speed) ? best.stages[stage].speed : problem.scenarios.at(0).speed;
-    if (outDir.empty()) outDir = (std::filesystem::path(o.best).parent_path() / "cycle").string();
-  } else {
-    if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
-    requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
-    if (!std::isfinite(speed)) throw InputError("", "--speed", "a commanded speed with --params");
-    params = ControllerParams::load(o.params, speed);
-    // The built-in robot from the data folder, so the default works from any working directory.
-    modelPath = o.model.empty() ? defaultModelPath() : o.model;
-    if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
-    configPath = io::robotConfigPathFor(modelPath);
-    controller = o.controller;
-    if (outDir.empty()) throw InputError("", "--out", "an output folder with --params");
+    j.params = best.stages[stage].params;
+    j.modelPath = problem.model;
+    j.configPath = problem.robotConfig;
+    j.controller = problem.controller;
+    if (!std::isfinite(j.speed))
+      j.speed = std::isfinite(best.stages[stage].speed) ? best.stages[stage].speed : problem.scenarios.at(0).speed;
+    if (j.outDir.empty()) j.outDir = (std::filesystem::path(o.best).parent_path() / "cycle").string();
+    return j;
   }
-  requireOutputFolder(outDir, "--out");
-  const StanceMode mode = TrotController::modeFromName(controller);
-  const Robot robot = io::loadRobot(modelPath, configPath);
-  const Model& model = robot.model;
-  const RobotConfig& config = robot.config;
+  if (o.params.empty()) throw InputError("", "best", "a best.yaml, or --params FILE with --controller");
+  requireYamlFile(o.params, "--params", "a controller parameter file (problems/params/README.md)");
+  if (!std::isfinite(j.speed)) throw InputError("", "--speed", "a commanded speed with --params");
+  j.params = ControllerParams::load(o.params, j.speed);
+  // The built-in robot from the data folder, so the default works from any working directory.
+  j.modelPath = o.model.empty() ? defaultModelPath() : o.model;
+  if (!o.model.empty()) requireInputFile(o.model, "--model", "a URDF file");
+  j.configPath = io::robotConfigPathFor(j.modelPath);
+  j.controller = o.controller;
+  if (j.outDir.empty()) throw InputError("", "--out", "an output folder with --params");
+  return j;
+}
 
+cycle::CycleAnalysisOptions analysisOptions(const Options& o) {
   cycle::CycleAnalysisOptions co;
   co.quick = o.quick;
   // --quick is the tuning's cycle score (cycle/quick_scorer.hpp): its 8 s settling unless --settle says otherwise.
@@ -79,77 +80,110 @@ int run(const Options& o) {
   co.jacobianPairs = o.pairs;
   co.fixedPoint.maxIterations = o.iterations;
   co.progress = [](const std::string& m) { std::cerr << "cycle: " << m << "\n"; };
-  const cycle::CycleAnalysis a = cycle::analyseTrotCycle(model, config, params, mode, speed, co);
-  cycle::writeCycleOutputs(a, outDir, o.plots);
+  return co;
+}
+
+// 4 significant digits, and what was not measured said so (no nan).
+std::string shown(double x) { return std::isnan(x) ? std::string("not measured") : io::significant(x); }
+
+void printQuick(const cycle::CycleAnalysis& a) {
+  std::cout << "  cycle score (the tuning hook's value) " << shown(a.cycleScore) << "; rho " << shown(a.settledRho)
+            << " over the last " << a.convergenceWindow << " of " << a.settledStrides
+            << " strides from the settled point, " << shown(a.settledRhoFirst) << " over the first, "
+            << (a.converging ? "converging" : "not converging") << " (tolerance " << shown(a.periodicTolerance)
+            << ", contraction " << shown(a.contraction) << ")";
+  if (a.cycle) std::cout << "; max |lambda| " << shown(a.floquet.maxMagnitude) << " at the last iterate";
+  std::cout << "\n";
+}
+
+// The settled iterates, the fixed point and the largest multipliers.
+void printFixedPoint(const cycle::CycleAnalysis& a) {
+  const auto& fp = a.fixedPoint;
+  std::cout << "  from the settled point: rho " << shown(a.settledRho) << " over the last " << a.convergenceWindow
+            << " of " << a.settledStrides << " strides, " << shown(a.settledRhoFirst) << " over the first, "
+            << (a.converging ? "converging" : "not converging") << " (tolerance " << shown(a.periodicTolerance)
+            << ", contraction " << shown(a.contraction) << ")\n";
+  std::cout << "  fixed point: scaled residual " << shown(fp.residualScaledMax) << " (start "
+            << shown(fp.residualScaledMaxInitial) << "), " << fp.iterations << " Ceres iterations, "
+            << fp.mapEvaluations << " strides simulated, " << shown(fp.seconds) << " s; step "
+            << shown(fp.strideDuration) << " s\n  multipliers (largest first):";
+  for (size_t i = 0; i < a.floquet.multipliers.size() && i < 6; ++i) {
+    const auto& m = a.floquet.multipliers[i];
+    std::cout << "\n    |" << shown(m.value.real()) << (m.value.imag() >= 0 ? " + " : " - ")
+              << shown(std::abs(m.value.imag())) << "i| = " << shown(m.magnitude) << "   mostly";
+    for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << shown(w) << ")";
+  }
+}
+
+// The step check and the reproduction from x*.
+void printChecks(const cycle::CycleAnalysis& a) {
+  std::cout << "\n  step check: ";
+  if (a.stepChecked)
+    std::cout << "max |lambda| " << shown(a.floquet.maxMagnitude) << " at step " << shown(a.stepFraction) << ", "
+              << shown(a.maxMagnitudeStepOver10)
+              << " at step/10; ||J_h - J_h/10|| / ||J_h|| = " << shown(a.stepRelativeDifference)
+              << (a.smooth ? " (smooth)" : " (WARNING: the map is not smooth at this step)")
+              << "; columns across a jump (retried at h/10, one-sided): " << a.jacobianInfo.shrunk << ", "
+              << a.jacobianInfo.oneSided << " at step, " << a.jacobianInfoStepOver10.shrunk << ", "
+              << a.jacobianInfoStepOver10.oneSided << " at step/10";
+  else
+    std::cout << "not done";
+  std::cout << "\n  reproduction over " << a.reproduce.size() << " strides from x*: max scaled distance "
+            << shown(a.reproduceMax) << " (band of the iterates, mean " << shown(a.band) << ")";
+  if (std::isfinite(a.reproduceBound)) std::cout << ", linear bound " << shown(a.reproduceBound);
+  std::cout << " from residual " << shown(a.residualScaled) << ": "
+            << (a.reproduces ? "reproduces" : "does not reproduce");
+  if (!a.reproduceFailure.empty()) std::cout << " (" << a.reproduceFailure << ")";
+}
+
+// The perturbation's decay or growth and the orbit fit.
+void printDecayAndOrbit(const cycle::CycleAnalysis& a) {
+  const double rate = std::isfinite(a.decayRateMeasured) ? a.decayRateMeasured : a.floquet.maxMagnitude;
+  std::cout << "\n  perturbation " << (rate < 1 ? "decay" : "growth") << " per stride (linear regime, "
+            << (a.decay.empty() ? 0 : a.decay.size() - 1) << " strides, " << a.decayStarts << " starts of "
+            << shown(a.perturbation) << "): ";
+  if (std::isfinite(a.decayRateMeasured))
+    std::cout << "measured " << shown(a.decayRateMeasured) << ", ";
+  else
+    std::cout << "not measured (no strides stayed in the linear regime), ";
+  if (std::isfinite(a.decayRatePredicted)) std::cout << "linear prediction " << shown(a.decayRatePredicted) << ", ";
+  std::cout << "max |lambda| " << shown(a.floquet.maxMagnitude) << "\n  orbit: ";
+  if (a.orbit.ok) {
+    std::cout << "period " << shown(a.orbit.period) << " s, order " << a.orbit.order;
+    if (std::isfinite(a.strideLength)) std::cout << ", stride length " << shown(a.strideLength) << " m";
+    if (std::isfinite(a.dutyFactor)) std::cout << ", duty factor " << shown(a.dutyFactor);
+    std::cout << "\n";
+  } else {
+    std::cout << a.orbit.message << "\n";
+  }
+}
+
+int run(const Options& o) {
+  // The Jacobians' columns (the analysis' cost) go to TBB's threads; --threads caps them.
+  std::optional<tbb::global_control> threadLimit;
+  if (o.threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+  const Subject j = subjectOf(o);
+  requireOutputFolder(j.outDir, "--out");
+  const StanceMode mode = TrotController::modeFromName(j.controller);
+  const Robot robot = io::loadRobot(j.modelPath, j.configPath);
+  const cycle::CycleAnalysis a =
+      cycle::analyseTrotCycle(robot.model, robot.config, j.params, mode, j.speed, analysisOptions(o));
+  cycle::writeCycleOutputs(a, j.outDir, o.plots);
   if (o.json) {
     std::cout << a.toJson().dump(2) << "\n";
-  } else {
-    // The plain first line, then the details; 4 significant digits, and what was not measured said so (no nan).
-    auto v = [](double x) { return std::isnan(x) ? std::string("not measured") : io::significant(x); };
-    std::cout << "cycle: " << a.headline << "\n";
-    std::cout << "  " << controller << " at " << v(speed) << " m/s: " << a.verdict << "\n";
-    if (a.quick) {
-      std::cout << "  cycle score (the tuning hook's value) " << v(a.cycleScore) << "; rho " << v(a.settledRho)
-                << " over the last " << a.convergenceWindow << " of " << a.settledStrides
-                << " strides from the settled point, " << v(a.settledRhoFirst) << " over the first, "
-                << (a.converging ? "converging" : "not converging") << " (tolerance " << v(a.periodicTolerance)
-                << ", contraction " << v(a.contraction) << ")";
-      if (a.cycle) std::cout << "; max |lambda| " << v(a.floquet.maxMagnitude) << " at the last iterate";
-      std::cout << "\n";
-    } else if (a.cycle) {
-      const auto& fp = a.fixedPoint;
-      std::cout << "  from the settled point: rho " << v(a.settledRho) << " over the last " << a.convergenceWindow
-                << " of " << a.settledStrides << " strides, " << v(a.settledRhoFirst) << " over the first, "
-                << (a.converging ? "converging" : "not converging") << " (tolerance " << v(a.periodicTolerance)
-                << ", contraction " << v(a.contraction) << ")\n";
-      std::cout << "  fixed point: scaled residual " << v(fp.residualScaledMax) << " (start "
-                << v(fp.residualScaledMaxInitial) << "), " << fp.iterations << " Ceres iterations, "
-                << fp.mapEvaluations << " strides simulated, " << v(fp.seconds) << " s; step " << v(fp.strideDuration)
-                << " s\n  multipliers (largest first):";
-      for (size_t i = 0; i < a.floquet.multipliers.size() && i < 6; ++i) {
-        const auto& m = a.floquet.multipliers[i];
-        std::cout << "\n    |" << v(m.value.real()) << (m.value.imag() >= 0 ? " + " : " - ")
-                  << v(std::abs(m.value.imag())) << "i| = " << v(m.magnitude) << "   mostly";
-        for (const auto& [n, w] : m.dominant) std::cout << " " << n << " (" << v(w) << ")";
-      }
-      std::cout << "\n  step check: ";
-      if (a.stepChecked)
-        std::cout << "max |lambda| " << v(a.floquet.maxMagnitude) << " at step " << v(a.stepFraction) << ", "
-                  << v(a.maxMagnitudeStepOver10)
-                  << " at step/10; ||J_h - J_h/10|| / ||J_h|| = " << v(a.stepRelativeDifference)
-                  << (a.smooth ? " (smooth)" : " (WARNING: the map is not smooth at this step)")
-                  << "; columns across a jump (retried at h/10, one-sided): " << a.jacobianInfo.shrunk << ", "
-                  << a.jacobianInfo.oneSided << " at step, " << a.jacobianInfoStepOver10.shrunk << ", "
-                  << a.jacobianInfoStepOver10.oneSided << " at step/10";
-      else
-        std::cout << "not done";
-      std::cout << "\n  reproduction over " << a.reproduce.size() << " strides from x*: max scaled distance "
-                << v(a.reproduceMax) << " (band of the iterates, mean " << v(a.band) << ")";
-      if (std::isfinite(a.reproduceBound)) std::cout << ", linear bound " << v(a.reproduceBound);
-      std::cout << " from residual " << v(a.residualScaled) << ": "
-                << (a.reproduces ? "reproduces" : "does not reproduce");
-      if (!a.reproduceFailure.empty()) std::cout << " (" << a.reproduceFailure << ")";
-      const double rate = std::isfinite(a.decayRateMeasured) ? a.decayRateMeasured : a.floquet.maxMagnitude;
-      std::cout << "\n  perturbation " << (rate < 1 ? "decay" : "growth") << " per stride (linear regime, "
-                << (a.decay.empty() ? 0 : a.decay.size() - 1) << " strides, " << a.decayStarts << " starts of "
-                << v(a.perturbation) << "): ";
-      if (std::isfinite(a.decayRateMeasured))
-        std::cout << "measured " << v(a.decayRateMeasured) << ", ";
-      else
-        std::cout << "not measured (no strides stayed in the linear regime), ";
-      if (std::isfinite(a.decayRatePredicted)) std::cout << "linear prediction " << v(a.decayRatePredicted) << ", ";
-      std::cout << "max |lambda| " << v(a.floquet.maxMagnitude) << "\n  orbit: ";
-      if (a.orbit.ok) {
-        std::cout << "period " << v(a.orbit.period) << " s, order " << a.orbit.order;
-        if (std::isfinite(a.strideLength)) std::cout << ", stride length " << v(a.strideLength) << " m";
-        if (std::isfinite(a.dutyFactor)) std::cout << ", duty factor " << v(a.dutyFactor);
-        std::cout << "\n";
-      } else {
-        std::cout << a.orbit.message << "\n";
-      }
-    }
-    std::cout << "-> " << outDir << "\n";
+    return a.stable ? 0 : 3;
   }
+  // The plain first line, then the details.
+  std::cout << "cycle: " << a.headline << "\n";
+  std::cout << "  " << j.controller << " at " << shown(j.speed) << " m/s: " << a.verdict << "\n";
+  if (a.quick) {
+    printQuick(a);
+  } else if (a.cycle) {
+    printFixedPoint(a);
+    printChecks(a);
+    printDecayAndOrbit(a);
+  }
+  std::cout << "-> " << j.outDir << "\n";
   return a.stable ? 0 : 3;
 }
 
