@@ -121,9 +121,9 @@ TEST(TrotStrideMap, JacobianOnThreadsIsTheSameBitsAsOnOneThread) {
 }
 
 TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
-  EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("trot-3.6-start.yaml"), StanceMode::OscClosed, 3.6),
+  EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 3.6),
                NoCycle);
-  const CycleAnalysis a = at36(params("trot-3.6-start.yaml"), CycleAnalysisOptions{});
+  const CycleAnalysis a = at36(params("hand.yaml"), CycleAnalysisOptions{});
   EXPECT_FALSE(a.cycle);
   EXPECT_FALSE(a.stable);
   EXPECT_NE(a.verdict.find("no stable cycle"), std::string::npos) << a.verdict;
