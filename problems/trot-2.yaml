@@ -1,8 +1,6 @@
 # The README's main job: tune the closed-chain operational-space trot at 2 m/s (a few minutes on 2 cores).
 # The hand-set parameters (params/hand.yaml) already trot here; the search tightens speed and roll/pitch tracking
-# while keeping every perturbed run on its feet and the trot a stable limit cycle (limit_cycle, max_multiplier):
-# hand.yaml's cycle is stable at 1.5 m/s but not at 2 (max |lambda| 1.31, a complex pair in the knee actuators), and
-# the TOF height and touchdown leg length move it back inside the unit circle.
+# while keeping every perturbed run on its feet and the trot a stable limit cycle (limit_cycle, max_multiplier).
 name: trot-2
 model: ../models/quadruped.urdf
 controller: osc-closed

@@ -1,12 +1,11 @@
 # The 3.6 m/s problem of trot-3.6.yaml with the hip-torque baseline (Sec. 5.2, Eqs. 56-57) and its own stance
-# gains (hip.*, over the boxes of the Sbplx problem before it) in place of the OSC's: the same 21 other values and
-# boxes, start and feet landing at rest, runs, objective, constraints, algorithm, step and budget. The paper found
-# this controller cannot trot at 3.6 m/s. Starts from params/trot-3.6-start.yaml, with which hip-torque falls within
-# 10 steps at 3.6 m/s.
+# gains (hip.*) in place of the OSC's: the same 21 other values and boxes, start, runs, objective, constraints,
+# algorithm, step and budget. The paper found this controller cannot trot at 3.6 m/s; this problem is the same
+# search for it as for the OSC.
 name: trot-3.6-hip
 model: ../models/quadruped.urdf
 controller: hip-torque
-base_params: params/hand.yaml  # the hand-set trot, which falls within 4 s at 3.6 m/s
+base_params: params/hand.yaml  # the controller's defaults, which fall when asked for 3.6 m/s
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}

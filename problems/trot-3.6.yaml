@@ -2,16 +2,14 @@
 # stable limit cycle that is robust to what a user will try: four perturbed starts, then lateral and fore-aft
 # pushes, a heavier and a lighter robot, lower friction, up- and down-hill slopes and rough ground, all scored in
 # every evaluation, plus the cycle score (limit_cycle: the local max |lambda| of a converging trot, > 1 otherwise).
-# Starts from params/trot-3.6-start.yaml (hand.yaml with half its forward-speed feedback) with the feet landing at
-# rest (base_values), with which osc-closed falls within 10 steps when asked for 3.6 m/s. Searched by the tool's
-# (1+1)-ES (optimizer.algorithm ES_ONE_PLUS_ONE, raced) over 25 values; the speed term weighs 100 so that a stable
-# trot off the command does not win. trot-3.6-skidding.yaml is this problem before the feet landed at rest;
-# trot-3.6-sbplx.yaml is that one searched by NLopt's Sbplx over 22 values, which ends on no stable cycle. Measured:
-# problems/README.md "Landing at rest".
+# Starts from the controller's defaults (params/hand.yaml), which fall when asked for 3.6 m/s. Searched by the
+# tool's (1+1)-ES (optimizer.algorithm ES_ONE_PLUS_ONE, raced) over 25 values; the speed term weighs 100 so that a
+# stable trot off the command does not win. The template of `gaittune problem init`. Why each choice:
+# problems/README.md "The default search".
 name: trot-3.6
 model: ../models/quadruped.urdf
 controller: osc-closed
-base_params: params/hand.yaml  # the hand-set trot, which falls within 4 s at 3.6 m/s
+base_params: params/hand.yaml  # the controller's defaults, which fall when asked for 3.6 m/s
 parameters:
   - {name: gait.accel, bounds: [0.3, 3.0], scale: log}
   - {name: gait.height_tof, bounds: [0.55, 0.70]}

@@ -1,8 +1,8 @@
 # The hand-set trot: the controller's defaults written out (ControllerParams; units and meaning in README.md here),
-# the start of the 2 m/s main job (trot-2.yaml) and, with half its forward-speed feedback, of the 3.6 m/s search.
+# the start of the 2 m/s main job (trot-2.yaml) and of the 3.6 m/s search (trot-3.6.yaml, where it falls).
 # The feet land at rest (swing.retraction 1), heights are taken from the ground plane of the feet's contacts. Round
 # hand-set values moved by a short search at 1.5 m/s on flat ground and slopes: at 1.5 m/s osc-closed has a stable
-# limit cycle and trots up 0.08 rad and down 0.05 rad (docs/results.md).
+# limit cycle (docs/results.md#hand-set) and trots up 0.08 rad and down 0.05 rad (tests/control/trot_controller_test.cpp).
 # Task weights: the paper's [10, 10, 1, 1, 1, 1] (Fig. 9); hand_lateral.yaml has [2, 2, 1, 1, 3, 1] (Fig. 10).
 gait:
   accel: 1.0

@@ -1,9 +1,8 @@
-# hand.yaml with nine values changed (found by a random search over swing, thrust and placement values, scored with
-# `gaittune cycle --quick` at 3.6 m/s, issue 12): at the 3.6 m/s command osc-closed runs a stable limit cycle, but
-# at 3.44 m/s, with the speed integral held at its clamp step.i_vx_max (0.4 m). Freed (i_vx_max 0.405-0.6) or with
-# step.neutral_gain 0.5-0.92 the trot reaches 3.47-3.63 m/s and the strides wander (quick score 1.60-1.75); with
-# swing.kd_knee 0 the score is 1.78, with swing.extend_time 0.04 it falls (problems/README.md, issue 12;
-# tests/cycle/trot_stride_map_test.cpp). Units and meaning: problems/params/README.md.
+# A hand-set trot with nine swing, thrust and placement values changed, found by a random search scored with
+# `gaittune cycle --quick` at 3.6 m/s: a trot at the 3.6 m/s command whose speed integral is held at a tight clamp
+# (step.i_vx_max 0.4 m), so that the integral is a constant. The limit-cycle tests use it for what holding and
+# freeing the integral does to the cycle, and for a stable cycle whose basin is small enough for the quick analysis
+# to miss it (tests/cycle/trot_stride_map_test.cpp). Units and meaning: problems/params/README.md.
 gait:
   accel: 1.0
   height_tof: 0.62

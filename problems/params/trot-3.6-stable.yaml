@@ -1,11 +1,8 @@
-# A stable limit cycle at the paper's 3.6 m/s with osc-closed, at the commanded speed: hand_pinned.yaml (stable,
-# but 3.44 m/s with its speed integral at the clamp) with 22 values moved, found by a (1+1) evolution strategy over
-# 25 of its values (trot-3.6.yaml's 22, step.i_vx_max, swing.retract_time, swing.kd_knee; 5 perturbed per probe)
-# scored by the quick cycle score and the settled speed (`gaittune cycle --quick --speed 3.6`, 1.1 s a probe):
-# 347 probes (issue 12; problems/README.md "A stable cycle at 3.6 m/s"). Full precision matters: the cycle's basin
-# is small (hand_pinned.yaml's header). `gaittune cycle --params problems/params/trot-3.6-stable.yaml --speed 3.6`:
-# stable, max |lambda| 0.830, reproduces, decay 0.8316 per stride measured against 0.8302 predicted, 3.595 m/s.
-# Units and meaning: problems/params/README.md.
+# hand_pinned.yaml with 22 values moved by a (1+1) evolution strategy over 25 of them, each probe scored by the
+# quick cycle score and the settled speed at 3.6 m/s (`gaittune cycle --quick --speed 3.6`): a trot at the
+# commanded 3.6 m/s with its speed integral at a tight clamp, for the limit-cycle tests
+# (tests/cycle/trot_stride_map_test.cpp). Full precision matters: the cycle's basin is small. Units and meaning:
+# problems/params/README.md.
 gait:
   accel: 1.018875014644792
   height_tof: 0.6204677553110287
