@@ -4,7 +4,7 @@
 # else is a deterministic function of the code and the inputs. About 30 min on 2 cores.
 # Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
 #   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
-#   --only   main, trot36, hip, second, hand, dynamics, robots, timings (default: all)
+#   --only   main, trot36, hip, second, hand, figures, simulation, dynamics, robots, timings (default: all)
 #   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures (ctest uses it)
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
@@ -73,12 +73,27 @@ if want hand; then
   mkdir -p "$work/hand"
   g cycle --params "$src/problems/params/hand.yaml" --speed 1.5 --json --no-plots --out "$work/hand/cycle" \
     >"$work/hand/cycle.json.out" 2>/dev/null || true
+  g cycle --params "$src/problems/params/hand.yaml" --speed 1.5 --quick --json --no-plots --out "$work/hand/quick" \
+    >"$work/hand/quick.json.out" 2>/dev/null || true
   for c in osc-closed osc-open hip-torque; do
     for v in 1.5 2.5 3.6; do
       g simulate --params "$src/problems/params/hand.yaml" --controller "$c" --speed "$v" --duration "$replay_s" \
         --no-plots --out "$work/hand/$c-$v" >/dev/null 2>&1 || true
     done
   done
+fi
+if want figures; then
+  say "figures: the paper's Fig. 10 and Fig. 11 on the hand-set trot at 1.5 m/s"
+  g figures --params "$src/problems/params/hand.yaml" --speed 1.5 --no-plots --out "$work/figures" >/dev/null 2>&1 ||
+    true
+fi
+if want simulation; then
+  say "simulation: standing 10 s, drops of 0.2 m onto the stand controller (soft and rigid contact)"
+  mkdir -p "$work/sim"
+  g simulate --controller stand --duration 10 --no-plots --out "$work/sim/stand" >/dev/null 2>&1 || true
+  g simulate --controller stand --duration 5 --drop 0.2 --no-plots --out "$work/sim/drop_soft" >/dev/null 2>&1 || true
+  g simulate --controller stand --duration 5 --drop 0.2 --rigid --no-plots --out "$work/sim/drop_rigid" >/dev/null \
+    2>&1 || true
 fi
 if want dynamics; then
   say "dynamics: verify"

@@ -143,6 +143,8 @@ def hand_section(work):
     if not os.path.isdir(d):
         return None
     cyc = load(os.path.join(d, "cycle.json.out")) or {}
+    quick = load(os.path.join(d, "quick.json.out")) or {}
+    it = quick.get("settled_iterates") or {}
     runs = []
     for c in ("osc-closed", "osc-open", "hip-torque"):
         for v in ("1.5", "2.5", "3.6"):
@@ -152,7 +154,11 @@ def hand_section(work):
                              "survived_s": s.get("survived_s"), "mean_speed_x": s.get("mean_speed_x"),
                              "roll_rms_deg": s.get("stance_roll_err_rms_deg"),
                              "pitch_rms_deg": s.get("stance_pitch_err_rms_deg")})
-    return {"cycle_1_5": {"stable": cyc.get("stable"), "max_multiplier": cyc.get("max_multiplier_magnitude")},
+    return {"cycle_1_5": {"stable": cyc.get("stable"), "max_multiplier": cyc.get("max_multiplier_magnitude"),
+                          "decay_measured": (cyc.get("decay") or {}).get("measured_rate"),
+                          "decay_predicted": (cyc.get("decay") or {}).get("linear_prediction_rate")},
+            "quick_1_5": {"score": quick.get("cycle_score"), "converging": it.get("converging"),
+                          "strides": it.get("strides"), "rho_first": it.get("rho_first"), "rho": it.get("rho")},
             "runs": runs}
 
 
@@ -162,12 +168,72 @@ def hand_md(r):
     rows = [[x["controller"], sig(x["speed"]),
              f"fell at {sig(x['survived_s'])} s" if x["fell"] else sig(x["mean_speed_x"]),
              "" if x["fell"] else f"{sig(x['roll_rms_deg'])} / {sig(x['pitch_rms_deg'])}"] for x in r["runs"]]
-    c = r["cycle_1_5"]
+    c, q = r["cycle_1_5"], r.get("quick_1_5") or {}
     return ("## The hand-set trot\n<a id=\"hand-set\"></a>\n\n`problems/params/hand.yaml` (the defaults): "
             f"`gaittune cycle --params problems/params/hand.yaml --speed 1.5`: "
-            f"{'a stable cycle' if c['stable'] else 'no stable cycle'}, max \\|λ\\| {sig(c['max_multiplier'])}. "
+            f"{'a stable cycle' if c['stable'] else 'no stable cycle'}, max \\|λ\\| {sig(c['max_multiplier'])}, "
+            f"decay per stride {sig(c.get('decay_measured'))} measured, {sig(c.get('decay_predicted'))} predicted. "
+            f"The tuning's quick score (`--quick`): {sig(q.get('score'))}; over {sig(q.get('strides'))} strides from "
+            f"the settled point the stride-to-stride distance goes from {sig(q.get('rho_first'))} (first 6) to "
+            f"{sig(q.get('rho'))} (last 6, scaled), {'converging' if q.get('converging') else 'not converging'}. "
             "`gaittune simulate --params problems/params/hand.yaml --controller C --speed V --duration 30`:\n\n" +
             table(rows, ["controller", "V (m/s)", "mean v_x (m/s)", "stance roll / pitch err RMS (°)"]) + "\n")
+
+
+def figures_section(work):
+    f = load(os.path.join(work, "figures", "figures.json"))
+    if not f:
+        return None
+    return {"fig10": [{k: x.get(k) for k in ("weights", "fell", "survived_s", "vy_peak_to_peak_m_s",
+                                             "roll_peak_to_peak_deg", "stance_roll_err_max_deg",
+                                             "stance_roll_err_rms_deg")} for x in f.get("fig10", [])],
+            "fig11": {a: (f.get("fig11") or {}).get(a) for a in ("x", "y", "z")},
+            "fig11_stance_steps": (f.get("fig11") or {}).get("stance_steps")}
+
+
+def figures_md(r):
+    if r is None:
+        return "## The paper's figures\n<a id=\"paper-figures\"></a>\n\nNot measured in this run.\n"
+    rows = [[x["weights"], f"fell at {sig(x['survived_s'])} s" if x["fell"] else sig(x["vy_peak_to_peak_m_s"]),
+             "" if x["fell"] else sig(x["roll_peak_to_peak_deg"]), "" if x["fell"] else sig(x["stance_roll_err_max_deg"]),
+             "" if x["fell"] else sig(x["stance_roll_err_rms_deg"])] for x in r["fig10"]]
+    rows11 = []
+    for a in ("x", "y", "z"):
+        v = r["fig11"].get(a) or {}
+        pk, rms = v.get("peak_n"), v.get("rms_difference_n")
+        rows11.append([a, sig(pk), sig(rms), sig(100 * rms / pk if pk and rms is not None else None)])
+    return ("## The paper's figures\n<a id=\"paper-figures\"></a>\n\n`gaittune figures --params "
+            "problems/params/hand.yaml --speed 1.5` (20 s runs, scored after 10 s). Fig. 10, the task weights:\n\n" +
+            table(rows, ["weights", "lateral v p-p (m/s)", "roll p-p (°)", "stance roll err max (°)",
+                         "stance roll err RMS (°)"]) +
+            f"\n\nFig. 11, the LF foot's ground reaction force over its last complete stance "
+            f"({sig(r.get('fig11_stance_steps'))} control steps), osc-closed (no force sensing) against osc-open "
+            "(sensed forces):\n\n" +
+            table(rows11, ["axis", "peak (N)", "RMS difference (N)", "RMS difference / peak (%)"]) + "\n")
+
+
+def simulation_section(work):
+    out = {}
+    for name in ("stand", "drop_soft", "drop_rigid"):
+        s = load(os.path.join(work, "sim", name, "summary.json"))
+        if s:
+            out[name] = {k: s.get(k) for k in ("duration_s", "fell", "foot_drift_max_m", "grf_z_over_mg",
+                                                "max_foot_penetration_m")}
+    return out or None
+
+
+def simulation_md(r):
+    if r is None:
+        return "## Simulation\n<a id=\"simulation\"></a>\n\nNot measured in this run.\n"
+    what = {"stand": "standing 10 s", "drop_soft": "dropped 0.2 m, soft contact (5 s)",
+            "drop_rigid": "dropped 0.2 m, rigid contact (5 s)"}
+    mm = lambda v: sig(1e3 * v) if v is not None else sig(None)
+    rows = [[what[k], "fell" if v["fell"] else "stands", mm(v["foot_drift_max_m"]), sig(v["grf_z_over_mg"]),
+             mm(v["max_foot_penetration_m"])] for k, v in r.items()]
+    return ("## Simulation\n<a id=\"simulation\"></a>\n\nThe built-in quadruped on the stand controller, "
+            "`gaittune simulate --controller stand --duration 10` (and `--drop 0.2 [--rigid] --duration 5`):\n\n" +
+            table(rows, ["run", "", "largest foot drift (mm)", "mean GRF / m g", "deepest foot penetration (mm)"]) +
+            "\n")
 
 
 def dynamics_section(work):
@@ -263,6 +329,8 @@ def main():
         "hip": tuned_section(a.work, "hip"),
         "second": tuned_section(a.work, "second"),
         "hand": hand_section(a.work),
+        "figures": figures_section(a.work),
+        "simulation": simulation_section(a.work),
         "dynamics": dynamics_section(a.work),
         "robots": robots_section(a.work),
         "timings": timings_section(a.work),
@@ -282,6 +350,8 @@ def main():
                        "gaittune problem init --robot models/quadruped_b.yaml --speed 3.18 (the Froude number of "
                        "3.6 m/s on the built-in robot), then gaittune tune"))
     md.append(hand_md(res["hand"]))
+    md.append(figures_md(res["figures"]))
+    md.append(simulation_md(res["simulation"]))
     md.append(dynamics_md(res["dynamics"]))
     md.append(robots_md(res["robots"]))
     md.append(timings_md(res["timings"]))
