@@ -88,12 +88,14 @@ if want figures; then
     true
 fi
 if want simulation; then
-  say "simulation: standing 10 s, drops of 0.2 m onto the stand controller (soft and rigid contact)"
+  say "simulation: standing 10 s, drops of 0.2 m onto the stand controller (soft, rigid, half the time step)"
   mkdir -p "$work/sim"
   g simulate --controller stand --duration 10 --no-plots --out "$work/sim/stand" >/dev/null 2>&1 || true
   g simulate --controller stand --duration 5 --drop 0.2 --no-plots --out "$work/sim/drop_soft" >/dev/null 2>&1 || true
   g simulate --controller stand --duration 5 --drop 0.2 --rigid --no-plots --out "$work/sim/drop_rigid" >/dev/null \
     2>&1 || true
+  g simulate --controller stand --duration 5 --drop 0.2 --dt 0.0005 --rate 2000 --no-plots --out "$work/sim/drop_dt05" \
+    >/dev/null 2>&1 || true
 fi
 if want dynamics; then
   say "dynamics: verify"

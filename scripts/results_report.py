@@ -214,7 +214,7 @@ def figures_md(r):
 
 def simulation_section(work):
     out = {}
-    for name in ("stand", "drop_soft", "drop_rigid"):
+    for name in ("stand", "drop_soft", "drop_rigid", "drop_dt05"):
         s = load(os.path.join(work, "sim", name, "summary.json"))
         if s:
             out[name] = {k: s.get(k) for k in ("duration_s", "fell", "foot_drift_max_m", "grf_z_over_mg",
@@ -226,12 +226,14 @@ def simulation_md(r):
     if r is None:
         return "## Simulation\n<a id=\"simulation\"></a>\n\nNot measured in this run.\n"
     what = {"stand": "standing 10 s", "drop_soft": "dropped 0.2 m, soft contact (5 s)",
-            "drop_rigid": "dropped 0.2 m, rigid contact (5 s)"}
+            "drop_rigid": "dropped 0.2 m, rigid contact (5 s)",
+            "drop_dt05": "dropped 0.2 m, soft contact, 0.5 ms steps (5 s)"}
     mm = lambda v: sig(1e3 * v) if v is not None else sig(None)
     rows = [[what[k], "fell" if v["fell"] else "stands", mm(v["foot_drift_max_m"]), sig(v["grf_z_over_mg"]),
              mm(v["max_foot_penetration_m"])] for k, v in r.items()]
     return ("## Simulation\n<a id=\"simulation\"></a>\n\nThe built-in quadruped on the stand controller, "
-            "`gaittune simulate --controller stand --duration 10` (and `--drop 0.2 [--rigid] --duration 5`):\n\n" +
+            "`gaittune simulate --controller stand --duration 10` (and `--drop 0.2 [--rigid | --dt 0.0005 --rate 2000] "
+            "--duration 5`):\n\n" +
             table(rows, ["run", "", "largest foot drift (mm)", "mean GRF / m g", "deepest foot penetration (mm)"]) +
             "\n")
 
