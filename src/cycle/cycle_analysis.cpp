@@ -205,10 +205,9 @@ CycleAnalysis analyseTrotCycle(const Model& model, const RobotConfig& config, co
     keepIterates(it);
     say(iteratesText());
     // Converging iterates end near x*: Ceres starts there. From the settled point itself (a few scaled units away,
-    // the free-running settling trot is not synchronised with TOF) it can stall at, or find, another fixed point:
-    // a 3.6 m/s trot converged from its 10 s settled point to rho 0.0067 while Ceres from that point
-    // stalled at residual 0.012 near an unstable point (max |lambda| 1.76); from x_30 it finds the stable cycle the
-    // iterates converge to (max |lambda| 0.855, decay measured 0.856), in 9 s instead of 23.
+    // the free-running settling trot is not synchronised with TOF) it can stall at, or find, another fixed point,
+    // an unstable one near the stable cycle the iterates converge to; from their last iterate it finds that cycle,
+    // and in fewer iterations.
     fp = findFixedPoint(*map, it.converging ? it.last : a.start, fo);
   }
   if (!fp.ok) {

@@ -45,8 +45,8 @@ StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, c
     out.rhoFirst = out.rhoMid = out.rho = 0;  // nothing asked: x_0 is taken as it is
   }
   // Contracting in each half (by sqrt(contraction) from the first to the middle window and from the middle to the
-  // last): a chaotic band's window maxima vary widely, and one lucky first/last pair passed a single ratio for 1 %
-  // of random starts of the logistic map, against 0.05 % with both halves (docs/cycle.md).
+  // last): a chaotic band's window maxima vary widely, so a single first/last ratio is passed now and then by a lucky
+  // pair of windows; asking both halves makes such a pass far rarer (docs/cycle.md).
   const double half = std::sqrt(o.contraction);
   out.converging = out.failure.empty() && (out.rho <= o.periodicTolerance ||
                                            (out.rhoMid <= half * out.rhoFirst && out.rho <= half * out.rhoMid));
@@ -54,10 +54,8 @@ StrideIterates iterateStrides(const StrideMap& map, const Eigen::VectorXd& x0, c
   // tolerance (converging), or a stretch contracts rho by less than `stall` or maxStrides are done above the
   // tolerance (not converging). Why: iterates that approach an invariant circle (a complex pair just outside the
   // unit circle, whose growth saturates into a band) contract while they are far from it and stall at the band's
-  // size; the 3.6 m/s trot the tool's ES found from hand_pinned.yaml contracted 8.98 -> 3.41 -> 1.50 over 30 strides
-  // and stalls there (the full analysis: max |lambda| 1.011 at x*, complex, in the knee actuators), and its local
-  // multiplier at x_30, 0.818, said nothing about x*. A stable cycle reaches the tolerance, however slowly its last
-  // mode contracts once the first halves have (a tiny.yaml trot: rho 0.10 after 30 strides, its slow mode 0.969).
+  // size, and the local multipliers at x_30 then say nothing about x*. A stable cycle reaches the tolerance, however
+  // slowly its last mode contracts once the first halves have.
   const int step = std::max(1, (o.strides - out.window) / 2);
   while (out.converging && out.rho > o.periodicTolerance) {
     if (out.strides + step > o.maxStrides) {

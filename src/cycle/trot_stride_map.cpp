@@ -241,7 +241,7 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
   }
   // A simulation of its own: apply is safe to call from several threads at once (the Jacobian's columns), and
   // its result depends on x alone, not on what an earlier call left in a reused world (which joint-limit rows
-  // Bullet holds, in which order). Building one costs about 40 us against a stride's 0.3 s of simulation.
+  // Bullet holds, in which order). Building one costs little against a stride's simulation.
   sim::Simulation sim(model_, config_, options_.sim);
   TrotController c = startAt(x, sim);
   Commands cmd;

@@ -40,9 +40,9 @@ RobotState startState(const Simulation& sim, const StartOptions& o) {
   }
   // On a slope every foot starts on the surface below it: each leg is lengthened or shortened by inverse kinematics
   // (the torso level, the legs vertical, as a robot stands on an incline), about the mean. Level legs of equal length
-  // leave the feet at one end 2 x tan(slope) above the surface (1.8 cm at 0.03 rad on the built-in robot, x its hips'
-  // fore-aft offset): the trot's first stance pair then stands on one foot, the controller reads that foot's liftoff
-  // as flight and retracts all four legs, and the torso falls 0.23 m in 0.3 s (measured at 0.03 rad, hand.yaml).
+  // leave the feet at one end x tan(slope) above the surface (x their hips' fore-aft offset): the trot's first
+  // stance pair then stands on one foot, the controller reads that foot's liftoff as flight and retracts all four
+  // legs, and the torso falls.
   DynamicsWorkspace ws(model);
   if (sim.options().terrain.kind == Terrain::Kind::Slope && sim.options().terrain.slope != 0 && cfg.legs.size() == 4 &&
       x0.q.segment<4>(3).isApprox(Eigen::Vector4d(1, 0, 0, 0), 0)) {

@@ -334,7 +334,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
   };
   // The workers are tasks of an arena with this evaluator's threads: a thread whose queue is drained stays in the
   // arena and helps with the columns of a limit-cycle score's Jacobian still running on another (mapJacobianSteps
-  // runs them on the current arena), so the score no longer bounds an evaluation's wall time by itself.
+  // runs them on the current arena), so the score does not bound an evaluation's wall time by itself.
   // One thread: an arena of one, so that the Jacobian too stays on the caller's thread (--threads 1).
   const int threads = this->threads();  // once: setThreads may change it meanwhile
   const int nt = std::min(threads, tasks);
@@ -383,10 +383,10 @@ Evaluation Evaluator::evaluateParams(const ControllerParams& params, const std::
   std::vector<RunResult> results(n);
   std::vector<std::exception_ptr> errors(n);
   // The cycle score is computed once per speed and shared by the runs at that speed (the scorer caches it), and it
-  // costs several runs (trot-2: about five). With threads to spare each speed's score is a task of its own, put
-  // first (longest first), and the runs, which do not wait for it, fill the other threads meanwhile (when the first
-  // run to finish computed it and the others waited, 2 threads were 1.3x one; docs/throughput.md). Where work goes
-  // never changes a value.
+  // costs several runs. With threads to spare each speed's score is a task of its own, put first (longest first),
+  // and the runs, which do not wait for it, fill the other threads meanwhile: a run that computed the score while
+  // the others waited behind it would leave the other threads idle (docs/throughput.md). Where work goes never
+  // changes a value.
   const bool racing = cutoff < std::numeric_limits<double>::infinity();
   std::vector<int> groups;
   // Racing puts the cycle scores first on any thread count: they open its fixed order, and a cycle score that

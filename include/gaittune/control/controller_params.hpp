@@ -39,7 +39,7 @@ struct ControllerParams {
   double kYaw = 0.03;          // step.k_yaw, m/(rad/s): lateral scissoring fore vs hind per yaw-rate error
   double legLengthTd = 0.575;  // step.leg_length_td, m: hip-to-foot-centre length at touchdown
   // step.td_length_split, m: the hind legs land d/2 longer and the fore legs d/2 shorter than leg_length_td, so
-  // that a pair lands together when the torso comes down with its fore hips lower (problems/README.md, "Where the
+  // that a pair lands together when the torso comes down with its fore hips lower (docs/control.md, "Where the
   // roll error comes from").
   double tdLengthSplit = 0;
   double maxTdAngle = 0.6;   // step.max_td_angle, rad: clamp of the touchdown leg angles

@@ -13,14 +13,12 @@
 // differences, step stepFraction * s, jump-aware: fixed_point.hpp), lambda its eigenvalues. Score = max |lambda|
 // if converging, 1 + 0.25 log10(1 + rho / 0.01) if not (rho of the last window).
 //
-// Why: a chaotic trot (iterated from the settled point the stride map wanders in a band, rho 1..50; the hand-set
-// 1.5 m/s trot with the grid phase logic, hand_grid.yaml) sits at an arbitrary point of its band, where the local max
-// |lambda| is an erratic number (0.8 .. 4000 measured), sometimes < 1 by chance; its max over W strides stays about the
-// same however long it is iterated, so it fails both tests. A stable cycle need not have converged after the settling
-// run: the settling simulation runs the 1 ms control grid freely, not restarted at every TOF as the stride map
-// does, so it settles on a slightly different orbit (hand.yaml at 1.5 m/s: a stable cycle, max |lambda|
-// 0.888, yet its settled point stays about 2 scaled units from x*, rho 3.4 after 10 s of settling, 2.3 after 30 s).
-// Iterated by the map itself it contracts: with max |lambda| <= 0.95 the last window's distances are
+// Why: a chaotic trot (iterated from the settled point the stride map wanders in a band of several scaled units)
+// sits at an arbitrary point of its band, where the local max |lambda| is an erratic number, sometimes < 1 by
+// chance; its max over W strides stays about the same however long it is iterated, so it fails both tests. A stable
+// cycle need not have converged after the settling run: the settling simulation runs the control grid freely, not
+// restarted at every TOF as the stride map does, so it settles on a slightly different orbit, a few scaled units
+// from x*. Iterated by the map itself it contracts: with max |lambda| <= 0.95 the last window's distances are
 // 0.95^(N - W) = 0.29 (N = 30, W = 6) of the first's or less (0.54 per half), so contraction = 0.3 accepts it, and x_N
 // is close enough to x* for its local max |lambda| to be the cycle's margin. Iterates that approach an invariant
 // circle around an unstable x* (a complex pair just outside the unit circle) contract too while far from it, then

@@ -6,7 +6,7 @@
 // for all of them is a stable orbit and max |lambda| its margin: a perturbation shrinks by about that factor per
 // stride. Finite-difference step h_i = stepFraction * s_i, default 1e-3: the simulated map is deterministic and
 // locally smooth (event times are interpolated), while steps of 0.01 s_i and more cross nonlinearities (actuator
-// rate-limit saturation) and give a secant slope, not the local J (measured: docs/cycle.md); between the jumps
+// rate-limit saturation) and give a secant slope, not the local J (docs/cycle.md); between the jumps
 // that events moving across 1 ms control ticks cause, which mapJacobianSteps detects and steps around.
 #pragma once
 

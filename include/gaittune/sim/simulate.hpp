@@ -77,7 +77,7 @@ struct SimulateSummary {
   // Touchdown groups in the scored window (SimulateOptions::touchdownGroupWindow; groups of one foot not counted).
   // Why it is measured: a pair whose feet land a few ms apart takes the first foot's impact alone, and its moment
   // rolls the torso about the support diagonal, an axis the stance pair cannot torque once both feet are down
-  // (every force acts on it): the stance roll error of a trot follows this spread (problems/README.md).
+  // (every force acts on it): the stance roll error of a trot follows this spread (docs/control.md).
   int touchdownGroups = 0;
   double touchdownSpreadMeanMs = NAN, touchdownSpreadMaxMs = NAN;  // last minus first touchdown of a group
   // Groups of two: the rear foot's touchdown minus the fore foot's (torso x at touchdown), mean; > 0: fore first.

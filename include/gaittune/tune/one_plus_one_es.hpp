@@ -6,11 +6,11 @@
 // still at a success rate of ln(1/0.95) / ln(1.2 / 0.95) = 0.22, Rechenberg's one fifth).
 //
 // Why it is here: the trot's objective is piecewise (a cycle score that jumps above 1 when the strides stop
-// converging, fall penalties), and the stable cycles at 3.6 m/s have small basins (problems/README.md).
-// NLopt's local algorithms build simplices or models from a few points and stall on such plateaus and cliffs; its
-// global ones (CRS2, ISRES, ESCH, DIRECT) spend their budget spread over the box. No Debian package carries an ES
-// or CMA-ES library for C++. A few coordinates at a time keeps each probe near the last success, where the
-// basin is.
+// converging, fall penalties), and the stable cycles at 3.6 m/s have small basins (problems/README.md, "The default
+// search"). NLopt's local algorithms build simplices or models from a few points and stall on such plateaus and
+// cliffs; its global ones (CRS2, ISRES, ESCH, DIRECT) spend their budget spread over the box. No Debian package
+// carries an ES or CMA-ES library for C++. A few coordinates at a time keeps each probe near the last success, where
+// the basin is.
 //
 // Determinism: the random draws come from a splitmix64 stream seeded by EsOptions::seed, and the Gaussian from
 // Box-Muller on it, so a seed gives the same path on every platform and a resumed study (whose stored calls
