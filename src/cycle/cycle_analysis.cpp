@@ -255,9 +255,10 @@ class CycleAnalyser {
     const StrideIterates it = iterateStrides(*map_, a_.start, so_);
     keepIterates(it);
     say(iteratesText());
-    // Converging iterates end near x*: Ceres starts there. From the settled point itself (a few scaled units away:
-    // the free-running settling trot is not synchronised with TOF) Ceres can stall near, or converge to, an unstable
-    // fixed point while the iterates converge to the stable cycle, and it takes longer.
+    // Converging iterates end near x*: Ceres starts there. From the settled point itself (a few scaled units away,
+    // the free-running settling trot is not synchronised with TOF) it can stall at, or find, another fixed point,
+    // an unstable one near the stable cycle the iterates converge to; from their last iterate it finds that cycle,
+    // and in fewer iterations.
     FixedPointResult& fp = a_.fixedPoint;
     fp = findFixedPoint(*map_, it.converging ? it.last : a_.start, fo);
     if (!fp.ok) {
