@@ -127,6 +127,9 @@ std::string exportJson(const BestFile& b, const std::vector<double>& speeds) {
                      {"created_utc", b.created}};
   j["controller"] = b.controller;
   j["speeds_m_s"] = speeds;
+  json feasible = json::array();
+  for (const auto& s : b.stages) feasible.push_back(s.feasible);
+  j["feasible"] = feasible;  // per speed: no run fell, and the cycle the problem asks for
   json parts = json::object();
   for (const PartInfo& p : kParts) {
     json part = json::object();
@@ -195,6 +198,9 @@ std::string exportRosYaml(const BestFile& b, const std::vector<double>& speeds, 
   o << "      speeds_m_s: [";
   for (size_t k = 0; k < ns; ++k) o << (k ? ", " : "") << num(speeds[k]);
   o << "]\n";
+  o << "      feasible: [";
+  for (size_t k = 0; k < ns; ++k) o << (k ? ", " : "") << (b.stages[k].feasible ? "true" : "false");
+  o << "]  # per speed: no run fell, and the cycle the problem asks for\n";
   std::string group;
   for (const auto& spec : ControllerParams::specs()) {
     const std::string name = spec.name;
@@ -209,11 +215,11 @@ std::string exportRosYaml(const BestFile& b, const std::vector<double>& speeds, 
 
 std::string exportCsv(const BestFile& b, const std::vector<double>& speeds) {
   std::ostringstream o;
-  o << "speed_m_s";
+  o << "speed_m_s,feasible";
   for (const auto& e : exportEntries()) o << "," << e.part << "." << e.field << " (" << e.unit << ")";
   o << "\n";
   for (size_t s = 0; s < b.stages.size(); ++s) {
-    o << num(speeds[s]);
+    o << num(speeds[s]) << "," << (b.stages[s].feasible ? 1 : 0);
     for (const auto& e : exportEntries()) o << "," << num(valueOf(stageAt(b, s), e.param));
     o << "\n";
   }
@@ -288,6 +294,10 @@ std::string exportCpp(const BestFile& b, const std::vector<double>& speeds) {
     << ", " << quoted(b.created) << "};\n\n";
   cppTypes(o);
   o << "inline constexpr int kGainCount = " << b.stages.size() << ";\n";
+  o << "// Per speed: no run fell, and the cycle the problem asks for.\ninline constexpr bool kFeasible[kGainCount] = "
+       "{";
+  for (size_t s = 0; s < b.stages.size(); ++s) o << (s ? ", " : "") << (b.stages[s].feasible ? "true" : "false");
+  o << "};\n";
   o << "inline constexpr Gains kGains[kGainCount] = {\n";
   for (size_t s = 0; s < b.stages.size(); ++s) cppGainsEntry(o, stageAt(b, s), speeds[s]);
   o << "};\n\n}  // namespace gaittune_gains\n";

@@ -184,3 +184,29 @@ TEST(Export, UnknownFormatIsAnInputError) { EXPECT_THROW(exportFormat("xml"), In
 
 }  // namespace
 }  // namespace gaittune::tune
+
+namespace gaittune::tune {
+namespace {
+// Every format says which speeds' gains are feasible (no run fell, the cycle the problem asks for), so that the
+// gains of a trot that falls cannot pass for a tuned one.
+TEST(Export, EveryFormatMarksFeasibility) {
+  BestFile b = scheduleBest();
+  b.stages[0].feasible = true;
+  b.stages[1].feasible = false;
+  const auto j = nlohmann::json::parse(exportGains(b, ExportFormat::Json));
+  EXPECT_EQ(j["feasible"], nlohmann::json::array({true, false}));
+  const YAML::Node y = YAML::Load(exportGains(b, ExportFormat::Yaml));
+  const YAML::Node f = y["schedule_test"]["ros__parameters"]["gaittune"]["feasible"];
+  ASSERT_TRUE(f && f.IsSequence());
+  EXPECT_TRUE(f[0].as<bool>());
+  EXPECT_FALSE(f[1].as<bool>());
+  std::istringstream csv(exportGains(b, ExportFormat::Csv));
+  std::string head, row0, row1;
+  std::getline(csv, head), std::getline(csv, row0), std::getline(csv, row1);
+  EXPECT_EQ(head.rfind("speed_m_s,feasible,", 0), 0u) << head;
+  EXPECT_EQ(row0.substr(row0.find(',') + 1, 2), "1,");
+  EXPECT_EQ(row1.substr(row1.find(',') + 1, 2), "0,");
+  EXPECT_NE(exportGains(b, ExportFormat::Cpp).find("kFeasible[kGainCount] = {true, false}"), std::string::npos);
+}
+}  // namespace
+}  // namespace gaittune::tune
