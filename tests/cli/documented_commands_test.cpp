@@ -34,7 +34,8 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
-// The first column of every table row whose cell is one code span starting with gaittune or mpirun.
+// Every command a document shows: the first column of a table row that is one code span starting with gaittune or
+// mpirun (the README), and a bold code span starting a paragraph (docs/commands.md; it may wrap over lines).
 std::vector<std::string> documentedCommands(const std::string& file) {
   std::vector<std::string> out;
   std::istringstream in(readText(file));
@@ -43,6 +44,12 @@ std::vector<std::string> documentedCommands(const std::string& file) {
     std::smatch m;
     if (std::regex_search(line, m, row)) out.push_back(m[1]);
   }
+  std::string text = readText(file);
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  const std::regex bold(R"(\*\*`((gaittune|mpirun) [^`]*)`\*\*)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), bold); it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1]);
   return out;
 }
 
@@ -154,7 +161,7 @@ TEST(DocumentedCommands, EveryCommandOfTheReadmeAndTheCommandsTableRuns) {
   std::set<std::string> all;
   for (const char* f : {"README.md", "docs/commands.md"})
     for (const std::string& c : documentedCommands(kSrc + "/" + f)) all.insert(c);
-  ASSERT_GE(all.size(), 15u) << "the command tables were not found";
+  ASSERT_GE(all.size(), 30u) << "the command tables were not found";
   const bool mpi = std::system("command -v mpirun >/dev/null 2>&1") == 0;
   int k = 0;
   for (const std::string& documented : all) {
