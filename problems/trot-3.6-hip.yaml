@@ -64,6 +64,8 @@ objective:
   lateral_drift: 1
   yaw: 1
   limit_cycle: 20
+  torque_saturation: 10  # time at the actuators' limits (a trot shaped to them, not riding them)
+  velocity_limit: 10
 constraints:
   must_not_fall: true
   penalty: 100

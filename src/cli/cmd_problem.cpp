@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
@@ -14,6 +16,8 @@
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/robot_file.hpp"
 #include "gaittune/model/robot_description.hpp"
+#include "gaittune/tune/study_rules.hpp"
+#include "gaittune/tune/trot_limits.hpp"
 
 namespace gaittune::cli {
 
@@ -25,36 +29,53 @@ namespace {
 
 struct Options {
   std::string robot, out, controller = "osc-closed", name;
-  double speed = NAN;
-  int budget = 0;  // 0: the template's own
+  std::string speed;  // m/s, or "max": the top-speed mode
+  int budget = 0;     // 0: the template's own
   bool force = false;
 };
 
 std::string num(double v) { return io::significant(v, 4); }
 
+// What the template becomes for this robot.
+struct Made {
+  std::string name, rel, header, baseValues;
+  double froude = 0;           // one speed: the scenarios' Froude number
+  std::vector<double> speeds;  // the top-speed mode: the stages' speeds (m/s), rising
+};
+
 // The default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml, or its hip-torque twin), made for this
-// robot: its robot YAML and scaling: robot in place of the model, the speed as a Froude number, the controller's
-// defaults in place of base_params. Every other line (parameters and bounds, scenarios and their disturbances,
-// objective, constraints, search) is the default problem's, scaled on reading.
-std::string fromTemplate(const std::string& text, const Options& o, const std::string& name, const std::string& rel,
-                         double froude, const std::string& header, const std::string& baseValues) {
+// robot: its robot YAML and scaling: robot in place of the model, the speed as a Froude number (or, in the top-speed
+// mode, a gain schedule of rising speeds, each stage warm-started from the one below), the controller's defaults in
+// place of base_params. Every other line (parameters and bounds, scenarios and their disturbances, objective,
+// constraints, search) is the default problem's, scaled on reading.
+std::string fromTemplate(const std::string& text, const Options& o, const Made& m) {
   std::istringstream in(text);
   std::ostringstream y;
-  y << header;
+  y << m.header;
   bool leading = true;
   for (std::string line; std::getline(in, line);) {
     if (leading && line.rfind("#", 0) == 0) continue;  // the default problem's own header
     leading = false;
+    const auto at = line.find("speed_m_s: 3.6");
     if (line.rfind("name:", 0) == 0) {
-      y << "name: " << name << "\n";
+      y << "name: " << m.name << "\n";
     } else if (line.rfind("model:", 0) == 0) {
-      y << "robot: " << rel << "\nscaling: robot\n";
+      y << "robot: " << m.rel << "\nscaling: robot\n";
     } else if (line.rfind("controller:", 0) == 0) {
       y << "controller: " << o.controller << "\n";
     } else if (line.rfind("base_params:", 0) == 0) {
-      y << baseValues;
-    } else if (const auto at = line.find("speed_m_s: 3.6"); at != std::string::npos) {
-      y << line.substr(0, at) << "froude: " << num(froude) << line.substr(at + 14) << "\n";
+      y << m.baseValues;
+    } else if (line.rfind("scenarios:", 0) == 0 && !m.speeds.empty()) {
+      y << "speeds: [";
+      for (size_t k = 0; k < m.speeds.size(); ++k) y << (k ? ", " : "") << num(m.speeds[k]);
+      y << "]  # m/s: the top-speed mode's stages, each warm-started from the one below\n" << line << "\n";
+    } else if (at != std::string::npos && !m.speeds.empty()) {
+      const std::string rest = line.substr(at + 14);
+      const std::string head = line.substr(0, at);
+      if (head.find_first_not_of(' ') == std::string::npos && rest.empty()) continue;  // a line of its own
+      y << head << (rest.rfind(", ", 0) == 0 ? rest.substr(2) : rest) << "\n";
+    } else if (at != std::string::npos) {
+      y << line.substr(0, at) << "froude: " << num(m.froude) << line.substr(at + 14) << "\n";
     } else if (const auto me = line.find("max_evaluations: "); o.budget > 0 && me != std::string::npos) {
       y << line.substr(0, me) << "max_evaluations: " << o.budget << "\n";
     } else {
@@ -64,9 +85,51 @@ std::string fromTemplate(const std::string& text, const Options& o, const std::s
   return y.str();
 }
 
+// The header: what the file is, how it is scaled, and what the robot's actuators allow.
+std::string header(const Robot& robot, const std::string& yaml, const std::string& what, double reach,
+                   const tune::TrotLimits& lim) {
+  std::ostringstream h;
+  h << "# " << what << " for " << std::filesystem::path(yaml).filename().string() << " ("
+    << num(robot.model.totalMass()) << " kg, leg reach " << num(reach) << " m), written by `gaittune problem init`\n"
+    << "# from the default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml): the same parameters, runs,\n"
+    << "# disturbances, objective, constraints and search. scaling: robot -- every value, bound and disturbance below "
+       "is\n"
+    << "# written for the reference robot (the built-in 76 kg quadruped, 0.64 m legs) and scaled to this one by\n"
+    << "# dimensional analysis: torques and gains per radian x (m l) / (76 kg 0.64 m) = x "
+    << num(torqueScale(robot.model.totalMass(), reach)) << " here, pushes x m,\n"
+    << "# lengths x l / 0.64 m, times x sqrt(l / 0.64 m); the speed is a Froude number v^2 / (g l) "
+       "(problems/README.md).\n"
+    << "# Start: the controller's defaults (the hand-set trot, problems/params/hand.yaml), scaled.\n"
+    << "# The actuators (an estimate from the default gait's geometry, tune/trot_limits.hpp):\n";
+  std::istringstream r(lim.report());
+  for (std::string line; std::getline(r, line);) h << "#   " << line << "\n";
+  return h.str();
+}
+
+// Fixed values for this robot: the yaw rate damped, not passive (Eq. 53), where a leg plane is offset from the ab/ad
+// axis (the knee springs' passive yaw is then large); a slower retraction where the knees cannot follow the default.
+std::string baseValuesFor(const Robot& robot, const tune::TrotLimits& lim) {
+  bool inLine = true;
+  for (const auto& L : robot.config.legs) inLine = inLine && L.chain.inLine;
+  std::string b;
+  if (!inLine) b += "  stance.yaw_passive: false  # the legs are offset from the ab/ad axes\n  stance.k_yaw_rate: 60\n";
+  if (lim.kneeRetractRate > lim.kneeVelocityLimit) {
+    // base_values are the reference robot's too: the time in its seconds.
+    const double T = std::sqrt(robotScale(robot).length);
+    b += "  swing.retract_time: " + io::shortest(std::min(0.3, lim.retractTimeNeeded / T)) +
+         "  # the knees' velocity limit: a slower retraction\n";
+  }
+  return b.empty() ? "" : "base_values:\n" + b;
+}
+
 int run(const Options& o) {
-  if (!std::isfinite(o.speed) || o.speed < 0 || o.speed > 10)
-    throw InputError("", "--speed", "a forward speed in [0, 10] m/s");
+  const bool top = o.speed == "max";
+  double speed = NAN;
+  if (!top) {
+    const std::optional<double> v = tune::parseNumber(o.speed, 0.0, 10.0);
+    if (!v) throw InputError("", "--speed", "a forward speed in [0, 10] m/s, or max (got '" + o.speed + "')");
+    speed = *v;
+  }
   if (o.controller != "osc-closed" && o.controller != "osc-open" && o.controller != "hip-torque")
     throw InputError("", "--controller", "osc-closed, osc-open or hip-torque (got '" + o.controller + "')");
   if (o.budget != 0 && (o.budget < 10 || o.budget > 100000))
@@ -76,51 +139,41 @@ int run(const Options& o) {
   if (out != "-") requireOutputFile(out, "-o");
   const Robot robot = io::loadRobotYaml(o.robot);
   if (robot.config.legs.size() != 4) throw InputError(o.robot, "feet", "a quadruped (" + robot.config.legsError + ")");
-  const double reach = robotScale(robot).reach;
-  const double froude = o.speed * o.speed / (9.81 * reach);
   if (out != "-" && io::pathExists(out) && !o.force)
     throw InputError(out, "-o", "a new file (this one exists; pass --force to replace it)");
+  const double reach = robotScale(robot).reach;
+  const tune::TrotLimits lim = tune::trotLimits(robot);
+  Made m;
+  // The top speed: what the actuators allow, at most the paper's 3.6 m/s on the built-in robot (Froude 2.06).
+  const double paper = std::sqrt(3.6 * 3.6 / (9.81 * 0.64) * 9.81 * reach);
+  if (top) {
+    const double vmax = std::min(lim.fastest, paper);
+    m.speeds = {0.5 * vmax, 0.75 * vmax, vmax};
+  }
+  m.froude = top ? 0 : speed * speed / (9.81 * reach);
   namespace fs = std::filesystem;
   const fs::path dir = fs::absolute(fs::path(out == "-" ? "problem.yaml" : out)).parent_path();
-  const std::string rel =
-      fs::absolute(o.robot).lexically_normal().lexically_relative(dir.lexically_normal()).generic_string();
-  std::string name = o.name;
-  if (name.empty()) {
-    name = fs::path(o.robot).stem().string() + "-trot-" + num(o.speed);
-    for (char& c : name)
+  m.rel = fs::absolute(o.robot).lexically_normal().lexically_relative(dir.lexically_normal()).generic_string();
+  m.name = o.name;
+  if (m.name.empty()) {
+    m.name = fs::path(o.robot).stem().string() + (top ? std::string("-trot-max") : "-trot-" + num(speed));
+    for (char& c : m.name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
   }
-  const double ts = torqueScale(robot.model.totalMass(), reach);
-  std::ostringstream h;
-  h << "# Trot at " << num(o.speed) << " m/s (Froude number " << num(froude) << ") for "
-    << fs::path(o.robot).filename().string() << " (" << num(robot.model.totalMass()) << " kg, leg reach " << num(reach)
-    << " m), written by `gaittune problem init`\n"
-    << "# from the default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml): the same parameters, runs,\n"
-    << "# disturbances, objective, constraints and search. scaling: robot -- every value, bound and disturbance below "
-       "is\n"
-    << "# written for the reference robot (the built-in 76 kg quadruped, 0.64 m legs) and scaled to this one by\n"
-    << "# dimensional analysis: torques and gains per radian x (m l) / (76 kg 0.64 m) = x " << num(ts)
-    << " here, pushes x m,\n"
-    << "# lengths x l / 0.64 m, times x sqrt(l / 0.64 m); the speed is a Froude number v^2 / (g l) "
-       "(problems/README.md).\n"
-    << "# Start: the controller's defaults (the hand-set trot, problems/params/hand.yaml), scaled.\n";
-  // A leg plane offset from the ab/ad axis makes the knee springs' passive yaw large: damp the yaw rate instead of
-  // leaving it passive (Eq. 53), and hard, as the controller holds no heading.
-  bool inLine = true;
-  for (const auto& L : robot.config.legs) inLine = inLine && L.chain.inLine;
-  const std::string baseValues =
-      inLine ? ""
-             : "base_values:  # the legs are offset from the ab/ad axes: yaw rate damped, not passive (Eq. 53)\n"
-               "  stance.yaw_passive: false\n"
-               "  stance.k_yaw_rate: 60\n";
-  const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, name, rel,
-                                        froude, h.str(), baseValues);
+  const std::string what = top ? "The fastest trot (stages of rising speed, up to " + num(m.speeds.back()) + " m/s)"
+                               : "Trot at " + num(speed) + " m/s (Froude number " + num(m.froude) + ")";
+  m.header = header(robot, o.robot, what, reach, lim);
+  m.baseValues = baseValuesFor(robot, lim);
+  const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
+  std::cerr << "problem init: " << lim.report();
+  if (!top && speed > lim.fastest)
+    std::cerr << "problem init: WARNING: " << num(speed) << " m/s is above what the hips' velocity limits allow (about "
+              << num(lim.fastest) << " m/s): the tune will likely end infeasible; --speed max finds the fastest\n";
   if (out == "-") {
     std::cout << text;
   } else {
     io::writeFileAtomic(out, text);
-    std::cerr << "problem init: wrote " << out << " (Froude number " << num(froude) << "; tune it with: gaittune tune "
-              << out << ")\n";
+    std::cerr << "problem init: wrote " << out << " (" << what << "; tune it with: gaittune tune " << out << ")\n";
   }
   return 0;
 }
@@ -131,7 +184,9 @@ const Registrar reg(
       auto o = std::make_shared<Options>();
       CLI::App* init = app.add_subcommand("init", "A trot tuning problem scaled to the robot");
       init->add_option("--robot", o->robot, "robot YAML (gaittune robot init writes one)")->required();
-      init->add_option("--speed", o->speed, "target forward speed (m/s)")->required();
+      init->add_option("--speed", o->speed,
+                       "target forward speed (m/s), or max: stages of rising speed up to what the actuators allow")
+          ->required();
       init->add_option("-o,--output", o->out, "problem file to write (default problem.yaml; - for stdout)");
       init->add_option("--controller", o->controller, "osc-closed, osc-open or hip-torque")->capture_default_str();
       init->add_option("--name", o->name, "problem name (outputs/<name>; default from the robot and speed)");

@@ -13,7 +13,8 @@ double capped(double v, double cap) { return std::isfinite(v) ? std::clamp(v, 0.
 const char* termName(int t) {
   static const char* n[kTermCount] = {"survival",      "speed_error",   "speed_rms",         "lateral_drift",
                                       "yaw",           "roll_pitch",    "tof_height",        "cost_of_transport",
-                                      "friction_cone", "friction_slip", "torque_saturation", "limit_cycle"};
+                                      "friction_cone", "friction_slip", "torque_saturation", "velocity_limit",
+                                      "limit_cycle"};
   return n[t];
 }
 
@@ -41,6 +42,8 @@ double termWeight(const ObjectiveWeights& w, int t) {
       return w.frictionSlip;
     case kTorqueSaturation:
       return w.torqueSaturation;
+    case kVelocityLimit:
+      return w.velocityLimit;
     case kLimitCycle:
       return w.limitCycle;
   }
@@ -66,6 +69,7 @@ Terms computeTerms(const sim::SimulateSummary& s, const RunContext& c) {
   t[kFrictionCone] = scoredSteps >= 1 ? capped(s.frictionConeViolations / scoredSteps, 4) : 4;
   t[kFrictionSlip] = capped(s.frictionSlipFraction, 1);
   t[kTorqueSaturation] = capped(s.torqueSaturationFraction, 1);
+  t[kVelocityLimit] = capped(s.velocityLimitFraction, 1);
   t[kLimitCycle] = capped(c.limitCycle, 10);
   return t;
 }

@@ -127,6 +127,7 @@ const TermRow kTerms[] = {
     {"friction_cone", &ObjectiveWeights::frictionCone},
     {"friction_slip", &ObjectiveWeights::frictionSlip},
     {"torque_saturation", &ObjectiveWeights::torqueSaturation},
+    {"velocity_limit", &ObjectiveWeights::velocityLimit},
     {"limit_cycle", &ObjectiveWeights::limitCycle},
 };
 

@@ -9,7 +9,9 @@
 #include <fstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/io/robot_file.hpp"
 #include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/trot_limits.hpp"
 #include "support/cli.hpp"
 #include "tune_test_support.hpp"
 
@@ -146,5 +148,45 @@ TEST(ProblemScaling, BadScalingFieldsNameTheField) {
   }
 }
 
+}  // namespace
+}  // namespace gaittune::tune
+
+namespace gaittune::tune {
+namespace {
+// The actuators' estimate (tune/trot_limits.hpp): the speed the hips' velocity limits allow is proportional to the
+// slowest hip's limit (v = 1.5^-1 w r f: the stance sweep v T_st / r swept back in f T_st), and names that hip.
+TEST(TrotLimits, TheHipsVelocityLimitBoundsTheSpeedInProportion) {
+  Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
+  const TrotLimits a = trotLimits(r);
+  ASSERT_TRUE(std::isfinite(a.fastest));
+  for (auto& b : r.model.bodies) b.limits.velocity *= 0.25;
+  r.model.bodies[r.config.legs[2].chain.body[1]].limits.velocity *= 0.5;  // one hip slower still: it binds
+  const TrotLimits q = trotLimits(r);
+  EXPECT_NEAR(q.fastest, a.fastest * 0.125, 1e-9 * a.fastest);
+  EXPECT_EQ(q.fastestJoint, r.model.bodies[r.config.legs[2].chain.body[1]].jointName);
+  // The knees' retraction: a quarter of the limit needs at least the default time, four times the rate margin.
+  EXPECT_GE(q.retractTimeNeeded, a.retractTimeNeeded);
+  EXPECT_NEAR(q.kneeVelocityLimit, 0.25 * a.kneeVelocityLimit, 1e-12 * a.kneeVelocityLimit);
+}
+
+// problem init --speed max: the default problem as a gain schedule of rising speeds up to what the actuators allow
+// (at most the paper's 3.6 m/s on the built-in robot, by Froude number), no scenario keeping its own speed.
+TEST(ProblemScaling, TopSpeedModeIsAScheduleOfRisingSpeeds) {
+  const std::string d = gaittune::testing::freshTempDir("problem_max");
+  const auto r = gaittune::testing::runCli("problem init --robot " + kSrc + "/models/quadruped.yaml --speed max -o " +
+                                           d + "/max.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("velocity limits allow trotting up to about"), std::string::npos) << r.out;
+  const Problem p = loadProblem(d + "/max.yaml");
+  ASSERT_EQ(p.speeds.size(), 3u);
+  EXPECT_LT(p.speeds[0], p.speeds[1]);
+  EXPECT_LT(p.speeds[1], p.speeds[2]);
+  EXPECT_NEAR(p.speeds[2], 3.6, 1e-3) << "the built-in robot's hips allow more than 3.6 m/s";
+  EXPECT_EQ(p.scenarios.size(), loadProblem(kSrc + "/problems/trot-3.6.yaml").scenarios.size());
+  const auto bad = gaittune::testing::runCli("problem init --robot " + kSrc +
+                                             "/models/quadruped.yaml --speed fast -o " + d + "/bad.yaml");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--speed"), std::string::npos) << bad.out;
+}
 }  // namespace
 }  // namespace gaittune::tune

@@ -15,6 +15,7 @@
 //   friction_cone      cone violations per scored control step (summed over feet), cap 4
 //   friction_slip      fraction of contact foot-steps slipping, cap 1
 //   torque_saturation  fraction of control steps with a joint at its effort limit, cap 1
+//   velocity_limit     fraction of control steps with a motor torque cut by its velocity limit, cap 1
 //   limit_cycle        the cycle score : max |lambda| if the trot is a period-1 cycle, else > 1, cap 10
 #pragma once
 
@@ -39,6 +40,7 @@ enum Term {
   kFrictionCone,
   kFrictionSlip,
   kTorqueSaturation,
+  kVelocityLimit,
   kLimitCycle,
   kTermCount
 };

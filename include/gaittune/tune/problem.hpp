@@ -57,6 +57,7 @@ struct ObjectiveWeights {
   double frictionCone = 0;      // friction-cone violations per scored foot-step
   double frictionSlip = 0;      // fraction of contact foot-steps slipping
   double torqueSaturation = 0;  // fraction of control steps with a joint at its limit
+  double velocityLimit = 0;     // fraction of control steps with a motor cut by its velocity limit
   double limitCycle = 0;        // the cycle score (needs a scorer; cycle/cycle_score.hpp)
 };
 
