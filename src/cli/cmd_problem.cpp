@@ -16,6 +16,7 @@
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/robot_file.hpp"
 #include "gaittune/model/robot_description.hpp"
+#include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/study_rules.hpp"
 #include "gaittune/tune/trot_limits.hpp"
 
@@ -165,10 +166,16 @@ int run(const Options& o) {
   m.header = header(robot, o.robot, what, reach, lim);
   m.baseValues = baseValuesFor(robot, lim);
   const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
-  std::cerr << "problem init: " << lim.report();
+  {
+    std::istringstream lines(lim.report());
+    for (std::string line; std::getline(lines, line);) std::cerr << "problem init: " << line << "\n";
+  }
   if (!top && speed > lim.fastest)
     std::cerr << "problem init: WARNING: " << num(speed) << " m/s is above what the hips' velocity limits allow (about "
               << num(lim.fastest) << " m/s): the tune will likely end infeasible; --speed max finds the fastest\n";
+  // What reading it will say (clamped bounds, a robot outside the range), said now, before anything is written.
+  const std::string at = out == "-" ? (fs::current_path() / "problem.yaml").string() : out;
+  for (const std::string& n : tune::parseProblem(text, at).notes) std::cerr << "problem init: note: " << n << "\n";
   if (out == "-") {
     std::cout << text;
   } else {

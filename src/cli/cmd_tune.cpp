@@ -161,6 +161,7 @@ tune::Problem checkAndLoad(const Options& o) {
 // session: an MPI job's (rank 0 here), null for a single process.
 int runTune(const Options& o, const mpi::Session* session) {
   tune::Problem problem = checkAndLoad(o);
+  for (const std::string& n : problem.notes) std::cerr << "tune: note: " << n << "\n";
 #if GAITTUNE_HAVE_MPI
   // Right after the problem, before any check that only rank 0 makes: the workers wait for this handshake, and
   // the farm's destructor releases them however this function ends.

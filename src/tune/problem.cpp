@@ -21,6 +21,7 @@ namespace gaittune::tune {
 namespace {
 
 std::string fmt(double v) { return io::shortest(v); }
+std::string brief(double v) { return io::significant(v, 3); }  // notes for people
 
 // Strict reading of one YAML file: every accessor names the field in its error.
 struct Reader {
@@ -383,7 +384,8 @@ void readBase(const Reader& r, const YAML::Node& root, Problem& p) {
 }
 
 // One tuned parameter: its name, box (the parameter's own bounds, scaled with the robot) and start.
-TunedParam readParameter(const Reader& r, const YAML::Node& n, const std::string& f, const Problem& p) {
+TunedParam readParameter(const Reader& r, const YAML::Node& n, const std::string& f, const Problem& p,
+                         std::vector<std::string>& notes) {
   r.keys(n, f, {"name", "initial", "bounds", "scale"});
   TunedParam t;
   t.name = r.string(n["name"], f + ".name", "a controller parameter name group.key (problems/params/README.md)");
@@ -405,9 +407,14 @@ TunedParam readParameter(const Reader& r, const YAML::Node& n, const std::string
   }
   const double k = p.scaled ? ControllerParams::scaleOf(t.name, p.scale.mass, p.scale.length, p.scale.height) : 1.0;
   if (p.scaled) {
-    t.lo = std::clamp(t.lo * k, spec->lo, spec->hi);
-    t.hi = std::clamp(t.hi * k, spec->lo, spec->hi);
+    const double lo = t.lo * k, hi = t.hi * k;
+    t.lo = std::clamp(lo, spec->lo, spec->hi);
+    t.hi = std::clamp(hi, spec->lo, spec->hi);
     if (!(t.lo < t.hi)) r.fail(f + ".bounds", "bounds that stay apart when scaled to the robot");
+    if (t.lo != lo || t.hi != hi)
+      notes.push_back(f + " (" + t.name + "): the bounds scaled to this robot, [" + brief(lo) + ", " + brief(hi) +
+                      "] " + spec->unit + ", were clamped to the parameter's own [" + brief(spec->lo) + ", " +
+                      brief(spec->hi) + "]");
   }
   if (n["scale"]) {
     const std::string s = r.string(n["scale"], f + ".scale", "linear or log");
@@ -439,7 +446,7 @@ void readParameters(const Reader& r, const YAML::Node& root, Problem& p) {
   std::set<std::string> seen;
   for (size_t i = 0; i < root["parameters"].size(); ++i) {
     const std::string f = "parameters[" + std::to_string(i) + "]";
-    p.params.push_back(readParameter(r, root["parameters"][i], f, p));
+    p.params.push_back(readParameter(r, root["parameters"][i], f, p, p.notes));
     if (!seen.insert(p.params.back().name).second)
       r.fail(f + ".name", "each parameter once (" + p.params.back().name + " repeats)");
   }
@@ -531,7 +538,14 @@ Problem parseProblem(const std::string& text, const std::string& path) {
     r.fail("name", "letters, digits, '.', '_' or '-' only, not starting with '.' (got '" + p.name + "')");
   readRobot(r, root, p);
   readScaling(r, root, p);
-  if (p.scaled) p.scale = robotScale(*p.robot);
+  if (p.scaled) {
+    p.scale = robotScale(*p.robot);
+    const double mass = p.robot->model.totalMass();
+    if (mass < 10 || mass > 100 || p.scale.reach < 0.3 || p.scale.reach > 0.8)
+      p.notes.push_back("the robot (" + brief(mass) + " kg, legs of " + brief(p.scale.reach) +
+                        " m) is outside the 10-100 kg and 0.3-0.8 m legs the parameters' own bounds were made for: "
+                        "scaled bounds may be clamped (said below) and the reference robot's gains may not carry over");
+  }
   p.controller = r.string(root["controller"], "controller", "osc-closed, osc-open or hip-torque");
   if (p.controller != "osc-closed" && p.controller != "osc-open" && p.controller != "hip-torque")
     r.fail("controller",

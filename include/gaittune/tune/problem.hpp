@@ -100,6 +100,9 @@ struct Problem {
   // the leg reach of a speed given as a Froude number.
   bool scaled = false;
   RobotScale scale;
+  // What reading the file decided that a user should know (a bound clamped by the scaling, a robot outside the
+  // range the parameters' own bounds were made for); the command line prints them once.
+  std::vector<std::string> notes;
   std::string controller;
   std::string baseParamsFile;  // absolute path, "" = ControllerParams defaults
   ControllerParams base;
