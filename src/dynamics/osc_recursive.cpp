@@ -3,9 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "gaittune/dynamics/jacobians.hpp"
 #include "gaittune/dynamics/kinematics.hpp"
-#include "joint_subspace.hpp"
 
 namespace gaittune {
 
@@ -15,95 +13,162 @@ double groundMassHeuristic(const Model& model) {
 
 namespace {
 
-// Outward pass of Table 1: v_i, zeta_i, I_i^A = I_i, beta_i^A = v_i x* I_i v_i.
-void initialise(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
-                const Eigen::Ref<const Eigen::VectorXd>& nu) {
-  forwardKinematics(model, ws, q, nu);
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const Inertia& I = model.bodies[i].inertia;
-    ws.IA[i] = I.matrix();
-    ws.pA[i] = crossForce(ws.v[i], I * ws.v[i]);
+// 1R_i = 1R_p(i) (iR_p(i))^T for a revolute joint about +-e_k behind a translation-only Xtree: iR_p is a plane
+// rotation of the other two axes, so only two columns of the parent's rotation mix (12 flops instead of 45).
+void childRotation(const Body& b, double qi, const Mat3& Rp, Mat3& R) {
+  const int k = b.coordinateAxis, i = (k + 1) % 3, j = (k + 2) % 3;
+  const double c = std::cos(qi), s = b.axisSign * std::sin(qi);
+  R.col(k) = Rp.col(k);
+  R.col(i) = c * Rp.col(i) + s * Rp.col(j);
+  R.col(j) = c * Rp.col(j) - s * Rp.col(i);
+}
+
+// I_i^A = I_i and beta_i^A = v_i x* I_i v_i for body i, whose frame has rotation R = 1R_i and origin p in frame 1:
+// with h_R = R h, the parallel-axis shift of R Ibar R^T to frame 1's origin,
+//   Ibar_1 = R Ibar R^T + (m |p|^2 + 2 p.h_R) 1 - h_1 p^T - p h_R^T,   h_1 = h_R + m p,
+// written column by column straight into the 6 x 6 (no Inertia or 3 x 3 temporaries stored and read back).
+void rigidBody(const Inertia& I, const Mat3& R, const Vec3& p, const Vec6& v, Mat6& IA, Vec6& pA) {
+  const Vec3 hR = R * I.h;
+  const Vec3 h = hR + I.m * p;
+  const Mat3 RI = R * I.Ibar;
+  const double d = I.m * p.squaredNorm() + 2 * p.dot(hR);
+  const Vec3 w = v.head<3>(), vl = v.tail<3>();
+  Vec3 n = h.cross(vl);  // Ibar_1 w + h x v, summed over the columns below
+  for (int c = 0; c < 3; ++c) {
+    Vec3 col = RI * R.row(c).transpose() - h * p[c] - p * hR[c];
+    col[c] += d;
+    IA.col(c).head<3>() = col;
+    n += col * w[c];
+  }
+  // S(h) in the top right, S(h)^T below it, m 1 in the bottom right
+  IA(0, 3) = 0, IA(1, 3) = h.z(), IA(2, 3) = -h.y();
+  IA(0, 4) = -h.z(), IA(1, 4) = 0, IA(2, 4) = h.x();
+  IA(0, 5) = h.y(), IA(1, 5) = -h.x(), IA(2, 5) = 0;
+  IA.bottomLeftCorner<3, 3>() = IA.topRightCorner<3, 3>().transpose();
+  IA.bottomRightCorner<3, 3>() = I.m * Mat3::Identity();
+  const Vec3 f = I.m * vl - h.cross(w);
+  pA.head<3>() = w.cross(n) + vl.cross(f);
+  pA.tail<3>() = w.cross(f);
+}
+
+}  // namespace
+
+void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& nu) {
+  ws.R1[0].setIdentity();
+  ws.p1[0].setZero();
+  ws.v1[0] = nu.head<6>();
+  ws.c1[0].setZero();
+  rigidBody(model.bodies[0].inertia, ws.R1[0], ws.p1[0], ws.v1[0], ws.IA[0], ws.pA[0]);
+  for (int i = 1; i < model.numBodies(); ++i) {
+    const Body& b = model.bodies[i];
+    const int p = b.parent;
+    const Mat3& Rp = ws.R1[p];
+    Vec6& S = ws.S1[i];
+    if (b.jointType == JointType::Revolute && b.coordinateAxis >= 0 && b.treeRotationIdentity) {
+      childRotation(b, q[b.qIndex], Rp, ws.R1[i]);
+      ws.p1[i].noalias() = ws.p1[p] + Rp * b.Xtree.r;
+      S.head<3>() = b.axisSign * ws.R1[i].col(b.coordinateAxis);
+    } else {
+      const Transform X = jointTransform(b, q) * b.Xtree;  // iX_p(i)
+      ws.R1[i].noalias() = Rp * X.E.transpose();
+      ws.p1[i].noalias() = ws.p1[p] + Rp * X.r;
+      S.head<3>().noalias() = ws.R1[i] * b.axis;
+    }
+    if (b.jointType == JointType::Revolute) {
+      S.tail<3>() = ws.p1[i].cross(S.head<3>());  // a rotation about the axis through p1 moves the origin by p1 x a
+    } else {
+      S.tail<3>() = S.head<3>();
+      S.head<3>().setZero();
+    }
+    const Vec6 vJ = S * nu[b.vIndex];
+    ws.v1[i] = ws.v1[p] + vJ;
+    ws.c1[i] = crossMotion(ws.v1[i], vJ);
+    rigidBody(b.inertia, ws.R1[i], ws.p1[i], ws.v1[i], ws.IA[i], ws.pA[i]);
   }
 }
 
-// Inward pass of Table 1 (Eqs. 33-37 and the updates after Eq. 37).
+namespace {
+
+// Inward pass of Table 1 (Eqs. 33-37 and the updates after Eq. 37) in frame 1, where pX_i is the identity: with
+// U = I^A Phi and D = (Phi^T U)^-1, the parent gains L^T I^A = I^A - U D U^T and L^T (beta^A + I^A zeta), and the
+// couplings B_p(i)k = L^T B_ik, B_p(i)i = -U D. No 6 x 6 temporary is formed.
 void inwardPass(const Model& model, DynamicsWorkspace& ws) {
   for (int i = model.numBodies() - 1; i > 0; --i) {
     const Body& b = model.bodies[i];
     const int p = b.parent;
-    const Transform& X = ws.Xup[i];
-    const Vec6 U = detail::matPhi(b, ws.IA[i]);   // I_i^A Phi_i
-    const double D = 1.0 / detail::phiDot(b, U);  // D_i
-    // L_i^T y = y - U D Phi^T y (Eq. 37 with K_i = Phi D Phi^T)
-    const Vec6 y = ws.pA[i] + ws.IA[i] * ws.zeta[i];
-    const Vec6 Lty = y - U * (D * detail::phiDot(b, y));
-    ws.IA[p] +=
-        detail::congruence(X, ws.IA[i] - U * (D * U.transpose()), detail::fastAxis(b));  // L^T I^A is I^A - U D U^T
-    ws.pA[p] += X.applyTranspose(Lty);
-    // B_{p(i)k} := X^T L^T B_ik for k in c*(i): the subtree's columns after i's own.
-    const int c0 = b.vIndex + 1;
-    const int nc = (model.bodies[i].subtreeSize - 1);  // 1-DoF joints below the base: one column per body
-    if (nc > 0) {
-      auto Bi = ws.B[i].middleCols(c0, nc);
-      auto Bp = ws.B[p].middleCols(c0, nc);
-      for (int c = 0; c < nc; ++c) {
-        const Vec6 col = Bi.col(c);
-        Bp.col(c) = X.applyTranspose(col - U * (D * detail::phiDot(b, col)));
-      }
-    }
-    // B_{p(i)i} := -X^T I^A Phi D
-    ws.B[p].col(b.vIndex) = X.applyTranspose(Vec6(-D * U));
+    const Vec6& S = ws.S1[i];
+    const Mat6& IA = ws.IA[i];
+    const Vec6 U = IA * S;
+    const Vec6 Ud = U / S.dot(U);  // U D
+    const Vec6 y = ws.pA[i] + IA * ws.c1[i];
+    ws.pA[p] += y - Ud * S.dot(y);
+    for (int c = 0; c < 6; ++c) ws.IA[p].col(c) += IA.col(c) - Ud * U[c];
+    // B_p(i)k for k in the subtree's columns after i's own (1-DoF joints below the base: one column per body).
+    const int c0 = b.vIndex + 1, nc = b.subtreeSize - 1;
+    for (int c = c0; c < c0 + nc; ++c) ws.B[p].col(c) = ws.B[i].col(c) - Ud * S.dot(ws.B[i].col(c));
+    ws.B[p].col(b.vIndex) = -Ud;
   }
 }
 
-void outputs(const Model& model, DynamicsWorkspace& ws, OperationalSpace& out) {
+void outputs(const Model& model, DynamicsWorkspace& ws, const Mat3& R10, OperationalSpace& out) {
   out.Lambda = ws.IA[0];
   out.JbarT.leftCols<6>().setIdentity();
   out.JbarT.rightCols(model.nv - 6) = ws.B[0].rightCols(model.nv - 6);
   // Eq. 41: b_t = beta_1^A - I_1^A (1X_0 0a_g + [0; w x v])
   Vec6 corr = Vec6::Zero();
-  corr.tail<3>() = ws.X0[0].E * model.gravity + ws.v[0].head<3>().cross(ws.v[0].tail<3>());
+  corr.tail<3>() = R10 * model.gravity + ws.v1[0].head<3>().cross(ws.v1[0].tail<3>());
   out.b = ws.pA[0] - ws.IA[0] * corr;
+}
+
+// 1R_0: world to task-body rotation.
+Mat3 worldToTask(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  return Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix().transpose();
+}
+
+// A contact point in frame 1: its frame's origin plus the world offset.
+Vec3 contactPoint(const Model& model, const DynamicsWorkspace& ws, const Mat3& R10, const ContactSet& contacts,
+                  size_t k) {
+  const Frame& fr = model.frames[contacts.frames[k]];
+  return ws.p1[fr.body] + ws.R1[fr.body] * fr.X_body.r + R10 * contacts.offset(k);
 }
 
 }  // namespace
 
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out) {
-  initialise(model, ws, q, nu);
-  // beta_i = v x* I v - f_i^e with f_i^e = +^{c_i}X_i^T f^e_{c_i} (sign corrected, see header)
+  taskFrameKinematics(model, ws, q, nu);
+  const Mat3 R10 = worldToTask(q);
+  // beta_i = v x* I v - f_i^e with f_i^e = +^{c_i}X_i^T f^e_{c_i} (sign corrected, see header), here in frame 1
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
-    const int f = contacts.frames[k];
-    const int body = model.frames[f].body;
-    const Vec3 c = framePointOnBody(model, ws, f, contacts.offset(k));  // the contact point, body coordinates
-    const Vec3 f_b = ws.X0[body].E * contacts.forcesWorld[k];
-    Vec6 fe;
-    fe.head<3>() = c.cross(f_b);
-    fe.tail<3>() = f_b;
-    ws.pA[body] -= fe;
+    const int body = model.frames[contacts.frames[k]].body;
+    const Vec3 c = contactPoint(model, ws, R10, contacts, k);
+    const Vec3 f1 = R10 * contacts.forcesWorld[k];
+    ws.pA[body].head<3>() -= c.cross(f1);
+    ws.pA[body].tail<3>() -= f1;
   }
   inwardPass(model, ws);
-  outputs(model, ws, out);
+  outputs(model, ws, R10, out);
 }
 
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, double groundMass,
                         OperationalSpace& out) {
-  initialise(model, ws, q, nu);
+  taskFrameKinematics(model, ws, q, nu);
+  const Mat3 R10 = worldToTask(q);
   // Table 2 (Eqs. 46-47): with I_c = M 1 and the spherical contact joint, ^cX_i^T L_c^T I_c ^cX_i is exactly a
   // point mass M at the contact point; forming it directly avoids the spurious M*eps rotational inertia that
   // 1 - I_c K_c leaves in floating point.
+  const Vec3 Mg = groundMass * (R10 * model.gravity);
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
-    const int f = contacts.frames[k];
-    const int body = model.frames[f].body;
-    const Vec3 c = framePointOnBody(model, ws, f, contacts.offset(k));  // the pinned point, body coordinates
+    const int body = model.frames[contacts.frames[k]].body;
+    const Vec3 c = contactPoint(model, ws, R10, contacts, k);
     ws.IA[body] += pointMassInertia(groundMass, c);
-    const Vec3 Mg = groundMass * (ws.X0[body].E * model.gravity);
     ws.pA[body].head<3>() += c.cross(Mg);
     ws.pA[body].tail<3>() += Mg;
   }
   inwardPass(model, ws);
-  outputs(model, ws, out);
+  outputs(model, ws, R10, out);
 }
 
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,

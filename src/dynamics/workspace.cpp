@@ -14,6 +14,11 @@ DynamicsWorkspace::DynamicsWorkspace(const Model& model) {
   pA.assign(nb, Vec6::Zero());
   U.assign(nb, Vec6::Zero());
   fext.assign(nb, Vec6::Zero());
+  R1.assign(nb, Mat3::Identity());
+  p1.assign(nb, Vec3::Zero());
+  S1.assign(nb, Vec6::Zero());
+  v1.assign(nb, Vec6::Zero());
+  c1.assign(nb, Vec6::Zero());
   IA.assign(nb, Mat6::Zero());
   Ic.assign(nb, Inertia{});
   D.assign(nb, 0.0);

@@ -53,6 +53,36 @@ TEST(StanceSolve, CutOffDropsExactlyTheSmallSingularValues) {
   }
 }
 
+// Both ways of deciding the cut (Cholesky's proof that nothing falls under it, Jacobi's singular values) keep the
+// singular values an SVD keeps and give its solution, for the smallest one on either side of the cut and far from it.
+TEST(StanceSolve, CholeskyAndJacobiPathsKeepWhatTheSvdKeeps) {
+  std::mt19937 rng(11);
+  int proved = 0, decomposed = 0;
+  for (double smallest : {0.002, 0.0098, 0.0102, 0.02, 0.05, 0.2, 0.5}) {
+    for (int m : {4, 6}) {
+      const Eigen::MatrixXd U = randomOrthogonal(6, rng), V = randomOrthogonal(m, rng);
+      std::vector<double> s = {1.0, 0.7, 0.6, 0.4, 0.3, smallest};
+      s.erase(s.begin() + m - 1, s.end() - 1);  // m values, the smallest last
+      Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, m);
+      for (int i = 0; i < m; ++i) S(i, i) = 50 * s[i];
+      const Eigen::MatrixXd A = U * S * V.transpose();
+      Eigen::Matrix<double, 6, 1> r;
+      for (int i = 0; i < 6; ++i) r[i] = std::cos(0.3 + 2 * i);
+      const double w[6] = {1, 1, 1, 1, 1, 1};
+      StanceVector x;
+      const TruncatedSolveInfo info = weightedTruncatedSolve(A, r, w, 0.01, x);
+      const bool kept = smallest >= 0.01;
+      EXPECT_EQ(info.rank, kept ? m : m - 1) << "smallest " << smallest << ", m = " << m;
+      (info.spectrum ? decomposed : proved) += 1;
+      Eigen::VectorXd ref = Eigen::VectorXd::Zero(m);
+      for (int i = 0; i < m - (kept ? 0 : 1); ++i) ref += V.col(i) * (U.col(i).dot(r) / (50 * s[i]));
+      EXPECT_LT((x - ref).norm(), 1e-10 * ref.norm()) << "smallest " << smallest << ", m = " << m;
+    }
+  }
+  EXPECT_GT(proved, 0);
+  EXPECT_GT(decomposed, 0);
+}
+
 TEST(StanceSolve, WeightsScaleTheResidualRows) {
   // A 6 x 4 problem without an exact solution: the weighted solve minimises |W (A x - r)|.
   std::mt19937 rng(5);

@@ -1,7 +1,9 @@
 // Stance torques of the operational-space torso controller, paper Eq. 55:
 //   tau_st = (W A)^+ W r,   A = J~_t^T S_st^T (6 x m),   r = Lambda~ xdd_d + b~ - J~_t^T S_sw^T tau_sw,
-// the pseudoinverse by SVD with every singular value sigma_i < cut * sigma_max dropped (cut = 1/100 in the paper).
-// Fixed maximum sizes (m <= 12): no heap allocation.
+// the pseudoinverse with every singular value sigma_i < cut * sigma_max dropped (cut = 1/100 in the paper). The
+// singular values are those of the Gram matrix G of W A (at most 6 x 6): where Cholesky on G proves that none is
+// under the cut, the least-squares solution from that factor; otherwise G's Jacobi eigen-decomposition and the
+// sum over the kept ones (docs/dynamics.md, "Eq. 55"). Fixed maximum sizes (m <= 12): no heap allocation.
 //
 // Also the cubic (Hermite) spline of the stance roll/pitch trajectories (Sec. 5.1).
 #pragma once
@@ -16,9 +18,10 @@ using StanceMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxStanceJo
 using StanceVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStanceJoints, 1>;
 
 struct TruncatedSolveInfo {
-  int rank = 0;          // singular values kept
-  int count = 0;         // singular values computed (min(6, m))
-  double sigma[6] = {};  // all singular values, descending
+  int rank = 0;           // singular values kept
+  int count = 0;          // singular values of W A (min(6, m))
+  bool spectrum = false;  // sigma was computed (not needed when Cholesky proved every one above the cut)
+  double sigma[6] = {};   // with spectrum: all singular values, descending
 };
 
 // x = (diag(w) A)^+ diag(w) r with the relative cut-off; returns what was kept.

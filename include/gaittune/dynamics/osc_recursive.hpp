@@ -4,6 +4,10 @@
 // Legend: IA articulated inertia (ends as Lambda_t), betaA articulated bias force (ends in b_t via Eq. 41),
 // B[i] the torque-force couplings B_ik of Eq. 32 (the last row of B[0] is J-bar^T's joint columns),
 // D_i = (Phi^T IA Phi)^-1, K_i = Phi D Phi^T, L_i^T = 1 - IA K (Eq. 37), zeta_i = v_i x Phi_i qd_i.
+// Both run in the task body's coordinates (frame 1, workspace.hpp): every body's pose, motion subspace, velocity
+// and inertia are expressed there on the way out, so that on the way in a child's articulated quantities join its
+// parent's by plain addition instead of a Plucker congruence, and Lambda_t, J-bar_t^T, b_t come out in frame 1.
+// They neither need nor fill forwardKinematics' world transforms X0 and body velocities v.
 // Correction to the printed paper (docs/dynamics.md): the contact force enters as f_i^e = +^{c_i}X_i^T f^e_{c_i};
 // the printed minus makes b_t wrong by O(1) (tests/dynamics/operational_space_test.cpp checks it).
 #pragma once
@@ -12,6 +16,10 @@
 #include "gaittune/dynamics/workspace.hpp"
 
 namespace gaittune {
+
+// The outward pass of Tables 1-2 in frame 1: R1, p1, S1, v1, c1, and I^A = I, beta^A = v x* I v of each body.
+void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const Eigen::Ref<const Eigen::VectorXd>& nu);
 
 // Table 1: Lambda_t, J-bar_t^T, b_t given the measured contact forces in contacts.forcesWorld, each acting at its
 // contact point (frame origin + offset: the moment rho x F about the frame origin included).
