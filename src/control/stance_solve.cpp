@@ -68,6 +68,23 @@ void symmetricJacobi(Square<N>& G, Square<N>& V) {
   }
 }
 
+// trace(G^-1) = |L^-1|_F^2 from G's Cholesky factor L (the lower triangle of llt): L^-1 column by column by
+// forward substitution.
+template <int N>
+double inverseTrace(const Square<N>& llt) {
+  double sum = 0;
+  for (int c = 0; c < N; ++c) {
+    double y[N];
+    for (int i = c; i < N; ++i) {
+      double v = i == c ? 1.0 : 0.0;
+      for (int k = c; k < i; ++k) v -= llt(i, k) * y[k];
+      y[i] = v / llt(i, i);
+      sum += y[i] * y[i];
+    }
+  }
+  return sum;
+}
+
 // Eq. 55 on the N x N Gram matrix of the weighted stance matrix B = diag(w) A: G = B^T B for a tall B (N = m <= 6
 // columns), G = B B^T for a wide one (N = 6 < m). G's eigenvalues are the squared singular values of B, so the cut
 // sigma_i < cut sigma_max is lambda_i < cut^2 lambda_max, decided on the same numbers:
@@ -92,8 +109,7 @@ TruncatedSolveInfo gramSolve(const StanceMatrix& B, const Eigen::Matrix<double, 
   info.count = N;
   const Eigen::LLT<Square<N>> llt(G);
   if (llt.info() == Eigen::Success) {
-    const Square<N> Linv = llt.matrixL().solve(Square<N>::Identity());
-    const double bound = G.trace() * Linv.squaredNorm();  // |L^-1|_F^2 = trace(G^-1)
+    const double bound = G.trace() * inverseTrace<N>(llt.matrixLLT());
     if (bound * cut * cut <= 1) {
       info.rank = N;
       const Eigen::Matrix<double, N, 1> y = llt.solve(g);

@@ -30,14 +30,21 @@ void childRotation(const Body& b, double qi, const Mat3& Rp, Mat3& R) {
 void rigidBody(const Inertia& I, const Mat3& R, const Vec3& p, const Vec6& v, Mat6& IA, Vec6& pA) {
   const Vec3 hR = R * I.h;
   const Vec3 h = hR + I.m * p;
-  const Mat3 RI = R * I.Ibar;
+  // R Ibar, whose products with R's rows are R Ibar R^T's columns; 9 flops instead of 45 where Ibar is diagonal (a
+  // URDF inertia in its link's axes with the COM on one of them, as on the built-in quadruped)
+  Mat3 RI;
+  const Mat3& Ib = I.Ibar;
+  if (Ib(0, 1) == 0 && Ib(0, 2) == 0 && Ib(1, 2) == 0)
+    RI = R * Ib.diagonal().asDiagonal();
+  else
+    RI.noalias() = R * Ib;
   const double d = I.m * p.squaredNorm() + 2 * p.dot(hR);
   const Vec3 w = v.head<3>(), vl = v.tail<3>();
-  Vec3 n = h.cross(vl);  // Ibar_1 w + h x v, summed over the columns below
+  Vec3 n = h.cross(vl) + d * w;  // Ibar_1 w + h x v, summed over the columns below
   for (int c = 0; c < 3; ++c) {
-    Vec3 col = RI * R.row(c).transpose() - h * p[c] - p * hR[c];
-    col[c] += d;
+    const Vec3 col = RI * R.row(c).transpose() - h * p[c] - p * hR[c];  // without d on the diagonal
     IA.col(c).head<3>() = col;
+    IA(c, c) += d;
     n += col * w[c];
   }
   // S(h) in the top right, S(h)^T below it, m 1 in the bottom right
@@ -64,27 +71,30 @@ void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen:
     const Body& b = model.bodies[i];
     const int p = b.parent;
     const Mat3& Rp = ws.R1[p];
-    Vec6& S = ws.S1[i];
+    // Locals, written once: a store read back at once in another width stalls the load.
+    Vec3 a;  // the joint axis in frame 1
     if (b.jointType == JointType::Revolute && b.coordinateAxis >= 0 && b.treeRotationIdentity) {
       childRotation(b, q[b.qIndex], Rp, ws.R1[i]);
       ws.p1[i].noalias() = ws.p1[p] + Rp * b.Xtree.r;
-      S.head<3>() = b.axisSign * ws.R1[i].col(b.coordinateAxis);
+      a = b.axisSign * Rp.col(b.coordinateAxis);  // the rotation keeps its own axis
     } else {
       const Transform X = jointTransform(b, q) * b.Xtree;  // iX_p(i)
       ws.R1[i].noalias() = Rp * X.E.transpose();
       ws.p1[i].noalias() = ws.p1[p] + Rp * X.r;
-      S.head<3>().noalias() = ws.R1[i] * b.axis;
+      a.noalias() = ws.R1[i] * b.axis;
     }
-    if (b.jointType == JointType::Revolute) {
-      S.tail<3>() = ws.p1[i].cross(S.head<3>());  // a rotation about the axis through p1 moves the origin by p1 x a
-    } else {
-      S.tail<3>() = S.head<3>();
-      S.head<3>().setZero();
-    }
-    const Vec6 vJ = S * nu[b.vIndex];
-    ws.v1[i] = ws.v1[p] + vJ;
-    ws.c1[i] = crossMotion(ws.v1[i], vJ);
-    rigidBody(b.inertia, ws.R1[i], ws.p1[i], ws.v1[i], ws.IA[i], ws.pA[i]);
+    const bool revolute = b.jointType == JointType::Revolute;
+    // Phi in frame 1: [a; p1 x a] (a rotation about the axis through p1 moves frame 1's origin by p1 x a), or [0; a]
+    const Vec3 Sw = revolute ? a : Vec3::Zero();
+    const Vec3 Sv = revolute ? Vec3(ws.p1[i].cross(a)) : a;
+    ws.S1[i] << Sw, Sv;
+    const double qd = nu[b.vIndex];
+    Vec6 vJ;
+    vJ << Sw * qd, Sv * qd;
+    const Vec6 v = ws.v1[p] + vJ;
+    ws.v1[i] = v;
+    ws.c1[i] = crossMotion(v, vJ);
+    rigidBody(b.inertia, ws.R1[i], ws.p1[i], v, ws.IA[i], ws.pA[i]);
   }
 }
 
@@ -99,9 +109,13 @@ void inwardPass(const Model& model, DynamicsWorkspace& ws) {
     const int p = b.parent;
     const Vec6& S = ws.S1[i];
     const Mat6& IA = ws.IA[i];
-    const Vec6 U = IA * S;
+    Eigen::Matrix<double, 6, 2> Sc;  // I^A times [Phi zeta] in one pass over I^A
+    Sc.col(0) = S;
+    Sc.col(1) = ws.c1[i];
+    const Eigen::Matrix<double, 6, 2> IS = IA * Sc;
+    const Vec6 U = IS.col(0);
     const Vec6 Ud = U / S.dot(U);  // U D
-    const Vec6 y = ws.pA[i] + IA * ws.c1[i];
+    const Vec6 y = ws.pA[i] + IS.col(1);
     ws.pA[p] += y - Ud * S.dot(y);
     for (int c = 0; c < 6; ++c) ws.IA[p].col(c) += IA.col(c) - Ud * U[c];
     // B_p(i)k for k in the subtree's columns after i's own (1-DoF joints below the base: one column per body).
