@@ -62,39 +62,43 @@ void rigidBody(const Inertia& I, const Mat3& R, const Vec3& p, const Vec6& v, Ma
 
 void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& nu) {
+  ws.R_W1 = Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
   ws.R1[0].setIdentity();
   ws.p1[0].setZero();
   ws.v1[0] = nu.head<6>();
   ws.c1[0].setZero();
-  rigidBody(model.bodies[0].inertia, ws.R1[0], ws.p1[0], ws.v1[0], ws.IA[0], ws.pA[0]);
   for (int i = 1; i < model.numBodies(); ++i) {
     const Body& b = model.bodies[i];
     const int p = b.parent;
     const Mat3& Rp = ws.R1[p];
-    // Locals, written once: a store read back at once in another width stalls the load.
-    Vec3 a;  // the joint axis in frame 1
+    // 3-vector locals, each result stored once and not read back: a store read back at once in another width (a
+    // 6-vector written in halves, then loaded whole) stalls the load.
+    Vec3 a, pos;  // the joint axis and body i's origin in frame 1
     if (b.jointType == JointType::Revolute && b.coordinateAxis >= 0 && b.treeRotationIdentity) {
       childRotation(b, q[b.qIndex], Rp, ws.R1[i]);
-      ws.p1[i].noalias() = ws.p1[p] + Rp * b.Xtree.r;
       a = b.axisSign * Rp.col(b.coordinateAxis);  // the rotation keeps its own axis
+      pos = ws.p1[p] + Rp * b.Xtree.r;
     } else {
       const Transform X = jointTransform(b, q) * b.Xtree;  // iX_p(i)
       ws.R1[i].noalias() = Rp * X.E.transpose();
-      ws.p1[i].noalias() = ws.p1[p] + Rp * X.r;
       a.noalias() = ws.R1[i] * b.axis;
+      pos = ws.p1[p] + Rp * X.r;
     }
-    const bool revolute = b.jointType == JointType::Revolute;
+    ws.p1[i] = pos;
     // Phi in frame 1: [a; p1 x a] (a rotation about the axis through p1 moves frame 1's origin by p1 x a), or [0; a]
+    const bool revolute = b.jointType == JointType::Revolute;
     const Vec3 Sw = revolute ? a : Vec3::Zero();
-    const Vec3 Sv = revolute ? Vec3(ws.p1[i].cross(a)) : a;
-    ws.S1[i] << Sw, Sv;
+    const Vec3 Sv = revolute ? Vec3(pos.cross(a)) : a;
+    ws.S1[i].head<3>() = Sw;
+    ws.S1[i].tail<3>() = Sv;
+    // v_i = v_p + Phi qd,  zeta_i = v_i x Phi qd
     const double qd = nu[b.vIndex];
-    Vec6 vJ;
-    vJ << Sw * qd, Sv * qd;
-    const Vec6 v = ws.v1[p] + vJ;
-    ws.v1[i] = v;
-    ws.c1[i] = crossMotion(v, vJ);
-    rigidBody(b.inertia, ws.R1[i], ws.p1[i], v, ws.IA[i], ws.pA[i]);
+    const Vec3 wJ = Sw * qd, vJ = Sv * qd;
+    const Vec3 w = ws.v1[p].head<3>() + wJ, v = ws.v1[p].tail<3>() + vJ;
+    ws.v1[i].head<3>() = w;
+    ws.v1[i].tail<3>() = v;
+    ws.c1[i].head<3>() = w.cross(wJ);
+    ws.c1[i].tail<3>() = w.cross(vJ) + v.cross(wJ);
   }
 }
 
@@ -109,13 +113,13 @@ void inwardPass(const Model& model, DynamicsWorkspace& ws) {
     const int p = b.parent;
     const Vec6& S = ws.S1[i];
     const Mat6& IA = ws.IA[i];
-    Eigen::Matrix<double, 6, 2> Sc;  // I^A times [Phi zeta] in one pass over I^A
-    Sc.col(0) = S;
-    Sc.col(1) = ws.c1[i];
-    const Eigen::Matrix<double, 6, 2> IS = IA * Sc;
-    const Vec6 U = IS.col(0);
+    const Vec6& c1 = ws.c1[i];
+    Vec6 U = IA.col(0) * S[0], y = ws.pA[i] + IA.col(0) * c1[0];  // I^A Phi and beta^A + I^A zeta, one pass over I^A
+    for (int c = 1; c < 6; ++c) {
+      U += IA.col(c) * S[c];
+      y += IA.col(c) * c1[c];
+    }
     const Vec6 Ud = U / S.dot(U);  // U D
-    const Vec6 y = ws.pA[i] + IS.col(1);
     ws.pA[p] += y - Ud * S.dot(y);
     for (int c = 0; c < 6; ++c) ws.IA[p].col(c) += IA.col(c) - Ud * U[c];
     // B_p(i)k for k in the subtree's columns after i's own (1-DoF joints below the base: one column per body).
@@ -135,11 +139,6 @@ void outputs(const Model& model, DynamicsWorkspace& ws, const Mat3& R10, Operati
   out.b = ws.pA[0] - ws.IA[0] * corr;
 }
 
-// 1R_0: world to task-body rotation.
-Mat3 worldToTask(const Eigen::Ref<const Eigen::VectorXd>& q) {
-  return Quat(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix().transpose();
-}
-
 // A contact point in frame 1: its frame's origin plus the world offset.
 Vec3 contactPoint(const Model& model, const DynamicsWorkspace& ws, const Mat3& R10, const ContactSet& contacts,
                   size_t k) {
@@ -147,12 +146,23 @@ Vec3 contactPoint(const Model& model, const DynamicsWorkspace& ws, const Mat3& R
   return ws.p1[fr.body] + ws.R1[fr.body] * fr.X_body.r + R10 * contacts.offset(k);
 }
 
+// I^A = I and beta^A = v x* I v of every body (the outward pass's last line in Table 1).
+void rigidBodies(const Model& model, DynamicsWorkspace& ws) {
+  for (int i = 0; i < model.numBodies(); ++i)
+    rigidBody(model.bodies[i].inertia, ws.R1[i], ws.p1[i], ws.v1[i], ws.IA[i], ws.pA[i]);
+}
+
 }  // namespace
 
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out) {
   taskFrameKinematics(model, ws, q, nu);
-  const Mat3 R10 = worldToTask(q);
+  oscOpenRecursive(model, ws, contacts, out);
+}
+
+void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const ContactSet& contacts, OperationalSpace& out) {
+  rigidBodies(model, ws);
+  const Mat3 R10 = ws.R_W1.transpose();
   // beta_i = v x* I v - f_i^e with f_i^e = +^{c_i}X_i^T f^e_{c_i} (sign corrected, see header), here in frame 1
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
     const int body = model.frames[contacts.frames[k]].body;
@@ -169,7 +179,13 @@ void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::
                         const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, double groundMass,
                         OperationalSpace& out) {
   taskFrameKinematics(model, ws, q, nu);
-  const Mat3 R10 = worldToTask(q);
+  oscClosedRecursive(model, ws, contacts, groundMass, out);
+}
+
+void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const ContactSet& contacts, double groundMass,
+                        OperationalSpace& out) {
+  rigidBodies(model, ws);
+  const Mat3 R10 = ws.R_W1.transpose();
   // Table 2 (Eqs. 46-47): with I_c = M 1 and the spherical contact joint, ^cX_i^T L_c^T I_c ^cX_i is exactly a
   // point mass M at the contact point; forming it directly avoids the spurious M*eps rotational inertia that
   // 1 - I_c K_c leaves in floating point.

@@ -17,7 +17,9 @@
 
 namespace gaittune {
 
-// The outward pass of Tables 1-2 in frame 1: R1, p1, S1, v1, c1, and I^A = I, beta^A = v x* I v of each body.
+// The kinematics of Tables 1-2's outward pass in frame 1: R_W1, R1, p1, S1, v1, c1 (workspace.hpp). A controller
+// that needs the bodies' poses for more than the tables computes them once a step with this and calls the tables'
+// overloads without q and nu, which take them from ws.
 void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& nu);
 
@@ -25,11 +27,16 @@ void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen:
 // contact point (frame origin + offset: the moment rho x F about the frame origin included).
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, OperationalSpace& out);
+// The same from the kinematics taskFrameKinematics left in ws.
+void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const ContactSet& contacts, OperationalSpace& out);
 
 // Tables 1+2: Lambda~_t, J~_t^T, b~_t with each contact point (frame origin + offset, forces unused) pinned through
 // a ground point mass groundMass.
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& nu, const ContactSet& contacts, double groundMass,
+                        OperationalSpace& out);
+// The same from the kinematics taskFrameKinematics left in ws.
+void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const ContactSet& contacts, double groundMass,
                         OperationalSpace& out);
 // The same with the contact points at the frames' origins.
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -9,6 +9,7 @@
 //   B[i]     6 x n torque-to-force coupling of body i's subtree (Eq. 32), only its subtree's columns used
 // Tables 1-2 (osc_recursive.hpp) work in the task body's coordinates (frame 1, the torso), so that a child's
 // articulated inertia joins its parent's without a 6 x 6 congruence:
+//   R_W1          rotation of frame 1 in the world (world <- 1)
 //   R1[i], p1[i]  rotation 1R_i and origin of body i in frame 1     S1[i]  motion subspace of joint i in frame 1
 //   v1[i]         spatial velocity of body i in frame 1              c1[i]  v1[i] x S1[i] qd_i (zeta in frame 1)
 //   and IA, pA, B in frame 1 while those tables run.
@@ -26,6 +27,7 @@ struct DynamicsWorkspace {
 
   std::vector<Transform> Xup, X0;
   std::vector<Vec6> v, a, zeta, f, pA, U, fext;
+  Mat3 R_W1 = Mat3::Identity();
   std::vector<Mat3> R1;
   std::vector<Vec3> p1;
   std::vector<Vec6> S1, v1, c1;
