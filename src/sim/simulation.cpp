@@ -75,7 +75,14 @@ struct CullingDispatcher : btCollisionDispatcher {
   explicit CullingDispatcher(btCollisionConfiguration* config) : btCollisionDispatcher(config) {
     manifolds.reserve(64);  // a pair's manifolds, one per child shape: no heap call while stepping
   }
+  // SimOptions::contactBreakingThreshold: Bullet sets a manifold's breaking distance when it makes it.
+  btPersistentManifold* getNewManifold(const btCollisionObject* b0, const btCollisionObject* b1) override {
+    btPersistentManifold* m = btCollisionDispatcher::getNewManifold(b0, b1);
+    if (breakingThreshold > 0) m->setContactBreakingThreshold(breakingThreshold);
+    return m;
+  }
   btManifoldArray manifolds;
+  double breakingThreshold = 0;
 };
 
 void cullingNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
@@ -224,6 +231,22 @@ double Terrain::heightAt(double x, double y) const {
   return 0;
 }
 
+// ---------------------------------------------------------------------------------------------------- options
+
+SimOptions SimOptions::accurate() {
+  SimOptions o;
+  o.dt = 1e-3;
+  o.residualThreshold = 1e-9;
+  return o;
+}
+
+SimOptions SimOptions::fast() {
+  SimOptions o;
+  o.dt = 2e-3;
+  o.residualThreshold = 1e-6;
+  return o;
+}
+
 // ---------------------------------------------------------------------------------------------------- impl
 
 struct Simulation::Impl {
@@ -288,9 +311,12 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
   // Two friction directions: with one, Bullet's multibody contact puts it along an arbitrary tangent (planeSpace)
   // and the feet slide freely along the other (measured: 125 mm of drift standing). Fixed tangents, not
   // velocity-dependent ones, keep friction isotropic and the run deterministic.
-  si.m_solverMode = SOLVER_SIMD | SOLVER_USE_2_FRICTION_DIRECTIONS |
-                    SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION |
-                    (options_.warmStarting ? SOLVER_USE_WARMSTARTING : 0);
+  using F = SimOptions::Friction;
+  si.m_solverMode = SOLVER_SIMD | (options_.warmStarting ? SOLVER_USE_WARMSTARTING : 0);
+  if (options_.friction != F::OneDirection)
+    si.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+  if (options_.friction == F::TwoDirectionsBox) si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+  I.dispatcher.breakingThreshold = options_.contactBreakingThreshold;
   si.m_timeStep = options_.dt;
 
   // Mass properties in Bullet's COM / principal-axes link frames.
@@ -348,6 +374,7 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
   I.colliders.resize(nb);
   const double footFriction = options_.frictionStatic;
   for (int i = 0; i < nb; ++i) {
+    if (!options_.allLinksCollide && std::find(I.footBody.begin(), I.footBody.end(), i) == I.footBody.end()) continue;
     auto compound = std::make_unique<btCompoundShape>(false, 4);
     auto addShape = [&](std::unique_ptr<btCollisionShape> s, const Mat3& R_i_s, const Vec3& p_i) {
       btTransform T;
@@ -419,6 +446,7 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
     col->setRestitution(0);
     col->setRollingFriction(0);
     col->setSpinningFriction(0);
+    col->setContactProcessingThreshold(options_.contactProcessingThreshold);
     I.world->addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
     if (i == 0)
       I.mb->setBaseCollider(col.get());
@@ -544,7 +572,7 @@ void Simulation::setState(const RobotState& s) {
   I.mb->updateCollisionObjectWorldTransforms(I.scratchQ, I.scratchM);
   // Forget cached contact manifolds (and their warm-start impulses): the next step depends on this state only.
   for (auto& c : I.colliders)
-    if (c->getBroadphaseHandle())
+    if (c && c->getBroadphaseHandle())
       I.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(c->getBroadphaseHandle(), &I.dispatcher);
   for (double& mu : I.footFriction) mu = options_.frictionStatic;
   for (auto& c : contacts_.feet) c = ContactReading{};

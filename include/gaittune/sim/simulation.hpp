@@ -58,12 +58,29 @@ struct SimOptions {
   int solverIterations = 30;
   double residualThreshold = 1e-9;  // solver early exit (least-squares residual)
   bool warmStarting = true;
+  // Friction rows per contact point: two fixed tangent directions clamped to Bullet's implicit friction cone, the
+  // same two clamped each to its own box, or one row along the sliding velocity (Bullet's default).
+  enum class Friction { TwoDirectionsCone, TwoDirectionsBox, OneDirection };
+  Friction friction = Friction::TwoDirectionsCone;
+  // > 0: every contact manifold's breaking distance (m); 0: Bullet's, 2 % of the smaller shape's motion radius
+  double contactBreakingThreshold = 0;
+  // Contact points of the robot farther from the ground than this (m) are kept in their manifold but not solved.
+  double contactProcessingThreshold = 1e18;
+  // false: only the links that carry a foot collide (the rest pass through the ground; a fall is then detected by
+  // tilt or height, not by body contact)
+  bool allLinksCollide = true;
   double linkRadius = 0.02;            // m, capsules derived for links that carry no URDF collision
   double maxCoordinateVelocity = 1e3;  // rad/s or m/s, Bullet's clamp (default 100 would cut a fast swing)
   // Skip Bullet's narrow phase for a robot link against a ground plane while no point of the link can be within
   // contact distance of it and the pair holds no contact point: the step then does exactly what it would have
   // done (trajectories bit-identical, tests/sim/simulation_test.cpp), at a fraction of the collision cost.
   bool cullDistantPlanePairs = true;
+
+  // Two named settings (docs/simulation.md, "Fast and accurate settings"), each for a controller called once a
+  // step (control rate 1 / dt): accurate() 1 ms steps with the solver's early exit at a residual of 1e-9, fast()
+  // 2 ms steps with it at 1e-6. A trot tuned with either runs with the other (tests/sim/settings_transfer_test.cpp).
+  static SimOptions accurate();
+  static SimOptions fast();
 };
 
 class Simulation {
