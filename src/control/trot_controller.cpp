@@ -649,7 +649,7 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   const auto JT = os_.JbarT.rightCols(nj);
   // Eq. 53: passive torso acceleration.
   const Vec6 rhsP = JT * tauPassive_ - os_.b;
-  diag_.xddPassive = os_.Lambda.ldlt().solve(rhsP);
+  diag_.xddPassive = os_.Lambda.llt().solve(rhsP);  // Lambda~ is positive definite: no pivoting needed
   Vec6& xdd = diag_.xddDesired;
   xdd.tail<4>() = diag_.xddPassive.tail<4>();
   // Yaw: passive (the paper) plus rate damping; or, with stance.yaw_passive false, only the damping: on a leg plane
