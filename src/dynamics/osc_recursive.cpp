@@ -1,5 +1,6 @@
 #include "gaittune/dynamics/osc_recursive.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -104,28 +105,78 @@ void taskFrameKinematics(const Model& model, DynamicsWorkspace& ws, const Eigen:
 
 namespace {
 
-// Inward pass of Table 1 (Eqs. 33-37 and the updates after Eq. 37) in frame 1, where pX_i is the identity: with
-// U = I^A Phi and D = (Phi^T U)^-1, the parent gains L^T I^A = I^A - U D U^T and L^T (beta^A + I^A zeta), and the
-// couplings B_p(i)k = L^T B_ik, B_p(i)i = -U D. No 6 x 6 temporary is formed.
+// A motion vector about frame 1's origin taken about the point o: [w; v - o x w] (written by halves, as it is read).
+void motionAbout(const Vec6& m, const Vec3& o, Vec6& out) {
+  const Vec3 w = m.head<3>();
+  out.head<3>() = w;
+  out.tail<3>() = m.tail<3>() - o.cross(w);
+}
+
+// A force f about the point a, stored as taken about the point a - r: [n + r x f; f].
+template <class D>
+void storeShifted(const Vec6& f, const Vec3& r, Eigen::MatrixBase<D>&& out) {
+  const Vec3 n = f.head<3>(), fl = f.tail<3>();
+  out.template head<3>() = n + r.cross(fl);
+  out.template tail<3>() = fl;
+}
+
+// N = I^A - U D U^T taken about the point a, added to M taken about a - r: M += F N F^T with F = [1 S(r); 0 1] (the
+// force shift), in 3 x 3 blocks of N = [A B; B^T C]: [A + S B^T - B' S, B'; B'^T, C] with B' = B + S C. S(r) times
+// a column is r x the column.
+void addShifted(Mat6& M, const Mat6& IA, const Vec6& U, const Vec6& Ud, const Vec3& r) {
+  const Vec3 ua = U.head<3>(), ul = U.tail<3>(), da = Ud.head<3>(), dl = Ud.tail<3>();
+  Mat3 Bp, SBt;  // B' and S B^T, column by column
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 cC = IA.col(3 + j).tail<3>() - dl * ul[j];
+    const Vec3 cB = IA.col(3 + j).head<3>() - da * ul[j];
+    const Vec3 cBt = IA.col(j).tail<3>() - dl * ua[j];  // column j of B^T
+    Bp.col(j) = cB + r.cross(cC);
+    SBt.col(j) = r.cross(cBt);
+    M.col(3 + j).tail<3>() += cC;
+  }
+  // B' S, column j: B' (r x e_j)
+  const Mat3 BpS = Bp * skew(r);
+  for (int j = 0; j < 3; ++j) {
+    M.col(j).head<3>() += IA.col(j).head<3>() - da * ua[j] + SBt.col(j) - BpS.col(j);
+    M.col(3 + j).head<3>() += Bp.col(j);
+    M.col(j).tail<3>() += Bp.row(j).transpose();
+  }
+}
+
+// Inward pass of Table 1 (Eqs. 33-37 and the updates after Eq. 37) in frame 1's axes, where pX_i is at most a
+// translation: with U = I^A Phi and D = (Phi^T U)^-1, the parent gains L^T I^A = I^A - U D U^T and
+// L^T (beta^A + I^A zeta), and the couplings B_p(i)k = L^T B_ik, B_p(i)i = -U D, by plain addition where parent and
+// child are taken about the same point (o1), else shifted to the parent's. No 6 x 6 temporary is formed on the way.
 void inwardPass(const Model& model, DynamicsWorkspace& ws) {
   for (int i = model.numBodies() - 1; i > 0; --i) {
     const Body& b = model.bodies[i];
     const int p = b.parent;
-    const Vec6& S = ws.S1[i];
+    const bool pinned = ws.pinned[i];
+    const Vec6& S = pinned ? ws.Sp[i] : ws.S1[i];
+    const Vec6& zeta = pinned ? ws.cp[i] : ws.c1[i];
     const Mat6& IA = ws.IA[i];
-    const Vec6& c1 = ws.c1[i];
-    Vec6 U = IA.col(0) * S[0], y = ws.pA[i] + IA.col(0) * c1[0];  // I^A Phi and beta^A + I^A zeta, one pass over I^A
+    Vec6 U = IA.col(0) * S[0], y = ws.pA[i] + IA.col(0) * zeta[0];  // I^A Phi and beta^A + I^A zeta, one pass
     for (int c = 1; c < 6; ++c) {
       U += IA.col(c) * S[c];
-      y += IA.col(c) * c1[c];
+      y += IA.col(c) * zeta[c];
     }
-    const Vec6 Ud = U / S.dot(U);  // U D
-    ws.pA[p] += y - Ud * S.dot(y);
-    for (int c = 0; c < 6; ++c) ws.IA[p].col(c) += IA.col(c) - Ud * U[c];
-    // B_p(i)k for k in the subtree's columns after i's own (1-DoF joints below the base: one column per body).
-    const int c0 = b.vIndex + 1, nc = b.subtreeSize - 1;
-    for (int c = c0; c < c0 + nc; ++c) ws.B[p].col(c) = ws.B[i].col(c) - Ud * S.dot(ws.B[i].col(c));
-    ws.B[p].col(b.vIndex) = -Ud;
+    const Vec6 Ud = U / S.dot(U);                         // U D
+    const int c0 = b.vIndex + 1, nc = b.subtreeSize - 1;  // the subtree's columns after i's own
+    if (pinned == static_cast<bool>(ws.pinned[p])) {
+      ws.pA[p] += y - Ud * S.dot(y);
+      for (int c = 0; c < 6; ++c) ws.IA[p].col(c) += IA.col(c) - Ud * U[c];
+      for (int c = c0; c < c0 + nc; ++c) ws.B[p].col(c) = ws.B[i].col(c) - Ud * S.dot(ws.B[i].col(c));
+      ws.B[p].col(b.vIndex) = -Ud;
+    } else {                     // the root of a pinned leg: from its contact point to frame 1's origin
+      const Vec3& r = ws.o1[i];  // the parent, the base, is about frame 1's origin
+      Vec6 f;
+      storeShifted(Vec6(y - Ud * S.dot(y)), r, f.head<6>());
+      ws.pA[p] += f;
+      addShifted(ws.IA[p], IA, U, Ud, r);
+      for (int c = c0; c < c0 + nc; ++c)
+        storeShifted(Vec6(ws.B[i].col(c) - Ud * S.dot(ws.B[i].col(c))), r, ws.B[p].col(c));
+      storeShifted(Vec6(-Ud), r, ws.B[p].col(b.vIndex));
+    }
   }
 }
 
@@ -139,17 +190,44 @@ void outputs(const Model& model, DynamicsWorkspace& ws, const Mat3& R10, Operati
   out.b = ws.pA[0] - ws.IA[0] * corr;
 }
 
-// A contact point in frame 1: its frame's origin plus the world offset.
+// A contact point in frame 1 (about frame 1's origin): its frame's origin plus the world offset.
 Vec3 contactPoint(const Model& model, const DynamicsWorkspace& ws, const Mat3& R10, const ContactSet& contacts,
                   size_t k) {
   const Frame& fr = model.frames[contacts.frames[k]];
   return ws.p1[fr.body] + ws.R1[fr.body] * fr.X_body.r + R10 * contacts.offset(k);
 }
 
-// I^A = I and beta^A = v x* I v of every body (the outward pass's last line in Table 1).
+// I^A = I and beta^A = v x* I v of every body about its point o1 (the outward pass's last line in Table 1).
 void rigidBodies(const Model& model, DynamicsWorkspace& ws) {
-  for (int i = 0; i < model.numBodies(); ++i)
-    rigidBody(model.bodies[i].inertia, ws.R1[i], ws.p1[i], ws.v1[i], ws.IA[i], ws.pA[i]);
+  for (int i = 0; i < model.numBodies(); ++i) {
+    if (ws.pinned[i])
+      rigidBody(model.bodies[i].inertia, ws.R1[i], ws.p1[i] - ws.o1[i], ws.vp[i], ws.IA[i], ws.pA[i]);
+    else
+      rigidBody(model.bodies[i].inertia, ws.R1[i], ws.p1[i], ws.v1[i], ws.IA[i], ws.pA[i]);
+  }
+}
+
+// Table 2's points o1: each pinned leg (the subtree of a child of the base that holds a contact) about its contact
+// point, where the ground's point mass M has no rotational inertia; the rest about frame 1's origin. Why: M's
+// terms cancel within the leg's three joints, and about frame 1's origin they were M |c|^2 with |c| the foot's
+// distance from the torso's origin instead of from the leg's joints: Lambda~ and b~ lost 1.6x in accuracy and two
+// of 500 stances' b~ minima fell below Eq. 59 (docs/dynamics.md).
+void contactOrigins(const Model& model, DynamicsWorkspace& ws, const Mat3& R10, const ContactSet& contacts) {
+  std::fill(ws.pinned.begin(), ws.pinned.end(), 0);
+  for (size_t k = 0; k < contacts.frames.size(); ++k) {
+    int root = model.frames[contacts.frames[k]].body;
+    if (root == 0) continue;
+    while (model.bodies[root].parent != 0) root = model.bodies[root].parent;
+    if (ws.pinned[root]) continue;  // the first contact of a leg wins
+    const Vec3 c = contactPoint(model, ws, R10, contacts, k);
+    for (int j = root; j < root + model.bodies[root].subtreeSize; ++j) {
+      ws.pinned[j] = 1;
+      ws.o1[j] = c;
+      motionAbout(ws.S1[j], c, ws.Sp[j]);
+      motionAbout(ws.c1[j], c, ws.cp[j]);
+      motionAbout(ws.v1[j], c, ws.vp[j]);
+    }
+  }
 }
 
 }  // namespace
@@ -161,6 +239,7 @@ void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::Re
 }
 
 void oscOpenRecursive(const Model& model, DynamicsWorkspace& ws, const ContactSet& contacts, OperationalSpace& out) {
+  std::fill(ws.pinned.begin(), ws.pinned.end(), 0);
   rigidBodies(model, ws);
   const Mat3 R10 = ws.R_W1.transpose();
   // beta_i = v x* I v - f_i^e with f_i^e = +^{c_i}X_i^T f^e_{c_i} (sign corrected, see header), here in frame 1
@@ -184,15 +263,16 @@ void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const Eigen::
 
 void oscClosedRecursive(const Model& model, DynamicsWorkspace& ws, const ContactSet& contacts, double groundMass,
                         OperationalSpace& out) {
-  rigidBodies(model, ws);
   const Mat3 R10 = ws.R_W1.transpose();
+  contactOrigins(model, ws, R10, contacts);
+  rigidBodies(model, ws);
   // Table 2 (Eqs. 46-47): with I_c = M 1 and the spherical contact joint, ^cX_i^T L_c^T I_c ^cX_i is exactly a
   // point mass M at the contact point; forming it directly avoids the spurious M*eps rotational inertia that
   // 1 - I_c K_c leaves in floating point.
   const Vec3 Mg = groundMass * (R10 * model.gravity);
   for (size_t k = 0; k < contacts.frames.size(); ++k) {
     const int body = model.frames[contacts.frames[k]].body;
-    const Vec3 c = contactPoint(model, ws, R10, contacts, k);
+    const Vec3 c = contactPoint(model, ws, R10, contacts, k) - (ws.pinned[body] ? ws.o1[body] : Vec3::Zero());
     ws.IA[body] += pointMassInertia(groundMass, c);
     ws.pA[body].head<3>() += c.cross(Mg);
     ws.pA[body].tail<3>() += Mg;

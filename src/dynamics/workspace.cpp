@@ -19,6 +19,11 @@ DynamicsWorkspace::DynamicsWorkspace(const Model& model) {
   S1.assign(nb, Vec6::Zero());
   v1.assign(nb, Vec6::Zero());
   c1.assign(nb, Vec6::Zero());
+  o1.assign(nb, Vec3::Zero());
+  Sp.assign(nb, Vec6::Zero());
+  cp.assign(nb, Vec6::Zero());
+  vp.assign(nb, Vec6::Zero());
+  pinned.assign(nb, 0);
   IA.assign(nb, Mat6::Zero());
   Ic.assign(nb, Inertia{});
   D.assign(nb, 0.0);

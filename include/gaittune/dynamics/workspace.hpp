@@ -12,7 +12,10 @@
 //   R_W1          rotation of frame 1 in the world (world <- 1)
 //   R1[i], p1[i]  rotation 1R_i and origin of body i in frame 1     S1[i]  motion subspace of joint i in frame 1
 //   v1[i]         spatial velocity of body i in frame 1              c1[i]  v1[i] x S1[i] qd_i (zeta in frame 1)
-//   and IA, pA, B in frame 1 while those tables run.
+//   o1[i]         the point of frame 1 that IA, pA, B of body i are taken about in those tables: frame 1's origin,
+//                 or (Table 2, pinned[i]) the pinned contact point of the subtree of the base that holds body i;
+//                 Sp, cp, vp: S1, c1, v1 about that point (pinned bodies only)
+//   and IA, pA, B in frame 1's axes while those tables run.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +34,9 @@ struct DynamicsWorkspace {
   std::vector<Mat3> R1;
   std::vector<Vec3> p1;
   std::vector<Vec6> S1, v1, c1;
+  std::vector<Vec3> o1;
+  std::vector<Vec6> Sp, cp, vp;
+  std::vector<char> pinned;
   std::vector<Mat6> IA;
   std::vector<double> D, u;
   std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> B;  // 6 x nv each
