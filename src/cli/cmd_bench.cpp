@@ -53,10 +53,13 @@ double medianNs(const std::function<void()>& f, double seconds) {
 }
 
 // Multiply-add counts of our implementations (an estimate from their operation counts, not a measurement):
-// the recursive algorithm is O(n d), the closed form O(n^3 + m^3).
+// the recursive algorithm is O(n d), the closed form O(n^3 + m^3). Tables 1-2 in frame 1 (osc_recursive.cpp), per
+// moving body: 45 for the kinematics, 105 for its inertia and bias in frame 1, 145 for the inward pass, 12 per
+// coupling column of its subtree; 250 per contact (its point mass, and the shift of its leg to the torso's origin)
+// and 125 for the base and the outputs.
 double recursiveFlops(const Model& m, int contacts) {
-  double f = 150 + 60.0 * contacts;
-  for (int i = 1; i < m.numBodies(); ++i) f += 1000 + 50.0 * (m.bodies[i].subtreeSize - 1);
+  double f = 125 + 250.0 * contacts;
+  for (int i = 1; i < m.numBodies(); ++i) f += 295 + 12.0 * (m.bodies[i].subtreeSize - 1);
   return f;
 }
 double closedFormFlops(const Model& m, int contacts) {
