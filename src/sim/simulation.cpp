@@ -374,7 +374,11 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
   I.colliders.resize(nb);
   const double footFriction = options_.frictionStatic;
   for (int i = 0; i < nb; ++i) {
-    if (!options_.allLinksCollide && std::find(I.footBody.begin(), I.footBody.end(), i) == I.footBody.end()) continue;
+    // A link that does not collide still needs a collider: Bullet puts a multibody constraint (a joint limit) into
+    // the simulation island of its links' colliders, and without one the limit is never solved (measured: the hip
+    // of a free-floating robot spun to 7.4 rad past its 2.2 rad stop). Its collider is a point that pairs with nothing.
+    const bool collides =
+        options_.allLinksCollide || i == 0 || std::find(I.footBody.begin(), I.footBody.end(), i) != I.footBody.end();
     auto compound = std::make_unique<btCompoundShape>(false, 4);
     auto addShape = [&](std::unique_ptr<btCollisionShape> s, const Mat3& R_i_s, const Vec3& p_i) {
       btTransform T;
@@ -394,7 +398,9 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
       addShape(std::make_unique<btCapsuleShapeZ>(r, len), R, 0.5 * (a + b2));
     };
     const Body& body = m.bodies[i];
-    if (!body.collisions.empty()) {
+    if (!collides) {
+      addShape(std::make_unique<btSphereShape>(0), Mat3::Identity(), I.com[i]);
+    } else if (!body.collisions.empty()) {
       for (const Collision& c : body.collisions) {
         const Mat3 R = c.X_body.rotation();
         const Vec3 p = c.X_body.translation();
@@ -447,7 +453,7 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
     col->setRollingFriction(0);
     col->setSpinningFriction(0);
     col->setContactProcessingThreshold(options_.contactProcessingThreshold);
-    I.world->addCollisionObject(col.get(), kRobotGroup, kGroundGroup);
+    I.world->addCollisionObject(col.get(), kRobotGroup, collides ? kGroundGroup : 0);
     if (i == 0)
       I.mb->setBaseCollider(col.get());
     else

@@ -49,6 +49,34 @@ TEST(ActuatorLimits, VelocityLimitCapsTheJointRateAndIsReported) {
   EXPECT_GT(maxFree, 1.3 * vmax);
 }
 
+// The same torque drives the hip into its upper stop, and the stop holds, also when the leg's links above the foot
+// carry no collision shape (SimOptions::allLinksCollide off): Bullet solves a joint limit only in the simulation
+// island of its links' colliders.
+TEST(ActuatorLimits, JointLimitsHoldWithOrWithoutLinkColliders) {
+  const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+  const int hip = r.model.jointBody("lf_hip") - 1;
+  const double upper = r.model.bodies[hip + 1].limits.upper;
+  for (bool all : {true, false}) {
+    sim::SimOptions so;
+    so.ground = false;
+    so.allLinksCollide = all;
+    sim::Simulation s(r.model, r.config, so);
+    Commands cmd;
+    cmd.resize(r.model, r.config);
+    cmd.tau[hip] = 60;
+    RobotState x = s.state();
+    x.q.segment(7, r.model.numJoints()).setZero();
+    s.setState(x);
+    double qMax = -1e9;
+    for (int k = 0; k < 200; ++k) {
+      s.step(cmd);
+      qMax = std::max(qMax, s.state().q[7 + hip]);
+    }
+    EXPECT_GT(qMax, upper - 0.05) << "the torque reaches the stop (all links colliding: " << all << ")";
+    EXPECT_LT(qMax, upper + 0.1) << "and the stop holds (all links colliding: " << all << ")";
+  }
+}
+
 TEST(ActuatorLimits, EffortLimitClipsTheTorque) {
   const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
   sim::SimOptions so;
