@@ -1,6 +1,7 @@
 // Real-time factor of the Bullet simulation with a controller in the loop (issue 3): simulated seconds per
 // wall second for the quadruped standing and trotting, the closed-chain recursive operational-space algorithm
-// (oscClosedRecursive, feet in contact pinned) evaluated every control step. Argument: solver iterations.
+// (oscClosedRecursive, feet in contact pinned) evaluated every control step. Argument: solver iterations (the
+// default settings), or the named settings.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -54,10 +55,12 @@ class LoadedController final : public Controller {
   std::vector<int> frames_;
 };
 
-void run(benchmark::State& state, bool trot) {
+// options: the simulation settings; iterations > 0 overrides their solver iterations. The controller runs once a
+// simulation step.
+void run(benchmark::State& state, bool trot, sim::SimOptions opt, int iterations) {
   const Robot& q = quadruped();
-  sim::SimOptions opt;
-  opt.solverIterations = static_cast<int>(state.range(0));
+  if (iterations > 0) opt.solverIterations = iterations;
+  const double rate = 1 / opt.dt;
   double simulated = 0, wall = 0, bullet = 0, ctrl = 0, drift = 0, grf = 0, pen = 0;
   for (auto _ : state) {
     sim::Simulation sim(q.model, q.config, opt);
@@ -65,7 +68,7 @@ void run(benchmark::State& state, bool trot) {
     // 1.5 m/s with the hand-set parameters (Table 2 and Eq. 55 every stance control step)
     std::unique_ptr<Controller> ctl;
     if (trot) {
-      const ControllerContext ctx{q.model, sim.config(), 1000,
+      const ControllerContext ctx{q.model, sim.config(), rate,
                                   std::string(GAITTUNE_SOURCE_DIR) + "/problems/params/hand.yaml", 1.5};
       ctl = makeController("osc-closed", ctx);
     } else {
@@ -75,6 +78,7 @@ void run(benchmark::State& state, bool trot) {
     sim::startRun(sim, *ctl, sim::startState(sim, start));
     sim::SimulateOptions so;
     so.duration = 5;
+    so.controlRate = rate;
     so.record = false;
     so.commandedSpeed = trot ? 1.5 : 0.0;
     const auto s = sim::simulate(sim, *ctl, so, nullptr);
@@ -88,6 +92,7 @@ void run(benchmark::State& state, bool trot) {
     if (s.fell) state.SkipWithError("fell");
   }
   state.counters["rtf"] = simulated / wall;
+  // per millisecond simulated (a step at dt = 1 ms; two control steps' worth at 2 ms)
   state.counters["bullet_us"] = 1e6 * bullet / (simulated * 1000);
   state.counters["ctrl_us"] = 1e6 * ctrl / (simulated * 1000);
   state.counters["drift_mm"] = drift * 1e3;
@@ -107,8 +112,20 @@ void BM_SimulationConstruction(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulationConstruction)->Unit(benchmark::kMicrosecond);
 
-void BM_RealTimeFactorStanding(benchmark::State& s) { run(s, false); }
-void BM_RealTimeFactorTrotting(benchmark::State& s) { run(s, true); }
+void BM_RealTimeFactorStanding(benchmark::State& s) { run(s, false, {}, static_cast<int>(s.range(0))); }
+void BM_RealTimeFactorTrotting(benchmark::State& s) { run(s, true, {}, static_cast<int>(s.range(0))); }
+// The named settings side by side in one run (docs/simulation.md, "Fast and accurate settings").
+void BM_RealTimeFactorSettings(benchmark::State& s, bool trot, bool fast) {
+  run(s, trot, fast ? sim::SimOptions::fast() : sim::SimOptions::accurate(), 0);
+}
+BENCHMARK_CAPTURE(BM_RealTimeFactorSettings, standing_accurate, false, false)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK_CAPTURE(BM_RealTimeFactorSettings, standing_fast, false, true)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_RealTimeFactorSettings, trotting_accurate, true, false)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK_CAPTURE(BM_RealTimeFactorSettings, trotting_fast, true, true)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RealTimeFactorStanding)
     ->Arg(5)
     ->Arg(10)

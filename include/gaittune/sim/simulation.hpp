@@ -66,8 +66,8 @@ struct SimOptions {
   double contactBreakingThreshold = 0;
   // Contact points of the robot farther from the ground than this (m) are kept in their manifold but not solved.
   double contactProcessingThreshold = 1e18;
-  // false: only the links that carry a foot collide (the rest pass through the ground; a fall is then detected by
-  // tilt or height, not by body contact)
+  // false: only the base and the links that carry a foot collide (the others pass through the ground, and a fall on
+  // them is detected by tilt or height instead of body contact)
   bool allLinksCollide = true;
   double linkRadius = 0.02;            // m, capsules derived for links that carry no URDF collision
   double maxCoordinateVelocity = 1e3;  // rad/s or m/s, Bullet's clamp (default 100 would cut a fast swing)
