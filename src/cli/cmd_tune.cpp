@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -159,27 +160,8 @@ tune::Problem checkAndLoad(const Options& o) {
 }
 
 // session: an MPI job's (rank 0 here), null for a single process.
-int runTune(const Options& o, const mpi::Session* session) {
-  tune::Problem problem = checkAndLoad(o);
-  for (const std::string& n : problem.notes) std::cerr << "tune: note: " << n << "\n";
-#if GAITTUNE_HAVE_MPI
-  // Right after the problem, before any check that only rank 0 makes: the workers wait for this handshake, and
-  // the farm's destructor releases them however this function ends.
-  std::unique_ptr<mpi::Farm> farm;
-  if (session && session->size() > 1)
-    farm = std::make_unique<mpi::Farm>(*session, problem, mpi::Identity{tune::problemHash(problem), GAITTUNE_CODE_HASH},
-                                       cycleScorerFor(problem));
-#endif
-  // --budget / --seed / --starts / --start-spread override the problem's optimizer (problems/README.md
-  // "Command-line overrides").
-  const tune::SearchOverrides given = searchOverrides(o);
-  // Outputs belong where the user works, not in the installation or the source tree.
-  const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;
-  requireOutputFolder(out, "--out");
-  const std::string store = out + "/study.sqlite";
-  // One tune per study (tune::StudyLock): a study in use is refused before anything else is looked at.
-  tune::StudyLock::refuseIfInUse(store);
-  // A study is never replaced or moved aside silently: --resume needs one, a new run needs none (or --fresh).
+// A study is never replaced or moved aside silently: --resume needs one, a new run needs none (or --fresh).
+void refuseStudyMisuse(const Options& o, const std::string& store) {
   if (o.resume && !std::filesystem::exists(store))
     throw InputError(store, "--resume",
                      "an existing study store to continue (none there: check --out, or run without --resume to start "
@@ -188,89 +170,38 @@ int runTune(const Options& o, const mpi::Session* session) {
     throw InputError(store, "--resume",
                      "no study here for a new run: pass --resume to continue it, --out DIR for a new study "
                      "elsewhere, or --fresh to move it to a numbered backup and start again");
-  // A resumed search is the one that was started (tune/study_rules.hpp). The study's keys are read before the lock
-  // is taken (a refusal writes nothing, not even the lock file's pid).
-  std::optional<std::map<std::string, std::string>> keys;
-  if (o.resume) keys = tune::StudyStore::check(store);
-  problem.optimizer = tune::studySearch(problem.optimizer, given, keys ? &*keys : nullptr, store, problem.file);
-#if GAITTUNE_HAVE_MPI
-  // The groups of ranks of the independent searches, and with them the rank-count check (exit 2 for ranks that
-  // would idle), before anything is written. The tuner asks again and gets the same answer.
-  const int farmGroups = farm ? farm->useGroups(problem.optimizer.starts) : 1;
-#endif
-  // Held until this process ends, however it ends; taken before --fresh moves anything. A tune that started
-  // between the check above and here makes this throw the same "in use" error.
-  const tune::StudyLock lock(store);
-  if (!o.resume && o.fresh && std::filesystem::exists(store)) {
-    const std::string backup = backupName(store);
-    std::filesystem::rename(store, backup);
-    for (const char* ext : {"-wal", "-shm"})
-      if (std::filesystem::exists(store + ext)) std::filesystem::rename(store + ext, backup + ext);
-    std::cerr << "tune: --fresh: moved the previous study " << store << " to " << backup << "\n";
-  }
-  gStop.store(false);
-  gSignal.store(0);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+}
 
-  const bool tty = isatty(STDERR_FILENO);
-  tune::TuneOptions to;
-  to.studyPath = store;
-  to.resume = o.resume;
-  to.threads = o.threads;
-#if GAITTUNE_HAVE_MPI
-  if (session) to.threads = session->threadsPerRank(o.threads);
-  to.farm = farm.get();
-  to.cycle = farm ? farm->cycleScorer() : cycleScorerFor(problem);
-  if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
-  if (farm && problem.optimizer.starts > 1) {
-    if (farmGroups > 1)
-      std::cerr << "tune: " << problem.optimizer.starts << " independent searches, " << farmGroups << " at a time on "
-                << farmGroups << " groups of ranks\n";
+// --fresh: the previous study to a numbered backup, with its WAL files.
+void moveStudyAside(const std::string& store) {
+  const std::string backup = backupName(store);
+  std::filesystem::rename(store, backup);
+  for (const char* ext : {"-wal", "-shm"})
+    if (std::filesystem::exists(store + ext)) std::filesystem::rename(store + ext, backup + ext);
+  std::cerr << "tune: --fresh: moved the previous study " << store << " to " << backup << "\n";
+}
+
+// The progress line: rewritten in place on a terminal, one line per update otherwise.
+std::function<void(const tune::Progress&)> progressLine(bool tty) {
+  return [tty](const tune::Progress& p) {
+    char b[256];
+    std::snprintf(
+        b, sizeof b, "tune%s: %d/%d evals | best %s%s | current %s | %s elapsed, ~%s left | %s",
+        p.stages > 1 ? (" [stage " + std::to_string(p.stage + 1) + "/" + std::to_string(p.stages) + "]").c_str() : "",
+        p.calls, p.budget, io::significant(p.best).c_str(), p.bestFeasible ? "" : " (infeasible)",
+        io::significant(p.current).c_str(), clock(p.elapsed).c_str(), clock(p.remaining).c_str(), p.algorithm.c_str());
+    if (tty)
+      std::fprintf(stderr, "\r%s\033[K", b);
     else
-      std::cerr << "tune: " << problem.optimizer.starts
-                << " independent searches one after the other on all ranks (this MPI has no MPI_THREAD_SERIALIZED)\n";
-  }
-#else
-  (void)session;
-#endif
-  // Every parallel part of the command within the thread count (the evaluations' arenas, and the Jacobian of the
-  // best's limit-cycle check after the search, which runs outside them).
-  std::optional<tbb::global_control> threadLimit;
-  if (to.threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, to.threads);
-  to.projectVersion = GAITTUNE_VERSION;
-  to.codeHash = GAITTUNE_CODE_HASH;
-  to.cancel = &gStop;
-  if (!o.quiet)
-    to.onProgress = [tty](const tune::Progress& p) {
-      char b[256];
-      std::snprintf(
-          b, sizeof b, "tune%s: %d/%d evals | best %s%s | current %s | %s elapsed, ~%s left | %s",
-          p.stages > 1 ? (" [stage " + std::to_string(p.stage + 1) + "/" + std::to_string(p.stages) + "]").c_str() : "",
-          p.calls, p.budget, io::significant(p.best).c_str(), p.bestFeasible ? "" : " (infeasible)",
-          io::significant(p.current).c_str(), clock(p.elapsed).c_str(), clock(p.remaining).c_str(),
-          p.algorithm.c_str());
-      if (tty)
-        std::fprintf(stderr, "\r%s\033[K", b);
-      else
-        std::fprintf(stderr, "%s\n", b);
-      std::fflush(stderr);
-    };
-  std::cerr << "tune: " << problem.name << " (" << problem.controller << ", " << problem.params.size()
-            << " parameters, " << problem.stageCount() << " stage(s)) -> " << out << (o.resume ? " (resume)" : "")
-            << "\n";
-  const tune::TuneSummary sum = tune::tune(problem, to);
-  if (sum.threadHandOvers > 0)
-    std::cerr << "tune: " << sum.threadHandOvers
-              << " time(s) the threads of a finished search joined a search still running\n";
-#if GAITTUNE_HAVE_MPI
-  if (farm && farm->ranksHandedOver() > 0)
-    std::cerr << "tune: " << farm->ranksHandedOver()
-              << " time(s) the ranks of a finished search joined a search still running\n";
-#endif
-  if (tty && !o.quiet) std::fprintf(stderr, "\n");
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+      std::fprintf(stderr, "%s\n", b);
+    std::fflush(stderr);
+  };
+}
+
+// After the search: the outputs, the verdict and the exit code (interrupted, infeasible, an error).
+int finishTune(const Options& o, const tune::Problem& problem, const tune::TuneSummary& sum,
+               const tune::TuneOptions& to, const std::string& out) {
+  const std::string store = to.studyPath;
   if (!sum.storeError.empty()) {
     // Outputs from an unfinished search would look like a result (and on a full disk they fail too).
     std::cerr << "gaittune: error: cannot commit evaluation " << sum.simulated + sum.cached + 1 << ": "
@@ -304,6 +235,94 @@ int runTune(const Options& o, const mpi::Session* session) {
   }
   if (!sum.error.empty()) throw std::runtime_error("an evaluation failed: " + sum.error);
   return infeasibleVerdict(problem, sum, o, out);
+}
+
+int runTune(const Options& o, const mpi::Session* session) {
+  tune::Problem problem = checkAndLoad(o);
+  for (const std::string& n : problem.notes) std::cerr << "tune: note: " << n << "\n";
+#if GAITTUNE_HAVE_MPI
+  // Right after the problem, before any check that only rank 0 makes: the workers wait for this handshake, and
+  // the farm's destructor releases them however this function ends.
+  std::unique_ptr<mpi::Farm> farm;
+  if (session && session->size() > 1)
+    farm = std::make_unique<mpi::Farm>(*session, problem, mpi::Identity{tune::problemHash(problem), GAITTUNE_CODE_HASH},
+                                       cycleScorerFor(problem));
+#endif
+  // --budget / --seed / --starts / --start-spread override the problem's optimizer (problems/README.md
+  // "Command-line overrides").
+  const tune::SearchOverrides given = searchOverrides(o);
+  // Outputs belong where the user works, not in the installation or the source tree.
+  const std::string out = o.out.empty() ? "outputs/" + problem.name : o.out;
+  requireOutputFolder(out, "--out");
+  const std::string store = out + "/study.sqlite";
+  // One tune per study (tune::StudyLock): a study in use is refused before anything else is looked at.
+  tune::StudyLock::refuseIfInUse(store);
+  // A study is never replaced or moved aside silently: --resume needs one, a new run needs none (or --fresh).
+  refuseStudyMisuse(o, store);
+  // A resumed search is the one that was started (tune/study_rules.hpp). The study's keys are read before the lock
+  // is taken (a refusal writes nothing, not even the lock file's pid).
+  std::optional<std::map<std::string, std::string>> keys;
+  if (o.resume) keys = tune::StudyStore::check(store);
+  problem.optimizer = tune::studySearch(problem.optimizer, given, keys ? &*keys : nullptr, store, problem.file);
+#if GAITTUNE_HAVE_MPI
+  // The groups of ranks of the independent searches, and with them the rank-count check (exit 2 for ranks that
+  // would idle), before anything is written. The tuner asks again and gets the same answer.
+  const int farmGroups = farm ? farm->useGroups(problem.optimizer.starts) : 1;
+#endif
+  // Held until this process ends, however it ends; taken before --fresh moves anything. A tune that started
+  // between the check above and here makes this throw the same "in use" error.
+  const tune::StudyLock lock(store);
+  if (!o.resume && o.fresh && std::filesystem::exists(store)) moveStudyAside(store);
+  gStop.store(false);
+  gSignal.store(0);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+
+  const bool tty = isatty(STDERR_FILENO);
+  tune::TuneOptions to;
+  to.studyPath = store;
+  to.resume = o.resume;
+  to.threads = o.threads;
+#if GAITTUNE_HAVE_MPI
+  if (session) to.threads = session->threadsPerRank(o.threads);
+  to.farm = farm.get();
+  to.cycle = farm ? farm->cycleScorer() : cycleScorerFor(problem);
+  if (farm) std::cerr << "tune: " << session->size() << " MPI ranks x " << to.threads << " thread(s) each\n";
+  if (farm && problem.optimizer.starts > 1) {
+    if (farmGroups > 1)
+      std::cerr << "tune: " << problem.optimizer.starts << " independent searches, " << farmGroups << " at a time on "
+                << farmGroups << " groups of ranks\n";
+    else
+      std::cerr << "tune: " << problem.optimizer.starts
+                << " independent searches one after the other on all ranks (this MPI has no MPI_THREAD_SERIALIZED)\n";
+  }
+#else
+  (void)session;
+#endif
+  // Every parallel part of the command within the thread count (the evaluations' arenas, and the Jacobian of the
+  // best's limit-cycle check after the search, which runs outside them).
+  std::optional<tbb::global_control> threadLimit;
+  if (to.threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, to.threads);
+  to.projectVersion = GAITTUNE_VERSION;
+  to.codeHash = GAITTUNE_CODE_HASH;
+  to.cancel = &gStop;
+  if (!o.quiet) to.onProgress = progressLine(tty);
+  std::cerr << "tune: " << problem.name << " (" << problem.controller << ", " << problem.params.size()
+            << " parameters, " << problem.stageCount() << " stage(s)) -> " << out << (o.resume ? " (resume)" : "")
+            << "\n";
+  const tune::TuneSummary sum = tune::tune(problem, to);
+  if (sum.threadHandOvers > 0)
+    std::cerr << "tune: " << sum.threadHandOvers
+              << " time(s) the threads of a finished search joined a search still running\n";
+#if GAITTUNE_HAVE_MPI
+  if (farm && farm->ranksHandedOver() > 0)
+    std::cerr << "tune: " << farm->ranksHandedOver()
+              << " time(s) the ranks of a finished search joined a search still running\n";
+#endif
+  if (tty && !o.quiet) std::fprintf(stderr, "\n");
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  return finishTune(o, problem, sum, to, out);
 }
 
 int run(const Options& o) {

@@ -277,55 +277,54 @@ BestFile loadBest(const std::string& path) {
   return b;
 }
 
-void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const BestFile& best, const std::string& out,
-                      const CycleScorer& cycle) {
-  io::ensureDirectory(out);
-  if (!best.stages.empty()) io::writeFileAtomic(out + "/best.yaml", bestToYaml(best));
+namespace {
 
-  // Convergence: every call in order, the best so far per stage.
-  {
-    // The speed column only for a gain schedule: without one every stage is the problem's own scenarios (which may
-    // have several speeds), and a column of NaN tells nobody anything. Then each tuned parameter, by its name.
-    const bool schedule = !problem.speeds.empty();
-    std::vector<std::string> header{"evaluation", "stage"};
-    if (schedule) header.push_back("speed_m_s");
-    // start: which independent search made the call (only with optimizer.starts).
-    const bool starts = problem.optimizer.starts > 1;
-    if (starts) header.push_back("start");
-    // cut: raced (the objective is the lower bound that proved the call worse than the search's current point).
-    for (const char* c : {"call", "objective", "best_so_far", "feasible", "cached", "cut", "wall_s"})
-      header.push_back(c);
-    for (const auto& t : problem.params) header.push_back(t.name);
-    io::CsvWriter w(out + "/convergence.csv", header);
-    int k = 0;
-    std::vector<double> row;
-    for (const StageResult& st : sum.stages)
-      for (const CallRecord& c : st.log) {
-        row = {static_cast<double>(++k), static_cast<double>(st.stage)};
-        if (schedule) row.push_back(st.speed);
-        if (starts) row.push_back(c.start + 1);
-        for (double v : {static_cast<double>(c.call), c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0,
-                         c.cached ? 1.0 : 0.0, c.cut ? 1.0 : 0.0, c.wallSeconds})
-          row.push_back(v);
-        for (size_t i = 0; i < problem.params.size(); ++i) row.push_back(i < c.values.size() ? c.values[i] : NAN);
-        w.row(row);
-      }
-    w.close();
-    io::PlotPanel p;
-    p.title = "convergence: " + problem.name;
-    p.xlabel = "evaluation";
-    p.ylabel = "objective (log)";
-    p.logy = true;
-    io::PlotSeries a, b;
-    a.csvPath = b.csvPath = out + "/convergence.csv";
-    a.xColumn = b.xColumn = "evaluation";
-    a.yColumn = "objective", a.title = "objective", a.style = "points", a.extra = "pt 7 ps 0.5";
-    b.yColumn = "best_so_far", b.title = "best so far", b.style = "steps", b.extra = "lw 2";
-    p.series = {a, b};
-    io::renderPlot(out + "/convergence.png", {p}, 900, 500);
-  }
+// convergence.csv and .png: every call in order, the best so far per stage.
+void writeConvergence(const Problem& problem, const TuneSummary& sum, const std::string& out) {
+  // The speed column only for a gain schedule: without one every stage is the problem's own scenarios (which may
+  // have several speeds), and a column of NaN tells nobody anything. Then each tuned parameter, by its name.
+  const bool schedule = !problem.speeds.empty();
+  std::vector<std::string> header{"evaluation", "stage"};
+  if (schedule) header.push_back("speed_m_s");
+  // start: which independent search made the call (only with optimizer.starts).
+  const bool starts = problem.optimizer.starts > 1;
+  if (starts) header.push_back("start");
+  // cut: raced (the objective is the lower bound that proved the call worse than the search's current point).
+  for (const char* c : {"call", "objective", "best_so_far", "feasible", "cached", "cut", "wall_s"}) header.push_back(c);
+  for (const auto& t : problem.params) header.push_back(t.name);
+  io::CsvWriter w(out + "/convergence.csv", header);
+  int k = 0;
+  std::vector<double> row;
+  for (const StageResult& st : sum.stages)
+    for (const CallRecord& c : st.log) {
+      row = {static_cast<double>(++k), static_cast<double>(st.stage)};
+      if (schedule) row.push_back(st.speed);
+      if (starts) row.push_back(c.start + 1);
+      for (double v : {static_cast<double>(c.call), c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0,
+                       c.cached ? 1.0 : 0.0, c.cut ? 1.0 : 0.0, c.wallSeconds})
+        row.push_back(v);
+      for (size_t i = 0; i < problem.params.size(); ++i) row.push_back(i < c.values.size() ? c.values[i] : NAN);
+      w.row(row);
+    }
+  w.close();
+  io::PlotPanel p;
+  p.title = "convergence: " + problem.name;
+  p.xlabel = "evaluation";
+  p.ylabel = "objective (log)";
+  p.logy = true;
+  io::PlotSeries a, b;
+  a.csvPath = b.csvPath = out + "/convergence.csv";
+  a.xColumn = b.xColumn = "evaluation";
+  a.yColumn = "objective", a.title = "objective", a.style = "points", a.extra = "pt 7 ps 0.5";
+  b.yColumn = "best_so_far", b.title = "best so far", b.style = "steps", b.extra = "lw 2";
+  p.series = {a, b};
+  io::renderPlot(out + "/convergence.png", {p}, 900, 500);
+}
 
-  // The best's replay: the first run of each stage recorded, with the gait plots; the score must reproduce.
+// The best's replay: the first run of each stage recorded, with the gait plots; the score must reproduce. Returns a
+// line per stage saying whether it did.
+std::vector<std::string> replayBest(const Problem& problem, const BestFile& best, const std::string& out,
+                                    const CycleScorer& cycle) {
   std::vector<std::string> replayNotes;
   for (size_t s = 0; s < best.stages.size(); ++s) {
     ReplayOptions ro;
@@ -356,8 +355,11 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
                                       (bs.runs.empty() ? std::string("?") : io::shortest(bs.runs[0].score)) + ")"));
   }
 
-  // summary.md
-  std::ostringstream m;
+  return replayNotes;
+}
+
+// summary.md's opening: the problem, the search and what it spent.
+void summaryHeader(std::ostringstream& m, const Problem& problem, const TuneSummary& sum, const BestFile& best) {
   m << "# Tuning " << problem.name << "\n\n";
   m << "- problem: `" << problem.file << "` (hash " << problemHash(problem) << "), controller `" << problem.controller
     << "`\n";
@@ -379,67 +381,84 @@ void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const Best
   for (const auto& sc : problem.scenarios) runs += static_cast<int>(sc.seeds.size());
   m << runs << " (" << problem.scenarios.size() << " scenarios x their perturbation seeds), aggregation "
     << (problem.aggregation == Aggregation::Mean ? "mean" : "worst") << "\n\n";
-  for (const StageResult& st : sum.stages) {
-    m << "## Stage " << st.stage;
-    if (std::isfinite(st.speed)) m << ": " << sig(st.speed) << " m/s";
-    m << "\n\n";
-    for (const auto& a : st.algorithmResults) m << "- " << a << "\n";
-    if (problem.optimizer.starts > 1) {
-      // Which search won, and how far each got from its own first point (the log holds them one after the other).
-      m << "\n| search | calls | first objective | best objective | feasible | at stage call "
-           "|\n|---|---|---|---|---|---|\n";
-      for (int k = 0; k < problem.optimizer.starts; ++k) {
-        const CallRecord* first = nullptr;
-        const CallRecord* best = nullptr;
-        int calls = 0;
-        for (const CallRecord& c : st.log) {
-          if (c.start != k) continue;
-          ++calls;
-          if (!first) first = &c;
-          if (!best || better(c, *best)) best = &c;
-        }
-        m << "| " << k + 1 << " | " << calls << " | " << (first ? sig(first->objective) : "-") << " | "
-          << (best ? sig(best->objective) : "-") << " | " << (best ? (best->feasible ? "yes" : "no") : "-") << " | "
-          << (best ? std::to_string(best->call) : "-") << " |\n";
-      }
+}
+
+// Which of the independent searches won, and how far each got from its own first point.
+void startsTable(std::ostringstream& m, const Problem& problem, const StageResult& st) {
+  m << "\n| search | calls | first objective | best objective | feasible | at stage call "
+       "|\n|---|---|---|---|---|---|\n";
+  for (int k = 0; k < problem.optimizer.starts; ++k) {
+    const CallRecord* first = nullptr;
+    const CallRecord* best = nullptr;
+    int calls = 0;
+    for (const CallRecord& c : st.log) {
+      if (c.start != k) continue;
+      ++calls;
+      if (!first) first = &c;
+      if (!best || better(c, *best)) best = &c;
     }
-    if (!st.hasBest) {
-      m << "\nno evaluation finished\n\n";
-      continue;
-    }
-    m << "\n| | initial | best (call " << st.bestCall << " of " << st.calls << ") |\n|---|---|---|\n";
-    m << "| objective | " << sig(st.initial.objective) << " | " << sig(st.best.objective) << " |\n";
-    m << "| feasible (no run fell) | " << (st.initial.feasible ? "yes" : "no") << " | "
-      << (st.best.feasible ? "yes" : "no") << " |\n";
-    for (int k = 0; k < kTermCount; ++k)
-      if (termWeight(problem.weights, k) != 0)
-        m << "| term " << termName(k) << " (weight " << sig(termWeight(problem.weights, k)) << ") | "
-          << sig(st.initial.terms[k]) << " | " << sig(st.best.terms[k]) << " |\n";
-    m << "\nPer run (scenario / seed): survived s, steps, mean v_x m/s, stance roll / pitch error RMS deg, TOF height "
-         "m\n\n";
-    m << "| run | initial | best |\n|---|---|---|\n";
-    auto cell = [](const RunResult& r) {
-      const json& s = r.summaryJson;
-      return sig(metric(s, "survived_s")) + (s.value("fell", false) ? " (fell)" : "") + ", " +
-             std::to_string(static_cast<int>(metric(s, "steps"))) + ", " + sig(metric(s, "mean_speed_x")) + ", " +
-             sig(metric(s, "stance_roll_err_rms_deg")) + " / " + sig(metric(s, "stance_pitch_err_rms_deg")) + ", " +
-             sig(metric(s, "tof_height_mean_m"));
-    };
-    const Evaluator ev(problem, st.stage, 1, cycle);
-    for (size_t r = 0; r < st.best.runs.size(); ++r) {
-      const RunSpec& sp = st.best.runs[r].spec;
-      m << "| " << ev.scenarios()[sp.scenario].name << " / " << sp.seed << " | "
-        << (r < st.initial.runs.size() ? cell(st.initial.runs[r]) : "") << " | " << cell(st.best.runs[r]) << " |\n";
-    }
-    m << "\n| parameter | unit | initial | best | bounds | scale |\n|---|---|---|---|---|---|\n";
-    for (size_t i = 0; i < problem.params.size(); ++i) {
-      const TunedParam& t = problem.params[i];
-      m << "| " << t.name << " | " << ControllerParams::spec(t.name).unit << " | " << sig(st.initialValues[i]) << " | "
-        << sig(st.best.values[i]) << " | [" << sig(t.lo) << ", " << sig(t.hi) << "] | "
-        << (t.scale == Scale::Log ? "log" : "linear") << " |\n";
-    }
-    m << "\n";
+    m << "| " << k + 1 << " | " << calls << " | " << (first ? sig(first->objective) : "-") << " | "
+      << (best ? sig(best->objective) : "-") << " | " << (best ? (best->feasible ? "yes" : "no") : "-") << " | "
+      << (best ? std::to_string(best->call) : "-") << " |\n";
   }
+}
+
+// One stage of summary.md: the initial point against the best, per term, per run and per parameter.
+void stageSection(std::ostringstream& m, const Problem& problem, const StageResult& st, const CycleScorer& cycle) {
+  m << "## Stage " << st.stage;
+  if (std::isfinite(st.speed)) m << ": " << sig(st.speed) << " m/s";
+  m << "\n\n";
+  for (const auto& a : st.algorithmResults) m << "- " << a << "\n";
+  if (problem.optimizer.starts > 1) startsTable(m, problem, st);
+  if (!st.hasBest) {
+    m << "\nno evaluation finished\n\n";
+    return;
+  }
+  m << "\n| | initial | best (call " << st.bestCall << " of " << st.calls << ") |\n|---|---|---|\n";
+  m << "| objective | " << sig(st.initial.objective) << " | " << sig(st.best.objective) << " |\n";
+  m << "| feasible (no run fell) | " << (st.initial.feasible ? "yes" : "no") << " | "
+    << (st.best.feasible ? "yes" : "no") << " |\n";
+  for (int k = 0; k < kTermCount; ++k)
+    if (termWeight(problem.weights, k) != 0)
+      m << "| term " << termName(k) << " (weight " << sig(termWeight(problem.weights, k)) << ") | "
+        << sig(st.initial.terms[k]) << " | " << sig(st.best.terms[k]) << " |\n";
+  m << "\nPer run (scenario / seed): survived s, steps, mean v_x m/s, stance roll / pitch error RMS deg, TOF height "
+       "m\n\n";
+  m << "| run | initial | best |\n|---|---|---|\n";
+  auto cell = [](const RunResult& r) {
+    const json& s = r.summaryJson;
+    return sig(metric(s, "survived_s")) + (s.value("fell", false) ? " (fell)" : "") + ", " +
+           std::to_string(static_cast<int>(metric(s, "steps"))) + ", " + sig(metric(s, "mean_speed_x")) + ", " +
+           sig(metric(s, "stance_roll_err_rms_deg")) + " / " + sig(metric(s, "stance_pitch_err_rms_deg")) + ", " +
+           sig(metric(s, "tof_height_mean_m"));
+  };
+  const Evaluator ev(problem, st.stage, 1, cycle);
+  for (size_t r = 0; r < st.best.runs.size(); ++r) {
+    const RunSpec& sp = st.best.runs[r].spec;
+    m << "| " << ev.scenarios()[sp.scenario].name << " / " << sp.seed << " | "
+      << (r < st.initial.runs.size() ? cell(st.initial.runs[r]) : "") << " | " << cell(st.best.runs[r]) << " |\n";
+  }
+  m << "\n| parameter | unit | initial | best | bounds | scale |\n|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < problem.params.size(); ++i) {
+    const TunedParam& t = problem.params[i];
+    m << "| " << t.name << " | " << ControllerParams::spec(t.name).unit << " | " << sig(st.initialValues[i]) << " | "
+      << sig(st.best.values[i]) << " | [" << sig(t.lo) << ", " << sig(t.hi) << "] | "
+      << (t.scale == Scale::Log ? "log" : "linear") << " |\n";
+  }
+  m << "\n";
+}
+
+}  // namespace
+
+void writeTuneOutputs(const Problem& problem, const TuneSummary& sum, const BestFile& best, const std::string& out,
+                      const CycleScorer& cycle) {
+  io::ensureDirectory(out);
+  if (!best.stages.empty()) io::writeFileAtomic(out + "/best.yaml", bestToYaml(best));
+  writeConvergence(problem, sum, out);
+  const std::vector<std::string> replayNotes = replayBest(problem, best, out, cycle);
+  std::ostringstream m;
+  summaryHeader(m, problem, sum, best);
+  for (const StageResult& st : sum.stages) stageSection(m, problem, st, cycle);
   m << "## Replay of the best\n\n";
   for (const auto& n : replayNotes) m << "- " << n << "\n";
   m << "\nFiles: best.yaml, convergence.csv/.png, study.sqlite, best_replay*/ (trajectory.csv, summary.json, gait.png, "

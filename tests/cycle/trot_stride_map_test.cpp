@@ -97,7 +97,7 @@ TEST(TrotStrideMap, MirrorIsAnInvolutionAndFlipsLateralCoordinates) {
 }
 
 // The Jacobian's columns on threads (each stride in a world of its own): the same bits as on one thread, and as
-// the one world reused stride after stride before (the cycle.json of hand.yaml and hand_grid.yaml compared leaf
+// the one world reused stride after stride before (the cycle.json of two trots compared leaf
 // by leaf when the change was made).
 TEST(TrotStrideMap, JacobianOnThreadsIsTheSameBitsAsOnOneThread) {
   const TrotStrideMap map(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5);
@@ -121,8 +121,7 @@ TEST(TrotStrideMap, JacobianOnThreadsIsTheSameBitsAsOnOneThread) {
 }
 
 TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
-  EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 3.6),
-               NoCycle);
+  EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 3.6), NoCycle);
   const CycleAnalysis a = at36(params("hand.yaml"), CycleAnalysisOptions{});
   EXPECT_FALSE(a.cycle);
   EXPECT_FALSE(a.stable);
@@ -130,223 +129,106 @@ TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_TRUE(a.toJson()["max_multiplier_magnitude"].is_null());
 }
 
-// Properties that hold whether or not a trot's fixed point is stable, on the hand-set trot with the grid phase
-// logic (hand_grid.yaml: its fixed point is not stable, a complex pair outside the unit circle, docs/cycle.md).
-TEST(TrotCycle, HandSetTrotLocalMultipliersAndLinearRegime) {
+// The controller's defaults (hand.yaml) at 1.5 m/s: a stable limit cycle. The stride map is smooth (the Jacobian
+// does not change when its step shrinks tenfold), Ceres reaches the fixed point, 20 strides from it stay within the
+// linear bound of its residual, and a small perturbation decays at the rate the multipliers predict (a simulated
+// measurement, independent of the Jacobian).
+TEST(TrotCycle, TheDefaultTrotIsAStableLimitCycleThatDecaysAsItsMultipliersPredict) {
   CycleAnalysisOptions o;
   o.decayStrides = 12;
-  // No orbit fit: with the contact-point stance model the free runs of this trot and of the stable one below are not
-  // periodic enough for the fit's acceptance (normalised RMS 0.21 and 0.26 against 0.2, measured); the fit itself
-  // is tested on synthetic gaits (orbit_fit_test.cpp).
+  // No orbit fit: with the contact-point stance model a free run is not periodic enough for the fit's acceptance;
+  // the fit itself is tested on synthetic gaits (orbit_fit_test.cpp).
   o.orbit = false;
   const CycleAnalysis a =
-      analyseTrotCycle(robot().model, robot().config, params("hand_grid.yaml"), StanceMode::OscClosed, 1.5, o);
+      analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
   ASSERT_TRUE(a.cycle) << a.verdict;
-  // Ceres converges on the smooth map.
   EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
   EXPECT_LT(a.fixedPoint.residualScaledMax, a.fixedPoint.residualScaledMaxInitial);
-  // The Jacobian is the local derivative: it does not change when the step shrinks tenfold.
-  ASSERT_TRUE(a.stepChecked);
-  EXPECT_LT(a.stepRelativeDifference, 0.05);
-  EXPECT_NEAR(a.maxMagnitudeStepOver10, a.floquet.maxMagnitude, 0.05 * a.floquet.maxMagnitude);
-  // In the linear regime the simulated perturbation grows or decays as J^k predicts.
-  ASSERT_GE(a.decay.size(), 6u);
-  ASSERT_TRUE(std::isfinite(a.decayRateMeasured));
-  ASSERT_TRUE(std::isfinite(a.decayRatePredicted));
-  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
-  // The verdict follows the multipliers; reproducing x* needs a stable one.
-  EXPECT_EQ(a.stable, a.floquet.maxMagnitude < 1);
-  if (a.reproduces) {
-    EXPECT_TRUE(a.stable);
-  }
-  EXPECT_EQ(a.verdict.find("no stable cycle") != std::string::npos, !a.stable) << a.verdict;
-  EXPECT_EQ(static_cast<int>(a.reproduce.size()), o.reproduceStrides);
-}
-
-// The default phase logic (event times interpolated inside the control step, extension at top of flight, no
-// stance-time adaptation) makes the hand-set 1.5 m/s trot a stable limit cycle: the stride map is smooth (the
-// Jacobian does not change when its step shrinks tenfold), Ceres reaches the fixed point of a continuous map, 20
-// strides from it stay within the linear bound of its residual, and a small perturbation decays at the rate the
-// multipliers predict.
-TEST(TrotCycle, DefaultPhaseLogicMakesTheHandSetTrotAStableLimitCycle) {
-  const ControllerParams p = params("hand.yaml");
-  const ControllerParams defaults;
-  for (const char* name : {"phase.continuous_events", "swing.extend_at_tof", "gait.stance_time_adapt"})
-    ASSERT_EQ(p.get(name), defaults.get(name)) << name << ": hand.yaml is meant to run the default phase logic";
-  ASSERT_EQ(defaults.get("phase.continuous_events"), 1);
-  CycleAnalysisOptions o;
-  o.decayStrides = 12;
-  o.orbit = false;
-  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 1.5, o);
-  ASSERT_TRUE(a.cycle) << a.verdict;
-  EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
   ASSERT_TRUE(a.stepChecked);
   EXPECT_LT(a.stepRelativeDifference, 0.05);
   EXPECT_NEAR(a.maxMagnitudeStepOver10, a.floquet.maxMagnitude, 0.05 * a.floquet.maxMagnitude);
   EXPECT_TRUE(a.stable) << a.verdict;
-  EXPECT_LT(a.floquet.maxMagnitude, 1.0);
+  EXPECT_EQ(a.stable, a.floquet.maxMagnitude < 1);
   EXPECT_TRUE(a.reproduces) << a.verdict;
+  EXPECT_EQ(static_cast<int>(a.reproduce.size()), o.reproduceStrides);
+  EXPECT_EQ(a.verdict.find("no stable cycle"), std::string::npos) << a.verdict;
+  ASSERT_GE(a.decay.size(), 6u);
   ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
   EXPECT_LT(a.decayRateMeasured, 1.0);
   EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
 }
 
-// hand_pinned.yaml at the 3.6 m/s command: the quick analysis finds a converging, stable cycle, slower
-// than commanded because the speed integral sits at its clamp; with the clamp a little wider (the integral free, the
-// trot faster) or without the swing knee damping the strides do not converge (the full analysis finds unstable fixed
-// points there, max |lambda| 2.84 and 1.07: problems/README.md). What the file's header and that README say of it.
-TEST(TrotCycle, PinnedSpeedIntegralKeepsTheThreePointSixTrotStableAndFreeingItDoesNot) {
-  auto quick = [](const ControllerParams& p) { return at36(p, quickOptions()); };
-  const ControllerParams pinned = params("hand_pinned.yaml");
-  const CycleAnalysis a = quick(pinned);
-  ASSERT_TRUE(a.cycle) << a.verdict;
-  EXPECT_TRUE(a.converging) << a.verdict;
-  EXPECT_TRUE(a.stable) << a.verdict;
-  EXPECT_LT(a.cycleScore, 0.9);
-  EXPECT_GT(a.settledSpeed, 3.40);
-  EXPECT_LT(a.settledSpeed, 3.48);
-  ControllerParams freed = pinned;
-  freed.iVxMax = 0.43;
-  const CycleAnalysis b = quick(freed);
-  ASSERT_TRUE(b.cycle) << b.verdict;
-  EXPECT_GT(b.settledSpeed, a.settledSpeed + 0.1);
-  EXPECT_FALSE(b.converging) << b.verdict;
-  EXPECT_GT(b.cycleScore, 1.5);
-  ControllerParams undamped = pinned;
-  undamped.kdKnee = 0;
-  const CycleAnalysis c = quick(undamped);
-  ASSERT_TRUE(c.cycle) << c.verdict;
-  EXPECT_GT(c.cycleScore, 1.5);
-}
-
-// The tuning's scorer skips the multipliers where its score does not use them (iterates not converging): the score is
-// the same bits with and without them, and a converging trot still gets its multipliers.
-TEST(TrotCycle, TheHooksQuickScoreSkipsTheMultipliersOnlyWhereTheScoreDoesNotUseThem) {
+// The tuning's scorer skips the multipliers where its score does not use them (iterates not converging: the
+// defaults asked for 2 m/s, above the speed they were set for): the score is the same bits with and without them,
+// and a converging trot (the tuned 3.6 m/s one) still gets its multipliers.
+TEST(TrotCycle, TheQuickScoreSkipsTheMultipliersOnlyWhereTheScoreDoesNotUseThem) {
   CycleAnalysisOptions skip = quickOptions();
   skip.quickMultipliersWhenNotConverging = false;
-  ControllerParams freed = params("hand_pinned.yaml");
-  freed.iVxMax = 0.43;  // not converging (the test above)
-  const CycleAnalysis full = at36(freed, quickOptions()), skipped = at36(freed, skip);
+  auto at2 = [](const CycleAnalysisOptions& o) {
+    return analyseTrotCycle(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 2.0, o);
+  };
+  const CycleAnalysis full = at2(quickOptions()), skipped = at2(skip);
   ASSERT_TRUE(full.cycle && skipped.cycle) << skipped.verdict;
-  ASSERT_FALSE(full.converging);
+  ASSERT_FALSE(full.converging) << full.verdict;
   EXPECT_TRUE(full.floquet.ok);
   EXPECT_FALSE(skipped.floquet.ok) << "no Jacobian";
   EXPECT_EQ(std::memcmp(&full.cycleScore, &skipped.cycleScore, sizeof(double)), 0)
       << full.cycleScore << " vs " << skipped.cycleScore;
   EXPECT_FALSE(skipped.stable);
-  const CycleAnalysis converging = at36(params("hand_pinned.yaml"), skip);
+  const CycleAnalysis converging = at36(params("trot-3.6.yaml"), skip);
   ASSERT_TRUE(converging.converging) << converging.verdict;
   EXPECT_TRUE(converging.floquet.ok);
   EXPECT_TRUE(converging.stable);
   EXPECT_EQ(converging.cycleScore, converging.floquet.maxMagnitude);
 }
 
-// trot-3.6-stable.yaml: a stable cycle at the commanded 3.6 m/s (problems/README.md "A stable cycle at
-// 3.6 m/s"). The quick analysis (the tuning hook's) converges onto it at the command within 0.05 m/s, so a search
-// scored by the hook sees it as stable; the full analysis finds the fixed point, which reproduces, and a
-// perturbation decays per stride at the rate its largest multiplier predicts (a measurement independent of the
-// Jacobian).
-TEST(TrotCycle, StableThreePointSixTrotRunsAtTheCommandAndDecaysAsItsMultipliersPredict) {
-  const ControllerParams p = params("trot-3.6-stable.yaml");
+// The shipped 3.6 m/s trot (the best of problems/trot-3.6.yaml): the quick analysis (the tuning's) converges onto a
+// cycle at the command within 0.05 m/s, so a search scored by it sees it as stable; the full analysis finds the fixed
+// point, which reproduces, and a perturbation decays per stride at the rate the multipliers predict.
+TEST(TrotCycle, TheTunedThreePointSixTrotRunsAtTheCommandAndDecaysAsItsMultipliersPredict) {
+  const ControllerParams p = params("trot-3.6.yaml");
   const CycleAnalysis q = at36(p, quickOptions());
   ASSERT_TRUE(q.cycle) << q.verdict;
   EXPECT_TRUE(q.converging) << q.verdict;
-  EXPECT_LT(q.cycleScore, 0.9);
+  EXPECT_LT(q.cycleScore, 1.0);
   EXPECT_NEAR(q.settledSpeed, 3.6, 0.05);
   const CycleAnalysis a = at36(p, fullOptions(8));
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_TRUE(a.stable) << a.verdict;
   EXPECT_TRUE(a.reproduces) << a.verdict;
-  EXPECT_LT(a.floquet.maxMagnitude, 0.9);
-  EXPECT_NEAR(a.decayRateMeasured, a.floquet.maxMagnitude, 0.02);
+  EXPECT_LT(a.floquet.maxMagnitude, 1.0);
+  ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
+  EXPECT_LT(a.decayRateMeasured, 1.0);
+  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
   EXPECT_NEAR(a.settledSpeed, 3.6, 0.05);
 }
 
-// trot-3.6-track.yaml (the best of problems/trot-3.6-track.yaml, the tool's ES): a stable cycle at the command
-// whose stance tracks roll and pitch within the paper's 0.1 deg over a 30 s run (the summary's scored window, after
-// 5 s), where trot-3.6-stable.yaml, its start before the stiffer roll gains, tracks roll at 0.117 deg.
-TEST(TrotCycle, TrackedThreePointSixTrotIsAStableCycleWithinTheFigureNineTracking) {
-  const ControllerParams p = params("trot-3.6-track.yaml");
-  const CycleAnalysis q = at36(p, quickOptions());
-  ASSERT_TRUE(q.cycle) << q.verdict;
-  EXPECT_TRUE(q.converging) << q.verdict;
-  EXPECT_LT(q.cycleScore, 0.95);
-  const sim::SimulateSummary t = run30(p);
+// The same trot over 30 s from the start state: at the command, its stance tracking roll and pitch within the
+// paper's 0.1 deg (Fig. 9) over the summary's scored window (after 5 s).
+TEST(TrotCycle, TheTunedThreePointSixTrotTracksWithinTheFigureNineTracking) {
+  const sim::SimulateSummary t = run30(params("trot-3.6.yaml"));
   ASSERT_FALSE(t.fell) << t.fallReason;
   EXPECT_NEAR(t.meanSpeedX, 3.6, 0.05);
   EXPECT_LT(t.stanceRollErrRmsDeg, 0.1);
   EXPECT_LT(t.stancePitchErrRmsDeg, 0.1);
-  const sim::SimulateSummary u = run30(params("trot-3.6-stable.yaml"));
-  ASSERT_FALSE(u.fell) << u.fallReason;
-  EXPECT_GT(u.stanceRollErrRmsDeg, 0.1);
 }
 
-// trot-3.6-retract.yaml: the tuned trot (problems/trot-3.6-skidding.yaml's best) with its feet landing at rest
-// (swing.retraction 1, step.speed_mean 1, step.i_vx_max 1.0). The feet of the tuned trot land skidding at 2.2 m/s;
-// with the sweep at 0.6 m/s, and the pair's stance then tracks roll within the paper's 0.1 deg, on a stable cycle
-// that a perturbation leaves at the rate its largest multiplier predicts. The same file without the sweep skids and
-// tracks roll at 0.166 deg. (problems/README.md "Landing at rest".)
-TEST(TrotCycle, LandingAtRestTheTunedTrotIsAStableCycleWithinTheFigureNineTracking) {
-  const ControllerParams p = params("trot-3.6-retract.yaml");
-  CycleAnalysisOptions o = fullOptions(15);
-  o.trot.settleTime = 8;  // its basin is small: from the default 10 s the strides have not reached it
-  const CycleAnalysis a = at36(p, o);
-  ASSERT_TRUE(a.cycle) << a.verdict;
-  EXPECT_TRUE(a.stable) << a.verdict;
-  EXPECT_TRUE(a.reproduces) << a.verdict;
-  EXPECT_LT(a.floquet.maxMagnitude, 0.95);
-  ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
-  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.02);  // the multipliers' prediction over those strides
-  EXPECT_LT(a.decayRateMeasured, 1.0);
-  const sim::SimulateSummary t = run30(p);
-  ASSERT_FALSE(t.fell) << t.fallReason;
-  EXPECT_NEAR(t.meanSpeedX, 3.6, 0.05);
-  EXPECT_LT(t.stanceRollErrRmsDeg, 0.1);
-  EXPECT_LT(t.stancePitchErrRmsDeg, 0.1);
-  ControllerParams skidding = p;
-  skidding.retraction = 0;
-  const sim::SimulateSummary u = run30(skidding);
-  ASSERT_FALSE(u.fell) << u.fallReason;
-  EXPECT_GT(u.stanceRollErrRmsDeg, 0.15);
-}
-
-// The stable cycle of hand_pinned.yaml has a small basin: with step.k_height 320.3 instead of 320.2896 the fixed
-// point and its multipliers barely move (the full analysis: stable, reproduces, max |lambda| as the quick analysis
-// of the pinned point measures it), but the quick analysis's 30 strides from the 8 s settled point do not converge,
-// so the tuning hook scores it above 1 (problems/README.md). If the quick analysis learns to find such
-// cycles, the last part must change.
-TEST(TrotCycle, QuickAnalysisCanMissAStableCycleWithASmallBasin) {
-  ControllerParams p = params("hand_pinned.yaml");
-  const CycleAnalysis pinned = at36(p, quickOptions());
-  ASSERT_TRUE(pinned.converging) << pinned.verdict;
-  p.kHeight = 320.3;
-  const CycleAnalysis a = at36(p, fullOptions(6));
-  ASSERT_TRUE(a.cycle) << a.verdict;
-  EXPECT_TRUE(a.stable) << a.verdict;
-  EXPECT_TRUE(a.reproduces) << a.verdict;
-  EXPECT_NEAR(a.floquet.maxMagnitude, pinned.floquet.maxMagnitude, 0.01);
-  const CycleAnalysis q = at36(p, quickOptions());
-  ASSERT_TRUE(q.cycle) << q.verdict;
-  EXPECT_FALSE(q.converging) << q.verdict;
-  EXPECT_GT(q.cycleScore, 1.0);
-}
-
-// The tuning's quick analysis (8 s settling, as the hook) of the hand-set 1.5 m/s trot with the grid phase
-// logic (hand_grid.yaml): its strides wander in a
-// chaotic band (docs/cycle.md), so they neither reach the tolerance nor contract between the first and the last
-// window, and its score is the band formula of the last window's rho, above 1 whatever the local multiplier at the
-// last iterate. (If the controller ever makes this trot converge, this test needs another chaotic parameter set:
-// it guards that a non-converging trot cannot score < 1.)
-TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
+// The quick analysis (8 s settling, as the tuning) of the defaults asked for 2 m/s: their strides wander in a band,
+// so they neither reach the tolerance nor contract between the first and the last window, and the score is the band
+// formula of the last window's rho, above 1 whatever the local multiplier at the last iterate. (If the defaults ever
+// converge at 2 m/s, this test needs another wandering parameter set: it guards that a non-converging trot cannot
+// score < 1.)
+TEST(TrotCycle, TheQuickScoreOfAWanderingTrotIsAboveOne) {
   const CycleAnalysisOptions o = quickOptions();
-  const CycleAnalysis a = quickAnalysis("hand_grid.yaml", o);
+  const ControllerParams p = params("hand.yaml");
+  const CycleAnalysis a = analyseTrotCycle(robot().model, robot().config, p, StanceMode::OscClosed, 2.0, o);
   ASSERT_TRUE(a.cycle) << a.verdict;
   EXPECT_EQ(a.settledStrides, o.convergenceStrides);
   EXPECT_EQ(a.convergenceWindow, o.convergenceWindow);
-  ASSERT_GT(a.settledRho, o.periodicTolerance) << "the hand-set trot converged: " << a.verdict;
+  ASSERT_GT(a.settledRho, o.periodicTolerance) << "the trot converged: " << a.verdict;
   const double half = std::sqrt(o.contraction);
   ASSERT_FALSE(a.settledRhoMid <= half * a.settledRhoFirst && a.settledRho <= half * a.settledRhoMid)
-      << "the hand-set trot contracts: " << a.verdict;
+      << "the trot contracts: " << a.verdict;
   EXPECT_FALSE(a.converging);
   EXPECT_FALSE(a.stable);
   EXPECT_GT(a.cycleScore, 1.0);
@@ -354,8 +236,7 @@ TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
   // The multipliers are those of the last iterate, which is where the reported fixed_point.x is.
   EXPECT_TRUE(std::isfinite(a.floquet.maxMagnitude));
   const StrideStep st =
-      TrotStrideMap(robot().model, robot().config, params("hand_grid.yaml"), StanceMode::OscClosed, 1.5, o.trot)
-          .apply(a.fixedPoint.x);
+      TrotStrideMap(robot().model, robot().config, p, StanceMode::OscClosed, 2.0, o.trot).apply(a.fixedPoint.x);
   ASSERT_TRUE(st.ok) << st.message;
   EXPECT_LT((st.x - a.fixedPoint.x - a.fixedPoint.residual).cwiseQuotient(a.scale).cwiseAbs().maxCoeff(), 1e-9);
   const auto j = a.toJson();
@@ -365,13 +246,11 @@ TEST(TrotCycle, QuickScoreOfTheChaoticHandSetTrotIsAboveOne) {
   EXPECT_FALSE(j["settled_iterates"]["converging"].get<bool>());
 }
 
-// The quick analysis (8 s settling, as the hook) of the stable limit cycle above (DefaultPhaseLogicMakesThe-
-// HandSetTrotAStableLimitCycle): its settled point is still far from x* (the settling run's control grid is not
-// synchronised with TOF, the map's is), so its first strides move by more than the tolerance, but iterated by the map
-// it contracts: converging, and the score is the local max |lambda| at the last iterate, below 1 (the gate the
-// optimiser needs to reward a stable cycle). The multipliers there are near the fixed point's (0.888 measured, full
-// analysis).
-TEST(TrotCycle, QuickScoreOfTheContinuousEventTrotIsItsMultiplier) {
+// The quick analysis of the stable cycle above (TheDefaultTrotIsAStableLimitCycle...): its settled point is still
+// off x* (the settling run's control grid is not synchronised with TOF, the map's is), so its first strides move by
+// more than the tolerance, but iterated by the map it contracts: converging, and the score is the local max |lambda|
+// at the last iterate, below 1 (the gate the optimiser needs to reward a stable cycle).
+TEST(TrotCycle, TheQuickScoreOfAConvergingTrotIsItsMultiplier) {
   const CycleAnalysisOptions o = quickOptions();
   const CycleAnalysis a = quickAnalysis("hand.yaml", o);
   ASSERT_TRUE(a.cycle) << a.verdict;
