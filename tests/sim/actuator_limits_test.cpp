@@ -53,7 +53,7 @@ TEST(ActuatorLimits, VelocityLimitCapsTheJointRateAndIsReported) {
 // carry no collision shape (SimOptions::allLinksCollide off): Bullet solves a joint limit only in the simulation
 // island of its links' colliders.
 TEST(ActuatorLimits, JointLimitsHoldWithOrWithoutLinkColliders) {
-  const sim::LoadedRobot r = sim::loadRobot(kSrc + "/models/quadruped.urdf");
+  const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
   const int hip = r.model.jointBody("lf_hip") - 1;
   const double upper = r.model.bodies[hip + 1].limits.upper;
   for (bool all : {true, false}) {
