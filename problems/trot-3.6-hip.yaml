@@ -58,7 +58,7 @@ scenarios:
 aggregation: mean
 objective:
   survival: 100
-  speed_error: 100
+  speed_error: 300  # within the 0.05 m/s the paper's 3.6 m/s trot is measured to
   roll_pitch: 20
   tof_height: 5
   lateral_drift: 1

@@ -255,14 +255,14 @@ TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
     EXPECT_EQ(by.at("downhill")->terrain, "slope:-0.01");
     EXPECT_EQ(by.at("rough")->terrain, "noise:0.01:0.3:7");
   }
-  // trot-3.6 and its twin land the feet at rest (the defaults), weigh the speed 100 and the tracking 20
+  // trot-3.6 and its twin land the feet at rest (the defaults), weigh the speed 300 and the tracking 20
   // (problems/README.md "The default search").
   for (const char* f : {"trot-3.6.yaml", "trot-3.6-hip.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_EQ(p.base.retraction, 1);
     EXPECT_EQ(p.base.iVxMax, 1.2);
-    EXPECT_EQ(p.weights.speedError, 100);
+    EXPECT_EQ(p.weights.speedError, 300);
     EXPECT_EQ(p.weights.rollPitch, 20);
     bool split = false, clamp = false;
     for (const auto& t : p.params) split |= t.name == "step.td_length_split", clamp |= t.name == "step.i_vx_max";
