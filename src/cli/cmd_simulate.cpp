@@ -110,19 +110,8 @@ int run(Options o) {
   const sim::SimulateSummary s = sim::simulate(sim, *controller, opt, &traj);
 
   sim::writeTrajectoryCsv(o.out + "/trajectory.csv", traj);
-  nlohmann::ordered_json j;
-  j["controller"] = o.controller;
-  j["model"] = modelPath;
-  j["terrain"] = so.terrain.describe();
-  j["duration_s"] = o.duration;
-  j["dt_s"] = so.dt;
-  j["control_rate_hz"] = o.rate;
-  j["solver_iterations"] = so.solverIterations;
-  j["contact_stiffness_n_m"] = so.contactStiffness;
-  j["contact_damping_n_s_m"] = so.contactDamping;
-  const nlohmann::ordered_json metrics = sim::summaryJson(s, o.speed);
-  for (const auto& [key, value] : metrics.items()) j[key] = value;
-  if (!o.params.empty()) j["params"] = o.params;
+  const sim::SimulateRunInfo info{o.controller, modelPath, o.params, so, o.duration, o.rate, o.speed};
+  const nlohmann::ordered_json j = sim::simulateSummaryJson(info, s);
   io::writeFileAtomic(o.out + "/summary.json", j.dump(2) + "\n");
   if (o.plots) sim::writeGaitPlots(o.out, traj, o.speed);
   auto v = [](double x) { return io::significant(x); };

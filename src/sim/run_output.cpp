@@ -77,6 +77,23 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   return j;
 }
 
+nlohmann::ordered_json simulateSummaryJson(const SimulateRunInfo& run, const SimulateSummary& summary) {
+  nlohmann::ordered_json j;
+  j["controller"] = run.controller;
+  j["model"] = run.model;
+  j["terrain"] = run.sim.terrain.describe();
+  j["duration_s"] = run.duration;
+  j["dt_s"] = run.sim.dt;
+  j["control_rate_hz"] = run.controlRate;
+  j["solver_iterations"] = run.sim.solverIterations;
+  j["contact_stiffness_n_m"] = run.sim.contactStiffness;
+  j["contact_damping_n_s_m"] = run.sim.contactDamping;
+  const nlohmann::ordered_json metrics = summaryJson(summary, run.speed);
+  for (const auto& [key, value] : metrics.items()) j[key] = value;
+  if (!run.params.empty()) j["params"] = run.params;
+  return j;
+}
+
 bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commandedSpeed, double zoomSeconds) {
   const int cT = t.column("time_s"), cVx = t.column("world_vx_m_s"), cVy = t.column("world_vy_m_s"),
             cZ = t.column("base_z_m"), cR = t.column("roll_deg"), cP = t.column("pitch_deg"),

@@ -13,6 +13,17 @@ namespace gaittune::sim {
 // The summary's metrics under the keys `simulate` writes to summary.json (NaN scores become null).
 nlohmann::ordered_json summaryJson(const SimulateSummary& summary, double commandedSpeed);
 
+// The settings of a `simulate` run that its summary.json records before the metrics.
+struct SimulateRunInfo {
+  std::string controller, model;
+  std::string params;  // the parameter file, "" without one
+  SimOptions sim;
+  double duration = 0, controlRate = 1000, speed = 0;  // s, Hz, m/s
+};
+// The whole summary.json of `gaittune simulate` (and of the Python module's simulate): the settings, summaryJson's
+// metrics, then the parameter file when there is one.
+nlohmann::ordered_json simulateSummaryJson(const SimulateRunInfo& run, const SimulateSummary& summary);
+
 // Writes DIR/gait.csv (time, forward speed and command, lateral speed, height, roll and pitch with their stance
 // set-points, torso_control, and the LF/RH ground reaction forces when recorded) from a trajectory and renders
 // DIR/gait.png (whole run), DIR/fig9.png (paper Fig. 9: the last 2.5 steps, or the last `zoomSeconds` without a
