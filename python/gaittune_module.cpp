@@ -1,0 +1,656 @@
+// The Python module gaittune (docs/python.md): bindings of the libraries and nothing else. Every number comes from
+// the same C++ functions the command line calls: loadRobot, the dynamics algorithms, ControllerParams, the
+// simulate loop with summary.json's and trajectory.csv's own keys and columns, and the tuner's Evaluator.
+//
+// Errors: InputError (bad file, field or value) becomes gaittune.InputError, a ValueError with the same message and
+// .file / .field; the other exceptions pybind11's usual mapping. Long calls (simulate, evaluate) release the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "cycle_scorer.hpp"
+#include "gaittune/common/error.hpp"
+#include "gaittune/control/controller_factory.hpp"
+#include "gaittune/control/controller_params.hpp"
+#include "gaittune/dynamics/aba.hpp"
+#include "gaittune/dynamics/crba.hpp"
+#include "gaittune/dynamics/osc_closed_form.hpp"
+#include "gaittune/dynamics/osc_recursive.hpp"
+#include "gaittune/dynamics/rnea.hpp"
+#include "gaittune/dynamics/stance_state.hpp"
+#include "gaittune/io/files.hpp"
+#include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot.hpp"
+#include "gaittune/sim/run_output.hpp"
+#include "gaittune/sim/run_setup.hpp"
+#include "gaittune/sim/simulate.hpp"
+#include "gaittune/tune/evaluate.hpp"
+#include "gaittune/tune/objective.hpp"
+#include "gaittune/tune/problem.hpp"
+#include "model_args.hpp"
+
+namespace py = pybind11;
+
+namespace gaittune::python {
+namespace {
+
+using Vector = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A robot as loaded once and then shared (read-only) by every call, with the path its runs name as "model".
+struct PyRobot {
+  std::shared_ptr<const Robot> robot;
+  std::string urdf, yaml;
+  const Model& model() const { return robot->model; }
+};
+
+bool isYamlPath(const std::string& p) { return p.ends_with(".yaml") || p.ends_with(".yml"); }
+
+// The robot as `gaittune simulate` loads it: a robot YAML naming its URDF, or a URDF with the YAML beside it (or
+// config).
+PyRobot loadRobot(const std::string& path, const std::string& config) {
+  PyRobot r;
+  if (isYamlPath(path)) {
+    if (!config.empty()) throw InputError("", "config", "either a robot YAML (naming its URDF) or a URDF and config");
+    cli::requireYamlFile(path, "path", "a robot YAML (gaittune robot init writes one)");
+    r.urdf = io::urdfOfRobotYaml(path);
+    r.yaml = path;
+  } else {
+    cli::requireInputFile(path, "path", "a URDF file or a robot YAML");
+    r.urdf = path;
+    if (!config.empty()) {
+      cli::requireYamlFile(config, "config", "a robot YAML");
+      r.yaml = config;
+    } else if (io::isFile(io::robotConfigPathFor(path))) {
+      cli::requireYamlFile(io::robotConfigPathFor(path), "config", "the robot YAML beside the URDF");
+    }
+  }
+  r.robot = std::make_shared<const Robot>(io::loadRobot(r.urdf, r.yaml));
+  return r;
+}
+
+// A NumPy vector of length n (any float-convertible 1-D array), else InputError naming the argument.
+Eigen::VectorXd vectorArg(const Vector& a, int n, const char* name) {
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw InputError("", name,
+                     "a vector of " + std::to_string(n) + " numbers (got shape " +
+                         (a.ndim() == 1 ? std::to_string(a.shape(0)) : std::to_string(a.ndim()) + "-d") + ")");
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = a.at(i);
+  return v;
+}
+
+py::array_t<double> toNumpy(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  py::array_t<double> a(v.size());
+  auto m = a.mutable_unchecked<1>();
+  for (Eigen::Index i = 0; i < v.size(); ++i) m(i) = v[i];
+  return a;
+}
+
+template <typename M>
+py::array_t<double> matrixToNumpy(const M& x) {
+  py::array_t<double> a({static_cast<py::ssize_t>(x.rows()), static_cast<py::ssize_t>(x.cols())});
+  auto m = a.mutable_unchecked<2>();
+  for (Eigen::Index r = 0; r < x.rows(); ++r)
+    for (Eigen::Index c = 0; c < x.cols(); ++c) m(r, c) = x(r, c);
+  return a;
+}
+
+// JSON (nlohmann, ordered or not) to Python objects: objects keep their key order, null becomes None.
+template <typename J>
+py::object jsonToPython(const J& j) {
+  if (j.is_null()) return py::none();
+  if (j.is_boolean()) return py::bool_(j.template get<bool>());
+  if (j.is_number_unsigned()) return py::int_(j.template get<std::uint64_t>());
+  if (j.is_number_integer()) return py::int_(j.template get<std::int64_t>());
+  if (j.is_number_float()) return py::float_(j.template get<double>());
+  if (j.is_string()) return py::str(j.template get<std::string>());
+  if (j.is_array()) {
+    py::list l;
+    for (const auto& e : j) l.append(jsonToPython(e));
+    return l;
+  }
+  py::dict d;
+  for (const auto& [k, v] : j.items()) d[py::str(k)] = jsonToPython(v);
+  return d;
+}
+
+// The frames named (InputError naming `option` for an unknown one), as `gaittune dynamics --contacts` finds them.
+std::vector<int> contactFrames(const Model& model, const std::vector<std::string>& names) {
+  return cli::frameIndices(model, names, "contacts");
+}
+
+void checkState(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  if (!q.allFinite()) throw InputError("", "q", "finite numbers");
+  if (!v.allFinite()) throw InputError("", "v", "finite numbers");
+  const double n = q.segment<4>(3).norm();
+  if (std::abs(n - 1) > 1e-6)
+    throw InputError("", "q", "a unit base quaternion in q[3:7] (w, x, y, z; its norm is " + std::to_string(n) + ")");
+  (void)model;
+}
+
+py::dict oscDict(const OperationalSpace& os, const char* jName) {
+  py::dict d;
+  d["Lambda"] = matrixToNumpy(os.Lambda);
+  d[jName] = matrixToNumpy(os.JbarT);
+  d["b"] = toNumpy(os.b);
+  return d;
+}
+
+// The forces of an open-chain call: one world-frame 3-vector per contact (none: all zero).
+std::vector<Vec3> contactForces(const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>& f,
+                                size_t n) {
+  std::vector<Vec3> out(n, Vec3::Zero());
+  if (!f) return out;
+  if (f->ndim() != 2 || f->shape(0) != static_cast<py::ssize_t>(n) || f->shape(1) != 3)
+    throw InputError("", "forces",
+                     "one row [fx, fy, fz] (N, world frame) per contact: shape (" + std::to_string(n) + ", 3)");
+  for (size_t k = 0; k < n; ++k)
+    for (int i = 0; i < 3; ++i) out[k][i] = f->at(k, i);
+  return out;
+}
+
+double groundMassOr(const Model& model, std::optional<double> m) {
+  if (!m) return groundMassHeuristic(model);
+  if (!(*m > 0) || !std::isfinite(*m)) throw InputError("", "ground_mass", "a mass > 0 kg");
+  return *m;
+}
+
+// Argument checks of `gaittune simulate` (its checkNumbers rules), so a wrong number is a ValueError, not a run.
+void checkRange(const char* name, double v, bool ok, const char* expected) {
+  if (!ok || std::isnan(v)) throw InputError("", name, std::string(expected) + " (got " + std::to_string(v) + ")");
+}
+
+struct SimulateResult {
+  nlohmann::ordered_json summary;
+  sim::Trajectory trajectory;
+};
+
+py::tuple simulate(const PyRobot& robot, const py::object& params, const std::string& controllerName, double speed,
+                   double duration, std::optional<std::uint64_t> perturbSeed, const std::string& terrain, double dt,
+                   double rate, double drop, bool scale, int solverIterations, bool rigid, int recordEvery) {
+  checkRange("duration", duration, duration > 0 && duration <= 1e6, "a duration in (0, 1e6] s");
+  checkRange("dt", dt, dt > 0 && dt <= 0.1, "a time step in (0, 0.1] s");
+  checkRange("rate", rate, rate > 0 && rate <= 1e6, "a control rate in (0, 1e6] Hz");
+  checkRange("drop", drop, drop >= 0 && drop <= 10, "a height in [0, 10] m");
+  checkRange("speed", speed, std::abs(speed) <= 20, "a speed in [-20, 20] m/s");
+  checkRange("record_every", recordEvery, recordEvery >= 1, "at least 1 control step");
+  if (solverIterations != -1) checkRange("solver_iterations", solverIterations, solverIterations >= 1, "at least 1");
+
+  // params: None (the controller's defaults), a parameter file's path (read as --params reads it) or a
+  // ControllerParams.
+  std::string paramsFile;
+  std::optional<ControllerParams> given;
+  if (py::isinstance<py::str>(params)) {
+    paramsFile = params.cast<std::string>();
+    cli::requireYamlFile(paramsFile, "params",
+                         "a controller parameter file (problems/params/README.md) or a best.yaml from gaittune tune");
+  } else if (py::isinstance<ControllerParams>(params)) {
+    given = params.cast<ControllerParams>();
+  } else if (!params.is_none()) {
+    throw py::type_error("params: None, a parameter file's path or a gaittune.ControllerParams");
+  }
+  const std::vector<std::string> known = controllerNames();
+  if (std::find(known.begin(), known.end(), controllerName) == known.end()) {
+    std::string list;
+    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+    throw InputError("", "controller", "one of " + list + " (got '" + controllerName + "')");
+  }
+  if (!controllerTakesParams(controllerName)) {
+    if (speed != 0)
+      throw InputError("", "speed", "no speed with controller " + controllerName + " (it stands; a trot walks)");
+    if (!paramsFile.empty() || given)
+      throw InputError("", "params", "no params with controller " + controllerName + " (it takes none)");
+  }
+  const std::shared_ptr<const Robot> keep = robot.robot;
+  const Model& model = keep->model;
+  const RobotConfig& cfg = keep->config;
+  sim::SimOptions so;
+  so.dt = dt;
+  so.terrain = sim::Terrain::parse(terrain);
+  if (solverIterations > 0) so.solverIterations = solverIterations;
+  if (rigid) so.contactStiffness = 0;
+
+  SimulateResult res;
+  {
+    py::gil_scoped_release release;
+    const ControllerContext ctx{model, cfg, rate, paramsFile, speed};
+    std::unique_ptr<Controller> controller;
+    if (scale && controllerTakesParams(controllerName)) {
+      const RobotScale sc = robotScale(*keep);
+      const ControllerParams base = given                ? *given
+                                    : paramsFile.empty() ? ControllerParams{}
+                                                         : ControllerParams::load(paramsFile, speed);
+      controller = makeController(controllerName, ctx, base.scaledTo(sc.mass, sc.length, sc.height));
+    } else if (given) {
+      controller = makeController(controllerName, ctx, *given);
+    } else {
+      controller = makeController(controllerName, ctx);
+    }
+    sim::Simulation simulation(model, cfg, so);
+    sim::StartOptions start;
+    start.dropHeight = drop;
+    if (perturbSeed) start.perturbSeed = *perturbSeed;
+    sim::startRun(simulation, *controller, sim::startState(simulation, start));
+    sim::SimulateOptions opt;
+    opt.duration = duration;
+    opt.controlRate = rate;
+    opt.commandedSpeed = speed;
+    opt.recordEvery = recordEvery;
+    const sim::SimulateSummary s = sim::simulate(simulation, *controller, opt, &res.trajectory);
+    const sim::SimulateRunInfo info{controllerName, robot.urdf, paramsFile, so, duration, rate, speed};
+    res.summary = sim::simulateSummaryJson(info, s);
+    if (perturbSeed) res.summary["perturb_seed"] = *perturbSeed;
+  }
+  py::dict traj;
+  const sim::Trajectory& t = res.trajectory;
+  const size_t nc = t.columns.size();
+  for (size_t c = 0; c < nc; ++c) {
+    py::array_t<double> col(t.rows());
+    auto m = col.mutable_unchecked<1>();
+    for (int r = 0; r < t.rows(); ++r) m(r) = t.data[r * nc + c];
+    traj[py::str(t.columns[c])] = col;
+  }
+  return py::make_tuple(jsonToPython(res.summary), traj);
+}
+
+// A problem loaded once; each evaluate builds the tuner's own Evaluator for the stage (with the cycle scorer the
+// command line hands it) and runs it with the GIL released.
+struct PyProblem {
+  std::shared_ptr<const tune::Problem> problem;
+};
+
+std::vector<double> pointArg(const tune::Problem& p, const py::object& x) {
+  const size_t n = p.params.size();
+  std::vector<double> values(n);
+  if (py::isinstance<py::dict>(x)) {
+    const py::dict d = x.cast<py::dict>();
+    for (const auto& [k, v] : d) {
+      const std::string name = py::str(k);
+      bool known = false;
+      for (const auto& tp : p.params) known = known || tp.name == name;
+      if (!known) throw InputError(p.file, name, "a parameter the problem tunes");
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (!d.contains(p.params[i].name))
+        throw InputError(p.file, p.params[i].name, "a value for every tuned parameter");
+      values[i] = d[py::str(p.params[i].name)].cast<double>();
+    }
+  } else {
+    const Eigen::VectorXd v = vectorArg(x.cast<Vector>(), static_cast<int>(n), "x");
+    for (size_t i = 0; i < n; ++i) values[i] = v[i];
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(values[i]))
+      throw InputError(p.file, p.params[i].name, "a finite number (got " + std::to_string(values[i]) + ")");
+  return values;
+}
+
+py::dict termsDict(const tune::Terms& t) {
+  py::dict d;
+  for (int k = 0; k < tune::kTermCount; ++k) d[tune::termName(k)] = t[k];
+  return d;
+}
+
+py::dict evaluationDict(const tune::Evaluator& ev, const tune::Evaluation& e) {
+  py::dict d;
+  d["objective"] = e.objective;
+  d["score"] = e.score;
+  d["feasible"] = e.feasible;
+  d["terms"] = termsDict(e.terms);
+  d["values"] = toNumpy(Eigen::Map<const Eigen::VectorXd>(e.values.data(), static_cast<Eigen::Index>(e.values.size())));
+  d["wall_s"] = e.wallSeconds;
+  py::list runs;
+  for (const tune::RunResult& r : e.runs) {
+    py::dict rd;
+    rd["scenario"] = ev.scenarios()[r.spec.scenario].name;
+    rd["perturb_seed"] = r.spec.seed;
+    rd["score"] = r.score;
+    rd["terms"] = termsDict(r.terms);
+    rd["summary"] = jsonToPython(r.summaryJson);
+    runs.append(rd);
+  }
+  d["runs"] = runs;
+  return d;
+}
+
+py::dict evaluate(const PyProblem& pp, const py::object& x, int stage, int threads) {
+  const tune::Problem& p = *pp.problem;
+  if (stage < 0 || stage >= p.stageCount())
+    throw InputError(p.file, "stage", "a stage in [0, " + std::to_string(p.stageCount() - 1) + "]");
+  if (threads < 0 || threads > 1024) throw InputError("", "threads", cli::kThreadsExpected);
+  const std::vector<double> values = pointArg(p, x);
+  const std::shared_ptr<const tune::Problem> keep = pp.problem;
+  std::unique_ptr<tune::Evaluator> ev;
+  tune::Evaluation e;
+  {
+    py::gil_scoped_release release;
+    ev = std::make_unique<tune::Evaluator>(*keep, stage, threads, cli::cycleScorerFor(*keep));
+    e = ev->evaluate(values);
+  }
+  return evaluationDict(*ev, e);
+}
+
+}  // namespace
+}  // namespace gaittune::python
+
+using namespace gaittune;
+using namespace gaittune::python;
+
+PYBIND11_MODULE(gaittune, m) {
+  m.doc() = "gaittune: robots, dynamics, controller parameters, simulation and tuning problems (docs/python.md)";
+
+  static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object err = py::reinterpret_borrow<py::object>(inputError.ptr())(e.what());
+      err.attr("file") = e.file();
+      err.attr("field") = e.field();
+      PyErr_SetObject(inputError.ptr(), err.ptr());
+    } catch (const tune::Interrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    }
+  });
+
+  py::class_<PyRobot>(m, "Robot", "A robot: its URDF tree with collision shapes and its robot YAML")
+      .def_static("load", &loadRobot, py::arg("path"), py::arg("config") = "",
+                  "A robot YAML naming its URDF, or a URDF with the robot YAML beside it (or config), as the command "
+                  "line loads them")
+      .def_property_readonly(
+          "mass", [](const PyRobot& r) { return r.model().totalMass(); }, "total mass (kg)")
+      .def_property_readonly(
+          "nq", [](const PyRobot& r) { return r.model().nq; },
+          "configuration size: base position, quaternion w x y z (world <- base), joints")
+      .def_property_readonly(
+          "nv", [](const PyRobot& r) { return r.model().nv; },
+          "velocity size: base omega, base v (base coordinates), joint rates")
+      .def_property_readonly("joint_names",
+                             [](const PyRobot& r) {
+                               std::vector<std::string> names;
+                               for (size_t b = 1; b < r.model().bodies.size(); ++b)
+                                 names.push_back(r.model().bodies[b].jointName);
+                               return names;
+                             })
+      .def_property_readonly("dof_names", [](const PyRobot& r) { return r.model().dofNames(); })
+      .def_property_readonly("frame_names",
+                             [](const PyRobot& r) {
+                               std::vector<std::string> names;
+                               for (const auto& f : r.model().frames) names.push_back(f.name);
+                               return names;
+                             })
+      .def_property_readonly(
+          "feet",
+          [](const PyRobot& r) {
+            std::vector<std::string> names;
+            for (int f : r.robot->config.feet) names.push_back(r.model().frames[f].name);
+            return names;
+          },
+          "the foot frames (lf, rf, lh, rh on a quadruped)")
+      .def_property_readonly(
+          "stand_pose", [](const PyRobot& r) { return toNumpy(r.robot->config.standPose); },
+          "joint positions of the standing posture (rad, body order)")
+      .def_property_readonly("urdf", [](const PyRobot& r) { return r.urdf; })
+      .def("__repr__", [](const PyRobot& r) {
+        return "<gaittune.Robot " + r.urdf + ": " + std::to_string(r.model().totalMass()) + " kg, nv " +
+               std::to_string(r.model().nv) + ">";
+      });
+
+  // dynamics: one workspace per call (the algorithms allocate nothing once it is built)
+  m.def(
+      "aba",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const Vector& tau) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q"), vv = vectorArg(v, model.nv, "v"),
+                              tv = vectorArg(tau, model.nv, "tau");
+        checkState(model, qv, vv);
+        DynamicsWorkspace ws(model);
+        Eigen::VectorXd a(model.nv);
+        aba(model, ws, qv, vv, tv, a);
+        return toNumpy(a);
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("tau"),
+      "Forward dynamics (articulated-body algorithm): the acceleration nudot (nv) for joint-space forces tau (nv; "
+      "the base's six entries act on the base)");
+  m.def(
+      "crba",
+      [](const PyRobot& r, const Vector& q) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q");
+        checkState(model, qv, Eigen::VectorXd::Zero(model.nv));
+        DynamicsWorkspace ws(model);
+        crba(model, ws, qv);
+        return matrixToNumpy(ws.H);
+      },
+      py::arg("robot"), py::arg("q"), "The joint-space mass matrix H (nv x nv, composite-rigid-body algorithm)");
+  m.def(
+      "rnea",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const Vector& a) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q"), vv = vectorArg(v, model.nv, "v"),
+                              av = vectorArg(a, model.nv, "a");
+        checkState(model, qv, vv);
+        DynamicsWorkspace ws(model);
+        Eigen::VectorXd tau(model.nv);
+        rnea(model, ws, qv, vv, av, tau);
+        return toNumpy(tau);
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("a"),
+      "Inverse dynamics (recursive Newton-Euler, gravity included): tau = H a + h");
+
+  const char* openDoc =
+      "Open chain (paper Table 1 / Eqs. 10-15, 27): dict Lambda (6x6), JbarT (6 x nv), b (6) of the torso given the "
+      "measured contact forces (one world-frame row per contact, N; None: zero)";
+  const char* closedDoc =
+      "Closed chain, contacts pinned (paper Tables 1+2 / Eqs. 17-26): dict Lambda (6x6), JtildeT (6 x nv), b (6); "
+      "the contact points must be at rest (max_contact_speed)";
+  using Forces = std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>;
+  m.def(
+      "osc_open_recursive",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const std::vector<std::string>& contacts,
+         const Forces& forces) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q"), vv = vectorArg(v, model.nv, "v");
+        checkState(model, qv, vv);
+        const std::vector<int> frames = contactFrames(model, contacts);
+        const std::vector<Vec3> f = contactForces(forces, frames.size());
+        DynamicsWorkspace ws(model);
+        OperationalSpace out(model.nv);
+        oscOpenRecursive(model, ws, qv, vv, ContactSet{frames, f}, out);
+        return oscDict(out, "JbarT");
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("contacts") = std::vector<std::string>{},
+      py::arg("forces") = py::none(), openDoc);
+  m.def(
+      "osc_open_closed_form",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const std::vector<std::string>& contacts,
+         const Forces& forces) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q"), vv = vectorArg(v, model.nv, "v");
+        checkState(model, qv, vv);
+        const std::vector<int> frames = contactFrames(model, contacts);
+        const std::vector<Vec3> f = contactForces(forces, frames.size());
+        ClosedFormWorkspace cf(model, static_cast<int>(frames.size()));
+        OperationalSpace out(model.nv);
+        oscOpenClosedForm(model, cf, qv, vv, ContactSet{frames, f}, out);
+        return oscDict(out, "JbarT");
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("contacts") = std::vector<std::string>{},
+      py::arg("forces") = py::none(), openDoc);
+  m.def(
+      "osc_closed_recursive",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const std::vector<std::string>& contacts,
+         std::optional<double> groundMass) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q"), vv = vectorArg(v, model.nv, "v");
+        checkState(model, qv, vv);
+        const std::vector<int> frames = contactFrames(model, contacts);
+        const double M = groundMassOr(model, groundMass);
+        DynamicsWorkspace ws(model);
+        OperationalSpace out(model.nv);
+        oscClosedRecursive(model, ws, qv, vv, std::span<const int>(frames), M, out);
+        return oscDict(out, "JtildeT");
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("contacts"), py::arg("ground_mass") = py::none(),
+      closedDoc);
+  m.def(
+      "osc_closed_closed_form",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const std::vector<std::string>& contacts) {
+        const Model& model = r.model();
+        const Eigen::VectorXd qv = vectorArg(q, model.nq, "q"), vv = vectorArg(v, model.nv, "v");
+        checkState(model, qv, vv);
+        const std::vector<int> frames = contactFrames(model, contacts);
+        ClosedFormWorkspace cf(model, static_cast<int>(frames.size()));
+        OperationalSpace out(model.nv);
+        oscClosedClosedForm(model, cf, qv, vv, std::span<const int>(frames), out);
+        return oscDict(out, "JtildeT");
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("contacts"), closedDoc);
+  m.def(
+      "pin_contacts",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const std::vector<std::string>& contacts) {
+        const Model& model = r.model();
+        RobotState s{vectorArg(q, model.nq, "q"), vectorArg(v, model.nv, "v")};
+        checkState(model, s.q, s.nu);
+        const std::vector<int> frames = contactFrames(model, contacts);
+        DynamicsWorkspace ws(model);
+        pinContacts(model, ws, s, frames);
+        return toNumpy(s.nu);
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("contacts"),
+      "v with the stance legs' joint rates set so that every contact point is at rest (least squares)");
+  m.def(
+      "max_contact_speed",
+      [](const PyRobot& r, const Vector& q, const Vector& v, const std::vector<std::string>& contacts) {
+        const Model& model = r.model();
+        const RobotState s{vectorArg(q, model.nq, "q"), vectorArg(v, model.nv, "v")};
+        checkState(model, s.q, s.nu);
+        const std::vector<int> frames = contactFrames(model, contacts);
+        DynamicsWorkspace ws(model);
+        return maxContactSpeed(model, ws, s, frames);
+      },
+      py::arg("robot"), py::arg("q"), py::arg("v"), py::arg("contacts"),
+      "largest world-frame speed of a contact point (m/s)");
+  m.def(
+      "ground_mass_heuristic", [](const PyRobot& r) { return groundMassHeuristic(r.model()); },
+      "Eq. 58: the lightest moving body's mass / sqrt(machine epsilon) (kg), the closed chain's default");
+
+  py::class_<ControllerParams>(m, "ControllerParams",
+                               "Every gain and threshold of the trot controllers by name (problems/params/README.md)")
+      .def(py::init<>(), "the defaults")
+      .def_static(
+          "load",
+          [](const std::string& path, std::optional<double> speed) {
+            cli::requireYamlFile(path, "path",
+                                 "a controller parameter file (problems/params/README.md) or a best.yaml");
+            return ControllerParams::load(path, speed ? *speed : NAN);
+          },
+          py::arg("path"), py::arg("speed") = py::none(),
+          "defaults overlaid with a parameter file's values, or a best.yaml's stage (nearest to speed)")
+      .def(
+          "save", [](const ControllerParams& p, const std::string& path) { io::writeFileAtomic(path, p.toYaml()); },
+          py::arg("path"), "every parameter, grouped (a parameter file; load reads it back exactly)")
+      .def("to_yaml", &ControllerParams::toYaml)
+      .def("get", &ControllerParams::get, py::arg("name"), "a parameter's value (a switch as 1 or 0)")
+      .def(
+          "set", [](ControllerParams& p, const std::string& name, double value) { p.set(name, value); },
+          py::arg("name"), py::arg("value"), "InputError (a ValueError) when unknown or outside its bounds")
+      .def_static("names", &ControllerParams::names)
+      .def_static(
+          "bounds",
+          [](const std::string& name) {
+            const auto& s = ControllerParams::spec(name);
+            return py::make_tuple(s.lo, s.hi);
+          },
+          py::arg("name"))
+      .def_static(
+          "unit", [](const std::string& name) { return std::string(ControllerParams::spec(name).unit); },
+          py::arg("name"))
+      .def_static(
+          "description", [](const std::string& name) { return std::string(ControllerParams::spec(name).what); },
+          py::arg("name"))
+      .def("scaled_to", &ControllerParams::scaledTo, py::arg("mass_ratio"), py::arg("length_ratio"),
+           py::arg("height_ratio"))
+      .def("to_dict",
+           [](const ControllerParams& p) {
+             py::dict d;
+             for (const auto& s : ControllerParams::specs()) d[s.name] = p.value(s);
+             return d;
+           })
+      .def("__eq__",
+           [](const ControllerParams& a, const ControllerParams& b) {
+             for (const auto& s : ControllerParams::specs())
+               if (a.value(s) != b.value(s)) return false;
+             return true;
+           })
+      .def("__repr__", [](const ControllerParams&) { return std::string("<gaittune.ControllerParams>"); });
+
+  m.def("controller_names", &controllerNames);
+  m.def("simulate", &simulate, py::arg("robot"), py::arg("params") = py::none(), py::arg("controller") = "osc-closed",
+        py::arg("speed") = 1.5, py::arg("duration") = 5.0, py::arg("perturb_seed") = py::none(),
+        py::arg("terrain") = "flat", py::arg("dt") = 1e-3, py::arg("rate") = 1000.0, py::arg("drop") = 0.0,
+        py::arg("scale") = false, py::arg("solver_iterations") = -1, py::arg("rigid") = false,
+        py::arg("record_every") = 1,
+        "Runs a controller in the Bullet simulation as `gaittune simulate` does: (summary, trajectory), summary the "
+        "dict of its summary.json, trajectory a dict column -> numpy array of its trajectory.csv (units in the "
+        "names). params: None, a parameter file's path or a ControllerParams. The GIL is released while it runs.");
+
+  py::class_<PyProblem>(m, "Problem", "A tuning problem (problems/*.yaml, problems/README.md)")
+      .def_static(
+          "load",
+          [](const std::string& path) {
+            cli::requireYamlFile(path, "problem", "a problem file (problems/*.yaml)");
+            return PyProblem{std::make_shared<const tune::Problem>(tune::loadProblem(path))};
+          },
+          py::arg("path"))
+      .def_property_readonly("name", [](const PyProblem& p) { return p.problem->name; })
+      .def_property_readonly("file", [](const PyProblem& p) { return p.problem->file; })
+      .def_property_readonly("controller", [](const PyProblem& p) { return p.problem->controller; })
+      .def_property_readonly("stage_count", [](const PyProblem& p) { return p.problem->stageCount(); })
+      .def_property_readonly("speeds", [](const PyProblem& p) { return p.problem->speeds; })
+      .def_property_readonly("notes", [](const PyProblem& p) { return p.problem->notes; })
+      .def_property_readonly("param_names",
+                             [](const PyProblem& p) {
+                               std::vector<std::string> n;
+                               for (const auto& tp : p.problem->params) n.push_back(tp.name);
+                               return n;
+                             })
+      .def_property_readonly(
+          "initial",
+          [](const PyProblem& p) {
+            const std::vector<double> x = p.problem->initialValues();
+            return toNumpy(Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()));
+          },
+          "the tuned parameters' start (physical units, param_names order)")
+      .def_property_readonly("bounds",
+                             [](const PyProblem& p) {
+                               Eigen::VectorXd lo(p.problem->params.size()), hi(p.problem->params.size());
+                               for (size_t i = 0; i < p.problem->params.size(); ++i) {
+                                 lo[i] = p.problem->params[i].lo;
+                                 hi[i] = p.problem->params[i].hi;
+                               }
+                               return py::make_tuple(toNumpy(lo), toNumpy(hi));
+                             })
+      .def_property_readonly("robot",
+                             [](const PyProblem& p) {
+                               return PyRobot{p.problem->robot, p.problem->model, p.problem->robotConfig};
+                             })
+      .def(
+          "params_at",
+          [](const PyProblem& p, const py::object& x) { return p.problem->paramsAt(pointArg(*p.problem, x)); },
+          py::arg("x"), "the full ControllerParams at the tuned values x")
+      .def("evaluate", &evaluate, py::arg("x"), py::arg("stage") = 0, py::arg("threads") = 0,
+           "The objective at x (numpy vector in param_names order, or dict name -> value) exactly as `gaittune tune` "
+           "computes it (its Evaluator): dict objective, score, feasible, terms, values, runs (scenario, "
+           "perturb_seed, score, terms, summary). threads 0: all cores. The GIL is released while it runs.");
+}

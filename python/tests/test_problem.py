@@ -1,0 +1,34 @@
+"""Problem.evaluate against `gaittune tune`: the study row of a one-evaluation tune (its start point)."""
+import json
+import math
+import subprocess
+
+import gaittune
+
+
+def test_evaluate_matches_cli_tune(tmp_path, gaittune_bin, source_dir):
+    problem_path = str(source_dir / "problems" / "tiny.yaml")
+    out = tmp_path / "tune"
+    subprocess.run([gaittune_bin, "tune", problem_path, "--budget", "1", "--out", str(out), "--quiet"], check=True,
+                   capture_output=True)
+    listed = subprocess.run([gaittune_bin, "study", str(out), "--json", "--top", "1"], check=True,
+                            capture_output=True, text=True)
+    row = json.loads(listed.stdout)["evaluations"][0]
+
+    problem = gaittune.Problem.load(problem_path)
+    assert problem.param_names == ["stance.k_roll", "step.k_vx"]
+    x = problem.initial
+    assert {n: row["params"][n] for n in problem.param_names} == dict(zip(problem.param_names, x.tolist()))
+
+    e = problem.evaluate(x)
+    assert e["objective"] == row["objective"]
+    assert e["score"] == row["score"]
+    assert e["feasible"] == row["feasible"]
+    for name, value in row["terms"].items():
+        got = e["terms"][name]
+        assert (value is None and math.isnan(got)) or got == value, name
+    assert [r["perturb_seed"] for r in e["runs"]] == [0, 1]
+    # the same point as a dict, on one thread: the same value (no value depends on the threads)
+    again = problem.evaluate(dict(zip(problem.param_names, x)), threads=1)
+    assert again["objective"] == e["objective"]
+    print(f"\nProblem.evaluate == gaittune tune's study row: objective {e['objective']!r} bit for bit")
