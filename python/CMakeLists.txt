@@ -10,7 +10,7 @@ target_link_libraries(gaittune_python PRIVATE gaittune_lib CLI11::CLI11)
 
 set(GAITTUNE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "where cmake --install puts the Python module, relative to the prefix")
-install(TARGETS gaittune_python LIBRARY DESTINATION ${GAITTUNE_PYTHON_INSTALL_DIR})
+install(TARGETS gaittune_python LIBRARY DESTINATION ${GAITTUNE_PYTHON_INSTALL_DIR} COMPONENT python)
 
 # pytest over python/tests against the build tree's module and binary (ctest -R python).
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE _py_test_deps
@@ -21,7 +21,7 @@ if(_py_test_deps EQUAL 0)
   set_tests_properties(
     python_bindings
     PROPERTIES LABELS python TIMEOUT 120
-               ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAITTUNE_BIN=$<TARGET_FILE:gaittune>;GAITTUNE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+               ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAITTUNE_BIN=$<TARGET_FILE:gaittune>;GAITTUNE_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITTUNE_BUILD_DIR=${CMAKE_BINARY_DIR};GAITTUNE_PYTHON_INSTALL_DIR=${GAITTUNE_PYTHON_INSTALL_DIR}")
 else()
   message(STATUS "gaittune: the Python tests need numpy and pytest for ${Python3_EXECUTABLE}: not registered")
 endif()
