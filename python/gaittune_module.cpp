@@ -11,6 +11,8 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -35,8 +37,11 @@
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 #include "gaittune/tune/evaluate.hpp"
+#include "gaittune/tune/export.hpp"
 #include "gaittune/tune/objective.hpp"
 #include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/results.hpp"
+#include "gaittune/tune/study_store.hpp"
 #include "model_args.hpp"
 
 namespace py = pybind11;
@@ -338,6 +343,50 @@ py::dict evaluate(const PyProblem& pp, const py::object& x, int stage, int threa
     e = ev->evaluate(values);
   }
   return evaluationDict(*ev, e);
+}
+
+// A study store as `gaittune study` opens it: a tune's output folder or its study.sqlite, read-only.
+struct PyStudy {
+  std::string path;
+  std::map<std::string, std::string> meta;
+};
+
+PyStudy openStudy(const std::string& study) {
+  std::error_code ec;
+  const std::string store =
+      std::filesystem::is_directory(study, ec) ? (std::filesystem::path(study) / "study.sqlite").string() : study;
+  cli::requireInputFile(store, "study", "a tune output folder with its study.sqlite (gaittune tune writes one)");
+  PyStudy s{store, tune::StudyStore::readMeta(store)};
+  if (s.meta.empty()) throw InputError(store, "study", "a study store written by gaittune tune");
+  return s;
+}
+
+py::list studyTop(const PyStudy& s, int top) {
+  if (top < 0) throw InputError("", "n", "0 (all) or a number of evaluations (got " + std::to_string(top) + ")");
+  std::vector<tune::StudyRow> rows;
+  {
+    py::gil_scoped_release release;
+    rows = tune::topEvaluations(s.path, top);
+  }
+  py::list out;
+  for (size_t k = 0; k < rows.size(); ++k)
+    out.append(jsonToPython(tune::studyRowJson(rows[k], static_cast<int>(k) + 1)));
+  return out;
+}
+
+// `gaittune export`: the gain tables of a best.yaml; an infeasible best only with force (the command's exit 3).
+std::string exportGains(const std::string& best, const std::string& format, const std::string& node, bool force) {
+  const tune::ExportFormat f = tune::exportFormat(format);
+  cli::requireInputFile(best, "best", "a best.yaml written by gaittune tune");
+  if (!node.empty() && f != tune::ExportFormat::Yaml)
+    throw InputError("", "node", "only with format yaml (the ROS 2 parameter file)");
+  const tune::BestFile b = tune::loadBest(best);
+  for (const auto& st : b.stages)
+    if (!st.feasible && !force)
+      throw std::runtime_error(best +
+                               ": the best is INFEASIBLE (a run fell, or it is not the cycle its problem asks "
+                               "for): not exported; force=True exports it, marked feasible: false");
+  return tune::exportGains(b, f, node);
 }
 
 }  // namespace
@@ -653,4 +702,23 @@ PYBIND11_MODULE(gaittune, m) {
            "The objective at x (numpy vector in param_names order, or dict name -> value) exactly as `gaittune tune` "
            "computes it (its Evaluator): dict objective, score, feasible, terms, values, runs (scenario, "
            "perturb_seed, score, terms, summary). threads 0: all cores. The GIL is released while it runs.");
+
+  py::class_<PyStudy>(m, "Study", "A tuning study store (study.sqlite), read-only")
+      .def_static("open", &openStudy, py::arg("path"), "a tune's output folder or its study.sqlite")
+      .def_property_readonly("path", [](const PyStudy& s) { return s.path; })
+      .def_property_readonly(
+          "meta", [](const PyStudy& s) { return s.meta; }, "the study table (problem, code, seed, ...)")
+      .def_property_readonly("problem_name",
+                             [](const PyStudy& s) {
+                               const auto it = s.meta.find("problem_name");
+                               return it == s.meta.end() ? std::string() : it->second;
+                             })
+      .def("__len__", [](const PyStudy& s) { return tune::topEvaluations(s.path, 0).size(); })
+      .def("top", &studyTop, py::arg("n") = 10,
+           "the best n evaluations (0: all), feasible first, by objective: dicts with the keys of `gaittune study "
+           "--json` (rank, evaluation, stage, speed_m_s, objective, score, feasible, cut, params, terms)");
+
+  m.def("export_gains", &exportGains, py::arg("best"), py::arg("format") = "yaml", py::arg("node") = "",
+        py::arg("force") = false,
+        "The text `gaittune export` writes for a best.yaml: yaml (ROS 2 parameters), json, csv or cpp");
 }

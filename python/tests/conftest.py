@@ -1,6 +1,7 @@
 """Shared fixtures: the source tree, the CLI binary ctest passes in, the built-in quadruped."""
 import os
 import pathlib
+import subprocess
 
 import pytest
 
@@ -30,3 +31,12 @@ def robot(quadruped_urdf):
     import gaittune
 
     return gaittune.Robot.load(quadruped_urdf)
+
+
+@pytest.fixture(scope="session")
+def tiny_tune(tmp_path_factory, gaittune_bin):
+    """The output folder of `gaittune tune problems/tiny.yaml --budget 1`: one evaluation, at the start point."""
+    out = tmp_path_factory.mktemp("tiny") / "tune"
+    subprocess.run([gaittune_bin, "tune", str(SOURCE_DIR / "problems" / "tiny.yaml"), "--budget", "1", "--out",
+                    str(out), "--quiet"], check=True, capture_output=True)
+    return out

@@ -6,12 +6,9 @@ import subprocess
 import gaittune
 
 
-def test_evaluate_matches_cli_tune(tmp_path, gaittune_bin, source_dir):
+def test_evaluate_matches_cli_tune(tiny_tune, gaittune_bin, source_dir):
     problem_path = str(source_dir / "problems" / "tiny.yaml")
-    out = tmp_path / "tune"
-    subprocess.run([gaittune_bin, "tune", problem_path, "--budget", "1", "--out", str(out), "--quiet"], check=True,
-                   capture_output=True)
-    listed = subprocess.run([gaittune_bin, "study", str(out), "--json", "--top", "1"], check=True,
+    listed = subprocess.run([gaittune_bin, "study", str(tiny_tune), "--json", "--top", "1"], check=True,
                             capture_output=True, text=True)
     row = json.loads(listed.stdout)["evaluations"][0]
 

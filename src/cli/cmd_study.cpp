@@ -63,22 +63,8 @@ int run(const Options& o) {
     j["study"] = store;
     j["problem"] = meta.count("problem_name") ? meta.at("problem_name") : "";
     j["evaluations"] = nlohmann::ordered_json::array();
-    for (size_t k = 0; k < rows.size(); ++k) {
-      const auto& r = rows[k];
-      nlohmann::ordered_json e;
-      e["rank"] = k + 1;
-      e["evaluation"] = r.id;
-      e["stage"] = r.stage;
-      e["speed_m_s"] = std::isfinite(r.speed) ? nlohmann::ordered_json(r.speed) : nlohmann::ordered_json(nullptr);
-      e["objective"] = r.objective;
-      e["score"] = r.score;
-      e["feasible"] = r.feasible;
-      e["cut"] = r.cut;  // raced: objective is a lower bound
-      for (const auto& [n, v] : r.params) e["params"][n] = v;
-      for (const auto& [n, v] : r.terms)
-        e["terms"][n] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-      j["evaluations"].push_back(e);
-    }
+    for (size_t k = 0; k < rows.size(); ++k)
+      j["evaluations"].push_back(tune::studyRowJson(rows[k], static_cast<int>(k) + 1));
     std::cout << j.dump(2) << "\n";
     return 0;
   }

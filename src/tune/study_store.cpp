@@ -371,6 +371,22 @@ std::vector<StudyRow> topEvaluations(const std::string& path, int top) {
   return rows;
 }
 
+nlohmann::ordered_json studyRowJson(const StudyRow& r, int rank) {
+  nlohmann::ordered_json e;
+  e["rank"] = rank;
+  e["evaluation"] = r.id;
+  e["stage"] = r.stage;
+  e["speed_m_s"] = std::isfinite(r.speed) ? nlohmann::ordered_json(r.speed) : nlohmann::ordered_json(nullptr);
+  e["objective"] = r.objective;
+  e["score"] = r.score;
+  e["feasible"] = r.feasible;
+  e["cut"] = r.cut;  // raced: objective is a lower bound
+  for (const auto& [n, v] : r.params) e["params"][n] = v;
+  for (const auto& [n, v] : r.terms)
+    e["terms"][n] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  return e;
+}
+
 long long StudyStore::count() const { return static_cast<long long>(cache_.size()); }
 
 std::optional<Evaluation> StudyStore::find(int stage, const std::vector<double>& unit) const {

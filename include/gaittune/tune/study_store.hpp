@@ -74,6 +74,9 @@ struct StudyRow {
 // The best `top` evaluations of a store (all if top <= 0), opened read-only: feasible before infeasible, then by
 // objective, then by id. InputError(path, "study", ...) when the file is not a study store.
 std::vector<StudyRow> topEvaluations(const std::string& path, int top);
+// A row as `gaittune study --json` (and the Python module's Study.top) lists it, rank 1 the best: rank,
+// evaluation, stage, speed_m_s, objective, score, feasible, cut, params, terms (NaN as null).
+nlohmann::ordered_json studyRowJson(const StudyRow& row, int rank);
 
 class StudyStore {
  public:

@@ -1,0 +1,45 @@
+"""Study.top and export_gains against `gaittune study --json` and `gaittune export` on the same tune."""
+import json
+import subprocess
+
+import pytest
+
+import gaittune
+
+
+def test_study_top_matches_cli(tiny_tune, gaittune_bin):
+    listed = subprocess.run([gaittune_bin, "study", str(tiny_tune), "--json", "--top", "5"], check=True,
+                            capture_output=True, text=True)
+    expected = json.loads(listed.stdout)
+    study = gaittune.Study.open(str(tiny_tune))
+    assert study.problem_name == expected["problem"] == "tiny"
+    assert study.path == expected["study"]
+    assert len(study) == 1
+    assert study.top(5) == expected["evaluations"]  # same keys, order and numbers (shortest round trip in JSON)
+    assert gaittune.Study.open(study.path).top(0) == expected["evaluations"]
+
+
+@pytest.mark.parametrize("fmt", ["yaml", "json", "csv", "cpp"])
+def test_export_matches_cli(tiny_tune, gaittune_bin, fmt):
+    best = str(tiny_tune / "best.yaml")
+    cli = subprocess.run([gaittune_bin, "export", best, "--format", fmt], check=True, capture_output=True, text=True)
+    assert gaittune.export_gains(best, fmt) == cli.stdout
+
+
+def test_export_round_trip(tiny_tune, source_dir):
+    """The exported gains are the best's parameters: the JSON export read back against best.yaml's, every
+    parameter once, the tuned ones marked."""
+    best = str(tiny_tune / "best.yaml")
+    exported = json.loads(gaittune.export_gains(best, "json"))
+    params = gaittune.ControllerParams.load(best)
+    tuned = set(gaittune.Problem.load(str(source_dir / "problems" / "tiny.yaml")).param_names)
+    seen = []
+    for part in exported["parts"].values():
+        for gain in part["gains"].values():
+            name = gain["param"]
+            assert gain["values"] == [params.get(name)], name  # one stage
+            assert gain["tuned"] == (name in tuned), name
+            seen.append(name)
+    assert sorted(seen) == sorted(gaittune.ControllerParams.names())
+    with pytest.raises(ValueError, match="format"):
+        gaittune.export_gains(best, "xml")
