@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <tbb/global_control.h>
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -24,6 +25,8 @@
 #include "gaittune/common/error.hpp"
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/control/controller_params.hpp"
+#include "gaittune/control/trot_controller.hpp"
+#include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/dynamics/aba.hpp"
 #include "gaittune/dynamics/crba.hpp"
 #include "gaittune/dynamics/osc_closed_form.hpp"
@@ -389,6 +392,50 @@ std::string exportGains(const std::string& best, const std::string& format, cons
   return tune::exportGains(b, f, node);
 }
 
+// `gaittune cycle` on a robot and a parameter set: the limit-cycle analysis (quick: the tuning's cycle score), as a
+// dict of its cycle.json; out: also writes cycle.json and the plots there.
+py::object cycleAnalysis(const PyRobot& robot, const py::object& params, double speed, const std::string& controller,
+                         bool quick, std::optional<double> settle, double stepFraction, double perturbation, int pairs,
+                         int iterations, int threads, const std::string& out, bool plots) {
+  checkRange("speed", speed, std::abs(speed) <= 20, "a speed in [-20, 20] m/s");
+  if (settle) checkRange("settle", *settle, *settle > 0 && *settle <= 1e4, "a settling time in (0, 1e4] s");
+  checkRange("step_fraction", stepFraction, stepFraction > 0 && stepFraction <= 1, "a fraction in (0, 1]");
+  checkRange("perturbation", perturbation, perturbation > 0 && perturbation <= 1, "a scaled size in (0, 1]");
+  checkRange("pairs", pairs, pairs >= 0, "a number of pairs >= 0");
+  checkRange("iterations", iterations, iterations >= 1, "at least 1 iteration");
+  if (threads < 0 || threads > 1024) throw InputError("", "threads", cli::kThreadsExpected);
+  ControllerParams p;
+  if (py::isinstance<py::str>(params)) {
+    const std::string path = params.cast<std::string>();
+    cli::requireYamlFile(path, "params", "a controller parameter file (problems/params/README.md) or a best.yaml");
+    p = ControllerParams::load(path, speed);
+  } else if (py::isinstance<ControllerParams>(params)) {
+    p = params.cast<ControllerParams>();
+  } else {
+    throw py::type_error("params: a parameter file's path or a gaittune.ControllerParams");
+  }
+  const StanceMode mode = TrotController::modeFromName(controller);
+  if (!out.empty()) cli::requireOutputFolder(out, "out");
+  cycle::CycleAnalysisOptions co;
+  co.quick = quick;
+  co.trot.settleTime = settle ? *settle : quick ? 8 : 10;  // as `gaittune cycle --settle`
+  co.stepFraction = stepFraction;
+  co.perturbation = perturbation;
+  co.jacobianPairs = pairs;
+  co.fixedPoint.maxIterations = iterations;
+  nlohmann::ordered_json j;
+  {
+    py::gil_scoped_release release;
+    std::optional<tbb::global_control> threadLimit;
+    if (threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, threads);
+    const std::shared_ptr<const Robot> keep = robot.robot;
+    const cycle::CycleAnalysis a = cycle::analyseTrotCycle(keep->model, keep->config, p, mode, speed, co);
+    if (!out.empty()) cycle::writeCycleOutputs(a, out, plots);
+    j = a.toJson();
+  }
+  return jsonToPython(j);
+}
+
 }  // namespace
 }  // namespace gaittune::python
 
@@ -721,4 +768,12 @@ PYBIND11_MODULE(gaittune, m) {
   m.def("export_gains", &exportGains, py::arg("best"), py::arg("format") = "yaml", py::arg("node") = "",
         py::arg("force") = false,
         "The text `gaittune export` writes for a best.yaml: yaml (ROS 2 parameters), json, csv or cpp");
+
+  m.def("cycle", &cycleAnalysis, py::arg("robot"), py::arg("params"), py::arg("speed"),
+        py::arg("controller") = "osc-closed", py::arg("quick") = false, py::arg("settle") = py::none(),
+        py::arg("step_fraction") = 1e-3, py::arg("perturbation") = 1e-6, py::arg("pairs") = 0,
+        py::arg("iterations") = 15, py::arg("threads") = 0, py::arg("out") = "", py::arg("plots") = true,
+        "The trot's limit cycle as `gaittune cycle --params` analyses it (quick: the tuning's quick analysis and "
+        "cycle score): the dict of its cycle.json (stable, max_multiplier_magnitude, ...); out: a folder to write "
+        "cycle.json and the plots into. The GIL is released while it runs.");
 }
