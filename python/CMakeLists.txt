@@ -3,8 +3,11 @@
 pybind11_add_module(gaittune_python MODULE gaittune_module.cpp)
 set_target_properties(gaittune_python PROPERTIES OUTPUT_NAME gaittune LIBRARY_OUTPUT_DIRECTORY
                                                  ${CMAKE_BINARY_DIR}/python)
-# The command line's input checks and its cycle scorer (header-only, src/cli/) are the module's too.
-target_include_directories(gaittune_python PRIVATE ${CMAKE_SOURCE_DIR}/src/cli)
+# The command line's input checks and its cycle scorer (header-only, src/cli/) are the module's too, and so are the
+# build's code hash and version (a study the module writes is the command line's, resumable by either).
+target_include_directories(gaittune_python PRIVATE ${CMAKE_SOURCE_DIR}/src/cli ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(gaittune_python PRIVATE GAITTUNE_VERSION="${PROJECT_VERSION}")
+add_dependencies(gaittune_python code_hash)
 target_compile_options(gaittune_python PRIVATE ${GAITTUNE_WARNINGS})
 target_link_libraries(gaittune_python PRIVATE gaittune_lib CLI11::CLI11)
 

@@ -11,6 +11,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "code_hash.hpp"
 #include "command.hpp"
 #include "cycle_scorer.hpp"
 #include "gaittune/common/error.hpp"
@@ -44,7 +46,9 @@
 #include "gaittune/tune/objective.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/results.hpp"
+#include "gaittune/tune/study_rules.hpp"
 #include "gaittune/tune/study_store.hpp"
+#include "gaittune/tune/tuner.hpp"
 #include "model_args.hpp"
 
 namespace py = pybind11;
@@ -436,6 +440,111 @@ py::object cycleAnalysis(const PyRobot& robot, const py::object& params, double 
   return jsonToPython(j);
 }
 
+// `gaittune tune PROBLEM --out OUT [--resume] [--budget ...]`: the same checks and study rules (one tune per study,
+// a study never replaced silently, a resumed search the one that was started), the library's tune() with the build's
+// code hash, then best.yaml and the other outputs. No report.html (`gaittune report OUT` writes it). Ctrl-C stops
+// after the current evaluation with everything saved and raises KeyboardInterrupt once the outputs are written.
+py::dict tuneStudy(const std::string& problemPath, const std::string& out, bool resume, std::optional<int> budget,
+                   std::optional<long long> seed, std::optional<int> starts, std::optional<double> startSpread,
+                   int threads) {
+  if (threads < 0 || threads > 1024) throw InputError("", "threads", cli::kThreadsExpected);
+  tune::SearchOverrides given;
+  if (budget) {
+    if (*budget < 1 || *budget > tune::kMaxBudget)
+      throw InputError("", "budget", "a number of evaluations per stage in [1, 1000000]");
+    given.budget = *budget;
+  }
+  if (seed) {
+    if (*seed < 0 || *seed > tune::kMaxSeed) throw InputError("", "seed", "a seed in [0, 2^62]");
+    given.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (starts) {
+    if (*starts < 1 || *starts > tune::kMaxStarts)
+      throw InputError("", "starts", "a number of independent searches in [1, 1000]");
+    given.starts = *starts;
+  }
+  if (startSpread) {
+    if (!(*startSpread >= tune::kMinStartSpread && *startSpread <= tune::kMaxStartSpread))
+      throw InputError("", "start_spread", "a half-width around the start in the unit box, in [0.001, 1]");
+    given.startSpread = *startSpread;
+  }
+  cli::requireInputFile(problemPath, "problem", "a problem file (problems/README.md)");
+  tune::Problem problem = tune::loadProblem(problemPath);
+  if (out.empty()) throw InputError("", "out", "an output folder");
+  cli::requireOutputFolder(out, "out");
+  const std::string store = out + "/study.sqlite";
+  tune::StudyLock::refuseIfInUse(store);
+  if (resume && !std::filesystem::exists(store))
+    throw InputError(store, "resume", "an existing study store to continue (none there: check out, or resume=False)");
+  if (!resume && std::filesystem::exists(store))
+    throw InputError(store, "resume",
+                     "no study here for a new run: resume=True continues it, or another out for a new study");
+  std::optional<std::map<std::string, std::string>> keys;
+  if (resume) keys = tune::StudyStore::check(store);
+  problem.optimizer = tune::studySearch(problem.optimizer, given, keys ? &*keys : nullptr, store, problem.file);
+
+  std::atomic<bool> stop{false};
+  tune::TuneOptions to;
+  to.studyPath = store;
+  to.resume = resume;
+  to.threads = threads;
+  to.cycle = cli::cycleScorerFor(problem);
+  to.projectVersion = GAITTUNE_VERSION;
+  to.codeHash = GAITTUNE_CODE_HASH;
+  to.cancel = &stop;
+  // Between evaluations: Ctrl-C (Python's signal handler ran) stops the search after saving.
+  to.onProgress = [&stop](const tune::Progress&) {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) {
+      PyErr_Clear();
+      stop.store(true);
+    }
+  };
+  tune::TuneSummary sum;
+  tune::BestFile best;
+  {
+    py::gil_scoped_release release;
+    const tune::StudyLock lock(store);
+    std::optional<tbb::global_control> threadLimit;
+    if (threads > 0) threadLimit.emplace(tbb::global_control::max_allowed_parallelism, threads);
+    sum = tune::tune(problem, to);
+    if (!sum.storeError.empty())
+      throw std::runtime_error("cannot commit evaluation " + std::to_string(sum.simulated + sum.cached + 1) + ": " +
+                               sum.storeError + " (every evaluation before it is committed to " + store + ")");
+    best = tune::makeBest(problem, sum, GAITTUNE_VERSION);
+    tune::writeTuneOutputs(problem, sum, best, out, to.cycle);
+  }
+  if (sum.interrupted) {
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  if (!sum.error.empty()) throw std::runtime_error("an evaluation failed: " + sum.error);
+  py::dict d;
+  d["out"] = out;
+  d["best"] = out + "/best.yaml";
+  d["report"] = sum.briefReport();
+  d["simulated"] = sum.simulated;
+  d["cached"] = sum.cached;
+  py::list stages;
+  for (const auto& st : sum.stages) {
+    py::dict sd;
+    sd["stage"] = st.stage;
+    sd["speed_m_s"] = st.speed;
+    sd["calls"] = st.calls;
+    sd["has_best"] = st.hasBest;
+    if (st.hasBest) {
+      sd["objective"] = st.best.objective;
+      sd["feasible"] = st.best.feasible;
+      sd["values"] = toNumpy(
+          Eigen::Map<const Eigen::VectorXd>(st.best.values.data(), static_cast<Eigen::Index>(st.best.values.size())));
+      sd["terms"] = termsDict(st.best.terms);
+    }
+    stages.append(sd);
+  }
+  d["stages"] = stages;
+  return d;
+}
+
 }  // namespace
 }  // namespace gaittune::python
 
@@ -776,4 +885,12 @@ PYBIND11_MODULE(gaittune, m) {
         "The trot's limit cycle as `gaittune cycle --params` analyses it (quick: the tuning's quick analysis and "
         "cycle score): the dict of its cycle.json (stable, max_multiplier_magnitude, ...); out: a folder to write "
         "cycle.json and the plots into. The GIL is released while it runs.");
+
+  m.def("tune", &tuneStudy, py::arg("problem"), py::arg("out"), py::arg("resume") = false,
+        py::arg("budget") = py::none(), py::arg("seed") = py::none(), py::arg("starts") = py::none(),
+        py::arg("start_spread") = py::none(), py::arg("threads") = 0,
+        "`gaittune tune PROBLEM --out OUT`: the search, every evaluation committed to OUT/study.sqlite, then "
+        "best.yaml, convergence.csv, summary.md and the best's replay (no report.html: gaittune report OUT). The "
+        "same study as the command line's, resumable by either. Returns dict out, best, report, simulated, cached, "
+        "stages (objective, feasible, values, terms of each stage's best). The GIL is released while it runs.");
 }
