@@ -61,3 +61,41 @@ def test_bad_arguments(robot):
         gaittune.simulate(robot, duration=float("nan"))
     with pytest.raises(TypeError):
         gaittune.simulate(robot, params=3)
+
+
+def test_wrong_arguments_raise_never_crash(robot, source_dir):
+    """Every function with arguments of the wrong kind, shape or value: an exception, never a crash."""
+    q = np.concatenate([[0, 0, 0.6, 1, 0, 0, 0], robot.stand_pose])
+    v = np.zeros(robot.nv)
+    feet = robot.feet[:2]
+    calls = [
+        lambda: gaittune.aba(None, q, v, v),
+        lambda: gaittune.aba(robot, "q", v, v),
+        lambda: gaittune.aba(robot, q.reshape(1, -1), v, v),
+        lambda: gaittune.aba(robot, q, v, v[:-1]),
+        lambda: gaittune.rnea(robot, q, v, ["a"] * robot.nv),
+        lambda: gaittune.crba(robot, np.full(robot.nq, np.inf)),
+        lambda: gaittune.osc_open_recursive(robot, q, v, feet, np.zeros((3, 3))),
+        lambda: gaittune.osc_open_closed_form(robot, q, v, feet, np.zeros(6)),
+        lambda: gaittune.osc_closed_recursive(robot, q, v, feet, ground_mass=-1.0),
+        lambda: gaittune.osc_closed_recursive(robot, q, v, feet, ground_mass=float("nan")),
+        lambda: gaittune.osc_closed_closed_form(robot, q, v, [""]),
+        lambda: gaittune.pin_contacts(robot, q, v, ["nope"]),
+        lambda: gaittune.Robot.load(str(source_dir / "problems" / "tiny.yaml")),  # a problem, not a robot YAML
+        lambda: gaittune.Robot.load(str(source_dir / "models")),  # a folder
+        lambda: gaittune.ControllerParams.load(str(source_dir / "models" / "quadruped.urdf")),
+        lambda: gaittune.ControllerParams.bounds("nope"),
+        lambda: gaittune.ControllerParams().set("stance.k_roll", 1e12),
+        lambda: gaittune.simulate(robot, controller="stand"),  # stand takes no speed
+        lambda: gaittune.simulate(robot, dt=0.0),
+        lambda: gaittune.simulate(robot, terrain="lava"),
+        lambda: gaittune.simulate(robot, record_every=0),
+        lambda: gaittune.simulate(robot, params=str(source_dir / "missing.yaml")),
+        lambda: gaittune.Problem.load(str(source_dir / "problems" / "params" / "hand.yaml")),
+        lambda: gaittune.Study.open(str(source_dir)),
+        lambda: gaittune.export_gains(str(source_dir / "problems" / "tiny.yaml")),
+        lambda: gaittune.cycle(robot, gaittune.ControllerParams(), 1.5, threads=-1),
+    ]
+    for k, call in enumerate(calls):
+        with pytest.raises((ValueError, TypeError)):
+            call()
