@@ -1,5 +1,7 @@
 # The Python module gaittune (docs/python.md): pybind11 bindings of the libraries, built into
 # <build>/python/gaittune*.so and installed beside the CLI into GAITTUNE_PYTHON_INSTALL_DIR under the prefix.
+# No link-time optimisation (pybind11's default in Release): the libraries it links are built without it.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(gaittune_python MODULE gaittune_module.cpp)
 set_target_properties(gaittune_python PROPERTIES OUTPUT_NAME gaittune LIBRARY_OUTPUT_DIRECTORY
                                                  ${CMAKE_BINARY_DIR}/python)

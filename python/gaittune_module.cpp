@@ -545,6 +545,55 @@ py::dict tuneStudy(const std::string& problemPath, const std::string& out, bool 
   return d;
 }
 
+// `gaittune replay BEST`: every run of a stage re-simulated (the objective must reproduce bit for bit unless
+// overridden), one recorded into out (trajectory.csv, summary.json, plots). No report.html (gaittune report).
+py::dict replay(const std::string& bestPath, const std::string& out, std::optional<int> stage,
+                std::optional<double> duration, std::optional<double> speed, std::optional<long long> perturbSeed,
+                int run, int threads, bool plots) {
+  if (threads < 0 || threads > 1024) throw InputError("", "threads", cli::kThreadsExpected);
+  if (duration) checkRange("duration", *duration, *duration > 0 && *duration <= 1e6, "a duration in (0, 1e6] s");
+  if (speed) checkRange("speed", *speed, std::abs(*speed) <= 20, "a speed in [-20, 20] m/s");
+  if (perturbSeed && *perturbSeed < 0) throw InputError("", "perturb_seed", "a seed >= 0");
+  if (stage && *stage < 0) throw InputError("", "stage", "a stage index >= 0");
+  if (run < 0) throw InputError("", "run", "a run index >= 0");
+  cli::requireInputFile(bestPath, "best", "a best.yaml written by gaittune tune");
+  if (out.empty()) throw InputError("", "out", "an output folder");
+  cli::requireOutputFolder(out, "out");
+  const tune::BestFile best = tune::loadBest(bestPath);
+  const tune::Problem problem = tune::parseProblem(best.problemText, best.problemFile);
+  tune::ReplayOptions ro;
+  ro.stage = stage ? *stage : -1;
+  if (duration) ro.overrides.duration = *duration;
+  if (speed) ro.overrides.speed = *speed;
+  if (perturbSeed) ro.overrides.seed = *perturbSeed;
+  ro.run = run;
+  ro.threads = threads;
+  ro.plots = plots;
+  ro.outDir = out;
+  ro.cycle = cli::cycleScorerFor(problem);
+  tune::ReplayResult r;
+  {
+    py::gil_scoped_release release;
+    r = tune::replayBest(best, problem, bestPath, ro);
+  }
+  py::dict d;
+  d["stage"] = r.stage;
+  d["checked"] = r.checked;
+  d["reproduced"] = r.reproduced;
+  d["stored_objective"] = r.storedObjective;
+  d["objective"] = r.objective;
+  d["mismatches"] = r.mismatches;
+  d["report"] = r.report;
+  py::dict rec;
+  rec["scenario"] = r.recorded.spec.scenario;
+  rec["perturb_seed"] = r.recorded.spec.seed;
+  rec["score"] = r.recorded.score;
+  rec["terms"] = termsDict(r.recorded.terms);
+  rec["summary"] = jsonToPython(r.recorded.summaryJson);
+  d["recorded"] = rec;
+  return d;
+}
+
 }  // namespace
 }  // namespace gaittune::python
 
@@ -893,4 +942,11 @@ PYBIND11_MODULE(gaittune, m) {
         "best.yaml, convergence.csv, summary.md and the best's replay (no report.html: gaittune report OUT). The "
         "same study as the command line's, resumable by either. Returns dict out, best, report, simulated, cached, "
         "stages (objective, feasible, values, terms of each stage's best). The GIL is released while it runs.");
+
+  m.def("replay", &replay, py::arg("best"), py::arg("out"), py::arg("stage") = py::none(),
+        py::arg("duration") = py::none(), py::arg("speed") = py::none(), py::arg("perturb_seed") = py::none(),
+        py::arg("run") = 0, py::arg("threads") = 0, py::arg("plots") = true,
+        "`gaittune replay BEST --out OUT`: the stage re-simulated (without overrides the objective must reproduce "
+        "bit for bit: checked, reproduced, mismatches), one run recorded into OUT (trajectory.csv, summary.json, "
+        "plots; no report.html). The GIL is released while it runs.");
 }

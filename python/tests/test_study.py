@@ -43,3 +43,24 @@ def test_export_round_trip(tiny_tune, source_dir):
     assert sorted(seen) == sorted(gaittune.ControllerParams.names())
     with pytest.raises(ValueError, match="format"):
         gaittune.export_gains(best, "xml")
+
+
+def test_replay_matches_cli(tiny_tune, gaittune_bin, tmp_path):
+    """replay() reproduces the stored objective bit for bit and writes what `gaittune replay` writes."""
+    best = str(tiny_tune / "best.yaml")
+    cli_out, py_out = tmp_path / "cli", tmp_path / "py"
+    subprocess.run([gaittune_bin, "replay", best, "--out", str(cli_out), "--no-plots", "--no-report"], check=True,
+                   capture_output=True)
+    r = gaittune.replay(best, str(py_out), plots=False)
+    assert r["checked"] and r["reproduced"] and not r["mismatches"]
+    assert r["objective"] == r["stored_objective"]
+    with open(cli_out / "summary.json") as f:
+        cli_summary = json.load(f)
+    with open(py_out / "summary.json") as f:
+        py_summary = json.load(f)
+    timing = {"wall_s", "real_time_factor", "bullet_us_per_step", "controller_us_per_step"}  # tune::isTimingKey's
+    assert list(py_summary) == list(cli_summary)
+    assert {k: v for k, v in py_summary.items() if k not in timing} == {
+        k: v for k, v in cli_summary.items() if k not in timing}
+    assert (py_out / "trajectory.csv").read_text() == (cli_out / "trajectory.csv").read_text()
+    assert r["recorded"]["summary"]["survived_s"] == cli_summary["survived_s"]
