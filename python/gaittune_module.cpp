@@ -182,6 +182,19 @@ void checkRange(const char* name, double v, bool ok, const char* expected) {
   if (!ok || std::isnan(v)) throw InputError("", name, std::string(expected) + " (got " + std::to_string(v) + ")");
 }
 
+// A trajectory as trajectory.csv has it: column name (units in it) -> one NumPy array per column.
+py::dict trajectoryDict(const sim::Trajectory& t) {
+  py::dict traj;
+  const size_t nc = t.columns.size();
+  for (size_t c = 0; c < nc; ++c) {
+    py::array_t<double> col(t.rows());
+    auto m = col.mutable_unchecked<1>();
+    for (int r = 0; r < t.rows(); ++r) m(r) = t.data[r * nc + c];
+    traj[py::str(t.columns[c])] = col;
+  }
+  return traj;
+}
+
 struct SimulateResult {
   nlohmann::ordered_json summary;
   sim::Trajectory trajectory;
@@ -233,6 +246,7 @@ py::tuple simulate(const PyRobot& robot, const py::object& params, const std::st
   if (rigid) so.contactStiffness = 0;
 
   SimulateResult res;
+  bool interrupted = false;
   {
     py::gil_scoped_release release;
     const ControllerContext ctx{model, cfg, rate, paramsFile, speed};
@@ -258,21 +272,21 @@ py::tuple simulate(const PyRobot& robot, const py::object& params, const std::st
     opt.controlRate = rate;
     opt.commandedSpeed = speed;
     opt.recordEvery = recordEvery;
+    // Ctrl-C: every simulated second the signal handlers run (the main thread's); a KeyboardInterrupt stops the run.
+    int step = 0;
+    opt.onStep = [&step, &interrupted](const sim::Simulation&) {
+      if (++step % 1000 != 0) return true;
+      py::gil_scoped_acquire acquire;
+      interrupted = PyErr_CheckSignals() != 0;
+      return !interrupted;
+    };
     const sim::SimulateSummary s = sim::simulate(simulation, *controller, opt, &res.trajectory);
     const sim::SimulateRunInfo info{controllerName, robot.urdf, paramsFile, so, duration, rate, speed};
     res.summary = sim::simulateSummaryJson(info, s);
     if (perturbSeed) res.summary["perturb_seed"] = *perturbSeed;
   }
-  py::dict traj;
-  const sim::Trajectory& t = res.trajectory;
-  const size_t nc = t.columns.size();
-  for (size_t c = 0; c < nc; ++c) {
-    py::array_t<double> col(t.rows());
-    auto m = col.mutable_unchecked<1>();
-    for (int r = 0; r < t.rows(); ++r) m(r) = t.data[r * nc + c];
-    traj[py::str(t.columns[c])] = col;
-  }
-  return py::make_tuple(jsonToPython(res.summary), traj);
+  if (interrupted) throw py::error_already_set();  // KeyboardInterrupt, raised by the signal handler
+  return py::make_tuple(jsonToPython(res.summary), trajectoryDict(res.trajectory));
 }
 
 // A problem loaded once; each evaluate builds the tuner's own Evaluator for the stage (with the cycle scorer the
@@ -333,6 +347,32 @@ py::dict evaluationDict(const tune::Evaluator& ev, const tune::Evaluation& e) {
   }
   d["runs"] = runs;
   return d;
+}
+
+// One run of an evaluation (scenario x seed, index into the stage's runs) recorded: what replay records.
+py::tuple runOne(const PyProblem& pp, const py::object& x, int run, int stage) {
+  const tune::Problem& p = *pp.problem;
+  if (stage < 0 || stage >= p.stageCount())
+    throw InputError(p.file, "stage", "a stage in [0, " + std::to_string(p.stageCount() - 1) + "]");
+  const std::vector<double> values = pointArg(p, x);
+  const std::shared_ptr<const tune::Problem> keep = pp.problem;
+  sim::Trajectory traj;
+  std::unique_ptr<tune::Evaluator> ev;
+  tune::RunResult r;
+  {
+    py::gil_scoped_release release;
+    ev = std::make_unique<tune::Evaluator>(*keep, stage, 1, cli::cycleScorerFor(*keep));
+    if (run < 0 || run >= static_cast<int>(ev->runs().size()))
+      throw InputError(p.file, "run", "a run in [0, " + std::to_string(ev->runs().size() - 1) + "] (scenario x seed)");
+    r = ev->runOne(keep->paramsAt(values), ev->runs()[run], &traj);
+  }
+  py::dict d;
+  d["scenario"] = ev->scenarios()[r.spec.scenario].name;
+  d["perturb_seed"] = r.spec.seed;
+  d["score"] = r.score;
+  d["terms"] = termsDict(r.terms);
+  d["summary"] = jsonToPython(r.summaryJson);
+  return py::make_tuple(d, trajectoryDict(traj));
 }
 
 py::dict evaluate(const PyProblem& pp, const py::object& x, int stage, int threads) {
@@ -601,6 +641,7 @@ using namespace gaittune;
 using namespace gaittune::python;
 
 PYBIND11_MODULE(gaittune, m) {
+  m.attr("__version__") = GAITTUNE_VERSION;
   m.doc() = "gaittune: robots, dynamics, controller parameters, simulation and tuning problems (docs/python.md)";
 
   static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
@@ -903,6 +944,9 @@ PYBIND11_MODULE(gaittune, m) {
           "params_at",
           [](const PyProblem& p, const py::object& x) { return p.problem->paramsAt(pointArg(*p.problem, x)); },
           py::arg("x"), "the full ControllerParams at the tuned values x")
+      .def("run", &runOne, py::arg("x"), py::arg("run") = 0, py::arg("stage") = 0,
+           "One run of the evaluation at x recorded: (result, trajectory), result as one of evaluate()'s runs, "
+           "trajectory as simulate()'s")
       .def("evaluate", &evaluate, py::arg("x"), py::arg("stage") = 0, py::arg("threads") = 0,
            "The objective at x (numpy vector in param_names order, or dict name -> value) exactly as `gaittune tune` "
            "computes it (its Evaluator): dict objective, score, feasible, terms, values, runs (scenario, "

@@ -29,3 +29,14 @@ def test_evaluate_matches_cli_tune(tiny_tune, gaittune_bin, source_dir):
     again = problem.evaluate(dict(zip(problem.param_names, x)), threads=1)
     assert again["objective"] == e["objective"]
     print(f"\nProblem.evaluate == gaittune tune's study row: objective {e['objective']!r} bit for bit")
+
+
+def test_run_is_a_run_of_evaluate(source_dir):
+    problem = gaittune.Problem.load(str(source_dir / "problems" / "tiny.yaml"))
+    e = problem.evaluate(problem.initial)
+    result, traj = problem.run(problem.initial, run=1)
+    timing = {"wall_s", "real_time_factor", "bullet_us_per_step", "controller_us_per_step"}
+    assert result["score"] == e["runs"][1]["score"] and result["perturb_seed"] == 1
+    assert {k: v for k, v in result["summary"].items() if k not in timing} == {
+        k: v for k, v in e["runs"][1]["summary"].items() if k not in timing}
+    assert "time_s" in traj and len(traj["time_s"]) > 1000

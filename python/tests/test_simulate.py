@@ -137,3 +137,15 @@ def test_two_threads_run_in_parallel(robot, quadruped_urdf):
         pytest.skip(f"the machine gives no second core now: two processes take {min(processes_ratio):.2f}x one "
                     f"run, two threads {min(threads_ratio):.2f}x")
     assert min(threads_ratio) < 1.7
+
+
+def test_ctrl_c_stops_a_long_simulation(robot):
+    import signal
+
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        gaittune.simulate(robot, duration=3600.0, record_every=1000)
+    timer.join()
+    assert time.perf_counter() - t0 < 10
