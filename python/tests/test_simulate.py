@@ -149,3 +149,18 @@ def test_ctrl_c_stops_a_long_simulation(robot):
         gaittune.simulate(robot, duration=3600.0, record_every=1000)
     timer.join()
     assert time.perf_counter() - t0 < 10
+
+
+def test_robot_yaml_runs_as_cli_robot(tmp_path, gaittune_bin, source_dir):
+    """A robot YAML naming its URDF (the 30 kg quadruped_b) loads as `simulate --robot` loads it, with --scale."""
+    yaml = str(source_dir / "models" / "quadruped_b.yaml")
+    out = tmp_path / "cli"
+    subprocess.run([gaittune_bin, "simulate", "--robot", yaml, "--controller", "osc-closed", "--speed", "1.0",
+                    "--duration", "1", "--scale", "--out", str(out), "--no-plots"], check=True, capture_output=True)
+    with open(out / "summary.json") as f:
+        expected = json.load(f)
+    robot = gaittune.Robot.load(yaml)
+    assert 20 < robot.mass < 40
+    summary, _ = gaittune.simulate(robot, controller="osc-closed", speed=1.0, duration=1.0, scale=True)
+    assert {k: v for k, v in summary.items() if k not in TIMING_KEYS} == {
+        k: v for k, v in expected.items() if k not in TIMING_KEYS}
