@@ -38,6 +38,7 @@
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/robot_file.hpp"
 #include "gaittune/model/robot.hpp"
+#include "gaittune/report/report.hpp"
 #include "gaittune/sim/run_output.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
@@ -480,13 +481,55 @@ py::object cycleAnalysis(const PyRobot& robot, const py::object& params, double 
   return jsonToPython(j);
 }
 
+py::dict reportDict(const report::ReportResult& r) {
+  py::dict d;
+  d["path"] = r.path;
+  d["bytes"] = r.bytes;
+  d["frames"] = r.frames;
+  d["duration_s"] = r.duration;
+  d["notes"] = r.notes;
+  return d;
+}
+
+// `gaittune report DIR`: report.html of a tuning folder (the replay in 3D and the tuning's plots).
+py::dict writeReport(const std::string& dir, const std::string& replayDir, const std::string& out, double fps) {
+  checkRange("fps", fps, fps > 0 && fps <= 240, "a sample rate in (0, 240] per second");
+  if (!out.empty()) cli::requireOutputFile(out, "out");
+  report::ReportOptions ro;
+  ro.dir = dir;
+  ro.replayDir = replayDir;
+  ro.out = out;
+  ro.fps = fps;
+  report::ReportResult r;
+  {
+    py::gil_scoped_release release;
+    r = report::writeReport(ro);
+  }
+  return reportDict(r);
+}
+
+// What tune and replay do at their end (cli::writeReportOrWarn): the report, or a RuntimeWarning saying why not
+// (three.js not installed, ...); the run's own outputs are complete without it. None when there is none.
+py::object reportOrWarn(const std::string& dir, const std::string& replayDir) {
+  try {
+    report::ReportOptions ro;
+    ro.dir = dir;
+    ro.replayDir = replayDir;
+    return reportDict(report::writeReport(ro));
+  } catch (const std::exception& e) {
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, (std::string("no report.html: ") + e.what()).c_str(), 1) != 0)
+      throw py::error_already_set();  // warnings turned into errors
+    return py::none();
+  }
+}
+
 // `gaittune tune PROBLEM --out OUT [--resume] [--budget ...]`: the same checks and study rules (one tune per study,
 // a study never replaced silently, a resumed search the one that was started), the library's tune() with the build's
-// code hash, then best.yaml and the other outputs. No report.html (`gaittune report OUT` writes it). Ctrl-C stops
+// code hash, then best.yaml and the other outputs and (report) report.html. Ctrl-C stops
 // after the current evaluation with everything saved and raises KeyboardInterrupt once the outputs are written.
 py::dict tuneStudy(const std::string& problemPath, const std::string& out, bool resume, std::optional<int> budget,
                    std::optional<long long> seed, std::optional<int> starts, std::optional<double> startSpread,
-                   int threads) {
+                   int threads, bool withReport) {
   if (threads < 0 || threads > 1024) throw InputError("", "threads", cli::kThreadsExpected);
   tune::SearchOverrides given;
   if (budget) {
@@ -554,6 +597,7 @@ py::dict tuneStudy(const std::string& problemPath, const std::string& out, bool 
     best = tune::makeBest(problem, sum, GAITTUNE_VERSION);
     tune::writeTuneOutputs(problem, sum, best, out, to.cycle);
   }
+  const py::object reportInfo = withReport && !best.stages.empty() ? reportOrWarn(out, "") : py::none();
   if (sum.interrupted) {
     PyErr_SetNone(PyExc_KeyboardInterrupt);
     throw py::error_already_set();
@@ -582,14 +626,16 @@ py::dict tuneStudy(const std::string& problemPath, const std::string& out, bool 
     stages.append(sd);
   }
   d["stages"] = stages;
+  d["report_html"] = reportInfo;
   return d;
 }
 
 // `gaittune replay BEST`: every run of a stage re-simulated (the objective must reproduce bit for bit unless
-// overridden), one recorded into out (trajectory.csv, summary.json, plots). No report.html (gaittune report).
+// overridden), one recorded into out (trajectory.csv, summary.json, plots) and (report) the tuning folder's
+// report.html animating it.
 py::dict replay(const std::string& bestPath, const std::string& out, std::optional<int> stage,
                 std::optional<double> duration, std::optional<double> speed, std::optional<long long> perturbSeed,
-                int run, int threads, bool plots) {
+                int run, int threads, bool plots, bool withReport) {
   if (threads < 0 || threads > 1024) throw InputError("", "threads", cli::kThreadsExpected);
   if (duration) checkRange("duration", *duration, *duration > 0 && *duration <= 1e6, "a duration in (0, 1e6] s");
   if (speed) checkRange("speed", *speed, std::abs(*speed) <= 20, "a speed in [-20, 20] m/s");
@@ -631,6 +677,12 @@ py::dict replay(const std::string& bestPath, const std::string& out, std::option
   rec["terms"] = termsDict(r.recorded.terms);
   rec["summary"] = jsonToPython(r.recorded.summaryJson);
   d["recorded"] = rec;
+  if (withReport) {
+    const std::filesystem::path folder = std::filesystem::path(bestPath).parent_path();
+    d["report_html"] = reportOrWarn(folder.empty() ? "." : folder.string(), out);
+  } else {
+    d["report_html"] = py::none();
+  }
   return d;
 }
 
@@ -981,16 +1033,20 @@ PYBIND11_MODULE(gaittune, m) {
 
   m.def("tune", &tuneStudy, py::arg("problem"), py::arg("out"), py::arg("resume") = false,
         py::arg("budget") = py::none(), py::arg("seed") = py::none(), py::arg("starts") = py::none(),
-        py::arg("start_spread") = py::none(), py::arg("threads") = 0,
+        py::arg("start_spread") = py::none(), py::arg("threads") = 0, py::arg("report") = true,
         "`gaittune tune PROBLEM --out OUT`: the search, every evaluation committed to OUT/study.sqlite, then "
-        "best.yaml, convergence.csv, summary.md and the best's replay (no report.html: gaittune report OUT). The "
+        "best.yaml, convergence.csv, summary.md, the best's replay and (report) report.html. The "
         "same study as the command line's, resumable by either. Returns dict out, best, report, simulated, cached, "
         "stages (objective, feasible, values, terms of each stage's best). The GIL is released while it runs.");
 
   m.def("replay", &replay, py::arg("best"), py::arg("out"), py::arg("stage") = py::none(),
         py::arg("duration") = py::none(), py::arg("speed") = py::none(), py::arg("perturb_seed") = py::none(),
-        py::arg("run") = 0, py::arg("threads") = 0, py::arg("plots") = true,
+        py::arg("run") = 0, py::arg("threads") = 0, py::arg("plots") = true, py::arg("report") = true,
         "`gaittune replay BEST --out OUT`: the stage re-simulated (without overrides the objective must reproduce "
         "bit for bit: checked, reproduced, mismatches), one run recorded into OUT (trajectory.csv, summary.json, "
-        "plots; no report.html). The GIL is released while it runs.");
+        "plots) and (report) the tuning folder's report.html animating it. The GIL is released while it runs.");
+
+  m.def("report", &writeReport, py::arg("dir"), py::arg("replay") = "", py::arg("out") = "", py::arg("fps") = 30.0,
+        "`gaittune report DIR`: report.html of a tuning folder, the replayed trot in 3D and the tuning's plots "
+        "(three.js inlined: Debian libjs-three). Returns dict path, bytes, frames, duration_s, notes.");
 }

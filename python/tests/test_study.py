@@ -64,3 +64,15 @@ def test_replay_matches_cli(tiny_tune, gaittune_bin, tmp_path):
         k: v for k, v in cli_summary.items() if k not in timing}
     assert (py_out / "trajectory.csv").read_text() == (cli_out / "trajectory.csv").read_text()
     assert r["recorded"]["summary"]["survived_s"] == cli_summary["survived_s"]
+
+
+def test_report_matches_cli(tiny_tune, gaittune_bin, tmp_path):
+    cli_html, py_html = tmp_path / "cli.html", tmp_path / "py.html"
+    done = subprocess.run([gaittune_bin, "report", str(tiny_tune), "--out", str(cli_html)], capture_output=True,
+                          text=True)
+    if done.returncode != 0 and "three" in done.stderr.lower():
+        pytest.skip("three.js is not installed (Debian libjs-three): " + done.stderr.strip())
+    assert done.returncode == 0, done.stderr
+    r = gaittune.report(str(tiny_tune), out=str(py_html))
+    assert r["path"] == str(py_html) and r["bytes"] == py_html.stat().st_size and r["frames"] > 0
+    assert py_html.read_bytes() == cli_html.read_bytes()

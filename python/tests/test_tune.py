@@ -20,6 +20,7 @@ def test_tune_matches_cli_and_resumes(tmp_path, gaittune_bin, source_dir):
     subprocess.run([gaittune_bin, "tune", problem, "--budget", "3", "--out", str(cli_out), "--quiet"], check=True,
                    capture_output=True)
     assert result["simulated"] + result["cached"] == 3 and result["best"] == str(py_out / "best.yaml")
+    assert result["report_html"]["path"] == str(py_out / "report.html") and (py_out / "report.html").is_file()
     py_rows, cli_rows = gaittune.Study.open(str(py_out)).top(0), gaittune.Study.open(str(cli_out)).top(0)
     assert len(py_rows) >= 2 and py_rows == cli_rows  # every stored evaluation, bit for bit, in the same order
     assert best_gains(py_out) == best_gains(cli_out)
