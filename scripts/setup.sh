@@ -27,6 +27,8 @@ packages=(
   python3
   # Open MPI: `mpirun -np K gaittune tune` (GAITTUNE_MPI); sqlite3 reads the stores in its ctest (mpi_identity)
   openmpi-bin libopenmpi-dev sqlite3
+  # the Python module (python/, docs/python.md), its tests (pytest, NumPy) and examples/python (matplotlib, Optuna)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-optuna
 )
 
 for a in "$@"; do
