@@ -13,8 +13,8 @@ phase:
   min_stance: 0.04
 step:
   neutral_gain: 1.1595576516599673
-  k_vx: 0
-  ki_vx: 0.02113543869760006
+  k_vx: 4.746988520945156e-05
+  ki_vx: 0.020513735974652586
   i_vx_max: 1.2
   k_vy: 0.08
   k_yaw: 0.03
@@ -30,7 +30,7 @@ step:
 swing:
   retract: 0.11444485424242082
   retract_time: 0.03712989034238762
-  extend_time: 0.03017453166334893
+  extend_time: 0.03025675034731109
   extend_lead: 0.05
   swing_fraction: 0.8973487898915589
   retraction: 1
@@ -48,9 +48,9 @@ stance:
   w_vx: 1
   w_vy: 1
   w_vz: 1
-  k_roll: 796.7587442935226
+  k_roll: 804.8730881404866
   kd_roll: 59.27307426721104
-  k_pitch: 773.7116805728817
+  k_pitch: 792.6593210074109
   kd_pitch: 101.15829373367143
   k_yaw_rate: 20
   yaw_passive: true

@@ -278,6 +278,12 @@ struct Simulation::Impl {
 
   DynamicsWorkspace ws;
   explicit Impl(const Model& m) : ws(m) {}
+  void makeWorld(const Model& m, const SimOptions& o);
+  void makeMultiBody(const Model& m, const SimOptions& o);
+  void findFeetAndKnees(const Model& m, const RobotConfig& cfg, const SimOptions& o);
+  void addCollider(const Model& m, const RobotConfig& cfg, const SimOptions& o, int i);
+  void addJointLimits(const Model& m);
+  void addGround(const SimOptions& o);
   ~Impl() {
     if (world) {
       for (size_t k = 0; k < limits.size(); ++k)
@@ -291,6 +297,239 @@ struct Simulation::Impl {
   }
 };
 
+// The world and its solver (Bullet's settings from SimOptions).
+void Simulation::Impl::makeWorld(const Model& m, const SimOptions& o) {
+  world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &collisionConfig);
+  if (o.cullDistantPlanePairs) dispatcher.setNearCallback(cullingNearCallback);
+  world->setGravity(btv(m.gravity));
+  btContactSolverInfo& si = world->getSolverInfo();
+  si.m_numIterations = o.solverIterations;
+  si.m_leastSquaresResidualThreshold = o.residualThreshold;
+  si.m_restitution = 0;
+  // Two friction directions: with one, Bullet's multibody contact puts it along an arbitrary tangent (planeSpace)
+  // and the feet slide freely along the other (measured: 125 mm of drift standing). Fixed tangents, not
+  // velocity-dependent ones, keep friction isotropic and the run deterministic.
+  using F = SimOptions::Friction;
+  si.m_solverMode = SOLVER_SIMD | (o.warmStarting ? SOLVER_USE_WARMSTARTING : 0);
+  if (o.friction != F::OneDirection)
+    si.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+  if (o.friction == F::TwoDirectionsBox) si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+  dispatcher.breakingThreshold = o.contactBreakingThreshold;
+  si.m_timeStep = o.dt;
+}
+
+// The multibody in Bullet's COM / principal-axes link frames.
+void Simulation::Impl::makeMultiBody(const Model& m, const SimOptions& o) {
+  const int nb = m.numBodies();
+  // Mass properties in Bullet's COM / principal-axes link frames.
+  com.resize(nb);
+  Rc.resize(nb);
+  std::vector<Vec3> diag(nb);
+  for (int i = 0; i < nb; ++i) {
+    com[i] = m.bodies[i].inertia.com();
+    principalAxes(m.bodies[i].inertia, Rc[i], diag[i]);
+  }
+
+  mb = new btMultiBody(nb - 1, m.bodies[0].inertia.m, btv(diag[0]), false, false);
+  for (int i = 1; i < nb; ++i) {
+    const Body& b = m.bodies[i];
+    const int p = b.parent;
+    const Mat3 R_Ci_Cp = Rc[i].transpose() * b.Xtree.E * Rc[p];
+    const Vec3 parentComToPivot = Rc[p].transpose() * (b.Xtree.r - com[p]);
+    const Vec3 pivotToCom = Rc[i].transpose() * com[i];
+    const Vec3 axisC = Rc[i].transpose() * b.axis;
+    if (b.jointType == JointType::Revolute)
+      mb->setupRevolute(i - 1, b.inertia.m, btv(diag[i]), p - 1, btQuat(R_Ci_Cp), btv(axisC), btv(parentComToPivot),
+                        btv(pivotToCom), true);
+    else
+      mb->setupPrismatic(i - 1, b.inertia.m, btv(diag[i]), p - 1, btQuat(R_Ci_Cp), btv(axisC), btv(parentComToPivot),
+                         btv(pivotToCom), true);
+  }
+  mb->finalizeMultiDof();
+  mb->setHasSelfCollision(false);
+  mb->setLinearDamping(0);
+  mb->setAngularDamping(0);
+  mb->setMaxCoordinateVelocity(o.maxCoordinateVelocity);
+  mb->setUseGyroTerm(true);
+  mb->setCanSleep(false);
+  mb->setMaxAppliedImpulse(1e6);
+  world->addMultiBody(mb, kRobotGroup, kGroundGroup);
+}
+
+// Feet, knees and effort limits, by joint and body index.
+void Simulation::Impl::findFeetAndKnees(const Model& m, const RobotConfig& cfg, const SimOptions& o) {
+  const int nb = m.numBodies();
+  // Feet.
+  for (int f : cfg.feet) {
+    if (f < 0 || f >= static_cast<int>(m.frames.size()))
+      throw InputError(cfg.sourceFile, "feet", "frames of the model");
+    const int b = m.frames[f].body;
+    footBody.push_back(b);
+    footCenterC.push_back(Rc[b].transpose() * (m.frames[f].position() - com[b]));
+    footFriction.push_back(o.frictionStatic);
+  }
+  for (int k : cfg.knees) {
+    if (k < 1 || k >= nb) throw InputError(cfg.sourceFile, "knee_spring.joints", "moving joints of the model");
+    kneeJoint.push_back(k - 1);
+  }
+  effort.resize(m.numJoints());
+  for (int j = 0; j < m.numJoints(); ++j) effort[j] = m.bodies[j + 1].limits.effort;
+}
+
+// Body i's collider: a compound in its C frame.
+void Simulation::Impl::addCollider(const Model& m, const RobotConfig& cfg, const SimOptions& o, int i) {
+  const int nb = m.numBodies();
+  const double footFriction = o.frictionStatic;
+  // A link that does not collide still needs a collider: Bullet puts a multibody constraint (a joint limit) into
+  // the simulation island of its links' colliders, and without one the limit is never solved (measured: the hip
+  // of a free-floating robot spun to 7.4 rad past its 2.2 rad stop). Its collider is a point that pairs with nothing.
+  const bool collides = o.allLinksCollide || i == 0 || std::find(footBody.begin(), footBody.end(), i) != footBody.end();
+  auto compound = std::make_unique<btCompoundShape>(false, 4);
+  auto addShape = [&](std::unique_ptr<btCollisionShape> s, const Mat3& R_i_s, const Vec3& p_i) {
+    btTransform T;
+    T.setBasis(btm(Rc[i].transpose() * R_i_s));
+    T.setOrigin(btv(Rc[i].transpose() * (p_i - com[i])));
+    compound->addChildShape(T, s.get());
+    shapes.push_back(std::move(s));
+  };
+  auto addCapsule = [&](const Vec3& a, const Vec3& b2, double r) {
+    const Vec3 d = b2 - a;
+    const double len = d.norm();
+    if (len < 1e-6) {
+      addShape(std::make_unique<btSphereShape>(r), Mat3::Identity(), a);
+      return;
+    }
+    const Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d / len).toRotationMatrix();
+    addShape(std::make_unique<btCapsuleShapeZ>(r, len), R, 0.5 * (a + b2));
+  };
+  const Body& body = m.bodies[i];
+  if (!collides) {
+    addShape(std::make_unique<btSphereShape>(0), Mat3::Identity(), com[i]);
+  } else if (!body.collisions.empty()) {
+    for (const Collision& c : body.collisions) {
+      const Mat3 R = c.X_body.rotation();
+      const Vec3 p = c.X_body.translation();
+      // A URDF foot sphere is replaced by the configured foot sphere added below.
+      bool isFoot = false;
+      for (size_t k = 0; k < cfg.feet.size(); ++k)
+        isFoot |= c.shape == Collision::Shape::Sphere && footBody[k] == i &&
+                  (p - m.frames[cfg.feet[k]].position()).norm() < 1e-9;
+      if (isFoot) continue;
+      switch (c.shape) {
+        case Collision::Shape::Box:
+          addShape(std::make_unique<btBoxShape>(btv(0.5 * c.size)), R, p);
+          break;
+        case Collision::Shape::Sphere:
+          addShape(std::make_unique<btSphereShape>(c.radius), R, p);
+          break;
+        case Collision::Shape::Cylinder:
+          addShape(std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, 0.5 * c.length)), R, p);
+          break;
+        case Collision::Shape::Capsule:
+          addShape(std::make_unique<btCapsuleShapeZ>(c.radius, c.length), R, p);
+          break;
+      }
+    }
+  } else {
+    std::vector<Vec3> ends;
+    for (int j = i + 1; j < nb; ++j)
+      if (m.bodies[j].parent == i) ends.push_back(m.bodies[j].Xtree.r);
+    for (size_t k = 0; k < cfg.feet.size(); ++k)
+      if (footBody[k] == i) ends.push_back(m.frames[cfg.feet[k]].position());
+    if (i == 0) {
+      Vec3 half = Vec3::Constant(o.linkRadius);
+      for (const Vec3& e : ends) half = half.cwiseMax(e.cwiseAbs());
+      half.z() = std::max(half.z(), 2 * o.linkRadius);
+      addShape(std::make_unique<btBoxShape>(btv(half)), Mat3::Identity(), Vec3::Zero());
+    } else {
+      if (ends.empty()) ends.push_back(2 * com[i]);
+      for (const Vec3& e : ends) addCapsule(Vec3::Zero(), e, o.linkRadius);
+    }
+  }
+  for (size_t k = 0; k < cfg.feet.size(); ++k)
+    if (footBody[k] == i)
+      addShape(std::make_unique<btSphereShape>(cfg.footRadius), Mat3::Identity(), m.frames[cfg.feet[k]].position());
+  auto col = std::make_unique<btMultiBodyLinkCollider>(mb, i - 1);
+  col->setCollisionShape(compound.get());
+  shapes.push_back(std::move(compound));
+  col->setFriction(footFriction);
+  col->setRestitution(0);
+  col->setRollingFriction(0);
+  col->setSpinningFriction(0);
+  col->setContactProcessingThreshold(o.contactProcessingThreshold);
+  world->addCollisionObject(col.get(), kRobotGroup, collides ? kGroundGroup : 0);
+  if (i == 0)
+    mb->setBaseCollider(col.get());
+  else
+    mb->getLink(i - 1).m_collider = col.get();
+  colliders[i] = std::move(col);
+}
+
+// Joint limits as Bullet constraints (unilateral, only active at the stops).
+void Simulation::Impl::addJointLimits(const Model& m) {
+  const int nb = m.numBodies();
+  for (int i = 1; i < nb; ++i) {
+    const JointLimits& L = m.bodies[i].limits;
+    if (L.lower > -1e299 && L.upper < 1e299 && L.lower < L.upper) {
+      auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, i - 1, L.lower, L.upper);
+      c->setMaxAppliedImpulse(1e6);
+      limits.push_back(std::move(c));
+      limitJoint.push_back(i - 1);
+      limitInWorld.push_back(false);
+    }
+  }
+}
+
+// Ground: friction 1.0 on the ground side, so the pair's product is the foot's coefficient.
+void Simulation::Impl::addGround(const SimOptions& o) {
+  auto add = [&](std::unique_ptr<btCollisionShape> s, const btTransform& T) {
+    auto obj = std::make_unique<btCollisionObject>();
+    obj->setCollisionShape(s.get());
+    obj->setWorldTransform(T);
+    obj->setFriction(1.0);
+    obj->setRestitution(0);
+    if (o.contactStiffness > 0) obj->setContactStiffnessAndDamping(o.contactStiffness, o.contactDamping);
+    world->addCollisionObject(obj.get(), kGroundGroup, kRobotGroup);
+    shapes.push_back(std::move(s));
+    groundObjects.push_back(std::move(obj));
+  };
+  const Terrain& t = o.terrain;
+  btTransform T;
+  T.setIdentity();
+  if (t.kind == Terrain::Kind::Flat || t.kind == Terrain::Kind::Slope) {
+    const Vec3 n(-std::sin(t.slope), 0, std::cos(t.slope));
+    add(std::make_unique<btStaticPlaneShape>(btv(n), 0), T);
+  } else if (t.kind == Terrain::Kind::Steps) {
+    // Boxes per cell over the field, from z = -1 to the cell's height; a plane far below catches the rest.
+    auto comp = std::make_unique<btCompoundShape>(true, 0);
+    const long long n = static_cast<long long>(std::ceil(t.extent / t.cellSize));
+    const long long ny = static_cast<long long>(std::ceil(std::min(t.extent, 4.0) / t.cellSize));
+    for (long long i = -n / 8; i < n; ++i)
+      for (long long j = -ny; j < ny; ++j) {
+        const double x = (i + 0.5) * t.cellSize, y = (j + 0.5) * t.cellSize;
+        const double h = t.heightAt(x, y);
+        auto box = std::make_unique<btBoxShape>(btVector3(0.5 * t.cellSize, 0.5 * t.cellSize, 0.5 * (1 + h)));
+        btTransform C;
+        C.setIdentity();
+        C.setOrigin(btVector3(x, y, 0.5 * (h - 1)));
+        comp->addChildShape(C, box.get());
+        shapes.push_back(std::move(box));
+      }
+    add(std::move(comp), T);
+    T.setOrigin(btVector3(0, 0, -t.height - 0.01));
+    add(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), T);
+  } else {
+    const long long n = static_cast<long long>(std::ceil(t.extent / t.cellSize));
+    const int w = static_cast<int>(2 * n + 1);
+    heightData.resize(static_cast<size_t>(w) * w);
+    for (int j = 0; j < w; ++j)
+      for (int i = 0; i < w; ++i) heightData[j * w + i] = t.heightAt((i - n) * t.cellSize, (j - n) * t.cellSize);
+    auto hf = std::make_unique<btHeightfieldTerrainShape>(w, w, heightData.data(), -t.height, t.height, 2, false);
+    hf->setLocalScaling(btVector3(t.cellSize, t.cellSize, 1));
+    add(std::move(hf), T);  // centred on the origin: its height range is symmetric
+  }
+}
+
 Simulation::Simulation(const Model& model, const RobotConfig& config, const SimOptions& options)
     : model_(model), config_(config), options_(options), impl_(std::make_unique<Impl>(model_)) {
   const Model& m = model_;
@@ -301,228 +540,15 @@ Simulation::Simulation(const Model& model, const RobotConfig& config, const SimO
   if (config_.standPose.size() != 0 && config_.standPose.size() != m.numJoints())
     throw InputError(config_.sourceFile, "stand_pose", "one value per joint");
 
-  I.world = std::make_unique<btMultiBodyDynamicsWorld>(&I.dispatcher, &I.broadphase, &I.solver, &I.collisionConfig);
-  if (options_.cullDistantPlanePairs) I.dispatcher.setNearCallback(cullingNearCallback);
-  I.world->setGravity(btv(m.gravity));
-  btContactSolverInfo& si = I.world->getSolverInfo();
-  si.m_numIterations = options_.solverIterations;
-  si.m_leastSquaresResidualThreshold = options_.residualThreshold;
-  si.m_restitution = 0;
-  // Two friction directions: with one, Bullet's multibody contact puts it along an arbitrary tangent (planeSpace)
-  // and the feet slide freely along the other (measured: 125 mm of drift standing). Fixed tangents, not
-  // velocity-dependent ones, keep friction isotropic and the run deterministic.
-  using F = SimOptions::Friction;
-  si.m_solverMode = SOLVER_SIMD | (options_.warmStarting ? SOLVER_USE_WARMSTARTING : 0);
-  if (options_.friction != F::OneDirection)
-    si.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
-  if (options_.friction == F::TwoDirectionsBox) si.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
-  I.dispatcher.breakingThreshold = options_.contactBreakingThreshold;
-  si.m_timeStep = options_.dt;
-
-  // Mass properties in Bullet's COM / principal-axes link frames.
-  I.com.resize(nb);
-  I.Rc.resize(nb);
-  std::vector<Vec3> diag(nb);
-  for (int i = 0; i < nb; ++i) {
-    I.com[i] = m.bodies[i].inertia.com();
-    principalAxes(m.bodies[i].inertia, I.Rc[i], diag[i]);
-  }
-
-  I.mb = new btMultiBody(nb - 1, m.bodies[0].inertia.m, btv(diag[0]), false, false);
-  for (int i = 1; i < nb; ++i) {
-    const Body& b = m.bodies[i];
-    const int p = b.parent;
-    const Mat3 R_Ci_Cp = I.Rc[i].transpose() * b.Xtree.E * I.Rc[p];
-    const Vec3 parentComToPivot = I.Rc[p].transpose() * (b.Xtree.r - I.com[p]);
-    const Vec3 pivotToCom = I.Rc[i].transpose() * I.com[i];
-    const Vec3 axisC = I.Rc[i].transpose() * b.axis;
-    if (b.jointType == JointType::Revolute)
-      I.mb->setupRevolute(i - 1, b.inertia.m, btv(diag[i]), p - 1, btQuat(R_Ci_Cp), btv(axisC), btv(parentComToPivot),
-                          btv(pivotToCom), true);
-    else
-      I.mb->setupPrismatic(i - 1, b.inertia.m, btv(diag[i]), p - 1, btQuat(R_Ci_Cp), btv(axisC), btv(parentComToPivot),
-                           btv(pivotToCom), true);
-  }
-  I.mb->finalizeMultiDof();
-  I.mb->setHasSelfCollision(false);
-  I.mb->setLinearDamping(0);
-  I.mb->setAngularDamping(0);
-  I.mb->setMaxCoordinateVelocity(options_.maxCoordinateVelocity);
-  I.mb->setUseGyroTerm(true);
-  I.mb->setCanSleep(false);
-  I.mb->setMaxAppliedImpulse(1e6);
-  I.world->addMultiBody(I.mb, kRobotGroup, kGroundGroup);
-
-  // Feet.
-  for (int f : config_.feet) {
-    if (f < 0 || f >= static_cast<int>(m.frames.size()))
-      throw InputError(config_.sourceFile, "feet", "frames of the model");
-    const int b = m.frames[f].body;
-    I.footBody.push_back(b);
-    I.footCenterC.push_back(I.Rc[b].transpose() * (m.frames[f].position() - I.com[b]));
-    I.footFriction.push_back(options_.frictionStatic);
-  }
-  for (int k : config_.knees) {
-    if (k < 1 || k >= nb) throw InputError(config_.sourceFile, "knee_spring.joints", "moving joints of the model");
-    I.kneeJoint.push_back(k - 1);
-  }
-  I.effort.resize(m.numJoints());
-  for (int j = 0; j < m.numJoints(); ++j) I.effort[j] = m.bodies[j + 1].limits.effort;
-
+  I.makeWorld(m, options_);
+  I.makeMultiBody(m, options_);
+  I.findFeetAndKnees(m, config_, options_);
   // Colliders: a compound per body in its C frame. URDF collisions when the model has them, otherwise capsules
   // along the link from its joint to each child joint and foot (a box for the base).
   I.colliders.resize(nb);
-  const double footFriction = options_.frictionStatic;
-  for (int i = 0; i < nb; ++i) {
-    // A link that does not collide still needs a collider: Bullet puts a multibody constraint (a joint limit) into
-    // the simulation island of its links' colliders, and without one the limit is never solved (measured: the hip
-    // of a free-floating robot spun to 7.4 rad past its 2.2 rad stop). Its collider is a point that pairs with nothing.
-    const bool collides =
-        options_.allLinksCollide || i == 0 || std::find(I.footBody.begin(), I.footBody.end(), i) != I.footBody.end();
-    auto compound = std::make_unique<btCompoundShape>(false, 4);
-    auto addShape = [&](std::unique_ptr<btCollisionShape> s, const Mat3& R_i_s, const Vec3& p_i) {
-      btTransform T;
-      T.setBasis(btm(I.Rc[i].transpose() * R_i_s));
-      T.setOrigin(btv(I.Rc[i].transpose() * (p_i - I.com[i])));
-      compound->addChildShape(T, s.get());
-      I.shapes.push_back(std::move(s));
-    };
-    auto addCapsule = [&](const Vec3& a, const Vec3& b2, double r) {
-      const Vec3 d = b2 - a;
-      const double len = d.norm();
-      if (len < 1e-6) {
-        addShape(std::make_unique<btSphereShape>(r), Mat3::Identity(), a);
-        return;
-      }
-      const Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d / len).toRotationMatrix();
-      addShape(std::make_unique<btCapsuleShapeZ>(r, len), R, 0.5 * (a + b2));
-    };
-    const Body& body = m.bodies[i];
-    if (!collides) {
-      addShape(std::make_unique<btSphereShape>(0), Mat3::Identity(), I.com[i]);
-    } else if (!body.collisions.empty()) {
-      for (const Collision& c : body.collisions) {
-        const Mat3 R = c.X_body.rotation();
-        const Vec3 p = c.X_body.translation();
-        // A URDF foot sphere is replaced by the configured foot sphere added below.
-        bool isFoot = false;
-        for (size_t k = 0; k < config_.feet.size(); ++k)
-          isFoot |= c.shape == Collision::Shape::Sphere && I.footBody[k] == i &&
-                    (p - m.frames[config_.feet[k]].position()).norm() < 1e-9;
-        if (isFoot) continue;
-        switch (c.shape) {
-          case Collision::Shape::Box:
-            addShape(std::make_unique<btBoxShape>(btv(0.5 * c.size)), R, p);
-            break;
-          case Collision::Shape::Sphere:
-            addShape(std::make_unique<btSphereShape>(c.radius), R, p);
-            break;
-          case Collision::Shape::Cylinder:
-            addShape(std::make_unique<btCylinderShapeZ>(btVector3(c.radius, c.radius, 0.5 * c.length)), R, p);
-            break;
-          case Collision::Shape::Capsule:
-            addShape(std::make_unique<btCapsuleShapeZ>(c.radius, c.length), R, p);
-            break;
-        }
-      }
-    } else {
-      std::vector<Vec3> ends;
-      for (int j = i + 1; j < nb; ++j)
-        if (m.bodies[j].parent == i) ends.push_back(m.bodies[j].Xtree.r);
-      for (size_t k = 0; k < config_.feet.size(); ++k)
-        if (I.footBody[k] == i) ends.push_back(m.frames[config_.feet[k]].position());
-      if (i == 0) {
-        Vec3 half = Vec3::Constant(options_.linkRadius);
-        for (const Vec3& e : ends) half = half.cwiseMax(e.cwiseAbs());
-        half.z() = std::max(half.z(), 2 * options_.linkRadius);
-        addShape(std::make_unique<btBoxShape>(btv(half)), Mat3::Identity(), Vec3::Zero());
-      } else {
-        if (ends.empty()) ends.push_back(2 * I.com[i]);
-        for (const Vec3& e : ends) addCapsule(Vec3::Zero(), e, options_.linkRadius);
-      }
-    }
-    for (size_t k = 0; k < config_.feet.size(); ++k)
-      if (I.footBody[k] == i)
-        addShape(std::make_unique<btSphereShape>(config_.footRadius), Mat3::Identity(),
-                 m.frames[config_.feet[k]].position());
-    auto col = std::make_unique<btMultiBodyLinkCollider>(I.mb, i - 1);
-    col->setCollisionShape(compound.get());
-    I.shapes.push_back(std::move(compound));
-    col->setFriction(footFriction);
-    col->setRestitution(0);
-    col->setRollingFriction(0);
-    col->setSpinningFriction(0);
-    col->setContactProcessingThreshold(options_.contactProcessingThreshold);
-    I.world->addCollisionObject(col.get(), kRobotGroup, collides ? kGroundGroup : 0);
-    if (i == 0)
-      I.mb->setBaseCollider(col.get());
-    else
-      I.mb->getLink(i - 1).m_collider = col.get();
-    I.colliders[i] = std::move(col);
-  }
-
-  // Joint limits as Bullet constraints (unilateral, only active at the stops).
-  for (int i = 1; i < nb; ++i) {
-    const JointLimits& L = m.bodies[i].limits;
-    if (L.lower > -1e299 && L.upper < 1e299 && L.lower < L.upper) {
-      auto c = std::make_unique<btMultiBodyJointLimitConstraint>(I.mb, i - 1, L.lower, L.upper);
-      c->setMaxAppliedImpulse(1e6);
-      I.limits.push_back(std::move(c));
-      I.limitJoint.push_back(i - 1);
-      I.limitInWorld.push_back(false);
-    }
-  }
-
-  // Ground: friction 1.0 on the ground side, so the pair's product is the foot's coefficient.
-  if (options_.ground) {
-    auto addGround = [&](std::unique_ptr<btCollisionShape> s, const btTransform& T) {
-      auto obj = std::make_unique<btCollisionObject>();
-      obj->setCollisionShape(s.get());
-      obj->setWorldTransform(T);
-      obj->setFriction(1.0);
-      obj->setRestitution(0);
-      if (options_.contactStiffness > 0)
-        obj->setContactStiffnessAndDamping(options_.contactStiffness, options_.contactDamping);
-      I.world->addCollisionObject(obj.get(), kGroundGroup, kRobotGroup);
-      I.shapes.push_back(std::move(s));
-      I.groundObjects.push_back(std::move(obj));
-    };
-    const Terrain& t = options_.terrain;
-    btTransform T;
-    T.setIdentity();
-    if (t.kind == Terrain::Kind::Flat || t.kind == Terrain::Kind::Slope) {
-      const Vec3 n(-std::sin(t.slope), 0, std::cos(t.slope));
-      addGround(std::make_unique<btStaticPlaneShape>(btv(n), 0), T);
-    } else if (t.kind == Terrain::Kind::Steps) {
-      // Boxes per cell over the field, from z = -1 to the cell's height; a plane far below catches the rest.
-      auto comp = std::make_unique<btCompoundShape>(true, 0);
-      const long long n = static_cast<long long>(std::ceil(t.extent / t.cellSize));
-      const long long ny = static_cast<long long>(std::ceil(std::min(t.extent, 4.0) / t.cellSize));
-      for (long long i = -n / 8; i < n; ++i)
-        for (long long j = -ny; j < ny; ++j) {
-          const double x = (i + 0.5) * t.cellSize, y = (j + 0.5) * t.cellSize;
-          const double h = t.heightAt(x, y);
-          auto box = std::make_unique<btBoxShape>(btVector3(0.5 * t.cellSize, 0.5 * t.cellSize, 0.5 * (1 + h)));
-          btTransform C;
-          C.setIdentity();
-          C.setOrigin(btVector3(x, y, 0.5 * (h - 1)));
-          comp->addChildShape(C, box.get());
-          I.shapes.push_back(std::move(box));
-        }
-      addGround(std::move(comp), T);
-      T.setOrigin(btVector3(0, 0, -t.height - 0.01));
-      addGround(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0), T);
-    } else {
-      const long long n = static_cast<long long>(std::ceil(t.extent / t.cellSize));
-      const int w = static_cast<int>(2 * n + 1);
-      I.heightData.resize(static_cast<size_t>(w) * w);
-      for (int j = 0; j < w; ++j)
-        for (int i = 0; i < w; ++i) I.heightData[j * w + i] = t.heightAt((i - n) * t.cellSize, (j - n) * t.cellSize);
-      auto hf = std::make_unique<btHeightfieldTerrainShape>(w, w, I.heightData.data(), -t.height, t.height, 2, false);
-      hf->setLocalScaling(btVector3(t.cellSize, t.cellSize, 1));
-      addGround(std::move(hf), T);  // centred on the origin: its height range is symmetric
-    }
-  }
+  for (int i = 0; i < nb; ++i) I.addCollider(m, config_, options_, i);
+  I.addJointLimits(m);
+  if (options_.ground) I.addGround(options_);
 
   state_ = RobotState::neutral(m);
   contacts_.feet.assign(config_.feet.size(), ContactReading{});

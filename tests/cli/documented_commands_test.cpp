@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "gaittune/io/files.hpp"
 #include "support/cli.hpp"
 
 namespace gaittune {
@@ -27,24 +28,18 @@ using testing::runCli;
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Every command a document shows: the first column of a table row that is one code span starting with gaittune or
 // mpirun (the README), and a bold code span starting a paragraph (docs/commands.md; it may wrap over lines).
 std::vector<std::string> documentedCommands(const std::string& file) {
   std::vector<std::string> out;
-  std::istringstream in(readText(file));
+  std::istringstream in(io::readFile(file));
   const std::regex row(R"(^\| `((gaittune|mpirun) [^`]*)` \|)");
   for (std::string line; std::getline(in, line);) {
     std::smatch m;
     if (std::regex_search(line, m, row)) out.push_back(m[1]);
   }
-  std::string text = readText(file);
+  std::string text = io::readFile(file);
   for (char& c : text)
     if (c == '\n') c = ' ';
   const std::regex bold(R"(\*\*`((gaittune|mpirun) [^`]*)`\*\*)");
@@ -82,7 +77,7 @@ const Study& study() {
   static const Study s = [] {
     Study r;
     r.dir = freshTempDir("documented");
-    std::string text = readText(kSrc + "/problems/tiny.yaml");
+    std::string text = io::readFile(kSrc + "/problems/tiny.yaml");
     text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
     text =
         std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
@@ -180,7 +175,7 @@ TEST(DocumentedCommands, EveryCommandOfTheReadmeAndTheCommandsTableRuns) {
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     const bool verdict = cmd.find(" cycle ") != std::string::npos || cmd.find(" robustness ") != std::string::npos ||
                          cmd.find(" figures ") != std::string::npos || cmd.find(" check ") != std::string::npos;
-    EXPECT_TRUE(code == 0 || (verdict && code == 3)) << cmd << "\nexit " << code << "\n" << readText(out + "/log");
+    EXPECT_TRUE(code == 0 || (verdict && code == 3)) << cmd << "\nexit " << code << "\n" << io::readFile(out + "/log");
   }
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "gaittune/io/files.hpp"
 #include "support/cli.hpp"
 
 namespace {
@@ -17,25 +18,19 @@ using gaittune::testing::freshTempDir;
 using gaittune::testing::runCli;
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
   const std::string d = freshTempDir("export");
-  std::string text = readText(kSrc + "/problems/tiny.yaml");
+  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
   text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
   text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
   std::ofstream(d + "/tiny.yaml") << text;
   ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 2 --quiet --out " + d + "/study").code, 0);
-  const std::string best = readText(d + "/study/best.yaml");
+  const std::string best = gaittune::io::readFile(d + "/study/best.yaml");
   ASSERT_NE(best.find("feasible: true"), std::string::npos);
   const auto ok = runCli("export " + d + "/study/best.yaml --format json -o " + d + "/ok.json");
   ASSERT_EQ(ok.code, 0) << ok.out;
-  EXPECT_NE(readText(d + "/ok.json").find("\"feasible\": [\n    true\n  ]"), std::string::npos);
+  EXPECT_NE(gaittune::io::readFile(d + "/ok.json").find("\"feasible\": [\n    true\n  ]"), std::string::npos);
   // The same best, infeasible.
   std::ofstream(d + "/bad.yaml") << std::regex_replace(best, std::regex("feasible: true"), "feasible: false");
   const auto no = runCli("export " + d + "/bad.yaml --format yaml -o " + d + "/bad_gains.yaml");
@@ -45,7 +40,7 @@ TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
   EXPECT_FALSE(fs::exists(d + "/bad_gains.yaml"));
   const auto forced = runCli("export " + d + "/bad.yaml --format yaml --force -o " + d + "/bad_gains.yaml");
   ASSERT_EQ(forced.code, 0) << forced.out;
-  EXPECT_NE(readText(d + "/bad_gains.yaml").find("feasible: [false]"), std::string::npos);
+  EXPECT_NE(gaittune::io::readFile(d + "/bad_gains.yaml").find("feasible: [false]"), std::string::npos);
 }
 
 }  // namespace

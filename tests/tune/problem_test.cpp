@@ -193,9 +193,10 @@ TEST(Problem, CommittedProblemsAreWhatTheDocsSay) {
   };
   {
     const Problem p = loadProblem(kSrc + "/problems/trot-2.yaml");
-    EXPECT_EQ(p.params.size(), 11u);
-    EXPECT_EQ(p.optimizer.algorithms, std::vector<std::string>{"LN_SBPLX"});
-    EXPECT_EQ(p.optimizer.maxEvaluations, 150);
+    EXPECT_EQ(p.params.size(), 25u);
+    EXPECT_EQ(p.optimizer.algorithms, std::vector<std::string>{"ES_ONE_PLUS_ONE"});
+    EXPECT_EQ(p.optimizer.maxEvaluations, 300);
+    EXPECT_EQ(std::filesystem::path(p.baseParamsFile).filename(), "trot-3.6.yaml");
     EXPECT_EQ(runs(p), 4u);
     ASSERT_EQ(p.scenarios.size(), 1u);
     EXPECT_EQ(p.scenarios[0].speed, 2.0);
