@@ -284,7 +284,9 @@ def robots_md(rs):
     rows = []
     for r in rs:
         if "refused" in r:
-            rows.append([r["robot"], "", "refused by robot init (a tree it cannot describe)", "", "", "", ""])
+            # robot init's own reason: the expectation after "file: field: " (what it needed and did not find)
+            why = r["refused"].split(": ", 3)[-1] if r["refused"].count(": ") >= 3 else r["refused"]
+            rows.append([r["robot"], "", "refused by robot init: " + why.replace("|", "/"), "", "", "", ""])
         else:
             rows.append([r["robot"], sig(r["mass_kg"]), "stands" if r["stands"] else "cannot stand",
                          sig(r["drift_mm"]), sig(r["least_margin_rad"]), sig(r["largest_torque_fraction"]),
