@@ -1,5 +1,4 @@
 // gaittune simulate: run a controller in the Bullet simulation, write trajectory.csv and summary.json.
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -40,11 +39,8 @@ std::string chooseController(const Options& o) {
   if (o.controllerGiven || (o.params.empty() && !o.speedGiven)) return o.controller;
   std::string c = "osc-closed";
   if (!o.params.empty()) {
-    const std::string text = io::readFile(o.params);
-    if (ControllerParams::isBestFile(text)) {
-      const YAML::Node n = YAML::Load(text)["controller"];
-      if (n && n.IsScalar() && controllerTakesParams(n.Scalar())) c = n.Scalar();
-    }
+    const std::string named = ControllerParams::controllerOf(io::readFile(o.params));
+    if (controllerTakesParams(named)) c = named;
   }
   std::cerr << "simulate: no --controller: running " << c << " (the trot, since "
             << (o.params.empty() ? "--speed" : "--params") << " was given; --controller stand to stand)\n";

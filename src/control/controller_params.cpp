@@ -161,13 +161,110 @@ std::string bestStageParams(const YAML::Node& root, const std::string& file, dou
   em << params;
   return em.c_str();
 }
+
+// Which of a schedule's speeds a file is read at: its one speed, or the one nearest to speed (--speed).
+size_t pickSpeed(const YAML::Node& speeds, const std::string& file, const std::string& field, double speed) {
+  if (!speeds || !speeds.IsSequence() || speeds.size() <= 1) return 0;
+  std::string list;
+  for (const auto& v : speeds) list += (list.empty() ? "" : ", ") + v.as<std::string>("?");
+  if (!std::isfinite(speed))
+    throw InputError(file, field,
+                     "one speed, or a speed to choose among this gain schedule's " + list + " m/s (--speed)");
+  size_t pick = 0;
+  double best = INFINITY;
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    double v = NAN;
+    try {
+      v = speeds[i].as<double>();
+    } catch (const YAML::Exception&) {
+    }
+    if (std::abs(v - speed) < best) best = std::abs(v - speed), pick = i;
+  }
+  return pick;
+}
+
+// A value of an export: a scalar (one speed) or the schedule's list, read at index k.
+YAML::Node exportValue(const YAML::Node& v, size_t k, const std::string& file, const std::string& field) {
+  if (v && v.IsScalar()) return v;
+  if (v && v.IsSequence() && k < v.size() && v[k].IsScalar()) return v[k];
+  throw InputError(file, field, "a value, or one per speed of the schedule");
+}
+
+using Groups = std::map<std::string, std::map<std::string, YAML::Node>>;
+
+std::string emitGroups(const Groups& groups) {
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& [g, kv] : groups)
+    for (const auto& [k, v] : kv) out[g][k] = v;
+  YAML::Emitter em;
+  em << out;
+  return em.c_str();
+}
+
+// gaittune export's ROS 2 parameter file: one node, ros__parameters: the groups and gaittune: its provenance.
+bool isRosExport(const YAML::Node& root) {
+  return root.IsMap() && root.size() == 1 && root.begin()->second.IsMap() && root.begin()->second["ros__parameters"];
+}
+
+std::string rosExportParams(const YAML::Node& root, const std::string& file, double speed) {
+  const YAML::Node rp = root.begin()->second["ros__parameters"];
+  const std::string at = root.begin()->first.as<std::string>() + ".ros__parameters";
+  if (!rp.IsMap()) throw InputError(file, at, "a map of parameter groups (a file written by gaittune export)");
+  const size_t k = pickSpeed(rp["gaittune"]["speeds_m_s"], file, at + ".gaittune.speeds_m_s", speed);
+  Groups groups;
+  for (const auto& g : rp) {
+    const std::string group = g.first.as<std::string>();
+    if (group == "gaittune") continue;
+    if (!g.second.IsMap()) throw InputError(file, at + "." + group, "a map of key: value");
+    for (const auto& kv : g.second) {
+      const std::string key = kv.first.as<std::string>();
+      groups[group][key] = exportValue(kv.second, k, file, at + "." + group + "." + key);
+    }
+  }
+  return emitGroups(groups);
+}
+
+// gaittune export's JSON: parts: {gains: {name: {param: group.key, values: one per speed}}}.
+bool isJsonExport(const YAML::Node& root) { return root.IsMap() && root["schema_version"] && root["parts"]; }
+
+std::string jsonExportParams(const YAML::Node& root, const std::string& file, double speed) {
+  const size_t k = pickSpeed(root["speeds_m_s"], file, "speeds_m_s", speed);
+  if (!root["parts"].IsMap()) throw InputError(file, "parts", "a map of parts (a file written by gaittune export)");
+  Groups groups;
+  for (const auto& part : root["parts"]) {
+    const std::string at = "parts." + part.first.as<std::string>() + ".gains";
+    const YAML::Node gains = part.second["gains"];
+    if (!gains || !gains.IsMap()) throw InputError(file, at, "a map of gains (a file written by gaittune export)");
+    for (const auto& gain : gains) {
+      const std::string f = at + "." + gain.first.as<std::string>();
+      const YAML::Node param = gain.second["param"];
+      if (!param || !param.IsScalar() || param.Scalar().find('.') == std::string::npos)
+        throw InputError(file, f + ".param", "a parameter name group.key");
+      const std::string name = param.Scalar();
+      YAML::Node v = exportValue(gain.second["values"], k, file, f + ".values");
+      // JSON holds an on/off parameter as a number (unit "on/off"): 1 or 0.
+      const YAML::Node unit = gain.second["unit"];
+      if (unit && unit.IsScalar() && unit.Scalar() == "on/off") {
+        const std::string t = v.Scalar();
+        if (t == "1" || t == "1.0") v = YAML::Node("true");
+        if (t == "0" || t == "0.0") v = YAML::Node("false");
+      }
+      groups[name.substr(0, name.find('.'))][name.substr(name.find('.') + 1)] = v;
+    }
+  }
+  return emitGroups(groups);
+}
 }  // namespace
 
-bool ControllerParams::isBestFile(const std::string& text) {
+std::string ControllerParams::controllerOf(const std::string& text) {
   try {
-    return isBest(YAML::Load(text));
+    const YAML::Node root = YAML::Load(text);
+    YAML::Node c;
+    if (isBest(root) || isJsonExport(root)) c = root["controller"];
+    if (isRosExport(root)) c = root.begin()->second["ros__parameters"]["gaittune"]["controller"];
+    return c && c.IsScalar() ? c.Scalar() : "";
   } catch (const YAML::Exception&) {
-    return false;
+    return "";
   }
 }
 
@@ -178,6 +275,9 @@ ControllerParams ControllerParams::fromYamlString(const std::string& text, const
   if (!root || root.IsNull()) return p;
   // A tune result fed back (simulate --params best.yaml, base_params: best.yaml): its stage's full parameter set.
   if (isBest(root)) return fromYamlString(bestStageParams(root, file, speed), file);
+  // gaittune export's files fed back (the ROS 2 parameter file, the JSON), at one speed of a schedule.
+  if (isRosExport(root)) return fromYamlString(rosExportParams(root, file, speed), file);
+  if (isJsonExport(root)) return fromYamlString(jsonExportParams(root, file, speed), file);
   if (!root.IsMap())
     throw InputError(file, "", "a map of parameter groups (gait:, phase:, step:, swing:, stance:, hip:)");
   for (const auto& g : root) {

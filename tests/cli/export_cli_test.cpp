@@ -18,7 +18,6 @@ using gaittune::testing::freshTempDir;
 using gaittune::testing::runCli;
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-
 TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
   const std::string d = freshTempDir("export");
   std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
@@ -41,6 +40,40 @@ TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
   const auto forced = runCli("export " + d + "/bad.yaml --format yaml --force -o " + d + "/bad_gains.yaml");
   ASSERT_EQ(forced.code, 0) << forced.out;
   EXPECT_NE(gaittune::io::readFile(d + "/bad_gains.yaml").find("feasible: [false]"), std::string::npos);
+}
+
+// Gains back in: the ROS 2 parameter file and the JSON that export writes read back as --params, giving the same
+// controller as the best.yaml they came from (the same trajectory, byte for byte); a damaged value is refused naming
+// the file and the field (exit 2).
+TEST(ExportCli, ExportedGainsReadBackAsTheSameController) {
+  const std::string d = freshTempDir("export_back");
+  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
+  text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
+  text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
+  std::ofstream(d + "/tiny.yaml") << text;
+  ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 2 --quiet --out " + d + "/study").code, 0);
+  auto simulate = [&](const std::string& params, const std::string& out) {
+    const auto r = runCli("simulate --params " + params + " --speed 1.5 --duration 2 --out " + d + "/" + out);
+    EXPECT_EQ(r.code, 0) << r.out;
+    return gaittune::io::readFile(d + "/" + out + "/trajectory.csv");
+  };
+  const std::string reference = simulate(d + "/study/best.yaml", "from_best");
+  ASSERT_GT(reference.size(), 1000u);
+  for (const char* format : {"yaml", "json"}) {
+    SCOPED_TRACE(format);
+    const std::string gains = d + "/gains." + format;
+    ASSERT_EQ(runCli("export " + d + "/study/best.yaml --format " + format + " -o " + gains).code, 0);
+    EXPECT_EQ(simulate(gains, std::string("from_") + format), reference);
+  }
+  // A damaged ROS 2 file: the field it names, and nothing run.
+  const std::string ros = gaittune::io::readFile(d + "/gains.yaml");
+  std::ofstream(d + "/bad.yaml") << std::regex_replace(ros, std::regex("kp_hip: [^ ]*"), "kp_hip: fast",
+                                                       std::regex_constants::format_first_only);
+  const auto bad = runCli("simulate --params " + d + "/bad.yaml --speed 1.5 --duration 2 --out " + d + "/bad");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("bad.yaml"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("swing.kp_hip"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(d + "/bad/trajectory.csv"));
 }
 
 }  // namespace

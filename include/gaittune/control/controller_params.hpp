@@ -18,8 +18,8 @@ namespace gaittune {
 
 struct ControllerParams {
   // gait: command shaping and nominal timing
-  double accel = 1.0;        // gait.accel, m/s^2: ramp of the commanded forward speed from rest
-  double heightTof = 0.62;   // gait.height_tof, m: desired top-of-flight base height h_d
+  double accel = 1.0;          // gait.accel, m/s^2: ramp of the commanded forward speed from rest
+  double heightTof = 0.62;     // gait.height_tof, m: desired top-of-flight base height h_d
   double stanceTime = 0.2901;  // gait.stance_time, s: nominal expected stance duration T_st
   // phase: contact debouncing and foothold detection
   double debounce = 0.003;      // phase.debounce, s: a contact flag change must persist this long
@@ -29,7 +29,7 @@ struct ControllerParams {
   double minStance = 0.04;      // phase.min_stance, s: no compression / liftoff detection before this
   // step: Raibert-style step controller at TOF
   double neutralGain = 1.152;  // step.neutral_gain, 1: neutral point = gain * v * T_st / 2
-  double kVx = 0.08613;         // step.k_vx, m/(m/s): fore-aft placement per forward speed error
+  double kVx = 0.08613;        // step.k_vx, m/(m/s): fore-aft placement per forward speed error
   // step.ki_vx, m/(m/s)/step: integral on the error of the mean forward speed since the previous touchdown (per
   // step; a trot's speed dips and recovers within a step, so regulating the touchdown sample leaves the mean off
   // the command).
@@ -42,18 +42,18 @@ struct ControllerParams {
   // that a pair lands together when the torso comes down with its fore hips lower (docs/control.md, "Where the
   // roll error comes from").
   double tdLengthSplit = 0;
-  double maxTdAngle = 0.6;   // step.max_td_angle, rad: clamp of the touchdown leg angles
+  double maxTdAngle = 0.6;      // step.max_td_angle, rad: clamp of the touchdown leg angles
   double thrustEnergy = 15.49;  // step.thrust_energy, J: nominal knee thrust energy E per stance pair
-  double kHeight = 505.7;      // step.k_height, J/m: thrust change per TOF height error
-  double thrustMax = 80;     // step.thrust_max, J
-  double thrustRate = 8;     // step.thrust_rate, J/step: largest change of E from one step to the next
+  double kHeight = 505.7;       // step.k_height, J/m: thrust change per TOF height error
+  double thrustMax = 80;        // step.thrust_max, J
+  double thrustRate = 8;        // step.thrust_rate, J/step: largest change of E from one step to the next
   double tdPreload = 0.3313;    // step.td_preload, rad: knee spring set-point below its touchdown angle (preload)
-  double pitchNominal = 0;   // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF (on flat ground)
+  double pitchNominal = 0;      // step.pitch_nominal, rad: pitch setpoint beta_d chosen at TOF (on flat ground)
   // swing: PD servos in leg angle / leg length
-  double retract = 0.1075;       // swing.retract, m: leg shortening during swing (ground clearance)
-  double retractTime = 0.06;   // swing.retract_time, s
-  double extendTime = 0.0365;    // swing.extend_time, s: extension to the touchdown length, from top of flight
-  double extendLead = 0.05;    // swing.extend_lead, s: without flight, extend T_st + this after the touchdown
+  double retract = 0.1075;        // swing.retract, m: leg shortening during swing (ground clearance)
+  double retractTime = 0.06;      // swing.retract_time, s
+  double extendTime = 0.0365;     // swing.extend_time, s: extension to the touchdown length, from top of flight
+  double extendLead = 0.05;       // swing.extend_lead, s: without flight, extend T_st + this after the touchdown
   double swingFraction = 0.8849;  // swing.swing_fraction, 1: leg angle reaches its target after this part of T_st
   // swing.retraction, 1: in the last swing.retraction_time s before the expected touchdown the swing leg sweeps
   // back at this fraction of the torso's forward speed (1: the foot lands at rest on the ground), held that far
@@ -65,8 +65,8 @@ struct ControllerParams {
   double kpKnee = 0, kdKnee = 0;     // swing.kp_knee, swing.kd_knee: direct knee torque added to the spring
   // stance: operational-space torso control (Eqs. 51-55)
   double wWx = 10, wWy = 10, wWz = 1, wVx = 1, wVy = 1, wVz = 1;  // stance.w_*: task weights W (Eq. 54)
-  double kRoll = 1149, kdRoll = 52.79;                                // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
-  double kPitch = 1056, kdPitch = 75;                              // stance.k_pitch, stance.kd_pitch (Eq. 52)
+  double kRoll = 1149, kdRoll = 52.79;                            // stance.k_roll 1/s^2, stance.kd_roll 1/s (Eq. 51)
+  double kPitch = 1056, kdPitch = 75;                             // stance.k_pitch, stance.kd_pitch (Eq. 52)
   double kYawRate = 20;      // stance.k_yaw_rate, 1/s: yaw-rate damping added to the passive yaw
   bool yawPassive = true;    // stance.yaw_passive: the passive yaw acceleration kept in the task (Eq. 53)
   double sigmaCut = 0.01;    // stance.sigma_cut, 1: singular values below sigma_cut*sigma_max dropped
@@ -105,8 +105,8 @@ struct ControllerParams {
   // or for a gain schedule the stage whose speed is nearest to `speed` (InputError without a finite speed).
   static ControllerParams load(const std::string& path, double speed = NAN);
   static ControllerParams fromYamlString(const std::string& text, const std::string& sourceName, double speed = NAN);
-  // True if the text is a tune result (best.yaml: schema + stages), not a parameter file.
-  static bool isBestFile(const std::string& text);
+  // The controller a tune result (best.yaml) or an export (ROS 2 YAML, JSON) names; "" for a parameter file.
+  static std::string controllerOf(const std::string& text);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString
 
   // Dimensional scaling to another robot (problems/README.md "Scaling"): every parameter by its unit, with mass
