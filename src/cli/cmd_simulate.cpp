@@ -40,7 +40,7 @@ std::string chooseController(const Options& o) {
   std::string c = "osc-closed";
   if (!o.params.empty()) {
     const std::string named = ControllerParams::controllerOf(io::readFile(o.params));
-    if (controllerTakesParams(named)) c = named;
+    if (!named.empty() && controllerTakesParams(named)) c = named;
   }
   std::cerr << "simulate: no --controller: running " << c << " (the trot, since "
             << (o.params.empty() ? "--speed" : "--params") << " was given; --controller stand to stand)\n";
