@@ -18,13 +18,18 @@ using gaittune::testing::freshTempDir;
 using gaittune::testing::runCli;
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
-  const std::string d = freshTempDir("export");
+// problems/tiny.yaml tuned for 2 evaluations into d/study (its best.yaml feasible: the hand-set trot at 1.5 m/s).
+void tuneTiny(const std::string& d) {
   std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
   text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
   text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
   std::ofstream(d + "/tiny.yaml") << text;
   ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 2 --quiet --out " + d + "/study").code, 0);
+}
+
+TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
+  const std::string d = freshTempDir("export");
+  ASSERT_NO_FATAL_FAILURE(tuneTiny(d));
   const std::string best = gaittune::io::readFile(d + "/study/best.yaml");
   ASSERT_NE(best.find("feasible: true"), std::string::npos);
   const auto ok = runCli("export " + d + "/study/best.yaml --format json -o " + d + "/ok.json");
@@ -47,11 +52,7 @@ TEST(ExportCli, AnInfeasibleBestIsRefusedUnlessForced) {
 // the file and the field (exit 2).
 TEST(ExportCli, ExportedGainsReadBackAsTheSameController) {
   const std::string d = freshTempDir("export_back");
-  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
-  text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
-  text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
-  std::ofstream(d + "/tiny.yaml") << text;
-  ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 2 --quiet --out " + d + "/study").code, 0);
+  ASSERT_NO_FATAL_FAILURE(tuneTiny(d));
   auto simulate = [&](const std::string& params, const std::string& out) {
     const auto r = runCli("simulate --params " + params + " --speed 1.5 --duration 2 --out " + d + "/" + out);
     EXPECT_EQ(r.code, 0) << r.out;
