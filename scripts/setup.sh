@@ -68,9 +68,10 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 # Debug builds (the sanitizer build) embed the build folder in their debug info, so ccache would key them by folder
 # and miss in every fresh clone; the debug info then names the folder of the first build, which nothing here reads.
 export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
-build_type=Release
-[ "$sanitize" = ON ] && build_type=RelWithDebInfo
+build_type=Release extra=()
+# The sanitizer build leaves out the Python module: an interpreter without the sanitizer runtime cannot load it.
+[ "$sanitize" = ON ] && build_type=RelWithDebInfo extra=(-DGAITTUNE_PYTHON=OFF)
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
-  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" -DGAITTUNE_NATIVE="$native" >/dev/null
+  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DGAITTUNE_SANITIZE="$sanitize" -DGAITTUNE_NATIVE="$native" "${extra[@]}" >/dev/null
 # shellcheck disable=SC2086
 cmake --build "$build_dir" -j"$(nproc)" ${targets:+--target $targets}

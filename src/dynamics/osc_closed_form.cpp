@@ -49,6 +49,7 @@ void contactTerms(const Model& model, ClosedFormWorkspace& ws, const ContactSet&
     bodyPointJacobianWorld(model, ws.dyn, body, c, ws.Jc.middleRows<3>(3 * k));
     ws.JcdotNu.segment<3>(3 * k) = bodyPointBiasAccelerationWorld(model, ws.dyn, body, c);
   }
+  if (m == 0) return;  // no contacts: nothing to solve (Eigen's solve of an empty block reads a null pointer)
   auto Y = ws.HinvJcT.leftCols(m);
   Y = ws.Jc.topRows(m).transpose();
   ws.llt.solveInPlace(Y);

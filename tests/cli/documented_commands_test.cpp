@@ -157,7 +157,13 @@ TEST(DocumentedCommands, EveryCommandOfTheReadmeAndTheCommandsTableRuns) {
   for (const char* f : {"README.md", "docs/commands.md"})
     for (const std::string& c : documentedCommands(kSrc + "/" + f)) all.insert(c);
   ASSERT_GE(all.size(), 30u) << "the command tables were not found";
+  // Open MPI's own allocations are reported as leaks under AddressSanitizer, so the sanitizer build runs the
+  // mpirun commands nowhere (ctest mpi_identity covers them in the normal build).
+#if defined(__SANITIZE_ADDRESS__)
+  const bool mpi = false;
+#else
   const bool mpi = std::system("command -v mpirun >/dev/null 2>&1") == 0;
+#endif
   int k = 0;
   for (const std::string& documented : all) {
     SCOPED_TRACE(documented);
@@ -166,7 +172,7 @@ TEST(DocumentedCommands, EveryCommandOfTheReadmeAndTheCommandsTableRuns) {
     std::string unknown;
     std::string cmd = runnable(documented, out, unknown);
     ASSERT_TRUE(unknown.empty()) << "the placeholder '" << unknown << "' has no value in this test: give it one";
-    if (cmd.rfind("mpirun", 0) == 0 && !mpi) continue;  // a build without Open MPI
+    if (cmd.rfind("mpirun", 0) == 0 && !mpi) continue;  // a build without Open MPI, or a sanitizer build
     // The binary of this build, wherever the command names gaittune.
     cmd = std::regex_replace(cmd, std::regex("(^|\\s)gaittune\\s"), std::string("$1") + GAITTUNE_BINARY + " ");
     // From the source tree, as the documents' relative paths are written; every output goes to `out`.
