@@ -61,7 +61,8 @@ struct PhaseEvents {
 class GaitPhaseMachine {
  public:
   static constexpr std::array<std::array<int, 2>, 2> kPairFeet{{{0, 3}, {1, 2}}};
-  explicit GaitPhaseMachine(PhaseTimings t = {}) : t_(t) {}
+  GaitPhaseMachine() = default;
+  explicit GaitPhaseMachine(PhaseTimings t) : t_(t) {}
   void setTimings(const PhaseTimings& t) { t_ = t; }
   // Starts with pair `stancePair` on the ground (firm) and the other in swing.
   void reset(double time, int stancePair = 0);
