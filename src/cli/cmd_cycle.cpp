@@ -6,8 +6,10 @@
 
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -28,6 +30,8 @@ namespace {
 struct Options {
   std::string best, params, controller = "osc-closed", model, out;
   double speed = NAN, settle = 10, stepFraction = 1e-3, perturbation = 1e-6;
+  std::string command;                   // --command vx,vy,wz
+  double lateralSpeed = 0, yawRate = 0;  // from --command
   int stage = -1, iterations = 15, pairs = 0, threads = 0;
   bool json = false, plots = true, quick = false, settleGiven = false;
 };
@@ -70,11 +74,31 @@ Subject subjectOf(const Options& o) {
   return j;
 }
 
+// --command vx,vy,wz: three finite numbers within what a command file accepts.
+void parseCommand(const std::string& text, Options& o) {
+  std::array<double, 3> v{};
+  size_t at = 0;
+  for (int i = 0; i < 3; ++i) {
+    const size_t end = i < 2 ? text.find(',', at) : text.size();
+    const std::string part = end == std::string::npos ? "" : text.substr(at, end - at);
+    char* stop = nullptr;
+    v[i] = std::strtod(part.c_str(), &stop);
+    if (part.empty() || *stop != '\0' || !std::isfinite(v[i]) || (i == 2 && text.find(',', at) != std::string::npos))
+      throw InputError("", "--command", "vx,vy,wz: three numbers (m/s, m/s, rad/s), e.g. 2,0,0.5 (got '" + text + "')");
+    at = end + 1;
+  }
+  if (std::abs(v[0]) > 20 || std::abs(v[1]) > 5 || std::abs(v[2]) > 10)
+    throw InputError("", "--command", "|vx| <= 20 m/s, |vy| <= 5 m/s, |wz| <= 10 rad/s (got '" + text + "')");
+  o.speed = v[0], o.lateralSpeed = v[1], o.yawRate = v[2];
+}
+
 cycle::CycleAnalysisOptions analysisOptions(const Options& o) {
   cycle::CycleAnalysisOptions co;
   co.quick = o.quick;
   // --quick is the tuning's cycle score (cycle/quick_scorer.hpp): its 8 s settling unless --settle says otherwise.
   co.trot.settleTime = o.quick && !o.settleGiven ? 8 : o.settle;
+  co.trot.lateralSpeed = o.lateralSpeed;
+  co.trot.yawRate = o.yawRate;
   co.stepFraction = o.stepFraction;
   co.perturbation = o.perturbation;
   co.jacobianPairs = o.pairs;
@@ -175,7 +199,11 @@ int run(const Options& o) {
   }
   // The plain first line, then the details.
   std::cout << "cycle: " << a.headline << "\n";
-  std::cout << "  " << j.controller << " at " << shown(j.speed) << " m/s: " << a.verdict << "\n";
+  std::cout << "  " << j.controller << " at " << shown(j.speed) << " m/s";
+  if (o.lateralSpeed != 0 || o.yawRate != 0)
+    std::cout << ", " << shown(o.lateralSpeed) << " m/s lateral, " << shown(o.yawRate)
+              << " rad/s yaw rate (whole strides, in the heading frame)";
+  std::cout << ": " << a.verdict << "\n";
   if (a.quick) {
     printQuick(a);
   } else if (a.cycle) {
@@ -198,6 +226,8 @@ const Registrar reg(
       app.add_option("--model", o->model, "with --params: the URDF (default the built-in quadruped)");
       app.add_option("--speed", o->speed, "commanded speed (m/s; default the tuned one)");
       app.add_option("--stage", o->stage, "gain-schedule stage (default: by --speed, else 0)");
+      app.add_option("--command", o->command,
+                     "vx,vy,wz: a steady lateral trot or turn (m/s, m/s, rad/s; instead of --speed)");
       auto* settle =
           app.add_option("--settle", o->settle, "seconds of trot before the section is taken (--quick: default 8)")
               ->capture_default_str();
@@ -220,6 +250,10 @@ const Registrar reg(
       app.add_flag("!--no-plots", o->plots, "skip the plots");
       return [o, settle, &app]() {
         o->settleGiven = settle->count() > 0;
+        if (!o->command.empty()) {
+          if (app.count("--speed")) throw InputError("", "--speed", "either --speed or --command vx,vy,wz");
+          parseCommand(o->command, *o);
+        }
         const Options& v = *o;
         // Before any analysis: a bad number would otherwise run minutes of simulation first.
         checkNumbers(

@@ -6,9 +6,11 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
+#include "gaittune/control/command.hpp"
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/control/controller_params.hpp"
 #include "gaittune/io/files.hpp"
@@ -25,25 +27,28 @@ namespace gaittune::cli {
 namespace {
 
 struct Options {
-  std::string model, config, robot, controller = "stand", out, terrain = "flat", params;
+  std::string model, config, robot, controller = "stand", out, terrain = "flat", params, commands;
   double duration = 5, dt = 1e-3, rate = 1000, speed = 0, dropHeight = 0;
   int iterations = -1;
   bool rigid = false, plots = true, scale = false;
-  bool controllerGiven = false, speedGiven = false;
+  bool controllerGiven = false, speedGiven = false, durationGiven = false;
 };
 
 // Without --controller: the standing controller, unless the command asks for a gait (--params or --speed, which
 // only the trot controllers take): then the trot that best.yaml was tuned for, else osc-closed. A standing robot
 // for 10 s and exit 0 when the user asked for 2.5 m/s was the surprise.
 std::string chooseController(const Options& o) {
-  if (o.controllerGiven || (o.params.empty() && !o.speedGiven)) return o.controller;
+  if (o.controllerGiven || (o.params.empty() && !o.speedGiven && o.commands.empty())) return o.controller;
   std::string c = "osc-closed";
   if (!o.params.empty()) {
     const std::string named = ControllerParams::controllerOf(io::readFile(o.params));
     if (!named.empty() && controllerTakesParams(named)) c = named;
   }
   std::cerr << "simulate: no --controller: running " << c << " (the trot, since "
-            << (o.params.empty() ? "--speed" : "--params") << " was given; --controller stand to stand)\n";
+            << (!o.params.empty() ? "--params"
+                : o.speedGiven    ? "--speed"
+                                  : "--commands")
+            << " was given; --controller stand to stand)\n";
   return c;
 }
 
@@ -56,8 +61,18 @@ int run(Options o) {
   if (!o.params.empty())
     requireYamlFile(o.params, "--params",
                     "a controller parameter file (problems/params/README.md) or a best.yaml from gaittune tune");
+  std::optional<CommandSchedule> commands;
+  if (!o.commands.empty()) {
+    if (o.speedGiven) throw InputError("", "--speed", "either --speed or --commands (its steps give the speeds)");
+    requireYamlFile(o.commands, "--commands", "a command schedule (problems/courses/README.md)");
+    commands = CommandSchedule::load(o.commands);
+    o.speed = commands->forwardSpeed();
+    if (!o.durationGiven && std::isfinite(commands->duration())) o.duration = commands->duration();
+  }
   o.controller = chooseController(o);
   if (!controllerTakesParams(o.controller)) {
+    if (commands)
+      throw InputError("", "--commands", "no --commands with --controller " + o.controller + " (it stands)");
     // The standing controller neither walks nor reads parameters: asking it to is a mistake, not a run.
     if (o.speedGiven && o.speed != 0)
       throw InputError("", "--speed", "no --speed with --controller " + o.controller + " (it stands; a trot walks)");
@@ -75,7 +90,7 @@ int run(Options o) {
   const Model& model = robot.model;
   const RobotConfig& cfg = robot.config;
 
-  ControllerContext ctx{model, cfg, o.rate, o.params, o.speed};
+  ControllerContext ctx{model, cfg, o.rate, o.params, o.speed, commands ? &*commands : nullptr};
   std::unique_ptr<Controller> controller;  // before the world is built: bad names fail fast
   if (o.scale && controllerTakesParams(o.controller)) {
     // The parameter set is written for the reference robot: scale it to this one (ControllerParams::scaledTo).
@@ -110,6 +125,7 @@ int run(Options o) {
   const nlohmann::ordered_json j = sim::simulateSummaryJson(info, s);
   io::writeFileAtomic(o.out + "/summary.json", j.dump(2) + "\n");
   if (o.plots) sim::writeGaitPlots(o.out, traj, o.speed);
+  if (o.plots && commands) sim::writeCoursePlots(o.out, traj);
   auto v = [](double x) { return io::significant(x); };
   std::cout << "simulate: " << o.controller << " " << v(s.survivedSeconds) << " s"
             << (s.fell ? " (fell: " + s.fallReason + ")" : "") << ", drift " << v(s.footDriftMax * 1e3)
@@ -119,6 +135,11 @@ int run(Options o) {
                     ? " (pairs land " + v(s.touchdownSpreadMeanMs) + " ms apart)"
                     : "")
             << ", " << v(s.realTimeFactor) << "x real time -> " << o.out << "\n";
+  if (commands)
+    std::cout << "simulate: tracking rms vx/vy " << v(s.trackVxRms) << "/" << v(s.trackVyRms) << " m/s, wz "
+              << v(s.trackWzRms) << " rad/s; heading error " << v(s.headingErrEndDeg) << " deg at the end (max "
+              << v(s.headingErrMaxDeg) << "), " << v(s.pathDeviationEnd) << " m from the commanded path (max "
+              << v(s.pathDeviationMax) << ")\n";
   if (s.fell) std::cout << "simulate: the fall: " << s.fallCause << "\n";
   return 0;
 }
@@ -148,11 +169,14 @@ const Registrar reg(
       app.add_option("--drop", o->dropHeight, "start this high above the ground (m)")->capture_default_str();
       app.add_option("--params", o->params, "controller parameter file (controllers that take one)");
       app.add_option("--speed", o->speed, "commanded forward speed (m/s)")->capture_default_str();
+      app.add_option("--commands", o->commands,
+                     "command schedule: speeds, yaw rates, headings over time (problems/courses/*.yaml)");
       app.add_flag("!--no-plots", o->plots, "skip gait.png / fig9.png / fig11.png");
       return [o, &app]() {
         Options v = *o;
         v.controllerGiven = app.count("--controller") > 0;
         v.speedGiven = app.count("--speed") > 0;
+        v.durationGiven = app.count("--duration") > 0;
         checkNumbers(app, {{"--duration", v.duration, v.duration > 0 && v.duration <= 1e6, "a duration in (0, 1e6] s"},
                            {"--dt", v.dt, v.dt > 0 && v.dt <= 0.1, "a time step in (0, 0.1] s"},
                            {"--rate", v.rate, v.rate > 0 && v.rate <= 1e6, "a control rate in (0, 1e6] Hz"},

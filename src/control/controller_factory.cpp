@@ -10,12 +10,13 @@
 namespace gaittune {
 
 namespace {
-// The trot controllers take --params (defaults without it; or a set in memory) and --speed.
+// The trot controllers take --params (defaults without it; or a set in memory) and --speed or --commands.
 std::unique_ptr<Controller> makeTrot(const ControllerContext& c, const ControllerParams* given, StanceMode mode) {
   const ControllerParams p = given                  ? *given
                              : c.paramsFile.empty() ? ControllerParams{}
                                                     : ControllerParams::load(c.paramsFile, c.speed);
-  return std::make_unique<TrotController>(c.model, c.config, p, mode, c.speed, c.controlRate);
+  return std::make_unique<TrotController>(c.model, c.config, p, mode,
+                                          c.commands ? *c.commands : CommandSchedule(c.speed), c.controlRate);
 }
 using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&, const ControllerParams*)>;
 struct Row {

@@ -21,7 +21,10 @@ using P = ControllerParams;
 // name, field, lo, hi, unit, meaning. Bounds are the physically sensible range for quadrupeds of 10-100 kg and
 // 0.3-0.8 m legs (a problem's own bounds are its tuner's box).
 const std::array kSpecs = {
-    P::Spec{"gait.accel", &P::accel, 0.05, 20, "m/s^2", "ramp of the commanded forward speed"},
+    P::Spec{"gait.accel", &P::accel, 0.05, 20, "m/s^2", "ramp of the commanded forward and lateral speeds"},
+    P::Spec{"gait.yaw_accel", &P::yawAccel, 0.05, 50, "1/s^2", "ramp of the commanded yaw rate"},
+    P::Spec{"gait.k_heading", &P::kHeading, 0, 20, "1/s", "heading mode: yaw-rate command per heading error"},
+    P::Spec{"gait.yaw_rate_max", &P::yawRateMax, 0.01, 10, "1/s", "heading mode: largest yaw-rate command"},
     P::Spec{"gait.height_tof", &P::heightTof, 0.1, 1.5, "m", "desired top-of-flight base height"},
     P::Spec{"gait.stance_time", &P::stanceTime, 0.08, 0.6, "s", "nominal expected stance time"},
     P::Spec{"phase.debounce", &P::debounce, 0, 0.03, "s", "contact flag debounce"},
@@ -33,6 +36,10 @@ const std::array kSpecs = {
     P::Spec{"step.k_vx", &P::kVx, 0, 0.5, "m/(m/s)", "fore-aft placement per speed error"},
     P::Spec{"step.ki_vx", &P::kiVx, 0, 0.5, "m/(m/s)", "integral on the step's mean speed error, per step"},
     P::Spec{"step.i_vx_max", &P::iVxMax, 0, 1.2, "m", "clamp of the integral term"},
+    P::Spec{"step.lateral_neutral_gain", &P::lateralNeutralGain, 0, 3, "1",
+            "nominal lateral placement per commanded lateral hip speed * T_st / 2"},
+    P::Spec{"step.k_centripetal", &P::kCentripetal, 0, 5, "1",
+            "feet toward a turn's centre: this * h_tof * v_x * omega_z / g"},
     P::Spec{"step.k_vy", &P::kVy, 0, 0.5, "m/(m/s)", "lateral placement per lateral speed"},
     P::Spec{"step.k_yaw", &P::kYaw, 0, 0.3, "m/(rad/s)", "fore/hind lateral scissoring per yaw rate"},
     P::Spec{"step.leg_length_td", &P::legLengthTd, 0.1, 1.2, "m", "leg length at touchdown"},

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <utility>
 
 #include "gaittune/common/error.hpp"
 #include "gaittune/dynamics/osc_recursive.hpp"
@@ -48,6 +49,9 @@ constexpr TelemetryColumn kTelemetry[] = {
     {"thrust_energy_j", &TrotTelemetry::thrustEnergyJ},
     {"apex_height_m", &TrotTelemetry::apexHeightM},
     {"speed_cmd_m_s", &TrotTelemetry::speedCmdMS},
+    {"lateral_cmd_m_s", &TrotTelemetry::lateralCmdMS},
+    {"yaw_rate_cmd_rad_s", &TrotTelemetry::yawRateCmdRadS},
+    {"heading_cmd_rad", &TrotTelemetry::headingCmdRad},
     {"stance_time_est_s", &TrotTelemetry::stanceTimeEstS},
     {"svd_rank", &TrotTelemetry::svdRank},
     {"foot_target_x_m", &TrotTelemetry::footTargetXM},
@@ -76,12 +80,12 @@ std::string TrotController::name() const {
 }
 
 TrotController::TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params,
-                               StanceMode mode, double speed, double controlRate)
+                               StanceMode mode, CommandSchedule commands, double controlRate)
     : model_(model),
       config_(config),
       p_(params),
       mode_(mode),
-      speed_(speed),
+      commands_(std::move(commands)),
       dt_(1.0 / controlRate),
       ws_(model),
       os_(model.nv) {
@@ -229,6 +233,7 @@ void TrotController::reset(const RobotState& x, double time) {
   // The start stands on its feet: their soles are the first ground contacts.
   for (int f = 0; f < 4; ++f) s.groundZ[f] = soleHeight(f, x, t.R, t.Rrp);
   s.hMax = s.lastApex = x.q[2] - groundUnder();
+  s.headingRef = s.psi = t.psi;  // a run holds the heading it starts on unless asked otherwise
   s.betaD = p_.pitchNominal - std::atan(groundSlope());
   for (int f = 0; f < 4; ++f) {
     const Leg& L = legs_[f];
@@ -265,17 +270,56 @@ void TrotController::reset(const RobotState& x, double time) {
 }
 
 // Raibert placement for the pair about to land: neutral point v T_st / 2 plus proportional and integral terms
-// on the forward speed error, lateral speed and fore/hind lateral scissoring on yaw rate.
+// on the forward speed error; laterally a proportional law about a nominal, the placement a commanded lateral
+// speed and yaw rate ask for (each hip moves at v_y + omega x_hip in a turn; step.lateral_neutral_gain times
+// that T_st / 2; and the feet toward the turn's centre for its centripetal acceleration v_x omega, as far as a
+// pendulum of the flight height leans for it, times step.k_centripetal), and fore/hind lateral scissoring on the
+// yaw-rate error. The nominal is zero without steering commands.
 void TrotController::planTouchdown(int pair, const Vec3& vH, double omegaZ) {
   const double T = p_.stanceTime;
   const double x = p_.neutralGain * vH.x() * T / 2 + p_.kVx * (vH.x() - s_.speedCmd) + s_.iVx;
-  const double yBase = p_.neutralGain * vH.y() * T / 2 + p_.kVy * vH.y();
+  const double ey = vH.y() - s_.lateralCmd;
+  const double lean = p_.kCentripetal * p_.heightTof * s_.speedCmd * s_.yawRateCmd / model_.gravity.norm();
+  const double yBase = p_.neutralGain * ey * T / 2 + p_.kVy * ey + p_.lateralNeutralGain * s_.lateralCmd * T / 2 - lean;
+  const double turn = p_.lateralNeutralGain * s_.yawRateCmd * T / 2;
   for (int f : GaitPhaseMachine::kPairFeet[pair]) {
     SwingPlan& sw = s_.swing[f];
-    const double y = yBase + (legs_[f].front ? 1 : -1) * p_.kYaw * omegaZ;
-    touchdownAngles(x, y, touchdownLength(f), p_.maxTdAngle, sw.phiTd, sw.aTd);
+    const Vec3& hip = legs_[f].hipPos;
+    const double y = yBase + turn * hip.x() + (legs_[f].front ? 1 : -1) * p_.kYaw * (omegaZ - s_.yawRateCmd);
+    touchdownAngles(x - p_.neutralGain * s_.yawRateCmd * T / 2 * hip.y(), y, touchdownLength(f), p_.maxTdAngle,
+                    sw.phiTd, sw.aTd);
   }
   tel_.footTargetXM = x;
+}
+
+// The commands of this step: each speed ramps from its value when the schedule's step began toward the step's, at
+// gait.accel (the yaw-rate command at gait.yaw_accel). Heading: a rate command integrates into the heading
+// reference (the commanded path's heading), a heading mode's target replaces it. In heading mode the rate the laws
+// regulate to is gait.k_heading times the heading error (clamped to gait.yaw_rate_max, rate-limited at
+// gait.yaw_accel), so a straight run holds its heading and a turn ends on the heading asked for, without a stiff
+// yaw damper; in rate mode it is the command itself (a heading error there would be a neutral mode of the stride
+// map, multiplier 1, since nothing in a rate command says which heading is right).
+void TrotController::updateCommands(double time, const Torso& t) {
+  const int k = commands_.indexAt(time - s_.t0);
+  const CommandStep& c = commands_.step(k);
+  if (k != s_.commandStep) {
+    s_.commandStep = k;
+    s_.rampStart = s_.t0 + c.t;
+    s_.rampFrom = {s_.speedCmd, s_.lateralCmd, s_.yawRateFf};
+  }
+  const double tau = std::max(0.0, time - s_.rampStart);
+  auto ramp = [tau](double from, double to, double a) { return from + std::clamp(to - from, -a * tau, a * tau); };
+  s_.speedCmd = ramp(s_.rampFrom[0], c.vx, p_.accel);
+  s_.lateralCmd = ramp(s_.rampFrom[1], c.vy, p_.accel);
+  s_.yawRateFf = c.headingMode() ? 0.0 : ramp(s_.rampFrom[2], c.wz, p_.yawAccel);
+  s_.headingRef = c.headingMode() ? c.heading : s_.headingRef + s_.yawRateFf * dt_;
+  s_.psi = t.psi;
+  if (!c.headingMode()) {
+    s_.yawRateCmd = s_.yawRateFf;
+    return;
+  }
+  const double want = std::clamp(p_.kHeading * wrapAngle(s_.headingRef - t.psi), -p_.yawRateMax, p_.yawRateMax);
+  s_.yawRateCmd += std::clamp(want - s_.yawRateCmd, -p_.yawAccel * dt_, p_.yawAccel * dt_);
 }
 
 // The leg vector (r sin phi, r cos phi sin a, -r cos phi cos a) of legInverse puts the foot x = r sin phi ahead of
@@ -352,8 +396,7 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
 void TrotController::computeLaw(double time, const RobotState& x, const ContactReadings& c, Commands& out,
                                 bool freeze) {
   const Torso t = torsoOf(x);
-  s_.speedCmd =
-      speed_ >= 0 ? std::min(speed_, p_.accel * (time - s_.t0)) : std::max(speed_, -p_.accel * (time - s_.t0));
+  updateCommands(time, t);
   const PhaseInput in = phaseInput(time, x, c, t.Rrp, t.vW.z());
   static const PhaseEvents kNone{};
   const PhaseEvents& ev = freeze ? kNone : s_.phase.update(in);
@@ -590,7 +633,7 @@ void TrotController::stanceHip(int pair, const Torso& t, double gd, double gdd, 
   for (int f : GaitPhaseMachine::kPairFeet[pair]) {
     const Leg& L = legs_[f];
     out.tau[L.abad] = L.desc->sign[0] * (p_.hipKRoll * (t.gamma - gd) + p_.hipKdRoll * (t.gammaDot - gdd) +
-                                         (L.front ? 1 : -1) * p_.hipKYaw * t.omegaZ);
+                                         (L.front ? 1 : -1) * p_.hipKYaw * (t.omegaZ - s_.yawRateCmd));
     out.tau[L.hip] = L.desc->sign[1] * (p_.hipKPitch * (t.beta - bd) + p_.hipKdPitch * (t.betaDot - bdd));
   }
 }
@@ -655,7 +698,7 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
   // Yaw: passive (the paper) plus rate damping; or, with stance.yaw_passive false, only the damping: on a leg plane
   // offset from the ab/ad axis the springs' passive yaw is not small.
   if (!p_.yawPassive) xdd[2] = 0;
-  xdd[2] += -p_.kYawRate * x.nu[2];
+  xdd[2] += -p_.kYawRate * (x.nu[2] - s_.yawRateCmd);
   // Eq. 55 with S_st = the stance legs' ab/ad and hip joints (series-spring knees), and their knees (direct drive).
   const int m = direct_ ? 6 : 4;
   StanceMatrix A(6, m);
@@ -699,6 +742,9 @@ void TrotController::record(const PhaseInput& in, bool tof) {
   T.thrustEnergyJ = s_.energy;
   T.apexHeightM = s_.lastApex;
   T.speedCmdMS = s_.speedCmd;
+  T.lateralCmdMS = s_.lateralCmd;
+  T.yawRateCmdRadS = s_.yawRateCmd;
+  T.headingCmdRad = s_.headingRef;
   T.stanceTimeEstS = in.expectedStance;
   T.svdRank = diag_.active && mode_ != StanceMode::HipTorque ? diag_.svd.rank : 0;
   T.speedIntegralM = s_.iVx;
@@ -710,7 +756,7 @@ constexpr const char* kFootNames[] = {"lf", "rf", "lh", "rh"};
 constexpr int kSwingMemory = 5;  // phi0, a0, r0, rExt0, extension age
 // memory()'s length: speed integral, step distance, thrust energy, the swing plans, the knee models, the ground
 // heights and the phase machine.
-constexpr int kMemorySize = 3 + 4 * kSwingMemory + 4 + 4 + GaitPhaseMachine::kMemorySize;
+constexpr int kMemorySize = 3 + 4 * kSwingMemory + 4 + 4 + 2 + GaitPhaseMachine::kMemorySize;
 }  // namespace
 
 std::vector<std::string> TrotController::memoryNames() const {
@@ -720,6 +766,7 @@ std::vector<std::string> TrotController::memoryNames() const {
       n.push_back(std::string("ctrl.") + f + k);
   for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".delta_model_rad");
   for (const char* f : kFootNames) n.push_back(std::string("ctrl.") + f + ".ground_m");
+  for (const char* k : {"ctrl.heading_error_rad", "ctrl.yaw_rate_cmd_rad_s"}) n.push_back(k);
   for (const char* p : {"pair0", "pair1"})
     for (const char* k : {".phase_age_s", ".touchdown_age_s", ".liftoff_age_s", ".last_stance_s"})
       n.push_back(std::string("phase.") + p + k);
@@ -738,6 +785,9 @@ Eigen::VectorXd TrotController::memory(double time) const {
   }
   for (int f = 0; f < 4; ++f) m[i++] = s_.deltaEst[legs_[f].kneeSlot];
   for (int f = 0; f < 4; ++f) m[i++] = s_.groundZ[f];
+  // Relative, since the stride map's sections have no yaw; 0 in rate mode, where it steers nothing.
+  m[i++] = s_.commandStep >= 0 && commands_.step(s_.commandStep).headingMode() ? wrapAngle(s_.headingRef - s_.psi) : 0;
+  m[i++] = s_.yawRateCmd;
   s_.phase.memory(time, m.data() + i);
   return m;
 }
@@ -759,6 +809,9 @@ void TrotController::setMemory(double time, const Eigen::Ref<const Eigen::Vector
   }
   for (int f = 0; f < 4; ++f) s_.deltaEst[legs_[f].kneeSlot] = m[i++];
   for (int f = 0; f < 4; ++f) s_.groundZ[f] = m[i++];
+  s_.psi = 0;              // the section's torso yaw
+  s_.headingRef = m[i++];  // (overwritten at the next step in rate mode)
+  s_.yawRateCmd = m[i++];
   s_.phase.setMemory(time, m.data() + i);
 }
 
@@ -789,7 +842,11 @@ void TrotController::mirror() {
   negateSpline(s.rollSpline[1]);
   s.gammaD = -s.gammaD;
   s.rollDes = -s.rollDes;
+  s.lateralCmd = -s.lateralCmd, s.yawRateFf = -s.yawRateFf, s.yawRateCmd = -s.yawRateCmd;
+  s.headingRef = -s.headingRef, s.psi = -s.psi;
+  s.rampFrom[1] = -s.rampFrom[1], s.rampFrom[2] = -s.rampFrom[2];
   s.phase.mirror();
+  commands_ = commands_.mirrored();  // the mirrored robot is asked for the mirrored motion
 }
 
 bool TrotController::sameMode(const TrotController& o) const {

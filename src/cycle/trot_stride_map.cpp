@@ -84,7 +84,10 @@ Eigen::VectorXd coordinateScales(const std::vector<std::string>& names, int nj, 
   scale.segment(8 + 2 * nj, nDelta).setConstant(0.01);
   for (int i = nRobot; i < scale.size(); ++i) {
     const std::string& n = names[i];
-    scale[i] = n.find("energy") != std::string::npos ? 1.0 : n.find("_s") + 2 == n.size() ? 0.02 : 0.01;
+    scale[i] = n.find("energy") != std::string::npos ? 1.0
+               : n.find("rad_s") + 5 == n.size()     ? 0.1  // a rate, as the torso's
+               : n.find("_s") + 2 == n.size()        ? 0.02
+                                                     : 0.01;
   }
   return scale;
 }
@@ -103,7 +106,10 @@ TrotStrideMap::TrotStrideMap(const Model& model, const RobotConfig& config, cons
   mirrorJoints(model, mirrorJoint_, mirrorSign_);
   names_ = robotNames(model, nDelta_);
   sim_ = std::make_unique<sim::Simulation>(model, config, options.sim);
-  TrotController ctrl(model, config, params, mode, speed);
+  wholeStride_ = options.lateralSpeed != 0 || options.yawRate != 0;
+  CommandStep command;
+  command.vx = speed, command.vy = options.lateralSpeed, command.wz = options.yawRate;
+  TrotController ctrl(model, config, params, mode, CommandSchedule({command}));
   for (auto& n : ctrl.memoryNames()) names_.push_back(n);
   nMemory_ = static_cast<int>(names_.size()) - nRobot_;
   scale_ = coordinateScales(names_, nj_, nDelta_, nRobot_);
@@ -128,7 +134,10 @@ void TrotStrideMap::settle(TrotController& ctrl) {
   for (long k = 0; k < maxSteps; ++k) {
     const RobotState& s = sim_->state();
     const double t = sim_->time(), vz = worldVz(s);
-    if (t >= options_.settleTime && touched && ctrl.phases().inFlight() && vzPrev > 0 && vz <= 0) {
+    // (A whole stride starts where pair 0 lands next: its reference is not mirrored.)
+    const bool pair0Next = ctrl.phases().liftoffTime(0) <= ctrl.phases().liftoffTime(1);
+    if (t >= options_.settleTime && touched && ctrl.phases().inFlight() && vzPrev > 0 && vz <= 0 &&
+        (!wholeStride_ || pair0Next)) {
       keepReference(ctrl, t - dt, vzPrev / (vzPrev - vz), memPrev, prev, deltaPrev);
       settledSpeed_ = vxN ? vxSum / vxN : 0;
       return;
@@ -285,8 +294,9 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
   Eigen::VectorXd deltaPrev = sim.kneeDelta();
   double vzPrev = 0;
   bool touched = false;
+  int step = 0;  // of a whole stride: 0 while pair 0's step, 1 while pair 1's
   Eigen::VectorXd memPrev = x.tail(nMemory_);
-  const long maxSteps = std::lround(options_.maxStrideTime / dt);
+  const long maxSteps = std::lround((wholeStride_ ? 2 : 1) * options_.maxStrideTime / dt);
   for (long k = 0; k < maxSteps; ++k) {
     const RobotState& s = sim.state();
     const double t = sim.time(), vz = worldVz(s);
@@ -297,19 +307,22 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
         record->back().slip[f] = sim.contacts().feet[f].slipSpeed;
         record->back().kneeDelta = sim.kneeDelta();
       }
-    if (k > 0 && touched && c.phases().inFlight() && vzPrev > 0 && vz <= 0) {
+    if (k > 0 && touched && c.phases().inFlight() && vzPrev > 0 && vz <= 0 && wholeStride_ && step == 0) {
+      step = 1;  // the middle TOF of a whole stride: on to pair 1's step
+      touched = false;
+    } else if (k > 0 && touched && c.phases().inFlight() && vzPrev > 0 && vz <= 0) {
       const double a = vzPrev / (vzPrev - vz);
       const double tSec = t - dt + a * dt;
       Eigen::VectorXd r = (1 - a) * reduce(prev, deltaPrev) + a * reduce(s, sim.kneeDelta());
       // The controller's memory too is interpolated between the two control steps (the delta model, for one,
       // moves 10 mrad per step): without it P would jump whenever the crossing moves to the next step.
       c.setMemory(tSec, (1 - a) * memPrev + a * c.memory(t));
-      c.mirror();
+      if (!wholeStride_) c.mirror();
       if (!c.sameMode(*refCtrl_)) {
         out.message = "mode changed: the next TOF is not the reference's (mirrored) discrete state";
         return out;
       }
-      mirrorRobot(r);
+      if (!wholeStride_) mirrorRobot(r);
       out.x.resize(dimension());
       out.x << r, c.memory(tSec);
       out.duration = tSec - tRef_;
@@ -324,11 +337,11 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
       out.message = "the start point is not a top of flight for the controller";
       return out;
     }
-    if (ev.touchdown[1] && !touched) {
+    if (ev.touchdown[1 - step] && !touched) {
       out.message = "the wrong pair landed first";
       return out;
     }
-    if (ev.touchdown[0]) touched = true;
+    if (ev.touchdown[step]) touched = true;
     prev = s;
     deltaPrev = sim.kneeDelta();
     vzPrev = vz;

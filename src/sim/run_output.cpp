@@ -70,6 +70,14 @@ nlohmann::ordered_json summaryJson(const SimulateSummary& s, double commandedSpe
   j["torque_saturation_fraction_run"] = num(s.torqueSaturationFractionRun);
   j["velocity_limit_fraction_run"] = num(s.velocityLimitFractionRun);
   j["distance_x_m"] = num(s.distanceX);
+  j["track_vx_mean_m_s"] = num(s.trackVxMean);
+  j["track_vx_rms_m_s"] = num(s.trackVxRms);
+  j["track_vy_rms_m_s"] = num(s.trackVyRms);
+  j["track_wz_rms_rad_s"] = num(s.trackWzRms);
+  j["heading_error_max_deg"] = num(s.headingErrMaxDeg);
+  j["heading_error_end_deg"] = num(s.headingErrEndDeg);
+  j["path_deviation_max_m"] = num(s.pathDeviationMax);
+  j["path_deviation_end_m"] = num(s.pathDeviationEnd);
   j["touchdown_groups"] = s.touchdownGroups;
   j["touchdown_spread_mean_ms"] = num(s.touchdownSpreadMeanMs);
   j["touchdown_spread_max_ms"] = num(s.touchdownSpreadMaxMs);
@@ -184,6 +192,51 @@ bool writeGaitPlots(const std::string& dir, const Trajectory& t, double commande
                           {series(lf.c_str(), "LF"), series(rh.c_str(), "RH", "dt 2")}, range));
   }
   return io::renderPlot(dir + "/fig11.png", fig11, 900, 900) && ok;
+}
+
+bool writeCoursePlots(const std::string& dir, const Trajectory& t) {
+  const int cT = t.column("time_s"), cX = t.column("base_x_m"), cY = t.column("base_y_m"), cPsi = t.column("yaw_deg"),
+            cVx = t.column("world_vx_m_s"), cVy = t.column("world_vy_m_s"), cWz = t.column("base_wz_rad_s"),
+            cVxc = t.column("speed_cmd_m_s"), cVyc = t.column("lateral_cmd_m_s"), cWzc = t.column("yaw_rate_cmd_rad_s"),
+            cHc = t.column("heading_cmd_rad");
+  if (std::min({cT, cX, cY, cPsi, cVx, cVy, cWz, cVxc, cVyc, cWzc, cHc}) < 0 || t.rows() < 2) return false;
+  const std::string csv = dir + "/course.csv";
+  {
+    io::CsvWriter w(csv, {"time_s", "x_m", "y_m", "x_cmd_m", "y_cmd_m", "heading_deg", "heading_cmd_deg", "vx_m_s",
+                          "vx_cmd_m_s", "vy_m_s", "vy_cmd_m_s", "wz_rad_s", "wz_cmd_rad_s"});
+    CommandedPath path;
+    for (int r = 0; r < t.rows(); ++r) {
+      const double psi = t.at(r, cPsi) * M_PI / 180, c = std::cos(psi), s = std::sin(psi);
+      const double dt = r > 0 ? t.at(r, cT) - t.at(r - 1, cT) : 0;
+      path.step(t.at(r, cVxc), t.at(r, cVyc), t.at(r, cWzc), t.at(r, cHc), dt, psi, Vec3(t.at(r, cX), t.at(r, cY), 0));
+      const double vx = t.at(r, cVx), vy = t.at(r, cVy);
+      w.row({t.at(r, cT), t.at(r, cX), t.at(r, cY), path.position.x(), path.position.y(), t.at(r, cPsi),
+             path.heading * 180 / M_PI, c * vx + s * vy, t.at(r, cVxc), -s * vx + c * vy, t.at(r, cVyc), t.at(r, cWz),
+             t.at(r, cWzc)});
+    }
+    w.close();
+  }
+  auto series = [&](const char* x, const char* y, const char* title, const char* extra = "") {
+    return io::PlotSeries{csv, x, y, title, "lines", extra};
+  };
+  auto panel = [](const std::string& title, const std::string& xl, const std::string& yl, std::vector<io::PlotSeries> s,
+                  const std::string& raw = "") {
+    io::PlotPanel p;
+    p.title = title, p.xlabel = xl, p.ylabel = yl, p.series = std::move(s), p.raw = raw;
+    return p;
+  };
+  const std::vector<io::PlotPanel> panels = {
+      panel("path seen from above", "x (m)", "y (m)",
+            {series("x_m", "y_m", "actual"), series("x_cmd_m", "y_cmd_m", "commanded", "dt 2")}, "set size ratio -1"),
+      panel("forward speed (heading frame)", "time (s)", "v_x (m/s)",
+            {series("time_s", "vx_m_s", "actual"), series("time_s", "vx_cmd_m_s", "command", "dt 2")}),
+      panel("lateral speed (heading frame)", "time (s)", "v_y (m/s)",
+            {series("time_s", "vy_m_s", "actual"), series("time_s", "vy_cmd_m_s", "command", "dt 2")}),
+      panel("yaw rate", "time (s)", "omega_z (rad/s)",
+            {series("time_s", "wz_rad_s", "actual (torso z)"), series("time_s", "wz_cmd_rad_s", "command", "dt 2")}),
+      panel("heading", "time (s)", "heading (deg)",
+            {series("time_s", "heading_deg", "actual"), series("time_s", "heading_cmd_deg", "commanded", "dt 2")})};
+  return io::renderPlot(dir + "/course.png", panels, 900, 1500);
 }
 
 TimeWindow fig9Window(const Trajectory& t, double zoomSeconds) {

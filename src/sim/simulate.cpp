@@ -148,6 +148,7 @@ struct Acc {
 // The controller's telemetry the scores read, by name (absent: NaN).
 struct TelemetryColumns {
   int torso, rollDes, pitchDes, tof, steps, noFlight;
+  int vxCmd, vyCmd, wzCmd, headingCmd;  // the commands as ramped (control/command.hpp)
   explicit TelemetryColumns(const Controller& c) {
     auto col = [&](const char* n) {
       const auto names = c.telemetryNames();
@@ -157,6 +158,8 @@ struct TelemetryColumns {
     };
     torso = col("torso_control"), rollDes = col("roll_des_rad"), pitchDes = col("pitch_des_rad");
     tof = col("tof"), steps = col("steps"), noFlight = col("no_flight_steps");
+    vxCmd = col("speed_cmd_m_s"), vyCmd = col("lateral_cmd_m_s"), wzCmd = col("yaw_rate_cmd_rad_s");
+    headingCmd = col("heading_cmd_rad");
   }
 };
 
@@ -198,6 +201,7 @@ class Meter {
     sum_.minBodyHeight = std::min(sum_.minBodyHeight, h);
     sum_.maxBodyHeight = std::max(sum_.maxBodyHeight, h);
     gait(x, h, scored);
+    track(x, scored);
     limits(x);
     return fall(x, h);
   }
@@ -207,6 +211,7 @@ class Meter {
  private:
   void feet(const RobotState& x, bool scored);
   void gait(const RobotState& x, double h, bool scored);
+  void track(const RobotState& x, bool scored);
   void actuators(const RobotState& x);
   void limits(const RobotState& x);
   bool fall(const RobotState& x, double h);
@@ -232,6 +237,9 @@ class Meter {
   long satRun_ = 0, velRun_ = 0;
   double grfSum_ = 0, work_ = 0, xStart_ = NAN, xEnd_ = NAN, tofMin_ = 1e300, tofMax_ = -1e300;
   Acc vx_, vxErr_, vy_, yawRate_, tofH_, rollErr_, pitchErr_, rollSt_, pitchSt_;
+  // Command tracking: the commanded path (position and heading) integrated from the commands since the start.
+  Acc trackVx_, trackVy_, trackWz_, headingErr_, pathDev_;
+  CommandedPath path_;
   long contactSteps_ = 0, satSteps_ = 0, velSteps_ = 0, scoredSteps_ = 0;
 };
 
@@ -288,6 +296,29 @@ void Meter::gait(const RobotState& x, double h, bool scored) {
     actuators(x);
   }
   deltaPrev_ = sim_.kneeDelta();
+}
+
+// Command tracking, when the controller reports its commands: velocities in the heading frame against the ramped
+// commands, and the pose against the commanded path. The commanded heading is the heading mode's target, else the
+// integral of the commanded yaw rate; the commanded position integrates the commanded velocities along it. Both
+// start from the run's start pose, so an early error stays in the path (as it would on a course).
+void Meter::track(const RobotState& x, bool scored) {
+  if (tel_.vxCmd < 0 || tel_.vyCmd < 0 || tel_.wzCmd < 0) return;
+  const Quat qt = x.baseOrientation().normalized();
+  const Mat3 R = qt.toRotationMatrix();
+  const double psi = rollPitchYaw(qt)[2];
+  const double vxc = tel(tel_.vxCmd), vyc = tel(tel_.vyCmd), wzc = tel(tel_.wzCmd), hc = tel(tel_.headingCmd);
+  path_.step(vxc, vyc, wzc, hc, 1.0 / opt_.controlRate, psi, x.q.head<3>());
+  if (!scored) return;
+  const Vec3 vW = R * x.nu.segment<3>(3);
+  const double c = std::cos(psi), sn = std::sin(psi);
+  trackVx_.add(c * vW.x() + sn * vW.y() - vxc);
+  trackVy_.add(-sn * vW.x() + c * vW.y() - vyc);
+  trackWz_.add((R * x.nu.head<3>()).z() - wzc);
+  sum_.headingErrEndDeg = wrapAngle(psi - path_.heading) * 180 / M_PI;
+  sum_.pathDeviationEnd = (x.q.head<2>() - path_.position.head<2>()).norm();
+  headingErr_.add(sum_.headingErrEndDeg);
+  pathDev_.add(sum_.pathDeviationEnd);
 }
 
 // Saturation and positive actuator work; knee actuators work on the spring through delta: tau_spring * d delta.
@@ -401,6 +432,12 @@ SimulateSummary Meter::finish(double wall, double bullet, double ctrl) {
   s.torqueSaturationFractionRun = s.controlSteps ? static_cast<double>(satRun_) / s.controlSteps : NAN;
   s.velocityLimitFractionRun = s.controlSteps ? static_cast<double>(velRun_) / s.controlSteps : NAN;
   s.distanceX = std::isnan(xStart_) ? NAN : xEnd_ - xStart_;
+  s.trackVxMean = trackVx_.mean();
+  s.trackVxRms = trackVx_.rms();
+  s.trackVyRms = trackVy_.rms();
+  s.trackWzRms = trackWz_.rms();
+  s.headingErrMaxDeg = headingErr_.max();
+  s.pathDeviationMax = pathDev_.max();
   s.costOfTransport = s.distanceX > 0.01 ? work_ / (mg * s.distanceX) : NAN;
   groups_.finish(s);
   return s;

@@ -55,10 +55,12 @@ Terms computeTerms(const sim::SimulateSummary& s, const RunContext& c) {
   // A run that did not fall scores exactly 0 (no round-off of survived / duration).
   t[kSurvival] = s.fell && c.duration > 0 ? std::clamp(1.0 - s.survivedSeconds / c.duration, 0.0, 1.0) : 0.0;
   const double vcap = std::max(1.0, std::abs(c.commandedSpeed));
-  t[kSpeedError] = capped(std::abs(s.meanSpeedX - c.commandedSpeed), vcap);
-  t[kSpeedRms] = capped(s.speedErrRms, vcap);
-  t[kLateralDrift] = capped(s.rmsSpeedY, 1);
-  t[kYaw] = capped(s.rmsYawRate, 2);
+  // Straight: the forward speed against its command, sideways speed and yaw rate against zero (world frame).
+  // Steered: the heading-frame velocities and the yaw rate against the commands as ramped.
+  t[kSpeedError] = capped(std::abs(c.steered ? s.trackVxMean : s.meanSpeedX - c.commandedSpeed), vcap);
+  t[kSpeedRms] = capped(c.steered ? s.trackVxRms : s.speedErrRms, vcap);
+  t[kLateralDrift] = capped(c.steered ? s.trackVyRms : s.rmsSpeedY, 1);
+  t[kYaw] = capped(c.steered ? s.trackWzRms : s.rmsYawRate, 2);
   t[kRollPitch] = capped(std::sqrt(0.5 * (s.stanceRollErrRmsDeg * s.stanceRollErrRmsDeg +
                                           s.stancePitchErrRmsDeg * s.stancePitchErrRmsDeg)),
                          10);

@@ -139,25 +139,33 @@ Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f
                       const Problem& problem) {
   const double reach = problem.scale.reach;
   r.keys(n, f,
-         {"name", "speed_m_s", "froude", "lateral_speed_m_s", "yaw_rate_rad_s", "duration_s", "warmup_s", "initial",
-          "perturb_seeds", "perturbation", "pushes", "mass_scale", "friction_scale", "terrain"});
+         {"name", "speed_m_s", "froude", "lateral_speed_m_s", "yaw_rate_rad_s", "commands", "duration_s", "warmup_s",
+          "initial", "perturb_seeds", "perturbation", "pushes", "mass_scale", "friction_scale", "terrain"});
   Scenario s;
   s.name = n["name"] ? r.string(n["name"], f + ".name", "a scenario name") : "scenario" + std::to_string(index);
   if (schedule) {
     if (n["speed_m_s"] || n["froude"])
       r.fail(f + ".speed_m_s", "no speed: the top-level speeds (a gain schedule) set it");
+    if (n["commands"]) r.fail(f + ".commands", "no course in a gain schedule (its stages set the speed)");
   } else if (n["froude"]) {
     if (n["speed_m_s"]) r.fail(f + ".froude", "either froude or speed_m_s, not both");
     const double fr = r.number(n["froude"], f + ".froude", 0, 10, "1 (v^2 / (g l), l the leg reach)");
     s.speed = std::sqrt(fr * 9.81 * reach);
+  } else if (n["commands"]) {
+    if (n["speed_m_s"]) r.fail(f + ".speed_m_s", "no speed with commands: (the course gives the speeds)");
+    if (n["lateral_speed_m_s"] || n["yaw_rate_rad_s"])
+      r.fail(f + ".commands", "either commands: (a course) or lateral_speed_m_s / yaw_rate_rad_s, not both");
+    const std::string written = r.string(n["commands"], f + ".commands", "a course file (problems/courses/*.yaml)");
+    s.commandsFile = resolve(problem.dir, written);
+    requireRelativeFile(r, f + ".commands", written, s.commandsFile, problem.dir, "a course file");
+    s.course = CommandSchedule::load(s.commandsFile);
+    s.speed = s.course.forwardSpeed();
   } else {
     if (!n["speed_m_s"]) r.fail(f + ".speed_m_s", "the commanded forward speed (m/s), in [-2, 6]");
     s.speed = r.number(n["speed_m_s"], f + ".speed_m_s", -2, 6, "m/s");
   }
-  s.lateralSpeed = r.number(n, "lateral_speed_m_s", f + ".", 0, 0,
-                            "m/s (the trot controller takes a forward speed command only)", 0);
-  s.yawRate =
-      r.number(n, "yaw_rate_rad_s", f + ".", 0, 0, "rad/s (the trot controller takes a forward speed command only)", 0);
+  s.lateralSpeed = r.number(n, "lateral_speed_m_s", f + ".", -2, 2, "m/s (lateral, heading frame)", 0);
+  s.yawRate = r.number(n, "yaw_rate_rad_s", f + ".", -3, 3, "rad/s", 0);
   if (!n["duration_s"]) r.fail(f + ".duration_s", "the simulated duration (s), in (0, 600]");
   s.duration = r.number(n["duration_s"], f + ".duration_s", 1e-3, 600, "s");
   s.warmup = r.number(n, "warmup_s", f + ".", 0, 600, "s", std::min(3.0, s.duration / 3));
@@ -519,6 +527,13 @@ void readScoring(const Reader& r, const YAML::Node& root, Problem& p) {
 }
 
 }  // namespace
+
+CommandSchedule Scenario::commands(double forward) const {
+  if (!commandsFile.empty()) return course;
+  CommandStep c;
+  c.vx = forward, c.vy = lateralSpeed, c.wz = yawRate;
+  return CommandSchedule({c});
+}
 
 Problem parseProblem(const std::string& text, const std::string& path) {
   Problem p;

@@ -7,7 +7,7 @@
 // Cases: truncated and non-UTF-8 files, YAML alias bombs (and an XML entity bomb), duplicate keys, huge numbers
 // (1e400), NaN/Inf as text, negative durations, unknown enum values, unknown keys, paths that are folders, outputs
 // under a regular file. Kinds: problem (tune), best (replay, cycle, export, robustness), report (a tuned folder),
-// study (study), params (simulate --params, cycle --params, robustness --params), robot (simulate --robot, robot
+// study (study), commands (simulate --commands), params (simulate --params, cycle --params, robustness --params), robot (simulate --robot, robot
 // check, problem init), urdf (simulate --model, robot init, verify, dynamics), srdf (robot init --srdf), state
 // (dynamics), and command-line values.
 #include <gtest/gtest.h>
@@ -128,6 +128,22 @@ const Case kCases[] = {
     {"report --out is a folder", "report {O} --out {O}/best_replay", "best_replay", "--out", "folder"},
 
     // ---- simulate --params (and cycle --params): controller parameter files
+    // ---- simulate --commands: command schedules (courses)
+    {"commands truncated", "simulate --commands {C}/commands/truncated.yaml --out {O}/sim", "commands/truncated.yaml", "line 2", "key"},
+    {"commands .nan speed", "simulate --commands {C}/commands/nan_speed.yaml --out {O}/sim", "commands/nan_speed.yaml", "commands[0].vx", "a value in"},
+    {"commands 1e400 speed", "simulate --commands {C}/commands/huge_speed.yaml --out {O}/sim", "commands/huge_speed.yaml", "commands[0].vx", "a number in"},
+    {"commands times not rising", "simulate --commands {C}/commands/time_not_rising.yaml --out {O}/sim", "commands/time_not_rising.yaml", "commands[1].t", "a time after"},
+    {"commands first time not 0", "simulate --commands {C}/commands/first_not_zero.yaml --out {O}/sim", "commands/first_not_zero.yaml", "commands[0].t", "0 (the first step"},
+    {"commands rate and heading", "simulate --commands {C}/commands/rate_and_heading.yaml --out {O}/sim", "commands/rate_and_heading.yaml", "commands[0]", "not both"},
+    {"commands unknown key", "simulate --commands {C}/commands/unknown_key.yaml --out {O}/sim", "commands/unknown_key.yaml", "commands[0].yaw", "one of t, vx"},
+    {"commands yaw rate out of range", "simulate --commands {C}/commands/yaw_rate_out_of_range.yaml --out {O}/sim", "commands/yaw_rate_out_of_range.yaml", "commands[0].wz", "[-10, 10]"},
+    {"commands duration before last", "simulate --commands {C}/commands/duration_before_last.yaml --out {O}/sim", "commands/duration_before_last.yaml", "duration_s", "past the last step"},
+    {"commands empty list", "simulate --commands {C}/commands/empty_list.yaml --out {O}/sim", "commands/empty_list.yaml", "commands", "at least one step"},
+    {"commands missing vx", "simulate --commands {C}/commands/missing_vx.yaml --out {O}/sim", "commands/missing_vx.yaml", "commands[0].vx", "a forward speed"},
+    {"commands is a folder", "simulate --commands {C}/commands --out {O}/sim", "commands", "--commands", "a command schedule"},
+    {"commands beside --speed", "simulate --commands {S}/problems/courses/turn-90.yaml --speed 2 --out {O}/sim", "input", "--speed", "either --speed or --commands"},
+    {"cycle command not three numbers", "cycle --params {S}/problems/params/hand.yaml --command 1,2 --out {O}/cycle", "input", "--command", "three numbers"},
+    {"cycle command out of range", "cycle --params {S}/problems/params/hand.yaml --command 1,9,0 --out {O}/cycle", "input", "--command", "|vy| <= 5"},
     {"params truncated", "simulate --controller osc-closed --params {C}/params/truncated.yaml --out {O}/sim", "params/truncated.yaml", "line", "valid YAML"},
     {"params non-UTF-8", "simulate --controller osc-closed --params {C}/params/non_utf8.yaml --out {O}/sim", "params/non_utf8.yaml", "line 5, column", "UTF-8"},
     {"params alias bomb", "simulate --controller osc-closed --params {C}/params/alias_bomb.yaml --out {O}/sim", "params/alias_bomb.yaml", "line", "alias"},

@@ -269,17 +269,17 @@ TEST(TrotCycle, TheQuickScoreOfAConvergingTrotIsItsMultiplier) {
   EXPECT_LE(a.fixedPoint.residual.cwiseQuotient(a.scale).norm(), a.settledRho + 1e-12);
 }
 
-// docs/cycle.md "The stride map": 75 coordinates for the quadruped, z, roll, pitch, omega, the forward and lateral
-// velocity, 12 joint angles, 12 joint rates, 4 knee actuator positions and 39 values of the controller's memory;
+// docs/cycle.md "The stride map": 77 coordinates for the quadruped, z, roll, pitch, omega, the forward and lateral
+// velocity, 12 joint angles, 12 joint rates, 4 knee actuator positions and 41 values of the controller's memory;
 // "Fixed point and multipliers" gives their scales (1 cm, 0.01 rad, 0.1 rad/s, 0.05 m/s, 0.01 rad for joints, 0.2
 // rad/s for joint rates, 0.02 s for the clocks' ages, 1 J for the energy, 0.01 for the rest of the memory).
 TEST(TrotStrideMap, CoordinatesAndScalesAreTheDocumentedOnes) {
   const TrotStrideMap map(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5);
   const auto names = map.names();
   const Eigen::VectorXd s = map.scale();
-  ASSERT_EQ(map.dimension(), 75);
-  ASSERT_EQ(static_cast<int>(names.size()), 75);
-  ASSERT_EQ(s.size(), 75);
+  ASSERT_EQ(map.dimension(), 77);
+  ASSERT_EQ(static_cast<int>(names.size()), 77);
+  ASSERT_EQ(s.size(), 77);
   const std::vector<std::pair<std::string, double>> torso{{"z_m", 0.01},     {"roll_rad", 0.01}, {"pitch_rad", 0.01},
                                                           {"wx_rad_s", 0.1}, {"wy_rad_s", 0.1},  {"wz_rad_s", 0.1},
                                                           {"vx_m_s", 0.05},  {"vy_m_s", 0.05}};
@@ -304,6 +304,8 @@ TEST(TrotStrideMap, CoordinatesAndScalesAreTheDocumentedOnes) {
       if (n.find("energy") != std::string::npos) {
         ++energies;
         EXPECT_EQ(s[i], 1.0) << n;
+      } else if (n == "ctrl.yaw_rate_cmd_rad_s") {
+        EXPECT_EQ(s[i], 0.1) << n << ": a rate, as the torso's";
       } else if (n.size() > 6 && n.compare(n.size() - 6, 6, "_age_s") == 0) {
         ++clocks;
         EXPECT_EQ(s[i], 0.02) << n;
@@ -319,7 +321,7 @@ TEST(TrotStrideMap, CoordinatesAndScalesAreTheDocumentedOnes) {
   EXPECT_EQ(joints, 12);
   EXPECT_EQ(rates, 12);
   EXPECT_EQ(deltas, 4);
-  EXPECT_EQ(memory, 39);
+  EXPECT_EQ(memory, 41);
   EXPECT_GE(energies, 1) << "the thrust energy is remembered";
   EXPECT_GE(clocks, 1) << "the phase clocks are remembered as ages";
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gaittune/control/command.hpp"
 #include "gaittune/control/controller_params.hpp"
 #include "gaittune/model/robot_io.hpp"
 
@@ -19,6 +20,8 @@ struct ControllerContext {
   double controlRate = 1000;  // Hz
   std::string paramsFile;     // --params (controllers that take a parameter set)
   double speed = 0;           // --speed, commanded forward speed (m/s)
+  // --commands: the run's command schedule (control/command.hpp); null: the forward speed alone.
+  const CommandSchedule* commands = nullptr;
 };
 
 std::vector<std::string> controllerNames();

@@ -18,7 +18,10 @@ namespace gaittune {
 
 struct ControllerParams {
   // gait: command shaping and nominal timing
-  double accel = 1.0;          // gait.accel, m/s^2: ramp of the commanded forward speed from rest
+  double accel = 1.0;          // gait.accel, m/s^2: ramp of the commanded forward and lateral speeds
+  double yawAccel = 2.0;       // gait.yaw_accel, rad/s^2: ramp of the commanded yaw rate
+  double kHeading = 2.0;       // gait.k_heading, 1/s: heading mode, yaw-rate command per heading error
+  double yawRateMax = 1.0;     // gait.yaw_rate_max, rad/s: heading mode, largest yaw-rate command
   double heightTof = 0.62;     // gait.height_tof, m: desired top-of-flight base height h_d
   double stanceTime = 0.2901;  // gait.stance_time, s: nominal expected stance duration T_st
   // phase: contact debouncing and foothold detection
@@ -34,7 +37,11 @@ struct ControllerParams {
   // step; a trot's speed dips and recovers within a step, so regulating the touchdown sample leaves the mean off
   // the command).
   double kiVx = 0.05073;
-  double iVxMax = 1.2;         // step.i_vx_max, m: clamp of the integral term
+  double iVxMax = 1.2;  // step.i_vx_max, m: clamp of the integral term
+  // step.lateral_neutral_gain, 1: the nominal lateral placement of a steering command, this times the commanded
+  // lateral speed of the hip (v_y + omega_z x_hip) times T_st / 2; the lateral law is proportional about it.
+  double lateralNeutralGain = 0.45;
+  double kCentripetal = 0.8;   // step.k_centripetal, 1: feet toward a turn's centre, this h_tof v_x omega_z / g
   double kVy = 0.08;           // step.k_vy, m/(m/s): lateral placement per lateral speed error
   double kYaw = 0.03;          // step.k_yaw, m/(rad/s): lateral scissoring fore vs hind per yaw-rate error
   double legLengthTd = 0.575;  // step.leg_length_td, m: hip-to-foot-centre length at touchdown

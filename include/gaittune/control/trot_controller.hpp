@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "gaittune/control/command.hpp"
 #include "gaittune/control/controller_params.hpp"
 #include "gaittune/control/gait_phase.hpp"
 #include "gaittune/control/stance_solve.hpp"
@@ -99,7 +100,16 @@ struct TrotState {
   double lastApex = 0;               // m, the last top of flight's height
   double betaD = 0, gammaD = 0;      // rad, pitch and roll set-points chosen at top of flight
   double rollDes = 0, pitchDes = 0;  // rad, the torso splines' values this step (NaN without torso control)
-  double speedCmd = 0;               // m/s, the ramped forward command
+  // The commands (control/command.hpp) as ramped this step: forward and lateral speed in the heading frame, the
+  // commanded yaw rate (rate mode; 0 in heading mode) and the heading reference (the heading mode's target, else
+  // the integral of the commanded yaw rate from the start heading); yawRateCmd is the rate the laws regulate to,
+  // the command plus gait.k_heading times the heading error, rate-limited at gait.yaw_accel. The schedule's step
+  // in effect, the time its ramp began and the values it began from; psi the torso's yaw in the latest step.
+  double speedCmd = 0, lateralCmd = 0, yawRateFf = 0, yawRateCmd = 0;  // m/s, m/s, rad/s, rad/s
+  double headingRef = 0, psi = 0;                                      // rad
+  int commandStep = -1;
+  double rampStart = 0;
+  std::array<double, 3> rampFrom{};
 };
 
 // One row of the controller's telemetry (Controller::telemetry, trajectory.csv columns of the same names).
@@ -109,13 +119,17 @@ struct TrotTelemetry {
   double rollDesRad = 0, pitchDesRad = 0, rollDesDeg = 0, pitchDesDeg = 0;
   double steps = 0, noFlightSteps = 0;
   double thrustEnergyJ = 0, apexHeightM = 0, speedCmdMS = 0, stanceTimeEstS = 0, svdRank = 0;
+  double lateralCmdMS = 0, yawRateCmdRadS = 0, headingCmdRad = NAN;
   double footTargetXM = 0, speedIntegralM = 0;
 };
 
 class TrotController final : public Controller {
  public:
   TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
-                 double speed, double controlRate = 1000);
+                 CommandSchedule commands, double controlRate = 1000);
+  TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
+                 double speed, double controlRate = 1000)
+      : TrotController(model, config, params, mode, CommandSchedule(speed), controlRate) {}
   std::string name() const override;
   void reset(const RobotState& initial, double time) override;
   void compute(double time, const RobotState& state, const ContactReadings& contacts, Commands& out) override;
@@ -124,6 +138,7 @@ class TrotController final : public Controller {
 
   const ControllerParams& params() const { return p_; }
   const TrotState& state() const { return s_; }
+  const CommandSchedule& commands() const { return commands_; }
   const GaitPhaseMachine& phases() const { return s_.phase; }
   const StanceDiagnostics& stance() const { return diag_; }
   double kneeSpringTorque(int leg, const RobotState& x) const;  // the controller's model of the spring torque
@@ -189,6 +204,7 @@ class TrotController final : public Controller {
   void onTouchdown(int pair, double time, double height, bool noFlight, const Torso& t);
   void onLiftoff(int pair, const RobotState& x, const Torso& t);
   void onFirm(int pair, double expectedStance, const Torso& t);
+  void updateCommands(double time, const Torso& t);
   void planStep(double apex);
   void planTouchdown(int pair, const Vec3& vH, double omegaZ);
   void swingLegs(double time, const RobotState& x, const Torso& t, Commands& out);
@@ -203,7 +219,8 @@ class TrotController final : public Controller {
   const RobotConfig& config_;
   ControllerParams p_;
   StanceMode mode_;
-  double speed_, dt_;
+  CommandSchedule commands_;
+  double dt_;
   bool direct_ = false;  // direct-drive knees (RobotConfig::kneeActuation)
   std::array<Leg, 4> legs_;
   std::array<int, 4> mirrorFoot_{1, 0, 3, 2};  // the foot on the other side (same hip x, opposite y)

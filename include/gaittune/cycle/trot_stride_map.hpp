@@ -36,8 +36,12 @@ class NoCycle : public std::runtime_error {
 };
 
 struct TrotCycleOptions {
-  double settleTime = 10;      // s of trot from the start before the reference section is taken
-  double maxStrideTime = 1.0;  // s without the next TOF: the stride failed
+  // A steering command held through the cycle (rate mode, control/command.hpp): a lateral trot or a steady turn is
+  // not its own mirror image, so with either nonzero one application of P is a whole stride (both pairs' steps,
+  // no mirroring) and its fixed point a steady turn or sideways trot in the heading frame.
+  double lateralSpeed = 0, yawRate = 0;  // m/s, rad/s
+  double settleTime = 10;                // s of trot from the start before the reference section is taken
+  double maxStrideTime = 1.0;            // s without the next TOF: the stride failed
   double fallAngle = 30 * M_PI / 180;
   double fallHeightFraction = 0.5;  // of the reference TOF height
   sim::SimOptions sim;
@@ -74,6 +78,7 @@ class TrotStrideMap final : public StrideMap {
   const Eigen::VectorXd& reference() const { return reference_; }  // the settled TOF point
   int robotDimension() const { return nRobot_; }
   double settledSpeed() const { return settledSpeed_; }  // mean forward speed over the last settling second
+  bool wholeStride() const { return wholeStride_; }      // a steering command: P spans both steps, unmirrored
 
   // Full robot state (and delta, feet order) of a point's robot part, and back.
   RobotState robotState(const Eigen::VectorXd& x) const;
@@ -98,6 +103,7 @@ class TrotStrideMap final : public StrideMap {
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<TrotController> refCtrl_;
   double tRef_ = 0, zRef_ = 0, settledSpeed_ = 0;
+  bool wholeStride_ = false;
   int nj_ = 0, nRobot_ = 0, nMemory_ = 0;
   std::array<int, 4> kneeSlot_{};   // feet order -> RobotConfig::knees slot
   int nDelta_ = 4;                  // knee spring set-points in the robot part of the state (0: direct drive)

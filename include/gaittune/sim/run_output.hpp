@@ -32,6 +32,11 @@ nlohmann::ordered_json simulateSummaryJson(const SimulateRunInfo& run, const Sim
 bool writeGaitPlots(const std::string& dir, const Trajectory& trajectory, double commandedSpeed,
                     double zoomSeconds = 0.75);
 
+// Writes DIR/course.csv and renders DIR/course.png for a run whose controller reports its commands: the path seen
+// from above (actual and commanded, CommandedPath), and the heading-frame v_x, v_y, the yaw rate and the heading
+// against their commands. Returns false without the command columns or when the plot could not be rendered.
+bool writeCoursePlots(const std::string& dir, const Trajectory& trajectory);
+
 // The time windows of those plots, shared with the browser report so both show the same strides.
 struct TimeWindow {
   double t0 = 0, t1 = 0;

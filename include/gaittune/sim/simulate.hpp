@@ -80,6 +80,12 @@ struct SimulateSummary {
   // The same two over the whole run, the start and a fall before the scored window included.
   double torqueSaturationFractionRun = NAN, velocityLimitFractionRun = NAN;
   double distanceX = NAN;  // m, scored window
+  // Command tracking over the scored window (controllers that report their commands, control/command.hpp): RMS of
+  // the heading-frame velocity errors against the ramped commands (m/s, m/s, rad/s); the heading error (deg) and
+  // the horizontal distance from the commanded path (m), its largest and at the end. The commanded path starts at
+  // the start pose and integrates the commands (the heading mode's target as its heading).
+  double trackVxMean = NAN, trackVxRms = NAN, trackVyRms = NAN, trackWzRms = NAN;
+  double headingErrMaxDeg = NAN, headingErrEndDeg = NAN, pathDeviationMax = NAN, pathDeviationEnd = NAN;
   // Touchdown groups in the scored window (SimulateOptions::touchdownGroupWindow; groups of one foot not counted).
   // Why it is measured: a pair whose feet land a few ms apart takes the first foot's impact alone, and its moment
   // rolls the torso about the support diagonal, an axis the stance pair cannot torque once both feet are down
@@ -88,6 +94,22 @@ struct SimulateSummary {
   double touchdownSpreadMeanMs = NAN, touchdownSpreadMaxMs = NAN;  // last minus first touchdown of a group
   // Groups of two: the rear foot's touchdown minus the fore foot's (torso x at touchdown), mean; > 0: fore first.
   double touchdownForeLeadMeanMs = NAN;
+};
+
+// The path a run's commands describe (tracking metrics, course plots): a heading, the heading mode's target when
+// there is one, else the integral of the commanded yaw rate; a position integrating the commanded heading-frame
+// velocities along it. Starts at the run's start pose.
+struct CommandedPath {
+  bool started = false;
+  double heading = 0;  // rad
+  Vec3 position = Vec3::Zero();
+  // One control step of dt with these commands (NaN heading: rate mode); the first call starts at (psi0, p0).
+  void step(double vx, double vy, double wz, double headingTarget, double dt, double psi0, const Vec3& p0) {
+    if (!started) started = true, heading = psi0, position = p0;
+    heading = std::isfinite(headingTarget) ? headingTarget : heading + wz * dt;
+    position +=
+        Vec3(std::cos(heading) * vx - std::sin(heading) * vy, std::sin(heading) * vx + std::cos(heading) * vy, 0) * dt;
+  }
 };
 
 // Runs controller on sim from its current state for options.duration. record may be null.

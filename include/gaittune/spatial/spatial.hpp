@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace gaittune {
 
@@ -159,5 +160,11 @@ inline Mat6 congruenceToParent(const Transform& X, const Mat6& IA) {
 
 // Rotation about a unit axis by angle q, as iR_p for a joint (the child rotated by q relative to the joint frame).
 inline Mat3 axisRotation(const Vec3& axis, double q) { return Eigen::AngleAxisd(q, axis).toRotationMatrix(); }
+
+// An angle wrapped to (-pi, pi] (heading errors).
+inline double wrapAngle(double a) {
+  a = std::remainder(a, 2 * M_PI);
+  return a <= -M_PI ? a + 2 * M_PI : a;
+}
 
 }  // namespace gaittune

@@ -56,6 +56,7 @@ struct RunContext {
   double tofTarget = 0;       // m, gait.height_tof of the evaluated parameters
   double controlRate = 1000;  // Hz
   double limitCycle = 0;      // the scorer's value (NaN: unavailable -> cap)
+  bool steered = false;       // Scenario::steered: the speed, lateral and yaw terms score tracking of the commands
 };
 
 Terms computeTerms(const sim::SimulateSummary& s, const RunContext& c);

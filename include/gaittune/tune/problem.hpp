@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gaittune/control/command.hpp"
 #include "gaittune/control/controller_params.hpp"
 #include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_setup.hpp"
@@ -27,9 +28,17 @@ struct TunedParam {
 
 struct Scenario {
   std::string name;
-  double speed = 0;                     // m/s, commanded forward speed (replaced by the stage speed of a gain schedule)
-  double lateralSpeed = 0;              // m/s (the trot controller takes a forward command only: must be 0)
-  double yawRate = 0;                   // rad/s (same)
+  double speed = 0;         // m/s, commanded forward speed (replaced by the stage speed of a gain schedule)
+  double lateralSpeed = 0;  // m/s, lateral speed command (heading frame)
+  double yawRate = 0;       // rad/s, yaw-rate command
+  // commands: a course (control/command.hpp) instead of constant commands; its file, resolved, and the schedule.
+  std::string commandsFile;
+  CommandSchedule course;
+  // Steered (a lateral or yaw command, or a course): the run scores tracking against the commands (track_* of the
+  // summary) instead of the forward speed against speed_m_s and the sideways speed and yaw rate against zero.
+  bool steered() const { return lateralSpeed != 0 || yawRate != 0 || !commandsFile.empty(); }
+  // The run's commands at forward speed `speed` (the scenario's, or a gain schedule's stage).
+  CommandSchedule commands(double speed) const;
   double duration = 10;                 // s
   double warmup = 3;                    // s not scored (SimulateOptions::scoreAfter)
   double dropHeight = 0;                // m, initial condition: start this high above the resting stand pose

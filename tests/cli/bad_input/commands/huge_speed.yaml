@@ -1,0 +1,2 @@
+commands:
+  - {t: 0, vx: 1e400}
