@@ -4,7 +4,7 @@
 # else is a deterministic function of the code and the inputs. About 30 min on 2 cores.
 # Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
 #   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
-#   --only   main, trot36, hip, second, hand, figures, simulation, dynamics, robots, timings (default: all)
+#   --only   main, trot36, hip, second, hand, steering, figures, simulation, dynamics, robots, timings (default: all)
 #   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures (ctest uses it)
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
@@ -67,6 +67,21 @@ if want second; then
   g problem init --robot "$src/models/quadruped_b.yaml" --speed "$v" --name second -o "$work/second.yaml" --force \
     >/dev/null 2>&1
   tuned second "$work/second.yaml"
+fi
+if want steering; then
+  # The steering gains tuned (problems/steer-2.yaml); the shipped steering trot (params/steer.yaml) on every course
+  # from ten perturbed starts (problems/drive-courses.yaml, one evaluation); steady-turn cycles.
+  tuned steer "$src/problems/steer-2.yaml"
+  say "steering: the courses, 10 perturbed starts each"
+  g tune "$src/problems/drive-courses.yaml" --fresh --quiet --out "$work/courses" >"$work/courses.tune.log" 2>&1 || true
+  cq=""
+  ((quick)) && cq="--quick"
+  mkdir -p "$work/steer"
+  for c in 1,0,0.1 2,0,0.5 2,0.3,0; do
+    # shellcheck disable=SC2086
+    g cycle --params "$src/problems/params/steer.yaml" --command "$c" $cq --json --no-plots \
+      --out "$work/steer/cycle_$c" >"$work/steer/cycle_$c.json.out" 2>/dev/null || true
+  done
 fi
 if want hand; then
   say "hand: cycle at 1.5 m/s, 30 s at each speed"

@@ -8,6 +8,7 @@ import argparse
 import csv
 import glob
 import json
+import sqlite3
 import math
 import os
 import re
@@ -297,6 +298,61 @@ def robots_md(rs):
                          "largest standing torque / limit", "warnings"]) + "\n")
 
 
+def steering_section(work):
+    """The steering tune, the courses from perturbed starts (the study store's runs) and steady-turn cycles."""
+    r = {"tune": tuned_section(work, "steer"), "courses": [], "cycles": []}
+    db = os.path.join(work, "courses", "study.sqlite")
+    if os.path.exists(db):
+        con = sqlite3.connect(db)
+        rows = con.execute("select scenario, fell, summary from runs where evaluation = "
+                           "(select min(id) from evaluations) order by run").fetchall()
+        con.close()
+        by = {}
+        for sc, fell, s in rows:
+            by.setdefault(sc, []).append((fell, json.loads(s)))
+        for sc, v in by.items():
+            def worst(k, absolute=False):
+                xs = [abs(s[k]) if absolute else s[k] for _, s in v if s.get(k) is not None]
+                return max(xs) if xs else None
+            r["courses"].append({"course": sc, "runs": len(v), "survived": sum(1 for f, _ in v if not f),
+                                 "track_vx_rms_m_s": worst("track_vx_rms_m_s"),
+                                 "track_vy_rms_m_s": worst("track_vy_rms_m_s"),
+                                 "track_wz_rms_rad_s": worst("track_wz_rms_rad_s"),
+                                 "heading_error_end_deg": worst("heading_error_end_deg", True),
+                                 "heading_error_max_deg": worst("heading_error_max_deg"),
+                                 "path_deviation_end_m": worst("path_deviation_end_m")})
+    for p in sorted(glob.glob(os.path.join(work, "steer", "cycle_*.json.out"))):
+        c = load(p) or {}
+        r["cycles"].append({"command": re.search(r"cycle_(.*)\.json\.out", p).group(1), "stable": c.get("stable"),
+                            "max_multiplier": c.get("max_multiplier_magnitude")})
+    return r
+
+
+def steering_md(r):
+    md = "## Steering\n<a id=\"steering\"></a>\n\n"
+    t = r.get("tune")
+    if t:
+        md += (f"`gaittune tune problems/steer-2.yaml` (the lateral and yaw laws on the 3.6 m/s trot, turns of "
+               f"±0.5 rad/s and sideways trots of ±0.3 m/s at 2 m/s, the turn-90 course, straight at 3.6 m/s): "
+               f"objective {sig(t['objective'])} at call {sig(t['best_evaluation'])} of {sig(t['calls'])}, "
+               f"feasible {sig(t['feasible'])}; its best is `problems/params/steer.yaml`.\n\n")
+    rows = [[c["course"], f"{c['survived']}/{c['runs']}", sig(c["track_vx_rms_m_s"], 3),
+             sig(c["track_vy_rms_m_s"], 3), sig(c["track_wz_rms_rad_s"], 3), sig(c["heading_error_end_deg"], 3),
+             sig(c["heading_error_max_deg"], 3), sig(c["path_deviation_end_m"], 3)] for c in r["courses"]]
+    if rows:
+        md += ("`gaittune tune problems/drive-courses.yaml`: `params/steer.yaml` on each course of problems/courses/ "
+               "from ten perturbed starts; the worst run of the ten for each figure (tracking RMS of the heading-frame "
+               "velocities and the yaw rate against the ramped commands, heading error at the end and its largest, "
+               "distance from the commanded path at the end):\n\n" +
+               table(rows, ["course", "no fall", "v_x RMS (m/s)", "v_y RMS (m/s)", "ω_z RMS (rad/s)",
+                            "heading end (deg)", "heading max (deg)", "path end (m)"]) + "\n\n")
+    rows = [[c["command"], sig(c["stable"]), sig(c["max_multiplier"])] for c in r["cycles"]]
+    if rows:
+        md += ("Steady turns and sideways trots, `gaittune cycle --params problems/params/steer.yaml --command "
+               "vx,vy,wz` (whole strides):\n\n" + table(rows, ["command", "stable", "largest multiplier (per stride)"]) + "\n")
+    return md
+
+
 def timings_section(work):
     b = load(os.path.join(work, "bench.json")) or {}
     trot = load(os.path.join(work, "rtf_trot", "summary.json")) or {}
@@ -333,6 +389,7 @@ def main():
         "hip": tuned_section(a.work, "hip"),
         "second": tuned_section(a.work, "second"),
         "hand": hand_section(a.work),
+        "steering": steering_section(a.work),
         "figures": figures_section(a.work),
         "simulation": simulation_section(a.work),
         "dynamics": dynamics_section(a.work),
@@ -354,6 +411,7 @@ def main():
                        "gaittune problem init --robot models/quadruped_b.yaml --speed 3.18 (the Froude number of "
                        "3.6 m/s on the built-in robot), then gaittune tune"))
     md.append(hand_md(res["hand"]))
+    md.append(steering_md(res["steering"]))
     md.append(figures_md(res["figures"]))
     md.append(simulation_md(res["simulation"]))
     md.append(dynamics_md(res["dynamics"]))

@@ -6,6 +6,9 @@
 # Task weights: the paper's [10, 10, 1, 1, 1, 1] (Fig. 9); hand_lateral.yaml has [2, 2, 1, 1, 3, 1] (Fig. 10).
 gait:
   accel: 1.0
+  yaw_accel: 2.0
+  k_heading: 2.0
+  yaw_rate_max: 1.0
   height_tof: 0.62
   stance_time: 0.2901
 phase:
@@ -19,6 +22,8 @@ step:
   k_vx: 0.08613
   ki_vx: 0.05073
   i_vx_max: 1.2
+  lateral_neutral_gain: 0.45
+  k_centripetal: 0.8
   k_vy: 0.08
   k_yaw: 0.03
   leg_length_td: 0.575

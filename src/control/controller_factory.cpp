@@ -12,11 +12,17 @@ namespace gaittune {
 namespace {
 // The trot controllers take --params (defaults without it; or a set in memory) and --speed or --commands.
 std::unique_ptr<Controller> makeTrot(const ControllerContext& c, const ControllerParams* given, StanceMode mode) {
+  const CommandSchedule commands = c.commands ? *c.commands : CommandSchedule(c.speed);
+  if (!given && !c.paramsFile.empty()) {
+    // A gain schedule (a tuned schedule's best.yaml or its export): interpolated in the speed command.
+    const GainSchedule gains = GainSchedule::load(c.paramsFile);
+    if (gains.size() > 1)
+      return std::make_unique<TrotController>(c.model, c.config, gains, mode, commands, c.controlRate);
+  }
   const ControllerParams p = given                  ? *given
                              : c.paramsFile.empty() ? ControllerParams{}
                                                     : ControllerParams::load(c.paramsFile, c.speed);
-  return std::make_unique<TrotController>(c.model, c.config, p, mode,
-                                          c.commands ? *c.commands : CommandSchedule(c.speed), c.controlRate);
+  return std::make_unique<TrotController>(c.model, c.config, p, mode, commands, c.controlRate);
 }
 using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&, const ControllerParams*)>;
 struct Row {

@@ -275,6 +275,43 @@ std::string ControllerParams::controllerOf(const std::string& text) {
   }
 }
 
+std::vector<double> ControllerParams::scheduleSpeeds(const std::string& text, const std::string& file) {
+  const YAML::Node root = io::loadYaml(text, file);
+  YAML::Node list;
+  std::string field;
+  if (isBest(root) && root["stages"].IsSequence()) {
+    std::vector<double> v;
+    for (size_t i = 0; i < root["stages"].size(); ++i) {
+      const YAML::Node s = root["stages"][i]["speed_m_s"];
+      const std::string f = "stages[" + std::to_string(i) + "].speed_m_s";
+      try {
+        v.push_back(s.as<double>());
+      } catch (const YAML::Exception&) {
+        if (root["stages"].size() > 1) throw InputError(file, f, "the stage's speed (m/s)");
+      }
+      if (!v.empty() && !std::isfinite(v.back())) {
+        if (root["stages"].size() > 1) throw InputError(file, f, "a finite speed (m/s)");
+        v.pop_back();
+      }
+    }
+    return v;
+  }
+  if (isRosExport(root)) list = root.begin()->second["ros__parameters"]["gaittune"]["speeds_m_s"];
+  if (isJsonExport(root)) list = root["speeds_m_s"];
+  std::vector<double> v;
+  if (!list || !list.IsSequence()) return v;
+  for (size_t i = 0; i < list.size(); ++i) {
+    double x = NAN;
+    try {
+      x = list[i].as<double>();
+    } catch (const YAML::Exception&) {
+    }
+    if (!std::isfinite(x)) throw InputError(file, "speeds_m_s[" + std::to_string(i) + "]", "a finite speed (m/s)");
+    v.push_back(x);
+  }
+  return v;
+}
+
 ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file, double speed) {
   // The strict reader (UTF-8, keys once, text keys, small aliases), as for every other input file.
   YAML::Node root = io::loadYaml(text, file);

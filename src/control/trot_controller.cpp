@@ -61,6 +61,12 @@ constexpr TelemetryColumn kTelemetry[] = {
 };
 }  // namespace
 
+TrotController::TrotController(const Model& model, const RobotConfig& config, const GainSchedule& gains,
+                               StanceMode mode, CommandSchedule commands, double controlRate)
+    : TrotController(model, config, gains.at(0.0), mode, std::move(commands), controlRate) {
+  if (gains.size() > 1) gains_ = gains;
+}
+
 StanceMode TrotController::modeFromName(const std::string& n) {
   if (n == "osc-closed") return StanceMode::OscClosed;
   if (n == "osc-open") return StanceMode::OscOpen;
@@ -397,6 +403,10 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
                                 bool freeze) {
   const Torso t = torsoOf(x);
   updateCommands(time, t);
+  if (gains_.size() > 1) {  // the schedule's gains at this step's command (the phase machine's timings with them)
+    gains_.at(s_.speedCmd, p_);
+    s_.phase.setTimings(phaseTimings());
+  }
   const PhaseInput in = phaseInput(time, x, c, t.Rrp, t.vW.z());
   static const PhaseEvents kNone{};
   const PhaseEvents& ev = freeze ? kNone : s_.phase.update(in);

@@ -190,7 +190,7 @@ RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSp
   const double duration = ov.duration > 0 ? ov.duration : sc.duration;
   const std::uint64_t seed = ov.seed >= 0 ? static_cast<std::uint64_t>(ov.seed) : spec.seed;
 
-  const CommandSchedule commands = sc.commands(speed);
+  const CommandSchedule commands = ov.commands ? *ov.commands : sc.commands(speed);
   ControllerContext ctx{r.model, r.config, problem_.controlRate, "", speed, &commands};
   auto controller = makeController(problem_.controller, ctx, params);
   const std::optional<Model>& scaled = w.scaled[spec.scenario];
@@ -238,7 +238,7 @@ RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSp
   if (wasCut) throw RunCut();
   out.context.duration = duration;
   out.context.commandedSpeed = speed;
-  out.context.steered = sc.steered();
+  out.context.steered = sc.steered() || ov.commands;
   out.context.tofTarget = params.heightTof;
   out.context.controlRate = problem_.controlRate;
   out.summaryJson = sim::summaryJson(out.summary, speed);

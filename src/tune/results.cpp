@@ -494,7 +494,7 @@ ReplayResult replayBest(const BestFile& best, const Problem& problem, const std:
   RunOverrides ov = o.overrides;
   // A speed equal to the stage's own is no override.
   if (!std::isnan(ov.speed) && ov.speed == ev.scenarios()[ev.runs()[o.run].scenario].speed) ov.speed = NAN;
-  const bool overridden = ov.duration > 0 || !std::isnan(ov.speed) || ov.seed >= 0;
+  const bool overridden = ov.duration > 0 || !std::isnan(ov.speed) || ov.seed >= 0 || ov.commands;
   std::ostringstream rep;
   if (!overridden) {
     // Reproduce: every run of the stage, the objective compared bit for bit, each metric compared.
@@ -541,6 +541,7 @@ ReplayResult replayBest(const BestFile& best, const Problem& problem, const std:
     for (const auto& [k, v] : s.items()) j[k] = v;
     io::writeFileAtomic(o.outDir + "/summary.json", j.dump(2) + "\n");
     if (o.plots) sim::writeGaitPlots(o.outDir, traj, res.recorded.context.commandedSpeed);
+    if (o.plots && ov.commands) sim::writeCoursePlots(o.outDir, traj);
   }
   if (res.checked) rep << "\n";
   rep << "replay run: scenario " << ev.scenarios()[res.recorded.spec.scenario].name << ", seed "

@@ -28,7 +28,6 @@ using testing::runCli;
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-
 // Every command a document shows: the first column of a table row that is one code span starting with gaittune or
 // mpirun (the README), and a bold code span starting a paragraph (docs/commands.md; it may wrap over lines).
 std::vector<std::string> documentedCommands(const std::string& file) {
@@ -105,6 +104,7 @@ std::string runnable(const std::string& documented, const std::string& out, std:
                                                   {"URDF", kSrc + "/models/quadruped.urdf"},
                                                   {"R.yaml", s.robotYaml},
                                                   {"V", "1.0"},
+                                                  {"C.yaml", kSrc + "/problems/courses/lateral-shift.yaml"},
                                                   {"F", kSrc + "/problems/params/hand.yaml"},
                                                   {"FILE", kSrc + "/problems/params/hand.yaml"},
                                                   {"S.json", s.state},

@@ -112,6 +112,9 @@ struct ControllerParams {
   // or for a gain schedule the stage whose speed is nearest to `speed` (InputError without a finite speed).
   static ControllerParams load(const std::string& path, double speed = NAN);
   static ControllerParams fromYamlString(const std::string& text, const std::string& sourceName, double speed = NAN);
+  // The speeds of a gain schedule's stages in a tune result (best.yaml) or an export (ROS 2 YAML, JSON), in the
+  // file's order; one or none for a file of one speed, none for a parameter file.
+  static std::vector<double> scheduleSpeeds(const std::string& text, const std::string& sourceName);
   // The controller a tune result (best.yaml) or an export (ROS 2 YAML, JSON) names; "" for a parameter file.
   static std::string controllerOf(const std::string& text);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString

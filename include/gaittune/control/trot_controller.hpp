@@ -43,6 +43,7 @@
 
 #include "gaittune/control/command.hpp"
 #include "gaittune/control/controller_params.hpp"
+#include "gaittune/control/gain_schedule.hpp"
 #include "gaittune/control/gait_phase.hpp"
 #include "gaittune/control/stance_solve.hpp"
 #include "gaittune/dynamics/operational_space.hpp"
@@ -130,6 +131,10 @@ class TrotController final : public Controller {
   TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
                  double speed, double controlRate = 1000)
       : TrotController(model, config, params, mode, CommandSchedule(speed), controlRate) {}
+  // A gain schedule over the forward speed (control/gain_schedule.hpp): every step the parameters are the schedule's
+  // at the ramped speed command, interpolated between its stages.
+  TrotController(const Model& model, const RobotConfig& config, const GainSchedule& gains, StanceMode mode,
+                 CommandSchedule commands, double controlRate = 1000);
   std::string name() const override;
   void reset(const RobotState& initial, double time) override;
   void compute(double time, const RobotState& state, const ContactReadings& contacts, Commands& out) override;
@@ -220,6 +225,7 @@ class TrotController final : public Controller {
   ControllerParams p_;
   StanceMode mode_;
   CommandSchedule commands_;
+  GainSchedule gains_;  // empty: p_ fixed
   double dt_;
   bool direct_ = false;  // direct-drive knees (RobotConfig::kneeActuation)
   std::array<Leg, 4> legs_;

@@ -64,6 +64,8 @@ struct RunOverrides {
   double duration = -1;
   double speed = NAN;
   long long seed = -1;
+  // A course (replay --commands) instead of the scenario's commands; the run then scores tracking (steered).
+  const CommandSchedule* commands = nullptr;
 };
 
 // The cycle score of a parameter set at a commanded speed on the problem's robot (NaN: no cycle): the largest
