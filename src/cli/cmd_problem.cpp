@@ -17,6 +17,7 @@
 #include "gaittune/io/robot_file.hpp"
 #include "gaittune/model/robot_description.hpp"
 #include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/speed_ladder.hpp"
 #include "gaittune/tune/study_rules.hpp"
 #include "gaittune/tune/trot_limits.hpp"
 
@@ -147,9 +148,10 @@ int run(const Options& o) {
   Made m;
   // The top speed: what the actuators allow, at most the paper's 3.6 m/s on the built-in robot (Froude 2.06).
   const double paper = std::sqrt(3.6 * 3.6 / (9.81 * 0.64) * 9.81 * reach);
+  tune::SpeedLadder ladder;
   if (top) {
-    const double vmax = std::min(lim.fastest, paper);
-    m.speeds = {0.5 * vmax, 0.75 * vmax, vmax};
+    ladder = tune::speedLadder(robot, std::min(lim.fastest, paper));
+    m.speeds = ladder.speeds;
   }
   m.froude = top ? 0 : speed * speed / (9.81 * reach);
   namespace fs = std::filesystem;
@@ -164,11 +166,13 @@ int run(const Options& o) {
   const std::string what = top ? "The fastest trot (stages of rising speed, up to " + num(m.speeds.back()) + " m/s)"
                                : "Trot at " + num(speed) + " m/s (Froude number " + num(m.froude) + ")";
   m.header = header(robot, o.robot, what, reach, lim);
+  if (top) m.header += "# Stages: " + ladder.report() + " (tune/speed_ladder.hpp).\n";
   m.baseValues = baseValuesFor(robot, lim);
   const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
   {
     std::istringstream lines(lim.report());
     for (std::string line; std::getline(lines, line);) std::cerr << "problem init: " << line << "\n";
+    if (top) std::cerr << "problem init: " << ladder.report() << "\n";
   }
   if (!top && speed > lim.fastest)
     std::cerr << "problem init: WARNING: " << num(speed) << " m/s is above what the hips' velocity limits allow (about "

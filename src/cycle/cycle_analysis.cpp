@@ -164,8 +164,10 @@ class CycleAnalyser {
     a_.scale = map_->scale();
     a_.start = map_->reference();
     a_.settledSpeed = map_->settledSpeed();
+    a_.stanceSection = map_->stanceSection();
     say("settled " + fmt("%.1f", o_.trot.settleTime) + " s, mean v_x " + fmt("%.3f", a_.settledSpeed) + " m/s; " +
-        std::to_string(map_->dimension()) + " coordinates");
+        std::to_string(map_->dimension()) + " coordinates" +
+        (a_.stanceSection ? "; no flight: the section is the torso's apex in stance" : ""));
     a_.quick = o_.quick;
     a_.periodicTolerance = o_.periodicTolerance;
     a_.contraction = o_.contraction;
@@ -636,6 +638,7 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["verdict"] = verdict;
   j["speed_m_s"] = speed;
   j["settled_speed_m_s"] = settledSpeed;
+  j["stance_section"] = stanceSection;
   j["max_multiplier_magnitude"] = cycle ? J(floquet.maxMagnitude) : J(nullptr);
   j["quick"] = quick;
   if (quick) j["cycle_score"] = finite(cycleScore);  // the tuning's cycle score (null: none -> the objective's cap)

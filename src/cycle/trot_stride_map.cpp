@@ -19,6 +19,12 @@ constexpr double kSectionVz = -1e-6;  // m/s: just past the crossing, so the con
 double worldVz(const RobotState& s) {
   return (s.baseOrientation().normalized().toRotationMatrix() * s.nu.segment<3>(3)).z();
 }
+
+// The pair that lands next: the one in the air while the other stands, else (flight) the one that lifted first.
+int landsNext(const GaitPhaseMachine& g) {
+  if (g.onGround(0) != g.onGround(1)) return g.onGround(0) ? 1 : 0;
+  return g.liftoffTime(0) <= g.liftoffTime(1) ? 0 : 1;
+}
 }  // namespace
 
 TrotStrideMap::~TrotStrideMap() = default;
@@ -129,15 +135,17 @@ void TrotStrideMap::settle(TrotController& ctrl) {
   Eigen::VectorXd memPrev = ctrl.memory(0);
   double vzPrev = 0, vxSum = 0;
   int vxN = 0;
-  bool touched = false;
+  bool touched = false, lastStepFlew = true;
   const long maxSteps = std::lround((options_.settleTime + 3.0) / dt);
   for (long k = 0; k < maxSteps; ++k) {
     const RobotState& s = sim_->state();
     const double t = sim_->time(), vz = worldVz(s);
     // (A whole stride starts where pair 0 lands next: its reference is not mirrored.)
-    const bool pair0Next = ctrl.phases().liftoffTime(0) <= ctrl.phases().liftoffTime(1);
-    if (t >= options_.settleTime && touched && ctrl.phases().inFlight() && vzPrev > 0 && vz <= 0 &&
+    const bool pair0Next = landsNext(ctrl.phases()) == 0;
+    // A trot whose last step had no flight is cut at the torso's apex in stance (its height's maximum).
+    if (t >= options_.settleTime && touched && (ctrl.phases().inFlight() || !lastStepFlew) && vzPrev > 0 && vz <= 0 &&
         (!wholeStride_ || pair0Next)) {
+      stanceSection_ = !ctrl.phases().inFlight();
       keepReference(ctrl, t - dt, vzPrev / (vzPrev - vz), memPrev, prev, deltaPrev);
       settledSpeed_ = vxN ? vxSum / vxN : 0;
       return;
@@ -146,7 +154,10 @@ void TrotStrideMap::settle(TrotController& ctrl) {
     ctrl.compute(t, s, sim_->contacts(), cmd);
     const PhaseEvents& ev = ctrl.phases().events();
     if (ev.tof) touched = false;
-    if (ev.touchdown[0] || ev.touchdown[1]) touched = true;
+    if (ev.touchdown[0] || ev.touchdown[1]) {
+      touched = true;
+      lastStepFlew = !ev.noFlight;
+    }
     prev = s;
     deltaPrev = sim_->kneeDelta();
     vzPrev = vz;
@@ -160,7 +171,7 @@ void TrotStrideMap::settle(TrotController& ctrl) {
       ++vxN;
     }
   }
-  throw NoCycle("no top of flight within 3 s after the settling run (a gait without flight): no trot cycle");
+  throw NoCycle("no section (a top of flight or the torso's apex after a touchdown) within 3 s after the settling run");
 }
 
 void TrotStrideMap::keepReference(const TrotController& ctrl, double tPrev, double a, const Eigen::VectorXd& memPrev,
@@ -171,7 +182,7 @@ void TrotStrideMap::keepReference(const TrotController& ctrl, double tPrev, doub
   refCtrl_->setMemory(tRef_, (1 - a) * memPrev + a * ctrl.memory(t));
   Eigen::VectorXd r = (1 - a) * reduce(prev, deltaPrev) + a * reduce(sim_->state(), sim_->kneeDelta());
   // The reference point has pair 0 landing next: a crossing before pair 1's landing is mirrored.
-  const int landing = ctrl.phases().liftoffTime(0) <= ctrl.phases().liftoffTime(1) ? 0 : 1;
+  const int landing = landsNext(ctrl.phases());
   if (landing == 1) {
     refCtrl_->mirror();
     mirrorRobot(r);
@@ -307,10 +318,11 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
         record->back().slip[f] = sim.contacts().feet[f].slipSpeed;
         record->back().kneeDelta = sim.kneeDelta();
       }
-    if (k > 0 && touched && c.phases().inFlight() && vzPrev > 0 && vz <= 0 && wholeStride_ && step == 0) {
-      step = 1;  // the middle TOF of a whole stride: on to pair 1's step
+    const bool crossing = k > 0 && touched && (stanceSection_ || c.phases().inFlight()) && vzPrev > 0 && vz <= 0;
+    if (crossing && wholeStride_ && step == 0) {
+      step = 1;  // the middle section of a whole stride: on to pair 1's step
       touched = false;
-    } else if (k > 0 && touched && c.phases().inFlight() && vzPrev > 0 && vz <= 0) {
+    } else if (crossing) {
       const double a = vzPrev / (vzPrev - vz);
       const double tSec = t - dt + a * dt;
       Eigen::VectorXd r = (1 - a) * reduce(prev, deltaPrev) + a * reduce(s, sim.kneeDelta());
@@ -333,7 +345,7 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
     if (k > 0) memPrev = c.memory(t);
     c.compute(t, s, sim.contacts(), cmd);
     const PhaseEvents& ev = c.phases().events();
-    if (k == 0 && !ev.tof) {
+    if (k == 0 && !ev.tof && !stanceSection_) {
       out.message = "the start point is not a top of flight for the controller";
       return out;
     }
@@ -351,7 +363,8 @@ StrideStep TrotStrideMap::apply(const Eigen::VectorXd& x, std::vector<StrideSamp
       return out;
     }
   }
-  out.message = "no top of flight within " + std::to_string(options_.maxStrideTime) + " s";
+  out.message = std::string(stanceSection_ ? "no apex after a touchdown" : "no top of flight") + " within " +
+                std::to_string(options_.maxStrideTime) + " s";
   return out;
 }
 

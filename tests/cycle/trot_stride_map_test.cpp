@@ -16,6 +16,7 @@
 #include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/cycle/fixed_point.hpp"
 #include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
 
@@ -127,6 +128,39 @@ TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_FALSE(a.stable);
   EXPECT_NE(a.verdict.find("no stable cycle"), std::string::npos) << a.verdict;
   EXPECT_TRUE(a.toJson()["max_multiplier_magnitude"].is_null());
+}
+
+// A trot without flight (the second quadruped, 30 kg on 0.5 m legs, on the scaled defaults at 0.5 m/s: a Froude
+// number of 0.05, where its pairs' stances meet) has no top of flight; the stride map cuts it at the torso's apex
+// in the landed pair's stance instead. The section is that apex (no height above it from the touchdown on, with the
+// landed pair on the ground), Ceres finds the fixed point, and a small perturbation grows at the rate its
+// multipliers predict (these gains, not tuned for this robot, make an unstable cycle: period doubling). A flying
+// trot (the built-in robot's defaults at 1.5 m/s) keeps the flight section.
+TEST(TrotCycle, AWalkingTrotIsCutAtItsApexInStanceAndGrowsAsItsMultipliersPredict) {
+  EXPECT_FALSE(
+      TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5).stanceSection());
+  const Robot qb = io::loadRobotYaml(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped_b.yaml");
+  const RobotScale sc = robotScale(qb);
+  const ControllerParams p = ControllerParams{}.scaledTo(sc.mass, sc.length, sc.height);
+  const TrotStrideMap map(qb.model, qb.config, p, StanceMode::OscClosed, 0.5);
+  ASSERT_TRUE(map.stanceSection());
+  std::vector<StrideSample> record;
+  const StrideStep step = map.apply(map.reference(), &record);
+  ASSERT_TRUE(step.ok) << step.message;
+  size_t landed = 0;  // the first sample with pair 0 (lf, rh) on the ground
+  while (landed < record.size() && !(record[landed].contact[0] && record[landed].contact[3])) ++landed;
+  ASSERT_LT(landed, record.size());
+  EXPECT_TRUE(record.back().contact[0] && record.back().contact[3]);
+  for (size_t k = landed; k < record.size(); ++k) EXPECT_LE(record[k].state.q[2], step.x[0] + 1e-5) << k;
+
+  const CycleAnalysis a = analyseTrotCycle(qb.model, qb.config, p, StanceMode::OscClosed, 0.5, fullOptions(12));
+  ASSERT_TRUE(a.cycle) << a.verdict;
+  EXPECT_TRUE(a.stanceSection);
+  EXPECT_LT(a.fixedPoint.residualScaledMax, 1e-6) << a.fixedPoint.ceresSummary;
+  EXPECT_GT(a.floquet.maxMagnitude, 1.0) << a.verdict;
+  ASSERT_TRUE(std::isfinite(a.decayRateMeasured)) << a.verdict;
+  EXPECT_GT(a.decayRateMeasured, 1.0);
+  EXPECT_NEAR(a.decayRateMeasured, a.decayRatePredicted, 0.1 * a.decayRatePredicted);
 }
 
 // The controller's defaults (hand.yaml) at 1.5 m/s: a stable limit cycle. The stride map is smooth (the Jacobian

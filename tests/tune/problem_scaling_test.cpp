@@ -9,8 +9,13 @@
 #include <fstream>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/control/trot_controller.hpp"
 #include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot.hpp"
+#include "gaittune/sim/run_setup.hpp"
+#include "gaittune/sim/simulate.hpp"
 #include "gaittune/tune/problem.hpp"
+#include "gaittune/tune/speed_ladder.hpp"
 #include "gaittune/tune/trot_limits.hpp"
 #include "support/cli.hpp"
 #include "tune_test_support.hpp"
@@ -177,16 +182,42 @@ TEST(ProblemScaling, TopSpeedModeIsAScheduleOfRisingSpeeds) {
                                            d + "/max.yaml");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("velocity limits allow trotting up to about"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the stages start at"), std::string::npos) << r.out;
   const Problem p = loadProblem(d + "/max.yaml");
-  ASSERT_EQ(p.speeds.size(), 3u);
-  EXPECT_LT(p.speeds[0], p.speeds[1]);
-  EXPECT_LT(p.speeds[1], p.speeds[2]);
-  EXPECT_NEAR(p.speeds[2], 3.6, 1e-3) << "the built-in robot's hips allow more than 3.6 m/s";
+  ASSERT_GE(p.speeds.size(), 2u);
+  for (size_t k = 1; k < p.speeds.size(); ++k) EXPECT_NEAR(p.speeds[k] / p.speeds[k - 1], 1.5, 1e-3);
+  EXPECT_NEAR(p.speeds.back(), 3.6, 1e-3) << "the built-in robot's hips allow more than 3.6 m/s";
+  // The defaults were set at 1.5 m/s: they trot at 1.6 (3.6 / 1.5^2), so the stages start no lower.
+  EXPECT_GE(p.speeds.front(), 1.5);
   EXPECT_EQ(p.scenarios.size(), loadProblem(kSrc + "/problems/trot-3.6.yaml").scenarios.size());
   const auto bad = gaittune::testing::runCli("problem init --robot " + kSrc +
                                              "/models/quadruped.yaml --speed fast -o " + d + "/bad.yaml");
   EXPECT_EQ(bad.code, 2) << bad.out;
   EXPECT_NE(bad.out.find("--speed"), std::string::npos) << bad.out;
+}
+// The top-speed stages start where the scaled defaults trot: on the second quadruped (30 kg, 0.5 m legs) they fall
+// at the Froude number they were set for on the built-in robot, so its stages start lower. An unperturbed 10 s trot
+// (not one of the ladder's perturbed probes) at the first stage's speed stands, and the rung above it fell.
+TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
+  const Robot qb = io::loadRobotYaml(kSrc + "/models/quadruped_b.yaml");
+  const double top = 3.0;
+  const SpeedLadder L = speedLadder(qb, top);
+  ASSERT_TRUE(L.startTrots) << L.report();
+  ASSERT_GE(L.speeds.size(), 2u);
+  EXPECT_NEAR(L.speeds.back(), top, 1e-12);
+  for (size_t k = 1; k < L.speeds.size(); ++k) EXPECT_NEAR(L.speeds[k] / L.speeds[k - 1], 1.5, 1e-9);
+  EXPECT_NEAR(L.fellAt, 1.5 * L.speeds.front(), 1e-9) << L.report();
+  const double froude = L.speeds.front() * L.speeds.front() / (9.81 * robotScale(qb).reach);
+  EXPECT_LT(froude, 1.5 * 1.5 / (9.81 * 0.64)) << "the built-in robot's defaults trot at 1.5 m/s";
+  const RobotScale sc = robotScale(qb);
+  const ControllerParams p = ControllerParams{}.scaledTo(sc.mass, sc.length, sc.height);
+  sim::Simulation s(qb.model, qb.config);
+  TrotController c(qb.model, qb.config, p, StanceMode::OscClosed, L.speeds.front());
+  sim::startRun(s, c, sim::startState(s));
+  sim::SimulateOptions opt;
+  opt.duration = 10;
+  opt.record = false;
+  EXPECT_FALSE(sim::simulate(s, c, opt, nullptr).fell);
 }
 }  // namespace
 }  // namespace gaittune::tune

@@ -1,6 +1,8 @@
 // The trot's stride map P: from the robot + controller state at top of flight (TOF), one step (stance of
 // one diagonal pair and the flight after it) in the Bullet simulation with the trot controller, to the next TOF,
-// mirrored left <-> right so that consecutive steps compare (the trot's half-period symmetry).
+// mirrored left <-> right so that consecutive steps compare (the trot's half-period symmetry). A trot without
+// flight (a walking trot: the pairs' stances overlap or meet) is cut instead at the torso's apex after each
+// touchdown, v_z crossing zero downward in the landed pair's stance; "TOF" below then means that apex.
 //
 // Coordinates of x (names() spells them out):
 //   robot   z, roll, pitch of the torso; omega (torso coordinates); forward and lateral velocity in the heading
@@ -58,7 +60,7 @@ struct StrideSample {
 
 class TrotStrideMap final : public StrideMap {
  public:
-  // Runs the settling trot; throws NoCycle when it falls or never flies.
+  // Runs the settling trot; throws NoCycle when it falls or finds no section.
   TrotStrideMap(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
                 double speed, const TrotCycleOptions& options = {});
   ~TrotStrideMap() override;
@@ -79,6 +81,7 @@ class TrotStrideMap final : public StrideMap {
   int robotDimension() const { return nRobot_; }
   double settledSpeed() const { return settledSpeed_; }  // mean forward speed over the last settling second
   bool wholeStride() const { return wholeStride_; }      // a steering command: P spans both steps, unmirrored
+  bool stanceSection() const { return stanceSection_; }  // a trot without flight: cut at the apex in stance
 
   // Full robot state (and delta, feet order) of a point's robot part, and back.
   RobotState robotState(const Eigen::VectorXd& x) const;
@@ -103,7 +106,7 @@ class TrotStrideMap final : public StrideMap {
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<TrotController> refCtrl_;
   double tRef_ = 0, zRef_ = 0, settledSpeed_ = 0;
-  bool wholeStride_ = false;
+  bool wholeStride_ = false, stanceSection_ = false;
   int nj_ = 0, nRobot_ = 0, nMemory_ = 0;
   std::array<int, 4> kneeSlot_{};   // feet order -> RobotConfig::knees slot
   int nDelta_ = 4;                  // knee spring set-points in the robot part of the state (0: direct drive)
