@@ -47,6 +47,28 @@ tuned() {
   done
 }
 
+# staged NAME PROBLEM: tune a gain schedule (speeds:), then each stage's full cycle analysis and replays.
+staged() {
+  local name="$1" problem="$2" d="$work/$1" n k s
+  say "$name: tune $problem"
+  # shellcheck disable=SC2046
+  g tune "$problem" --fresh --quiet --out "$d" $(budget 3) >"$d.tune.log" 2>&1 || true
+  [ -f "$d/best.yaml" ] || { say "$name: no best.yaml (see $d.tune.log)"; return 0; }
+  g study "$d" --top 1 --json >"$d/study_top.json"
+  n=$(python3 -c "import sys, yaml; print(len(yaml.safe_load(open(sys.argv[1]))['speeds']))" "$problem")
+  for ((k = 0; k < n; ++k)); do
+    say "$name: stage $k: cycle, $seeds perturbed ${replay_s} s replays"
+    g cycle "$d/best.yaml" --stage "$k" --json --no-plots --out "$d/cycle_$k" >"$d/cycle_$k.json.out" \
+      2>"$d.cycle_$k.log" || true
+    g replay "$d/best.yaml" --stage "$k" --duration "$replay_s" --out "$d/replay_$k/nominal" --no-report \
+      >/dev/null 2>&1 || true
+    for s in $(seq 1 "$seeds"); do
+      g replay "$d/best.yaml" --stage "$k" --duration "$replay_s" --perturb-seed "$s" --out "$d/replay_$k/seed$s" \
+        --no-report >/dev/null 2>&1 || true
+    done
+  done
+}
+
 if want main; then tuned main "$src/problems/trot-2.yaml"; fi
 if want trot36; then
   tuned trot36 "$src/problems/trot-3.6.yaml"
@@ -61,12 +83,12 @@ if want trot36; then
 fi
 if want hip; then tuned hip "$src/problems/trot-3.6-hip.yaml"; fi
 if want second; then
-  # The second built-in robot through the template at the Froude number of 3.6 m/s on the built-in robot's legs.
-  v=$(python3 -c "import math; print(round(3.6 * math.sqrt(0.5 / 0.64), 3))")
-  say "second: problem init at $v m/s"
-  g problem init --robot "$src/models/quadruped_b.yaml" --speed "$v" --name second -o "$work/second.yaml" --force \
-    >/dev/null 2>&1
-  tuned second "$work/second.yaml"
+  # The second built-in robot through the template's top-speed mode: stages rising to the Froude number of 3.6 m/s
+  # on the built-in robot's legs (or what its actuators allow).
+  say "second: problem init --speed max"
+  g problem init --robot "$src/models/quadruped_b.yaml" --speed max --name second -o "$work/second.yaml" --force \
+    >"$work/second.init.log" 2>&1
+  staged second "$work/second.yaml"
 fi
 if want steering; then
   # The steering gains tuned (problems/steer-2.yaml); the shipped steering trot (params/steer.yaml) on every course

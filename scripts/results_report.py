@@ -108,6 +108,65 @@ def tuned_section(work, name):
     return r
 
 
+def staged_section(work, name):
+    """A gain schedule's tune (the top-speed mode): per stage its best, full cycle analysis and replays."""
+    d = os.path.join(work, name)
+    try:
+        import yaml
+        with open(os.path.join(d, "best.yaml")) as f:
+            best = yaml.safe_load(f)
+    except (OSError, ImportError):
+        return None
+    calls, wall = tune_time(os.path.join(work, name + ".tune.log"))
+    stages = []
+    for k, st in enumerate(best.get("stages") or []):
+        cyc = load(os.path.join(d, f"cycle_{k}.json.out")) or {}
+        nominal, seeds = replays(os.path.join(d, f"replay_{k}"))
+        row = {"speed_m_s": st.get("speed_m_s"), "feasible": st.get("feasible"), "calls": st.get("calls"),
+               "objective": st.get("objective"), "stable_cycle": cyc.get("stable"),
+               "max_multiplier": cyc.get("max_multiplier_magnitude"),
+               "stance_section": cyc.get("stance_section"),
+               "perturbed_runs": len(seeds), "perturbed_survived": sum(1 for x in seeds if not x.get("fell", True))}
+        for key in ("fell", "mean_speed_x", "stance_roll_err_rms_deg", "stance_pitch_err_rms_deg",
+                    "torque_saturation_fraction", "velocity_limit_fraction"):
+            row["replay_" + key] = (nominal or {}).get(key)
+        stages.append(row)
+    good = [st for st in stages if st["feasible"] and st["stable_cycle"] and not st.get("replay_fell", True) and
+            st["perturbed_runs"] and st["perturbed_survived"] == st["perturbed_runs"]]
+    init = ""
+    try:
+        with open(os.path.join(work, name + ".init.log")) as f:
+            init = " ".join(ln.strip().replace("problem init: ", "") for ln in f if "stages start" in ln)
+    except OSError:
+        pass
+    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": init,
+            "top_stable_speed_m_s": max((st["speed_m_s"] for st in good), default=None)}
+
+
+def staged_md(title, anchor, r, command):
+    if r is None:
+        return f"## {title}\n<a id=\"{anchor}\"></a>\n\nNot measured in this run.\n"
+    rows = []
+    for st in r["stages"]:
+        cyc = "no cycle" if st["stable_cycle"] is None else \
+            f"{'stable' if st['stable_cycle'] else 'unstable'}, {sig(st['max_multiplier'])}" + \
+            (" (walking)" if st.get("stance_section") else "")
+        rows.append([sig(st["speed_m_s"]), "yes" if st["feasible"] else "**no**", cyc,
+                     f"{sig(st['replay_mean_speed_x'])}{' (fell)' if st.get('replay_fell') else ''}",
+                     f"{sig(st['replay_stance_roll_err_rms_deg'])} / {sig(st['replay_stance_pitch_err_rms_deg'])}",
+                     f"{st['perturbed_survived']}/{st['perturbed_runs']}"])
+    top = r["top_stable_speed_m_s"]
+    md = f"## {title}\n<a id=\"{anchor}\"></a>\n\n`{command}`, then per stage `gaittune cycle --stage K`, " \
+         f"`gaittune replay --stage K --duration 30` unperturbed and with `--perturb-seed 1..10`. " \
+         f"{r['ladder'].capitalize() + '. ' if r['ladder'] else ''}" \
+         f"Tune: {sig(r['calls'])} evaluations in {sig(r['time']['tune_wall_s'])} s wall (time).\n\n" + \
+         table(rows, ["stage (m/s)", "feasible", "cycle, max \\|λ\\|", "30 s replay v_x (m/s)",
+                      "stance roll / pitch RMS (°)", "perturbed survive"]) + "\n\n" + \
+         (f"The fastest stable, robust trot (feasible, a stable cycle, every replay standing): **{sig(top)} m/s**.\n"
+          if top is not None else "No stage is a stable, robust trot (feasible, a stable cycle, every replay standing).\n")
+    return md
+
+
 def tuned_md(title, anchor, r, command):
     if r is None:
         return f"## {title}\n<a id=\"{anchor}\"></a>\n\nNot measured in this run.\n"
@@ -387,7 +446,7 @@ def main():
         "main": tuned_section(a.work, "main"),
         "trot36": tuned_section(a.work, "trot36"),
         "hip": tuned_section(a.work, "hip"),
-        "second": tuned_section(a.work, "second"),
+        "second": staged_section(a.work, "second"),
         "hand": hand_section(a.work),
         "steering": steering_section(a.work),
         "figures": figures_section(a.work),
@@ -407,9 +466,8 @@ def main():
     md.append(tuned_md("The paper's 3.6 m/s trot", "trot-3-6", res["trot36"], "gaittune tune problems/trot-3.6.yaml"))
     md.append(tuned_md("The hip-torque baseline at 3.6 m/s", "hip-torque", res["hip"],
                        "gaittune tune problems/trot-3.6-hip.yaml"))
-    md.append(tuned_md("The second quadruped, from the template", "second-robot", res["second"],
-                       "gaittune problem init --robot models/quadruped_b.yaml --speed 3.18 (the Froude number of "
-                       "3.6 m/s on the built-in robot), then gaittune tune"))
+    md.append(staged_md("The second quadruped, from the template's top-speed mode", "second-robot", res["second"],
+                        "gaittune problem init --robot models/quadruped_b.yaml --speed max, then gaittune tune"))
     md.append(hand_md(res["hand"]))
     md.append(steering_md(res["steering"]))
     md.append(figures_md(res["figures"]))

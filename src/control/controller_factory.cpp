@@ -18,10 +18,9 @@ std::unique_ptr<Controller> makeTrot(const ControllerContext& c, const Controlle
     const GainSchedule gains = GainSchedule::load(c.paramsFile);
     if (gains.size() > 1)
       return std::make_unique<TrotController>(c.model, c.config, gains, mode, commands, c.controlRate);
+    return std::make_unique<TrotController>(c.model, c.config, gains.stage(0), mode, commands, c.controlRate);
   }
-  const ControllerParams p = given                  ? *given
-                             : c.paramsFile.empty() ? ControllerParams{}
-                                                    : ControllerParams::load(c.paramsFile, c.speed);
+  const ControllerParams p = given ? *given : ControllerParams{};
   return std::make_unique<TrotController>(c.model, c.config, p, mode, commands, c.controlRate);
 }
 using Maker = std::function<std::unique_ptr<Controller>(const ControllerContext&, const ControllerParams*)>;
