@@ -25,6 +25,7 @@
 #include "command.hpp"
 #include "cycle_scorer.hpp"
 #include "gaittune/common/error.hpp"
+#include "gaittune/control/command.hpp"
 #include "gaittune/control/controller_factory.hpp"
 #include "gaittune/control/controller_params.hpp"
 #include "gaittune/control/trot_controller.hpp"
@@ -201,9 +202,25 @@ struct SimulateResult {
   sim::Trajectory trajectory;
 };
 
-py::tuple simulate(const PyRobot& robot, const py::object& params, const std::string& controllerName, double speed,
-                   double duration, std::optional<std::uint64_t> perturbSeed, const std::string& terrain, double dt,
-                   double rate, double drop, bool scale, int solverIterations, bool rigid, int recordEvery) {
+py::tuple simulate(const PyRobot& robot, const py::object& params, const std::string& controllerName,
+                   std::optional<double> speedGiven, std::optional<double> durationGiven,
+                   std::optional<std::uint64_t> perturbSeed, const std::string& terrain, double dt, double rate,
+                   double drop, bool scale, int solverIterations, bool rigid, int recordEvery,
+                   const std::optional<std::string>& commandsFile) {
+  // A command schedule (a course) gives the speeds and, unless given, the duration, as `simulate --commands` does.
+  std::optional<CommandSchedule> commands;
+  if (commandsFile) {
+    if (speedGiven) throw InputError("", "speed", "either speed or commands (its steps give the speeds)");
+    cli::requireYamlFile(*commandsFile, "commands", "a command schedule (problems/courses/README.md)");
+    commands = CommandSchedule::load(*commandsFile);
+    if (!controllerTakesParams(controllerName))
+      throw InputError("", "commands", "no commands with controller " + controllerName + " (it stands)");
+  }
+  const double speed =
+      commands ? commands->forwardSpeed() : speedGiven.value_or(controllerTakesParams(controllerName) ? 1.5 : 0.0);
+  const double duration = durationGiven                                     ? *durationGiven
+                          : commands && std::isfinite(commands->duration()) ? commands->duration()
+                                                                            : 5.0;
   checkRange("duration", duration, duration > 0 && duration <= 1e6, "a duration in (0, 1e6] s");
   checkRange("dt", dt, dt > 0 && dt <= 0.1, "a time step in (0, 0.1] s");
   checkRange("rate", rate, rate > 0 && rate <= 1e6, "a control rate in (0, 1e6] Hz");
@@ -250,7 +267,7 @@ py::tuple simulate(const PyRobot& robot, const py::object& params, const std::st
   bool interrupted = false;
   {
     py::gil_scoped_release release;
-    const ControllerContext ctx{model, cfg, rate, paramsFile, speed};
+    const ControllerContext ctx{model, cfg, rate, paramsFile, speed, commands ? &*commands : nullptr};
     std::unique_ptr<Controller> controller;
     if (scale && controllerTakesParams(controllerName)) {
       const RobotScale sc = robotScale(*keep);
@@ -944,13 +961,15 @@ PYBIND11_MODULE(gaittune, m) {
 
   m.def("controller_names", &controllerNames);
   m.def("simulate", &simulate, py::arg("robot"), py::arg("params") = py::none(), py::arg("controller") = "osc-closed",
-        py::arg("speed") = 1.5, py::arg("duration") = 5.0, py::arg("perturb_seed") = py::none(),
+        py::arg("speed") = py::none(), py::arg("duration") = py::none(), py::arg("perturb_seed") = py::none(),
         py::arg("terrain") = "flat", py::arg("dt") = 1e-3, py::arg("rate") = 1000.0, py::arg("drop") = 0.0,
         py::arg("scale") = false, py::arg("solver_iterations") = -1, py::arg("rigid") = false,
-        py::arg("record_every") = 1,
+        py::arg("record_every") = 1, py::arg("commands") = py::none(),
         "Runs a controller in the Bullet simulation as `gaittune simulate` does: (summary, trajectory), summary the "
         "dict of its summary.json, trajectory a dict column -> numpy array of its trajectory.csv (units in the "
-        "names). params: None, a parameter file's path or a ControllerParams. The GIL is released while it runs.");
+        "names). params: None, a parameter file's path or a ControllerParams. speed: m/s (default 1.5); duration: s "
+        "(default 5, or the course's). commands: a command schedule's path (problems/courses/*.yaml) instead of a "
+        "speed; the summary then holds the tracking figures. The GIL is released while it runs.");
 
   py::class_<PyProblem>(m, "Problem", "A tuning problem (problems/*.yaml, problems/README.md)")
       .def_static(

@@ -86,7 +86,10 @@ def test_wrong_arguments_raise_never_crash(robot, source_dir):
         lambda: gaittune.ControllerParams.load(str(source_dir / "models" / "quadruped.urdf")),
         lambda: gaittune.ControllerParams.bounds("nope"),
         lambda: gaittune.ControllerParams().set("stance.k_roll", 1e12),
-        lambda: gaittune.simulate(robot, controller="stand"),  # stand takes no speed
+        lambda: gaittune.simulate(robot, controller="stand", speed=1.5),  # stand takes no speed
+        lambda: gaittune.simulate(robot, speed=1.0, commands=str(source_dir / "problems" / "courses" / "turn-90.yaml")),
+        lambda: gaittune.simulate(robot, commands=str(source_dir / "problems" / "courses" / "missing.yaml")),
+        lambda: gaittune.simulate(robot, commands=str(source_dir / "problems" / "tiny.yaml")),  # not a course
         lambda: gaittune.simulate(robot, dt=0.0),
         lambda: gaittune.simulate(robot, terrain="lava"),
         lambda: gaittune.simulate(robot, record_every=0),

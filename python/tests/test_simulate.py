@@ -28,6 +28,25 @@ def same_bits(a, b):
     return a.shape == b.shape and np.array_equal(a.view(np.uint64), b.view(np.uint64))
 
 
+def test_simulate_drives_a_course_as_the_cli_does(tmp_path, gaittune_bin, quadruped_urdf, source_dir):
+    """commands=: the course gives the speeds, the summary the tracking figures, the same bits as --commands."""
+    params = str(source_dir / "problems" / "params" / "steer.yaml")
+    course = str(source_dir / "problems" / "courses" / "turn-90.yaml")
+    out = tmp_path / "cli"
+    subprocess.run([gaittune_bin, "simulate", "--model", quadruped_urdf, "--params", params, "--commands", course,
+                    "--duration", "7", "--out", str(out), "--no-plots"], check=True, capture_output=True)
+    with open(out / "summary.json") as f:
+        expected = json.load(f)
+    summary, traj = gaittune.simulate(gaittune.Robot.load(quadruped_urdf), params, commands=course, duration=7.0)
+    assert list(summary) == list(expected)
+    for key, value in expected.items():
+        if key not in TIMING_KEYS:
+            assert same_bits(summary[key], value) if isinstance(value, float) else summary[key] == value, key
+    assert summary["commanded_speed_m_s"] == expected["commanded_speed_m_s"]
+    assert np.isfinite(summary["track_vx_rms_m_s"]) and "yaw_rate_cmd_rad_s" in traj
+    assert np.max(np.abs(traj["yaw_rate_cmd_rad_s"])) > 0  # the turn starts at 6 s
+
+
 @pytest.mark.parametrize("with_params", [False, True])
 def test_simulate_matches_cli_bit_for_bit(tmp_path, gaittune_bin, quadruped_urdf, source_dir, with_params):
     params = str(source_dir / "problems" / "params" / "hand.yaml") if with_params else None
