@@ -3,10 +3,10 @@
 // every controller and every combination of phase.continuous_events and swing.extend_at_tof. The counter is shown
 // first to see the allocations it is meant to catch. Simulation::step is counted separately (its bound is Bullet's,
 // measured and documented in docs/simulation.md).
-#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -17,6 +17,7 @@
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulation.hpp"
 #include "support/heap_counter.hpp"
+#include "support/robots.hpp"
 
 namespace gaittune {
 namespace {
@@ -26,10 +27,7 @@ using testing::HeapCount;
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-const Robot& robot() {
-  static const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
-  return r;
-}
+const Robot& robot() { return gaittune::testing::builtinRobot(); }
 
 // Keeps the optimiser from deleting an allocation whose result is unused (GCC removes new/delete pairs).
 template <class T>

@@ -13,16 +13,14 @@
 #include "gaittune/io/robot_file.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
+#include "support/robots.hpp"
 
 namespace gaittune {
 namespace {
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-const Robot& robot() {
-  static const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
-  return r;
-}
+const Robot& robot() { return gaittune::testing::builtinRobot(); }
 
 ControllerParams hand() { return ControllerParams::load(kSrc + "/problems/params/hand.yaml"); }
 
@@ -102,8 +100,11 @@ TEST(Steering, RampsAreContinuousAcrossTheSchedulesSteps) {
     maxStep = std::max(maxStep, std::abs(t.at(r, cl) - t.at(r - 1, cl)));
   }
   EXPECT_LE(maxStep, accel * 1e-3 * (1 + 1e-9));
-  for (int r = 0; r < t.rows(); ++r)
-    if (std::abs(t.at(r, ct) - 1.499) < 1e-6) EXPECT_DOUBLE_EQ(t.at(r, cv), std::min(1.0, accel * 1.499));
+  for (int r = 0; r < t.rows(); ++r) {
+    if (std::abs(t.at(r, ct) - 1.499) < 1e-6) {
+      EXPECT_DOUBLE_EQ(t.at(r, cv), std::min(1.0, accel * 1.499));
+    }
+  }
   EXPECT_DOUBLE_EQ(last(t, "speed_cmd_m_s"), 0.2);
   EXPECT_DOUBLE_EQ(last(t, "lateral_cmd_m_s"), 0.2);
 }

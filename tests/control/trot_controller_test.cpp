@@ -18,16 +18,14 @@
 #include "gaittune/model/leg_kinematics.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
+#include "support/robots.hpp"
 
 namespace gaittune {
 namespace {
 
 const std::string kSrc = GAITTUNE_SOURCE_DIR;
 
-const Robot& robot() {
-  static const Robot r = io::loadRobot(kSrc + "/models/quadruped.urdf");
-  return r;
-}
+const Robot& robot() { return gaittune::testing::builtinRobot(); }
 
 // The stand pose with the foot spheres resting on flat ground, knee actuators where the controller wants them.
 void placeStanding(sim::Simulation& s, Controller& c) {
@@ -60,7 +58,7 @@ sim::SimulateSummary trotFromStart(const ControllerParams& p, double speed, doub
   return sim::simulate(s, c, opt, record);
 }
 
-class ThreeControllers : public testing::TestWithParam<StanceMode> {};
+class ThreeControllers : public ::testing::TestWithParam<StanceMode> {};
 
 TEST_P(ThreeControllers, TrotFiveSecondsWithoutError) {
   const Robot& r = robot();
@@ -83,7 +81,7 @@ TEST_P(ThreeControllers, TrotFiveSecondsWithoutError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, ThreeControllers,
-                         testing::Values(StanceMode::OscClosed, StanceMode::OscOpen, StanceMode::HipTorque),
+                         ::testing::Values(StanceMode::OscClosed, StanceMode::OscOpen, StanceMode::HipTorque),
                          [](const auto& i) {
                            return std::string(i.param == StanceMode::OscClosed ? "OscClosed"
                                               : i.param == StanceMode::OscOpen ? "OscOpen"
@@ -185,7 +183,7 @@ TEST(StanceTorques, RealiseTaskAccelerationsWithFullRank) {
 
 // The built-in robot as it is (series-spring knees) and with its knees made direct drives (the controller then
 // emulates the spring and solves Eq. 55 for all six stance joints).
-class KneeActuations : public testing::TestWithParam<KneeActuation> {};
+class KneeActuations : public ::testing::TestWithParam<KneeActuation> {};
 
 TEST_P(KneeActuations, PairStanceActsAsTheStanceModelsPredict) {
   // One diagonal pair planted (rigid contact), the other retracted in the air: J~^T S_st^T is 6 x 4 (rank 4) with
@@ -308,7 +306,7 @@ TEST_P(KneeActuations, PairStanceActsAsTheStanceModelsPredict) {
   EXPECT_GT(errOpenCentre, 0.01) << "dropping rho x F is the worse model";
 }
 
-INSTANTIATE_TEST_SUITE_P(Knees, KneeActuations, testing::Values(KneeActuation::Spring, KneeActuation::Direct),
+INSTANTIATE_TEST_SUITE_P(Knees, KneeActuations, ::testing::Values(KneeActuation::Spring, KneeActuation::Direct),
                          [](const auto& i) {
                            return std::string(i.param == KneeActuation::Spring ? "Spring" : "Direct");
                          });

@@ -19,15 +19,13 @@
 #include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_setup.hpp"
 #include "gaittune/sim/simulate.hpp"
+#include "support/robots.hpp"
 
 using namespace gaittune;
 using namespace gaittune::cycle;
 
 namespace {
-const Robot& robot() {
-  static const Robot r = io::loadRobot(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped.urdf");
-  return r;
-}
+const Robot& robot() { return gaittune::testing::builtinRobot(); }
 ControllerParams params(const char* file) {
   return ControllerParams::load(std::string(GAITTUNE_SOURCE_DIR) + "/problems/params/" + file);
 }
@@ -139,7 +137,7 @@ TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
 TEST(TrotCycle, AWalkingTrotIsCutAtItsApexInStanceAndGrowsAsItsMultipliersPredict) {
   EXPECT_FALSE(
       TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5).stanceSection());
-  const Robot qb = io::loadRobotYaml(std::string(GAITTUNE_SOURCE_DIR) + "/models/quadruped_b.yaml");
+  const Robot& qb = gaittune::testing::secondRobot();
   const RobotScale sc = robotScale(qb);
   const ControllerParams p = ControllerParams{}.scaledTo(sc.mass, sc.length, sc.height);
   const TrotStrideMap map(qb.model, qb.config, p, StanceMode::OscClosed, 0.5);

@@ -18,6 +18,7 @@
 #include "gaittune/tune/speed_ladder.hpp"
 #include "gaittune/tune/trot_limits.hpp"
 #include "support/cli.hpp"
+#include "support/robots.hpp"
 #include "tune_test_support.hpp"
 
 namespace gaittune::tune {
@@ -199,7 +200,7 @@ TEST(ProblemScaling, TopSpeedModeIsAScheduleOfRisingSpeeds) {
 // at the Froude number they were set for on the built-in robot, so its stages start lower. An unperturbed 10 s trot
 // (not one of the ladder's perturbed probes) at the first stage's speed stands, and the rung above it fell.
 TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
-  const Robot qb = io::loadRobotYaml(kSrc + "/models/quadruped_b.yaml");
+  const Robot& qb = gaittune::testing::secondRobot();
   const double top = 3.0;
   const SpeedLadder L = speedLadder(qb, top);
   ASSERT_TRUE(L.startTrots) << L.report();
