@@ -108,20 +108,20 @@ def tuned_section(work, name):
     return r
 
 
-def staged_section(work, name):
-    """A gain schedule's tune (the top-speed mode): per stage its best, full cycle analysis and replays."""
-    d = os.path.join(work, name)
+def staged_section(d):
+    """A robot through scripts/robot_pipeline.sh (its --work folder d): per stage of the top-speed tune its best,
+    full cycle analysis and replays."""
     try:
         import yaml
-        with open(os.path.join(d, "best.yaml")) as f:
+        with open(os.path.join(d, "tune", "best.yaml")) as f:
             best = yaml.safe_load(f)
     except (OSError, ImportError):
         return None
-    calls, wall = tune_time(os.path.join(work, name + ".tune.log"))
+    calls, wall = tune_time(os.path.join(d, "tune.log"))
     stages = []
     for k, st in enumerate(best.get("stages") or []):
-        cyc = load(os.path.join(d, f"cycle_{k}.json.out")) or {}
-        nominal, seeds = replays(os.path.join(d, f"replay_{k}"))
+        cyc = load(os.path.join(d, "tune", f"cycle_{k}.json.out")) or {}
+        nominal, seeds = replays(os.path.join(d, "tune", f"replay_{k}"))
         row = {"speed_m_s": st.get("speed_m_s"), "feasible": st.get("feasible"), "calls": st.get("calls"),
                "objective": st.get("objective"), "stable_cycle": cyc.get("stable"),
                "max_multiplier": cyc.get("max_multiplier_magnitude"),
@@ -133,13 +133,15 @@ def staged_section(work, name):
         stages.append(row)
     good = [st for st in stages if st["feasible"] and st["stable_cycle"] and not st.get("replay_fell", True) and
             st["perturbed_runs"] and st["perturbed_survived"] == st["perturbed_runs"]]
-    init = ""
+    ladder = ""
     try:
-        with open(os.path.join(work, name + ".init.log")) as f:
-            init = " ".join(ln.strip().replace("problem init: ", "") for ln in f if "stages start" in ln)
+        with open(os.path.join(d, "problem.log")) as f:
+            ladder = " ".join(ln.strip().replace("problem init: ", "") for ln in f if "stages start" in ln)
     except OSError:
         pass
-    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": init,
+    check = load(os.path.join(d, "check.json")) or {}
+    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder,
+            "robot": best.get("problem"), "mass_kg": check.get("mass_kg"),
             "top_stable_speed_m_s": max((st["speed_m_s"] for st in good), default=None)}
 
 
@@ -438,15 +440,23 @@ def timings_md(r):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--work", required=True)
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--work")
+    ap.add_argument("--out")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--pipeline", help="print the per-stage table of a scripts/robot_pipeline.sh folder")
     a = ap.parse_args()
+    if a.pipeline:
+        r = staged_section(a.pipeline)
+        print(staged_md(f"{os.path.basename(os.path.abspath(a.pipeline))} through the pipeline", "pipeline", r,
+                        "scripts/robot_pipeline.sh"))
+        return
+    if not a.work or not a.out:
+        ap.error("--work and --out (or --pipeline)")
     res = {
         "main": tuned_section(a.work, "main"),
         "trot36": tuned_section(a.work, "trot36"),
         "hip": tuned_section(a.work, "hip"),
-        "second": staged_section(a.work, "second"),
+        "second": staged_section(os.path.join(a.work, "second")),
         "hand": hand_section(a.work),
         "steering": steering_section(a.work),
         "figures": figures_section(a.work),
@@ -467,7 +477,7 @@ def main():
     md.append(tuned_md("The hip-torque baseline at 3.6 m/s", "hip-torque", res["hip"],
                        "gaittune tune problems/trot-3.6-hip.yaml"))
     md.append(staged_md("The second quadruped, from the template's top-speed mode", "second-robot", res["second"],
-                        "gaittune problem init --robot models/quadruped_b.yaml --speed max, then gaittune tune"))
+                        "scripts/robot_pipeline.sh models/quadruped_b.yaml: problem init --speed max, tune"))
     md.append(hand_md(res["hand"]))
     md.append(steering_md(res["steering"]))
     md.append(figures_md(res["figures"]))

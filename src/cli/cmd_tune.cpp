@@ -134,7 +134,18 @@ int infeasibleVerdict(const tune::Problem& problem, const tune::TuneSummary& sum
   bool infeasible = false;
   for (const auto& st : sum.stages) infeasible = infeasible || !st.hasBest || !st.best.feasible;
   if (!infeasible) return 0;
-  std::cerr << "tune: the best is INFEASIBLE: ";
+  if (sum.stages.size() > 1) {
+    // A schedule (the top-speed mode): which speeds made it.
+    std::string ok, bad;
+    for (const auto& st : sum.stages) {
+      std::string& list = st.hasBest && st.best.feasible ? ok : bad;
+      list += (list.empty() ? "" : ", ") + io::significant(st.speed);
+    }
+    std::cerr << "tune: feasible at " << (ok.empty() ? std::string("no stage") : ok + " m/s") << "; INFEASIBLE at "
+              << bad << " m/s: ";
+  } else {
+    std::cerr << "tune: the best is INFEASIBLE: ";
+  }
   bool fell = false, cycle = false;
   for (const auto& st : sum.stages)
     for (const auto& r : st.best.runs) {

@@ -61,3 +61,19 @@ TEST(CliTuneCycle, NoStableCycleIsSaidInWords) {
   EXPECT_NE(r.out.find("cycle: NO stable cycle found"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("gaittune cycle " + d + "/grid/best.yaml"), std::string::npos) << r.out;
 }
+
+// A schedule whose lower stage is a stable cycle and whose upper one is not (the hand-set trot at 1.5 and 2 m/s):
+// tune says which speeds made it, exits 3, and best.yaml marks each stage.
+TEST(CliTuneCycle, AScheduleSaysWhichStagesAreFeasible) {
+  const std::string d = freshTempDir("tune_cycle_schedule");
+  std::string p = problem("cyc-schedule", 1.0);
+  p.replace(p.find("speed_m_s: 1.5, "), std::string("speed_m_s: 1.5, ").size(), "");
+  p.replace(p.find("scenarios:"), std::string("scenarios:").size(), "speeds: [1.5, 2.0]\nscenarios:");
+  std::ofstream(d + "/schedule.yaml") << p;
+  const auto r = runCli("tune --quiet " + d + "/schedule.yaml --out " + d + "/schedule --threads 1");
+  ASSERT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("feasible at 1.5 m/s; INFEASIBLE at 2 m/s"), std::string::npos) << r.out;
+  const YAML::Node best = YAML::LoadFile(d + "/schedule/best.yaml");
+  EXPECT_TRUE(best["stages"][0]["feasible"].as<bool>());
+  EXPECT_FALSE(best["stages"][1]["feasible"].as<bool>());
+}
