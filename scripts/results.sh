@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Re-measures every figure the documentation quotes and writes docs/results.md and docs/results.json from what the
 # verbs wrote (scripts/results_report.py). A second run writes the same file but for the timing lines: everything
-# else is a deterministic function of the code and the inputs. About 30 min on 2 cores.
+# else is a deterministic function of the code and the inputs. About an hour on 2 cores.
 # Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
 #   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
 #   --only   main, trot36, hip, second, hand, steering, figures, simulation, dynamics, robots, timings (default: all)
@@ -47,28 +47,6 @@ tuned() {
   done
 }
 
-# staged NAME PROBLEM: tune a gain schedule (speeds:), then each stage's full cycle analysis and replays.
-staged() {
-  local name="$1" problem="$2" d="$work/$1" n k s
-  say "$name: tune $problem"
-  # shellcheck disable=SC2046
-  g tune "$problem" --fresh --quiet --out "$d" $(budget 3) >"$d.tune.log" 2>&1 || true
-  [ -f "$d/best.yaml" ] || { say "$name: no best.yaml (see $d.tune.log)"; return 0; }
-  g study "$d" --top 1 --json >"$d/study_top.json"
-  n=$(python3 -c "import sys, yaml; print(len(yaml.safe_load(open(sys.argv[1]))['speeds']))" "$problem")
-  for ((k = 0; k < n; ++k)); do
-    say "$name: stage $k: cycle, $seeds perturbed ${replay_s} s replays"
-    g cycle "$d/best.yaml" --stage "$k" --json --no-plots --out "$d/cycle_$k" >"$d/cycle_$k.json.out" \
-      2>"$d.cycle_$k.log" || true
-    g replay "$d/best.yaml" --stage "$k" --duration "$replay_s" --out "$d/replay_$k/nominal" --no-report \
-      >/dev/null 2>&1 || true
-    for s in $(seq 1 "$seeds"); do
-      g replay "$d/best.yaml" --stage "$k" --duration "$replay_s" --perturb-seed "$s" --out "$d/replay_$k/seed$s" \
-        --no-report >/dev/null 2>&1 || true
-    done
-  done
-}
-
 if want main; then tuned main "$src/problems/trot-2.yaml"; fi
 if want trot36; then
   tuned trot36 "$src/problems/trot-3.6.yaml"
@@ -85,10 +63,10 @@ if want hip; then tuned hip "$src/problems/trot-3.6-hip.yaml"; fi
 if want second; then
   # The second built-in robot through the template's top-speed mode: stages rising to the Froude number of 3.6 m/s
   # on the built-in robot's legs (or what its actuators allow).
-  say "second: problem init --speed max"
-  g problem init --robot "$src/models/quadruped_b.yaml" --speed max --name second -o "$work/second.yaml" --force \
-    >"$work/second.init.log" 2>&1
-  staged second "$work/second.yaml"
+  say "second: scripts/robot_pipeline.sh models/quadruped_b.yaml"
+  # shellcheck disable=SC2046
+  bash "$src/scripts/robot_pipeline.sh" "$src/models/quadruped_b.yaml" --work "$work/second" --bin "$bin" \
+    $( ((quick)) && echo --quick) >"$work/second.log" 2>&1 || true
 fi
 if want steering; then
   # The steering gains tuned (problems/steer-2.yaml); the shipped steering trot (params/steer.yaml) on every course

@@ -111,19 +111,15 @@ def tuned_section(work, name):
 def staged_section(d):
     """A robot through scripts/robot_pipeline.sh (its --work folder d): per stage of the top-speed tune its best,
     full cycle analysis and replays."""
-    try:
-        import yaml
-        with open(os.path.join(d, "tune", "best.yaml")) as f:
-            best = yaml.safe_load(f)
-    except (OSError, ImportError):
+    gains = load(os.path.join(d, "tune", "gains.json"))  # gaittune export --format json
+    if not gains:
         return None
     calls, wall = tune_time(os.path.join(d, "tune.log"))
     stages = []
-    for k, st in enumerate(best.get("stages") or []):
+    for k, (speed, feasible) in enumerate(zip(gains["speeds_m_s"], gains["feasible"])):
         cyc = load(os.path.join(d, "tune", f"cycle_{k}.json.out")) or {}
         nominal, seeds = replays(os.path.join(d, "tune", f"replay_{k}"))
-        row = {"speed_m_s": st.get("speed_m_s"), "feasible": st.get("feasible"), "calls": st.get("calls"),
-               "objective": st.get("objective"), "stable_cycle": cyc.get("stable"),
+        row = {"speed_m_s": speed, "feasible": feasible, "cycle": cyc.get("cycle"), "stable_cycle": cyc.get("stable"),
                "max_multiplier": cyc.get("max_multiplier_magnitude"),
                "stance_section": cyc.get("stance_section"),
                "perturbed_runs": len(seeds), "perturbed_survived": sum(1 for x in seeds if not x.get("fell", True))}
@@ -141,7 +137,7 @@ def staged_section(d):
         pass
     check = load(os.path.join(d, "check.json")) or {}
     return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder,
-            "robot": best.get("problem"), "mass_kg": check.get("mass_kg"),
+            "robot": gains["provenance"]["problem"], "mass_kg": check.get("mass_kg"),
             "top_stable_speed_m_s": max((st["speed_m_s"] for st in good), default=None)}
 
 
@@ -150,7 +146,7 @@ def staged_md(title, anchor, r, command):
         return f"## {title}\n<a id=\"{anchor}\"></a>\n\nNot measured in this run.\n"
     rows = []
     for st in r["stages"]:
-        cyc = "no cycle" if st["stable_cycle"] is None else \
+        cyc = "no cycle" if not st.get("cycle") else \
             f"{'stable' if st['stable_cycle'] else 'unstable'}, {sig(st['max_multiplier'])}" + \
             (" (walking)" if st.get("stance_section") else "")
         rows.append([sig(st["speed_m_s"]), "yes" if st["feasible"] else "**no**", cyc,
@@ -467,7 +463,7 @@ def main():
     }
     md = ["# Results", "",
           "Every figure the documentation quotes, measured by `bash scripts/results.sh` (which writes this file and "
-          "results.json; about 30 min on 2 cores) on the code of this commit. The other documents point here by "
+          "results.json; about an hour on 2 cores) on the code of this commit. The other documents point here by "
           "section name. Rows and sections named \"time\" depend on the machine; everything else is the same on "
           "every run.", ""]
     if a.quick:

@@ -51,18 +51,20 @@ say "problem init --speed max"
 g problem init --robot "$robot" --speed max --name "$name" -o "$work/problem.yaml" --force >"$work/problem.log" 2>&1
 grep -v '^warning' "$work/problem.log" | sed 's/^/  /' >&2
 t="$work/tune"
-n=$(python3 -c "import sys, yaml; print(len(yaml.safe_load(open(sys.argv[1]))['speeds']))" "$work/problem.yaml")
-say "tune ($n stages${budget:+, $budget evaluations each})"
+say "tune${budget:+ ($budget evaluations per stage)}"
 g tune "$work/problem.yaml" --fresh --quiet --out "$t" ${budget:+--budget "$budget"} >"$work/tune.log" 2>&1 || true
 [ -f "$t/best.yaml" ] || { say "no best.yaml (see $work/tune.log)"; exit 1; }
+# The stages' speeds and feasibility, as export writes them (marked where infeasible).
+g export "$t/best.yaml" --format json --force -o "$t/gains.json" >/dev/null 2>&1
+n=$(python3 -c "import json, sys; print(len(json.load(open(sys.argv[1]))['feasible']))" "$t/gains.json")
 for ((k = 0; k < n; ++k)); do
   say "stage $k: cycle, replay, $seeds perturbed ${replay_s} s replays"
   g cycle "$t/best.yaml" --stage "$k" "${cq[@]}" --json --no-plots --out "$t/cycle_$k" >"$t/cycle_$k.json.out" \
     2>"$t/cycle_$k.log" || true
-  g replay "$t/best.yaml" --stage "$k" --duration "$replay_s" --out "$t/replay_$k/nominal" --no-report \
+  g replay "$t/best.yaml" --stage "$k" --duration "$replay_s" --out "$t/replay_$k/replay_nominal" --no-report \
     >/dev/null 2>&1 || true
   for s in $(seq 1 "$seeds"); do
-    g replay "$t/best.yaml" --stage "$k" --duration "$replay_s" --perturb-seed "$s" --out "$t/replay_$k/seed$s" \
+    g replay "$t/best.yaml" --stage "$k" --duration "$replay_s" --perturb-seed "$s" --out "$t/replay_$k/replay_seed$s" \
       --no-report >/dev/null 2>&1 || true
   done
 done
