@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "gaittune/common/error.hpp"
+#include "gaittune/control/trot_controller.hpp"
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/robot_file.hpp"
@@ -150,7 +151,7 @@ int run(const Options& o) {
   const double paper = std::sqrt(3.6 * 3.6 / (9.81 * 0.64) * 9.81 * reach);
   tune::SpeedLadder ladder;
   if (top) {
-    ladder = tune::speedLadder(robot, std::min(lim.fastest, paper));
+    ladder = tune::speedLadder(robot, TrotController::modeFromName(o.controller), std::min(lim.fastest, paper));
     m.speeds = ladder.speeds;
   }
   m.froude = top ? 0 : speed * speed / (9.81 * reach);

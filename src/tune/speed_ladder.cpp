@@ -11,10 +11,11 @@ namespace gaittune::tune {
 
 namespace {
 // The scaled defaults trot `time` s at `speed` from each perturbed start without a fall.
-bool defaultsTrot(const Robot& robot, const ControllerParams& params, double speed, const SpeedLadderOptions& o) {
+bool defaultsTrot(const Robot& robot, const ControllerParams& params, StanceMode mode, double speed,
+                  const SpeedLadderOptions& o) {
   for (int seed = 1; seed <= o.probeStarts; ++seed) {
     sim::Simulation s(robot.model, robot.config);
-    TrotController c(robot.model, robot.config, params, StanceMode::OscClosed, speed);
+    TrotController c(robot.model, robot.config, params, mode, speed);
     sim::StartOptions start;
     start.perturbSeed = static_cast<std::uint64_t>(seed);
     sim::startRun(s, c, sim::startState(s, start));
@@ -28,7 +29,7 @@ bool defaultsTrot(const Robot& robot, const ControllerParams& params, double spe
 }
 }  // namespace
 
-SpeedLadder speedLadder(const Robot& robot, double top, const SpeedLadderOptions& o) {
+SpeedLadder speedLadder(const Robot& robot, StanceMode mode, double top, const SpeedLadderOptions& o) {
   const RobotScale sc = robotScale(robot);
   const ControllerParams params = ControllerParams{}.scaledTo(sc.mass, sc.length, sc.height);
   const double lowest = std::sqrt(o.lowestFroude * 9.81 * sc.reach);
@@ -37,7 +38,7 @@ SpeedLadder speedLadder(const Robot& robot, double top, const SpeedLadderOptions
   SpeedLadder L;
   size_t start = rungs.size() - 1;
   for (size_t k = 0; k < rungs.size(); ++k) {
-    if (defaultsTrot(robot, params, rungs[k], o)) {
+    if (defaultsTrot(robot, params, mode, rungs[k], o)) {
       start = k;
       L.startTrots = true;
       break;

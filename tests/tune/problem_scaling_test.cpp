@@ -202,7 +202,7 @@ TEST(ProblemScaling, TopSpeedModeIsAScheduleOfRisingSpeeds) {
 TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
   const Robot& qb = gaittune::testing::secondRobot();
   const double top = 3.0;
-  const SpeedLadder L = speedLadder(qb, top);
+  const SpeedLadder L = speedLadder(qb, StanceMode::OscClosed, top);
   ASSERT_TRUE(L.startTrots) << L.report();
   ASSERT_GE(L.speeds.size(), 2u);
   EXPECT_NEAR(L.speeds.back(), top, 1e-12);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gaittune/control/controller_params.hpp"
+#include "gaittune/control/trot_controller.hpp"
 #include "gaittune/model/robot.hpp"
 
 namespace gaittune::tune {
@@ -30,6 +31,7 @@ struct SpeedLadder {
 
 // Rungs top / ratio^k down to the lowest Froude number; the stages are the rungs from the fastest one the scaled
 // defaults survive up to the top (all of them from the lowest rung when they survive none).
-SpeedLadder speedLadder(const Robot& robot, double top, const SpeedLadderOptions& options = {});
+// mode: the problem's stance controller, which the probes run.
+SpeedLadder speedLadder(const Robot& robot, StanceMode mode, double top, const SpeedLadderOptions& options = {});
 
 }  // namespace gaittune::tune
