@@ -136,9 +136,22 @@ def staged_section(d):
     except OSError:
         pass
     check = load(os.path.join(d, "check.json")) or {}
-    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder,
+    untuned = []  # stop_at_infeasible: the stages above the first infeasible one (tune's brief report)
+    try:
+        with open(os.path.join(d, "tune.log")) as f:
+            m = re.search(r"not tuned \(stop_at_infeasible[^)]*\):((?: [0-9.e+-]+)+) m/s", f.read())
+        untuned = [float(v) for v in m.group(1).split()] if m else []
+    except OSError:
+        pass
+    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder, "untuned_m_s": untuned,
             "robot": gains["provenance"]["problem"], "mass_kg": check.get("mass_kg"),
             "top_stable_speed_m_s": max((st["speed_m_s"] for st in good), default=None)}
+
+
+def untuned_list(speeds):
+    if len(speeds) <= 3:
+        return ", ".join(sig(v) for v in speeds) + " m/s"
+    return f"{len(speeds)} stages, {sig(speeds[0])} to {sig(speeds[-1])} m/s"
 
 
 def staged_md(title, anchor, r, command):
@@ -160,6 +173,8 @@ def staged_md(title, anchor, r, command):
          f"Tune: {sig(r['calls'])} evaluations in {sig(r['time']['tune_wall_s'])} s wall (time).\n\n" + \
          table(rows, ["stage (m/s)", "feasible", "cycle, max \\|λ\\|", "30 s replay v_x (m/s)",
                       "stance roll / pitch RMS (°)", "perturbed survive"]) + "\n\n" + \
+         (f"Not tuned: {untuned_list(r['untuned_m_s'])} (the climb stops at its first infeasible stage, "
+          f"`stop_at_infeasible`).\n\n" if r.get("untuned_m_s") else "") + \
          (f"The fastest stable, robust trot (feasible, a stable cycle, every replay standing): **{sig(top)} m/s**.\n"
           if top is not None else "No stage is a stable, robust trot (feasible, a stable cycle, every replay standing).\n")
     return md

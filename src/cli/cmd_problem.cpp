@@ -71,7 +71,9 @@ std::string fromTemplate(const std::string& text, const Options& o, const Made& 
     } else if (line.rfind("scenarios:", 0) == 0 && !m.speeds.empty()) {
       y << "speeds: [";
       for (size_t k = 0; k < m.speeds.size(); ++k) y << (k ? ", " : "") << num(m.speeds[k]);
-      y << "]  # m/s: the top-speed mode's stages, each warm-started from the one below\n" << line << "\n";
+      y << "]  # m/s: the top-speed mode's stages, each warm-started from the one below\n"
+        << "stop_at_infeasible: true  # the climb ends at its first infeasible stage\n"
+        << line << "\n";
     } else if (at != std::string::npos && !m.speeds.empty()) {
       const std::string rest = line.substr(at + 14);
       const std::string head = line.substr(0, at);

@@ -142,7 +142,13 @@ int infeasibleVerdict(const tune::Problem& problem, const tune::TuneSummary& sum
       list += (list.empty() ? "" : ", ") + io::significant(st.speed);
     }
     std::cerr << "tune: feasible at " << (ok.empty() ? std::string("no stage") : ok + " m/s") << "; INFEASIBLE at "
-              << bad << " m/s: ";
+              << bad << " m/s";
+    if (!sum.untunedSpeeds.empty()) {
+      std::string up;
+      for (double v : sum.untunedSpeeds) up += (up.empty() ? "" : ", ") + io::significant(v);
+      std::cerr << "; not tuned: " << up << " m/s (stop_at_infeasible: the stages above start from a failing trot)";
+    }
+    std::cerr << ": ";
   } else {
     std::cerr << "tune: the best is INFEASIBLE: ";
   }

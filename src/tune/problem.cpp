@@ -110,7 +110,8 @@ void requireRelativeFile(const Reader& r, const std::string& field, const std::s
 const std::set<std::string> kTopKeys = {
     "name",        "model",      "robot_config", "controller",      "base_params", "robot",
     "scaling",     "parameters", "scenarios",    "speeds",          "aggregation", "objective",
-    "constraints", "optimizer",  "simulation",   "control_rate_hz", "description", "base_values"};
+    "constraints", "optimizer",  "simulation",   "control_rate_hz", "description", "base_values",
+    "stop_at_infeasible"};
 
 struct TermRow {
   const char* key;
@@ -469,6 +470,10 @@ void readSpeeds(const Reader& r, const YAML::Node& root, Problem& p) {
       p.speeds.push_back(r.number(s[i], "speeds[" + std::to_string(i) + "]", -2, 6, "m/s"));
       if (i > 0 && p.speeds[i] == p.speeds[i - 1]) r.fail("speeds[" + std::to_string(i) + "]", "distinct speeds");
     }
+  }
+  if (const YAML::Node s = root["stop_at_infeasible"]) {
+    if (!root["speeds"]) r.fail("stop_at_infeasible", "speeds: (it ends a gain schedule at its first infeasible stage)");
+    p.stopAtInfeasible = r.boolean(s, "stop_at_infeasible");
   }
 }
 

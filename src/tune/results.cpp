@@ -370,6 +370,11 @@ void summaryHeader(std::ostringstream& m, const Problem& problem, const TuneSumm
   if (sum.interrupted) m << "; **interrupted** (resume with `gaittune tune --resume`)";
   if (!sum.error.empty()) m << "; **stopped by an error**: " << sum.error;
   if (sum.timeLimited) m << "; cut by max_time_s";
+  if (!sum.untunedSpeeds.empty()) {
+    m << "\n- **not tuned**:";
+    for (double v : sum.untunedSpeeds) m << " " << sig(v);
+    m << " m/s (stop_at_infeasible: the climb ended at stage " << sum.stages.back().stage << ", infeasible)";
+  }
   int cut = 0;
   for (const StageResult& st : sum.stages) cut += st.cut;
   if (cut > 0)

@@ -236,6 +236,11 @@ std::string TuneSummary::briefReport() const {
     else
       s << ": no evaluation";
   }
+  if (!untunedSpeeds.empty()) {
+    s << "\n  not tuned (stop_at_infeasible: stage " << stages.back().stage << " ended infeasible):";
+    for (double v : untunedSpeeds) s << " " << io::significant(v);
+    s << " m/s";
+  }
   return s.str();
 }
 
@@ -745,8 +750,13 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
     sum.stages.push_back(StageRun(t, stage, start).run());
     if (sum.interrupted || !sum.error.empty() || !sum.storeError.empty() || sum.timeLimited) break;
+    const StageResult& done = sum.stages.back();
+    if (problem.stopAtInfeasible && !(done.hasBest && done.best.feasible)) {
+      sum.untunedSpeeds.assign(problem.speeds.begin() + stage + 1, problem.speeds.end());
+      break;
+    }
     // Warm start of the next speed from this one's best.
-    if (sum.stages.back().hasBest) start = sum.stages.back().best.values;
+    if (done.hasBest) start = done.best.values;
   }
   sum.wallSeconds = std::chrono::duration<double>(Clock::now() - t.wall0).count();
   return sum;

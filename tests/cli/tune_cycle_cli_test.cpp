@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "support/cli.hpp"
 
@@ -63,17 +64,23 @@ TEST(CliTuneCycle, NoStableCycleIsSaidInWords) {
 }
 
 // A schedule whose lower stage is a stable cycle and whose upper one is not (the hand-set trot at 1.5 and 2 m/s):
-// tune says which speeds made it, exits 3, and best.yaml marks each stage.
+// tune says which speeds made it, exits 3, and best.yaml marks each stage. With stop_at_infeasible the climb ends
+// there: the 2.5 m/s stage above is not tuned, and best.yaml holds the two stages that were.
 TEST(CliTuneCycle, AScheduleSaysWhichStagesAreFeasible) {
   const std::string d = freshTempDir("tune_cycle_schedule");
   std::string p = problem("cyc-schedule", 1.0);
   p.replace(p.find("speed_m_s: 1.5, "), std::string("speed_m_s: 1.5, ").size(), "");
-  p.replace(p.find("scenarios:"), std::string("scenarios:").size(), "speeds: [1.5, 2.0]\nscenarios:");
+  p.replace(p.find("scenarios:"), std::string("scenarios:").size(), "speeds: [1.5, 2.0, 2.5]\nstop_at_infeasible: true\nscenarios:");
   std::ofstream(d + "/schedule.yaml") << p;
   const auto r = runCli("tune --quiet " + d + "/schedule.yaml --out " + d + "/schedule --threads 1");
   ASSERT_EQ(r.code, 3) << r.out;
-  EXPECT_NE(r.out.find("feasible at 1.5 m/s; INFEASIBLE at 2 m/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("feasible at 1.5 m/s; INFEASIBLE at 2 m/s; not tuned: 2.5 m/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not tuned (stop_at_infeasible: stage 1 ended infeasible): 2.5 m/s"), std::string::npos) << r.out;
+  std::ifstream sm(d + "/schedule/summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(sm)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("**not tuned**: 2.5 m/s"), std::string::npos) << summary;
   const YAML::Node best = YAML::LoadFile(d + "/schedule/best.yaml");
   EXPECT_TRUE(best["stages"][0]["feasible"].as<bool>());
   EXPECT_FALSE(best["stages"][1]["feasible"].as<bool>());
+  EXPECT_EQ(best["stages"].size(), 2u);
 }

@@ -186,9 +186,11 @@ TEST(ProblemScaling, TopSpeedModeIsAScheduleOfRisingSpeeds) {
   EXPECT_NE(r.out.find("the stages start at"), std::string::npos) << r.out;
   const Problem p = loadProblem(d + "/max.yaml");
   ASSERT_GE(p.speeds.size(), 2u);
-  for (size_t k = 1; k < p.speeds.size(); ++k) EXPECT_NEAR(p.speeds[k] / p.speeds[k - 1], 1.5, 1e-3);
+  const double ratio = SpeedLadderOptions{}.ratio;
+  for (size_t k = 1; k < p.speeds.size(); ++k) EXPECT_NEAR(p.speeds[k] / p.speeds[k - 1], ratio, 1e-3);
+  EXPECT_TRUE(p.stopAtInfeasible) << "the climb stops where a stage fails";
   EXPECT_NEAR(p.speeds.back(), 3.6, 1e-3) << "the built-in robot's hips allow more than 3.6 m/s";
-  // The defaults were set at 1.5 m/s: they trot at 1.6 (3.6 / 1.5^2), so the stages start no lower.
+  // The defaults were set at 1.5 m/s and trot there, so the stages start no lower.
   EXPECT_GE(p.speeds.front(), 1.5);
   EXPECT_EQ(p.scenarios.size(), loadProblem(kSrc + "/problems/trot-3.6.yaml").scenarios.size());
   const auto bad = gaittune::testing::runCli("problem init --robot " + kSrc +
@@ -206,8 +208,9 @@ TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
   ASSERT_TRUE(L.startTrots) << L.report();
   ASSERT_GE(L.speeds.size(), 2u);
   EXPECT_NEAR(L.speeds.back(), top, 1e-12);
-  for (size_t k = 1; k < L.speeds.size(); ++k) EXPECT_NEAR(L.speeds[k] / L.speeds[k - 1], 1.5, 1e-9);
-  EXPECT_NEAR(L.fellAt, 1.5 * L.speeds.front(), 1e-9) << L.report();
+  const double ratio = SpeedLadderOptions{}.ratio;
+  for (size_t k = 1; k < L.speeds.size(); ++k) EXPECT_NEAR(L.speeds[k] / L.speeds[k - 1], ratio, 1e-9);
+  EXPECT_NEAR(L.fellAt, ratio * L.speeds.front(), 1e-9) << L.report();
   const double froude = L.speeds.front() * L.speeds.front() / (9.81 * robotScale(qb).reach);
   EXPECT_LT(froude, 1.5 * 1.5 / (9.81 * 0.64)) << "the built-in robot's defaults trot at 1.5 m/s";
   const RobotScale sc = robotScale(qb);

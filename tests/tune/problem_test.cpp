@@ -130,6 +130,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"bad aggregation", "name: tiny", "name: tiny\naggregation: median", "aggregation", "mean or worst"},
         Bad{"speed with a schedule", "name: tiny", "name: tiny\nspeeds: [1.0, 2.0]", "scenarios[0].speed_m_s",
             "gain schedule"},
+        Bad{"climb without a schedule", "name: tiny", "name: tiny\nstop_at_infeasible: true", "stop_at_infeasible",
+            "speeds:"},
         Bad{"not YAML", "name: tiny", "name: [tiny", "", "valid YAML"}),
     [](const auto& i) {
       std::string n = i.param.what;

@@ -118,6 +118,9 @@ struct Problem {
   std::vector<TunedParam> params;
   std::vector<Scenario> scenarios;
   std::vector<double> speeds;  // gain schedule: one stage per speed (empty: one stage, the scenarios' speeds)
+  // stop_at_infeasible: the schedule is a climb (the top-speed mode); a stage whose best is infeasible ends the tune,
+  // since the stages above would start from a trot that already fails.
+  bool stopAtInfeasible = false;
   Aggregation aggregation = Aggregation::Mean;
   ObjectiveWeights weights;
   Constraints constraints;

@@ -16,7 +16,7 @@
 namespace gaittune::tune {
 
 struct SpeedLadderOptions {
-  double ratio = 1.5;          // between consecutive stages' speeds
+  double ratio = 1.2;          // between consecutive stages' speeds: small steps keep each warm start near
   double lowestFroude = 0.02;  // v^2 / (g l) of the lowest rung probed
   double probeTime = 10;       // s of trot per probe
   int probeStarts = 2;         // perturbed starts (seeds 1..n) that must all survive

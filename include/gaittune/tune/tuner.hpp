@@ -82,6 +82,8 @@ struct TuneSummary {
   double wallSeconds = 0;
   int calls = 0, simulated = 0, cached = 0;
   bool timeLimited = false;  // max_time_s cut a stage (a resume may then differ)
+  // Problem::stopAtInfeasible: the schedule's stages after stages.back(), not tuned because it ended infeasible.
+  std::vector<double> untunedSpeeds;
   // Independent searches at once on threads: how often a search's threads, its own search ended and none left to
   // start, joined the searches still running.
   int threadHandOvers = 0;
