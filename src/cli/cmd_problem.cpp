@@ -113,18 +113,43 @@ std::string header(const Robot& robot, const std::string& yaml, const std::strin
 
 // Fixed values for this robot: the yaw rate damped, not passive (Eq. 53), where a leg plane is offset from the ab/ad
 // axis (the knee springs' passive yaw is then large); a slower retraction where the knees cannot follow the default.
-std::string baseValuesFor(const Robot& robot, const tune::TrotLimits& lim) {
+struct BaseValue {
+  std::string name;
+  double value;  // the reference robot's (scaled on reading, as every value of the problem)
+  std::string why;
+};
+std::vector<BaseValue> baseValuesFor(const Robot& robot, const tune::TrotLimits& lim) {
   bool inLine = true;
   for (const auto& L : robot.config.legs) inLine = inLine && L.chain.inLine;
-  std::string b;
-  if (!inLine) b += "  stance.yaw_passive: false  # the legs are offset from the ab/ad axes\n  stance.k_yaw_rate: 60\n";
+  std::vector<BaseValue> b;
+  if (!inLine) {
+    b.push_back({"stance.yaw_passive", 0, "the legs are offset from the ab/ad axes"});
+    b.push_back({"stance.k_yaw_rate", 60, ""});
+  }
   if (lim.kneeRetractRate > lim.kneeVelocityLimit) {
-    // base_values are the reference robot's too: the time in its seconds.
+    // The time in the reference robot's seconds.
     const double T = std::sqrt(robotScale(robot).length);
-    b += "  swing.retract_time: " + io::shortest(std::min(0.3, lim.retractTimeNeeded / T)) +
-         "  # the knees' velocity limit: a slower retraction\n";
+    b.push_back({"swing.retract_time", std::min(0.3, lim.retractTimeNeeded / T),
+                 "the knees' velocity limit: a slower retraction"});
+  }
+  return b;
+}
+
+std::string baseValuesYaml(const std::vector<BaseValue>& values) {
+  std::string b;
+  for (const BaseValue& v : values) {
+    const bool flag = ControllerParams::spec(v.name).isFlag();
+    b += "  " + v.name + ": " + (flag ? std::string(v.value != 0 ? "true" : "false") : io::shortest(v.value)) +
+         (v.why.empty() ? "" : "  # " + v.why) + "\n";
   }
   return b.empty() ? "" : "base_values:\n" + b;
+}
+
+// The start of the tune: the controller's defaults with the base values, in the reference robot's units.
+ControllerParams startParams(const std::vector<BaseValue>& values) {
+  ControllerParams p;
+  for (const BaseValue& v : values) p.set(v.name, v.value);
+  return p;
 }
 
 int run(const Options& o) {
@@ -152,8 +177,27 @@ int run(const Options& o) {
   // The top speed: what the actuators allow, at most the paper's 3.6 m/s on the built-in robot (Froude 2.06).
   const double paper = std::sqrt(3.6 * 3.6 / (9.81 * 0.64) * 9.81 * reach);
   tune::SpeedLadder ladder;
+  std::vector<BaseValue> base = baseValuesFor(robot, lim);
+  std::string yawNote;
   if (top) {
-    ladder = tune::speedLadder(robot, TrotController::modeFromName(o.controller), std::min(lim.fastest, paper));
+    const StanceMode mode = TrotController::modeFromName(o.controller);
+    const double topSpeed = std::min(lim.fastest, paper);
+    ladder = tune::speedLadder(robot, startParams(base), mode, topSpeed);
+    // The stance yaw damping holds the heading of offset legs, but it takes lateral forces from a pair's two feet;
+    // where the start falls with it at every speed, the yaw is left passive (the heading drifts, the tune can trot).
+    std::vector<BaseValue> passive;
+    for (const BaseValue& v : base)
+      if (v.name.rfind("stance.k_yaw_rate", 0) != 0 && v.name != "stance.yaw_passive") passive.push_back(v);
+    if (!ladder.startTrots && passive.size() < base.size()) {
+      const tune::SpeedLadder p = tune::speedLadder(robot, startParams(passive), mode, topSpeed);
+      if (p.startTrots) {
+        ladder = p;
+        base = passive;
+        yawNote =
+            "the stance yaw damping of offset legs made the start fall at every speed probed: yaw left passive "
+            "(the heading may drift)";
+      }
+    }
     m.speeds = ladder.speeds;
   }
   m.froude = top ? 0 : speed * speed / (9.81 * reach);
@@ -170,12 +214,14 @@ int run(const Options& o) {
                                : "Trot at " + num(speed) + " m/s (Froude number " + num(m.froude) + ")";
   m.header = header(robot, o.robot, what, reach, lim);
   if (top) m.header += "# Stages: " + ladder.report() + " (tune/speed_ladder.hpp).\n";
-  m.baseValues = baseValuesFor(robot, lim);
+  if (!yawNote.empty()) m.header += "# Yaw: " + yawNote + ".\n";
+  m.baseValues = baseValuesYaml(base);
   const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
   {
     std::istringstream lines(lim.report());
     for (std::string line; std::getline(lines, line);) std::cerr << "problem init: " << line << "\n";
     if (top) std::cerr << "problem init: " << ladder.report() << "\n";
+    if (!yawNote.empty()) std::cerr << "problem init: " << yawNote << "\n";
   }
   if (!top && speed > lim.fastest)
     std::cerr << "problem init: WARNING: " << num(speed) << " m/s is above what the hips' velocity limits allow (about "

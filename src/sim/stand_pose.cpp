@@ -93,7 +93,7 @@ double targetFlexion(const LegDescription& L) {
     lo = std::max(lo, std::min(fa, fb));
     hi = std::min(hi, std::max(fa, fb));
   }
-  return std::clamp(0.5 * (lo + hi), 1.2, 1.8);
+  return std::clamp(0.5 * (lo + hi), 1.2, 1.5);
 }
 
 StandChoice chooseStandHeight(const Model& model, const std::vector<LegDescription>& legs, double radius,

@@ -29,9 +29,10 @@ bool defaultsTrot(const Robot& robot, const ControllerParams& params, StanceMode
 }
 }  // namespace
 
-SpeedLadder speedLadder(const Robot& robot, StanceMode mode, double top, const SpeedLadderOptions& o) {
+SpeedLadder speedLadder(const Robot& robot, const ControllerParams& first, StanceMode mode, double top,
+                        const SpeedLadderOptions& o) {
   const RobotScale sc = robotScale(robot);
-  const ControllerParams params = ControllerParams{}.scaledTo(sc.mass, sc.length, sc.height);
+  const ControllerParams params = first.scaledTo(sc.mass, sc.length, sc.height);
   const double lowest = std::sqrt(o.lowestFroude * 9.81 * sc.reach);
   std::vector<double> rungs;  // falling
   for (double v = top; v >= lowest || rungs.empty(); v /= o.ratio) rungs.push_back(v);

@@ -127,7 +127,7 @@ TEST(CliRobot, TestRobotsStandInsideTheirLimitsWithTheirFeetAndKneesWhereTheirGe
       EXPECT_TRUE(p.isApprox(t.lfFoot.cwiseProduct(mirror), 1e-9)) << t.urdf << " foot " << k << ": " << p.transpose();
       EXPECT_EQ(r.config.legs[k].kneeBackward(), t.kneeBackward[k]) << t.urdf << " leg " << r.config.legs[k].corner;
     }
-    // every joint of the stand pose a margin from its URDF limits; the knees bent as makers bend them (1.2-1.8 rad)
+    // every joint of the stand pose a margin from its URDF limits; the knees bent as makers bend them (1.2-1.5 rad)
     for (int j = 0; j < r.model.numJoints(); ++j) {
       const JointLimits& L = r.model.bodies[j + 1].limits;
       const double q = r.config.standPose[j];
@@ -138,7 +138,7 @@ TEST(CliRobot, TestRobotsStandInsideTheirLimitsWithTheirFeetAndKneesWhereTheirGe
       const double f = L.flexion(r.config.standPose[L.joint[2]]);
       // (the stand height is a whole millimetre: a few mrad of flexion either way)
       EXPECT_GE(f, 1.2 - 0.01) << t.urdf << " " << L.corner;
-      EXPECT_LE(f, 1.8 + 0.01) << t.urdf << " " << L.corner;
+      EXPECT_LE(f, 1.5 + 0.01) << t.urdf << " " << L.corner;
     }
     const auto check = runCli("robot check " + yaml + " --json", false);
     EXPECT_EQ(check.code, 0) << t.urdf << ": " << check.out;

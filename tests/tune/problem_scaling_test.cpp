@@ -204,7 +204,7 @@ TEST(ProblemScaling, TopSpeedModeIsAScheduleOfRisingSpeeds) {
 TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
   const Robot& qb = gaittune::testing::secondRobot();
   const double top = 3.0;
-  const SpeedLadder L = speedLadder(qb, StanceMode::OscClosed, top);
+  const SpeedLadder L = speedLadder(qb, ControllerParams{}, StanceMode::OscClosed, top);
   ASSERT_TRUE(L.startTrots) << L.report();
   ASSERT_GE(L.speeds.size(), 2u);
   EXPECT_NEAR(L.speeds.back(), top, 1e-12);
@@ -222,6 +222,39 @@ TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
   opt.duration = 10;
   opt.record = false;
   EXPECT_FALSE(sim::simulate(s, c, opt, nullptr).fell);
+}
+
+// The stand pose robot init chooses is one the scaled defaults trot from. The 12 kg calf_end robot's knees range
+// over [0.9, 2.7] rad of flexion: standing at the middle of that range (1.8 rad, 0.281 m), the defaults fall at every
+// rung of the ladder down to a Froude number of 0.02; at robot init's choice (the middle clamped to 1.5 rad) they
+// trot from perturbed starts at 0.45 m/s or faster.
+TEST(ProblemScaling, TheStandPoseRobotInitChoosesIsOneTheDefaultsTrotFrom) {
+  const std::string d = gaittune::testing::freshTempDir("calf_end_stand");
+  const std::string urdf = kSrc + "/models/test/calf_end.urdf";
+  ASSERT_EQ(gaittune::testing::runCli("robot init " + urdf + " -o " + d + "/chosen.yaml").code, 0);
+  ASSERT_EQ(gaittune::testing::runCli("robot init " + urdf + " --height 0.281 -o " + d + "/crouched.yaml").code, 0);
+  const Robot chosen = io::loadRobotYaml(d + "/chosen.yaml");
+  for (const auto& L : chosen.config.legs) EXPECT_NEAR(L.flexion(chosen.config.standPose[L.joint[2]]), 1.5, 0.01);
+  const SpeedLadder good = speedLadder(chosen, ControllerParams{}, StanceMode::OscClosed, 2.0);
+  EXPECT_TRUE(good.startTrots) << good.report();
+  EXPECT_GE(good.speeds.front(), 0.45) << good.report();
+  const Robot crouched = io::loadRobotYaml(d + "/crouched.yaml");
+  for (const auto& L : crouched.config.legs) EXPECT_NEAR(L.flexion(crouched.config.standPose[L.joint[2]]), 1.8, 0.02);
+  const SpeedLadder bad = speedLadder(crouched, ControllerParams{}, StanceMode::OscClosed, 2.0);
+  EXPECT_FALSE(bad.startTrots) << bad.report();
+  // Its legs are offset from the ab/ad axes, and with the stance yaw damping problem init gives such legs the start
+  // falls everywhere: the top-speed problem leaves the yaw passive, says so, and its first stage is where it trots.
+  ControllerParams damped;
+  damped.set("stance.yaw_passive", 0);
+  damped.set("stance.k_yaw_rate", 60);
+  EXPECT_FALSE(speedLadder(chosen, damped, StanceMode::OscClosed, 2.0).startTrots);
+  const auto r =
+      gaittune::testing::runCli("problem init --robot " + d + "/chosen.yaml --speed max -o " + d + "/p.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("yaw left passive"), std::string::npos) << r.out;
+  const Problem p = loadProblem(d + "/p.yaml");
+  EXPECT_TRUE(p.base.yawPassive);
+  EXPECT_GE(p.speeds.front(), 0.45);
 }
 }  // namespace
 }  // namespace gaittune::tune

@@ -31,7 +31,9 @@ struct SpeedLadder {
 
 // Rungs top / ratio^k down to the lowest Froude number; the stages are the rungs from the fastest one the scaled
 // defaults survive up to the top (all of them from the lowest rung when they survive none).
-// mode: the problem's stance controller, which the probes run.
-SpeedLadder speedLadder(const Robot& robot, StanceMode mode, double top, const SpeedLadderOptions& options = {});
+// first: the tune's first point in the reference robot's units (the defaults with the problem's base values), scaled
+// to the robot for the probes; mode: the problem's stance controller, which the probes run.
+SpeedLadder speedLadder(const Robot& robot, const ControllerParams& first, StanceMode mode, double top,
+                        const SpeedLadderOptions& options = {});
 
 }  // namespace gaittune::tune
