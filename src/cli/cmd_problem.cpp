@@ -39,12 +39,38 @@ struct Options {
 
 std::string num(double v) { return io::significant(v, 4); }
 
+struct BaseValue {
+  std::string name;
+  double value;  // the reference robot's (scaled on reading, as every value of the problem)
+  std::string why;
+};
+
 // What the template becomes for this robot.
 struct Made {
   std::string name, rel, header, baseValues;
-  double froude = 0;           // one speed: the scenarios' Froude number
-  std::vector<double> speeds;  // the top-speed mode: the stages' speeds (m/s), rising
+  double froude = 0;             // one speed: the scenarios' Froude number
+  std::vector<double> speeds;    // the top-speed mode: the stages' speeds (m/s), rising
+  std::vector<BaseValue> fixed;  // the base values (a tuned parameter's bounds are widened to hold its value)
 };
+
+// The base value a template line "  - {name: N, ...}" tunes, if any.
+const BaseValue* fixedParameter(const std::string& line, const std::vector<BaseValue>& fixed) {
+  for (const BaseValue& v : fixed)
+    if (line.find("{name: " + v.name + ",") != std::string::npos) return &v;
+  return nullptr;
+}
+
+// A parameter line of the template, "  - {name: N, bounds: [A, B]...}", with the bounds widened to hold v.
+std::string widenedBounds(const std::string& line, double v) {
+  const auto b = line.find("bounds: [");
+  const auto e = line.find(']', b);
+  if (b == std::string::npos || e == std::string::npos) return line;
+  const std::string inside = line.substr(b + 9, e - b - 9);
+  const auto comma = inside.find(',');
+  const double lo = std::stod(inside.substr(0, comma)), hi = std::stod(inside.substr(comma + 1));
+  if (v >= lo && v <= hi) return line;
+  return line.substr(0, b + 9) + num(std::min(lo, 0.8 * v)) + ", " + num(std::max(hi, 1.25 * v)) + line.substr(e);
+}
 
 // The default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml, or its hip-torque twin), made for this
 // robot: its robot YAML and scaling: robot in place of the model, the speed as a Froude number (or, in the top-speed
@@ -81,6 +107,8 @@ std::string fromTemplate(const std::string& text, const Options& o, const Made& 
       y << head << (rest.rfind(", ", 0) == 0 ? rest.substr(2) : rest) << "\n";
     } else if (at != std::string::npos) {
       y << line.substr(0, at) << "froude: " << num(m.froude) << line.substr(at + 14) << "\n";
+    } else if (const auto* f = fixedParameter(line, m.fixed)) {
+      y << widenedBounds(line, f->value) << "  # widened to hold its base value\n";
     } else if (const auto me = line.find("max_evaluations: "); o.budget > 0 && me != std::string::npos) {
       y << line.substr(0, me) << "max_evaluations: " << o.budget << "\n";
     } else {
@@ -113,11 +141,6 @@ std::string header(const Robot& robot, const std::string& yaml, const std::strin
 
 // Fixed values for this robot: the yaw rate damped, not passive (Eq. 53), where a leg plane is offset from the ab/ad
 // axis (the knee springs' passive yaw is then large); a slower retraction where the knees cannot follow the default.
-struct BaseValue {
-  std::string name;
-  double value;  // the reference robot's (scaled on reading, as every value of the problem)
-  std::string why;
-};
 std::vector<BaseValue> baseValuesFor(const Robot& robot, const tune::TrotLimits& lim) {
   bool inLine = true;
   for (const auto& L : robot.config.legs) inLine = inLine && L.chain.inLine;
@@ -216,6 +239,7 @@ int run(const Options& o) {
   if (top) m.header += "# Stages: " + ladder.report() + " (tune/speed_ladder.hpp).\n";
   if (!yawNote.empty()) m.header += "# Yaw: " + yawNote + ".\n";
   m.baseValues = baseValuesYaml(base);
+  m.fixed = base;
   const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
   {
     std::istringstream lines(lim.report());

@@ -224,6 +224,30 @@ TEST(ProblemScaling, TopSpeedStagesStartWhereTheScaledDefaultsTrot) {
   EXPECT_FALSE(sim::simulate(s, c, opt, nullptr).fell);
 }
 
+// A robot whose knees cannot retract as fast as the default swing asks (offset_foot: 7.5 rad/s) gets a slower
+// retraction as a base value; the template tunes that parameter too, so its bounds are widened to hold the value and
+// the problem loads (it did not: "the base parameter value is outside the bounds").
+TEST(ProblemScaling, ASlowerRetractionIsInsideTheTunedBounds) {
+  const std::string d = gaittune::testing::freshTempDir("slow_knees");
+  ASSERT_EQ(gaittune::testing::runCli("robot init " + kSrc + "/models/test/offset_foot.urdf -o " + d + "/r.yaml").code,
+            0);
+  const auto r = gaittune::testing::runCli("problem init --robot " + d + "/r.yaml --speed 1 -o " + d + "/p.yaml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("too fast"), std::string::npos) << r.out;
+  const Problem p = loadProblem(d + "/p.yaml");
+  EXPECT_GT(p.base.retractTime, ControllerParams{}.retractTime * robotScale(*p.robot).length)
+      << "slower than the default";
+  bool tuned = false;
+  for (const TunedParam& t : p.params)
+    if (t.name == "swing.retract_time") {
+      tuned = true;
+      EXPECT_GE(p.base.retractTime, t.lo);
+      EXPECT_LE(p.base.retractTime, t.hi);
+      EXPECT_DOUBLE_EQ(t.initial, p.base.retractTime);
+    }
+  EXPECT_TRUE(tuned);
+}
+
 // The stand pose robot init chooses is one the scaled defaults trot from. The 12 kg calf_end robot's knees range
 // over [0.9, 2.7] rad of flexion: standing at the middle of that range (1.8 rad, 0.281 m), the defaults fall at every
 // rung of the ladder down to a Froude number of 0.02; at robot init's choice (the middle clamped to 1.5 rad) they
