@@ -712,6 +712,10 @@ using namespace gaittune::python;
 PYBIND11_MODULE(gaittune, m) {
   m.attr("__version__") = GAITTUNE_VERSION;
   m.doc() = "gaittune: robots, dynamics, controller parameters, simulation and tuning problems (docs/python.md)";
+  // pybind11 before 2.12 looks NumPy's C API up in a function-local static on first use; NumPy's import inside it
+  // can let another thread take the GIL, which then waits on the static's guard while holding the GIL: two Python
+  // threads returning their first trajectories deadlock (fixed in pybind11 2.12). Look it up now, at import.
+  py::array_t<double>(0);
 
   static py::exception<InputError> inputError(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {

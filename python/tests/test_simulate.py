@@ -125,6 +125,24 @@ def two_processes(urdf, duration):
     return max(times)
 
 
+def test_threads_simulating_right_after_import_finish(quadruped_urdf):
+    """Two threads that simulate first thing after the import, with no run before them on the main thread, finish:
+    NumPy's C API was looked up lazily, in a static whose guard deadlocked against the GIL."""
+    import sys
+
+    script = (
+        "import concurrent.futures as cf, sys, gaittune\n"
+        f"robot = gaittune.Robot.load({quadruped_urdf!r})\n"
+        "run = lambda s: gaittune.simulate(robot, duration=0.3, perturb_seed=s)[0]['fell']\n"
+        "with cf.ThreadPoolExecutor(2) as ex:\n"
+        "    print(list(ex.map(run, [1, 2, 3, 4])))\n"
+    )
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+    r = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[False, False, False, False]"
+
+
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs 2 cores to run two simulations at once")
 def test_two_threads_run_in_parallel(robot, quadruped_urdf):
     duration = 20.0  # about 0.3 s of wall time on this machine kind
