@@ -210,7 +210,7 @@ int run(const Options& o) {
     // where the start falls with it at every speed, the yaw is left passive (the heading drifts, the tune can trot).
     std::vector<BaseValue> passive;
     for (const BaseValue& v : base)
-      if (v.name.rfind("stance.k_yaw_rate", 0) != 0 && v.name != "stance.yaw_passive") passive.push_back(v);
+      if (v.name != "stance.k_yaw_rate" && v.name != "stance.yaw_passive") passive.push_back(v);
     if (!ladder.startTrots && passive.size() < base.size()) {
       const tune::SpeedLadder p = tune::speedLadder(robot, startParams(passive), mode, topSpeed);
       if (p.startTrots) {

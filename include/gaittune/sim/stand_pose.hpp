@@ -8,8 +8,8 @@
 //   f_k        knee flexion of leg k (rad, 0 straight)
 //   f*_k       the flexion aimed at: the middle of the knee's flexion range within [0.1, 2.7] rad (straight knee,
 //              shank on the thigh), clamped to [1.2, 1.5] rad, where makers stand their robots; a knee there has
-//              room to extend for thrust and to fold for swing. More flexion than that, the scaled defaults fall:
-//              a 12 kg robot whose knee range is [0.9, 2.7] falls at 0.6 m/s standing at 1.8 and trots standing at 1.5
+//              room to extend for thrust and to fold for swing. Bent further, the stand leg is so much shorter than
+//              the scaled touchdown length that a swing leg extends into the ground before it lifts (models/README.md)
 //   margin_j   min(q_j - lower_j, upper_j - q_j) (rad)
 //   tau_j      static torque holding the robot level, its weight shared by the four feet:
 //              tau = g(q) - sum_k J_k^T (m g / 4) z (N*m)
