@@ -188,12 +188,14 @@ void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, 
   qk = res.q[2];
 }
 
-// Height of the foot sphere's lowest point above z = 0: base height, the hip's height, and the leg vector's
-// vertical component (yaw does not change it, so the heading-frame leg angles serve).
-double TrotController::soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const {
-  double phi, a, r;
-  legKinematics(leg, x, Rrp, phi, a, r);
-  return x.q[2] + (R * legs_[leg].hipPos).z() - r * std::cos(phi) * std::cos(a) - config_.footRadius;  // root
+// Each leg's angles, and the height of its foot sphere's lowest point above z = 0: base height, the hip's height,
+// and the leg vector's vertical component (yaw does not change it, so the heading-frame leg angles serve).
+void TrotController::senseLegs(const RobotState& x, const Torso& t) {
+  for (int f = 0; f < 4; ++f) {
+    LegNow& n = legNow_[f];
+    legKinematics(f, x, t.Rrp, n.phi, n.a, n.r);
+    n.sole = x.q[2] + (t.R * legs_[f].hipPos).z() - n.r * std::cos(n.phi) * std::cos(n.a) - config_.footRadius;  // root
+  }
 }
 
 // The ground as the plane through the feet's latest contacts, level across the heading and sloping along it by the
@@ -236,8 +238,9 @@ void TrotController::reset(const RobotState& x, double time) {
   s.energy = p_.thrustEnergy;
   s.rollDes = s.pitchDes = std::nan("");
   const Torso t = torsoOf(x);
+  senseLegs(x, t);
   // The start stands on its feet: their soles are the first ground contacts.
-  for (int f = 0; f < 4; ++f) s.groundZ[f] = soleHeight(f, x, t.R, t.Rrp);
+  for (int f = 0; f < 4; ++f) s.groundZ[f] = legNow_[f].sole;
   s.hMax = s.lastApex = x.q[2] - groundUnder();
   s.headingRef = s.psi = t.psi;  // a run holds the heading it starts on unless asked otherwise
   s.betaD = p_.pitchNominal - std::atan(groundSlope());
@@ -261,7 +264,7 @@ void TrotController::reset(const RobotState& x, double time) {
     s.deltaEst[L.kneeSlot] = s.deltaCmd[L.kneeSlot] =
         kneeFlexion(f, th) - config_.kneeRest[L.kneeSlot] - load * lever / config_.spring.stiffness;
     SwingPlan& sw = s.swing[f];
-    legKinematics(f, x, t.Rrp, sw.phi0, sw.a0, sw.r0);
+    sw.phi0 = legNow_[f].phi, sw.a0 = legNow_[f].a, sw.r0 = legNow_[f].r;
     sw.rCmd = sw.r0;
     sw.phiTd = sw.phi0;
     sw.aTd = sw.a0;
@@ -346,8 +349,7 @@ void TrotController::planStep(double apex) {
   s_.gammaD = 0;
 }
 
-PhaseInput TrotController::phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp,
-                                      double vz) const {
+PhaseInput TrotController::phaseInput(double time, const ContactReadings& c, double vz) const {
   PhaseInput in;
   in.time = time;
   in.dt = dt_;
@@ -362,7 +364,7 @@ PhaseInput TrotController::phaseInput(double time, const RobotState& x, const Co
     double a = 1;  // fraction of the step before the change
     if (in.contact[f]) {
       // Touchdown: the sole's height above the ground plane crossing zero between the two steps.
-      const double sole = soleHeight(f, x, x.baseOrientation().normalized().toRotationMatrix(), Rrp) - groundAt(f);
+      const double sole = legNow_[f].sole - groundAt(f);
       a = s_.prevSole[f] > sole ? s_.prevSole[f] / (s_.prevSole[f] - sole) : 1;
     } else {
       // Liftoff: the normal force extrapolated to zero from the last two steps with contact.
@@ -377,18 +379,19 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
   // The step's events, on a copy of the phase machine: with one, the previous phase's law holds for the part of
   // the step before it (top of flight is only planning, a continuous function of the state).
   const Torso t = torsoOf(x);
+  senseLegs(x, t);
   GaitPhaseMachine probe = s_.phase;
-  const double a = probe.update(phaseInput(time, x, c, t.Rrp, t.vW.z())).oldShare;
+  const double a = probe.update(phaseInput(time, c, t.vW.z())).oldShare;
   if (a <= 0) {
-    computeLaw(time, x, c, out, false);
+    computeLaw(time, x, c, t, out, false);
     return;
   }
   const TrotState before = s_;  // plain data: copied in place, no allocation
   oldOut_.tau = out.tau;
   oldOut_.kneeDelta = out.kneeDelta;
-  computeLaw(time, x, c, oldOut_, true);
+  computeLaw(time, x, c, t, oldOut_, true);
   s_ = before;
-  computeLaw(time, x, c, out, false);
+  computeLaw(time, x, c, t, out, false);
   out.tau = a * oldOut_.tau + (1 - a) * out.tau;
   const auto& sp = config_.spring;
   for (int k = 0; k < out.kneeDelta.size(); ++k) {  // (direct-drive knees: the blend is in tau)
@@ -399,19 +402,18 @@ void TrotController::compute(double time, const RobotState& x, const ContactRead
   }
 }
 
-void TrotController::computeLaw(double time, const RobotState& x, const ContactReadings& c, Commands& out,
-                                bool freeze) {
-  const Torso t = torsoOf(x);
+void TrotController::computeLaw(double time, const RobotState& x, const ContactReadings& c, const Torso& t,
+                                Commands& out, bool freeze) {
   updateCommands(time, t);
   if (gains_.size() > 1) {  // the schedule's gains at this step's command (the phase machine's timings with them)
     gains_.at(s_.speedCmd, p_);
     s_.phase.setTimings(phaseTimings());
   }
-  const PhaseInput in = phaseInput(time, x, c, t.Rrp, t.vW.z());
+  const PhaseInput in = phaseInput(time, c, t.vW.z());
   static const PhaseEvents kNone{};
   const PhaseEvents& ev = freeze ? kNone : s_.phase.update(in);
   if (!freeze) {
-    trackGround(x, c, t);
+    trackGround(c);
     s_.stepDistance += t.vH.x() * dt_;  // the integral of the forward speed, per step
   }
   const double height = x.q[2] - groundUnder();
@@ -420,7 +422,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
   if (ev.tof) onTopOfFlight(height, t);
   for (int p = 0; p < 2; ++p) {
     if (ev.touchdown[p]) onTouchdown(p, time, height, ev.noFlight, t);
-    if (ev.liftoff[p]) onLiftoff(p, x, t);
+    if (ev.liftoff[p]) onLiftoff(p);
     if (ev.extend[p])
       for (int f : GaitPhaseMachine::kPairFeet[p]) {
         s_.swing[f].rExt0 = s_.swing[f].rCmd;
@@ -439,20 +441,18 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
   if (!freeze) record(in, ev.tof);
 }
 
-// Each sole's height once, for the next step's event interpolation, and the ground plane from the feet in contact.
+// The soles' heights, for the next step's event interpolation, and the ground plane from the feet in contact.
 // Heights are tracked through the stance, not sampled at touchdown: a sample depends on which 1 ms step the
 // touchdown falls in, which made the stride map rough.
-void TrotController::trackGround(const RobotState& x, const ContactReadings& c, const Torso& t) {
-  std::array<double, 4> sole{};
-  for (int f = 0; f < 4; ++f) sole[f] = soleHeight(f, x, t.R, t.Rrp);
+void TrotController::trackGround(const ContactReadings& c) {
   for (int f = 0; f < 4; ++f) {
-    s_.prevSole[f] = sole[f] - groundAt(f);  // (the plane before this step's update)
+    s_.prevSole[f] = legNow_[f].sole - groundAt(f);  // (the plane before this step's update)
     s_.prevFn2[f] = s_.prevFn[f];
     s_.prevFn[f] = c.feet[f].force_W.z();
     s_.prevContact[f] = c.feet[f].inContact;
   }
   for (int f = 0; f < 4; ++f)
-    if (c.feet[f].inContact) s_.groundZ[f] = sole[f];
+    if (c.feet[f].inContact) s_.groundZ[f] = legNow_[f].sole;
 }
 
 // Top of flight: the thrust of the coming stance, and the landing pair's targets frozen (the pair that has swung
@@ -487,10 +487,10 @@ void TrotController::onTouchdown(int p, double time, double height, bool noFligh
   for (int f : feet) s_.swing[f].frozen = false;
 }
 
-void TrotController::onLiftoff(int p, const RobotState& x, const Torso& t) {
+void TrotController::onLiftoff(int p) {
   for (int f : GaitPhaseMachine::kPairFeet[p]) {
     SwingPlan& sw = s_.swing[f];
-    legKinematics(f, x, t.Rrp, sw.phi0, sw.a0, sw.r0);
+    sw.phi0 = legNow_[f].phi, sw.a0 = legNow_[f].a, sw.r0 = legNow_[f].r;
     sw.rCmd = sw.r0;
     sw.frozen = false;
   }
@@ -535,8 +535,7 @@ void TrotController::swingLegs(double time, const RobotState& x, const Torso& t,
         double tau = p_.retractionTime;  // before the extension: the whole sweep still to come
         if (extending) {
           // Time to touchdown: the sole, at the touchdown length, falling with the torso's vertical speed.
-          const double h =
-              soleHeight(f, x, t.R, t.Rrp) - (rTd - sp.rCmd) * std::cos(sp.phiTd) * std::cos(sp.aTd) - groundAt(f);
+          const double h = legNow_[f].sole - (rTd - sp.rCmd) * std::cos(sp.phiTd) * std::cos(sp.aTd) - groundAt(f);
           const double g = -model_.gravity.z(), vz = t.vW.z();
           tau = (vz + std::sqrt(std::max(0.0, vz * vz + 2 * g * std::max(h, 0.0)))) / g;
         }

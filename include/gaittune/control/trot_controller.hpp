@@ -192,9 +192,13 @@ class TrotController final : public Controller {
   static Torso torsoOf(const RobotState& x);
   PhaseTimings phaseTimings() const;
 
-  // Kinematics.
+  // Kinematics. Each leg's angles and sole height are sensed once per step (senseLegs), before the laws read them.
+  struct LegNow {
+    double phi = 0, a = 0, r = 0;  // heading-frame leg angle, lateral angle and length (legKinematics)
+    double sole = 0;               // height of the foot sphere's lowest point above z = 0
+  };
   void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
-  double soleHeight(int leg, const RobotState& x, const Mat3& R, const Mat3& Rrp) const;  // above z = 0
+  void senseLegs(const RobotState& x, const Torso& t);
   double groundUnder() const;      // the ground plane's height under the torso
   double groundSlope() const;      // ... its slope along the heading (rise per metre forward)
   double groundAt(int leg) const;  // ... under the leg's hip
@@ -202,12 +206,13 @@ class TrotController final : public Controller {
   double touchdownLength(int f) const;  // step.leg_length_td, fore legs td_length_split / 2 shorter, hind longer
 
   // The law of one step, in the order it runs (computeLaw); `freeze` keeps the phases as they were.
-  void computeLaw(double time, const RobotState& x, const ContactReadings& c, Commands& out, bool freeze);
-  PhaseInput phaseInput(double time, const RobotState& x, const ContactReadings& c, const Mat3& Rrp, double vz) const;
-  void trackGround(const RobotState& x, const ContactReadings& c, const Torso& t);
+  void computeLaw(double time, const RobotState& x, const ContactReadings& c, const Torso& t, Commands& out,
+                  bool freeze);
+  PhaseInput phaseInput(double time, const ContactReadings& c, double vz) const;
+  void trackGround(const ContactReadings& c);
   void onTopOfFlight(double height, const Torso& t);
   void onTouchdown(int pair, double time, double height, bool noFlight, const Torso& t);
-  void onLiftoff(int pair, const RobotState& x, const Torso& t);
+  void onLiftoff(int pair);
   void onFirm(int pair, double expectedStance, const Torso& t);
   void updateCommands(double time, const Torso& t);
   void planStep(double apex);
@@ -234,7 +239,8 @@ class TrotController final : public Controller {
   double groundMass_ = 0;
 
   TrotState s_;
-  // Per step, not state: what the stance solve and the law of this step computed.
+  // Per step, not state: what this step sensed, and what the stance solve and the law of this step computed.
+  std::array<LegNow, 4> legNow_{};
   int oscSolvedPair_ = -1;  // the pair whose joints Eq. 55 set this step
   StanceDiagnostics diag_;
   TrotTelemetry tel_;
