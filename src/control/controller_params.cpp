@@ -138,13 +138,18 @@ void ControllerParams::taskWeights(double w[6]) const {
 namespace {
 bool isBest(const YAML::Node& root) { return root.IsMap() && root["schema"] && root["stages"]; }
 
-// The `params:` of a best.yaml's stage, as parameter-file text: one stage, or the one nearest to speed.
-std::string bestStageParams(const YAML::Node& root, const std::string& file, double speed) {
+// The `params:` of a best.yaml's stage, as parameter-file text: one stage, the one nearest to speed, or stage
+// `index` (>= 0).
+std::string bestStageParams(const YAML::Node& root, const std::string& file, double speed, int index = -1) {
   const YAML::Node stages = root["stages"];
   if (!stages.IsSequence() || stages.size() == 0)
     throw InputError(file, "stages", "a non-empty list (a best.yaml written by gaittune tune)");
   size_t pick = 0;
-  if (stages.size() > 1) {
+  if (index >= 0) {
+    if (static_cast<size_t>(index) >= stages.size())
+      throw InputError(file, "stages", "a stage " + std::to_string(index));
+    pick = static_cast<size_t>(index);
+  } else if (stages.size() > 1) {
     std::string speeds;
     for (const auto& s : stages) speeds += (speeds.empty() ? "" : ", ") + s["speed_m_s"].as<std::string>("?");
     if (!std::isfinite(speed))
@@ -310,6 +315,47 @@ std::vector<double> ControllerParams::scheduleSpeeds(const std::string& text, co
     v.push_back(x);
   }
   return v;
+}
+
+std::vector<CommandPoint> ControllerParams::scheduleCommands(const std::string& text, const std::string& file) {
+  const YAML::Node root = io::loadYaml(text, file);
+  std::vector<CommandPoint> v;
+  if (!isBest(root) || !root["stages"].IsSequence() || root["stages"].size() < 2) return v;
+  bool steered = false;
+  const YAML::Node stages = root["stages"];
+  for (size_t i = 0; i < stages.size(); ++i) {
+    CommandPoint c;
+    const struct {
+      const char* key;
+      double* value;
+      bool required;
+    } fields[] = {{"speed_m_s", &c.vx, true}, {"lateral_m_s", &c.vy, false}, {"yaw_rate_rad_s", &c.wz, false}};
+    for (const auto& f : fields) {
+      const YAML::Node n = stages[i][f.key];
+      const std::string name = "stages[" + std::to_string(i) + "]." + f.key;
+      if (!n) {
+        if (f.required) throw InputError(file, name, "the stage's command (m/s)");
+        continue;
+      }
+      steered |= !f.required;
+      double x = NAN;
+      try {
+        x = n.as<double>();
+      } catch (const YAML::Exception&) {
+      }
+      if (!std::isfinite(x)) throw InputError(file, name, std::string("a finite number (") + f.key + ")");
+      *f.value = x;
+    }
+    v.push_back(c);
+  }
+  if (!steered) v.clear();
+  return v;
+}
+
+ControllerParams ControllerParams::stageOf(const std::string& text, const std::string& file, int stage) {
+  const YAML::Node root = io::loadYaml(text, file);
+  if (!isBest(root)) throw InputError(file, "stages", "a tune result (best.yaml) with stages");
+  return fromYamlString(bestStageParams(root, file, NAN, stage), file);
 }
 
 ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file, double speed) {

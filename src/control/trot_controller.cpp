@@ -406,7 +406,7 @@ void TrotController::computeLaw(double time, const RobotState& x, const ContactR
                                 Commands& out, bool freeze) {
   updateCommands(time, t);
   if (gains_.size() > 1) {  // the schedule's gains at this step's command (the phase machine's timings with them)
-    gains_.at(s_.speedCmd, p_);
+    gains_.at(s_.speedCmd, s_.lateralCmd, s_.yawRateCmd, p_);
     s_.phase.setTimings(phaseTimings());
   }
   const PhaseInput in = phaseInput(time, c, t.vW.z());

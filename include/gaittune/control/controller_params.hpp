@@ -16,6 +16,13 @@
 
 namespace gaittune {
 
+// A command a gain schedule's stage is tuned at (control/gain_schedule.hpp).
+struct CommandPoint {
+  double vx = 0;  // m/s, forward
+  double vy = 0;  // m/s, lateral
+  double wz = 0;  // rad/s, yaw rate
+};
+
 struct ControllerParams {
   // gait: command shaping and nominal timing
   double accel = 1.0;          // gait.accel, m/s^2: ramp of the commanded forward and lateral speeds
@@ -115,6 +122,11 @@ struct ControllerParams {
   // The speeds of a gain schedule's stages in a tune result (best.yaml) or an export (ROS 2 YAML, JSON), in the
   // file's order; one or none for a file of one speed, none for a parameter file.
   static std::vector<double> scheduleSpeeds(const std::string& text, const std::string& sourceName);
+  // The commands of a tune result's stages (best.yaml) where a stage names a lateral speed or a yaw rate
+  // (lateral_m_s, yaw_rate_rad_s; 0 where absent), in the file's order; none for every other file, whose stages
+  // scheduleSpeeds gives. stageOf: stage i's parameters.
+  static std::vector<CommandPoint> scheduleCommands(const std::string& text, const std::string& sourceName);
+  static ControllerParams stageOf(const std::string& text, const std::string& sourceName, int stage);
   // The controller a tune result (best.yaml) or an export (ROS 2 YAML, JSON) names; "" for a parameter file.
   static std::string controllerOf(const std::string& text);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString

@@ -131,8 +131,9 @@ class TrotController final : public Controller {
   TrotController(const Model& model, const RobotConfig& config, const ControllerParams& params, StanceMode mode,
                  double speed, double controlRate = 1000)
       : TrotController(model, config, params, mode, CommandSchedule(speed), controlRate) {}
-  // A gain schedule over the forward speed (control/gain_schedule.hpp): every step the parameters are the schedule's
-  // at the ramped speed command, interpolated between its stages.
+  // A gain schedule over the command (control/gain_schedule.hpp): every step the parameters are the schedule's at
+  // the ramped forward and lateral speed commands and the yaw-rate command the laws regulate to, interpolated
+  // between its stages.
   TrotController(const Model& model, const RobotConfig& config, const GainSchedule& gains, StanceMode mode,
                  CommandSchedule commands, double controlRate = 1000);
   std::string name() const override;
