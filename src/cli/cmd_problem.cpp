@@ -47,11 +47,22 @@ struct BaseValue {
 
 // What the template becomes for this robot.
 struct Made {
-  std::string name, rel, header, baseValues;
+  std::string name, rel, header;
   double froude = 0;             // one speed: the scenarios' Froude number
   std::vector<double> speeds;    // the top-speed mode: the stages' speeds (m/s), rising
   std::vector<BaseValue> fixed;  // the base values (a tuned parameter's bounds are widened to hold its value)
 };
+
+// The base_values: block of the problem file.
+std::string baseValuesYaml(const std::vector<BaseValue>& values) {
+  std::string b;
+  for (const BaseValue& v : values) {
+    const bool flag = ControllerParams::spec(v.name).isFlag();
+    b += "  " + v.name + ": " + (flag ? std::string(v.value != 0 ? "true" : "false") : io::shortest(v.value)) +
+         (v.why.empty() ? "" : "  # " + v.why) + "\n";
+  }
+  return b.empty() ? "" : "base_values:\n" + b;
+}
 
 // The base value a template line "  - {name: N, ...}" tunes, if any.
 const BaseValue* fixedParameter(const std::string& line, const std::vector<BaseValue>& fixed) {
@@ -93,7 +104,7 @@ std::string fromTemplate(const std::string& text, const Options& o, const Made& 
     } else if (line.rfind("controller:", 0) == 0) {
       y << "controller: " << o.controller << "\n";
     } else if (line.rfind("base_params:", 0) == 0) {
-      y << m.baseValues;
+      y << baseValuesYaml(m.fixed);
     } else if (line.rfind("scenarios:", 0) == 0 && !m.speeds.empty()) {
       y << "speeds: [";
       for (size_t k = 0; k < m.speeds.size(); ++k) y << (k ? ", " : "") << num(m.speeds[k]);
@@ -156,16 +167,6 @@ std::vector<BaseValue> baseValuesFor(const Robot& robot, const tune::TrotLimits&
                  "the knees' velocity limit: a slower retraction"});
   }
   return b;
-}
-
-std::string baseValuesYaml(const std::vector<BaseValue>& values) {
-  std::string b;
-  for (const BaseValue& v : values) {
-    const bool flag = ControllerParams::spec(v.name).isFlag();
-    b += "  " + v.name + ": " + (flag ? std::string(v.value != 0 ? "true" : "false") : io::shortest(v.value)) +
-         (v.why.empty() ? "" : "  # " + v.why) + "\n";
-  }
-  return b.empty() ? "" : "base_values:\n" + b;
 }
 
 // The start of the tune: the controller's defaults with the base values, in the reference robot's units.
@@ -238,7 +239,6 @@ int run(const Options& o) {
   m.header = header(robot, o.robot, what, reach, lim);
   if (top) m.header += "# Stages: " + ladder.report() + " (tune/speed_ladder.hpp).\n";
   if (!yawNote.empty()) m.header += "# Yaw: " + yawNote + ".\n";
-  m.baseValues = baseValuesYaml(base);
   m.fixed = base;
   const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
   {
