@@ -166,8 +166,12 @@ void TrotStrideMap::settle(TrotController& ctrl) {
       throw NoCycle("the trot fell (" + std::string(why) + ") at t = " + std::to_string(sim_->time()) +
                     " s of the settling run: there is no stable cycle");
     if (sim_->time() > options_.settleTime - 1.0) {
+      // The forward speed in the heading frame (a steady turn's world x velocity turns with it).
       const RobotState& n = sim_->state();
-      vxSum += (n.baseOrientation().normalized().toRotationMatrix() * n.nu.segment<3>(3)).x();
+      const Mat3 R = n.baseOrientation().normalized().toRotationMatrix();
+      const Vec3 vW = R * n.nu.segment<3>(3);
+      const double psi = std::atan2(R(1, 0), R(0, 0));
+      vxSum += std::cos(psi) * vW.x() + std::sin(psi) * vW.y();
       ++vxN;
     }
   }

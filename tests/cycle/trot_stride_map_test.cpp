@@ -119,6 +119,16 @@ TEST(TrotStrideMap, JacobianOnThreadsIsTheSameBitsAsOnOneThread) {
   EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), sizeof(double) * a.x.size()), 0);
 }
 
+// The settled speed a steady turn reports is its forward speed in the heading frame: after 7-8 s of a 0.5 rad/s
+// turn the torso faces about backwards, where the world x velocity is near minus the forward speed.
+TEST(TrotStrideMap, ASteadyTurnsSettledSpeedIsItsForwardSpeed) {
+  TrotCycleOptions o;
+  o.yawRate = 0.5;
+  o.settleTime = 8;
+  const TrotStrideMap m(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 1.5, o);
+  EXPECT_NEAR(m.settledSpeed(), 1.5, 0.3);
+}
+
 TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_THROW(TrotStrideMap(robot().model, robot().config, params("hand.yaml"), StanceMode::OscClosed, 3.6), NoCycle);
   const CycleAnalysis a = at36(params("hand.yaml"), CycleAnalysisOptions{});

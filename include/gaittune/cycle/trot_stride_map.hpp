@@ -79,7 +79,7 @@ class TrotStrideMap final : public StrideMap {
 
   const Eigen::VectorXd& reference() const { return reference_; }  // the settled TOF point
   int robotDimension() const { return nRobot_; }
-  double settledSpeed() const { return settledSpeed_; }  // mean forward speed over the last settling second
+  double settledSpeed() const { return settledSpeed_; }  // mean heading-frame forward speed, last settling second
   bool wholeStride() const { return wholeStride_; }      // a steering command: P spans both steps, unmirrored
   bool stanceSection() const { return stanceSection_; }  // a trot without flight: cut at the apex in stance
 
