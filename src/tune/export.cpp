@@ -213,13 +213,23 @@ std::string exportRosYaml(const BestFile& b, const std::vector<double>& speeds, 
   return o.str();
 }
 
+bool onGrid(const BestFile& b) {
+  for (const BestStage& s : b.stages)
+    if (s.onGrid) return true;
+  return false;
+}
+
+// One row per stage; an envelope's rows name their lateral speed and yaw rate too (the table over the grid).
 std::string exportCsv(const BestFile& b, const std::vector<double>& speeds) {
+  const bool grid = onGrid(b);
   std::ostringstream o;
-  o << "speed_m_s,feasible";
+  o << (grid ? "speed_m_s,lateral_m_s,yaw_rate_rad_s,feasible" : "speed_m_s,feasible");
   for (const auto& e : exportEntries()) o << "," << e.part << "." << e.field << " (" << e.unit << ")";
   o << "\n";
   for (size_t s = 0; s < b.stages.size(); ++s) {
-    o << num(speeds[s]) << "," << (b.stages[s].feasible ? 1 : 0);
+    o << num(speeds[s]);
+    if (grid) o << "," << num(b.stages[s].lateral) << "," << num(b.stages[s].yawRate);
+    o << "," << (b.stages[s].feasible ? 1 : 0);
     for (const auto& e : exportEntries()) o << "," << num(valueOf(stageAt(b, s), e.param));
     o << "\n";
   }
@@ -308,6 +318,11 @@ std::string exportCpp(const BestFile& b, const std::vector<double>& speeds) {
 
 std::string exportGains(const BestFile& b, ExportFormat format, const std::string& node) {
   const std::vector<double> speeds = exportSpeeds(b);
+  // The other formats list their values per forward speed, which does not name a grid point.
+  if (onGrid(b) && format != ExportFormat::Csv)
+    throw InputError(b.problemFile, "envelope",
+                     "--format csv for a gain schedule over the command grid (the yaml, json and cpp formats are "
+                     "per forward speed; best.yaml itself is the schedule: simulate --params best.yaml)");
   switch (format) {
     case ExportFormat::Json:
       return exportJson(b, speeds);

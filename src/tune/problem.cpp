@@ -108,10 +108,9 @@ void requireRelativeFile(const Reader& r, const std::string& field, const std::s
 }
 
 const std::set<std::string> kTopKeys = {
-    "name",        "model",      "robot_config", "controller",      "base_params", "robot",
-    "scaling",     "parameters", "scenarios",    "speeds",          "aggregation", "objective",
-    "constraints", "optimizer",  "simulation",   "control_rate_hz", "description", "base_values",
-    "stop_at_infeasible"};
+    "name",       "model",           "robot_config", "controller",  "base_params",        "robot",       "scaling",
+    "parameters", "scenarios",       "speeds",       "aggregation", "objective",          "constraints", "optimizer",
+    "simulation", "control_rate_hz", "description",  "base_values", "stop_at_infeasible", "envelope"};
 
 struct TermRow {
   const char* key;
@@ -148,6 +147,9 @@ Scenario readScenario(const Reader& r, const YAML::Node& n, const std::string& f
     if (n["speed_m_s"] || n["froude"])
       r.fail(f + ".speed_m_s", "no speed: the top-level speeds (a gain schedule) set it");
     if (n["commands"]) r.fail(f + ".commands", "no course in a gain schedule (its stages set the speed)");
+    if (!problem.envelope.empty())
+      for (const char* k : {"lateral_speed_m_s", "yaw_rate_rad_s"})
+        if (n[k]) r.fail(f + "." + k, "no steering command: the envelope's stages set it");
   } else if (n["froude"]) {
     if (n["speed_m_s"]) r.fail(f + ".froude", "either froude or speed_m_s, not both");
     const double fr = r.number(n["froude"], f + ".froude", 0, 10, "1 (v^2 / (g l), l the leg reach)");
@@ -461,6 +463,72 @@ void readParameters(const Reader& r, const YAML::Node& root, Problem& p) {
   }
 }
 
+// envelope: a gain schedule over the command grid. The stages in tuning order: the straight points (v_y and omega_z
+// nearest zero) of rising v_x, each warm-started from the one below, then each v_x's other points, nearest the
+// straight one first (each axis's distance over its largest), each from that straight point.
+void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
+  const YAML::Node e = root["envelope"];
+  if (!e) return;
+  if (root["speeds"]) r.fail("envelope", "either speeds (a schedule of forward speeds) or envelope, not both");
+  r.keys(e, "envelope", {"vx_m_s", "vy_m_s", "wz_rad_s"});
+  struct AxisSpec {
+    const char* key;
+    double lo, hi;
+    const char* unit;
+  };
+  const AxisSpec specs[3] = {
+      {"vx_m_s", -2, 6, "m/s"}, {"vy_m_s", -2, 2, "m/s (lateral)"}, {"wz_rad_s", -3, 3, "rad/s (yaw rate)"}};
+  std::vector<double> axes[3];
+  for (int k = 0; k < 3; ++k) {
+    const std::string f = std::string("envelope.") + specs[k].key;
+    const YAML::Node a = e[specs[k].key];
+    if (!a) {
+      if (k == 0) r.fail(f, "the grid's forward speeds (m/s), a rising list");
+      axes[k] = {0.0};
+      continue;
+    }
+    r.sequence(a, f, "a rising list of values");
+    if (a.size() == 0) r.fail(f, "at least one value");
+    for (size_t i = 0; i < a.size(); ++i) {
+      axes[k].push_back(r.number(a[i], f + "[" + std::to_string(i) + "]", specs[k].lo, specs[k].hi, specs[k].unit));
+      if (i > 0 && !(axes[k][i] > axes[k][i - 1])) r.fail(f + "[" + std::to_string(i) + "]", "rising values");
+    }
+  }
+  const size_t n = axes[0].size() * axes[1].size() * axes[2].size();
+  if (n > 64) r.fail("envelope", "at most 64 grid points (got " + std::to_string(n) + ")");
+  auto nearestZero = [](const std::vector<double>& a) {
+    size_t k = 0;
+    for (size_t i = 1; i < a.size(); ++i)
+      if (std::abs(a[i]) < std::abs(a[k])) k = i;
+    return a[k];
+  };
+  const double vy0 = nearestZero(axes[1]), wz0 = nearestZero(axes[2]);
+  auto span = [](const std::vector<double>& a, double c) {
+    double m = 0;
+    for (double v : a) m = std::max(m, std::abs(v - c));
+    return m > 0 ? m : 1.0;
+  };
+  const double sy = span(axes[1], vy0), sw = span(axes[2], wz0);
+  std::vector<int> straight;
+  for (double vx : axes[0]) {
+    straight.push_back(static_cast<int>(p.envelope.size()));
+    p.warmFrom.push_back(straight.size() > 1 ? straight[straight.size() - 2] : -1);
+    p.envelope.push_back({vx, vy0, wz0});
+  }
+  for (size_t i = 0; i < axes[0].size(); ++i) {
+    std::vector<CommandPoint> rest;
+    for (double vy : axes[1])
+      for (double wz : axes[2])
+        if (vy != vy0 || wz != wz0) rest.push_back({axes[0][i], vy, wz});
+    auto d = [&](const CommandPoint& c) { return std::abs(c.vy - vy0) / sy + std::abs(c.wz - wz0) / sw; };
+    std::stable_sort(rest.begin(), rest.end(), [&](const auto& a, const auto& b) { return d(a) < d(b); });
+    for (const CommandPoint& c : rest) {
+      p.envelope.push_back(c);
+      p.warmFrom.push_back(straight[i]);
+    }
+  }
+}
+
 // speeds: a gain schedule, one tuning stage per speed.
 void readSpeeds(const Reader& r, const YAML::Node& root, Problem& p) {
   if (const YAML::Node s = root["speeds"]) {
@@ -471,8 +539,10 @@ void readSpeeds(const Reader& r, const YAML::Node& root, Problem& p) {
       if (i > 0 && p.speeds[i] == p.speeds[i - 1]) r.fail("speeds[" + std::to_string(i) + "]", "distinct speeds");
     }
   }
+  readEnvelope(r, root, p);
   if (const YAML::Node s = root["stop_at_infeasible"]) {
-    if (!root["speeds"]) r.fail("stop_at_infeasible", "speeds: (it ends a gain schedule at its first infeasible stage)");
+    if (!root["speeds"])
+      r.fail("stop_at_infeasible", "speeds: (it ends a gain schedule at its first infeasible stage)");
     p.stopAtInfeasible = r.boolean(s, "stop_at_infeasible");
   }
 }
@@ -485,7 +555,7 @@ void readScenarios(const Reader& r, const YAML::Node& root, Problem& p) {
   std::set<std::string> names;
   for (size_t i = 0; i < root["scenarios"].size(); ++i) {
     p.scenarios.push_back(readScenario(r, root["scenarios"][i], "scenarios[" + std::to_string(i) + "]",
-                                       static_cast<int>(i), !p.speeds.empty(), p));
+                                       static_cast<int>(i), p.schedule(), p));
     if (!names.insert(p.scenarios.back().name).second)
       r.fail("scenarios[" + std::to_string(i) + "].name", "distinct scenario names");
   }
@@ -580,10 +650,20 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   return p;
 }
 
+double Problem::stageSpeed(int stage) const {
+  if (!envelope.empty()) return envelope.at(stage).vx;
+  return speeds.empty() ? NAN : speeds.at(stage);
+}
+
 std::vector<Scenario> Problem::stageScenarios(int stage) const {
   std::vector<Scenario> s = scenarios;
   if (!speeds.empty())
     for (auto& x : s) x.speed = speeds.at(stage);
+  if (!envelope.empty())
+    for (auto& x : s) {
+      const CommandPoint& c = envelope.at(stage);
+      x.speed = c.vx, x.lateralSpeed = c.vy, x.yawRate = c.wz;
+    }
   return s;
 }
 

@@ -77,8 +77,12 @@ json yamlToJson(const YAML::Node& n) {
 
 std::string stageDirName(const BestFile& b, int s) {
   if (b.stages.size() <= 1 && std::isnan(b.stages.at(s).speed)) return "best_replay";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "best_replay_%gmps", b.stages[s].speed);
+  char buf[96];
+  const BestStage& st = b.stages[s];
+  if (st.onGrid)
+    std::snprintf(buf, sizeof buf, "best_replay_%gmps_%gmps_%gradps", st.speed, st.lateral, st.yawRate);
+  else
+    std::snprintf(buf, sizeof buf, "best_replay_%gmps", st.speed);
   return buf;
 }
 
@@ -123,6 +127,9 @@ BestFile makeBest(const Problem& problem, const TuneSummary& summary, const std:
     if (!st.hasBest) continue;
     BestStage s;
     s.speed = st.speed;
+    s.onGrid = st.onGrid;
+    s.lateral = st.lateral;
+    s.yawRate = st.yawRate;
     s.objective = st.best.objective;
     s.score = st.best.score;
     s.feasible = st.best.feasible;
@@ -153,6 +160,7 @@ std::string bestToYaml(const BestFile& b) {
   o << "stages:\n";
   for (const BestStage& s : b.stages) {
     o << "  - speed_m_s: " << (std::isnan(s.speed) ? std::string("null") : num(s.speed)) << "\n";
+    if (s.onGrid) o << "    lateral_m_s: " << num(s.lateral) << "\n    yaw_rate_rad_s: " << num(s.yawRate) << "\n";
     o << "    objective: " << num(s.objective) << "\n";
     o << "    score: " << num(s.score) << "\n";
     o << "    feasible: " << (s.feasible ? "true" : "false") << "\n";
@@ -238,6 +246,11 @@ BestFile loadBest(const std::string& path) {
       BestStage s;
       const YAML::Node sp = req(n["speed_m_s"], f + ".speed_m_s");
       s.speed = sp.IsNull() ? NAN : finite(sp, f + ".speed_m_s");
+      if (n["lateral_m_s"] || n["yaw_rate_rad_s"]) {
+        s.onGrid = true;
+        s.lateral = finite(req(n["lateral_m_s"], f + ".lateral_m_s"), f + ".lateral_m_s");
+        s.yawRate = finite(req(n["yaw_rate_rad_s"], f + ".yaw_rate_rad_s"), f + ".yaw_rate_rad_s");
+      }
       s.objective = finite(n["objective"], f + ".objective");
       s.score = finite(n["score"], f + ".score");
       s.feasible = req(n["feasible"], f + ".feasible").as<bool>();
@@ -283,9 +296,10 @@ namespace {
 void writeConvergence(const Problem& problem, const TuneSummary& sum, const std::string& out) {
   // The speed column only for a gain schedule: without one every stage is the problem's own scenarios (which may
   // have several speeds), and a column of NaN tells nobody anything. Then each tuned parameter, by its name.
-  const bool schedule = !problem.speeds.empty();
+  const bool schedule = problem.schedule(), grid = !problem.envelope.empty();
   std::vector<std::string> header{"evaluation", "stage"};
   if (schedule) header.push_back("speed_m_s");
+  if (grid) header.insert(header.end(), {"lateral_m_s", "yaw_rate_rad_s"});
   // start: which independent search made the call (only with optimizer.starts).
   const bool starts = problem.optimizer.starts > 1;
   if (starts) header.push_back("start");
@@ -299,6 +313,7 @@ void writeConvergence(const Problem& problem, const TuneSummary& sum, const std:
     for (const CallRecord& c : st.log) {
       row = {static_cast<double>(++k), static_cast<double>(st.stage)};
       if (schedule) row.push_back(st.speed);
+      if (grid) row.insert(row.end(), {st.lateral, st.yawRate});
       if (starts) row.push_back(c.start + 1);
       for (double v : {static_cast<double>(c.call), c.objective, c.bestSoFar, c.feasible ? 1.0 : 0.0,
                        c.cached ? 1.0 : 0.0, c.cut ? 1.0 : 0.0, c.wallSeconds})
@@ -411,7 +426,7 @@ void startsTable(std::ostringstream& m, const Problem& problem, const StageResul
 // One stage of summary.md: the initial point against the best, per term, per run and per parameter.
 void stageSection(std::ostringstream& m, const Problem& problem, const StageResult& st, const CycleScorer& cycle) {
   m << "## Stage " << st.stage;
-  if (std::isfinite(st.speed)) m << ": " << sig(st.speed) << " m/s";
+  if (std::isfinite(st.speed)) m << ": " << stageCommandText(st);
   m << "\n\n";
   for (const auto& a : st.algorithmResults) m << "- " << a << "\n";
   if (problem.optimizer.starts > 1) startsTable(m, problem, st);

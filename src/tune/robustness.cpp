@@ -178,6 +178,8 @@ RobustnessProbe runProbe(const Problem& base, const ControllerParams& params, co
   Problem p = base;
   p.scenarios = {scenario};
   p.speeds.clear();
+  p.envelope.clear();
+  p.warmFrom.clear();
   p.scaled = false;  // the probe's terrain is in this robot's metres already (scaledOptions), not the reference's
   const Evaluator ev(p, 0, 1);
   const auto& runs = ev.runs();

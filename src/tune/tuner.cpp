@@ -218,6 +218,14 @@ std::string problemHash(const Problem& p) {
   return textHash(t);
 }
 
+std::string stageCommandText(const StageResult& st) {
+  if (!std::isfinite(st.speed)) return "";
+  std::string t = io::significant(st.speed) + " m/s";
+  if (st.onGrid)
+    t += ", lateral " + io::significant(st.lateral) + " m/s, yaw " + io::significant(st.yawRate) + " rad/s";
+  return t;
+}
+
 std::string TuneSummary::briefReport() const {
   std::ostringstream s;
   int raced = 0;
@@ -229,7 +237,7 @@ std::string TuneSummary::briefReport() const {
   if (!error.empty()) s << ", stopped by an error: " << error;
   for (const auto& st : stages) {
     s << "\n  stage " << st.stage;
-    if (std::isfinite(st.speed)) s << " (" << io::significant(st.speed) << " m/s)";
+    if (std::isfinite(st.speed)) s << " (" << stageCommandText(st) << ")";
     if (st.hasBest)
       s << ": best " << io::significant(st.best.objective) << (st.best.feasible ? " (feasible)" : " (INFEASIBLE)")
         << " at call " << st.bestCall << " of " << st.calls << ", initial " << io::significant(st.initial.objective);
@@ -319,7 +327,12 @@ StageRun::StageRun(TuneRun& t, int stage, const std::vector<double>& start)
       searches_(t.problem.optimizer.starts) {
   const std::vector<TunedParam> tp = startedAt(t.problem, start);
   st_.stage = stage;
-  st_.speed = t.problem.speeds.empty() ? NAN : t.problem.speeds[stage];
+  st_.speed = t.problem.stageSpeed(stage);
+  if (!t.problem.envelope.empty()) {
+    st_.onGrid = true;
+    st_.lateral = t.problem.envelope[stage].vy;
+    st_.yawRate = t.problem.envelope[stage].wz;
+  }
   st_.initialValues = start;
   const int n = static_cast<int>(tp.size());
   uStart_.resize(n);
@@ -747,7 +760,12 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   t.concurrent = options.farm ? std::clamp(options.farm->useGroups(starts), 1, starts) : std::min(starts, t.threads);
   t.sharing = t.concurrent > 1 && !options.farm;
   std::vector<double> start = problem.initialValues();
+  std::vector<std::vector<double>> bests(problem.stageCount());  // each stage's best (an envelope's warm starts)
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
+    if (!problem.envelope.empty()) {
+      const int from = problem.warmFrom[stage];
+      start = from >= 0 && !bests[from].empty() ? bests[from] : problem.initialValues();
+    }
     sum.stages.push_back(StageRun(t, stage, start).run());
     if (sum.interrupted || !sum.error.empty() || !sum.storeError.empty() || sum.timeLimited) break;
     const StageResult& done = sum.stages.back();
@@ -756,7 +774,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
       break;
     }
     // Warm start of the next speed from this one's best.
-    if (done.hasBest) start = done.best.values;
+    if (done.hasBest) start = bests[stage] = done.best.values;
   }
   sum.wallSeconds = std::chrono::duration<double>(Clock::now() - t.wall0).count();
   return sum;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -19,8 +20,8 @@ namespace {
 using namespace gaittune::tune::testing;
 
 TEST(Problem, CommittedProblemsLoad) {
-  for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml",
-                        "farm-64.yaml"}) {
+  for (const char* f :
+       {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml", "farm-64.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_FALSE(p.params.empty());
@@ -47,6 +48,47 @@ TEST(Problem, FarmProblemHasSixtyFourRunsPerEvaluation) {
   EXPECT_EQ(runs, 64u);
   EXPECT_EQ(speeds.size(), 4u);
   EXPECT_EQ(pushed, 12u);  // three pushed scenarios per speed, one calm
+}
+
+// An envelope's stages: every point of the grid once; the straight points (v_y, omega_z nearest zero) first, in
+// rising v_x, each from the one below; then each v_x's other points, each from that v_x's straight point, nearer
+// ones first; each stage's scenarios commanded at its point.
+TEST(Problem, AnEnvelopeTunesEveryGridPointOnceFromItsStraightNeighbour) {
+  const Problem p = parseProblem(
+      tinyProblemText(
+          {{"    speed_m_s: 1.0\n", ""},
+           {"scenarios:", "envelope: {vx_m_s: [1, 2], vy_m_s: [-0.3, 0, 0.3], wz_rad_s: [0, 0.5]}\nscenarios:"}}),
+      "/tmp/x/tiny.yaml");
+  ASSERT_EQ(p.stageCount(), 12);
+  ASSERT_EQ(p.warmFrom.size(), 12u);
+  std::set<std::vector<double>> seen;
+  for (int k = 0; k < 12; ++k) {
+    const CommandPoint& c = p.envelope[k];
+    EXPECT_TRUE(seen.insert({c.vx, c.vy, c.wz}).second) << k;
+    const std::vector<Scenario> sc = p.stageScenarios(k);
+    EXPECT_EQ(sc[0].speed, c.vx);
+    EXPECT_EQ(sc[0].lateralSpeed, c.vy);
+    EXPECT_EQ(sc[0].yawRate, c.wz);
+    EXPECT_EQ(p.stageSpeed(k), c.vx);
+  }
+  EXPECT_EQ(seen.size(), 12u);
+  // The straight points first, rising, each from the one below.
+  EXPECT_EQ(p.envelope[0].vx, 1);
+  EXPECT_EQ(p.envelope[1].vx, 2);
+  EXPECT_EQ(p.warmFrom[0], -1);
+  EXPECT_EQ(p.warmFrom[1], 0);
+  for (int k = 0; k < 2; ++k) EXPECT_TRUE(p.envelope[k].vy == 0 && p.envelope[k].wz == 0) << k;
+  // The rest from their speed's straight point, one axis away before two.
+  double lastDistance[2] = {0, 0};
+  for (int k = 2; k < 12; ++k) {
+    const CommandPoint& c = p.envelope[k];
+    const int from = p.warmFrom[k];
+    ASSERT_TRUE(from == 0 || from == 1) << k;
+    EXPECT_EQ(p.envelope[from].vx, c.vx) << k;
+    const double d = std::abs(c.vy) / 0.3 + std::abs(c.wz) / 0.5;
+    EXPECT_GE(d, lastDistance[from]) << k;
+    lastDistance[from] = d;
+  }
 }
 
 TEST(Problem, TinyFieldsAsWritten) {

@@ -118,6 +118,11 @@ struct Problem {
   std::vector<TunedParam> params;
   std::vector<Scenario> scenarios;
   std::vector<double> speeds;  // gain schedule: one stage per speed (empty: one stage, the scenarios' speeds)
+  // envelope: a gain schedule over the command grid (v_x, v_y, omega_z), one stage per grid point in tuning order
+  // (the straight points of rising v_x first, each from the one below; then the rest of each v_x's points from its
+  // straight one), warmFrom the stage each starts from (-1: the problem's start). Empty without an envelope.
+  std::vector<CommandPoint> envelope;
+  std::vector<int> warmFrom;
   // stop_at_infeasible: the schedule is a climb (the top-speed mode); a stage whose best is infeasible ends the tune,
   // since the stages above would start from a trot that already fails.
   bool stopAtInfeasible = false;
@@ -128,8 +133,13 @@ struct Problem {
   double controlRate = 1000;   // Hz
   sim::SimOptions simOptions;  // dt, contact, solver iterations
 
-  int stageCount() const { return speeds.empty() ? 1 : static_cast<int>(speeds.size()); }
-  // The scenarios of stage s (the schedule's speed substituted).
+  int stageCount() const {
+    return !envelope.empty() ? static_cast<int>(envelope.size()) : speeds.empty() ? 1 : static_cast<int>(speeds.size());
+  }
+  bool schedule() const { return !speeds.empty() || !envelope.empty(); }  // the stages set the scenarios' commands
+  // Stage s's forward speed (NaN without a schedule: the scenarios' own).
+  double stageSpeed(int stage) const;
+  // The scenarios of stage s (the schedule's speed, and an envelope's lateral speed and yaw rate, substituted).
   std::vector<Scenario> stageScenarios(int stage) const;
   // The full parameter set at the tuned values x (physical units, order of params).
   ControllerParams paramsAt(const std::vector<double>& x) const;

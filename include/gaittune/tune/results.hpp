@@ -22,6 +22,8 @@ namespace gaittune::tune {
 
 struct BestStage {
   double speed = NAN;
+  bool onGrid = false;              // an envelope's stage: written with its lateral speed and yaw rate
+  double lateral = 0, yawRate = 0;  // m/s, rad/s
   double objective = 0, score = 0;
   bool feasible = false;
   int call = 0, calls = 0;

@@ -46,6 +46,8 @@ struct CallRecord {
 struct StageResult {
   int stage = 0;
   double speed = NAN;                 // the schedule's speed, NaN without a schedule
+  bool onGrid = false;                // an envelope's stage (Problem::envelope): its lateral speed and yaw rate
+  double lateral = 0, yawRate = 0;    // m/s, rad/s
   std::vector<double> initialValues;  // the start of this stage (warm start: the previous stage's best)
   Evaluation initial, best;
   int bestCall = 0;
@@ -55,6 +57,9 @@ struct StageResult {
   std::vector<CallRecord> log;
   std::vector<std::string> algorithmResults;  // "GN_CRS2_LM: MAXEVAL_REACHED (120 calls)"
 };
+// A stage's command for people: "2 m/s", on an envelope "2 m/s, lateral 0.3 m/s, yaw 0 rad/s"; "" without a
+// schedule.
+std::string stageCommandText(const StageResult& st);
 
 struct TuneOptions {
   std::string studyPath;  // outputs/<problem>/study.sqlite
