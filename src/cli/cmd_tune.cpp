@@ -135,14 +135,19 @@ int infeasibleVerdict(const tune::Problem& problem, const tune::TuneSummary& sum
   for (const auto& st : sum.stages) infeasible = infeasible || !st.hasBest || !st.best.feasible;
   if (!infeasible) return 0;
   if (sum.stages.size() > 1) {
-    // A schedule (the top-speed mode): which speeds made it.
+    // A schedule (the top-speed mode): which speeds made it; on an envelope, which grid points.
+    const bool grid = sum.stages.front().onGrid;
+    const std::string unit = grid ? " (v_x m/s, v_y m/s, omega_z rad/s)" : " m/s";
     std::string ok, bad;
     for (const auto& st : sum.stages) {
       std::string& list = st.hasBest && st.best.feasible ? ok : bad;
-      list += (list.empty() ? "" : ", ") + io::significant(st.speed);
+      list +=
+          (list.empty() ? "" : ", ") + (grid ? "(" + io::significant(st.speed) + ", " + io::significant(st.lateral) +
+                                                   ", " + io::significant(st.yawRate) + ")"
+                                             : io::significant(st.speed));
     }
-    std::cerr << "tune: feasible at " << (ok.empty() ? std::string("no stage") : ok + " m/s") << "; INFEASIBLE at "
-              << bad << " m/s";
+    std::cerr << "tune: feasible at " << (ok.empty() ? std::string("no stage") : ok + unit) << "; INFEASIBLE at " << bad
+              << unit;
     if (!sum.untunedSpeeds.empty()) {
       std::string up;
       for (double v : sum.untunedSpeeds) up += (up.empty() ? "" : ", ") + io::significant(v);

@@ -64,15 +64,6 @@ int requireColumn(const sim::Trajectory& t, const std::string& name, const std::
   return c;
 }
 
-// The folder tune writes stage s's replay into (tune/results.cpp): best_replay, or best_replay_<v>mps per stage of
-// a gain schedule.
-std::string stageReplayName(const tune::BestFile& b, size_t s) {
-  if (b.stages.size() <= 1 && std::isnan(b.stages.at(s).speed)) return "best_replay";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "best_replay_%gmps", b.stages[s].speed);
-  return buf;
-}
-
 // The replay to animate: the one named, else the stage-0 replay tune writes.
 fs::path findReplay(const fs::path& dir, const std::string& given, const tune::BestFile& best) {
   if (!given.empty()) {
@@ -80,7 +71,7 @@ fs::path findReplay(const fs::path& dir, const std::string& given, const tune::B
       throw InputError(given, "--replay", "a replay folder with trajectory.csv (gaittune replay writes one)");
     return given;
   }
-  const fs::path p = dir / stageReplayName(best, 0);
+  const fs::path p = dir / tune::stageDirName(best, 0);
   if (!fs::exists(p / "trajectory.csv"))
     throw InputError(p.string(), "trajectory.csv",
                      "the best's replay that gaittune tune writes (or name one with --replay)");
@@ -263,7 +254,7 @@ json readSummary(const fs::path& replay) {
 int replayStage(const tune::BestFile& best, const fs::path& replay, const json& summary) {
   int stage = 0;
   for (size_t st = 0; st < best.stages.size(); ++st)
-    if (replay.filename() == stageReplayName(best, st)) stage = static_cast<int>(st);
+    if (replay.filename() == tune::stageDirName(best, static_cast<int>(st))) stage = static_cast<int>(st);
   if (summary.contains("stage") && summary["stage"].is_number_integer()) stage = summary["stage"];
   if (stage < 0 || stage >= static_cast<int>(best.stages.size())) stage = 0;
   return stage;

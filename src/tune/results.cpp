@@ -75,17 +75,6 @@ json yamlToJson(const YAML::Node& n) {
   return s;
 }
 
-std::string stageDirName(const BestFile& b, int s) {
-  if (b.stages.size() <= 1 && std::isnan(b.stages.at(s).speed)) return "best_replay";
-  char buf[96];
-  const BestStage& st = b.stages[s];
-  if (st.onGrid)
-    std::snprintf(buf, sizeof buf, "best_replay_%gmps_%gmps_%gradps", st.speed, st.lateral, st.yawRate);
-  else
-    std::snprintf(buf, sizeof buf, "best_replay_%gmps", st.speed);
-  return buf;
-}
-
 double metric(const json& s, const char* key) {
   return s.contains(key) && s[key].is_number() ? s[key].get<double>() : NAN;
 }
@@ -107,6 +96,17 @@ std::string paramsYaml(const ControllerParams& p, int indent) {
   return o.str();
 }
 }  // namespace
+
+std::string stageDirName(const BestFile& b, int s) {
+  if (b.stages.size() <= 1 && std::isnan(b.stages.at(s).speed)) return "best_replay";
+  char buf[96];
+  const BestStage& st = b.stages[s];
+  if (st.onGrid)
+    std::snprintf(buf, sizeof buf, "best_replay_%gmps_%gmps_%gradps", st.speed, st.lateral, st.yawRate);
+  else
+    std::snprintf(buf, sizeof buf, "best_replay_%gmps", st.speed);
+  return buf;
+}
 
 bool isTimingKey(const std::string& k) {
   return k == "wall_s" || k == "real_time_factor" || k == "bullet_us_per_step" || k == "controller_us_per_step";

@@ -48,6 +48,9 @@ BestFile loadBest(const std::string& path);  // InputError(path, field, ...) on 
 // first on a tie; stage 0 when speed is NaN). InputError(path, "stages", ...) when there is no such stage.
 int chooseStage(const BestFile& best, int stage, double speed, const std::string& path);
 
+// The folder stage s's replay goes into: best_replay for one stage without a schedule, else best_replay_<v>mps, on
+// an envelope best_replay_<v_x>mps_<v_y>mps_<omega_z>radps.
+std::string stageDirName(const BestFile& b, int s);
 // Writes best.yaml, convergence.csv/.png, summary.md and the best's replay (best_replay[_<speed>]/) into outDir.
 // cycle: the problem's cycle scorer (the tune's), for the replayed run's terms.
 void writeTuneOutputs(const Problem& problem, const TuneSummary& summary, const BestFile& best,
