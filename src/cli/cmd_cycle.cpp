@@ -41,11 +41,13 @@ struct Subject {
   ControllerParams params;
   std::string modelPath, configPath, controller, outDir;
   double speed = NAN;
+  double lateralSpeed = 0, yawRate = 0;  // held through the cycle: --command's, or an envelope stage's
 };
 
 Subject subjectOf(const Options& o) {
   Subject j;
   j.speed = o.speed;
+  j.lateralSpeed = o.lateralSpeed, j.yawRate = o.yawRate;
   j.outDir = o.out;
   if (!o.best.empty()) {
     requireInputFile(o.best, "best", "a best.yaml written by gaittune tune");
@@ -56,8 +58,10 @@ Subject subjectOf(const Options& o) {
     j.modelPath = problem.model;
     j.configPath = problem.robotConfig;
     j.controller = problem.controller;
-    if (!std::isfinite(j.speed))
-      j.speed = std::isfinite(best.stages[stage].speed) ? best.stages[stage].speed : problem.scenarios.at(0).speed;
+    const tune::BestStage& bs = best.stages[stage];
+    if (!std::isfinite(j.speed)) j.speed = std::isfinite(bs.speed) ? bs.speed : problem.scenarios.at(0).speed;
+    // An envelope's stage is a steady turn or sideways trot: its cycle is the one its gains were tuned for.
+    if (o.command.empty() && bs.onGrid) j.lateralSpeed = bs.lateral, j.yawRate = bs.yawRate;
     if (j.outDir.empty()) j.outDir = (std::filesystem::path(o.best).parent_path() / "cycle").string();
     return j;
   }
@@ -92,13 +96,13 @@ void parseCommand(const std::string& text, Options& o) {
   o.speed = v[0], o.lateralSpeed = v[1], o.yawRate = v[2];
 }
 
-cycle::CycleAnalysisOptions analysisOptions(const Options& o) {
+cycle::CycleAnalysisOptions analysisOptions(const Options& o, const Subject& j) {
   cycle::CycleAnalysisOptions co;
   co.quick = o.quick;
   // --quick is the tuning's cycle score (cycle/quick_scorer.hpp): its 8 s settling unless --settle says otherwise.
   co.trot.settleTime = o.quick && !o.settleGiven ? 8 : o.settle;
-  co.trot.lateralSpeed = o.lateralSpeed;
-  co.trot.yawRate = o.yawRate;
+  co.trot.lateralSpeed = j.lateralSpeed;
+  co.trot.yawRate = j.yawRate;
   co.stepFraction = o.stepFraction;
   co.perturbation = o.perturbation;
   co.jacobianPairs = o.pairs;
@@ -191,7 +195,7 @@ int run(const Options& o) {
   const StanceMode mode = TrotController::modeFromName(j.controller);
   const Robot robot = io::loadRobot(j.modelPath, j.configPath);
   const cycle::CycleAnalysis a =
-      cycle::analyseTrotCycle(robot.model, robot.config, j.params, mode, j.speed, analysisOptions(o));
+      cycle::analyseTrotCycle(robot.model, robot.config, j.params, mode, j.speed, analysisOptions(o, j));
   cycle::writeCycleOutputs(a, j.outDir, o.plots);
   if (o.json) {
     std::cout << a.toJson().dump(2) << "\n";
@@ -200,8 +204,8 @@ int run(const Options& o) {
   // The plain first line, then the details.
   std::cout << "cycle: " << a.headline << "\n";
   std::cout << "  " << j.controller << " at " << shown(j.speed) << " m/s";
-  if (o.lateralSpeed != 0 || o.yawRate != 0)
-    std::cout << ", " << shown(o.lateralSpeed) << " m/s lateral, " << shown(o.yawRate)
+  if (j.lateralSpeed != 0 || j.yawRate != 0)
+    std::cout << ", " << shown(j.lateralSpeed) << " m/s lateral, " << shown(j.yawRate)
               << " rad/s yaw rate (whole strides, in the heading frame)";
   std::cout << ": " << a.verdict << "\n";
   if (a.quick) {

@@ -121,6 +121,8 @@ class CycleAnalyser {
  public:
   CycleAnalyser(const CycleAnalysisOptions& o, double speed) : o_(o) {
     a_.speed = speed;
+    a_.lateralSpeed = o.trot.lateralSpeed;
+    a_.yawRate = o.trot.yawRate;
     a_.stepFraction = o.stepFraction;
     a_.perturbation = o.perturbation;
     a_.linearLimit = o.linearLimit;
@@ -637,6 +639,8 @@ nlohmann::ordered_json CycleAnalysis::toJson() const {
   j["headline"] = headline;
   j["verdict"] = verdict;
   j["speed_m_s"] = speed;
+  j["lateral_speed_m_s"] = lateralSpeed;
+  j["yaw_rate_rad_s"] = yawRate;
   j["settled_speed_m_s"] = settledSpeed;
   j["stance_section"] = stanceSection;
   j["max_multiplier_magnitude"] = cycle ? J(floquet.maxMagnitude) : J(nullptr);

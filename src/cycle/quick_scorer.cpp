@@ -23,17 +23,21 @@ QuickCycleScorer::QuickCycleScorer(RobotPtr robot, StanceMode mode, std::size_t 
   cache_->capacity = std::max<std::size_t>(1, capacity);
 }
 
-double QuickCycleScorer::uncached(const Robot& robot, StanceMode mode, const ControllerParams& params, double speed) {
+double QuickCycleScorer::uncached(const Robot& robot, StanceMode mode, const ControllerParams& params,
+                                  const CommandPoint& command) {
   CycleAnalysisOptions co;
   co.quick = true;
   co.quickMultipliersWhenNotConverging = false;  // the score does not use them
   co.trot.settleTime = 8;
-  const CycleAnalysis a = analyseTrotCycle(robot.model, robot.config, params, mode, speed, co);
+  co.trot.lateralSpeed = command.vy;
+  co.trot.yawRate = command.wz;
+  const CycleAnalysis a = analyseTrotCycle(robot.model, robot.config, params, mode, command.vx, co);
   return a.cycle ? a.cycleScore : NAN;
 }
 
-double QuickCycleScorer::operator()(const ControllerParams& params, double speed) const {
-  const std::string key = io::shortest(speed) + "|" + params.toYaml();
+double QuickCycleScorer::operator()(const ControllerParams& params, const CommandPoint& command) const {
+  const std::string key = io::shortest(command.vx) + "," + io::shortest(command.vy) + "," + io::shortest(command.wz) +
+                          "|" + params.toYaml();
   std::promise<double> mine;
   std::shared_future<double> result;
   bool compute = false;
@@ -56,7 +60,7 @@ double QuickCycleScorer::operator()(const ControllerParams& params, double speed
   }
   if (compute) {
     try {
-      mine.set_value(uncached(*robot_, mode_, params, speed));
+      mine.set_value(uncached(*robot_, mode_, params, command));
     } catch (...) {
       mine.set_exception(std::current_exception());
     }

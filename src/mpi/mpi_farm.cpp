@@ -96,15 +96,15 @@ std::vector<int> mine(const std::vector<int>& owner, int rank) {
   return idx;
 }
 
-// The cycle score depends on the parameters and the speed only, not on a run's seed (the cycle scorer,
+// The cycle score depends on the parameters and the held command only, not on a run's seed (the cycle scorer,
 // cycle/quick_scorer.hpp, computes it once per process for all runs that share them). Spread over ranks, every rank
-// would compute it again, and in trot-2 it costs as much as five runs: so each distinct speed of an evaluation is a
-// "cycle group" computed by one rank, which sends the value to the others; their runs add it to their terms when it
-// comes (Evaluator::runSubset).
-std::vector<double> cycleGroups(const tune::Evaluator& ev) {
-  std::vector<double> speeds;
-  for (int s : ev.cycleGroups()) speeds.push_back(ev.scenarios()[s].speed);
-  return speeds;
+// would compute it again, and in trot-2 it costs as much as five runs: so each distinct command of an evaluation is
+// a "cycle group" computed by one rank, which sends the value to the others; their runs add it to their terms when
+// it comes (Evaluator::runSubset).
+std::vector<CommandPoint> cycleGroups(const tune::Evaluator& ev) {
+  std::vector<CommandPoint> commands;
+  for (int s : ev.cycleGroups()) commands.push_back(ev.scenarios()[s].heldCommand());
+  return commands;
 }
 
 // Greedy longest-first placement on the estimated costs (cycle groups first, then the runs): each item to the
@@ -128,12 +128,12 @@ class CycleShare {
   ~CycleShare() { finish(); }
 
   tune::CycleScorer scorer() {
-    return [this](const ControllerParams& params, double speed) { return value(params, speed); };
+    return [this](const ControllerParams& params, const CommandPoint& command) { return value(params, command); };
   }
 
   // Main thread, before the runs start: the owned groups are computed on their own threads at once. members: the
   // ranks of this evaluation (the scores go to them).
-  void begin(double seq, const ControllerParams& params, const std::vector<double>& speeds,
+  void begin(double seq, const ControllerParams& params, const std::vector<CommandPoint>& commands,
              const std::vector<int>& owner, const std::vector<int>& members) {
     finish();
     std::lock_guard<std::mutex> lock(mutex_);
@@ -142,24 +142,24 @@ class CycleShare {
     aborted_.store(false);
     computeSeconds_ = 0;
     groups_.clear();
-    groups_.resize(speeds.size());
-    for (size_t g = 0; g < speeds.size(); ++g) {
+    groups_.resize(commands.size());
+    for (size_t g = 0; g < commands.size(); ++g) {
       Group& gr = groups_[g];
-      gr.speed = speeds[g];
+      gr.command = commands[g];
       gr.owner = owner[g];
       gr.future = gr.promise.get_future().share();
     }
-    active_ = !speeds.empty();
-    for (size_t g = 0; g < speeds.size(); ++g) {
+    active_ = !commands.empty();
+    for (size_t g = 0; g < commands.size(); ++g) {
       if (owner[g] != rank_) continue;
-      const double speed = speeds[g];
-      threads_.emplace_back([this, g, speed, params] {
+      const CommandPoint command = commands[g];
+      threads_.emplace_back([this, g, command, params] {
         const auto t0 = Clock::now();
         double v = NAN;
         bool ok = true;
         std::exception_ptr err;
         try {
-          v = inner_(params, speed);
+          v = inner_(params, command);
         } catch (...) {
           ok = false;
           err = std::current_exception();
@@ -225,21 +225,21 @@ class CycleShare {
 
  private:
   struct Group {
-    double speed = 0;
+    CommandPoint command;
     int owner = 0;
     bool received = false;
     std::promise<double> promise;
     std::shared_future<double> future;
   };
 
-  double value(const ControllerParams& params, double speed) {
+  double value(const ControllerParams& params, const CommandPoint& command) {
     std::shared_future<double> f;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const Group& g : groups_)
-        if (active_ && g.speed == speed) f = g.future;
+        if (active_ && g.command == command) f = g.future;
     }
-    if (!f.valid()) return inner_(params, speed);  // not an evaluation of the farm (cannot happen in tune)
+    if (!f.valid()) return inner_(params, command);  // not an evaluation of the farm (cannot happen in tune)
     while (f.wait_for(std::chrono::milliseconds(5)) != std::future_status::ready)
       if (aborted_.load()) throw tune::Interrupted();
     return f.get();
@@ -262,7 +262,8 @@ class CycleShare {
 struct Command {
   double seq = 0;
   int stage = 0;
-  std::vector<double> values, speeds;  // speeds: the cycle groups, recomputed by the worker from its evaluator
+  std::vector<double> values;
+  std::vector<CommandPoint> cycleCommands;  // the cycle groups, recomputed by the worker from its evaluator
   std::vector<int> groupOwner, runOwner;
   std::vector<int> members;  // the ranks that evaluate it (a group of the farm's, RunFarm::useGroups)
 };
@@ -504,9 +505,9 @@ Command evaluationCommand(const tune::Evaluator& ev, const std::vector<double>& 
   c.seq = seq;
   c.stage = ev.stage();
   c.values = values;
-  c.speeds = cycleGroups(ev);
+  c.cycleCommands = cycleGroups(ev);
   c.members = members;
-  place(static_cast<int>(members.size()), static_cast<int>(c.speeds.size()), static_cast<int>(ev.runs().size()),
+  place(static_cast<int>(members.size()), static_cast<int>(c.cycleCommands.size()), static_cast<int>(ev.runs().size()),
         cycleCost, runCost, c.groupOwner, c.runOwner);
   for (int& o : c.groupOwner) o = members[o];
   for (int& o : c.runOwner) o = members[o];
@@ -636,7 +637,7 @@ void Farm::runAll(const tune::Evaluator& ev, const std::vector<double>& values, 
                                       gr.cycleCost, gr.runCost);
   sendCommand(c);
   const ControllerParams params = ev.problem().paramsAt(values);
-  if (withRoot) st.cycles.begin(c.seq, params, c.speeds, c.groupOwner, members);
+  if (withRoot) st.cycles.begin(c.seq, params, c.cycleCommands, c.groupOwner, members);
   // Declared before rank 0's thread starts: that thread must be joined whatever happens below (a joinable
   // std::thread destroyed by an exception ends the process).
   ResultCollector collector(c, withRoot ? &st.cycles : nullptr, results, errors);

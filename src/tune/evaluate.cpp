@@ -33,12 +33,12 @@ void applyCycleScore(RunResult& r, double value, const ObjectiveWeights& weights
 }
 }  // namespace
 
-// Racing: the evaluation's values in a fixed order -- first the cycle scores (one per speed), then the runs in run
-// order -- summed as they complete, in whatever order the threads finish them. The bound after the cycle scores
-// and runs 0..k is (the scores of runs 0..k + the cycle term alone of every later run) / n (for worst: the largest
-// of those), plus the penalty once a run fell or a cycle score breaks max_multiplier; every term is >= 0, so it is
-// a lower bound of the objective. The cut is decided on the first such prefix whose bound exceeds the cutoff, so
-// it is the same on any thread count.
+// Racing: the evaluation's values in a fixed order -- first the cycle scores (one per held command), then the runs in
+// run order -- summed as they complete, in whatever order the threads finish them. The bound after the cycle scores and
+// runs 0..k is (the scores of runs 0..k + the cycle term alone of every later run) / n (for worst: the largest of
+// those), plus the penalty once a run fell or a cycle score breaks max_multiplier; every term is >= 0, so it is a lower
+// bound of the objective. The cut is decided on the first such prefix whose bound exceeds the cutoff, so it is the same
+// on any thread count.
 struct Evaluator::Race {
   double cutoff = std::numeric_limits<double>::infinity();
   int n = 0;
@@ -177,7 +177,7 @@ RunResult Evaluator::runOne(const ControllerParams& params, const RunSpec& spec,
 
 void Evaluator::addCycleScore(const ControllerParams& params, RunResult& out) const {
   if (!(wantsCycle(problem_) && cycle_)) return;
-  applyCycleScore(out, cycle_(params, scenarios_.at(out.spec.scenario).speed), problem_.weights);
+  applyCycleScore(out, cycle_(params, scenarios_.at(out.spec.scenario).heldCommand()), problem_.weights);
 }
 
 RunResult Evaluator::runWithoutCycle(const ControllerParams& params, const RunSpec& spec, sim::Trajectory* record,
@@ -291,7 +291,7 @@ std::vector<int> Evaluator::cycleGroups() const {
   if (!wantsCycle(problem_)) return groups;
   for (const RunSpec& r : runs_) {
     bool seen = false;
-    for (int g : groups) seen = seen || scenarios_[g].speed == scenarios_[r.scenario].speed;
+    for (int g : groups) seen = seen || scenarios_[g].heldCommand() == scenarios_[r.scenario].heldCommand();
     if (!seen) groups.push_back(r.scenario);
   }
   return groups;
@@ -315,7 +315,7 @@ void Evaluator::runTasks(const ControllerParams& params, const std::vector<int>&
       if (k < g) {
         // The value lands in the scorer's cache; an exception there reaches the runs that ask for it.
         if (!(cancel && cancel->load(std::memory_order_relaxed))) try {
-            const double v = cycle_(params, scenarios_[groups[k]].speed);
+            const double v = cycle_(params, scenarios_[groups[k]].heldCommand());
             if (race) race->cycleDone(k, v);
           } catch (...) {
             if (race) race->cycleFailed();

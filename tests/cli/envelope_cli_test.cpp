@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "gaittune/control/gain_schedule.hpp"
@@ -87,6 +88,16 @@ TEST(CliEnvelope, TunesEachGridPointWarmStartedAndWritesTheGridSchedule) {
   EXPECT_EQ(g.axis(0), (std::vector<double>{1.0, 1.4}));
   EXPECT_EQ(g.axis(1), (std::vector<double>{0.0, 0.2}));
   EXPECT_TRUE(std::filesystem::exists(d + "/out/best_replay_1mps_0.2mps_0radps")) << r.out;
+  // cycle of a lateral stage analyses the sideways trot its gains were tuned for, unless --command says otherwise.
+  const std::string cycle = "cycle " + d + "/out/best.yaml --stage 3 --quick --json --no-plots --threads 1 --out ";
+  const auto c = runCli(cycle + d + "/c3", false), cs = runCli(cycle + d + "/c3s --command 1.4,0,0", false);
+  ASSERT_TRUE(c.code == 0 || c.code == 3) << c.out;
+  ASSERT_TRUE(cs.code == 0 || cs.code == 3) << cs.out;
+  const auto cj = nlohmann::json::parse(c.out), csj = nlohmann::json::parse(cs.out);
+  EXPECT_EQ(cj["speed_m_s"].get<double>(), 1.4);
+  EXPECT_EQ(cj["lateral_speed_m_s"].get<double>(), 0.2);
+  EXPECT_EQ(csj["lateral_speed_m_s"].get<double>(), 0.0);
+  EXPECT_NE(cj["settled_iterates"].dump(), csj["settled_iterates"].dump()) << "two different trots";
   // export: the table over the grid as CSV; the per-speed formats refused, naming the envelope.
   const auto e = runCli("export " + d + "/out/best.yaml --format csv -o " + d + "/gains.csv");
   ASSERT_EQ(e.code, 0) << e.out;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "gaittune/control/trot_controller.hpp"
 #include "gaittune/cycle/cycle_analysis.hpp"
 #include "gaittune/cycle/fixed_point.hpp"
+#include "gaittune/cycle/quick_scorer.hpp"
 #include "gaittune/io/robot_file.hpp"
 #include "gaittune/model/robot.hpp"
 #include "gaittune/sim/run_setup.hpp"
@@ -136,6 +138,20 @@ TEST(TrotStrideMap, FallingParametersHaveNoCycle) {
   EXPECT_FALSE(a.stable);
   EXPECT_NE(a.verdict.find("no stable cycle"), std::string::npos) << a.verdict;
   EXPECT_TRUE(a.toJson()["max_multiplier_magnitude"].is_null());
+}
+
+// The tuning's scorer keys its cache by the whole held command: a turn at the same forward speed is another cycle,
+// asked again it is the cached one (these parameters fall at 3.6 m/s, so both are NaN, quickly).
+TEST(QuickCycleScorer, CachesEachHeldCommandApart) {
+  const QuickCycleScorer score(std::make_shared<const Robot>(robot()), StanceMode::OscClosed);
+  const ControllerParams p = params("hand.yaml");
+  EXPECT_TRUE(std::isnan(score(p, {3.6, 0, 0})));
+  EXPECT_EQ(score.cached(), 1u);
+  EXPECT_TRUE(std::isnan(score(p, {3.6, 0, 0.3})));
+  EXPECT_TRUE(std::isnan(score(p, {3.6, 0.2, 0})));
+  EXPECT_EQ(score.cached(), 3u);
+  EXPECT_TRUE(std::isnan(score(p, {3.6, 0, 0.3})));
+  EXPECT_EQ(score.cached(), 3u);
 }
 
 // A trot without flight (the second quadruped, 30 kg on 0.5 m legs, on the scaled defaults at 0.5 m/s: a Froude

@@ -3,6 +3,7 @@
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -154,9 +155,7 @@ TEST(Evaluator, RacingCountsTheCycleScoreFirstAndInEveryLaterRun) {
                                  "/tmp/tiny.yaml");
   ASSERT_EQ(p.constraints.maxMultiplier, 1);
   const std::vector<double> x = {1500, 0.12};
-  auto hookOf = [](double v) {
-    return CycleScorer([v](const ControllerParams&, double) { return v; });
-  };
+  auto hookOf = [](double v) { return CycleScorer([v](const ControllerParams&, const CommandPoint&) { return v; }); };
   for (int threads : {1, 3}) {
     SCOPED_TRACE(std::to_string(threads) + " threads");
     // 1.5 is no stable cycle: infeasible whatever the runs do; the bound is the cycle terms alone plus the penalty.
@@ -202,7 +201,7 @@ TEST(Evaluator, WithThreadsToSpareTheCycleScoreIsATaskOfItsOwnAndNoRunWaitsForIt
     int computed = 0;
     const std::thread::id caller = std::this_thread::get_id();
     // A caching scorer as the CLI's: the first caller computes (here: waits 0.1 s), concurrent callers wait for it.
-    CycleScorer hook = [&](const ControllerParams&, double) {
+    CycleScorer hook = [&](const ControllerParams&, const CommandPoint&) {
       {
         std::lock_guard<std::mutex> lock(m);
         fromCaller.push_back(std::this_thread::get_id() == caller);
@@ -228,6 +227,39 @@ TEST(Evaluator, WithThreadsToSpareTheCycleScoreIsATaskOfItsOwnAndNoRunWaitsForIt
   EXPECT_EQ(two.computed, 1) << "computed once, shared by the three runs";
   EXPECT_EQ(one.e.objective, two.e.objective);
   for (size_t r = 0; r < 3; ++r) EXPECT_EQ(two.e.runs[r].terms[kLimitCycle], 0.5);
+}
+
+// A steady turn or sideways trot is its own cycle: runs at one forward speed with different held steering commands
+// ask the scorer for their own command (a course's runs for its forward speed only), and each run carries its score.
+TEST(Evaluator, EachHeldSteeringCommandIsItsOwnCycleGroup) {
+  const std::string turn =
+      "  - {name: turn, speed_m_s: 1.0, yaw_rate_rad_s: 0.3, duration_s: 1.0, warmup_s: 0.5}\n"
+      "  - {name: side, speed_m_s: 1.0, lateral_speed_m_s: -0.2, duration_s: 1.0, warmup_s: 0.5}\n"
+      "objective:";
+  const Problem p = parseProblem(tinyProblemText({{"tof_height: 1", "tof_height: 1\n  limit_cycle: 1"},
+                                                  {"duration_s: 1.5", "duration_s: 1.0"},
+                                                  {"objective:", turn}}),
+                                 "/tmp/tiny.yaml");
+  ASSERT_EQ(p.scenarios.size(), 3u);
+  std::mutex m;
+  std::vector<CommandPoint> asked;
+  CycleScorer hook = [&](const ControllerParams&, const CommandPoint& c) {
+    std::lock_guard<std::mutex> lock(m);
+    asked.push_back(c);
+    return 0.25 + c.wz - c.vy;  // a score per command
+  };
+  const Evaluator ev(p, 0, 1, hook);
+  ASSERT_EQ(ev.cycleGroups().size(), 3u) << "straight, turning and sideways at 1 m/s: three cycles";
+  const Evaluation e = ev.evaluate({1500, 0.12});
+  ASSERT_EQ(e.runs.size(), 4u);
+  for (const RunResult& r : e.runs) {
+    const Scenario& sc = ev.scenarios()[r.spec.scenario];
+    EXPECT_DOUBLE_EQ(r.terms[kLimitCycle], 0.25 + sc.yawRate - sc.lateralSpeed) << sc.name;
+  }
+  auto has = [&](CommandPoint c) { return std::find(asked.begin(), asked.end(), c) != asked.end(); };
+  EXPECT_TRUE(has({1.0, 0, 0}));
+  EXPECT_TRUE(has({1.0, 0, 0.3}));
+  EXPECT_TRUE(has({1.0, -0.2, 0}));
 }
 
 TEST(Evaluator, PushActsFromItsTimeOnAndMovesTheRobotSideways) {
@@ -269,7 +301,7 @@ TEST(Tuner, ExceptionInsideAnEvaluationStopsCleanlyWithItsMessage) {
   TuneOptions o;
   o.studyPath = d + "/study.sqlite";
   o.threads = 1;
-  o.cycle = [&](const ControllerParams&, double) {
+  o.cycle = [&](const ControllerParams&, const CommandPoint&) {
     if (++calls > 4) throw std::runtime_error("multiplier exploded");
     return 0.5;
   };

@@ -21,6 +21,7 @@ struct CommandPoint {
   double vx = 0;  // m/s, forward
   double vy = 0;  // m/s, lateral
   double wz = 0;  // rad/s, yaw rate
+  bool operator==(const CommandPoint&) const = default;
 };
 
 struct ControllerParams {

@@ -67,6 +67,7 @@ struct CycleAnalysis {
   std::string settledFailure;  // why a stride from the settled point failed ("" if none did)
   double cycleScore = NAN;     // quick: max|lambda| if converging, else 1 + 0.25 log10(1 + rho / 0.01); NaN: none
   double speed = 0, settledSpeed = 0;
+  double lateralSpeed = 0, yawRate = 0;  // the held steering command (TrotCycleOptions)
   bool stanceSection = false;  // a trot without flight, cut at the torso's apex in stance (trot_stride_map.hpp)
   std::vector<std::string> names;
   Eigen::VectorXd scale, start;

@@ -1,7 +1,8 @@
 // The cycle score a tuning problem asks for (objective limit_cycle, constraint max_multiplier; docs/cycle.md "As
-// a tuning objective"): the quick analysis of the trot at a commanded speed on the nominal robot, 8 s of settling
-// trot, then 30 strides of the stride map from the settled top-of-flight point (cycle_score.hpp): the local max
-// |lambda| at the last stride when the strides converge, else a value > 1 that grows with their stride-to-stride
+// a tuning objective"): the quick analysis of the trot at a held command (forward speed, and the lateral speed and
+// yaw rate of a steady sideways trot or turn: the stride map in the heading frame) on the nominal robot, 8 s of
+// settling trot, then 30 strides of the stride map from the settled top-of-flight point (cycle_score.hpp): the local
+// max |lambda| at the last stride when the strides converge, else a value > 1 that grows with their stride-to-stride
 // band, NaN when the trot falls or a stride fails. No Ceres solve.
 //
 // Why not max |lambda| alone: many trots are not period-1 cycles but wander chaotically in a band; at a point of the
@@ -14,7 +15,7 @@
 // Whoever runs an evaluation passes the scorer in (tune::TuneOptions::cycle, the Evaluator): the tune layer does
 // not know the cycle layer. The value does not depend on a run's perturbation seed, so the runs of one evaluation
 // share it: the first asking computes it, concurrent askers wait for that result. The cache keeps the latest
-// `capacity` (parameters, speed) pairs; copies of a scorer share it.
+// `capacity` (parameters, command) pairs; copies of a scorer share it.
 #pragma once
 
 #include <cstddef>
@@ -29,9 +30,10 @@ namespace gaittune::cycle {
 class QuickCycleScorer {
  public:
   QuickCycleScorer(RobotPtr robot, StanceMode mode, std::size_t capacity = 64);
-  double operator()(const ControllerParams& params, double speed) const;
+  double operator()(const ControllerParams& params, const CommandPoint& command) const;
   // The analysis without the cache.
-  static double uncached(const Robot& robot, StanceMode mode, const ControllerParams& params, double speed);
+  static double uncached(const Robot& robot, StanceMode mode, const ControllerParams& params,
+                         const CommandPoint& command);
   std::size_t cached() const;  // entries held now (tests)
 
  private:

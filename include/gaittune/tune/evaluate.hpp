@@ -68,12 +68,13 @@ struct RunOverrides {
   const CommandSchedule* commands = nullptr;
 };
 
-// The cycle score of a parameter set at a commanded speed on the problem's robot (NaN: no cycle): the largest
-// Floquet multiplier magnitude if the trot is a period-1 cycle, else a value > 1 that grows with its
-// stride-to-stride band. Passed in by whoever evaluates (the cycle layer's cycle/quick_scorer.hpp is gaittune's).
-// It should cache by (parameters, speed), as that one does: with threads to spare, evaluate() asks it once per
-// speed as a task of its own before the runs ask.
-using CycleScorer = std::function<double(const ControllerParams&, double speed)>;
+// The cycle score of a parameter set at a held command (v_x, v_y, omega_z) on the problem's robot (NaN: no cycle):
+// the largest Floquet multiplier magnitude if the trot (a steady turn or sideways trot with v_y or omega_z, in the
+// heading frame) is a period-1 cycle, else a value > 1 that grows with its stride-to-stride band. Passed in by
+// whoever evaluates (the cycle layer's cycle/quick_scorer.hpp is gaittune's). It should cache by (parameters,
+// command), as that one does: with threads to spare, evaluate() asks it once per command as a task of its own
+// before the runs ask.
+using CycleScorer = std::function<double(const ControllerParams&, const CommandPoint& command)>;
 // Whether a problem's objective or constraints use the cycle score (then every run asks the scorer).
 inline bool wantsCycle(const Problem& p) { return p.weights.limitCycle > 0 || p.constraints.maxMultiplier > 0; }
 
@@ -120,8 +121,8 @@ class Evaluator {
   void runSubset(const ControllerParams& params, const std::vector<int>& indices, std::vector<RunResult>& results,
                  std::vector<std::exception_ptr>& errors, const std::atomic<bool>* cancel = nullptr) const;
 
-  // The cycle score's units of work: one scenario per distinct speed of the runs (the runs at that speed share the
-  // score); empty when the problem scores no cycle.
+  // The cycle score's units of work: one scenario per distinct held command of the runs (the runs with that command
+  // share the score); empty when the problem scores no cycle.
   std::vector<int> cycleGroups() const;
 
   // One run, optionally recorded and with overrides (replay).

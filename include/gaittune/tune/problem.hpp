@@ -37,6 +37,8 @@ struct Scenario {
   // Steered (a lateral or yaw command, or a course): the run scores tracking against the commands (track_* of the
   // summary) instead of the forward speed against speed_m_s and the sideways speed and yaw rate against zero.
   bool steered() const { return lateralSpeed != 0 || yawRate != 0 || !commandsFile.empty(); }
+  // The held command the cycle score is taken at (a course's forward speed only).
+  CommandPoint heldCommand() const { return {speed, lateralSpeed, yawRate}; }
   // The run's commands at forward speed `speed` (the scenario's, or a gain schedule's stage).
   CommandSchedule commands(double speed) const;
   double duration = 10;                 // s
