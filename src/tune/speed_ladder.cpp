@@ -10,9 +10,10 @@
 namespace gaittune::tune {
 
 namespace {
-// The scaled defaults trot `time` s at `speed` from each perturbed start without a fall.
+// The scaled defaults trot `time` s at `speed` from each perturbed start without a fall; else fall says how the
+// first start that fell did.
 bool defaultsTrot(const Robot& robot, const ControllerParams& params, StanceMode mode, double speed,
-                  const SpeedLadderOptions& o) {
+                  const SpeedLadderOptions& o, std::string& fall) {
   for (int seed = 1; seed <= o.probeStarts; ++seed) {
     sim::Simulation s(robot.model, robot.config);
     TrotController c(robot.model, robot.config, params, mode, speed);
@@ -23,7 +24,12 @@ bool defaultsTrot(const Robot& robot, const ControllerParams& params, StanceMode
     opt.duration = o.probeTime;
     opt.record = false;
     opt.commandedSpeed = speed;
-    if (sim::simulate(s, c, opt, nullptr).fell) return false;
+    const sim::SimulateSummary r = sim::simulate(s, c, opt, nullptr);
+    if (r.fell) {
+      fall = "perturbed start " + std::to_string(seed) + " fell after " + io::significant(r.survivedSeconds, 2) +
+             " s: " + r.fallCause;
+      return false;
+    }
   }
   return true;
 }
@@ -39,9 +45,10 @@ SpeedLadder speedLadder(const Robot& robot, const ControllerParams& first, Stanc
   SpeedLadder L;
   size_t start = rungs.size() - 1;
   for (size_t k = 0; k < rungs.size(); ++k) {
-    if (defaultsTrot(robot, params, mode, rungs[k], o)) {
+    if (defaultsTrot(robot, params, mode, rungs[k], o, L.lowestFall)) {
       start = k;
       L.startTrots = true;
+      L.lowestFall.clear();
       break;
     }
     L.fellAt = rungs[k];
@@ -53,7 +60,9 @@ SpeedLadder speedLadder(const Robot& robot, const ControllerParams& first, Stanc
 std::string SpeedLadder::report() const {
   const auto shortest = [](double v) { return io::significant(v, 3); };
   std::string s = "the stages start at " + shortest(speeds.front()) + " m/s";
-  if (!startTrots) return s + ": the scaled defaults fell at every speed probed (the first stage may end infeasible)";
+  if (!startTrots)
+    return s + ": the scaled defaults fell at every speed probed (the first stage may end infeasible; at " +
+           shortest(speeds.front()) + " m/s, " + lowestFall + ")";
   s += ", where the scaled defaults trot";
   if (fellAt > 0) s += " (they fell at " + shortest(fellAt) + " m/s)";
   return s;

@@ -266,6 +266,10 @@ TEST(ProblemScaling, TheStandPoseRobotInitChoosesIsOneTheDefaultsTrotFrom) {
   for (const auto& L : crouched.config.legs) EXPECT_NEAR(L.flexion(crouched.config.standPose[L.joint[2]]), 1.8, 0.02);
   const SpeedLadder bad = speedLadder(crouched, ControllerParams{}, StanceMode::OscClosed, 2.0);
   EXPECT_FALSE(bad.startTrots) << bad.report();
+  // It says how the lowest rung's probe fell: when, and the attitude, height and joints of the fall.
+  EXPECT_NE(bad.report().find("perturbed start 1 fell after"), std::string::npos) << bad.report();
+  EXPECT_NE(bad.report().find("above the ground"), std::string::npos) << bad.report();
+  EXPECT_TRUE(good.lowestFall.empty()) << good.lowestFall;
   // Its legs are offset from the ab/ad axes, and with the stance yaw damping problem init gives such legs the start
   // falls everywhere: the top-speed problem leaves the yaw passive, says so, and its first stage is where it trots.
   ControllerParams damped;

@@ -27,6 +27,9 @@ struct SpeedLadder {
   bool startTrots = false;     // the scaled defaults survived the probes at speeds.front()
   std::string report() const;  // a line for people: where the stages start and why
   double fellAt = 0;           // the slowest rung above the start whose probe fell (0: none)
+  // When no rung trots: how the first probe at speeds.front() fell (its time and SimulateSummary::fallCause), so that
+  // the user learns what to change before spending a tune on it.
+  std::string lowestFall;
 };
 
 // Rungs top / ratio^k down to the lowest Froude number; the stages are the rungs from the fastest one the scaled
