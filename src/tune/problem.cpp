@@ -512,9 +512,14 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
   std::vector<int> straight;
   for (double vx : axes[0]) {
     straight.push_back(static_cast<int>(p.envelope.size()));
-    p.warmFrom.push_back(straight.size() > 1 ? straight[straight.size() - 2] : -1);
+    p.warmFrom.push_back(straight.size() > 1 ? std::vector<int>{straight[straight.size() - 2]} : std::vector<int>{});
     p.envelope.push_back({vx, vy0, wz0});
   }
+  auto stageAt = [&](double vx, double vy, double wz) {
+    for (size_t k = 0; k < p.envelope.size(); ++k)
+      if (p.envelope[k] == CommandPoint{vx, vy, wz}) return static_cast<int>(k);
+    return -1;
+  };
   for (size_t i = 0; i < axes[0].size(); ++i) {
     std::vector<CommandPoint> rest;
     for (double vy : axes[1])
@@ -523,8 +528,10 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
     auto d = [&](const CommandPoint& c) { return std::abs(c.vy - vy0) / sy + std::abs(c.wz - wz0) / sw; };
     std::stable_sort(rest.begin(), rest.end(), [&](const auto& a, const auto& b) { return d(a) < d(b); });
     for (const CommandPoint& c : rest) {
+      std::vector<int> from{straight[i]};
+      if (i > 0) from.push_back(stageAt(axes[0][i - 1], c.vy, c.wz));
       p.envelope.push_back(c);
-      p.warmFrom.push_back(straight[i]);
+      p.warmFrom.push_back(from);
     }
   }
 }

@@ -761,10 +761,15 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   t.sharing = t.concurrent > 1 && !options.farm;
   std::vector<double> start = problem.initialValues();
   std::vector<std::vector<double>> bests(problem.stageCount());  // each stage's best (an envelope's warm starts)
+  std::vector<bool> feasible(problem.stageCount(), false);
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
     if (!problem.envelope.empty()) {
-      const int from = problem.warmFrom[stage];
-      start = from >= 0 && !bests[from].empty() ? bests[from] : problem.initialValues();
+      start = problem.initialValues();
+      for (int from : problem.warmFrom[stage])
+        if (feasible[from]) {
+          start = bests[from];
+          break;
+        }
     }
     sum.stages.push_back(StageRun(t, stage, start).run());
     if (sum.interrupted || !sum.error.empty() || !sum.storeError.empty() || sum.timeLimited) break;
@@ -775,6 +780,7 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
     }
     // Warm start of the next speed from this one's best.
     if (done.hasBest) start = bests[stage] = done.best.values;
+    feasible[stage] = done.hasBest && done.best.feasible;
   }
   sum.wallSeconds = std::chrono::duration<double>(Clock::now() - t.wall0).count();
   return sum;

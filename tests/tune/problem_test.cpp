@@ -75,19 +75,25 @@ TEST(Problem, AnEnvelopeTunesEveryGridPointOnceFromItsStraightNeighbour) {
   // The straight points first, rising, each from the one below.
   EXPECT_EQ(p.envelope[0].vx, 1);
   EXPECT_EQ(p.envelope[1].vx, 2);
-  EXPECT_EQ(p.warmFrom[0], -1);
-  EXPECT_EQ(p.warmFrom[1], 0);
+  EXPECT_EQ(p.warmFrom[0], std::vector<int>{});
+  EXPECT_EQ(p.warmFrom[1], std::vector<int>{0});
   for (int k = 0; k < 2; ++k) EXPECT_TRUE(p.envelope[k].vy == 0 && p.envelope[k].wz == 0) << k;
-  // The rest from their speed's straight point, one axis away before two.
+  // The rest from their speed's straight point, one axis away before two; at 2 m/s, else from their own steering
+  // command at 1 m/s, tuned before.
   double lastDistance[2] = {0, 0};
   for (int k = 2; k < 12; ++k) {
     const CommandPoint& c = p.envelope[k];
-    const int from = p.warmFrom[k];
-    ASSERT_TRUE(from == 0 || from == 1) << k;
-    EXPECT_EQ(p.envelope[from].vx, c.vx) << k;
+    const std::vector<int>& from = p.warmFrom[k];
+    ASSERT_EQ(from.size(), c.vx == 1 ? 1u : 2u) << k;
+    ASSERT_TRUE(from[0] == 0 || from[0] == 1) << k;
+    EXPECT_EQ(p.envelope[from[0]].vx, c.vx) << k;
+    if (from.size() == 2) {
+      ASSERT_LT(from[1], k);
+      EXPECT_EQ(p.envelope[from[1]], (CommandPoint{1, c.vy, c.wz})) << k;
+    }
     const double d = std::abs(c.vy) / 0.3 + std::abs(c.wz) / 0.5;
-    EXPECT_GE(d, lastDistance[from]) << k;
-    lastDistance[from] = d;
+    EXPECT_GE(d, lastDistance[from[0]]) << k;
+    lastDistance[from[0]] = d;
   }
 }
 

@@ -342,6 +342,34 @@ TEST(Tuner, GainScheduleWarmStartsEachSpeedFromTheNeighbour) {
   EXPECT_EQ(s.stages[1].best.runs[0].context.commandedSpeed, 1.0);
 }
 
+// An envelope's stage starts from a neighbour whose best is feasible, else from the problem's start: here the cycle
+// score makes every straight trot infeasible (max_multiplier 1), so the second straight point and the turning points
+// start where the problem does, and a turning point at 1.2 m/s from the feasible one at 1 m/s.
+TEST(Tuner, AnEnvelopeStageStartsFromAFeasibleNeighbourOnly) {
+  const Problem p = parseProblem(
+      tinyProblemText({{"name: tiny", "name: tiny-envelope\nenvelope: {vx_m_s: [1.0, 1.2], wz_rad_s: [0, 0.2]}"},
+                       {"    speed_m_s: 1.0\n", ""},
+                       {"tof_height: 1", "tof_height: 1\n  limit_cycle: 1\nconstraints:\n  max_multiplier: 1"},
+                       {"duration_s: 1.5", "duration_s: 0.6"},
+                       {"warmup_s: 0.5", "warmup_s: 0.2"},
+                       {"max_evaluations: 6", "max_evaluations: 3"}}),
+      "/tmp/tiny.yaml");
+  ASSERT_EQ(p.stageCount(), 4);
+  TuneOptions o;
+  o.studyPath = freshDir("envelope_start") + "/study.sqlite";
+  o.threads = 1;
+  o.cycle = [](const ControllerParams&, const CommandPoint& c) { return c.wz == 0 ? 5.0 : 0.5; };
+  const TuneSummary s = tune(p, o);
+  ASSERT_EQ(s.stages.size(), 4u) << s.briefReport();
+  // Tuning order: (1, 0, 0), (1.2, 0, 0), (1, 0, 0.2), (1.2, 0, 0.2).
+  for (int k = 0; k < 2; ++k) ASSERT_FALSE(s.stages[k].best.feasible) << k;
+  ASSERT_TRUE(s.stages[2].best.feasible) << s.briefReport();
+  EXPECT_EQ(s.stages[1].initialValues, p.initialValues()) << "the 1 m/s straight best is infeasible";
+  EXPECT_EQ(s.stages[2].initialValues, p.initialValues()) << "its straight point is infeasible";
+  EXPECT_EQ(s.stages[3].initialValues, s.stages[2].best.values) << "from the feasible turn at 1 m/s";
+  EXPECT_NE(s.stages[2].best.values, p.initialValues()) << "the search moved, so the last check can fail";
+}
+
 // optimizer.algorithm ES_ONE_PLUS_ONE runs through the same callback as NLopt's: it moves from the start, stays
 // within its budget, and a study stopped part-way and resumed with the full budget follows the same path to the
 // same best as an uninterrupted one (the stored calls return their stored values, the ES's draws are seeded).

@@ -121,10 +121,13 @@ struct Problem {
   std::vector<Scenario> scenarios;
   std::vector<double> speeds;  // gain schedule: one stage per speed (empty: one stage, the scenarios' speeds)
   // envelope: a gain schedule over the command grid (v_x, v_y, omega_z), one stage per grid point in tuning order
-  // (the straight points of rising v_x first, each from the one below; then the rest of each v_x's points from its
-  // straight one), warmFrom the stage each starts from (-1: the problem's start). Empty without an envelope.
+  // (the straight points of rising v_x first; then the rest of each v_x's points, nearer the straight one first).
+  // warmFrom: the earlier stages each may start from, in order of preference -- a straight point the one below, any
+  // other point its speed's straight one, then its own (v_y, omega_z) at the speed below; the stage starts from the
+  // first of them whose best is feasible, else from the problem's start (a failed neighbour's best would lead the
+  // stage's search away from the basin the problem's start is in). Empty without an envelope.
   std::vector<CommandPoint> envelope;
-  std::vector<int> warmFrom;
+  std::vector<std::vector<int>> warmFrom;
   // stop_at_infeasible: the schedule is a climb (the top-speed mode); a stage whose best is infeasible ends the tune,
   // since the stages above would start from a trot that already fails.
   bool stopAtInfeasible = false;
