@@ -352,10 +352,13 @@ std::vector<CommandPoint> ControllerParams::scheduleCommands(const std::string& 
   return v;
 }
 
-ControllerParams ControllerParams::stageOf(const std::string& text, const std::string& file, int stage) {
+std::vector<ControllerParams> ControllerParams::stagesOf(const std::string& text, const std::string& file) {
   const YAML::Node root = io::loadYaml(text, file);
-  if (!isBest(root)) throw InputError(file, "stages", "a tune result (best.yaml) with stages");
-  return fromYamlString(bestStageParams(root, file, NAN, stage), file);
+  std::vector<ControllerParams> v;
+  if (!isBest(root) || !root["stages"].IsSequence()) return v;
+  for (size_t i = 0; i < root["stages"].size(); ++i)
+    v.push_back(fromYamlString(bestStageParams(root, file, NAN, static_cast<int>(i)), file));
+  return v;
 }
 
 ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file, double speed) {

@@ -88,15 +88,14 @@ CommandPoint GainSchedule::point(int i) const {
 GainSchedule GainSchedule::load(const std::string& path) {
   const std::string text = io::readFile(path);
   const std::vector<CommandPoint> grid = ControllerParams::scheduleCommands(text, path);
-  if (!grid.empty()) {
-    std::vector<ControllerParams> p;
-    for (size_t i = 0; i < grid.size(); ++i) p.push_back(ControllerParams::stageOf(text, path, static_cast<int>(i)));
-    return GainSchedule::grid(grid, std::move(p), path);
-  }
+  if (!grid.empty()) return GainSchedule::grid(grid, ControllerParams::stagesOf(text, path), path);
   const std::vector<double> speeds = ControllerParams::scheduleSpeeds(text, path);
   if (speeds.size() <= 1) return GainSchedule({speeds.empty() ? 0.0 : speeds[0]}, {ControllerParams::load(path)});
+  // A tune result's stages from one parse; an export's (ROS 2 YAML, JSON) speed by speed.
+  std::vector<ControllerParams> sets = ControllerParams::stagesOf(text, path);
   std::vector<std::pair<double, ControllerParams>> stages;
-  for (double v : speeds) stages.emplace_back(v, ControllerParams::load(path, v));
+  for (size_t i = 0; i < speeds.size(); ++i)
+    stages.emplace_back(speeds[i], sets.size() == speeds.size() ? sets[i] : ControllerParams::load(path, speeds[i]));
   std::sort(stages.begin(), stages.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<double> s;
   std::vector<ControllerParams> p;

@@ -125,9 +125,10 @@ struct ControllerParams {
   static std::vector<double> scheduleSpeeds(const std::string& text, const std::string& sourceName);
   // The commands of a tune result's stages (best.yaml) where a stage names a lateral speed or a yaw rate
   // (lateral_m_s, yaw_rate_rad_s; 0 where absent), in the file's order; none for every other file, whose stages
-  // scheduleSpeeds gives. stageOf: stage i's parameters.
+  // scheduleSpeeds gives. stagesOf: every stage's parameters of a tune result, in the file's order, from one parse
+  // (an envelope's best.yaml holds every run's summary: megabytes); none for every other file.
   static std::vector<CommandPoint> scheduleCommands(const std::string& text, const std::string& sourceName);
-  static ControllerParams stageOf(const std::string& text, const std::string& sourceName, int stage);
+  static std::vector<ControllerParams> stagesOf(const std::string& text, const std::string& sourceName);
   // The controller a tune result (best.yaml) or an export (ROS 2 YAML, JSON) names; "" for a parameter file.
   static std::string controllerOf(const std::string& text);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString
