@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Re-measures every figure the documentation quotes and writes docs/results.md and docs/results.json from what the
 # verbs wrote (scripts/results_report.py). A second run writes the same file but for the timing lines: everything
-# else is a deterministic function of the code and the inputs. About an hour on 2 cores.
+# else is a deterministic function of the code and the inputs. About two hours on 2 cores.
 # Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
 #   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
-#   --only   main, trot36, hip, second, hand, steering, figures, simulation, dynamics, robots, timings (default: all)
+#   --only   main, trot36, hip, second, hand, steering, envelope, figures, simulation, dynamics, robots, timings
+#            (default: all)
 #   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures (ctest uses it)
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
@@ -82,6 +83,27 @@ if want steering; then
     g cycle --params "$src/problems/params/steer.yaml" --command "$c" $cq --json --no-plots \
       --out "$work/steer/cycle_$c" >"$work/steer/cycle_$c.json.out" 2>/dev/null || true
   done
+fi
+if want envelope; then
+  # The command envelope (problems/envelope.yaml): a gain schedule over the command grid, each point scored by its own
+  # cycle; then the schedule (interpolated) on every shipped course from ten perturbed starts.
+  say "envelope: tune problems/envelope.yaml"
+  # shellcheck disable=SC2046
+  g tune "$src/problems/envelope.yaml" --fresh --quiet --out "$work/envelope" $(budget 2) >"$work/envelope.tune.log" \
+    2>&1 || true
+  if [ -f "$work/envelope/best.yaml" ]; then
+    say "envelope: the schedule on the courses, $seeds perturbed starts each"
+    for c in "$src"/problems/courses/*.yaml; do
+      n=$(basename "$c" .yaml)
+      [ "$n" = README ] && continue
+      dur=()
+      ((quick)) && dur=(--duration 2)
+      for k in $(seq 1 "$seeds"); do
+        g simulate --params "$work/envelope/best.yaml" --commands "$c" --perturb-seed "$k" "${dur[@]}" --no-plots \
+          --out "$work/envelope/course_${n}_seed$k" >/dev/null 2>&1 || true
+      done
+    done
+  fi
 fi
 if want hand; then
   say "hand: cycle at 1.5 m/s, 30 s at each speed"

@@ -425,6 +425,91 @@ def steering_md(r):
     return md
 
 
+def envelope_section(work):
+    """The envelope's grid (each point's best, named by best.yaml's stages and read from the study store:
+    feasibility, quick cycle score, falls, tracking) and the schedule on the courses (simulate --perturb-seed)."""
+    d = os.path.join(work, "envelope")
+    calls, wall = tune_time(os.path.join(work, "envelope.tune.log"))
+    r = {"calls": calls, "time": {"tune_wall_s": wall}, "points": [], "courses": []}
+    try:
+        with open(os.path.join(d, "best.yaml")) as f:
+            text = f.read()
+    except OSError:
+        text = ""
+    db = os.path.join(d, "study.sqlite")
+    con = sqlite3.connect(db) if text and os.path.exists(db) else None
+    for k, block in enumerate(text.split("\n  - speed_m_s: ")[1:]):
+        field = lambda name: re.search(r"^    " + name + r": (\S+)", block, re.M)  # noqa: E731
+        objective = float(field("objective").group(1))
+        row = con.execute("select id, terms from evaluations where stage = ? and objective = ? and cut = 0 "
+                          "order by id limit 1", (k, objective)).fetchone() if con else None
+        runs = [json.loads(x[0]) for x in con.execute("select summary from runs where evaluation = ? order by run",
+                                                      (row[0],))] if row else []
+        ok = [x for x in runs if not x.get("fell")]
+
+        def mean(key):
+            v = [x[key] for x in ok if x.get(key) is not None]
+            return sum(v) / len(v) if v else None
+        r["points"].append({"vx": float(block.split("\n", 1)[0]), "vy": float(field("lateral_m_s").group(1)),
+                            "wz": float(field("yaw_rate_rad_s").group(1)),
+                            "feasible": field("feasible").group(1) == "true",
+                            "cycle_score": json.loads(row[1]).get("limit_cycle") if row else None,
+                            "runs": len(runs), "falls": len(runs) - len(ok),
+                            "track_vx_rms_m_s": mean("track_vx_rms_m_s"), "track_vy_rms_m_s": mean("track_vy_rms_m_s"),
+                            "track_wz_rms_rad_s": mean("track_wz_rms_rad_s")})
+    if con:
+        con.close()
+    by = {}
+    for p in glob.glob(os.path.join(d, "course_*_seed*", "summary.json")):
+        m = re.search(r"course_(.*)_seed(\d+)", p)
+        s = load(p)
+        if s is not None:
+            by.setdefault(m.group(1), []).append(s)
+    for n in sorted(by):
+        v = by[n]
+
+        def worst(k, absolute=False):
+            xs = [abs(s[k]) if absolute else s[k] for s in v if s.get(k) is not None]
+            return max(xs) if xs else None
+        r["courses"].append({"course": n, "runs": len(v), "survived": sum(1 for s in v if not s.get("fell")),
+                             "track_vx_rms_m_s": worst("track_vx_rms_m_s"),
+                             "track_vy_rms_m_s": worst("track_vy_rms_m_s"),
+                             "track_wz_rms_rad_s": worst("track_wz_rms_rad_s"),
+                             "heading_error_end_deg": worst("heading_error_end_deg", True),
+                             "path_deviation_end_m": worst("path_deviation_end_m")})
+    return r
+
+
+def envelope_md(r):
+    md = "## The command envelope\n<a id=\"envelope\"></a>\n\n"
+    pts = r.get("points") or []
+    if not pts:
+        return md + "Not measured.\n"
+    good = sum(1 for p in pts if p["feasible"])
+    md += (f"`gaittune tune problems/envelope.yaml`: {len(pts)} grid points, {good} feasible (no run fell and the "
+           "point's own cycle score, the quick `cycle --command vx,vy,wz`, below 1). Each point's best: its cycle "
+           "score (10: the trot fell or its strides do not settle), the runs that fell, and the mean tracking RMS of "
+           "the runs that did not (heading-frame velocities and yaw rate against the ramped commands). Tune: "
+           f"{sig(r['calls'])} evaluations in {sig(r['time']['tune_wall_s'])} s wall (time).\n\n")
+    def rms(p, k):
+        return "— (all fell)" if p["runs"] and p["falls"] == p["runs"] else sig(p[k], 2)
+    rows = [[sig(p["vx"], 3), sig(p["vy"], 3), sig(p["wz"], 3), "yes" if p["feasible"] else "**no**",
+             sig(p["cycle_score"], 3), f"{p['falls']}/{p['runs']}", rms(p, "track_vx_rms_m_s"),
+             rms(p, "track_vy_rms_m_s"), rms(p, "track_wz_rms_rad_s")] for p in pts]
+    md += table(rows, ["v_x (m/s)", "v_y (m/s)", "ω_z (rad/s)", "feasible", "cycle score", "fell",
+                       "v_x RMS", "v_y RMS", "ω_z RMS"]) + "\n\n"
+    rows = [[c["course"], f"{c['survived']}/{c['runs']}", sig(c["track_vx_rms_m_s"], 3),
+             sig(c["track_vy_rms_m_s"], 3), sig(c["track_wz_rms_rad_s"], 3), sig(c["heading_error_end_deg"], 3),
+             sig(c["path_deviation_end_m"], 3)] for c in r.get("courses") or []]
+    if rows:
+        md += ("The schedule (interpolated over the grid) on each course of problems/courses/, `gaittune simulate "
+               "--params best.yaml --commands COURSE --perturb-seed K` for K = 1…10; the worst run of the ten for "
+               "each figure:\n\n" +
+               table(rows, ["course", "no fall", "v_x RMS (m/s)", "v_y RMS (m/s)", "ω_z RMS (rad/s)",
+                            "heading end (deg)", "path end (m)"]) + "\n")
+    return md
+
+
 def timings_section(work):
     b = load(os.path.join(work, "bench.json")) or {}
     trot = load(os.path.join(work, "rtf_trot", "summary.json")) or {}
@@ -470,6 +555,7 @@ def main():
         "second": staged_section(os.path.join(a.work, "second")),
         "hand": hand_section(a.work),
         "steering": steering_section(a.work),
+        "envelope": envelope_section(a.work),
         "figures": figures_section(a.work),
         "simulation": simulation_section(a.work),
         "dynamics": dynamics_section(a.work),
@@ -478,7 +564,7 @@ def main():
     }
     md = ["# Results", "",
           "Every figure the documentation quotes, measured by `bash scripts/results.sh` (which writes this file and "
-          "results.json; about an hour on 2 cores) on the code of this commit. The other documents point here by "
+          "results.json; about two hours on 2 cores) on the code of this commit. The other documents point here by "
           "section name. Rows and sections named \"time\" depend on the machine; everything else is the same on "
           "every run.", ""]
     if a.quick:
@@ -491,6 +577,7 @@ def main():
                         "scripts/robot_pipeline.sh models/quadruped_b.yaml: problem init --speed max, tune"))
     md.append(hand_md(res["hand"]))
     md.append(steering_md(res["steering"]))
+    md.append(envelope_md(res["envelope"]))
     md.append(figures_md(res["figures"]))
     md.append(simulation_md(res["simulation"]))
     md.append(dynamics_md(res["dynamics"]))

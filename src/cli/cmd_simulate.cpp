@@ -30,6 +30,7 @@ struct Options {
   std::string model, config, robot, controller = "stand", out, terrain = "flat", params, commands;
   double duration = 5, dt = 1e-3, rate = 1000, speed = 0, dropHeight = 0;
   int iterations = -1;
+  long long perturbSeed = 0;  // the tuner's perturbed starts (a problem's perturb_seeds), 0: none
   bool rigid = false, plots = true, scale = false;
   bool controllerGiven = false, speedGiven = false, durationGiven = false;
 };
@@ -111,6 +112,7 @@ int run(Options o) {
   // Start in the stand pose with the feet on the ground; the knee actuators where the controller wants them.
   sim::StartOptions start;
   start.dropHeight = o.dropHeight;
+  start.perturbSeed = static_cast<std::uint64_t>(o.perturbSeed);
   sim::startRun(sim, *controller, sim::startState(sim, start));
 
   sim::SimulateOptions opt;
@@ -121,7 +123,8 @@ int run(Options o) {
   const sim::SimulateSummary s = sim::simulate(sim, *controller, opt, &traj);
 
   sim::writeTrajectoryCsv(o.out + "/trajectory.csv", traj);
-  const sim::SimulateRunInfo info{o.controller, modelPath, o.params, so, o.duration, o.rate, o.speed};
+  const sim::SimulateRunInfo info{o.controller, modelPath, o.params, so,
+                                  o.duration,   o.rate,    o.speed,  start.perturbSeed};
   const nlohmann::ordered_json j = sim::simulateSummaryJson(info, s);
   io::writeFileAtomic(o.out + "/summary.json", j.dump(2) + "\n");
   if (o.plots) sim::writeGaitPlots(o.out, traj, o.speed);
@@ -167,6 +170,9 @@ const Registrar reg(
       app.add_option("--solver-iterations", o->iterations, "Bullet solver iterations (default: SimOptions)");
       app.add_flag("--rigid", o->rigid, "rigid contact instead of the soft (penalty-like) contact");
       app.add_option("--drop", o->dropHeight, "start this high above the ground (m)")->capture_default_str();
+      app.add_option("--perturb-seed", o->perturbSeed,
+                     "start from the perturbed stand pose of this seed, as a problem's perturb_seeds (0: none)")
+          ->capture_default_str();
       app.add_option("--params", o->params, "controller parameter file (controllers that take one)");
       app.add_option("--speed", o->speed, "commanded forward speed (m/s)")->capture_default_str();
       app.add_option("--commands", o->commands,
@@ -182,6 +188,8 @@ const Registrar reg(
                            {"--rate", v.rate, v.rate > 0 && v.rate <= 1e6, "a control rate in (0, 1e6] Hz"},
                            {"--solver-iterations", double(v.iterations), v.iterations >= 1, "at least 1 iteration"},
                            {"--drop", v.dropHeight, v.dropHeight >= 0 && v.dropHeight <= 10, "a height in [0, 10] m"},
+                           {"--perturb-seed", double(v.perturbSeed), v.perturbSeed >= 0 && v.perturbSeed <= 1000000000,
+                            "a seed in [0, 1e9]"},
                            {"--speed", v.speed, std::abs(v.speed) <= 20, "a speed in [-20, 20] m/s"}});
         return run(v);
       };

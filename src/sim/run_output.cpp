@@ -91,6 +91,7 @@ nlohmann::ordered_json simulateSummaryJson(const SimulateRunInfo& run, const Sim
   j["model"] = run.model;
   j["terrain"] = run.sim.terrain.describe();
   j["duration_s"] = run.duration;
+  j["perturb_seed"] = run.perturbSeed;
   j["dt_s"] = run.sim.dt;
   j["control_rate_hz"] = run.controlRate;
   j["solver_iterations"] = run.sim.solverIterations;

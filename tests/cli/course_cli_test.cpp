@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "gaittune/io/files.hpp"
@@ -56,4 +57,39 @@ TEST(CourseCli, ReplayDrivesATunedBestOnACourse) {
   const auto j = nlohmann::json::parse(gaittune::io::readFile(d + "/study/replay_course/summary.json"));
   EXPECT_DOUBLE_EQ(j["duration_s"].get<double>(), 6);
   EXPECT_TRUE(j["track_wz_rms_rad_s"].is_number());
+}
+
+// simulate --perturb-seed K starts from the perturbed stand pose a problem's perturb_seeds K gives its runs (a
+// replay of seed K), so that a gain schedule, which only simulate drives, can be run from the tuner's starts.
+TEST(CourseCli, SimulatePerturbSeedStartsWhereTheTunersSeedDoes) {
+  const std::string d = freshTempDir("perturb_seed");
+  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
+  text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
+  text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
+  std::ofstream(d + "/tiny.yaml") << text;
+  ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 1 --quiet --out " + d + "/study").code, 0);
+  ASSERT_EQ(
+      runCli("replay " + d + "/study/best.yaml --perturb-seed 3 --duration 0.1 --no-report --out " + d + "/r3").code,
+      0);
+  const std::string sim =
+      "simulate --params " + kSrc + "/problems/params/hand.yaml --speed 1 --duration 0.1 --no-plots";
+  ASSERT_EQ(runCli(sim + " --perturb-seed 3 --out " + d + "/s3").code, 0);
+  ASSERT_EQ(runCli(sim + " --out " + d + "/s0").code, 0);
+  // The joint angles and rates of the first row (the start state).
+  auto start = [](const std::string& csv) {
+    std::istringstream in(gaittune::io::readFile(csv));
+    std::string head, row;
+    std::getline(in, head);
+    std::getline(in, row);
+    std::istringstream h(head), r(row);
+    std::string name, cell, joints;
+    while (std::getline(h, name, ',') && std::getline(r, cell, ','))
+      if (name.rfind("q_", 0) == 0 || name.rfind("qd_", 0) == 0) joints += name + "=" + cell + " ";
+    return joints;
+  };
+  const std::string s3 = start(d + "/s3/trajectory.csv");
+  ASSERT_FALSE(s3.empty());
+  EXPECT_EQ(s3, start(d + "/r3/trajectory.csv")) << "the tuner's start of seed 3";
+  EXPECT_NE(s3, start(d + "/s0/trajectory.csv")) << "seed 3 is perturbed";
+  EXPECT_EQ(nlohmann::json::parse(gaittune::io::readFile(d + "/s3/summary.json"))["perturb_seed"].get<int>(), 3);
 }

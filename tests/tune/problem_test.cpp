@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "gaittune/common/error.hpp"
+#include "gaittune/tune/evaluate.hpp"
 #include "tune_test_support.hpp"
 
 namespace gaittune::tune {
@@ -20,8 +22,8 @@ namespace {
 using namespace gaittune::tune::testing;
 
 TEST(Problem, CommittedProblemsLoad) {
-  for (const char* f :
-       {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml", "farm-64.yaml"}) {
+  for (const char* f : {"tiny.yaml", "trot-3.6.yaml", "trot-2.yaml", "trot-3.6-hip.yaml", "schedule.yaml",
+                        "farm-64.yaml", "steer-2.yaml", "drive-courses.yaml", "envelope.yaml"}) {
     SCOPED_TRACE(f);
     const Problem p = loadProblem(kSrc + "/problems/" + f);
     EXPECT_FALSE(p.params.empty());
@@ -32,6 +34,26 @@ TEST(Problem, CommittedProblemsLoad) {
       EXPECT_LE(t.initial, t.hi);
     }
   }
+}
+
+// The built-in envelope is the one the steering work set out to tune: v_x 0.5 ... 4.75 m/s (Palmer & Orin's
+// simulated top speed), v_y +-0.5 m/s, omega_z +-1 rad/s, every combination once, each scored by its cycle.
+TEST(Problem, TheBuiltInEnvelopeSpansTheSteeringCommands) {
+  const Problem p = loadProblem(kSrc + "/problems/envelope.yaml");
+  ASSERT_EQ(p.stageCount(), 63);
+  double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+  for (const CommandPoint& c : p.envelope) {
+    const double v[3] = {c.vx, c.vy, c.wz};
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+  }
+  EXPECT_EQ(lo[0], 0.5);
+  EXPECT_EQ(hi[0], 4.75);
+  EXPECT_EQ(lo[1], -0.5);
+  EXPECT_EQ(hi[1], 0.5);
+  EXPECT_EQ(lo[2], -1);
+  EXPECT_EQ(hi[2], 1);
+  EXPECT_TRUE(wantsCycle(p));
+  EXPECT_EQ(p.constraints.maxMultiplier, 1);
 }
 
 // docs/throughput.md measures the MPI farm on it as "64 runs per evaluation": 4 speeds x 4 disturbances x 4 seeds.

@@ -3,6 +3,7 @@
 // the last strides) and the same four panels over the whole run.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -19,6 +20,7 @@ struct SimulateRunInfo {
   std::string params;  // the parameter file, "" without one
   SimOptions sim;
   double duration = 0, controlRate = 1000, speed = 0;  // s, Hz, m/s
+  std::uint64_t perturbSeed = 0;                       // the start's (StartOptions), 0: none
 };
 // The whole summary.json of `gaittune simulate` (and of the Python module's simulate): the settings, summaryJson's
 // metrics, then the parameter file when there is one.
