@@ -299,9 +299,9 @@ py::tuple simulate(const PyRobot& robot, const py::object& params, const std::st
       return !interrupted;
     };
     const sim::SimulateSummary s = sim::simulate(simulation, *controller, opt, &res.trajectory);
-    const sim::SimulateRunInfo info{controllerName, robot.urdf, paramsFile, so, duration, rate, speed};
+    const sim::SimulateRunInfo info{controllerName, robot.urdf, paramsFile, so,
+                                    duration,       rate,       speed,      start.perturbSeed};
     res.summary = sim::simulateSummaryJson(info, s);
-    if (perturbSeed) res.summary["perturb_seed"] = *perturbSeed;
   }
   if (interrupted) throw py::error_already_set();  // KeyboardInterrupt, raised by the signal handler
   return py::make_tuple(jsonToPython(res.summary), trajectoryDict(res.trajectory));

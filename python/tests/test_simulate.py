@@ -88,7 +88,7 @@ def test_perturbed_start_is_seeded(robot):
     a, ta = gaittune.simulate(robot, duration=0.5, perturb_seed=7)
     b, tb = gaittune.simulate(robot, duration=0.5, perturb_seed=7)
     c, tc = gaittune.simulate(robot, duration=0.5)
-    assert a["perturb_seed"] == 7 and "perturb_seed" not in c
+    assert a["perturb_seed"] == 7 and c["perturb_seed"] == 0  # as the CLI's summary.json (0: not perturbed)
     assert all(same_bits(ta[k], tb[k]) for k in ta)  # the perturbation is a function of the seed
     assert not same_bits(ta["base_z_m"], tc["base_z_m"])
 
