@@ -26,6 +26,15 @@ std::string writeCourse(const std::string& d) {
   return p;
 }
 
+// problems/tiny.yaml tuned for one evaluation into d/study (its best.yaml); the tune's exit code.
+int tuneTiny(const std::string& d) {
+  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
+  text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
+  text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
+  std::ofstream(d + "/tiny.yaml") << text;
+  return runCli("tune " + d + "/tiny.yaml --budget 1 --quiet --out " + d + "/study").code;
+}
+
 }  // namespace
 
 TEST(CourseCli, SimulateDrivesACourseForItsDurationWithTrackingFigures) {
@@ -46,11 +55,7 @@ TEST(CourseCli, SimulateDrivesACourseForItsDurationWithTrackingFigures) {
 
 TEST(CourseCli, ReplayDrivesATunedBestOnACourse) {
   const std::string d = freshTempDir("course_replay");
-  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
-  text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
-  text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
-  std::ofstream(d + "/tiny.yaml") << text;
-  ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 1 --quiet --out " + d + "/study").code, 0);
+  ASSERT_EQ(tuneTiny(d), 0);
   const auto r = runCli("replay " + d + "/study/best.yaml --commands " + writeCourse(d) + " --no-report");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("replay course: tracking"), std::string::npos) << r.out;
@@ -63,11 +68,7 @@ TEST(CourseCli, ReplayDrivesATunedBestOnACourse) {
 // replay of seed K), so that a gain schedule, which only simulate drives, can be run from the tuner's starts.
 TEST(CourseCli, SimulatePerturbSeedStartsWhereTheTunersSeedDoes) {
   const std::string d = freshTempDir("perturb_seed");
-  std::string text = gaittune::io::readFile(kSrc + "/problems/tiny.yaml");
-  text = std::regex_replace(text, std::regex("model: .*"), "model: " + kSrc + "/models/quadruped.urdf");
-  text = std::regex_replace(text, std::regex("base_params: .*"), "base_params: " + kSrc + "/problems/params/hand.yaml");
-  std::ofstream(d + "/tiny.yaml") << text;
-  ASSERT_EQ(runCli("tune " + d + "/tiny.yaml --budget 1 --quiet --out " + d + "/study").code, 0);
+  ASSERT_EQ(tuneTiny(d), 0);
   ASSERT_EQ(
       runCli("replay " + d + "/study/best.yaml --perturb-seed 3 --duration 0.1 --no-report --out " + d + "/r3").code,
       0);
