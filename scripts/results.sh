@@ -95,7 +95,6 @@ if want envelope; then
     say "envelope: the schedule on the courses, $seeds perturbed starts each"
     for c in "$src"/problems/courses/*.yaml; do
       n=$(basename "$c" .yaml)
-      [ "$n" = README ] && continue
       dur=()
       ((quick)) && dur=(--duration 2)
       for k in $(seq 1 "$seeds"); do
