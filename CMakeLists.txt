@@ -197,14 +197,16 @@ add_custom_target(code_hash
   VERBATIM)
 
 file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS src/cli/*.cpp)
-# `problem init` writes the default 3.6 m/s problems made for any robot: their text is embedded, one home for them.
+# `problem init` writes the default 3.6 m/s problems and the command envelope made for any robot: their text (and
+# the steering trot the envelope starts from) is embedded, one home for them.
 set(_templates_gen ${CMAKE_BINARY_DIR}/generated/problem_templates.cpp)
 add_custom_command(
   OUTPUT ${_templates_gen}
-  COMMAND ${CMAKE_COMMAND} -DNAMES=kTrotTemplate,kTrotHipTemplate
-          -DFILES=${CMAKE_SOURCE_DIR}/problems/trot-3.6.yaml,${CMAKE_SOURCE_DIR}/problems/trot-3.6-hip.yaml
+  COMMAND ${CMAKE_COMMAND} -DNAMES=kTrotTemplate,kTrotHipTemplate,kEnvelopeTemplate,kSteerParams
+          -DFILES=${CMAKE_SOURCE_DIR}/problems/trot-3.6.yaml,${CMAKE_SOURCE_DIR}/problems/trot-3.6-hip.yaml,${CMAKE_SOURCE_DIR}/problems/envelope.yaml,${CMAKE_SOURCE_DIR}/problems/params/steer.yaml
           -DNS=gaittune::cli -DOUT=${_templates_gen} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${CMAKE_SOURCE_DIR}/problems/trot-3.6.yaml ${CMAKE_SOURCE_DIR}/problems/trot-3.6-hip.yaml
+          ${CMAKE_SOURCE_DIR}/problems/envelope.yaml ${CMAKE_SOURCE_DIR}/problems/params/steer.yaml
           ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "embedding the problem templates")
 add_executable(gaittune ${cli_srcs} ${_templates_gen})

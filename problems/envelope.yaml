@@ -2,7 +2,8 @@
 # top speed), v_y +-0.5 m/s and omega_z +-1 rad/s, one tuning stage per grid point (63), each a stable cycle of its
 # own command (a steady turn or sideways trot in the heading frame: limit_cycle, max_multiplier) that survives
 # perturbed starts and lateral pushes. Starts from the steering trot (params/steer.yaml); the trot-3.6 parameters
-# plus the lateral and yaw gains, 55 evaluations per point (about half an hour on 2 cores). best.yaml is the grid
+# plus the lateral and yaw gains, 55 evaluations per point and three times that on the straight ones, the chain
+# the others start from (about 40 minutes on 2 cores). best.yaml is the grid
 # schedule the controller interpolates (docs/control.md); docs/results.md#envelope has its table.
 name: envelope
 model: ../models/quadruped.urdf
@@ -37,7 +38,7 @@ parameters:
   - {name: step.k_vy, bounds: [0.0, 0.4]}
   - {name: step.k_yaw, bounds: [0.0, 0.2]}
   - {name: stance.k_yaw_rate, bounds: [1, 100], scale: log}
-envelope: {vx_m_s: [0.5, 1, 2, 3, 3.6, 4.2, 4.75], vy_m_s: [-0.5, 0, 0.5], wz_rad_s: [-1, 0, 1]}
+envelope: {vx_m_s: [0.5, 1, 2, 3, 3.6, 4.2, 4.75], vy_m_s: [-0.5, 0, 0.5], wz_rad_s: [-1, 0, 1], straight_budget: 3}
 scenarios:
   - {name: cruise, duration_s: 12, warmup_s: 6, perturb_seeds: [1, 2, 3]}
   - {name: push-left, duration_s: 12, warmup_s: 6, pushes: [{time_s: 8, duration_s: 0.1, force_n: [0, 150, 0]}]}

@@ -139,8 +139,8 @@ def staged_section(d):
     untuned = []  # stop_at_infeasible: the stages above the first infeasible one (tune's brief report)
     try:
         with open(os.path.join(d, "tune.log")) as f:
-            m = re.search(r"not tuned \(stop_at_infeasible[^)]*\):((?: [0-9.e+-]+)+) m/s", f.read())
-        untuned = [float(v) for v in m.group(1).split()] if m else []
+            m = re.search(r"not tuned \(stop_at_infeasible[^)]*\): ([0-9.e+, -]+) m/s", f.read())
+        untuned = [float(v) for v in m.group(1).split(",")] if m else []
     except OSError:
         pass
     return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder, "untuned_m_s": untuned,

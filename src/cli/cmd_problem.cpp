@@ -1,6 +1,10 @@
-// gaittune problem init --robot robot.yaml --speed V [-o problem.yaml]: a tuning problem for any quadruped, its
+// gaittune problem init --robot robot.yaml --speed V|max [-o problem.yaml]: a tuning problem for any quadruped, its
 // parameter values and bounds written for the reference robot and scaled to this one (scaling: robot; the speed as
-// a Froude number), so the same text serves a 12 kg and an 87 kg robot (problems/README.md "Scaling").
+// a Froude number), so the same text serves a 12 kg and an 87 kg robot (problems/README.md "Scaling"). --envelope:
+// the built-in robot's command envelope (problems/envelope.yaml), its commands scaled by Froude number.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +20,7 @@
 #include "gaittune/io/files.hpp"
 #include "gaittune/io/number_format.hpp"
 #include "gaittune/io/robot_file.hpp"
+#include "gaittune/model/robot.hpp"
 #include "gaittune/model/robot_description.hpp"
 #include "gaittune/tune/problem.hpp"
 #include "gaittune/tune/speed_ladder.hpp"
@@ -27,13 +32,16 @@ namespace gaittune::cli {
 // The default problems, embedded at build time (CMakeLists.txt).
 extern const char kTrotTemplate[];
 extern const char kTrotHipTemplate[];
+extern const char kEnvelopeTemplate[];
+extern const char kSteerParams[];
 
 namespace {
 
 struct Options {
   std::string robot, out, controller = "osc-closed", name;
-  std::string speed;  // m/s, or "max": the top-speed mode
-  int budget = 0;     // 0: the template's own
+  std::string speed;      // m/s, or "max": the top-speed mode
+  bool envelope = false;  // the command envelope instead of a speed
+  int budget = 0;         // 0: the template's own
   bool force = false;
 };
 
@@ -50,6 +58,7 @@ struct Made {
   std::string name, rel, header;
   double froude = 0;             // one speed: the scenarios' Froude number
   std::vector<double> speeds;    // the top-speed mode: the stages' speeds (m/s), rising
+  std::string envelope;          // the envelope mode: its grid, the problem's envelope: line
   std::vector<BaseValue> fixed;  // the base values (a tuned parameter's bounds are widened to hold its value)
 };
 
@@ -105,6 +114,8 @@ std::string fromTemplate(const std::string& text, const Options& o, const Made& 
       y << "controller: " << o.controller << "\n";
     } else if (line.rfind("base_params:", 0) == 0) {
       y << baseValuesYaml(m.fixed);
+    } else if (line.rfind("envelope:", 0) == 0) {
+      y << m.envelope << "\n";
     } else if (line.rfind("scenarios:", 0) == 0 && !m.speeds.empty()) {
       y << "speeds: [";
       for (size_t k = 0; k < m.speeds.size(); ++k) y << (k ? ", " : "") << num(m.speeds[k]);
@@ -119,7 +130,8 @@ std::string fromTemplate(const std::string& text, const Options& o, const Made& 
     } else if (at != std::string::npos) {
       y << line.substr(0, at) << "froude: " << num(m.froude) << line.substr(at + 14) << "\n";
     } else if (const auto* f = fixedParameter(line, m.fixed)) {
-      y << widenedBounds(line, f->value) << "  # widened to hold its base value\n";
+      const std::string w = widenedBounds(line, f->value);
+      y << w << (w == line ? "" : "  # widened to hold its base value") << "\n";
     } else if (const auto me = line.find("max_evaluations: "); o.budget > 0 && me != std::string::npos) {
       y << line.substr(0, me) << "max_evaluations: " << o.budget << "\n";
     } else {
@@ -131,11 +143,14 @@ std::string fromTemplate(const std::string& text, const Options& o, const Made& 
 
 // The header: what the file is, how it is scaled, and what the robot's actuators allow.
 std::string header(const Robot& robot, const std::string& yaml, const std::string& what, double reach,
-                   const tune::TrotLimits& lim) {
+                   const tune::TrotLimits& lim, bool envelope) {
   std::ostringstream h;
   h << "# " << what << " for " << std::filesystem::path(yaml).filename().string() << " ("
     << num(robot.model.totalMass()) << " kg, leg reach " << num(reach) << " m), written by `gaittune problem init`\n"
-    << "# from the default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml): the same parameters, runs,\n"
+    << (envelope ? "# from the command envelope of the built-in robot (problems/envelope.yaml): the same parameters, "
+                   "runs,\n"
+                 : "# from the default 3.6 m/s problem of the built-in robot (problems/trot-3.6.yaml): the same "
+                   "parameters, runs,\n")
     << "# disturbances, objective, constraints and search. scaling: robot -- every value, bound and disturbance below "
        "is\n"
     << "# written for the reference robot (the built-in 76 kg quadruped, 0.64 m legs) and scaled to this one by\n"
@@ -143,7 +158,8 @@ std::string header(const Robot& robot, const std::string& yaml, const std::strin
     << num(torqueScale(robot.model.totalMass(), reach)) << " here, pushes x m,\n"
     << "# lengths x l / 0.64 m, times x sqrt(l / 0.64 m); the speed is a Froude number v^2 / (g l) "
        "(problems/README.md).\n"
-    << "# Start: the controller's defaults (the hand-set trot, problems/params/hand.yaml), scaled.\n"
+    << (envelope ? "# Start: the built-in robot's steering trot (problems/params/steer.yaml), scaled.\n"
+                 : "# Start: the controller's defaults (the hand-set trot, problems/params/hand.yaml), scaled.\n")
     << "# The actuators (an estimate from the default gait's geometry, tune/trot_limits.hpp):\n";
   std::istringstream r(lim.report());
   for (std::string line; std::getline(r, line);) h << "#   " << line << "\n";
@@ -176,16 +192,52 @@ ControllerParams startParams(const std::vector<BaseValue>& values) {
   return p;
 }
 
+// The built-in robot's steering trot as base values: every parameter in which it differs from the defaults.
+std::vector<BaseValue> steeringTrot() {
+  const ControllerParams steer = ControllerParams::fromYamlString(kSteerParams, "problems/params/steer.yaml"), d;
+  std::vector<BaseValue> b;
+  for (const ControllerParams::Spec& sp : ControllerParams::specs())
+    if (steer.value(sp) != d.value(sp)) b.push_back({sp.name, steer.value(sp), ""});
+  return b;
+}
+
+// The built-in robot's envelope scaled by Froude number (v by sqrt(l / l_ref), omega by its inverse), the forward
+// speeds above what the hips' velocity limits allow dropped (said in `dropped`): the problem's envelope: line.
+std::string scaledEnvelope(double reach, double fastest, std::string& dropped) {
+  const YAML::Node e = YAML::Load(kEnvelopeTemplate)["envelope"];
+  const double v = std::sqrt(reach / kReferenceReach);
+  auto axis = [](const std::vector<double>& a) {
+    std::string t;
+    for (double x : a) t += (t.empty() ? "" : ", ") + num(x);
+    return "[" + t + "]";
+  };
+  std::vector<double> vx, vy, wz, above;
+  for (const auto& x : e["vx_m_s"])
+    (x.as<double>() * v <= fastest || vx.empty() ? vx : above).push_back(x.as<double>() * v);
+  for (const auto& x : e["vy_m_s"]) vy.push_back(x.as<double>() * v);
+  for (const auto& x : e["wz_rad_s"]) wz.push_back(x.as<double>() / v);
+  if (!above.empty())
+    dropped = "forward speeds " + axis(above) + " m/s left out: above what the hips' velocity limits allow (about " +
+              num(fastest) + " m/s)";
+  const std::string straight = e["straight_budget"] ? ", straight_budget: " + e["straight_budget"].Scalar() : "";
+  return "envelope: {vx_m_s: " + axis(vx) + ", vy_m_s: " + axis(vy) + ", wz_rad_s: " + axis(wz) + straight +
+         "}  # the built-in robot's, scaled by Froude number";
+}
+
 int run(const Options& o) {
+  if (o.envelope == !o.speed.empty())
+    throw InputError("", "--speed", "a forward speed (m/s) or max, or --envelope instead (one of the two)");
   const bool top = o.speed == "max";
   double speed = NAN;
-  if (!top) {
+  if (!top && !o.envelope) {
     const std::optional<double> v = tune::parseNumber(o.speed, 0.0, 10.0);
     if (!v) throw InputError("", "--speed", "a forward speed in [0, 10] m/s, or max (got '" + o.speed + "')");
     speed = *v;
   }
   if (o.controller != "osc-closed" && o.controller != "osc-open" && o.controller != "hip-torque")
     throw InputError("", "--controller", "osc-closed, osc-open or hip-torque (got '" + o.controller + "')");
+  if (o.envelope && o.controller != "osc-closed")
+    throw InputError("", "--controller", "osc-closed with --envelope (its steering laws and yaw task are osc-closed's)");
   if (o.budget != 0 && (o.budget < 10 || o.budget > 100000))
     throw InputError("", "--budget", "10 to 100000 evaluations");
   requireYamlFile(o.robot, "--robot", "a robot YAML (gaittune robot init writes one)");
@@ -224,30 +276,48 @@ int run(const Options& o) {
     }
     m.speeds = ladder.speeds;
   }
-  m.froude = top ? 0 : speed * speed / (9.81 * reach);
+  std::string dropped;
+  if (o.envelope) {
+    m.envelope = scaledEnvelope(reach, lim.fastest, dropped);
+    std::vector<BaseValue> steer = steeringTrot();
+    for (const BaseValue& v : base) {  // the robot's own values over the steering trot's
+      std::erase_if(steer, [&](const BaseValue& s) { return s.name == v.name; });
+      steer.push_back(v);
+    }
+    base = steer;
+  }
+  m.froude = top || o.envelope ? 0 : speed * speed / (9.81 * reach);
   namespace fs = std::filesystem;
   const fs::path dir = fs::absolute(fs::path(out == "-" ? "problem.yaml" : out)).parent_path();
   m.rel = fs::absolute(o.robot).lexically_normal().lexically_relative(dir.lexically_normal()).generic_string();
   m.name = o.name;
   if (m.name.empty()) {
-    m.name = fs::path(o.robot).stem().string() + (top ? std::string("-trot-max") : "-trot-" + num(speed));
+    m.name = fs::path(o.robot).stem().string() + (o.envelope ? std::string("-envelope")
+                                                  : top      ? std::string("-trot-max")
+                                                             : "-trot-" + num(speed));
     for (char& c : m.name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
   }
-  const std::string what = top ? "The fastest trot (stages of rising speed, up to " + num(m.speeds.back()) + " m/s)"
-                               : "Trot at " + num(speed) + " m/s (Froude number " + num(m.froude) + ")";
-  m.header = header(robot, o.robot, what, reach, lim);
+  const std::string what = o.envelope ? std::string("The command envelope (v_x, v_y, omega_z)")
+                           : top ? "The fastest trot (stages of rising speed, up to " + num(m.speeds.back()) + " m/s)"
+                                 : "Trot at " + num(speed) + " m/s (Froude number " + num(m.froude) + ")";
+  m.header = header(robot, o.robot, what, reach, lim, o.envelope);
   if (top) m.header += "# Stages: " + ladder.report() + " (tune/speed_ladder.hpp).\n";
+  if (!dropped.empty()) m.header += "# Envelope: " + dropped + ".\n";
   if (!yawNote.empty()) m.header += "# Yaw: " + yawNote + ".\n";
   m.fixed = base;
-  const std::string text = fromTemplate(o.controller == "hip-torque" ? kTrotHipTemplate : kTrotTemplate, o, m);
+  const std::string text = fromTemplate(o.envelope                     ? kEnvelopeTemplate
+                                        : o.controller == "hip-torque" ? kTrotHipTemplate
+                                                                       : kTrotTemplate,
+                                        o, m);
   {
     std::istringstream lines(lim.report());
     for (std::string line; std::getline(lines, line);) std::cerr << "problem init: " << line << "\n";
     if (top) std::cerr << "problem init: " << ladder.report() << "\n";
+    if (!dropped.empty()) std::cerr << "problem init: " << dropped << "\n";
     if (!yawNote.empty()) std::cerr << "problem init: " << yawNote << "\n";
   }
-  if (!top && speed > lim.fastest)
+  if (!top && !o.envelope && speed > lim.fastest)
     std::cerr << "problem init: WARNING: " << num(speed) << " m/s is above what the hips' velocity limits allow (about "
               << num(lim.fastest) << " m/s): the tune will likely end infeasible; --speed max finds the fastest\n";
   // What reading it will say (clamped bounds, a robot outside the range), said now, before anything is written.
@@ -263,14 +333,17 @@ int run(const Options& o) {
 }
 
 const Registrar reg(
-    "problem", "Write a tuning problem for a robot (problem init --robot R --speed V)", [](CLI::App& app) {
+    "problem", "Write a tuning problem for a robot (problem init --robot R --speed V|max, or --envelope)",
+    [](CLI::App& app) {
       app.require_subcommand(1);
       auto o = std::make_shared<Options>();
       CLI::App* init = app.add_subcommand("init", "A trot tuning problem scaled to the robot");
       init->add_option("--robot", o->robot, "robot YAML (gaittune robot init writes one)")->required();
       init->add_option("--speed", o->speed,
-                       "target forward speed (m/s), or max: stages of rising speed up to what the actuators allow")
-          ->required();
+                       "target forward speed (m/s), or max: stages of rising speed up to what the actuators allow");
+      init->add_flag("--envelope", o->envelope,
+                     "instead of --speed: the built-in robot's command envelope (problems/envelope.yaml) scaled by "
+                     "Froude number");
       init->add_option("-o,--output", o->out, "problem file to write (default problem.yaml; - for stdout)");
       init->add_option("--controller", o->controller, "osc-closed, osc-open or hip-torque")->capture_default_str();
       init->add_option("--name", o->name, "problem name (outputs/<name>; default from the robot and speed)");

@@ -148,11 +148,9 @@ int infeasibleVerdict(const tune::Problem& problem, const tune::TuneSummary& sum
     }
     std::cerr << "tune: feasible at " << (ok.empty() ? std::string("no stage") : ok + unit) << "; INFEASIBLE at " << bad
               << unit;
-    if (!sum.untunedSpeeds.empty()) {
-      std::string up;
-      for (double v : sum.untunedSpeeds) up += (up.empty() ? "" : ", ") + io::significant(v);
-      std::cerr << "; not tuned: " << up << " m/s (stop_at_infeasible: the stages above start from a failing trot)";
-    }
+    if (!sum.untunedSpeeds.empty())
+      std::cerr << "; not tuned: " << sum.untunedText()
+                << " (stop_at_infeasible: the stages above start from a failing trot)";
     std::cerr << ": ";
   } else {
     std::cerr << "tune: the best is INFEASIBLE: ";

@@ -280,8 +280,10 @@ std::string ControllerParams::controllerOf(const std::string& text) {
   }
 }
 
-std::vector<double> ControllerParams::scheduleSpeeds(const std::string& text, const std::string& file) {
-  const YAML::Node root = io::loadYaml(text, file);
+namespace {
+
+// The speeds of the stages, in the file's order; one or none for a file of one speed.
+std::vector<double> speedsOf(const YAML::Node& root, const std::string& file) {
   YAML::Node list;
   std::string field;
   if (isBest(root) && root["stages"].IsSequence()) {
@@ -317,8 +319,8 @@ std::vector<double> ControllerParams::scheduleSpeeds(const std::string& text, co
   return v;
 }
 
-std::vector<CommandPoint> ControllerParams::scheduleCommands(const std::string& text, const std::string& file) {
-  const YAML::Node root = io::loadYaml(text, file);
+// The commands of a tune result's stages where a stage names a lateral speed or a yaw rate; else none.
+std::vector<CommandPoint> commandsOf(const YAML::Node& root, const std::string& file) {
   std::vector<CommandPoint> v;
   if (!isBest(root) || !root["stages"].IsSequence() || root["stages"].size() < 2) return v;
   bool steered = false;
@@ -352,13 +354,17 @@ std::vector<CommandPoint> ControllerParams::scheduleCommands(const std::string& 
   return v;
 }
 
-std::vector<ControllerParams> ControllerParams::stagesOf(const std::string& text, const std::string& file) {
+}  // namespace
+
+ControllerParams::ScheduleFile ControllerParams::scheduleOf(const std::string& text, const std::string& file) {
   const YAML::Node root = io::loadYaml(text, file);
-  std::vector<ControllerParams> v;
-  if (!isBest(root) || !root["stages"].IsSequence()) return v;
-  for (size_t i = 0; i < root["stages"].size(); ++i)
-    v.push_back(fromYamlString(bestStageParams(root, file, NAN, static_cast<int>(i)), file));
-  return v;
+  ScheduleFile f;
+  f.commands = commandsOf(root, file);
+  if (f.commands.empty()) f.speeds = speedsOf(root, file);
+  if (isBest(root) && root["stages"].IsSequence())
+    for (size_t i = 0; i < root["stages"].size(); ++i)
+      f.stages.push_back(fromYamlString(bestStageParams(root, file, NAN, static_cast<int>(i)), file));
+  return f;
 }
 
 ControllerParams ControllerParams::fromYamlString(const std::string& text, const std::string& file, double speed) {

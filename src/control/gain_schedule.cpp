@@ -87,15 +87,18 @@ CommandPoint GainSchedule::point(int i) const {
 
 GainSchedule GainSchedule::load(const std::string& path) {
   const std::string text = io::readFile(path);
-  const std::vector<CommandPoint> grid = ControllerParams::scheduleCommands(text, path);
-  if (!grid.empty()) return GainSchedule::grid(grid, ControllerParams::stagesOf(text, path), path);
-  const std::vector<double> speeds = ControllerParams::scheduleSpeeds(text, path);
-  if (speeds.size() <= 1) return GainSchedule({speeds.empty() ? 0.0 : speeds[0]}, {ControllerParams::load(path)});
-  // A tune result's stages from one parse; an export's (ROS 2 YAML, JSON) speed by speed.
-  std::vector<ControllerParams> sets = ControllerParams::stagesOf(text, path);
+  ControllerParams::ScheduleFile f = ControllerParams::scheduleOf(text, path);
+  if (!f.commands.empty()) return GainSchedule::grid(f.commands, std::move(f.stages), path);
+  const std::vector<double>& speeds = f.speeds;
+  if (speeds.size() <= 1)
+    return GainSchedule({speeds.empty() ? 0.0 : speeds[0]},
+                        {f.stages.size() == 1 ? f.stages[0] : ControllerParams::fromYamlString(text, path)});
+  // A tune result's stages as read; an export's (ROS 2 YAML, JSON) speed by speed.
+  const std::vector<ControllerParams>& sets = f.stages;
   std::vector<std::pair<double, ControllerParams>> stages;
   for (size_t i = 0; i < speeds.size(); ++i)
-    stages.emplace_back(speeds[i], sets.size() == speeds.size() ? sets[i] : ControllerParams::load(path, speeds[i]));
+    stages.emplace_back(
+        speeds[i], sets.size() == speeds.size() ? sets[i] : ControllerParams::fromYamlString(text, path, speeds[i]));
   std::sort(stages.begin(), stages.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<double> s;
   std::vector<ControllerParams> p;

@@ -470,7 +470,9 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
   const YAML::Node e = root["envelope"];
   if (!e) return;
   if (root["speeds"]) r.fail("envelope", "either speeds (a schedule of forward speeds) or envelope, not both");
-  r.keys(e, "envelope", {"vx_m_s", "vy_m_s", "wz_rad_s"});
+  r.keys(e, "envelope", {"vx_m_s", "vy_m_s", "wz_rad_s", "straight_budget"});
+  if (const YAML::Node b = e["straight_budget"])
+    p.straightBudget = static_cast<int>(r.integer(b, "envelope.straight_budget", 1, 20));
   struct AxisSpec {
     const char* key;
     double lo, hi;
@@ -510,6 +512,7 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
   };
   const double sy = span(axes[1], vy0), sw = span(axes[2], wz0);
   std::vector<int> straight;
+  p.straightStages = static_cast<int>(axes[0].size());
   for (double vx : axes[0]) {
     straight.push_back(static_cast<int>(p.envelope.size()));
     p.warmFrom.push_back(straight.size() > 1 ? std::vector<int>{straight[straight.size() - 2]} : std::vector<int>{});
@@ -655,6 +658,10 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   readScenarios(r, root, p);
   readScoring(r, root, p);
   return p;
+}
+
+int Problem::stageBudget(int stage) const {
+  return optimizer.maxEvaluations * (stage < straightStages ? straightBudget : 1);
 }
 
 double Problem::stageSpeed(int stage) const {

@@ -378,17 +378,17 @@ void summaryHeader(std::ostringstream& m, const Problem& problem, const TuneSumm
   m << "# Tuning " << problem.name << "\n\n";
   m << "- problem: `" << problem.file << "` (hash " << problemHash(problem) << "), controller `" << problem.controller
     << "`\n";
-  m << "- algorithm: " << best.algorithm << ", budget " << problem.optimizer.maxEvaluations
-    << " evaluations per stage, seed " << problem.optimizer.seed << ", restarts " << problem.optimizer.restarts << "\n";
+  m << "- algorithm: " << best.algorithm << ", budget " << problem.optimizer.maxEvaluations << " evaluations per stage"
+    << (problem.straightBudget > 1 ? " (" + std::to_string(problem.stageBudget(0)) + " per straight point)" : "")
+    << ", seed " << problem.optimizer.seed << ", restarts " << problem.optimizer.restarts << "\n";
   m << "- " << sum.calls << " calls: " << sum.simulated << " simulated, " << sum.cached
     << " from the study store; wall " << sig(sum.wallSeconds) << " s";
   if (sum.interrupted) m << "; **interrupted** (resume with `gaittune tune --resume`)";
   if (!sum.error.empty()) m << "; **stopped by an error**: " << sum.error;
   if (sum.timeLimited) m << "; cut by max_time_s";
   if (!sum.untunedSpeeds.empty()) {
-    m << "\n- **not tuned**:";
-    for (double v : sum.untunedSpeeds) m << " " << sig(v);
-    m << " m/s (stop_at_infeasible: the climb ended at stage " << sum.stages.back().stage << ", infeasible)";
+    m << "\n- **not tuned**: " << sum.untunedText() << " (stop_at_infeasible: the climb ended at stage "
+      << sum.stages.back().stage << ", infeasible)";
   }
   int cut = 0;
   for (const StageResult& st : sum.stages) cut += st.cut;

@@ -226,6 +226,12 @@ std::string stageCommandText(const StageResult& st) {
   return t;
 }
 
+std::string TuneSummary::untunedText() const {
+  std::string t;
+  for (double v : untunedSpeeds) t += (t.empty() ? "" : ", ") + io::significant(v);
+  return t.empty() ? t : t + " m/s";
+}
+
 std::string TuneSummary::briefReport() const {
   std::ostringstream s;
   int raced = 0;
@@ -244,11 +250,8 @@ std::string TuneSummary::briefReport() const {
     else
       s << ": no evaluation";
   }
-  if (!untunedSpeeds.empty()) {
-    s << "\n  not tuned (stop_at_infeasible: stage " << stages.back().stage << " ended infeasible):";
-    for (double v : untunedSpeeds) s << " " << io::significant(v);
-    s << " m/s";
-  }
+  if (!untunedSpeeds.empty())
+    s << "\n  not tuned (stop_at_infeasible: stage " << stages.back().stage << " ended infeasible): " << untunedText();
   return s.str();
 }
 
@@ -275,13 +278,17 @@ struct TuneRun {
 // at once on the threads or the farm's groups of ranks, or one after the other, and gathered into its result.
 class StageRun {
  public:
-  StageRun(TuneRun& t, int stage, const std::vector<double>& start);
+  // candidates: the points the stage may start from (an envelope's, Problem::warmFrom); with more than one, each is
+  // evaluated at the stage's command first, and the searches start from the best of them.
+  StageRun(TuneRun& t, int stage, std::vector<std::vector<double>> candidates);
   StageResult run();
 
  private:
   // One call of a search: the store's value, the look-ahead's or a fresh evaluation, committed and logged.
   double call(Search& s, const Evaluator& ev, Lookahead* ahead, const std::vector<double>& u, double cutoff,
               const std::string& algorithm);
+  void startAt(size_t candidate);
+  void chooseStart();
   void runSearch(Search& s, int group);
   void runEs(Search& s, Evaluator& ev, const std::string& algorithm, int share, std::vector<double> x,
              std::uint64_t seed);
@@ -293,8 +300,11 @@ class StageRun {
   void progress(double current, const std::string& algorithm);
   [[noreturn]] void stopAll(Search& s, Stop why);
   StageResult gather();
+  // A candidate start with its exact values (the unit-box round trip may move a log value by an ulp).
   std::vector<double> valuesAt(const std::vector<double>& x) const {
-    return x == uStart_ ? startValues_ : space_.fromUnit(x);
+    for (size_t k = 0; k < candidateUnits_.size(); ++k)
+      if (x == candidateUnits_[k]) return candidates_[k];
+    return space_.fromUnit(x);
   }
 
   TuneRun& t_;
@@ -302,7 +312,8 @@ class StageRun {
   const int stage_, budget_;
   StageResult st_;
   ParamSpace space_;
-  std::vector<double> uStart_, startValues_;
+  std::vector<std::vector<double>> candidates_, candidateUnits_;  // clamped to the bounds
+  std::vector<double> uStart_;
   std::vector<Search> searches_;
   std::atomic<bool> halt_{false};  // a search stopped by an interrupt, an error or the time limit stops the others
   int stageCalls_ = 0;
@@ -312,20 +323,13 @@ class StageRun {
   int nextSearch_ = 0;
 };
 
-std::vector<TunedParam> startedAt(const Problem& p, const std::vector<double>& start) {
-  std::vector<TunedParam> tp = p.params;
-  for (size_t i = 0; i < tp.size(); ++i) tp[i].initial = std::clamp(start[i], tp[i].lo, tp[i].hi);
-  return tp;
-}
-
-StageRun::StageRun(TuneRun& t, int stage, const std::vector<double>& start)
+StageRun::StageRun(TuneRun& t, int stage, std::vector<std::vector<double>> candidates)
     : t_(t),
       os_(t.problem.optimizer),
       stage_(stage),
-      budget_(t.problem.optimizer.maxEvaluations),
-      space_(startedAt(t.problem, start)),
+      budget_(t.problem.stageBudget(stage)),
+      space_(t.problem.params),
       searches_(t.problem.optimizer.starts) {
-  const std::vector<TunedParam> tp = startedAt(t.problem, start);
   st_.stage = stage;
   st_.speed = t.problem.stageSpeed(stage);
   if (!t.problem.envelope.empty()) {
@@ -333,30 +337,59 @@ StageRun::StageRun(TuneRun& t, int stage, const std::vector<double>& start)
     st_.lateral = t.problem.envelope[stage].vy;
     st_.yawRate = t.problem.envelope[stage].wz;
   }
-  st_.initialValues = start;
-  const int n = static_cast<int>(tp.size());
-  uStart_.resize(n);
-  startValues_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    startValues_[i] = tp[i].initial;
-    uStart_[i] = std::clamp(space_.toUnit(i, tp[i].initial), 0.0, 1.0);
+  const std::vector<TunedParam>& tp = t.problem.params;
+  for (std::vector<double>& c : candidates) {
+    for (size_t i = 0; i < tp.size(); ++i) c[i] = std::clamp(c[i], tp[i].lo, tp[i].hi);
+    std::vector<double> u = space_.toUnit(c);
+    for (double& v : u) v = std::clamp(v, 0.0, 1.0);
+    candidateUnits_.push_back(std::move(u));
   }
-  // Search k's budget (the stage's split evenly, the first ones taking the remainder) and first point: the stage's
-  // start for the first, else a point drawn uniformly in the box of half-width start_spread around it.
+  candidates_ = std::move(candidates);
   const int starts = os_.starts;
   for (int k = 0; k < starts; ++k) {
     Search& s = searches_[k];
     s.start = k;
     s.budget = budget_ / starts + (k < budget_ % starts ? 1 : 0);
+  }
+  startAt(0);
+}
+
+// Search k's budget (the stage's split evenly, the first ones taking the remainder) and first point: the stage's
+// start for the first, else a point drawn uniformly in the box of half-width start_spread around it.
+void StageRun::startAt(size_t candidate) {
+  st_.initialValues = candidates_[candidate];
+  uStart_ = candidateUnits_[candidate];
+  for (int k = 0; k < os_.starts; ++k) {
+    Search& s = searches_[k];
     s.uFirst = uStart_;
     if (k == 0) continue;
-    SplitMix64 draw{os_.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(stage) +
+    SplitMix64 draw{os_.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(stage_) +
                     static_cast<std::uint64_t>(k)};
     for (double& v : s.uFirst) {
       const double lo = std::max(0.0, v - os_.startSpread), hi = std::min(1.0, v + os_.startSpread);
       v = lo + (hi - lo) * draw.unit();
     }
   }
+}
+
+// Each candidate start evaluated at the stage's command, as the first calls of the first search (its budget pays
+// for them); the searches then start from the best, its evaluation the stage's initial one.
+void StageRun::chooseStart() {
+  const TuneOptions& o = t_.options;
+  Search& s = searches_[0];
+  Evaluator ev(t_.problem, stage_, o.threads, o.cycle);
+  ev.useFarm(o.farm, 0);
+  const std::string label = os_.starts > 1 ? "start 1: " : "";
+  try {
+    for (size_t k = 0; k < candidates_.size(); ++k)
+      call(s, ev, nullptr, candidateUnits_[k], std::numeric_limits<double>::infinity(),
+           label + "start candidate " + std::to_string(k + 1));
+  } catch (const nlopt::forced_stop&) {
+  }
+  if (!s.r.hasBest) return;
+  s.r.initial = s.r.best;
+  for (size_t k = 0; k < candidates_.size(); ++k)
+    if (candidateUnits_[k] == s.r.best.unit) startAt(k);
 }
 
 void StageRun::stopAll(Search& s, Stop why) {
@@ -460,7 +493,8 @@ void StageRun::progress(double current, const std::string& algorithm) {  // unde
   p.bestFeasible = stageBest_.feasible;
   p.elapsed = std::chrono::duration<double>(Clock::now() - t_.wall0).count();
   const double perCall = sum.simulated ? t_.simulatedWall / sum.simulated : NAN;
-  const int left = (budget_ - stageCalls_) + (t_.problem.stageCount() - stage_ - 1) * budget_;
+  int left = budget_ - stageCalls_;
+  for (int k = stage_ + 1; k < t_.problem.stageCount(); ++k) left += t_.problem.stageBudget(k);
   p.remaining = perCall * left / t_.concurrent;
   p.algorithm = algorithm;
   t_.options.onProgress(p);
@@ -476,7 +510,7 @@ void StageRun::runSearch(Search& s, int group) {
   ev.useFarm(o.farm, group);
   const std::string label = os_.starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
   try {
-    call(s, ev, nullptr, s.uFirst, std::numeric_limits<double>::infinity(), label + "initial");
+    if (r.calls == 0) call(s, ev, nullptr, s.uFirst, std::numeric_limits<double>::infinity(), label + "initial");
   } catch (const nlopt::forced_stop&) {
   }
   const auto k = static_cast<std::uint64_t>(s.start);
@@ -681,6 +715,8 @@ void StageRun::runAtOnce() {
 StageResult StageRun::run() {
   const TuneOptions& o = t_.options;
   if (o.farm && stage_ > 0) o.farm->useGroups(os_.starts);  // the groups as they were (searchDone)
+  if (candidates_.size() > 1) chooseStart();
+  if (halt_.load()) return gather();
   if (t_.concurrent == 1)
     for (Search& s : searches_) runSearch(s, 0);
   else
@@ -760,27 +796,25 @@ TuneSummary tune(const Problem& problem, const TuneOptions& options) {
   t.concurrent = options.farm ? std::clamp(options.farm->useGroups(starts), 1, starts) : std::min(starts, t.threads);
   t.sharing = t.concurrent > 1 && !options.farm;
   std::vector<double> start = problem.initialValues();
-  std::vector<std::vector<double>> bests(problem.stageCount());  // each stage's best (an envelope's warm starts)
-  std::vector<bool> feasible(problem.stageCount(), false);
   for (int stage = 0; stage < problem.stageCount(); ++stage) {
+    std::vector<std::vector<double>> candidates{start};
     if (!problem.envelope.empty()) {
-      start = problem.initialValues();
+      candidates.clear();
+      auto add = [&](const std::vector<double>& c) {
+        if (std::find(candidates.begin(), candidates.end(), c) == candidates.end()) candidates.push_back(c);
+      };
       for (int from : problem.warmFrom[stage])
-        if (feasible[from]) {
-          start = bests[from];
-          break;
-        }
+        if (sum.stages[from].hasBest && sum.stages[from].best.feasible) add(sum.stages[from].best.values);
+      add(problem.initialValues());
     }
-    sum.stages.push_back(StageRun(t, stage, start).run());
+    sum.stages.push_back(StageRun(t, stage, std::move(candidates)).run());
     if (sum.interrupted || !sum.error.empty() || !sum.storeError.empty() || sum.timeLimited) break;
     const StageResult& done = sum.stages.back();
     if (problem.stopAtInfeasible && !(done.hasBest && done.best.feasible)) {
       sum.untunedSpeeds.assign(problem.speeds.begin() + stage + 1, problem.speeds.end());
       break;
     }
-    // Warm start of the next speed from this one's best.
-    if (done.hasBest) start = bests[stage] = done.best.values;
-    feasible[stage] = done.hasBest && done.best.feasible;
+    if (done.hasBest) start = done.best.values;  // a schedule's next speed starts from this one's best
   }
   sum.wallSeconds = std::chrono::duration<double>(Clock::now() - t.wall0).count();
   return sum;

@@ -284,5 +284,50 @@ TEST(ProblemScaling, TheStandPoseRobotInitChoosesIsOneTheDefaultsTrotFrom) {
   EXPECT_TRUE(p.base.yawPassive);
   EXPECT_GE(p.speeds.front(), 0.45);
 }
+// problem init --envelope: the built-in robot's command envelope (problems/envelope.yaml) with its commands scaled
+// by Froude number -- speeds by sqrt(l / 0.64 m), yaw rates by its inverse, l the robot file's leg length -- the
+// forward speeds above what the hips' velocity limits allow left out and said, the steering trot as its start.
+TEST(ProblemScaling, TheEnvelopeIsTheBuiltInOnesScaledByFroudeNumber) {
+  const std::string d = gaittune::testing::freshTempDir("envelope_init");
+  const Problem ref = loadProblem(kSrc + "/problems/envelope.yaml");
+  auto made = [&](const std::string& robot, const std::string& name) {
+    const auto r =
+        gaittune::testing::runCli("problem init --robot " + robot + " --envelope -o " + d + "/" + name + ".yaml");
+    EXPECT_EQ(r.code, 0) << r.out;
+    return std::make_pair(loadProblem(d + "/" + name + ".yaml"), r.out);
+  };
+  const auto [b, bOut] = made(kSrc + "/models/quadruped_b.yaml", "b");
+  const double v = std::sqrt(0.5 / 0.64);  // models/quadruped_b.yaml: leg_length_m 0.5
+  ASSERT_EQ(b.stageCount(), ref.stageCount()) << bOut;
+  for (int k = 0; k < ref.stageCount(); ++k) {
+    EXPECT_NEAR(b.envelope[k].vx, ref.envelope[k].vx * v, 1e-3 * ref.envelope[k].vx) << k;
+    EXPECT_NEAR(b.envelope[k].vy, ref.envelope[k].vy * v, 1e-3) << k;
+    EXPECT_NEAR(b.envelope[k].wz, ref.envelope[k].wz / v, 1e-3) << k;
+    EXPECT_EQ(b.stageBudget(k), ref.stageBudget(k)) << k;
+  }
+  EXPECT_EQ(b.params.size(), ref.params.size());
+  // The start is the steering trot scaled: on the built-in robot itself, the trot problems/envelope.yaml starts from.
+  const auto [self, selfOut] = made(kSrc + "/models/quadruped.yaml", "self");
+  ASSERT_EQ(self.stageCount(), ref.stageCount()) << selfOut;
+  for (const ControllerParams::Spec& s : ControllerParams::specs())
+    EXPECT_NEAR(self.base.value(s), ref.base.value(s), 1e-3 * std::abs(ref.base.value(s))) << s.name;
+  // offset_foot's hips (7.5 rad/s) allow about 2.4 m/s: the grid keeps the forward speeds up to there.
+  const std::string robot = d + "/offset_foot.yaml";
+  ASSERT_EQ(gaittune::testing::runCli("robot init " + kSrc + "/models/test/offset_foot.urdf -o " + robot).code, 0);
+  const auto [o, oOut] = made(robot, "o");
+  const double fastest = trotLimits(io::loadRobotYaml(robot)).fastest;
+  EXPECT_NE(oOut.find("left out: above what the hips' velocity limits allow"), std::string::npos) << oOut;
+  double top = 0;
+  for (const CommandPoint& c : o.envelope) top = std::max(top, c.vx);
+  EXPECT_LE(top, fastest);
+  EXPECT_LT(o.stageCount(), ref.stageCount());
+  // One of --speed and --envelope.
+  const auto both =
+      gaittune::testing::runCli("problem init --robot " + robot + " --envelope --speed 1 -o " + d + "/both.yaml");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.out.find("--speed"), std::string::npos) << both.out;
+  EXPECT_FALSE(std::filesystem::exists(d + "/both.yaml"));
+}
+
 }  // namespace
 }  // namespace gaittune::tune

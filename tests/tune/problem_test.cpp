@@ -54,6 +54,12 @@ TEST(Problem, TheBuiltInEnvelopeSpansTheSteeringCommands) {
   EXPECT_EQ(hi[2], 1);
   EXPECT_TRUE(wantsCycle(p));
   EXPECT_EQ(p.constraints.maxMultiplier, 1);
+  // The straight chain the others warm-start from gets its straight_budget; the rest the optimizer's budget.
+  for (int k = 0; k < p.stageCount(); ++k) {
+    const bool straight = p.envelope[k].vy == 0 && p.envelope[k].wz == 0;
+    EXPECT_EQ(p.stageBudget(k), p.optimizer.maxEvaluations * (straight ? p.straightBudget : 1)) << k;
+  }
+  EXPECT_GT(p.straightBudget, 1);
 }
 
 // docs/throughput.md measures the MPI farm on it as "64 runs per evaluation": 4 speeds x 4 disturbances x 4 seeds.
@@ -202,6 +208,8 @@ INSTANTIATE_TEST_SUITE_P(
             "gain schedule"},
         Bad{"climb without a schedule", "name: tiny", "name: tiny\nstop_at_infeasible: true", "stop_at_infeasible",
             "speeds:"},
+        Bad{"zero straight budget", "name: tiny", "name: tiny\nenvelope: {vx_m_s: [1, 2], straight_budget: 0}",
+            "envelope.straight_budget", "[1, 20]"},
         Bad{"not YAML", "name: tiny", "name: [tiny", "", "valid YAML"}),
     [](const auto& i) {
       std::string n = i.param.what;

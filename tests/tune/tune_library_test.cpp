@@ -10,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -342,32 +343,55 @@ TEST(Tuner, GainScheduleWarmStartsEachSpeedFromTheNeighbour) {
   EXPECT_EQ(s.stages[1].best.runs[0].context.commandedSpeed, 1.0);
 }
 
-// An envelope's stage starts from a neighbour whose best is feasible, else from the problem's start: here the cycle
-// score makes every straight trot infeasible (max_multiplier 1), so the second straight point and the turning points
-// start where the problem does, and a turning point at 1.2 m/s from the feasible one at 1 m/s.
-TEST(Tuner, AnEnvelopeStageStartsFromAFeasibleNeighbourOnly) {
+// An envelope's stage evaluates, at its own command, the best of each feasible neighbour and the problem's start, and
+// starts from the better one; an infeasible neighbour is no candidate. The scorer: every straight trot at 1 m/s is a
+// cycle, none at 1.2 m/s; every turning one is, the problem's start (the parameters the first call saw) better.
+TEST(Tuner, AnEnvelopeStageStartsFromTheBetterOfItsFeasibleNeighboursAndTheStart) {
   const Problem p = parseProblem(
-      tinyProblemText({{"name: tiny", "name: tiny-envelope\nenvelope: {vx_m_s: [1.0, 1.2], wz_rad_s: [0, 0.2]}"},
+      tinyProblemText({{"name: tiny",
+                        "name: tiny-envelope\nenvelope: {vx_m_s: [1.0, 1.2], wz_rad_s: [0, 0.2], straight_budget: 2}"},
                        {"    speed_m_s: 1.0\n", ""},
-                       {"tof_height: 1", "tof_height: 1\n  limit_cycle: 1\nconstraints:\n  max_multiplier: 1"},
+                       {"tof_height: 1", "tof_height: 1\n  limit_cycle: 100\nconstraints:\n  max_multiplier: 1"},
                        {"duration_s: 1.5", "duration_s: 0.6"},
                        {"warmup_s: 0.5", "warmup_s: 0.2"},
-                       {"max_evaluations: 6", "max_evaluations: 3"}}),
+                       {"max_evaluations: 6", "max_evaluations: 4"}}),
       "/tmp/tiny.yaml");
   ASSERT_EQ(p.stageCount(), 4);
   TuneOptions o;
   o.studyPath = freshDir("envelope_start") + "/study.sqlite";
   o.threads = 1;
-  o.cycle = [](const ControllerParams&, const CommandPoint& c) { return c.wz == 0 ? 5.0 : 0.5; };
+  std::mutex m;
+  std::optional<double> startKvx;
+  o.cycle = [&](const ControllerParams& c, const CommandPoint& cmd) {
+    std::lock_guard<std::mutex> lock(m);
+    if (!startKvx) startKvx = c.kVx;
+    if (cmd.wz == 0) return cmd.vx == 1.0 ? 0.5 : 5.0;
+    return c.kVx == *startKvx ? 0.1 : 0.9;
+  };
   const TuneSummary s = tune(p, o);
   ASSERT_EQ(s.stages.size(), 4u) << s.briefReport();
-  // Tuning order: (1, 0, 0), (1.2, 0, 0), (1, 0, 0.2), (1.2, 0, 0.2).
-  for (int k = 0; k < 2; ++k) ASSERT_FALSE(s.stages[k].best.feasible) << k;
-  ASSERT_TRUE(s.stages[2].best.feasible) << s.briefReport();
-  EXPECT_EQ(s.stages[1].initialValues, p.initialValues()) << "the 1 m/s straight best is infeasible";
-  EXPECT_EQ(s.stages[2].initialValues, p.initialValues()) << "its straight point is infeasible";
-  EXPECT_EQ(s.stages[3].initialValues, s.stages[2].best.values) << "from the feasible turn at 1 m/s";
-  EXPECT_NE(s.stages[2].best.values, p.initialValues()) << "the search moved, so the last check can fail";
+  // Tuning order: (1, 0, 0), (1.2, 0, 0), (1, 0, 0.2), (1.2, 0, 0.2); each stage spends its budget, the straight
+  // ones twice the turning ones' (straight_budget).
+  for (const StageResult& st : s.stages) EXPECT_EQ(st.calls, st.stage < 2 ? 8 : 4) << st.stage;
+  const std::vector<double> start = p.initialValues(), straight1 = s.stages[0].best.values;
+  ASSERT_TRUE(s.stages[0].best.feasible);
+  ASSERT_NE(straight1, start) << "the search moved, so the candidates differ";
+  ASSERT_FALSE(s.stages[1].best.feasible);
+  // 1.2 m/s straight: the feasible 1 m/s best, then the start, each evaluated at 1.2 m/s.
+  EXPECT_EQ(s.stages[1].log[0].values, straight1);
+  EXPECT_EQ(s.stages[1].log[1].values, start);
+  EXPECT_EQ(s.stages[1].initial.objective, std::min(s.stages[1].log[0].objective, s.stages[1].log[1].objective));
+  // The 1 m/s turn: both candidates feasible, the start the better, so the search starts there.
+  EXPECT_EQ(s.stages[2].log[0].values, straight1);
+  EXPECT_EQ(s.stages[2].log[1].values, start);
+  EXPECT_LT(s.stages[2].log[1].objective, s.stages[2].log[0].objective);
+  EXPECT_EQ(s.stages[2].initialValues, start);
+  // The 1.2 m/s turn: its straight point is infeasible, so its candidates are the 1 m/s turn's best and the start.
+  ASSERT_TRUE(s.stages[2].best.feasible);
+  EXPECT_EQ(s.stages[3].log[0].values, s.stages[2].best.values);
+  if (s.stages[2].best.values != start) {
+    EXPECT_EQ(s.stages[3].log[1].values, start);
+  }
 }
 
 // optimizer.algorithm ES_ONE_PLUS_ONE runs through the same callback as NLopt's: it moves from the start, stays

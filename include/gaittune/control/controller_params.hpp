@@ -120,15 +120,17 @@ struct ControllerParams {
   // or for a gain schedule the stage whose speed is nearest to `speed` (InputError without a finite speed).
   static ControllerParams load(const std::string& path, double speed = NAN);
   static ControllerParams fromYamlString(const std::string& text, const std::string& sourceName, double speed = NAN);
-  // The speeds of a gain schedule's stages in a tune result (best.yaml) or an export (ROS 2 YAML, JSON), in the
-  // file's order; one or none for a file of one speed, none for a parameter file.
-  static std::vector<double> scheduleSpeeds(const std::string& text, const std::string& sourceName);
-  // The commands of a tune result's stages (best.yaml) where a stage names a lateral speed or a yaw rate
-  // (lateral_m_s, yaw_rate_rad_s; 0 where absent), in the file's order; none for every other file, whose stages
-  // scheduleSpeeds gives. stagesOf: every stage's parameters of a tune result, in the file's order, from one parse
-  // (an envelope's best.yaml holds every run's summary: megabytes); none for every other file.
-  static std::vector<CommandPoint> scheduleCommands(const std::string& text, const std::string& sourceName);
-  static std::vector<ControllerParams> stagesOf(const std::string& text, const std::string& sourceName);
+  // A gain schedule's file (a tune result's best.yaml, or an export: ROS 2 YAML, JSON), from one parse (an
+  // envelope's best.yaml holds every run's summary: megabytes). commands: the stages' (lateral_m_s, yaw_rate_rad_s:
+  // 0 where absent) where a stage names one, else none; speeds: the stages' forward speeds where there are no
+  // commands (one or none for a file of one speed, none for a parameter file); stages: a tune result's parameters,
+  // stage by stage (none for an export, whose speeds ControllerParams::load reads one by one). File order throughout.
+  struct ScheduleFile {
+    std::vector<CommandPoint> commands;
+    std::vector<double> speeds;
+    std::vector<ControllerParams> stages;
+  };
+  static ScheduleFile scheduleOf(const std::string& text, const std::string& sourceName);
   // The controller a tune result (best.yaml) or an export (ROS 2 YAML, JSON) names; "" for a parameter file.
   static std::string controllerOf(const std::string& text);
   std::string toYaml() const;  // all parameters, grouped, round-trips through fromYamlString

@@ -122,12 +122,17 @@ struct Problem {
   std::vector<double> speeds;  // gain schedule: one stage per speed (empty: one stage, the scenarios' speeds)
   // envelope: a gain schedule over the command grid (v_x, v_y, omega_z), one stage per grid point in tuning order
   // (the straight points of rising v_x first; then the rest of each v_x's points, nearer the straight one first).
-  // warmFrom: the earlier stages each may start from, in order of preference -- a straight point the one below, any
-  // other point its speed's straight one, then its own (v_y, omega_z) at the speed below; the stage starts from the
-  // first of them whose best is feasible, else from the problem's start (a failed neighbour's best would lead the
-  // stage's search away from the basin the problem's start is in). Empty without an envelope.
+  // warmFrom: the earlier stages each may start from -- a straight point the one below, any other point its speed's
+  // straight one, then its own (v_y, omega_z) at the speed below. The stage evaluates, at its own command, the best
+  // of each of them that is feasible and the problem's start, and starts from the better (a neighbour's trot can
+  // fail at the next command where the problem's start does not; a failed one would lead the search away from the
+  // basin the problem's start is in). Empty without an envelope.
   std::vector<CommandPoint> envelope;
   std::vector<std::vector<int>> warmFrom;
+  // envelope.straight_budget: the straight points' evaluations, times optimizer.max_evaluations (they are the chain
+  // every other point warm-starts from, and the fast ones are the hardest to reach).
+  int straightBudget = 1;
+  int straightStages = 0;  // the envelope's first stages, its straight points
   // stop_at_infeasible: the schedule is a climb (the top-speed mode); a stage whose best is infeasible ends the tune,
   // since the stages above would start from a trot that already fails.
   bool stopAtInfeasible = false;
@@ -144,6 +149,8 @@ struct Problem {
   bool schedule() const { return !speeds.empty() || !envelope.empty(); }  // the stages set the scenarios' commands
   // Stage s's forward speed (NaN without a schedule: the scenarios' own).
   double stageSpeed(int stage) const;
+  // Stage s's evaluations: optimizer.max_evaluations, times envelope.straight_budget on a straight point.
+  int stageBudget(int stage) const;
   // The scenarios of stage s (the schedule's speed, and an envelope's lateral speed and yaw rate, substituted).
   std::vector<Scenario> stageScenarios(int stage) const;
   // The full parameter set at the tuned values x (physical units, order of params).

@@ -89,6 +89,7 @@ struct TuneSummary {
   bool timeLimited = false;  // max_time_s cut a stage (a resume may then differ)
   // Problem::stopAtInfeasible: the schedule's stages after stages.back(), not tuned because it ended infeasible.
   std::vector<double> untunedSpeeds;
+  std::string untunedText() const;  // "2.5, 3 m/s" ("" when every stage was tuned)
   // Independent searches at once on threads: how often a search's threads, its own search ended and none left to
   // start, joined the searches still running.
   int threadHandOvers = 0;
