@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Re-measures every figure the documentation quotes and writes docs/results.md and docs/results.json from what the
 # verbs wrote (scripts/results_report.py). A second run writes the same file but for the timing lines: everything
-# else is a deterministic function of the code and the inputs. About two hours on 2 cores.
+# else is a deterministic function of the code and the inputs. About three hours on 2 cores.
 # Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
 #   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
-#   --only   main, trot36, hip, second, hand, steering, envelope, figures, simulation, dynamics, robots, timings
+#   --only   main, trot36, hip, second, hand, steering, envelope, envelope_second, figures, simulation, dynamics,
+#            robots, timings
 #            (default: all)
 #   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures (ctest uses it)
 set -euo pipefail
@@ -103,6 +104,15 @@ if want envelope; then
       done
     done
   fi
+fi
+if want envelope_second; then
+  # The same envelope made for the second quadruped (problem init --envelope: its commands scaled by Froude number).
+  say "envelope_second: problem init --envelope, tune"
+  g problem init --robot "$src/models/quadruped_b.yaml" --envelope --name envelope_second --force \
+    -o "$work/envelope_second.yaml" >"$work/envelope_second.init.log" 2>&1 || true
+  # shellcheck disable=SC2046
+  g tune "$work/envelope_second.yaml" --fresh --quiet --out "$work/envelope_second" $(budget 2) \
+    >"$work/envelope_second.tune.log" 2>&1 || true
 fi
 if want hand; then
   say "hand: cycle at 1.5 m/s, 30 s at each speed"

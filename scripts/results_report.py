@@ -425,11 +425,11 @@ def steering_md(r):
     return md
 
 
-def envelope_section(work):
+def envelope_section(work, name="envelope"):
     """The envelope's grid (each point's best, named by best.yaml's stages and read from the study store:
     feasibility, quick cycle score, falls, tracking) and the schedule on the courses (simulate --perturb-seed)."""
-    d = os.path.join(work, "envelope")
-    calls, wall = tune_time(os.path.join(work, "envelope.tune.log"))
+    d = os.path.join(work, name)
+    calls, wall = tune_time(os.path.join(work, name + ".tune.log"))
     r = {"calls": calls, "time": {"tune_wall_s": wall}, "points": [], "courses": []}
     try:
         with open(os.path.join(d, "best.yaml")) as f:
@@ -480,13 +480,13 @@ def envelope_section(work):
     return r
 
 
-def envelope_md(r):
-    md = "## The command envelope\n<a id=\"envelope\"></a>\n\n"
+def envelope_md(r, title="The command envelope", anchor="envelope", command="gaittune tune problems/envelope.yaml"):
+    md = f"## {title}\n<a id=\"{anchor}\"></a>\n\n"
     pts = r.get("points") or []
     if not pts:
         return md + "Not measured.\n"
     good = sum(1 for p in pts if p["feasible"])
-    md += (f"`gaittune tune problems/envelope.yaml`: {len(pts)} grid points, {good} feasible (no run fell and the "
+    md += (f"`{command}`: {len(pts)} grid points, {good} feasible (no run fell and the "
            "point's own cycle score, the quick `cycle --command vx,vy,wz`, below 1). Each point's best: its cycle "
            "score (10: the trot fell or its strides do not settle), the runs that fell, and the mean tracking RMS of "
            "the runs that did not (heading-frame velocities and yaw rate against the ramped commands). Tune: "
@@ -556,6 +556,7 @@ def main():
         "hand": hand_section(a.work),
         "steering": steering_section(a.work),
         "envelope": envelope_section(a.work),
+        "envelope_second": envelope_section(a.work, "envelope_second"),
         "figures": figures_section(a.work),
         "simulation": simulation_section(a.work),
         "dynamics": dynamics_section(a.work),
@@ -564,7 +565,7 @@ def main():
     }
     md = ["# Results", "",
           "Every figure the documentation quotes, measured by `bash scripts/results.sh` (which writes this file and "
-          "results.json; about two hours on 2 cores) on the code of this commit. The other documents point here by "
+          "results.json; about three hours on 2 cores) on the code of this commit. The other documents point here by "
           "section name. Rows and sections named \"time\" depend on the machine; everything else is the same on "
           "every run.", ""]
     if a.quick:
@@ -578,6 +579,8 @@ def main():
     md.append(hand_md(res["hand"]))
     md.append(steering_md(res["steering"]))
     md.append(envelope_md(res["envelope"]))
+    md.append(envelope_md(res["envelope_second"], "The second quadruped's command envelope", "envelope-second",
+                          "gaittune problem init --robot models/quadruped_b.yaml --envelope; gaittune tune"))
     md.append(figures_md(res["figures"]))
     md.append(simulation_md(res["simulation"]))
     md.append(dynamics_md(res["dynamics"]))
