@@ -14,18 +14,6 @@ double smooth(double s) {
   s = std::clamp(s, 0.0, 1.0);
   return s * s * (3 - 2 * s);
 }
-Mat3 rotX(double a) {
-  Mat3 R;
-  const double c = std::cos(a), s = std::sin(a);
-  R << 1, 0, 0, 0, c, -s, 0, s, c;
-  return R;
-}
-Mat3 rotY(double a) {
-  Mat3 R;
-  const double c = std::cos(a), s = std::sin(a);
-  R << c, 0, s, 0, 1, 0, -s, 0, c;
-  return R;
-}
 // Z-Y-X Euler angles (roll gamma, pitch beta, yaw psi) of world <- base.
 Vec3 eulerZYX(const Mat3& R) {
   return Vec3(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0)));
@@ -155,16 +143,15 @@ double TrotController::touchdownLength(int f) const {
   return p_.legLengthTd + (legs_[f].front ? -0.5 : 0.5) * p_.tdLengthSplit;
 }
 
-// Heading-frame leg angle, lateral angle and length of the foot from the leg's root (model/robot_description.hpp),
-// from the joint angles through the leg's own kinematics.
-void TrotController::legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a,
+// The heading-frame leg vector from the leg's root to the foot (model/robot_description.hpp), its leg angle, lateral
+// angle and length, from the foot's position in the torso frame.
+Vec3 TrotController::legKinematics(int leg, const Vec3& foot, const Mat3& Rrp, double& phi, double& a,
                                    double& r) const {
-  const Leg& L = legs_[leg];
-  const Vec3 q(x.q[7 + L.abad], x.q[7 + L.hip], x.q[7 + L.knee]);
-  const Vec3 d = Rrp * (legFootPosition(L.desc->chain, q) - L.rootOffset);
+  const Vec3 d = Rrp * (foot - legs_[leg].desc->root);
   r = d.norm();
   phi = std::asin(std::clamp(d.x() / r, -1.0, 1.0));
   a = std::atan2(d.y(), -d.z());
+  return d;
 }
 
 // Joint angles that put the foot at leg angle phi, lateral angle a and length r from the root (heading frame): the
@@ -173,7 +160,8 @@ void TrotController::legKinematics(int leg, const RobotState& x, const Mat3& Rrp
 void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, double r, double& qa, double& qh,
                                 double& qk, const RobotState* x) const {
   const Leg& L = legs_[leg];
-  const Vec3 dH(r * std::sin(phi), r * std::cos(phi) * std::sin(a), -r * std::cos(phi) * std::cos(a));
+  const double cphi = std::cos(phi);
+  const Vec3 dH(r * std::sin(phi), r * cphi * std::sin(a), -r * cphi * std::cos(a));
   const Vec3 d = Rrp.transpose() * dH;
   Vec3 guess = L.standGuess;
   if (x) {
@@ -189,12 +177,16 @@ void TrotController::legInverse(int leg, const Mat3& Rrp, double phi, double a, 
 }
 
 // Each leg's angles, and the height of its foot sphere's lowest point above z = 0: base height, the hip's height,
-// and the leg vector's vertical component (yaw does not change it, so the heading-frame leg angles serve).
+// and the leg vector's vertical component (yaw does not change it, so the heading-frame leg vector serves). The
+// feet come from the whole tree's kinematics in the torso frame, which the stance's Tables 1-2 then reuse.
 void TrotController::senseLegs(const RobotState& x, const Torso& t) {
+  taskFrameKinematics(model_, ws_, x.q, x.nu);
   for (int f = 0; f < 4; ++f) {
     LegNow& n = legNow_[f];
-    legKinematics(f, x, t.Rrp, n.phi, n.a, n.r);
-    n.sole = x.q[2] + (t.R * legs_[f].hipPos).z() - n.r * std::cos(n.phi) * std::cos(n.a) - config_.footRadius;  // root
+    const int b = model_.frames[config_.feet[f]].body;
+    const Vec3 foot = ws_.p1[b] + ws_.R1[b] * model_.frames[config_.feet[f]].X_body.r;
+    const Vec3 d = legKinematics(f, foot, t.Rrp, n.phi, n.a, n.r);
+    n.sole = x.q[2] + (t.R * legs_[f].hipPos).z() + d.z() - config_.footRadius;  // root
   }
 }
 
@@ -214,15 +206,22 @@ double TrotController::groundAt(int leg) const { return groundUnder() + groundSl
 TrotController::Torso TrotController::torsoOf(const RobotState& x) {
   Torso t;
   t.R = x.baseOrientation().normalized().toRotationMatrix();
-  const Vec3 e = eulerZYX(t.R);
+  const Mat3& R = t.R;
+  const Vec3 e = eulerZYX(R);
   t.gamma = e[0], t.beta = e[1], t.psi = e[2];
-  t.Rrp = rotY(t.beta) * rotX(t.gamma);
+  // R = Rz(psi) Ry(beta) Rx(gamma): the first column's horizontal part is cos(beta) (cos psi, sin psi) and the last
+  // row cos(beta) (.., sin gamma, cos gamma), so the heading rotation and the Euler rates need no trigonometry.
+  const double cb = std::sqrt(R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0));
+  const bool upright = cb > 1e-12;  // pitched +-90 deg the heading is undefined; the torso has fallen by then
+  const double cpsi = upright ? R(0, 0) / cb : 1.0, spsi = upright ? R(1, 0) / cb : 0.0;
+  t.Rrp.row(0) = cpsi * R.row(0) + spsi * R.row(1);  // Rz(-psi) R
+  t.Rrp.row(1) = cpsi * R.row(1) - spsi * R.row(0);
+  t.Rrp.row(2) = R.row(2);
   const Vec3 w = x.nu.head<3>();
-  t.vW = t.R * x.nu.segment<3>(3);
-  const double cpsi = std::cos(t.psi), spsi = std::sin(t.psi);
+  t.vW = R * x.nu.segment<3>(3);
   t.vH = Vec3(cpsi * t.vW.x() + spsi * t.vW.y(), -spsi * t.vW.x() + cpsi * t.vW.y(), t.vW.z());
-  t.omegaZ = (t.R * w).z();
-  const double tb = std::tan(t.beta), cg = std::cos(t.gamma), sg = std::sin(t.gamma);
+  t.omegaZ = (R * w).z();
+  const double tb = upright ? -R(2, 0) / cb : 0.0, cg = upright ? R(2, 2) / cb : 1.0, sg = upright ? R(2, 1) / cb : 0.0;
   t.gammaDot = w.x() + sg * tb * w.y() + cg * tb * w.z();
   t.betaDot = cg * w.y() - sg * w.z();
   return t;
@@ -667,7 +666,7 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
     if (n == 0)
       for (int f : GaitPhaseMachine::kPairFeet[p]) frames[n] = config_.feet[f], offsets[n++] = contactOffset(f);
     const ContactSet cs{std::span<const int>(frames.data(), n), {}, std::span<const Vec3>(offsets.data(), n)};
-    oscClosedRecursive(model_, ws_, x.q, x.nu, cs, groundMass_, os_);
+    oscClosedRecursive(model_, ws_, cs, groundMass_, os_);  // kinematics from senseLegs
   } else {
     // The sensed forces at their contact points (their moment about the sphere's centre included).
     for (int f = 0; f < 4; ++f)
@@ -678,7 +677,7 @@ void TrotController::stanceOsc(int p, const RobotState& x, const ContactReadings
       }
     const ContactSet cs{std::span<const int>(frames.data(), n), std::span<const Vec3>(forces.data(), n),
                         std::span<const Vec3>(offsets.data(), n)};
-    oscOpenRecursive(model_, ws_, x.q, x.nu, cs, os_);
+    oscOpenRecursive(model_, ws_, cs, os_);  // kinematics from senseLegs
   }
   // Known joint torques: the swing servos (already in out.tau) and every knee's spring.
   tauKnown_.setZero();

@@ -198,7 +198,7 @@ class TrotController final : public Controller {
     double phi = 0, a = 0, r = 0;  // heading-frame leg angle, lateral angle and length (legKinematics)
     double sole = 0;               // height of the foot sphere's lowest point above z = 0
   };
-  void legKinematics(int leg, const RobotState& x, const Mat3& Rrp, double& phi, double& a, double& r) const;
+  Vec3 legKinematics(int leg, const Vec3& foot, const Mat3& Rrp, double& phi, double& a, double& r) const;
   void senseLegs(const RobotState& x, const Torso& t);
   double groundUnder() const;      // the ground plane's height under the torso
   double groundSlope() const;      // ... its slope along the heading (rise per metre forward)
