@@ -300,6 +300,10 @@ class StageRun {
   void progress(double current, const std::string& algorithm);
   [[noreturn]] void stopAll(Search& s, Stop why);
   StageResult gather();
+  // The prefix naming search s in progress lines where there are several ("start 2: ").
+  std::string searchLabel(const Search& s) const {
+    return os_.starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
+  }
   // A candidate start with its exact values (the unit-box round trip may move a log value by an ulp).
   std::vector<double> valuesAt(const std::vector<double>& x) const {
     for (size_t k = 0; k < candidateUnits_.size(); ++k)
@@ -313,7 +317,6 @@ class StageRun {
   StageResult st_;
   ParamSpace space_;
   std::vector<std::vector<double>> candidates_, candidateUnits_;  // clamped to the bounds
-  std::vector<double> uStart_;
   std::vector<Search> searches_;
   std::atomic<bool> halt_{false};  // a search stopped by an interrupt, an error or the time limit stops the others
   int stageCalls_ = 0;
@@ -358,10 +361,9 @@ StageRun::StageRun(TuneRun& t, int stage, std::vector<std::vector<double>> candi
 // start for the first, else a point drawn uniformly in the box of half-width start_spread around it.
 void StageRun::startAt(size_t candidate) {
   st_.initialValues = candidates_[candidate];
-  uStart_ = candidateUnits_[candidate];
   for (int k = 0; k < os_.starts; ++k) {
     Search& s = searches_[k];
-    s.uFirst = uStart_;
+    s.uFirst = candidateUnits_[candidate];
     if (k == 0) continue;
     SplitMix64 draw{os_.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(stage_) +
                     static_cast<std::uint64_t>(k)};
@@ -379,11 +381,10 @@ void StageRun::chooseStart() {
   Search& s = searches_[0];
   Evaluator ev(t_.problem, stage_, o.threads, o.cycle);
   ev.useFarm(o.farm, 0);
-  const std::string label = os_.starts > 1 ? "start 1: " : "";
   try {
     for (size_t k = 0; k < candidates_.size(); ++k)
       call(s, ev, nullptr, candidateUnits_[k], std::numeric_limits<double>::infinity(),
-           label + "start candidate " + std::to_string(k + 1));
+           searchLabel(s) + "start candidate " + std::to_string(k + 1));
   } catch (const nlopt::forced_stop&) {
   }
   if (!s.r.hasBest) return;
@@ -508,7 +509,7 @@ void StageRun::runSearch(Search& s, int group) {
   Evaluator ev(t_.problem, stage_, o.threads, o.cycle);
   if (t_.sharing) ev.followThreads(&s.threads);
   ev.useFarm(o.farm, group);
-  const std::string label = os_.starts > 1 ? "start " + std::to_string(s.start + 1) + ": " : "";
+  const std::string label = searchLabel(s);
   try {
     if (r.calls == 0) call(s, ev, nullptr, s.uFirst, std::numeric_limits<double>::infinity(), label + "initial");
   } catch (const nlopt::forced_stop&) {
