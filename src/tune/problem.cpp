@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -463,16 +464,8 @@ void readParameters(const Reader& r, const YAML::Node& root, Problem& p) {
   }
 }
 
-// envelope: a gain schedule over the command grid. The stages in tuning order: the straight points (v_y and omega_z
-// nearest zero) of rising v_x, each warm-started from the one below, then each v_x's other points, nearest the
-// straight one first (each axis's distance over its largest), each from that straight point.
-void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
-  const YAML::Node e = root["envelope"];
-  if (!e) return;
-  if (root["speeds"]) r.fail("envelope", "either speeds (a schedule of forward speeds) or envelope, not both");
-  r.keys(e, "envelope", {"vx_m_s", "vy_m_s", "wz_rad_s", "straight_budget"});
-  if (const YAML::Node b = e["straight_budget"])
-    p.straightBudget = static_cast<int>(r.integer(b, "envelope.straight_budget", 1, 20));
+// The envelope's three axes (v_x, v_y, omega_z), each a rising list; v_y and omega_z default to {0}.
+std::array<std::vector<double>, 3> readGridAxes(const Reader& r, const YAML::Node& e) {
   struct AxisSpec {
     const char* key;
     double lo, hi;
@@ -480,7 +473,7 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
   };
   const AxisSpec specs[3] = {
       {"vx_m_s", -2, 6, "m/s"}, {"vy_m_s", -2, 2, "m/s (lateral)"}, {"wz_rad_s", -3, 3, "rad/s (yaw rate)"}};
-  std::vector<double> axes[3];
+  std::array<std::vector<double>, 3> axes;
   for (int k = 0; k < 3; ++k) {
     const std::string f = std::string("envelope.") + specs[k].key;
     const YAML::Node a = e[specs[k].key];
@@ -498,6 +491,13 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
   }
   const size_t n = axes[0].size() * axes[1].size() * axes[2].size();
   if (n > 64) r.fail("envelope", "at most 64 grid points (got " + std::to_string(n) + ")");
+  return axes;
+}
+
+// The envelope's stages in tuning order: the straight points (v_y and omega_z nearest zero) of rising v_x, each
+// warm-started from the one below, then each v_x's other points, nearest the straight one first (each axis's
+// distance over its largest), each from that straight point and its own (v_y, omega_z) at the speed below.
+void envelopeStages(const std::array<std::vector<double>, 3>& axes, Problem& p) {
   auto nearestZero = [](const std::vector<double>& a) {
     size_t k = 0;
     for (size_t i = 1; i < a.size(); ++i)
@@ -539,6 +539,17 @@ void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
   }
 }
 
+// envelope: a gain schedule over the command grid.
+void readEnvelope(const Reader& r, const YAML::Node& root, Problem& p) {
+  const YAML::Node e = root["envelope"];
+  if (!e) return;
+  if (root["speeds"]) r.fail("envelope", "either speeds (a schedule of forward speeds) or envelope, not both");
+  r.keys(e, "envelope", {"vx_m_s", "vy_m_s", "wz_rad_s", "straight_budget"});
+  if (const YAML::Node b = e["straight_budget"])
+    p.straightBudget = static_cast<int>(r.integer(b, "envelope.straight_budget", 1, 20));
+  envelopeStages(readGridAxes(r, e), p);
+}
+
 // speeds: a gain schedule, one tuning stage per speed.
 void readSpeeds(const Reader& r, const YAML::Node& root, Problem& p) {
   if (const YAML::Node s = root["speeds"]) {
@@ -549,7 +560,6 @@ void readSpeeds(const Reader& r, const YAML::Node& root, Problem& p) {
       if (i > 0 && p.speeds[i] == p.speeds[i - 1]) r.fail("speeds[" + std::to_string(i) + "]", "distinct speeds");
     }
   }
-  readEnvelope(r, root, p);
   if (const YAML::Node s = root["stop_at_infeasible"]) {
     if (!root["speeds"])
       r.fail("stop_at_infeasible", "speeds: (it ends a gain schedule at its first infeasible stage)");
@@ -655,6 +665,7 @@ Problem parseProblem(const std::string& text, const std::string& path) {
   readBase(r, root, p);
   readParameters(r, root, p);
   readSpeeds(r, root, p);
+  readEnvelope(r, root, p);
   readScenarios(r, root, p);
   readScoring(r, root, p);
   return p;
