@@ -57,12 +57,14 @@ if(GAITTUNE_FUZZ)
     message(FATAL_ERROR "GAITTUNE_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
   endif()
   # Coverage instrumentation and the sanitizers on everything the targets reach; -fsanitize=fuzzer at link.
+  # -g1: line tables only, all a sanitizer's stack trace needs; full debug info makes the objects several times
+  # larger, and CI machines can be short of disk.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GAITTUNE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
