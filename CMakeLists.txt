@@ -299,6 +299,19 @@ set_tests_properties(kill9_resume PROPERTIES COST 13)
 set_tests_properties(kill9_resume_schedule PROPERTIES COST 12)
 set_tests_properties(kill9_resume_cycle PROPERTIES COST 29)
 
+# Test robots of every convention through the whole pipeline, init to replays (scripts/robot_pipeline.sh --quick:
+# three evaluations per stage, so it checks the verbs work together on each, not how well the robot trots).
+foreach(robot calf_end hydraulic offset_foot symmetric_knees tiny_mesh)
+  set(srdf)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/models/test/${robot}.srdf)
+    set(srdf -- --srdf ${CMAKE_SOURCE_DIR}/models/test/${robot}.srdf)
+  endif()
+  add_test(NAME robot_pipeline_${robot} COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/robot_pipeline.sh
+                                                ${CMAKE_SOURCE_DIR}/models/test/${robot}.urdf --quick --bin $<TARGET_FILE:gaittune>
+                                                --work ${CMAKE_BINARY_DIR}/robot_pipeline/${robot} ${srdf})
+  set_tests_properties(robot_pipeline_${robot} PROPERTIES TIMEOUT 300 COST 25)
+endforeach()
+
 # scripts/compare_algorithms.sh on the tiny problem, two algorithms: its table checked against the study stores.
 add_test(NAME compare_algorithms COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/compare_algorithms.sh
                                          --bin $<TARGET_FILE:gaittune> --problem ${CMAKE_SOURCE_DIR}/problems/tiny.yaml

@@ -122,7 +122,8 @@ def staged_section(d):
         row = {"speed_m_s": speed, "feasible": feasible, "cycle": cyc.get("cycle"), "stable_cycle": cyc.get("stable"),
                "max_multiplier": cyc.get("max_multiplier_magnitude"),
                "stance_section": cyc.get("stance_section"),
-               "perturbed_runs": len(seeds), "perturbed_survived": sum(1 for x in seeds if not x.get("fell", True))}
+               "perturbed_runs": len(seeds), "perturbed_survived": sum(1 for x in seeds if not x.get("fell", True)),
+               "replay_duration_s": (nominal or {}).get("duration_s")}
         for key in ("fell", "mean_speed_x", "stance_roll_err_rms_deg", "stance_pitch_err_rms_deg",
                     "torque_saturation_fraction", "velocity_limit_fraction"):
             row["replay_" + key] = (nominal or {}).get(key)
@@ -167,11 +168,14 @@ def staged_md(title, anchor, r, command):
                      f"{sig(st['replay_stance_roll_err_rms_deg'])} / {sig(st['replay_stance_pitch_err_rms_deg'])}",
                      f"{st['perturbed_survived']}/{st['perturbed_runs']}"])
     top = r["top_stable_speed_m_s"]
+    # what the pipeline ran (--replay, --seeds), read from its first stage's replays
+    first = r["stages"][0] if r["stages"] else {}
+    dur, runs = sig(first.get("replay_duration_s") or 30), first.get("perturbed_runs") or 10
     md = f"## {title}\n<a id=\"{anchor}\"></a>\n\n`{command}`, then per stage `gaittune cycle --stage K`, " \
-         f"`gaittune replay --stage K --duration 30` unperturbed and with `--perturb-seed 1..10`. " \
+         f"`gaittune replay --stage K --duration {dur}` unperturbed and with `--perturb-seed 1..{runs}`. " \
          f"{r['ladder'].capitalize() + '. ' if r['ladder'] else ''}" \
          f"Tune: {sig(r['calls'])} evaluations in {sig(r['time']['tune_wall_s'])} s wall (time).\n\n" + \
-         table(rows, ["stage (m/s)", "feasible", "cycle, max \\|λ\\|", "30 s replay v_x (m/s)",
+         table(rows, ["stage (m/s)", "feasible", "cycle, max \\|λ\\|", f"{dur} s replay v_x (m/s)",
                       "stance roll / pitch RMS (°)", "perturbed survive"]) + "\n\n" + \
          (f"Not tuned: {untuned_list(r['untuned_m_s'])} (the climb stops at its first infeasible stage, "
           f"`stop_at_infeasible`).\n\n" if r.get("untuned_m_s") else "") + \

@@ -70,3 +70,11 @@ for ((k = 0; k < n; ++k)); do
 done
 python3 "$src/scripts/results_report.py" --pipeline "$work" >"$work/pipeline.md"
 cat "$work/pipeline.md"
+# An unstable cycle or a fall is a result; a verb that wrote nothing is a failure of the pipeline.
+for ((k = 0; k < n; ++k)); do
+  python3 -c "import json, sys; json.load(open(sys.argv[1]))" "$t/cycle_$k.json.out" 2>/dev/null ||
+    { say "stage $k: cycle wrote no JSON (see $t/cycle_$k.log)"; exit 1; }
+  for r in "$t/replay_$k"/replay_*; do
+    [ -s "$r/summary.json" ] || { say "stage $k: $(basename "$r") wrote no summary.json"; exit 1; }
+  done
+done
