@@ -5,9 +5,8 @@
 # Usage: scripts/results.sh [--bin BUILD/gaittune] [--work DIR] [--docs DIR] [--only SECTION[,SECTION...]] [--quick]
 #   --work   where the runs write (default outputs/results); --docs where results.md/.json go (default docs/)
 #   --only   main, trot36, hip, second, hand, steering, envelope, envelope_second, figures, simulation, dynamics,
-#            robots, timings
-#            (default: all)
-#   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures (ctest uses it)
+#            robots, pipelines, timings (default: all); the other sections of --docs' files stay as they are
+#   --quick  shortened runs (budgets of a few evaluations): checks the pipeline, not the figures
 set -euo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$src/build/gaittune" work="$src/outputs/results" docs="$src/docs" only="" quick=0
@@ -29,7 +28,9 @@ say() { echo "results: $*" >&2; }
 g() { "$bin" "$@"; }
 budget() { ((quick)) && echo "--budget $1" || true; }
 seeds=10 replay_s=30
-((quick)) && seeds=2 replay_s=4
+# Evaluations per stage of the test robots' pipelines: the template's 300 would take hours per robot.
+pipeline_budget=100
+((quick)) && seeds=2 replay_s=4 pipeline_budget=3
 
 # tuned NAME PROBLEM [BUDGET_IF_QUICK]: tune, its full cycle analysis and perturbed replays of the best.
 tuned() {
@@ -159,6 +160,17 @@ if want robots; then
     fi
   done
 fi
+if want pipelines; then
+  # The test robots of every convention through the template's top-speed mode, as a user runs them.
+  for r in calf_end hydraulic offset_foot symmetric_knees tiny_mesh; do
+    say "pipelines: scripts/robot_pipeline.sh models/test/$r.urdf --budget $pipeline_budget"
+    args=()
+    [ -f "$src/models/test/$r.srdf" ] && args=(-- --srdf "$src/models/test/$r.srdf")
+    # shellcheck disable=SC2046
+    bash "$src/scripts/robot_pipeline.sh" "$src/models/test/$r.urdf" --work "$work/pipelines/$r" --bin "$bin" \
+      --budget "$pipeline_budget" $( ((quick)) && echo --quick) "${args[@]}" >"$work/pipelines.$r.log" 2>&1 || true
+  done
+fi
 if want timings; then
   say "timings: bench, real-time factors"
   g bench --json --no-family --out "$work/bench" >"$work/bench.json" 2>/dev/null
@@ -166,6 +178,9 @@ if want timings; then
     >/dev/null 2>&1 || true
   g simulate --controller stand --duration 10 --out "$work/rtf_stand" >/dev/null 2>&1 || true
 fi
+# With --only, the other sections of the existing results.md and results.json stay as they are.
+sections="${only#,}"
 # shellcheck disable=SC2046
-python3 "$src/scripts/results_report.py" --work "$work" --out "$docs" $( ((quick)) && echo --quick)
+python3 "$src/scripts/results_report.py" --work "$work" --out "$docs" --pipeline-budget "$pipeline_budget" \
+  $( ((quick)) && echo --quick) ${sections:+--sections "${sections%,}"}
 say "-> $docs/results.md, $docs/results.json"

@@ -12,6 +12,7 @@ import sqlite3
 import math
 import os
 import re
+import sys
 
 
 def load(path):
@@ -20,6 +21,7 @@ def load(path):
             return json.load(f)
     except (OSError, ValueError):
         return None
+
 
 
 def sig(v, digits=4):
@@ -374,6 +376,76 @@ def robots_md(rs):
                          "largest standing torque / limit", "warnings"]) + "\n")
 
 
+def pipelines_section(work):
+    """The test robots through scripts/robot_pipeline.sh (results.sh's pipelines folder, one folder per robot)."""
+    out = []
+    for d in sorted(glob.glob(os.path.join(work, "pipelines", "*", ""))):
+        r = staged_section(d)
+        name = os.path.basename(os.path.dirname(d))
+        if r is None:
+            out.append({"robot": name, "failed": True})
+            continue
+        top = None
+        try:
+            with open(os.path.join(d, "problem.log")) as f:
+                m = re.search(r"up to ([0-9.e+]+) m/s", f.read())
+            top = float(m.group(1)) if m else None
+        except OSError:
+            pass
+        r.update({"robot": name, "ladder_top_m_s": top})
+        out.append(r)
+    return out
+
+
+def stage_verdict(st):
+    """Why a stage is not a stable, robust trot (empty when it is one)."""
+    why = []
+    if not st["feasible"]:
+        why.append("infeasible")
+    if not st.get("cycle"):
+        why.append("no cycle")
+    elif not st["stable_cycle"]:
+        why.append(f"unstable cycle ({sig(st['max_multiplier'])})")
+    if st.get("replay_fell", True):
+        why.append("replay fell")
+    if st["perturbed_survived"] != st["perturbed_runs"]:
+        why.append(f"{st['perturbed_survived']}/{st['perturbed_runs']} perturbed")
+    return ", ".join(why)
+
+
+def pipelines_md(rs, budget):
+    first = next((r["stages"][0] for r in rs if r.get("stages")), {})  # what the pipelines ran (--replay, --seeds)
+    dur, runs = sig(first.get("replay_duration_s") or 30), first.get("perturbed_runs") or 10
+    rows = []
+    for r in rs:
+        if r.get("failed"):
+            rows.append([r["robot"], "", "the pipeline wrote no tune result", "", "", "", ""])
+            continue
+        stages = r["stages"]
+        good = [st for st in stages if not stage_verdict(st)]
+        best = max(good, key=lambda st: st["speed_m_s"]) if good else None
+        at = "" if best is None else \
+            f"{sig(best['replay_mean_speed_x'])} m/s, {sig(best['replay_stance_roll_err_rms_deg'])}° / " \
+            f"{sig(best['replay_stance_pitch_err_rms_deg'])}°, {best['perturbed_survived']}/{best['perturbed_runs']}, " \
+            f"\\|λ\\| {sig(best['max_multiplier'])}"
+        above = [st for st in stages if best is None or st["speed_m_s"] > best["speed_m_s"]]
+        stop = "" if not above else f"{sig(above[0]['speed_m_s'])} m/s: {stage_verdict(above[0])}"
+        tuned = "0" if not stages else f"1: {sig(stages[0]['speed_m_s'])}" if len(stages) == 1 else \
+            f"{len(stages)}: {sig(stages[0]['speed_m_s'])}–{sig(stages[-1]['speed_m_s'])}"
+        rows.append([r["robot"], sig(r.get("mass_kg")), f"{tuned} (of the climb to {sig(r.get('ladder_top_m_s'))})",
+                     f"**{sig(best['speed_m_s'])}**" if best else "**none**", at, stop,
+                     sig(r["time"]["tune_wall_s"])])
+    return ("## Test robots through the pipeline\n<a id=\"pipelines\"></a>\n\n"
+            f"`scripts/robot_pipeline.sh models/test/R.urdf --budget {budget}` (with its SRDF where there is one): robot "
+            "init, robot check, `problem init --speed max`, tune with "
+            f"{budget} evaluations per stage (the template's 300 would take hours per robot), then per stage the full "
+            f"cycle analysis, a {dur} s replay and {runs} perturbed ones. A stage is a stable, robust trot when it is "
+            "feasible, its cycle stable, its replay and every perturbed replay standing.\n\n" +
+            table(rows, ["robot", "mass (kg)", "stages tuned (m/s)", "top stable, robust (m/s)",
+                         f"there: {dur} s replay v_x, stance roll / pitch RMS, perturbed, cycle",
+                         "the first stage above that is not", "tune (s, time)"]) + "\n")
+
+
 def steering_section(work):
     """The steering tune, the courses from perturbed starts (the study store's runs) and steady-turn cycles."""
     r = {"tune": tuned_section(work, "steer"), "courses": [], "cycles": []}
@@ -544,6 +616,9 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--pipeline", help="print the per-stage table of a scripts/robot_pipeline.sh folder")
+    ap.add_argument("--sections", help="replace only these sections (results.sh --only) in --out's existing files")
+    ap.add_argument("--pipeline-budget", type=int, default=100,
+                    help="evaluations per stage the test robots' pipelines ran (results.sh passes its own)")
     a = ap.parse_args()
     if a.pipeline:
         r = staged_section(a.pipeline)
@@ -565,11 +640,13 @@ def main():
         "simulation": simulation_section(a.work),
         "dynamics": dynamics_section(a.work),
         "robots": robots_section(a.work),
+        "pipelines": pipelines_section(a.work),
         "timings": timings_section(a.work),
     }
     md = ["# Results", "",
           "Every figure the documentation quotes, measured by `bash scripts/results.sh` (which writes this file and "
-          "results.json; about three hours on 2 cores) on the code of this commit. The other documents point here by "
+          "results.json; about three hours on 2 cores) on the code of this commit, but for sections that name the commit "
+          "they were measured at (`--only` re-measures some). The other documents point here by "
           "section name. Rows and sections named \"time\" depend on the machine; everything else is the same on "
           "every run.", ""]
     if a.quick:
@@ -589,13 +666,45 @@ def main():
     md.append(simulation_md(res["simulation"]))
     md.append(dynamics_md(res["dynamics"]))
     md.append(robots_md(res["robots"]))
+    md.append(pipelines_md(res["pipelines"], a.pipeline_budget))
     md.append(timings_md(res["timings"]))
     os.makedirs(a.out, exist_ok=True)
+    if a.sections:
+        md, res = merged(a.out, a.sections.split(","), md, res)
     with open(os.path.join(a.out, "results.md"), "w") as f:
         f.write("\n".join(md))
     with open(os.path.join(a.out, "results.json"), "w") as f:
         json.dump(res, f, indent=1, sort_keys=True)
         f.write("\n")
+
+
+def anchor_of(block):
+    m = re.search(r'<a id="([^"]+)"></a>', block)
+    return m.group(1) if m else None
+
+
+def merged(out, keys, md, res):
+    """The results.md and results.json in `out` with only the sections of `keys` replaced by this run's (the order
+    of the new file; a section the old file lacks goes where the new file has it)."""
+    unknown = [k for k in keys if k not in res]
+    if unknown:
+        sys.exit(f"results_report: --sections: unknown {', '.join(unknown)} (known: {', '.join(res)})")
+    try:
+        with open(os.path.join(out, "results.md")) as f:
+            old_md = f.read()
+        old_res = load(os.path.join(out, "results.json")) or {}
+    except OSError:
+        return md, res
+    # The old file's sections by anchor; md's section blocks follow its header lines in the order of res.
+    old_blocks = {anchor_of(b): "## " + b for b in old_md.split("\n## ")[1:]}
+    header, blocks = [old_md.split("\n## ")[0]], md[-len(res):]
+    keep = []
+    for key, block in zip(res, blocks):
+        a = anchor_of(block)
+        keep.append(block if key in keys or a not in old_blocks else old_blocks[a])
+    new_res = dict(old_res)
+    new_res.update({k: res[k] for k in keys})
+    return header + keep, new_res
 
 
 if __name__ == "__main__":
