@@ -110,6 +110,24 @@ def tuned_section(work, name):
     return r
 
 
+def stage_verdict(st):
+    """Why a stage is not a stable, robust trot (empty when it is one)."""
+    why = []
+    if not st["feasible"]:
+        why.append("infeasible")
+    if not st.get("cycle"):
+        why.append("no cycle")
+    elif not st["stable_cycle"]:
+        why.append(f"unstable cycle ({sig(st['max_multiplier'])})")
+    if st.get("replay_fell", True):
+        why.append("replay fell")
+    if not st["perturbed_runs"]:
+        why.append("no perturbed replays")
+    elif st["perturbed_survived"] != st["perturbed_runs"]:
+        why.append(f"{st['perturbed_survived']}/{st['perturbed_runs']} perturbed")
+    return ", ".join(why)
+
+
 def staged_section(d):
     """A robot through scripts/robot_pipeline.sh (its --work folder d): per stage of the top-speed tune its best,
     full cycle analysis and replays."""
@@ -130,8 +148,7 @@ def staged_section(d):
                     "torque_saturation_fraction", "velocity_limit_fraction"):
             row["replay_" + key] = (nominal or {}).get(key)
         stages.append(row)
-    good = [st for st in stages if st["feasible"] and st["stable_cycle"] and not st.get("replay_fell", True) and
-            st["perturbed_runs"] and st["perturbed_survived"] == st["perturbed_runs"]]
+    good = [st for st in stages if not stage_verdict(st)]
     ladder = ""
     try:
         with open(os.path.join(d, "problem.log")) as f:
@@ -149,6 +166,12 @@ def staged_section(d):
     return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder, "untuned_m_s": untuned,
             "robot": gains["provenance"]["problem"], "mass_kg": check.get("mass_kg"),
             "top_stable_speed_m_s": max((st["speed_m_s"] for st in good), default=None)}
+
+
+def replays_ran(stages):
+    """What robot_pipeline.sh ran per stage (its --replay, --seeds), read from the first stage's replays."""
+    first = stages[0] if stages else {}
+    return sig(first.get("replay_duration_s") or 30), first.get("perturbed_runs") or 10
 
 
 def untuned_list(speeds):
@@ -170,9 +193,7 @@ def staged_md(title, anchor, r, command):
                      f"{sig(st['replay_stance_roll_err_rms_deg'])} / {sig(st['replay_stance_pitch_err_rms_deg'])}",
                      f"{st['perturbed_survived']}/{st['perturbed_runs']}"])
     top = r["top_stable_speed_m_s"]
-    # what the pipeline ran (--replay, --seeds), read from its first stage's replays
-    first = r["stages"][0] if r["stages"] else {}
-    dur, runs = sig(first.get("replay_duration_s") or 30), first.get("perturbed_runs") or 10
+    dur, runs = replays_ran(r["stages"])
     md = f"## {title}\n<a id=\"{anchor}\"></a>\n\n`{command}`, then per stage `gaittune cycle --stage K`, " \
          f"`gaittune replay --stage K --duration {dur}` unperturbed and with `--perturb-seed 1..{runs}`. " \
          f"{r['ladder'].capitalize() + '. ' if r['ladder'] else ''}" \
@@ -397,33 +418,15 @@ def pipelines_section(work):
     return out
 
 
-def stage_verdict(st):
-    """Why a stage is not a stable, robust trot (empty when it is one)."""
-    why = []
-    if not st["feasible"]:
-        why.append("infeasible")
-    if not st.get("cycle"):
-        why.append("no cycle")
-    elif not st["stable_cycle"]:
-        why.append(f"unstable cycle ({sig(st['max_multiplier'])})")
-    if st.get("replay_fell", True):
-        why.append("replay fell")
-    if st["perturbed_survived"] != st["perturbed_runs"]:
-        why.append(f"{st['perturbed_survived']}/{st['perturbed_runs']} perturbed")
-    return ", ".join(why)
-
-
 def pipelines_md(rs, budget):
-    first = next((r["stages"][0] for r in rs if r.get("stages")), {})  # what the pipelines ran (--replay, --seeds)
-    dur, runs = sig(first.get("replay_duration_s") or 30), first.get("perturbed_runs") or 10
+    dur, runs = replays_ran(next((r["stages"] for r in rs if r.get("stages")), []))
     rows = []
     for r in rs:
         if r.get("failed"):
             rows.append([r["robot"], "", "the pipeline wrote no tune result", "", "", "", ""])
             continue
         stages = r["stages"]
-        good = [st for st in stages if not stage_verdict(st)]
-        best = max(good, key=lambda st: st["speed_m_s"]) if good else None
+        best = next((st for st in stages if st["speed_m_s"] == r["top_stable_speed_m_s"]), None)
         at = "" if best is None else \
             f"{sig(best['replay_mean_speed_x'])} m/s, {sig(best['replay_stance_roll_err_rms_deg'])}° / " \
             f"{sig(best['replay_stance_pitch_err_rms_deg'])}°, {best['perturbed_survived']}/{best['perturbed_runs']}, " \
