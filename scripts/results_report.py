@@ -23,7 +23,6 @@ def load(path):
         return None
 
 
-
 def sig(v, digits=4):
     """A number for people: 4 significant digits; None and NaN say so."""
     if v is None or (isinstance(v, float) and math.isnan(v)):
@@ -149,10 +148,13 @@ def staged_section(d):
             row["replay_" + key] = (nominal or {}).get(key)
         stages.append(row)
     good = [st for st in stages if not stage_verdict(st)]
-    ladder = ""
+    ladder, top = "", None  # problem init's words on where the stages start, and the climb's top speed
     try:
         with open(os.path.join(d, "problem.log")) as f:
-            ladder = " ".join(ln.strip().replace("problem init: ", "") for ln in f if "stages start" in ln)
+            log = f.read().splitlines()
+        ladder = " ".join(ln.strip().replace("problem init: ", "") for ln in log if "stages start" in ln)
+        m = re.search(r"up to ([0-9.e+]+) m/s", "\n".join(log))
+        top = float(m.group(1)) if m else None
     except OSError:
         pass
     check = load(os.path.join(d, "check.json")) or {}
@@ -163,7 +165,8 @@ def staged_section(d):
         untuned = [float(v) for v in m.group(1).split(",")] if m else []
     except OSError:
         pass
-    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder, "untuned_m_s": untuned,
+    return {"stages": stages, "calls": calls, "time": {"tune_wall_s": wall}, "ladder": ladder, "ladder_top_m_s": top,
+            "untuned_m_s": untuned,
             "robot": gains["provenance"]["problem"], "mass_kg": check.get("mass_kg"),
             "top_stable_speed_m_s": max((st["speed_m_s"] for st in good), default=None)}
 
@@ -406,14 +409,7 @@ def pipelines_section(work):
         if r is None:
             out.append({"robot": name, "failed": True})
             continue
-        top = None
-        try:
-            with open(os.path.join(d, "problem.log")) as f:
-                m = re.search(r"up to ([0-9.e+]+) m/s", f.read())
-            top = float(m.group(1)) if m else None
-        except OSError:
-            pass
-        r.update({"robot": name, "ladder_top_m_s": top})
+        r["robot"] = name
         out.append(r)
     return out
 
